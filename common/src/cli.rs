@@ -1,0 +1,131 @@
+//! The command line every step binary shares.
+
+use std::path::PathBuf;
+
+use clap::Parser;
+
+use crate::settings::Settings;
+
+#[derive(Parser, Clone, Debug, Default)]
+#[command(
+    about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.",
+    long_about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.\n\n\
+        With a display, opens a window: left-drag orbits the camera, right-drag changes its \
+        distance, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
+        Without a display, use --screenshot PATH to render one frame to a PNG.",
+    after_help = "Angles are in degrees; distances in model units (the defaults are scaled to the model)."
+)]
+pub struct Options {
+    /// Render one frame without a window, write it to PATH as a PNG, and exit (no display needed).
+    #[arg(long, value_name = "PATH")]
+    pub screenshot: Option<PathBuf>,
+
+    /// Size of the window or screenshot, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "960x640", value_parser = parse_size)]
+    pub size: Size,
+
+    /// OBJ file to load instead of the bundled shader ball (its .mtl and textures beside it).
+    #[arg(long, value_name = "PATH")]
+    pub model: Option<PathBuf>,
+
+    /// Environment cube map: a bundled one (Sky, Debug, None) or a folder with
+    /// posx negx posy negy posz negz (.png or .jpg).
+    #[arg(long, value_name = "NAME|DIR")]
+    pub envmap: Option<String>,
+
+    /// Fragment shader file to use with this step's setup instead of the step's own.
+    #[arg(long, value_name = "PATH")]
+    pub fragment_shader: Option<PathBuf>,
+
+    /// Camera orbit yaw around the model's centre [default: -25].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub camera_yaw: Option<f32>,
+
+    /// Camera orbit pitch, clamped to ±89 [default: -35].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub camera_pitch: Option<f32>,
+
+    /// Camera distance from the model's centre, at least 1 [default: 3.1 × |centre − bounding-box min|].
+    #[arg(long, value_name = "D")]
+    pub camera_distance: Option<f32>,
+
+    /// Light orbit yaw [default: 25].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub light_yaw: Option<f32>,
+
+    /// Light orbit pitch [default: -75].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub light_pitch: Option<f32>,
+
+    /// Light distance from the model's centre [default: 1.3 × half the bounding-box diagonal].
+    #[arg(long, value_name = "D")]
+    pub light_distance: Option<f32>,
+
+    /// Close the window after N frames (for scripted checks).
+    #[arg(long, value_name = "N")]
+    pub frames: Option<u64>,
+}
+
+/// A width and height in pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Size {
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Default for Size {
+    fn default() -> Self {
+        Size {
+            width: 960,
+            height: 640,
+        }
+    }
+}
+
+pub fn parse_size(text: &str) -> Result<Size, String> {
+    let error = || format!("`{text}` is not a size: write WIDTHxHEIGHT, e.g. 960x640");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(error)?;
+    let width: u32 = w.trim().parse().map_err(|_| error())?;
+    let height: u32 = h.trim().parse().map_err(|_| error())?;
+    if width == 0 || height == 0 || width > 16384 || height > 16384 {
+        return Err(format!(
+            "size {width}x{height} is out of range: each side must be 1 to 16384"
+        ));
+    }
+    Ok(Size { width, height })
+}
+
+impl Options {
+    /// Options for a headless render of this size with everything else at its default.
+    pub fn with_size(width: u32, height: u32) -> Options {
+        Options {
+            size: Size { width, height },
+            ..Options::default()
+        }
+    }
+
+    /// Applies the placement and environment flags to the scene.
+    pub fn apply(&self, settings: &mut Settings) {
+        let set = |target: &mut f32, value: Option<f32>| {
+            if let Some(value) = value {
+                *target = value;
+            }
+        };
+        set(&mut settings.camera.yaw_deg, self.camera_yaw);
+        set(
+            &mut settings.camera.pitch_deg,
+            self.camera_pitch.map(|p| p.clamp(-89.0, 89.0)),
+        );
+        // As with right-drag, the camera stays at least 1 from the centre.
+        set(
+            &mut settings.camera.distance,
+            self.camera_distance.map(|d| d.max(1.0)),
+        );
+        set(&mut settings.light.yaw_deg, self.light_yaw);
+        set(&mut settings.light.pitch_deg, self.light_pitch);
+        set(&mut settings.light.distance, self.light_distance);
+        if let Some(envmap) = &self.envmap {
+            settings.environment = envmap.clone();
+        }
+    }
+}

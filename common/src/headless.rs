@@ -1,0 +1,246 @@
+//! Rendering without a display: an EGL device context (Mesa's llvmpipe works) drawing
+//! into a framebuffer object, read back to an image.
+
+use std::path::Path;
+
+use anyhow::{anyhow, bail, Context as _, Result};
+use glow::HasContext;
+use glutin::api::egl::{context::PossiblyCurrentContext, device::Device, display::Display};
+use glutin::config::{ConfigSurfaceTypes, ConfigTemplateBuilder};
+use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, Version};
+use glutin::prelude::*;
+
+use crate::cli::Options;
+use crate::lab::Lab;
+use crate::step::Step;
+
+/// A GL 3.3 core context current on this thread, with no window and no surface.
+pub struct HeadlessContext {
+    pub gl: glow::Context,
+    _context: PossiblyCurrentContext,
+    _display: Display,
+}
+
+impl HeadlessContext {
+    pub fn new() -> Result<HeadlessContext> {
+        let devices: Vec<Device> = Device::query_devices()
+            .context("no EGL devices: install Mesa's EGL (libegl1-mesa, libegl-mesa0)")?
+            .collect();
+        let mut last_error = anyhow!("no EGL device found");
+        for device in &devices {
+            match unsafe { Self::on_device(device) } {
+                Ok(context) => return Ok(context),
+                Err(e) => last_error = e,
+            }
+        }
+        Err(last_error.context("cannot create a headless OpenGL 3.3 context"))
+    }
+
+    unsafe fn on_device(device: &Device) -> Result<HeadlessContext> {
+        let display = Display::with_device(device, None)?;
+        let template = ConfigTemplateBuilder::default()
+            .with_surface_type(ConfigSurfaceTypes::empty())
+            .build();
+        let config = display
+            .find_configs(template)?
+            .next()
+            .ok_or_else(|| anyhow!("no EGL config"))?;
+        let attributes = ContextAttributesBuilder::new()
+            .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
+            .with_profile(GlProfile::Core)
+            .build(None);
+        let context = display
+            .create_context(&config, &attributes)?
+            .make_current_surfaceless()?;
+        let gl = glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name));
+        Ok(HeadlessContext {
+            gl,
+            _context: context,
+            _display: display,
+        })
+    }
+
+    /// E.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    pub fn renderer(&self) -> String {
+        unsafe { self.gl.get_parameter_string(glow::RENDERER) }
+    }
+}
+
+/// What the colour buffer stores: sRGB-encoded bytes (a PNG) or exact linear floats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TargetFormat {
+    Srgb8,
+    Float32,
+}
+
+/// An offscreen framebuffer with a colour and a depth buffer.
+pub struct RenderTarget {
+    pub framebuffer: glow::Framebuffer,
+    renderbuffers: [glow::Renderbuffer; 2],
+    pub width: u32,
+    pub height: u32,
+    pub format: TargetFormat,
+}
+
+impl RenderTarget {
+    pub fn new(
+        gl: &glow::Context,
+        width: u32,
+        height: u32,
+        format: TargetFormat,
+    ) -> Result<RenderTarget> {
+        let colour_format = match format {
+            TargetFormat::Srgb8 => glow::SRGB8_ALPHA8,
+            TargetFormat::Float32 => glow::RGBA32F,
+        };
+        unsafe {
+            let framebuffer = gl.create_framebuffer().map_err(|e| anyhow!(e))?;
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
+            let colour = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
+            gl.bind_renderbuffer(glow::RENDERBUFFER, Some(colour));
+            gl.renderbuffer_storage(
+                glow::RENDERBUFFER,
+                colour_format,
+                width as i32,
+                height as i32,
+            );
+            gl.framebuffer_renderbuffer(
+                glow::FRAMEBUFFER,
+                glow::COLOR_ATTACHMENT0,
+                glow::RENDERBUFFER,
+                Some(colour),
+            );
+            let depth = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
+            gl.bind_renderbuffer(glow::RENDERBUFFER, Some(depth));
+            gl.renderbuffer_storage(
+                glow::RENDERBUFFER,
+                glow::DEPTH_COMPONENT24,
+                width as i32,
+                height as i32,
+            );
+            gl.framebuffer_renderbuffer(
+                glow::FRAMEBUFFER,
+                glow::DEPTH_ATTACHMENT,
+                glow::RENDERBUFFER,
+                Some(depth),
+            );
+            let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
+            if status != glow::FRAMEBUFFER_COMPLETE {
+                bail!("framebuffer {width}x{height} incomplete (status {status:#x})");
+            }
+            Ok(RenderTarget {
+                framebuffer,
+                renderbuffers: [colour, depth],
+                width,
+                height,
+                format,
+            })
+        }
+    }
+
+    pub fn bind(&self, gl: &glow::Context) {
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };
+    }
+
+    pub fn viewport(&self) -> [i32; 4] {
+        [0, 0, self.width as i32, self.height as i32]
+    }
+
+    /// The sRGB-encoded colours, top row first (GL reads bottom-up).
+    pub fn read_rgb8(&self, gl: &glow::Context) -> image::RgbImage {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let mut pixels = vec![0u8; w * h * 3];
+        unsafe {
+            self.bind(gl);
+            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGB,
+                glow::UNSIGNED_BYTE,
+                glow::PixelPackData::Slice(Some(&mut pixels)),
+            );
+        }
+        let flipped: Vec<u8> = pixels
+            .chunks_exact(w * 3)
+            .rev()
+            .flatten()
+            .copied()
+            .collect();
+        image::RgbImage::from_raw(self.width, self.height, flipped).expect("buffer size")
+    }
+
+    /// Linear RGBA floats, top row first: exact values, NaN and Inf included.
+    pub fn read_rgba32f(&self, gl: &glow::Context) -> Vec<[f32; 4]> {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let mut pixels = vec![[0f32; 4]; w * h];
+        unsafe {
+            self.bind(gl);
+            let bytes =
+                std::slice::from_raw_parts_mut(pixels.as_mut_ptr().cast::<u8>(), w * h * 16);
+            gl.read_pixels(
+                0,
+                0,
+                w as i32,
+                h as i32,
+                glow::RGBA,
+                glow::FLOAT,
+                glow::PixelPackData::Slice(Some(bytes)),
+            );
+        }
+        pixels.chunks_exact(w).rev().flatten().copied().collect()
+    }
+
+    pub fn delete(&self, gl: &glow::Context) {
+        unsafe {
+            gl.delete_framebuffer(self.framebuffer);
+            for renderbuffer in self.renderbuffers {
+                gl.delete_renderbuffer(renderbuffer);
+            }
+        }
+    }
+}
+
+/// Renders one frame of a loaded lab into a new target of the given format.
+pub fn render_frame(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    width: u32,
+    height: u32,
+    format: TargetFormat,
+) -> Result<RenderTarget> {
+    let target = RenderTarget::new(gl, width, height, format)?;
+    target.bind(gl);
+    lab.render(gl, target.viewport());
+    unsafe { gl.finish() };
+    Ok(target)
+}
+
+/// `--screenshot`: renders the step headless and writes a PNG.
+pub fn screenshot(step: Step, options: &Options, path: &Path) -> Result<()> {
+    let context = HeadlessContext::new()?;
+    let gl = &context.gl;
+    let mut lab = Lab::new(gl, step, options)?;
+    let target = render_frame(
+        gl,
+        &mut lab,
+        options.size.width,
+        options.size.height,
+        TargetFormat::Srgb8,
+    )?;
+    lab.print_messages();
+    let image = target.read_rgb8(gl);
+    image
+        .save(path)
+        .with_context(|| format!("cannot write screenshot {}", path.display()))?;
+    println!(
+        "wrote {} ({}x{}, {})",
+        path.display(),
+        image.width(),
+        image.height(),
+        context.renderer()
+    );
+    Ok(())
+}

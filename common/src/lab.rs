@@ -1,0 +1,186 @@
+//! The running lab: model, program, cube map, light and settings, and the one frame
+//! renderer that both the window and `--screenshot` use.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use glam::Vec4Swizzles;
+use glow::HasContext;
+
+use crate::cli::Options;
+use crate::light_sphere::LightSphere;
+use crate::model::Model;
+use crate::settings::{self, Settings, CLEAR_COLOUR};
+use crate::shader::{load_program, Program};
+use crate::step::{Frame, Step};
+use crate::texture;
+
+/// The bundled models, shaders and cube maps.
+pub fn assets_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets")
+}
+
+/// The lab's vertex shader, shared by every step.
+pub fn vertex_shader_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/vertex.glsl")
+}
+
+pub fn default_model_path() -> PathBuf {
+    assets_dir().join("models/shader_ball.obj")
+}
+
+/// The names of the bundled cube maps.
+pub fn bundled_environments() -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(assets_dir().join("envmaps"))
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok())
+                .filter(|e| e.path().is_dir())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
+
+/// A bundled cube map by name, or any folder of six faces.
+pub fn environment_folder(name_or_dir: &str) -> PathBuf {
+    let bundled = assets_dir().join("envmaps").join(name_or_dir);
+    if bundled.is_dir() {
+        bundled
+    } else {
+        PathBuf::from(name_or_dir)
+    }
+}
+
+pub struct Lab {
+    pub step: Step,
+    pub settings: Settings,
+    pub model: Model,
+    pub program: Program,
+    pub fragment_shader: PathBuf,
+    pub environment_map: glow::Texture,
+    light_sphere: LightSphere,
+    /// Warnings to show the user (printed by the window or the screenshot).
+    pub messages: Vec<String>,
+}
+
+impl Lab {
+    /// Loads the step's scene with the command line's overrides.
+    pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+        let model_path = options.model.clone().unwrap_or_else(default_model_path);
+        let model = Model::load(gl, &model_path)?;
+        let data = &model.data;
+        let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
+        (step.adjust_defaults)(&mut settings);
+        options.apply(&mut settings);
+
+        let fragment_shader = options
+            .fragment_shader
+            .clone()
+            .unwrap_or_else(|| step.fragment_shader.clone());
+        let program = load_program(gl, &vertex_shader_path(), &fragment_shader)?;
+        let environment_map =
+            texture::load_cube_map(gl, &environment_folder(&settings.environment))?;
+        let light_sphere = LightSphere::new(gl)?;
+        let messages = model.data.warnings.clone();
+        unsafe {
+            gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
+        }
+        Ok(Lab {
+            step,
+            settings,
+            model,
+            program,
+            fragment_shader,
+            environment_map,
+            light_sphere,
+            messages,
+        })
+    }
+
+    /// Draws one frame into the bound framebuffer's `viewport` (x, y, width, height).
+    pub fn render(&mut self, gl: &glow::Context, viewport: [i32; 4]) {
+        let [x, y, width, height] = viewport;
+        if width <= 0 || height <= 0 {
+            return; // a minimised window: nothing to draw
+        }
+        let centre = self.model.centre();
+        let world_to_view = self.settings.camera.world_to_view(centre);
+        let view_to_clip = settings::view_to_clip(width as f32 / height as f32);
+        let light_position = self.settings.light.position(centre);
+        unsafe {
+            // egui switches sRGB encoding off while it paints: the 3D pass wants it on.
+            gl.enable(glow::FRAMEBUFFER_SRGB);
+            gl.viewport(x, y, width, height);
+            gl.enable(glow::SCISSOR_TEST);
+            gl.scissor(x, y, width, height);
+            gl.clear_color(CLEAR_COLOUR.x, CLEAR_COLOUR.y, CLEAR_COLOUR.z, 1.0);
+            gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
+            gl.disable(glow::SCISSOR_TEST);
+            gl.enable(glow::DEPTH_TEST);
+            gl.depth_func(glow::LEQUAL);
+            gl.enable(glow::CULL_FACE);
+            gl.cull_face(glow::BACK);
+
+            gl.use_program(Some(self.program.program));
+        }
+        self.program.begin_frame();
+        let view_space_light = (world_to_view * light_position.extend(1.0)).xyz();
+        let light = &self.settings.light;
+        self.program
+            .set_uniform(gl, "viewSpaceLightPosition", view_space_light);
+        self.program
+            .set_uniform(gl, "lightColourAndIntensity", light.colour_and_intensity);
+        self.program.set_uniform(
+            gl,
+            "ambientLightColourAndIntensity",
+            self.settings.ambient_colour_and_intensity,
+        );
+        let mut frame = Frame {
+            gl,
+            program: &mut self.program,
+            world_to_view,
+            environment_map: self.environment_map,
+        };
+        (self.step.set_uniforms)(&mut frame);
+        self.model.draw(
+            gl,
+            &mut self.program,
+            &self.settings.materials,
+            view_to_clip,
+            world_to_view,
+        );
+        let unset = self.program.end_frame();
+        self.messages.extend(unset);
+
+        let light_radius = 0.03 * self.model.radius();
+        self.light_sphere.draw(
+            gl,
+            view_to_clip * world_to_view,
+            light_position,
+            light_radius,
+        );
+        unsafe { gl.use_program(None) };
+    }
+
+    /// Moves time on: the light animation.
+    pub fn advance(&mut self, seconds: f32) {
+        self.settings.animate(seconds);
+    }
+
+    /// Prints and forgets the pending messages.
+    pub fn print_messages(&mut self) {
+        for message in self.messages.drain(..) {
+            eprintln!("{message}");
+        }
+    }
+
+    pub fn delete(&self, gl: &glow::Context) {
+        self.model.delete(gl);
+        self.program.delete(gl);
+        self.light_sphere.delete(gl);
+        unsafe { gl.delete_texture(self.environment_map) };
+    }
+}

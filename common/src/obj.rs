@@ -1,0 +1,240 @@
+//! OBJ/MTL loading on the CPU (no GL): one chunk per material, polygons triangulated,
+//! smooth normals where the file has none, the defaults of the lab's ObjModel.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context as _, Result};
+use glam::{Vec2, Vec3};
+
+/// One vertex as uploaded: position, normal, texture coordinate.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
+pub struct Vertex {
+    pub position: Vec3,
+    pub normal: Vec3,
+    pub tex_coord: Vec2,
+}
+
+/// A material as the lab's shaders see it (MTL `Kd Ks Ke Ka Ns d` and texture maps).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    pub name: String,
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    pub emissive: Vec3,
+    pub ambient: Vec3,
+    pub specular_exponent: f32,
+    /// Opacity, `d` in MTL.
+    pub alpha: f32,
+    pub diffuse_texture: Option<PathBuf>,
+    pub specular_texture: Option<PathBuf>,
+    pub normal_texture: Option<PathBuf>,
+    pub opacity_texture: Option<PathBuf>,
+}
+
+impl Material {
+    /// The lab ObjModel's defaults for anything the MTL file leaves out.
+    pub fn with_defaults(name: &str) -> Material {
+        Material {
+            name: name.to_string(),
+            diffuse: Vec3::splat(0.5),
+            specular: Vec3::splat(0.5),
+            emissive: Vec3::ZERO,
+            ambient: Vec3::splat(0.5),
+            specular_exponent: 22.0,
+            alpha: 1.0,
+            diffuse_texture: None,
+            specular_texture: None,
+            normal_texture: None,
+            opacity_texture: None,
+        }
+    }
+
+    /// Drawn after the opaque chunks, with blending.
+    pub fn is_transparent(&self) -> bool {
+        self.alpha < 1.0 || self.opacity_texture.is_some()
+    }
+}
+
+/// A run of triangles that share one material.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chunk {
+    pub material: usize,
+    /// Offset into `ObjData::indices`, in indices.
+    pub first_index: usize,
+    pub index_count: usize,
+}
+
+/// A loaded OBJ, ready to upload.
+#[derive(Clone, Debug)]
+pub struct ObjData {
+    pub path: PathBuf,
+    pub vertices: Vec<Vertex>,
+    pub indices: Vec<u32>,
+    pub chunks: Vec<Chunk>,
+    pub materials: Vec<Material>,
+    pub aabb_min: Vec3,
+    pub aabb_max: Vec3,
+    /// Problems that did not stop the load (a missing `.mtl`, say), for the user.
+    pub warnings: Vec<String>,
+}
+
+impl ObjData {
+    pub fn centre(&self) -> Vec3 {
+        (self.aabb_min + self.aabb_max) * 0.5
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+}
+
+/// Loads an OBJ file and its materials. A missing model is an error naming the path;
+/// a missing `.mtl` is a warning and the default material.
+pub fn load_obj(path: &Path) -> Result<ObjData> {
+    if !path.is_file() {
+        bail!(
+            "model not found: {} (give an .obj file with --model)",
+            path.display()
+        );
+    }
+    let options = tobj::LoadOptions {
+        single_index: true,
+        triangulate: true,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    let (meshes, materials) = tobj::load_obj(path, &options)
+        .with_context(|| format!("cannot parse OBJ {}", path.display()))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    let mut warnings = Vec::new();
+    let mut materials: Vec<Material> = match materials {
+        Ok(materials) => materials
+            .iter()
+            .map(|m| convert_material(m, folder))
+            .collect(),
+        Err(e) => {
+            warnings.push(format!(
+                "warning: {}: cannot load its material library ({e}); using the default material",
+                path.display()
+            ));
+            Vec::new()
+        }
+    };
+    // Triangles with no (or an unknown) material get the defaults, as the lab's loader.
+    let default_material = materials.len();
+    materials.push(Material::with_defaults("default"));
+
+    let mut vertices = Vec::new();
+    let mut indices_by_material: Vec<Vec<u32>> = vec![Vec::new(); materials.len()];
+    for model in &meshes {
+        let mesh = &model.mesh;
+        let base = vertices.len() as u32;
+        let mut mesh_vertices = mesh_vertices(mesh);
+        if mesh.normals.is_empty() {
+            smooth_normals(&mut mesh_vertices, &mesh.indices);
+        }
+        vertices.extend(mesh_vertices);
+        let material = match mesh.material_id {
+            Some(id) if id < default_material => id,
+            _ => default_material,
+        };
+        indices_by_material[material].extend(mesh.indices.iter().map(|i| base + i));
+    }
+    if vertices.is_empty() {
+        bail!("model {} has no triangles", path.display());
+    }
+
+    let mut indices = Vec::new();
+    let mut chunks = Vec::new();
+    for (material, material_indices) in indices_by_material.into_iter().enumerate() {
+        if material_indices.is_empty() {
+            continue;
+        }
+        chunks.push(Chunk {
+            material,
+            first_index: indices.len(),
+            index_count: material_indices.len(),
+        });
+        indices.extend(material_indices);
+    }
+    let (aabb_min, aabb_max) = vertices.iter().fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+    );
+    Ok(ObjData {
+        path: path.to_path_buf(),
+        vertices,
+        indices,
+        chunks,
+        materials,
+        aabb_min,
+        aabb_max,
+        warnings,
+    })
+}
+
+fn mesh_vertices(mesh: &tobj::Mesh) -> Vec<Vertex> {
+    let count = mesh.positions.len() / 3;
+    (0..count)
+        .map(|i| Vertex {
+            position: Vec3::from_slice(&mesh.positions[3 * i..3 * i + 3]),
+            normal: match mesh.normals.get(3 * i..3 * i + 3) {
+                Some(n) => Vec3::from_slice(n),
+                None => Vec3::ZERO,
+            },
+            tex_coord: match mesh.texcoords.get(2 * i..2 * i + 2) {
+                Some(t) => Vec2::from_slice(t),
+                None => Vec2::ZERO,
+            },
+        })
+        .collect()
+}
+
+/// Area-weighted vertex normals, shared by all vertices at the same position, so that
+/// a texture seam does not show as a crease.
+pub fn smooth_normals(vertices: &mut [Vertex], indices: &[u32]) {
+    let key = |p: Vec3| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+    let mut sums: HashMap<[u32; 3], Vec3> = HashMap::new();
+    for triangle in indices.chunks_exact(3) {
+        let [a, b, c] = [0, 1, 2].map(|k| vertices[triangle[k] as usize].position);
+        // The cross product's length is twice the area: larger faces weigh more.
+        let face_normal = (b - a).cross(c - a);
+        for p in [a, b, c] {
+            *sums.entry(key(p)).or_insert(Vec3::ZERO) += face_normal;
+        }
+    }
+    for vertex in vertices.iter_mut() {
+        let sum = sums
+            .get(&key(vertex.position))
+            .copied()
+            .unwrap_or(Vec3::ZERO);
+        // A vertex only on degenerate triangles has no direction; pick one, never NaN.
+        vertex.normal = sum.try_normalize().unwrap_or(Vec3::Y);
+    }
+}
+
+fn convert_material(source: &tobj::Material, folder: &Path) -> Material {
+    let mut material = Material::with_defaults(&source.name);
+    let colour = |c: Option<[f32; 3]>, default: Vec3| c.map(Vec3::from).unwrap_or(default);
+    material.diffuse = colour(source.diffuse, material.diffuse);
+    material.specular = colour(source.specular, material.specular);
+    material.emissive = colour(source.emissive, material.emissive);
+    material.ambient = colour(source.ambient, material.ambient);
+    material.specular_exponent = source.shininess.unwrap_or(material.specular_exponent);
+    material.alpha = source.dissolve.unwrap_or(material.alpha);
+    let texture = |name: &Option<String>| name.as_ref().map(|n| folder.join(n.trim()));
+    material.diffuse_texture = texture(&source.diffuse_texture);
+    material.specular_texture = texture(&source.specular_texture);
+    material.normal_texture = texture(&source.normal_texture);
+    material.opacity_texture = texture(&source.dissolve_texture);
+    // A texture multiplied by a colour of 0 would be invisible: the lab's loader uses 1.
+    if material.diffuse_texture.is_some() && material.diffuse == Vec3::ZERO {
+        material.diffuse = Vec3::ONE;
+    }
+    if material.specular_texture.is_some() && material.specular == Vec3::ZERO {
+        material.specular = Vec3::ONE;
+    }
+    material
+}

@@ -1,0 +1,3 @@
+fn main() -> std::process::ExitCode {
+    common::run(step01_basic::step())
+}

@@ -1,0 +1,3 @@
+fn main() -> std::process::ExitCode {
+    common::run(step04_ambient::step())
+}

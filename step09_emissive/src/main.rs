@@ -1,0 +1,3 @@
+fn main() -> std::process::ExitCode {
+    common::run(step09_emissive::step())
+}
