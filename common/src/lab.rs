@@ -165,6 +165,15 @@ impl Lab {
         unsafe { gl.use_program(None) };
     }
 
+    /// Switches the environment cube map; on failure the current one stays.
+    pub fn set_environment(&mut self, gl: &glow::Context, name_or_dir: &str) -> Result<()> {
+        let texture = texture::load_cube_map(gl, &environment_folder(name_or_dir))?;
+        unsafe { gl.delete_texture(self.environment_map) };
+        self.environment_map = texture;
+        self.settings.environment = name_or_dir.to_string();
+        Ok(())
+    }
+
     /// Moves time on: the light animation.
     pub fn advance(&mut self, seconds: f32) {
         self.settings.animate(seconds);

@@ -192,17 +192,24 @@ fn mesh_vertices(mesh: &tobj::Mesh) -> Vec<Vertex> {
         .collect()
 }
 
-/// Area-weighted vertex normals, shared by all vertices at the same position, so that
-/// a texture seam does not show as a crease.
+/// Angle-weighted vertex normals, shared by all vertices at the same position, so that
+/// a texture seam does not show as a crease and the result does not depend on how the
+/// polygons were split into triangles.
 pub fn smooth_normals(vertices: &mut [Vertex], indices: &[u32]) {
     let key = |p: Vec3| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
     let mut sums: HashMap<[u32; 3], Vec3> = HashMap::new();
     for triangle in indices.chunks_exact(3) {
-        let [a, b, c] = [0, 1, 2].map(|k| vertices[triangle[k] as usize].position);
-        // The cross product's length is twice the area: larger faces weigh more.
-        let face_normal = (b - a).cross(c - a);
-        for p in [a, b, c] {
-            *sums.entry(key(p)).or_insert(Vec3::ZERO) += face_normal;
+        let corners = [0, 1, 2].map(|k| vertices[triangle[k] as usize].position);
+        let Some(face_normal) = (corners[1] - corners[0])
+            .cross(corners[2] - corners[0])
+            .try_normalize()
+        else {
+            continue; // a degenerate triangle has no direction to give
+        };
+        for k in 0..3 {
+            let p = corners[k];
+            let angle = (corners[(k + 1) % 3] - p).angle_between(corners[(k + 2) % 3] - p);
+            *sums.entry(key(p)).or_insert(Vec3::ZERO) += face_normal * angle;
         }
     }
     for vertex in vertices.iter_mut() {

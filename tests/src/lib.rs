@@ -1,1 +1,128 @@
+//! Helpers for the workspace tests and tools: every step, headless renders, image checks.
 
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use common::headless::{render_frame, HeadlessContext, TargetFormat};
+use common::{Lab, Step};
+
+/// The nine steps, in lab order.
+pub fn all_steps() -> Vec<Step> {
+    vec![
+        step01_basic::step(),
+        step02_incoming::step(),
+        step03_lambert::step(),
+        step04_ambient::step(),
+        step05_specular::step(),
+        step06_normalized::step(),
+        step07_fresnel::step(),
+        step08_envmap::step(),
+        step09_emissive::step(),
+    ]
+}
+
+/// Step `n` (1 to 9).
+pub fn step(n: usize) -> Step {
+    all_steps().swap_remove(n - 1)
+}
+
+/// A frame read back from a linear RGBA32F target: exact shader output.
+pub struct FloatImage {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<[f32; 4]>,
+}
+
+impl FloatImage {
+    pub fn rgb(&self, x: u32, y: u32) -> glam::Vec3 {
+        let [r, g, b, _] = self.pixels[(y * self.width + x) as usize];
+        glam::Vec3::new(r, g, b)
+    }
+
+    pub fn non_finite_count(&self) -> usize {
+        self.pixels
+            .iter()
+            .filter(|p| p.iter().any(|c| !c.is_finite()))
+            .count()
+    }
+}
+
+/// One frame of a step as sRGB bytes (what a PNG holds).
+pub fn render_srgb(
+    context: &HeadlessContext,
+    lab: &mut Lab,
+    width: u32,
+    height: u32,
+) -> Result<image::RgbImage> {
+    let target = render_frame(&context.gl, lab, width, height, TargetFormat::Srgb8)?;
+    let image = target.read_rgb8(&context.gl);
+    target.delete(&context.gl);
+    Ok(image)
+}
+
+/// One frame of a step as linear floats.
+pub fn render_float(
+    context: &HeadlessContext,
+    lab: &mut Lab,
+    width: u32,
+    height: u32,
+) -> Result<FloatImage> {
+    let target = render_frame(&context.gl, lab, width, height, TargetFormat::Float32)?;
+    let pixels = target.read_rgba32f(&context.gl);
+    target.delete(&context.gl);
+    Ok(FloatImage {
+        width,
+        height,
+        pixels,
+    })
+}
+
+/// How far an image is from a golden one.
+#[derive(Debug)]
+pub struct ImageDifference {
+    /// Mean absolute difference over all channels, in 8-bit codes.
+    pub mean: f64,
+    /// The largest channel difference.
+    pub max: u8,
+    /// Share of pixels with a channel off by more than `GOLDEN_PIXEL_TOLERANCE`.
+    pub outlier_share: f64,
+}
+
+/// A pixel may be off by this many codes in a channel without counting as an outlier.
+pub const GOLDEN_PIXEL_TOLERANCE: u8 = 8;
+
+pub fn compare(a: &image::RgbImage, b: &image::RgbImage) -> ImageDifference {
+    assert_eq!(a.dimensions(), b.dimensions(), "images differ in size");
+    let mut sum = 0u64;
+    let mut max = 0u8;
+    let mut outliers = 0usize;
+    for (pa, pb) in a.pixels().zip(b.pixels()) {
+        let d = [0, 1, 2].map(|c| pa[c].abs_diff(pb[c]));
+        sum += d.iter().map(|&v| v as u64).sum::<u64>();
+        let pixel_max = d.into_iter().max().unwrap();
+        max = max.max(pixel_max);
+        if pixel_max > GOLDEN_PIXEL_TOLERANCE {
+            outliers += 1;
+        }
+    }
+    let pixels = (a.width() * a.height()) as f64;
+    ImageDifference {
+        mean: sum as f64 / (pixels * 3.0),
+        max,
+        outlier_share: outliers as f64 / pixels,
+    }
+}
+
+pub fn goldens_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("goldens")
+}
+
+/// A fresh, empty folder under the target directory for a test's files.
+pub fn scratch_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../target/test-scratch")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create scratch folder");
+    dir
+}
