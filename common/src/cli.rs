@@ -2,9 +2,11 @@
 
 use std::path::PathBuf;
 
+use anyhow::Result;
 use clap::Parser;
 
 use crate::settings::Settings;
+use crate::settings_file;
 
 #[derive(Parser, Clone, Debug, Default)]
 #[command(
@@ -20,9 +22,24 @@ pub struct Options {
     #[arg(long, value_name = "PATH")]
     pub screenshot: Option<PathBuf>,
 
-    /// Size of the window or screenshot, WIDTHxHEIGHT.
-    #[arg(long, value_name = "WxH", default_value = "960x640", value_parser = parse_size)]
-    pub size: Size,
+    /// Size of the window or screenshot, WIDTHxHEIGHT [default: 960x640].
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    pub size: Option<Size>,
+
+    /// Load the scene (camera, light, materials, shader, size…) from a TOML settings file,
+    /// as saved by the UI; any key may be left out.
+    #[arg(long, value_name = "FILE")]
+    pub settings: Option<PathBuf>,
+
+    /// Override one setting, e.g. --set material.main_sphere.specular_exponent=0 or
+    /// --set light.distance=0 (repeatable; applied after --settings and the other flags).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+
+    /// Render headless into a linear float target and print the frame's min / max / mean
+    /// and its count of non-finite pixels (with or without --screenshot).
+    #[arg(long)]
+    pub stats: bool,
 
     /// OBJ file to load instead of the bundled shader ball (its .mtl and textures beside it).
     #[arg(long, value_name = "PATH")]
@@ -99,13 +116,13 @@ impl Options {
     /// Options for a headless render of this size with everything else at its default.
     pub fn with_size(width: u32, height: u32) -> Options {
         Options {
-            size: Size { width, height },
+            size: Some(Size { width, height }),
             ..Options::default()
         }
     }
 
-    /// Applies the placement and environment flags to the scene.
-    pub fn apply(&self, settings: &mut Settings) {
+    /// Applies the flags to the scene: placement and environment, then each `--set`.
+    pub fn apply(&self, mut settings: Settings) -> Result<Settings> {
         let set = |target: &mut f32, value: Option<f32>| {
             if let Some(value) = value {
                 *target = value;
@@ -127,5 +144,18 @@ impl Options {
         if let Some(envmap) = &self.envmap {
             settings.environment = envmap.clone();
         }
+        if let Some(Size { width, height }) = self.size {
+            settings.size = [width, height];
+        }
+        if let Some(path) = &self.model {
+            settings.model = Some(path.clone());
+        }
+        if let Some(path) = &self.fragment_shader {
+            settings.fragment_shader = Some(path.clone());
+        }
+        for assignment in &self.set {
+            settings = settings_file::set(&settings, assignment)?;
+        }
+        Ok(settings)
     }
 }

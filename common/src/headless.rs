@@ -1,8 +1,6 @@
 //! Rendering without a display: an EGL device context (Mesa's llvmpipe works) drawing
 //! into a framebuffer object, read back to an image.
 
-use std::path::Path;
-
 use anyhow::{anyhow, bail, Context as _, Result};
 use glow::HasContext;
 use glutin::api::egl::{context::PossiblyCurrentContext, device::Device, display::Display};
@@ -218,29 +216,76 @@ pub fn render_frame(
     Ok(target)
 }
 
-/// `--screenshot`: renders the step headless and writes a PNG.
-pub fn screenshot(step: Step, options: &Options, path: &Path) -> Result<()> {
+/// `--screenshot` and `--stats`: renders the step headless at the settings' size.
+pub fn run(step: Step, options: &Options) -> Result<()> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     let mut lab = Lab::new(gl, step, options)?;
-    let target = render_frame(
-        gl,
-        &mut lab,
-        options.size.width,
-        options.size.height,
-        TargetFormat::Srgb8,
-    )?;
+    let [width, height] = lab.settings.size;
+    if let Some(path) = &options.screenshot {
+        let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
+        let image = target.read_rgb8(gl);
+        image
+            .save(path)
+            .with_context(|| format!("cannot write screenshot {}", path.display()))?;
+        println!(
+            "wrote {} ({width}x{height}, {})",
+            path.display(),
+            context.renderer()
+        );
+    }
+    if options.stats {
+        let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
+        println!("{}", FrameStats::of(&target.read_rgba32f(gl)));
+    }
     lab.print_messages();
-    let image = target.read_rgb8(gl);
-    image
-        .save(path)
-        .with_context(|| format!("cannot write screenshot {}", path.display()))?;
-    println!(
-        "wrote {} ({}x{}, {})",
-        path.display(),
-        image.width(),
-        image.height(),
-        context.renderer()
-    );
     Ok(())
+}
+
+/// Min, max and mean of a linear frame's colour channels, and its NaN/Inf pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameStats {
+    pub min: [f32; 3],
+    pub max: [f32; 3],
+    pub mean: [f64; 3],
+    pub non_finite_pixels: usize,
+}
+
+impl FrameStats {
+    pub fn of(pixels: &[[f32; 4]]) -> FrameStats {
+        let mut stats = FrameStats {
+            min: [f32::INFINITY; 3],
+            max: [f32::NEG_INFINITY; 3],
+            mean: [0.0; 3],
+            non_finite_pixels: 0,
+        };
+        let mut finite = 0usize;
+        for pixel in pixels {
+            if pixel[..3].iter().any(|c| !c.is_finite()) {
+                stats.non_finite_pixels += 1;
+                continue;
+            }
+            finite += 1;
+            for c in 0..3 {
+                stats.min[c] = stats.min[c].min(pixel[c]);
+                stats.max[c] = stats.max[c].max(pixel[c]);
+                stats.mean[c] += pixel[c] as f64;
+            }
+        }
+        for mean in &mut stats.mean {
+            *mean /= finite.max(1) as f64;
+        }
+        stats
+    }
+}
+
+impl std::fmt::Display for FrameStats {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let rgb = |v: [f64; 3]| format!("({:.6}, {:.6}, {:.6})", v[0], v[1], v[2]);
+        let wide = |v: [f32; 3]| v.map(f64::from);
+        writeln!(f, "linear RGB min:  {}", rgb(wide(self.min)))?;
+        writeln!(f, "linear RGB max:  {}", rgb(wide(self.max)))?;
+        writeln!(f, "linear RGB mean: {}", rgb(self.mean))?;
+        write!(f, "non-finite pixels: {}", self.non_finite_pixels)
+    }
 }

@@ -11,6 +11,7 @@ use crate::cli::Options;
 use crate::light_sphere::LightSphere;
 use crate::model::Model;
 use crate::settings::{self, Settings, CLEAR_COLOUR};
+use crate::settings_file;
 use crate::shader::{load_program, Program};
 use crate::step::{Frame, Step};
 use crate::texture;
@@ -67,19 +68,27 @@ pub struct Lab {
 }
 
 impl Lab {
-    /// Loads the step's scene with the command line's overrides.
+    /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
     pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
-        let model_path = options.model.clone().unwrap_or_else(default_model_path);
+        let file = options
+            .settings
+            .as_deref()
+            .map(settings_file::read)
+            .transpose()?;
+        let model_path = (options.model.clone())
+            .or_else(|| file.as_ref().and_then(settings_file::model_of))
+            .unwrap_or_else(default_model_path);
         let model = Model::load(gl, &model_path)?;
         let data = &model.data;
         let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
         (step.adjust_defaults)(&mut settings);
-        options.apply(&mut settings);
+        if let (Some(file), Some(path)) = (&file, &options.settings) {
+            settings = settings_file::merge(&settings, file, &path.display().to_string())?;
+        }
+        let settings = options.apply(settings)?;
 
-        let fragment_shader = options
-            .fragment_shader
-            .clone()
-            .unwrap_or_else(|| step.fragment_shader.clone());
+        let fragment_shader =
+            (settings.fragment_shader.clone()).unwrap_or_else(|| step.fragment_shader.clone());
         let program = load_program(gl, &vertex_shader_path(), &fragment_shader)?;
         let environment_map =
             texture::load_cube_map(gl, &environment_folder(&settings.environment))?;

@@ -9,6 +9,7 @@ pub mod light_sphere;
 pub mod model;
 pub mod obj;
 pub mod settings;
+pub mod settings_file;
 pub mod shader;
 pub mod step;
 pub mod texture;
@@ -26,9 +27,10 @@ use std::process::ExitCode;
 /// `--screenshot`, renders one frame headless.
 pub fn run(step: Step) -> ExitCode {
     let options = Options::parse();
-    let result = match options.screenshot.clone() {
-        Some(path) => headless::screenshot(step, &options, &path),
-        None => window::run(step, options),
+    let result = if options.screenshot.is_some() || options.stats {
+        headless::run(step, &options)
+    } else {
+        window::run(step, options)
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -159,6 +159,9 @@ pub fn load_obj(path: &Path) -> Result<ObjData> {
         });
         indices.extend(material_indices);
     }
+    if !chunks.iter().any(|c| c.material == default_material) {
+        materials.pop(); // every triangle has a material of its own: no "default" to edit
+    }
     let (aabb_min, aabb_max) = vertices.iter().fold(
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),

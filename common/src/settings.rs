@@ -2,8 +2,10 @@
 //! Defaults are the original program's; distances are scaled to the model.
 
 use std::collections::BTreeMap;
+use std::path::PathBuf;
 
 use glam::{Mat3, Mat4, Vec3};
+use serde::{Deserialize, Serialize};
 
 use crate::obj::Material;
 
@@ -12,14 +14,16 @@ pub const FIELD_OF_VIEW_DEG: f32 = 45.0;
 pub const NEAR: f32 = 0.1;
 pub const FAR: f32 = 1500.0;
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct CameraSettings {
     pub yaw_deg: f32,
     pub pitch_deg: f32,
     pub distance: f32,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LightSettings {
     pub yaw_deg: f32,
     /// Animation speed, degrees per second.
@@ -31,7 +35,8 @@ pub struct LightSettings {
 }
 
 /// The material values a student can edit; textures stay as loaded.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct MaterialSettings {
     pub diffuse: Vec3,
     pub specular: Vec3,
@@ -52,8 +57,17 @@ impl From<&Material> for MaterialSettings {
     }
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Settings {
+    /// The OBJ file; none means the bundled shader ball.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<PathBuf>,
+    /// The fragment shader file; none means the step's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fragment_shader: Option<PathBuf>,
+    /// Width and height of the 3D view (the window adds the UI panel to its left).
+    pub size: [u32; 2],
     pub camera: CameraSettings,
     pub light: LightSettings,
     pub ambient_colour_and_intensity: Vec3,
@@ -69,6 +83,9 @@ impl Settings {
         let centre = (aabb_min + aabb_max) * 0.5;
         let half_diagonal = (aabb_max - aabb_min).length() * 0.5;
         Settings {
+            model: None,
+            fragment_shader: None,
+            size: [960, 640],
             camera: CameraSettings {
                 yaw_deg: -25.0,
                 pitch_deg: -35.0,

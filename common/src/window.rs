@@ -168,9 +168,10 @@ impl Running {
 }
 
 fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<Running> {
+    let size = options.size.unwrap_or_default();
     let attributes = Window::default_attributes()
         .with_title(format!("Shading Lab — {}", step.title))
-        .with_inner_size(PhysicalSize::new(options.size.width, options.size.height))
+        .with_inner_size(PhysicalSize::new(size.width, size.height))
         .with_resizable(true);
     let template = ConfigTemplateBuilder::new().with_depth_size(24);
     let (window, config) = DisplayBuilder::new()
@@ -193,6 +194,11 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
         let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
         let gl = glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name));
         let lab = Lab::new(&gl, step, options)?;
+        if options.size.is_none() {
+            // A settings file may name the size; the window grows to show it.
+            let [width, height] = lab.settings.size;
+            let _ = window.request_inner_size(PhysicalSize::new(width, height));
+        }
         Ok(Running {
             lab,
             gl,
