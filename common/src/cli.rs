@@ -81,6 +81,11 @@ pub struct Options {
     /// Close the window after N frames (for scripted checks).
     #[arg(long, value_name = "N")]
     pub frames: Option<u64>,
+
+    /// With --frames: after the last frame, write the window's 3D view, read back from
+    /// its framebuffer, to PATH as a PNG (to check it against --screenshot).
+    #[arg(long, value_name = "PATH", requires = "frames")]
+    pub window_capture: Option<PathBuf>,
 }
 
 /// A width and height in pixels.

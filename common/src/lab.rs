@@ -10,9 +10,10 @@ use glow::HasContext;
 use crate::cli::Options;
 use crate::light_sphere::LightSphere;
 use crate::model::Model;
+use crate::reload::{Reload, ShaderReloader};
 use crate::settings::{self, Settings, CLEAR_COLOUR};
 use crate::settings_file;
-use crate::shader::{load_program, Program};
+use crate::shader::{build_program, read_source, Program};
 use crate::step::{Frame, Step};
 use crate::texture;
 
@@ -60,7 +61,8 @@ pub struct Lab {
     pub settings: Settings,
     pub model: Model,
     pub program: Program,
-    pub fragment_shader: PathBuf,
+    /// Watches the shader files and rebuilds `program` when they change.
+    pub reloader: ShaderReloader,
     pub environment_map: glow::Texture,
     light_sphere: LightSphere,
     /// Warnings to show the user (printed by the window or the screenshot).
@@ -89,7 +91,16 @@ impl Lab {
 
         let fragment_shader =
             (settings.fragment_shader.clone()).unwrap_or_else(|| step.fragment_shader.clone());
-        let program = load_program(gl, &vertex_shader_path(), &fragment_shader)?;
+        let sources = (
+            read_source(&vertex_shader_path())?,
+            read_source(&fragment_shader)?,
+        );
+        let program = build_program(
+            gl,
+            (&vertex_shader_path(), &sources.0),
+            (&fragment_shader, &sources.1),
+        )?;
+        let reloader = ShaderReloader::new(&vertex_shader_path(), &fragment_shader, Some(sources));
         let environment_map =
             texture::load_cube_map(gl, &environment_folder(&settings.environment))?;
         let light_sphere = LightSphere::new(gl)?;
@@ -102,7 +113,7 @@ impl Lab {
             settings,
             model,
             program,
-            fragment_shader,
+            reloader,
             environment_map,
             light_sphere,
             messages,
@@ -172,6 +183,60 @@ impl Lab {
             light_radius,
         );
         unsafe { gl.use_program(None) };
+    }
+
+    /// The fragment shader file in use.
+    pub fn fragment_shader(&self) -> &Path {
+        &self.reloader.fragment
+    }
+
+    /// Rebuilds the program if a shader file changed; a failure keeps the old program.
+    /// The outcome is also added to `messages`.
+    pub fn check_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
+        let outcome = self.reloader.check(gl, &mut self.program)?;
+        self.messages.push(match &outcome {
+            Reload::Loaded(message) => message.clone(),
+            Reload::Failed(message) => format!(
+                "error: {message}
+(keeping the last good shader)"
+            ),
+        });
+        Some(outcome)
+    }
+
+    /// Switches to another fragment shader file, with the same rules as a reload.
+    pub fn set_fragment_shader(&mut self, gl: &glow::Context, path: &Path) -> Option<Reload> {
+        let watching = self.reloader.is_watching();
+        self.reloader = ShaderReloader::new(&vertex_shader_path(), path, None);
+        if watching {
+            self.reloader.watch();
+        }
+        let own = path == self.step.fragment_shader;
+        self.settings.fragment_shader = (!own).then(|| path.to_path_buf());
+        let outcome = self.reloader.reload_if_changed(gl, &mut self.program);
+        if let Some(Reload::Failed(message)) = &outcome {
+            self.messages.push(format!(
+                "error: {message}
+(keeping the last good shader)"
+            ));
+        }
+        outcome
+    }
+
+    /// Loads another model; the camera and light distances and the materials are reset
+    /// to its defaults. On failure the current model stays.
+    pub fn set_model(&mut self, gl: &glow::Context, path: &Path) -> Result<()> {
+        let model = Model::load(gl, path)?;
+        let data = &model.data;
+        let defaults = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
+        self.settings.camera.distance = defaults.camera.distance;
+        self.settings.light.distance = defaults.light.distance;
+        self.settings.materials = defaults.materials;
+        self.settings.model = (path != default_model_path()).then(|| path.to_path_buf());
+        self.messages.extend(model.data.warnings.iter().cloned());
+        self.model.delete(gl);
+        self.model = model;
+        Ok(())
     }
 
     /// Switches the environment cube map; on failure the current one stays.

@@ -8,11 +8,13 @@ pub mod lab;
 pub mod light_sphere;
 pub mod model;
 pub mod obj;
+pub mod reload;
 pub mod settings;
 pub mod settings_file;
 pub mod shader;
 pub mod step;
 pub mod texture;
+pub mod ui;
 pub mod window;
 
 pub use cli::Options;

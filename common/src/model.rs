@@ -96,6 +96,17 @@ impl Model {
         }
     }
 
+    /// A material's texture maps (the defaults where it has none), for thumbnails.
+    pub fn textures_of(&self, material: usize) -> [(&'static str, glow::Texture); 4] {
+        let t = &self.textures[material];
+        [
+            ("diffuse", t.diffuse),
+            ("specular", t.specular),
+            ("opacity", t.opacity),
+            ("normal", t.normal),
+        ]
+    }
+
     pub fn materials(&self) -> &[Material] {
         &self.data.materials
     }

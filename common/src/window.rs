@@ -1,9 +1,13 @@
 //! The lab in a window: winit + glutin, OpenGL 3.3 core, an sRGB-capable framebuffer.
 
 use std::num::NonZeroU32;
-use std::time::Instant;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
-use anyhow::{anyhow, bail, Result};
+use anyhow::{anyhow, bail, Context as _, Result};
+use egui_glow::EguiGlow;
+use glow::HasContext;
 use glutin::config::{Config, ConfigTemplateBuilder, GlConfig};
 use glutin::context::{
     ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version,
@@ -21,8 +25,11 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
+use crate::headless::{render_frame, TargetFormat};
 use crate::lab::Lab;
+use crate::settings_file;
 use crate::step::Step;
+use crate::ui::{self, Action, UiState, PANEL_WIDTH};
 
 /// Opens the window and runs the step until it is closed.
 pub fn run(step: Step, options: Options) -> Result<()> {
@@ -32,7 +39,11 @@ pub fn run(step: Step, options: Options) -> Result<()> {
              To render without a display: --screenshot out.png (or run under xvfb-run)"
         );
     }
-    let event_loop = EventLoop::new()?;
+    let mut builder = EventLoop::builder();
+    // Tests open a window from a test thread; X11 and Wayland allow that.
+    #[cfg(all(unix, not(target_os = "macos")))]
+    winit::platform::x11::EventLoopBuilderExtX11::with_any_thread(&mut builder, true);
+    let event_loop = builder.build()?;
     event_loop.set_control_flow(ControlFlow::Poll);
     let mut app = App {
         step,
@@ -57,16 +68,18 @@ struct App {
 }
 
 struct Running {
-    // Field order is drop order: GL objects go before the context, the context before the window.
+    egui: EguiGlow,
+    ui: UiState,
     lab: Lab,
-    gl: glow::Context,
+    gl: Arc<glow::Context>,
+    // The context and surface go before the window they draw into.
     surface: Surface<WindowSurface>,
     context: PossiblyCurrentContext,
     window: Window,
     last_frame: Instant,
     cursor: PhysicalPosition<f64>,
-    left_down: bool,
-    right_down: bool,
+    /// The button dragging the camera, if a drag started over the 3D view.
+    dragging: Option<MouseButton>,
 }
 
 impl ApplicationHandler for App {
@@ -87,11 +100,13 @@ impl ApplicationHandler for App {
         let Some(running) = self.running.as_mut() else {
             return;
         };
+        let response = running.egui.on_window_event(&running.window, &event);
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::KeyboardInput { event, .. }
                 if event.state == ElementState::Pressed
-                    && event.logical_key == Key::Named(NamedKey::Escape) =>
+                    && event.logical_key == Key::Named(NamedKey::Escape)
+                    && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
             {
                 event_loop.exit()
             }
@@ -104,10 +119,14 @@ impl ApplicationHandler for App {
                 }
             }
             WindowEvent::MouseInput { state, button, .. } => {
-                let down = state == ElementState::Pressed;
-                match button {
-                    MouseButton::Left => running.left_down = down,
-                    MouseButton::Right => running.right_down = down,
+                let over_view = running.cursor.x as f32 >= running.panel_pixels();
+                match state {
+                    ElementState::Pressed if over_view && !response.consumed => {
+                        running.dragging = Some(button)
+                    }
+                    ElementState::Released if running.dragging == Some(button) => {
+                        running.dragging = None
+                    }
                     _ => {}
                 }
             }
@@ -118,17 +137,25 @@ impl ApplicationHandler for App {
                 );
                 running.cursor = position;
                 let camera = &mut running.lab.settings.camera;
-                if running.left_down {
-                    camera.orbit(dx, dy);
-                }
-                if running.right_down {
-                    camera.zoom(dy);
+                match running.dragging {
+                    Some(MouseButton::Left) => camera.orbit(dx, dy),
+                    Some(MouseButton::Right) => camera.zoom(dy),
+                    _ => {}
                 }
             }
             WindowEvent::RedrawRequested => {
-                running.draw();
                 self.frames += 1;
-                if self.options.frames.is_some_and(|n| self.frames >= n) {
+                let last = self.options.frames.is_some_and(|n| self.frames >= n);
+                let capture = if last {
+                    self.options.window_capture.as_deref()
+                } else {
+                    None
+                };
+                if let Err(error) = running.draw(capture) {
+                    self.error = Some(error);
+                    event_loop.exit();
+                }
+                if last {
                     event_loop.exit();
                 }
             }
@@ -143,31 +170,153 @@ impl ApplicationHandler for App {
     }
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
-        if let Some(running) = &self.running {
+        if let Some(running) = &mut self.running {
+            running.egui.destroy();
             running.lab.delete(&running.gl);
         }
     }
 }
 
 impl Running {
-    fn draw(&mut self) {
+    fn panel_pixels(&self) -> f32 {
+        (PANEL_WIDTH * self.egui.egui_ctx.pixels_per_point()).round()
+    }
+
+    /// One frame: reload shaders, the UI, the 3D view to the right of the panel.
+    fn draw(&mut self, capture: Option<&Path>) -> Result<()> {
         let now = Instant::now();
         self.lab.advance((now - self.last_frame).as_secs_f32());
         self.last_frame = now;
-        let PhysicalSize { width, height } = self.window.inner_size();
-        if width == 0 || height == 0 {
-            return;
+        self.lab.check_shaders(&self.gl);
+
+        let (lab, ui) = (&mut self.lab, &mut self.ui);
+        let mut actions = Vec::new();
+        self.egui.run(&self.window, |root| {
+            egui::Panel::left("lab")
+                .exact_size(PANEL_WIDTH)
+                .resizable(false)
+                .show(root, |panel_ui| {
+                    actions = ui::panel(panel_ui, ui, lab);
+                });
+        });
+        for action in actions {
+            self.act(action);
         }
-        self.lab
-            .render(&self.gl, [0, 0, width as i32, height as i32]);
+
+        let gl = &*self.gl;
+        let PhysicalSize { width, height } = self.window.inner_size();
+        let panel = self.panel_pixels() as u32;
+        if width > panel && height > 0 {
+            self.lab.settings.size = [width - panel, height];
+            self.lab
+                .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
+            if let Some(path) = capture {
+                let image = read_viewport(gl, panel, width - panel, height);
+                image
+                    .save(path)
+                    .with_context(|| format!("cannot write {}", path.display()))?;
+            }
+        }
+        self.egui.paint(&self.window);
         self.lab.print_messages();
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
         }
+        Ok(())
+    }
+
+    /// Carries out what the panel asked for; a failure is shown and the old state kept.
+    fn act(&mut self, action: Action) {
+        let gl = &*self.gl;
+        let result = match action {
+            Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
+                register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
+                self.ui.selected_material = ui::first_material(&self.lab);
+                format!("loaded {}", path.display())
+            }),
+            Action::LoadFragmentShader(path) => {
+                self.lab.set_fragment_shader(gl, &path);
+                Ok(format!("fragment shader {}", path.display()))
+            }
+            Action::LoadEnvironment(name) => self
+                .lab
+                .set_environment(gl, &name)
+                .map(|()| format!("environment {name}")),
+            Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
+                .map(|()| format!("saved {}", path.display())),
+            Action::Screenshot => self.screenshot(),
+        };
+        self.ui.status = match result {
+            Ok(done) => done,
+            Err(error) => {
+                eprintln!("error: {error:#}");
+                format!("error: {error:#}")
+            }
+        };
+    }
+
+    /// Renders the 3D view offscreen, as `--screenshot` does, and writes the PNG with the
+    /// settings beside it, so `--screenshot --settings` remakes it exactly.
+    fn screenshot(&mut self) -> Result<String> {
+        let gl = &*self.gl;
+        let folder = PathBuf::from("screenshots");
+        std::fs::create_dir_all(&folder)
+            .with_context(|| format!("cannot create {}", folder.display()))?;
+        let seconds = SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .map(|d| d.as_secs())
+            .unwrap_or(0);
+        let png = folder.join(format!("{}-{seconds}.png", self.lab.step.name));
+        let [width, height] = self.lab.settings.size;
+        let target = render_frame(gl, &mut self.lab, width, height, TargetFormat::Srgb8)?;
+        let image = target.read_rgb8(gl);
+        target.delete(gl);
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+        image
+            .save(&png)
+            .with_context(|| format!("cannot write {}", png.display()))?;
+        settings_file::save(&self.lab.settings, &png.with_extension("toml"))?;
+        Ok(format!("wrote {} and its .toml", png.display()))
     }
 }
 
+/// Makes the current model's textures drawable as thumbnails.
+fn register_thumbnails(egui: &mut EguiGlow, ui: &mut UiState, lab: &Lab) {
+    for index in 0..lab.model.materials().len() {
+        for (_, texture) in lab.model.textures_of(index) {
+            ui.thumbnails
+                .entry(texture)
+                .or_insert_with(|| egui.painter.register_native_texture(texture));
+        }
+    }
+}
+
+/// The window's 3D view as an image, top row first, read back before the UI is drawn.
+fn read_viewport(gl: &glow::Context, x: u32, width: u32, height: u32) -> image::RgbImage {
+    let mut pixels = vec![0u8; (width * height * 3) as usize];
+    unsafe {
+        gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+        gl.read_pixels(
+            x as i32,
+            0,
+            width as i32,
+            height as i32,
+            glow::RGB,
+            glow::UNSIGNED_BYTE,
+            glow::PixelPackData::Slice(Some(&mut pixels)),
+        );
+    }
+    let rows: Vec<u8> = pixels
+        .chunks_exact(width as usize * 3)
+        .rev()
+        .flatten()
+        .copied()
+        .collect();
+    image::RgbImage::from_raw(width, height, rows).expect("buffer size")
+}
+
 fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<Running> {
+    // --size is the window's; a settings file's size is the 3D view's, beside the panel.
     let size = options.size.unwrap_or_default();
     let attributes = Window::default_attributes()
         .with_title(format!("Shading Lab — {}", step.title))
@@ -192,14 +341,28 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
         let surface = display.create_window_surface(&config, &surface_attributes)?;
         let context = context.make_current(&surface)?;
         let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
-        let gl = glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name));
-        let lab = Lab::new(&gl, step, options)?;
-        if options.size.is_none() {
-            // A settings file may name the size; the window grows to show it.
+        let gl = Arc::new(glow::Context::from_loader_function_cstr(|name| {
+            display.get_proc_address(name)
+        }));
+        let mut lab = Lab::new(&gl, step, options)?;
+        lab.reloader.watch();
+        let mut egui = EguiGlow::new(
+            event_loop,
+            gl.clone(),
+            None,
+            Some(window.scale_factor() as f32),
+            true,
+        );
+        if options.settings.is_some() && options.size.is_none() {
             let [width, height] = lab.settings.size;
-            let _ = window.request_inner_size(PhysicalSize::new(width, height));
+            let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
+            let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
         }
+        let mut ui = UiState::new(&lab);
+        register_thumbnails(&mut egui, &mut ui, &lab);
         Ok(Running {
+            egui,
+            ui,
             lab,
             gl,
             surface,
@@ -207,8 +370,7 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
             window,
             last_frame: Instant::now(),
             cursor: PhysicalPosition::new(0.0, 0.0),
-            left_down: false,
-            right_down: false,
+            dragging: None,
         })
     }
 }

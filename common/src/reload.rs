@@ -1,0 +1,158 @@
+//! Shader hot reload. The folders of the two shader files are watched (so an editor that
+//! writes a new file and renames it over the old one is seen too), with a once-a-second
+//! look at the files as a fallback. A program that fails to build keeps the last good
+//! one drawing; the same failing text is not tried again until it changes.
+
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{channel, Receiver};
+use std::time::{Duration, Instant, SystemTime};
+
+use notify::{RecursiveMode, Watcher};
+
+use crate::shader::{build_program, Program};
+
+/// What a check found.
+#[derive(Debug, PartialEq)]
+pub enum Reload {
+    /// A new program was built; the message is a one-line confirmation.
+    Loaded(String),
+    /// The changed text failed to build; the message has the log with file and line.
+    Failed(String),
+}
+
+pub struct ShaderReloader {
+    pub vertex: PathBuf,
+    pub fragment: PathBuf,
+    /// The sources of the last build attempt, good or bad.
+    last_sources: Option<(String, String)>,
+    /// The error of the last attempt, shown in the UI until fixed.
+    pub error: Option<String>,
+    /// How many builds were tried (for the rule that a failing text is tried once).
+    pub attempts: usize,
+    watcher: Option<(
+        notify::RecommendedWatcher,
+        Receiver<notify::Result<notify::Event>>,
+    )>,
+    last_look: Instant,
+    last_stamps: [Option<(SystemTime, u64)>; 2],
+}
+
+/// The fallback: without events, look at the files' times and sizes this often.
+const POLL_INTERVAL: Duration = Duration::from_secs(1);
+
+impl ShaderReloader {
+    /// `current` is the source pair the running program was built from, if any.
+    pub fn new(
+        vertex: &Path,
+        fragment: &Path,
+        current: Option<(String, String)>,
+    ) -> ShaderReloader {
+        ShaderReloader {
+            vertex: vertex.to_path_buf(),
+            fragment: fragment.to_path_buf(),
+            last_sources: current,
+            error: None,
+            attempts: 0,
+            watcher: None,
+            last_look: Instant::now(),
+            last_stamps: [stamp(vertex), stamp(fragment)],
+        }
+    }
+
+    /// Starts watching the shader files' folders; without it only the fallback looks.
+    pub fn watch(&mut self) {
+        let (sender, events) = channel();
+        let watcher = notify::recommended_watcher(move |event| {
+            let _ = sender.send(event);
+        });
+        let Ok(mut watcher) = watcher else {
+            eprintln!("warning: cannot watch shader files; looking for changes once a second");
+            return;
+        };
+        let mut folders: Vec<&Path> = [&self.vertex, &self.fragment]
+            .iter()
+            .filter_map(|p| p.parent())
+            .collect();
+        folders.dedup();
+        for folder in folders {
+            if let Err(e) = watcher.watch(folder, RecursiveMode::NonRecursive) {
+                eprintln!("warning: cannot watch {}: {e}", folder.display());
+            }
+        }
+        self.watcher = Some((watcher, events));
+    }
+
+    pub fn is_watching(&self) -> bool {
+        self.watcher.is_some()
+    }
+
+    /// Something may have changed: a watched event for our files, or the fallback's time.
+    fn may_have_changed(&mut self) -> bool {
+        let mut changed = false;
+        if let Some((_, events)) = &self.watcher {
+            for event in events.try_iter().flatten() {
+                let ours = |p: &PathBuf| {
+                    p.file_name() == self.vertex.file_name()
+                        || p.file_name() == self.fragment.file_name()
+                };
+                changed |= event.paths.iter().any(ours);
+            }
+        }
+        if self.last_look.elapsed() >= POLL_INTERVAL {
+            self.last_look = Instant::now();
+            let stamps = [stamp(&self.vertex), stamp(&self.fragment)];
+            changed |= stamps != self.last_stamps;
+            self.last_stamps = stamps;
+        }
+        changed
+    }
+
+    /// Builds a new program if the files' text changed since the last attempt.
+    /// On success `program` is replaced (and the old one deleted); on failure it stays.
+    pub fn check(&mut self, gl: &glow::Context, program: &mut Program) -> Option<Reload> {
+        if !self.may_have_changed() {
+            return None;
+        }
+        self.reload_if_changed(gl, program)
+    }
+
+    /// Reads both files and builds them if their text differs from the last attempt.
+    pub fn reload_if_changed(
+        &mut self,
+        gl: &glow::Context,
+        program: &mut Program,
+    ) -> Option<Reload> {
+        // A file missing for a moment (an editor's rename) or unreadable is tried again
+        // on the next event or look.
+        let vertex = std::fs::read_to_string(&self.vertex).ok()?;
+        let fragment = std::fs::read_to_string(&self.fragment).ok()?;
+        let sources = (vertex, fragment);
+        if self.last_sources.as_ref() == Some(&sources) {
+            return None;
+        }
+        self.attempts += 1;
+        let result = build_program(gl, (&self.vertex, &sources.0), (&self.fragment, &sources.1));
+        self.last_sources = Some(sources);
+        match result {
+            Ok(new_program) => {
+                program.delete(gl);
+                *program = new_program;
+                self.error = None;
+                Some(Reload::Loaded(format!(
+                    "Reloaded shader, ok! ({})",
+                    self.fragment.display()
+                )))
+            }
+            Err(e) => {
+                let message = format!("{e:#}");
+                self.error = Some(message.clone());
+                Some(Reload::Failed(message))
+            }
+        }
+    }
+}
+
+fn stamp(path: &Path) -> Option<(SystemTime, u64)> {
+    let metadata = std::fs::metadata(path).ok()?;
+    Some((metadata.modified().ok()?, metadata.len()))
+}

@@ -1,0 +1,313 @@
+//! The 400 px panel on the left of the window: everything the original program's panel
+//! had. It edits `Lab::settings` directly; what needs GL (a new model, shader or cube
+//! map, a screenshot) comes back as an [`Action`] for the window to carry out.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use egui::{ComboBox, DragValue, RichText, Slider, Ui};
+
+use crate::lab::{self, Lab};
+use crate::settings::MaterialSettings;
+
+/// Width of the panel in logical pixels, as in the original program.
+pub const PANEL_WIDTH: f32 = 400.0;
+
+pub enum Action {
+    LoadModel(PathBuf),
+    LoadFragmentShader(PathBuf),
+    LoadEnvironment(String),
+    SaveSettings(PathBuf),
+    Screenshot,
+}
+
+/// What the panel remembers between frames.
+pub struct UiState {
+    pub models: Vec<PathBuf>,
+    pub fragment_shaders: Vec<PathBuf>,
+    pub environments: Vec<String>,
+    pub selected_material: String,
+    pub settings_path: String,
+    /// The last thing a button did, shown under it.
+    pub status: String,
+    /// Thumbnails: GL texture to the id egui draws it with.
+    pub thumbnails: HashMap<glow::Texture, egui::TextureId>,
+}
+
+impl UiState {
+    /// The choices for the combos: the bundled files, plus any the user named.
+    pub fn new(lab: &Lab) -> UiState {
+        let mut models = files_in(&lab::assets_dir().join("models"), "obj");
+        add_unique(&mut models, lab.model.data.path.clone());
+        let mut fragment_shaders = step_shaders();
+        add_unique(&mut fragment_shaders, lab.step.fragment_shader.clone());
+        add_unique(&mut fragment_shaders, lab.fragment_shader().to_path_buf());
+        let mut environments = lab::bundled_environments();
+        if !environments.contains(&lab.settings.environment) {
+            environments.push(lab.settings.environment.clone());
+        }
+        let selected_material = first_material(lab);
+        UiState {
+            models,
+            fragment_shaders,
+            environments,
+            selected_material,
+            settings_path: format!("{}.toml", lab.step.name),
+            status: String::new(),
+            thumbnails: HashMap::new(),
+        }
+    }
+}
+
+/// The lab's favourite, "main_sphere", when the model has it.
+pub fn first_material(lab: &Lab) -> String {
+    let materials = &lab.settings.materials;
+    let name = materials
+        .keys()
+        .find(|n| *n == "main_sphere")
+        .or(materials.keys().next());
+    name.cloned().unwrap_or_default()
+}
+
+/// Draws the panel; returns what the window must do with GL. Thumbnails are drawn for
+/// the textures in `state.thumbnails` (the window registers them with egui).
+pub fn panel(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.heading(lab.step.title);
+    if let Some(error) = &lab.reloader.error {
+        ui.label(
+            RichText::new("Shader error (the last good shader is drawing):")
+                .color(egui::Color32::RED),
+        );
+        ui.label(
+            RichText::new(error)
+                .monospace()
+                .small()
+                .color(egui::Color32::LIGHT_RED),
+        );
+    }
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        let current_model = lab.model.data.path.clone();
+        if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
+            actions.push(Action::LoadModel(path));
+        }
+        let current_shader = lab.fragment_shader().to_path_buf();
+        if let Some(path) = path_combo(
+            ui,
+            "Fragment Shader",
+            &state.fragment_shaders,
+            &current_shader,
+        ) {
+            actions.push(Action::LoadFragmentShader(path));
+        }
+        let settings = &mut lab.settings;
+        egui::CollapsingHeader::new("Light")
+            .default_open(true)
+            .show(ui, |ui| {
+                let light = &mut settings.light;
+                angle(ui, "Yaw", &mut light.yaw_deg);
+                ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
+                angle(ui, "Pitch", &mut light.pitch_deg);
+                ui.add(
+                    Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"),
+                );
+                ui.add(
+                    DragValue::new(&mut light.distance)
+                        .speed(0.01)
+                        .range(0.0..=f32::MAX)
+                        .prefix("Distance "),
+                );
+                colour(ui, "Colour and intensity", &mut light.colour_and_intensity);
+            });
+        egui::CollapsingHeader::new("Environment")
+            .default_open(true)
+            .show(ui, |ui| {
+                colour(
+                    ui,
+                    "Ambient light",
+                    &mut settings.ambient_colour_and_intensity,
+                );
+                let current = settings.environment.clone();
+                ComboBox::from_label("Environment map")
+                    .selected_text(current.clone())
+                    .show_ui(ui, |ui| {
+                        for name in &state.environments {
+                            if ui.selectable_label(*name == current, name).clicked()
+                                && *name != current
+                            {
+                                actions.push(Action::LoadEnvironment(name.clone()));
+                            }
+                        }
+                    });
+            });
+        egui::CollapsingHeader::new("Camera")
+            .default_open(true)
+            .show(ui, |ui| {
+                let camera = &mut settings.camera;
+                angle(ui, "Yaw", &mut camera.yaw_deg);
+                ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
+                ui.add(
+                    DragValue::new(&mut camera.distance)
+                        .speed(0.01)
+                        .range(1.0..=f32::MAX)
+                        .prefix("Distance "),
+                );
+            });
+        egui::CollapsingHeader::new("Materials")
+            .default_open(true)
+            .show(ui, |ui| {
+                ComboBox::from_label("Material")
+                    .selected_text(state.selected_material.clone())
+                    .show_ui(ui, |ui| {
+                        for name in settings.materials.keys() {
+                            ui.selectable_value(&mut state.selected_material, name.clone(), name);
+                        }
+                    });
+                if let Some(material) = settings.materials.get_mut(&state.selected_material) {
+                    material_editor(ui, material);
+                }
+                if let Some(index) = lab
+                    .model
+                    .materials()
+                    .iter()
+                    .position(|m| m.name == state.selected_material)
+                {
+                    ui.horizontal_wrapped(|ui| {
+                        for (label, texture) in lab.model.textures_of(index) {
+                            let Some(&id) = state.thumbnails.get(&texture) else {
+                                continue;
+                            };
+                            ui.vertical(|ui| {
+                                ui.image((id, egui::vec2(64.0, 64.0)));
+                                ui.small(label);
+                            });
+                        }
+                    });
+                }
+            });
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.text_edit_singleline(&mut state.settings_path);
+            if ui.button("Save settings").clicked() {
+                actions.push(Action::SaveSettings(PathBuf::from(&state.settings_path)));
+            }
+        });
+        if ui
+            .button("Screenshot")
+            .on_hover_text("Writes the 3D view as a PNG and its settings beside it")
+            .clicked()
+        {
+            actions.push(Action::Screenshot);
+        }
+        if !state.status.is_empty() {
+            ui.small(&state.status);
+        }
+    });
+    actions
+}
+
+fn material_editor(ui: &mut Ui, material: &mut MaterialSettings) {
+    colour(ui, "Diffuse", &mut material.diffuse);
+    colour(ui, "Specular", &mut material.specular);
+    colour(ui, "Emissive", &mut material.emissive);
+    ui.add(Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"));
+    ui.add(
+        Slider::new(&mut material.specular_exponent, 1.0..=2000.0)
+            .logarithmic(true)
+            .text("Specular exponent"),
+    );
+}
+
+/// A linear RGB colour: a picker, and the numbers (which may go above 1 for intensity).
+fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3) {
+    ui.horizontal(|ui| {
+        let mut rgb = value.to_array();
+        let mut clamped = rgb.map(|c| c.clamp(0.0, 1.0));
+        if ui.color_edit_button_rgb(&mut clamped).changed() {
+            rgb = clamped;
+        }
+        for c in &mut rgb {
+            ui.add(
+                DragValue::new(c)
+                    .speed(0.005)
+                    .range(0.0..=f32::MAX)
+                    .max_decimals(3),
+            );
+        }
+        ui.label(label);
+        *value = glam::Vec3::from_array(rgb);
+    });
+}
+
+fn angle(ui: &mut Ui, label: &str, degrees: &mut f32) {
+    ui.add(
+        DragValue::new(degrees)
+            .speed(0.5)
+            .suffix("°")
+            .prefix(format!("{label} ")),
+    );
+}
+
+/// A combo of files shown by name; returns the one picked if it differs.
+fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> Option<PathBuf> {
+    let current = current.canonicalize().unwrap_or(current.to_path_buf());
+    let current = current.as_path();
+    let mut picked = None;
+    ComboBox::from_label(label)
+        .selected_text(short_name(current))
+        .width(260.0)
+        .show_ui(ui, |ui| {
+            for path in choices {
+                if ui
+                    .selectable_label(path == current, short_name(path))
+                    .clicked()
+                    && path != current
+                {
+                    picked = Some(path.clone());
+                }
+            }
+        });
+    picked
+}
+
+/// `step05_specular/shaders/fragment.glsl` rather than a long absolute path.
+fn short_name(path: &Path) -> String {
+    let parts: Vec<_> = path.components().rev().take(3).collect();
+    let tail: PathBuf = parts.into_iter().rev().collect();
+    tail.display().to_string()
+}
+
+fn files_in(folder: &Path, extension: &str) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(folder)
+        .map(|entries| entries.filter_map(|e| e.ok()).map(|e| e.path()).collect())
+        .unwrap_or_default();
+    files.retain(|p| p.extension().is_some_and(|e| e == extension));
+    files.sort();
+    files
+}
+
+/// Every step's fragment shader, found beside `common` in the workspace.
+fn step_shaders() -> Vec<PathBuf> {
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut steps: Vec<PathBuf> = std::fs::read_dir(&workspace)
+        .map(|entries| entries.filter_map(|e| e.ok()).map(|e| e.path()).collect())
+        .unwrap_or_default();
+    steps.retain(|p| {
+        p.file_name()
+            .is_some_and(|n| n.to_string_lossy().starts_with("step"))
+    });
+    steps.sort();
+    steps
+        .into_iter()
+        .map(|p| p.join("shaders/fragment.glsl"))
+        .filter(|p| p.is_file())
+        .map(|p| p.canonicalize().unwrap_or(p))
+        .collect()
+}
+
+fn add_unique(list: &mut Vec<PathBuf>, path: PathBuf) {
+    let path = path.canonicalize().unwrap_or(path);
+    if !list.contains(&path) {
+        list.push(path);
+    }
+}
