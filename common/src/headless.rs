@@ -64,6 +64,14 @@ impl HeadlessContext {
     }
 }
 
+impl Drop for HeadlessContext {
+    /// Releases the thread's current context, so a window (or another context) can be
+    /// made current on this thread afterwards.
+    fn drop(&mut self) {
+        let _ = self._context.make_not_current_in_place();
+    }
+}
+
 /// What the colour buffer stores: sRGB-encoded bytes (a PNG) or exact linear floats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TargetFormat {
@@ -266,10 +274,10 @@ impl FrameStats {
                 continue;
             }
             finite += 1;
-            for c in 0..3 {
-                stats.min[c] = stats.min[c].min(pixel[c]);
-                stats.max[c] = stats.max[c].max(pixel[c]);
-                stats.mean[c] += pixel[c] as f64;
+            for (c, &value) in pixel[..3].iter().enumerate() {
+                stats.min[c] = stats.min[c].min(value);
+                stats.max[c] = stats.max[c].max(value);
+                stats.mean[c] += value as f64;
             }
         }
         for mean in &mut stats.mean {

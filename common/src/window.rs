@@ -173,6 +173,8 @@ impl ApplicationHandler for App {
         if let Some(running) = &mut self.running {
             running.egui.destroy();
             running.lab.delete(&running.gl);
+            // Leave the thread with no current context, for whatever runs on it next.
+            let _ = running.context.make_not_current_in_place();
         }
     }
 }
