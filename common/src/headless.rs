@@ -152,30 +152,10 @@ impl RenderTarget {
         [0, 0, self.width as i32, self.height as i32]
     }
 
-    /// The sRGB-encoded colours, top row first (GL reads bottom-up).
+    /// The sRGB-encoded colours, top row first.
     pub fn read_rgb8(&self, gl: &glow::Context) -> image::RgbImage {
-        let (w, h) = (self.width as usize, self.height as usize);
-        let mut pixels = vec![0u8; w * h * 3];
-        unsafe {
-            self.bind(gl);
-            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGB,
-                glow::UNSIGNED_BYTE,
-                glow::PixelPackData::Slice(Some(&mut pixels)),
-            );
-        }
-        let flipped: Vec<u8> = pixels
-            .chunks_exact(w * 3)
-            .rev()
-            .flatten()
-            .copied()
-            .collect();
-        image::RgbImage::from_raw(self.width, self.height, flipped).expect("buffer size")
+        self.bind(gl);
+        read_rgb8(gl, [0, 0, self.width, self.height])
     }
 
     /// Linear RGBA floats, top row first: exact values, NaN and Inf included.
@@ -207,6 +187,28 @@ impl RenderTarget {
             }
         }
     }
+}
+
+/// Reads a rectangle (x, y, width, height) of the bound framebuffer as RGB bytes,
+/// top row first (GL reads bottom-up).
+pub fn read_rgb8(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> image::RgbImage {
+    let row = width as usize * 3;
+    let mut pixels = vec![0u8; row * height as usize];
+    unsafe {
+        gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+        let data = glow::PixelPackData::Slice(Some(&mut pixels));
+        gl.read_pixels(
+            x as i32,
+            y as i32,
+            width as i32,
+            height as i32,
+            glow::RGB,
+            glow::UNSIGNED_BYTE,
+            data,
+        );
+    }
+    let flipped: Vec<u8> = pixels.chunks_exact(row).rev().flatten().copied().collect();
+    image::RgbImage::from_raw(width, height, flipped).expect("buffer size")
 }
 
 /// Renders one frame of a loaded lab into a new target of the given format.

@@ -1,10 +1,10 @@
 //! The light, drawn as a small unlit yellow sphere, as in the original program.
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use glow::HasContext;
 
-use crate::model::{set_vertex_layout, vertex_bytes};
+use crate::model::upload_mesh;
 use crate::obj::Vertex;
 use crate::shader::{build_program, Program};
 
@@ -35,29 +35,13 @@ impl LightSphere {
             ("light_sphere.frag".as_ref(), FRAGMENT_SHADER),
         )?;
         let (vertices, indices) = unit_sphere(16, 8);
-        unsafe {
-            let vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
-            gl.bind_vertex_array(Some(vertex_array));
-            let vertex_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
-            gl.buffer_data_u8_slice(
-                glow::ARRAY_BUFFER,
-                vertex_bytes(&vertices),
-                glow::STATIC_DRAW,
-            );
-            let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
-            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
-            let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
-            gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
-            set_vertex_layout(gl);
-            gl.bind_vertex_array(None);
-            Ok(LightSphere {
-                program,
-                vertex_array,
-                buffers: [vertex_buffer, index_buffer],
-                index_count: indices.len() as i32,
-            })
-        }
+        let (vertex_array, buffers) = upload_mesh(gl, &vertices, &indices)?;
+        Ok(LightSphere {
+            program,
+            vertex_array,
+            buffers,
+            index_count: indices.len() as i32,
+        })
     }
 
     pub fn draw(&mut self, gl: &glow::Context, world_to_clip: Mat4, position: Vec3, radius: f32) {

@@ -70,30 +70,14 @@ impl Model {
                 normal: load(&material.normal_texture, ColourSpace::Linear, flat_normal),
             });
         }
-        unsafe {
-            let vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
-            gl.bind_vertex_array(Some(vertex_array));
-            let vertex_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
-            gl.buffer_data_u8_slice(
-                glow::ARRAY_BUFFER,
-                vertex_bytes(&data.vertices),
-                glow::STATIC_DRAW,
-            );
-            let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
-            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
-            let index_bytes: Vec<u8> = data.indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
-            gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &index_bytes, glow::STATIC_DRAW);
-            set_vertex_layout(gl);
-            gl.bind_vertex_array(None);
-            Ok(Model {
-                data,
-                vertex_array,
-                buffers: [vertex_buffer, index_buffer],
-                textures,
-                owned_textures,
-            })
-        }
+        let (vertex_array, buffers) = upload_mesh(gl, &data.vertices, &data.indices)?;
+        Ok(Model {
+            data,
+            vertex_array,
+            buffers,
+            textures,
+            owned_textures,
+        })
     }
 
     /// A material's texture maps (the defaults where it has none), for thumbnails.
@@ -222,6 +206,33 @@ pub fn bind_texture(gl: &glow::Context, unit: u32, target: u32, texture: glow::T
     unsafe {
         gl.active_texture(glow::TEXTURE0 + unit);
         gl.bind_texture(target, Some(texture));
+    }
+}
+
+/// Uploads triangles to a vertex array with one vertex and one index buffer.
+pub fn upload_mesh(
+    gl: &glow::Context,
+    vertices: &[Vertex],
+    indices: &[u32],
+) -> Result<(glow::VertexArray, [glow::Buffer; 2])> {
+    unsafe {
+        let vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
+        gl.bind_vertex_array(Some(vertex_array));
+        let vertex_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
+        gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
+        gl.buffer_data_u8_slice(
+            glow::ARRAY_BUFFER,
+            vertex_bytes(vertices),
+            glow::STATIC_DRAW,
+        );
+        let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
+        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
+        let index_bytes: &[u8] =
+            std::slice::from_raw_parts(indices.as_ptr().cast(), std::mem::size_of_val(indices));
+        gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, index_bytes, glow::STATIC_DRAW);
+        set_vertex_layout(gl);
+        gl.bind_vertex_array(None);
+        Ok((vertex_array, [vertex_buffer, index_buffer]))
     }
 }
 

@@ -25,7 +25,7 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
-use crate::headless::{render_frame, TargetFormat};
+use crate::headless::{read_rgb8, render_frame, TargetFormat};
 use crate::lab::Lab;
 use crate::settings_file;
 use crate::step::Step;
@@ -213,7 +213,7 @@ impl Running {
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
             if let Some(path) = capture {
-                let image = read_viewport(gl, panel, width - panel, height);
+                let image = read_rgb8(gl, [panel, 0, width - panel, height]);
                 image
                     .save(path)
                     .with_context(|| format!("cannot write {}", path.display()))?;
@@ -291,30 +291,6 @@ fn register_thumbnails(egui: &mut EguiGlow, ui: &mut UiState, lab: &Lab) {
                 .or_insert_with(|| egui.painter.register_native_texture(texture));
         }
     }
-}
-
-/// The window's 3D view as an image, top row first, read back before the UI is drawn.
-fn read_viewport(gl: &glow::Context, x: u32, width: u32, height: u32) -> image::RgbImage {
-    let mut pixels = vec![0u8; (width * height * 3) as usize];
-    unsafe {
-        gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-        gl.read_pixels(
-            x as i32,
-            0,
-            width as i32,
-            height as i32,
-            glow::RGB,
-            glow::UNSIGNED_BYTE,
-            glow::PixelPackData::Slice(Some(&mut pixels)),
-        );
-    }
-    let rows: Vec<u8> = pixels
-        .chunks_exact(width as usize * 3)
-        .rev()
-        .flatten()
-        .copied()
-        .collect();
-    image::RgbImage::from_raw(width, height, rows).expect("buffer size")
 }
 
 fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<Running> {
