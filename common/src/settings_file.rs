@@ -70,6 +70,16 @@ fn check_keys(defaults: &Table, overrides: &Table, prefix: &str, source: &str) -
                 known.join(", ")
             );
         };
+        let numbers = match value {
+            Value::Array(items) => items.iter().collect(),
+            single => vec![single],
+        };
+        if numbers
+            .iter()
+            .any(|v| v.as_float().is_some_and(|f| !f.is_finite()))
+        {
+            bail!("{source}: `{name}` must be a finite number, not {value}");
+        }
         match (default, value) {
             (Value::Table(d), Value::Table(o)) => check_keys(d, o, &format!("{name}."), source)?,
             (Value::Float(_), Value::Float(_) | Value::Integer(_)) => {}
