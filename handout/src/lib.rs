@@ -1,0 +1,236 @@
+//! Course handouts and step diffs, made from the step crates' files as they are now.
+//!
+//! [`generate`] renders every step headless and writes `index.html` (and, if asked,
+//! `handout.md`) with the PNGs beside it; [`terminal::print_diff`] is `handout diff A B`.
+//! The texts come from disk at run time ([`source::StepSource::read`]), so an edited
+//! shader is in the next handout without a rebuild.
+
+pub mod diff;
+pub mod highlight;
+pub mod html;
+pub mod markdown;
+pub mod render;
+pub mod source;
+pub mod terminal;
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context as _, Result};
+use common::cli::Size;
+use common::{Options, Step};
+
+use diff::{diff_steps, StepDiff};
+use render::Renderer;
+use source::{declared_uniforms, StepSource};
+
+/// The image size when none is given: the window's 3:2.
+pub const DEFAULT_SIZE: Size = Size {
+    width: 640,
+    height: 427,
+};
+
+pub const INDEX_HTML: &str = "index.html";
+pub const HANDOUT_MD: &str = "handout.md";
+
+/// What to make and where.
+#[derive(Clone, Debug)]
+pub struct Config {
+    pub out_dir: PathBuf,
+    pub size: Size,
+    /// A settings file for a second, close-up image of every step.
+    pub closeup: Option<PathBuf>,
+    /// Also write `handout.md`.
+    pub markdown: bool,
+}
+
+impl Config {
+    pub fn new(out_dir: impl Into<PathBuf>) -> Config {
+        Config {
+            out_dir: out_dir.into(),
+            size: DEFAULT_SIZE,
+            closeup: None,
+            markdown: false,
+        }
+    }
+}
+
+/// `<workspace>/target/handout`, whatever CARGO_TARGET_DIR says.
+pub fn default_out_dir() -> PathBuf {
+    workspace_dir().join("target/handout")
+}
+
+pub fn workspace_dir() -> PathBuf {
+    let manifest_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest_dir.parent().unwrap_or(manifest_dir).to_path_buf()
+}
+
+/// A rendered image of a step, a file beside the handout.
+#[derive(Clone, Debug)]
+pub struct Image {
+    pub file: String,
+    pub caption: String,
+    pub width: u32,
+    pub height: u32,
+}
+
+/// A uniform the step's fragment shader declares and reads.
+#[derive(Clone, Debug)]
+pub struct Uniform {
+    pub glsl_type: String,
+    pub name: String,
+    /// Not read by the previous step's shader (never set on the first step).
+    pub new: bool,
+}
+
+/// Everything the handout shows about one step.
+#[derive(Clone, Debug)]
+pub struct StepPage {
+    pub source: StepSource,
+    /// The changes since the previous step; none for the first.
+    pub diff: Option<StepDiff>,
+    pub images: Vec<Image>,
+    pub uniforms: Vec<Uniform>,
+}
+
+/// A whole handout: the pages and how the images were made.
+#[derive(Clone, Debug)]
+pub struct Handout {
+    pub pages: Vec<StepPage>,
+    /// The GL renderer, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    pub renderer: String,
+    pub size: Size,
+    pub closeup: Option<PathBuf>,
+}
+
+/// The steps' files and the diffs between neighbours; no images or uniforms yet.
+pub fn read_pages(steps: &[Step]) -> Result<Vec<StepPage>> {
+    let sources = steps
+        .iter()
+        .enumerate()
+        .map(|(index, step)| StepSource::read(index + 1, step))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(sources
+        .iter()
+        .enumerate()
+        .map(|(index, source)| StepPage {
+            source: source.clone(),
+            diff: index
+                .checked_sub(1)
+                .map(|previous| diff_steps(&sources[previous], source)),
+            images: Vec::new(),
+            uniforms: Vec::new(),
+        })
+        .collect())
+}
+
+/// Renders every step and writes the handout into `config.out_dir`.
+pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
+    let mut pages = read_pages(steps)?;
+    std::fs::create_dir_all(&config.out_dir)
+        .with_context(|| format!("cannot create {}", config.out_dir.display()))?;
+    let renderer = Renderer::new()?;
+    let Size { width, height } = config.size;
+    let mut previous_uniforms = BTreeSet::new();
+    for (page, step) in pages.iter_mut().zip(steps) {
+        let started = Instant::now();
+        let default_view = Options::with_size(width, height);
+        let render = renderer.render(step, &default_view)?;
+        page.images
+            .push(save(&render.image, config, step.name, "Default view")?);
+        page.uniforms = shader_uniforms(&page.source.shader, &render.active_uniforms);
+        for uniform in &mut page.uniforms {
+            uniform.new = page.diff.is_some() && !previous_uniforms.contains(&uniform.name);
+        }
+        previous_uniforms = page.uniforms.iter().map(|u| u.name.clone()).collect();
+        report_messages(step.name, &render.messages);
+
+        if let Some(settings) = &config.closeup {
+            let closeup = Options {
+                settings: Some(settings.clone()),
+                ..default_view
+            };
+            let render = renderer.render(step, &closeup)?;
+            let name = format!("{}-closeup", step.name);
+            page.images
+                .push(save(&render.image, config, &name, "Close-up")?);
+            report_messages(step.name, &render.messages);
+        }
+        eprintln!(
+            "rendered {} in {:.1} s",
+            step.name,
+            started.elapsed().as_secs_f64()
+        );
+    }
+    let handout = Handout {
+        pages,
+        renderer: renderer.name(),
+        size: config.size,
+        closeup: config.closeup.clone(),
+    };
+    write_file(&config.out_dir.join(INDEX_HTML), &html::document(&handout))?;
+    if config.markdown {
+        write_file(
+            &config.out_dir.join(HANDOUT_MD),
+            &markdown::document(&handout),
+        )?;
+    }
+    Ok(handout)
+}
+
+/// The uniforms the fragment shader declares that the linked program keeps, i.e. that
+/// the shader reads, in the order they are declared.
+pub fn shader_uniforms(shader: &str, active: &BTreeSet<String>) -> Vec<Uniform> {
+    declared_uniforms(shader)
+        .into_iter()
+        .filter(|declaration| active.contains(&declaration.name))
+        .map(|declaration| Uniform {
+            glsl_type: declaration.glsl_type,
+            name: declaration.name,
+            new: false,
+        })
+        .collect()
+}
+
+fn save(image: &image::RgbImage, config: &Config, name: &str, caption: &str) -> Result<Image> {
+    let file = format!("{name}.png");
+    let path = config.out_dir.join(&file);
+    image
+        .save(&path)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(Image {
+        file,
+        caption: caption.to_string(),
+        width: image.width(),
+        height: image.height(),
+    })
+}
+
+fn report_messages(step: &str, messages: &[String]) {
+    for message in messages {
+        eprintln!("{step}: {message}");
+    }
+}
+
+fn write_file(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// A step by its number (`5`), crate name (`step05_specular`) or prefix (`step05`).
+pub fn find_step(steps: &[Step], key: &str) -> Result<Step> {
+    let found = match key.parse::<usize>() {
+        Ok(number) => number.checked_sub(1).and_then(|index| steps.get(index)),
+        Err(_) => steps
+            .iter()
+            .find(|step| step.name == key || step.name.starts_with(&format!("{key}_"))),
+    };
+    found.cloned().with_context(|| {
+        let names: Vec<&str> = steps.iter().map(|step| step.name).collect();
+        format!(
+            "no step `{key}`: give a number 1 to {} or a name ({})",
+            steps.len(),
+            names.join(", ")
+        )
+    })
+}

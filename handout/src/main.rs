@@ -1,0 +1,91 @@
+//! `cargo run -p handout`: writes the course handout; `cargo run -p handout -- diff 4 5`
+//! prints what one step changes.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+use common::cli::{parse_size, Size};
+
+#[derive(Parser)]
+#[command(
+    about = "The Shading Lab's course handout and step diffs, made from the step crates' files.",
+    long_about = "The Shading Lab's course handout and step diffs, made from the step crates' files.\n\n\
+        Without a command, renders every step headless and writes index.html (one step per \
+        A4 page) with the PNGs beside it into --out."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+
+    /// Size of each image, WIDTHxHEIGHT [default: 640x427].
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    size: Option<Size>,
+
+    /// A settings file (TOML, as for a step's --settings) for a second, close-up image of
+    /// every step, e.g. handout/closeup.toml.
+    #[arg(long, value_name = "FILE")]
+    closeup: Option<PathBuf>,
+
+    /// Folder to write into [default: <workspace>/target/handout].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// Also write the handout as Markdown (handout.md, with the same PNGs).
+    #[arg(long)]
+    markdown: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the shader and Rust diff of two steps, e.g. `diff 4 5` or `diff step07 step08`.
+    Diff {
+        /// A step number (1 to 9) or name.
+        from: String,
+        /// A step number (1 to 9) or name.
+        to: String,
+    },
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    let steps = tests::all_steps();
+    if let Some(Command::Diff { from, to }) = &cli.command {
+        let from = handout::find_step(&steps, from)?;
+        let to = handout::find_step(&steps, to)?;
+        return handout::terminal::print_diff(&from, &to);
+    }
+    let started = Instant::now();
+    let config = handout::Config {
+        out_dir: cli.out.unwrap_or_else(handout::default_out_dir),
+        size: cli.size.unwrap_or(handout::DEFAULT_SIZE),
+        closeup: cli.closeup,
+        markdown: cli.markdown,
+    };
+    let handout = handout::generate(&steps, &config)?;
+    let images: usize = handout.pages.iter().map(|page| page.images.len()).sum();
+    println!(
+        "wrote {} ({} steps, {images} images) in {:.1} s",
+        config.out_dir.join(handout::INDEX_HTML).display(),
+        handout.pages.len(),
+        started.elapsed().as_secs_f64()
+    );
+    if config.markdown {
+        println!(
+            "wrote {}",
+            config.out_dir.join(handout::HANDOUT_MD).display()
+        );
+    }
+    Ok(())
+}

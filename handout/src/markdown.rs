@@ -1,0 +1,120 @@
+//! The handout as Markdown (`handout.md`), the same content as the HTML, with the PNGs
+//! beside it. Diffs are ```diff blocks, which renderers colour by line.
+
+use std::fmt::Write as _;
+
+use crate::diff::FileDiff;
+use crate::{Handout, StepPage};
+
+pub fn document(handout: &Handout) -> String {
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# Shading Lab — course handout\n\n\
+         Real-time shading in nine steps: Rust and OpenGL 3.3 core. For each step: the lab \
+         section it covers, the shader ball rendered with it, the change to the fragment \
+         shader since the previous step (as `diff -u` shows it), the change to the Rust \
+         setup where there is one, and the uniforms the shader reads.\n\n\
+         Made by `cargo run -p handout -- --markdown` from the step crates' files; images \
+         {}×{}{}. To see one change in a terminal: `cargo run -p handout -- diff 4 5`.\n",
+        handout.size.width,
+        handout.size.height,
+        if handout.renderer.is_empty() {
+            String::new()
+        } else {
+            format!(", rendered headless by {}", handout.renderer)
+        }
+    );
+    for page in &handout.pages {
+        let source = &page.source;
+        let _ = writeln!(
+            md,
+            "- [{}](#step-{}) — {}",
+            source.title, source.number, source.summary
+        );
+    }
+    for page in &handout.pages {
+        md.push_str("\n---\n\n");
+        step(&mut md, page);
+    }
+    md
+}
+
+fn step(md: &mut String, page: &StepPage) {
+    let source = &page.source;
+    let _ = writeln!(
+        md,
+        "<a id=\"step-{}\"></a>\n\n## {}\n\n`{}` — *{}*\n",
+        source.number, source.title, source.name, source.summary
+    );
+    for image in &page.images {
+        let _ = writeln!(
+            md,
+            "![{}, {}]({})\n",
+            source.name,
+            image.caption.to_lowercase(),
+            image.file
+        );
+    }
+    match &page.diff {
+        None => {
+            let _ = writeln!(
+                md,
+                "### The fragment shader: `{}`\n\n```glsl\n{}```\n",
+                source.shader_name(),
+                with_final_newline(&source.shader)
+            );
+        }
+        Some(diff) => {
+            let previous = source.number - 1;
+            diff_block(
+                md,
+                &format!("Fragment shader since step {previous}"),
+                &diff.shader,
+            );
+            if diff.rust_setup_changes {
+                diff_block(md, &format!("Rust setup since step {previous}"), &diff.rust);
+            } else {
+                let _ = writeln!(
+                    md,
+                    "Rust setup: unchanged (`{}` differs from step {previous}'s only in the \
+                     doc line and the step's names).\n",
+                    source.lib_rs_name()
+                );
+            }
+        }
+    }
+    if !page.uniforms.is_empty() {
+        md.push_str("### Uniforms the shader reads\n\n| uniform | type | |\n|---|---|---|\n");
+        for uniform in &page.uniforms {
+            let new = if uniform.new { "new" } else { "" };
+            let _ = writeln!(
+                md,
+                "| `{}` | `{}` | {new} |",
+                uniform.name, uniform.glsl_type
+            );
+        }
+    }
+}
+
+fn diff_block(md: &mut String, heading: &str, diff: &FileDiff) {
+    let (added, removed) = diff.counts();
+    let _ = writeln!(md, "### {heading} (+{added} −{removed})\n");
+    if diff.is_empty() {
+        let _ = writeln!(
+            md,
+            "No change: `{}` and `{}` are the same.\n",
+            diff.old_name, diff.new_name
+        );
+    } else {
+        let _ = writeln!(md, "```diff\n{}```\n", with_final_newline(&diff.unified));
+    }
+}
+
+fn with_final_newline(text: &str) -> String {
+    if text.ends_with('\n') {
+        text.to_string()
+    } else {
+        format!("{text}\n")
+    }
+}

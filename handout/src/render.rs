@@ -1,0 +1,50 @@
+//! Headless renders of the steps, with the uniforms each linked program reads.
+
+use std::collections::BTreeSet;
+
+use anyhow::{Context as _, Result};
+use common::headless::HeadlessContext;
+use common::{Lab, Options, Step};
+
+/// One GL context for all the renders of a handout.
+pub struct Renderer {
+    context: HeadlessContext,
+}
+
+/// A rendered frame and what the program told us about itself.
+pub struct Render {
+    pub image: image::RgbImage,
+    /// Every uniform the linker kept, vertex and fragment shader together.
+    pub active_uniforms: BTreeSet<String>,
+    /// Warnings from loading and drawing (e.g. a uniform the shader reads but nobody sets).
+    pub messages: Vec<String>,
+}
+
+impl Renderer {
+    pub fn new() -> Result<Renderer> {
+        Ok(Renderer {
+            context: HeadlessContext::new()?,
+        })
+    }
+
+    /// E.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    pub fn name(&self) -> String {
+        self.context.renderer()
+    }
+
+    /// One frame of the step with these options, at the size they give.
+    pub fn render(&self, step: &Step, options: &Options) -> Result<Render> {
+        let gl = &self.context.gl;
+        let mut lab = Lab::new(gl, step.clone(), options)
+            .with_context(|| format!("cannot load {}", step.name))?;
+        let [width, height] = lab.settings.size;
+        let image = tests::render_srgb(&self.context, &mut lab, width, height);
+        let render = image.map(|image| Render {
+            image,
+            active_uniforms: lab.program.active_uniforms().map(String::from).collect(),
+            messages: std::mem::take(&mut lab.messages),
+        });
+        lab.delete(gl);
+        render.with_context(|| format!("cannot render {}", step.name))
+    }
+}
