@@ -6,6 +6,9 @@ use anyhow::Result;
 use common::headless::{render_frame, HeadlessContext, TargetFormat};
 use common::{Lab, Step};
 
+pub mod ball;
+pub mod tradeoffs_math;
+
 /// The nine steps, in lab order.
 pub fn all_steps() -> Vec<Step> {
     vec![

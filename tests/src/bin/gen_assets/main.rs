@@ -9,7 +9,6 @@ mod ball;
 mod cubemaps;
 mod font;
 mod indent;
-mod mesh;
 mod noise;
 
 use std::path::{Path, PathBuf};
