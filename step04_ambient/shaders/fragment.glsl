@@ -27,15 +27,23 @@ uniform vec3 ambientLightColourAndIntensity;
 
 out vec4 fragmentColor;
 
+// normalize(v) is undefined for a zero vector: keep it zero (no direction) instead.
+vec3 safeNormalize(vec3 v)
+{
+    return dot(v, v) > 0.0 ? normalize(v) : vec3(0.0);
+}
+
 void main()
 {
     vec3 materialDiffuse = texture(diffuse_texture, v2f_texCoord).xyz * material_diffuse_color;
 
     // §2: the direction to the light, and the share of its light that arrives, which
     // is the cosine of the angle between the normal and that direction.
-    vec3 viewSpaceDirToLight = normalize(viewSpaceLightPosition - v2f_viewSpacePosition);
+    // The light exactly at the shaded point has no direction: it then sends no light.
+    vec3 viewSpaceDirToLight = safeNormalize(viewSpaceLightPosition - v2f_viewSpacePosition);
     // Interpolation does not keep the normal unit length: normalize again.
-    vec3 viewSpaceNormal = normalize(v2f_viewSpaceNormal);
+    // A zero normal (a degenerate mesh) has no orientation: it then receives no direct light.
+    vec3 viewSpaceNormal = safeNormalize(v2f_viewSpaceNormal);
     float incomingIntensity = max(0.0, dot(viewSpaceNormal, viewSpaceDirToLight));
     vec3 incomingLight = incomingIntensity * lightColourAndIntensity;
 

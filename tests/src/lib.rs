@@ -7,6 +7,8 @@ use common::headless::{render_frame, HeadlessContext, TargetFormat};
 use common::{Lab, Step};
 
 pub mod ball;
+pub mod probe;
+pub mod reference;
 pub mod tradeoffs_math;
 
 /// The nine steps, in lab order.

@@ -1,0 +1,28 @@
+//! An independent reference renderer in f64, sharing no GL code with `common`: the
+//! same OBJ, texture files and settings values, its own matrices, rasterizer, texture
+//! filtering and one shading function per step that mirrors the step's GLSL.
+//!
+//! - [`scene`]: the settings turned into f64 camera, light, vertices and textures;
+//! - [`raster`]: GL's conventions (pixel centres, culling, LEQUAL, perspective-correct);
+//! - [`sampling`]: sRGB decode, mip chains, trilinear 2D and seamless cube lookups;
+//! - [`shading`]: the nine fragment shaders, with and without the guards;
+//! - [`extremes`]: the probe's extreme cases and the limits the guards choose;
+//! - [`fragment`]: one probe fragment's reference value and tolerance;
+//! - [`image`]: a step's whole frame and the mask of pixels safe to compare;
+//! - [`compare`]: GPU frame against reference frame;
+//! - [`guards`]: the step shaders' guards as text, to rebuild the lab's formulas.
+
+pub mod compare;
+pub mod extremes;
+pub mod fragment;
+pub mod guards;
+pub mod image;
+pub mod raster;
+pub mod sampling;
+pub mod scene;
+pub mod shading;
+
+pub use compare::{compare, Comparison, SrgbFrame, Tolerance, Tolerances};
+pub use image::{interior_mask, render, ReferenceImage};
+pub use scene::Scene;
+pub use shading::Formulas;
