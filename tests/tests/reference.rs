@@ -14,7 +14,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use common::glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3};
+use common::glam::{DMat3, DMat4, DVec3};
 use common::glow::{self, HasContext};
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
@@ -391,5 +391,4 @@ fn the_vertex_shader_turns_normals_by_the_inverse_transpose() {
         check(&path).iter().all(|&e| e > 0.1),
         "a wrong normal matrix in the vertex shader is not caught"
     );
-    let _ = (Mat3::IDENTITY, Mat4::IDENTITY, Vec3::ZERO);
 }

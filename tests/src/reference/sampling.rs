@@ -181,6 +181,10 @@ pub const LOD_SLACK: f64 = 0.5;
 /// lookups of the sky are up to 1.2e-3 off): one 8-bit step of linear value.
 pub const FILTER_PRECISION: f64 = 1.0 / 255.0;
 
+/// How many 8-bit sRGB codes a generated mip level k may be off per level below 0:
+/// GL requires no particular filter or rounding from `glGenerateMipmap`.
+pub const GENERATED_LEVEL_CODES_PER_LEVEL: f64 = 1.0;
+
 /// The range of values a lookup can return at a level of detail within
 /// [`LOD_SLACK`] of `lod`, per channel. The value is piecewise linear in the level of
 /// detail, so the extremes are at the ends of the range and at whole levels inside it.
@@ -204,8 +208,11 @@ fn range_over_lods(lod: f64, level_count: usize, sample: impl Fn(f64) -> DVec3) 
         high = high.max(v);
     }
     let deepest_level = to.ceil().clamp(0.0, (level_count - 1) as f64);
-    let widen =
-        |v: f64, sign: f64| v + sign * (FILTER_PRECISION + deepest_level * one_srgb_step(v));
+    let widen = |v: f64, sign: f64| {
+        v + sign
+            * (FILTER_PRECISION
+                + GENERATED_LEVEL_CODES_PER_LEVEL * deepest_level * one_srgb_step(v))
+    };
     [
         low.to_array().map(|v| widen(v, -1.0)).into(),
         high.to_array().map(|v| widen(v, 1.0)).into(),
