@@ -1,0 +1,55 @@
+//! `--stats`: the frame statistics, and the extremes tried by hand through `--set`
+//! render no NaN or Inf in any step.
+
+use common::headless::{render_frame, FrameStats, HeadlessContext, TargetFormat};
+use common::{Lab, Options};
+use tests::all_steps;
+
+#[test]
+fn stats_count_non_finite_pixels_and_summarise_the_rest() {
+    let pixels = [
+        [0.0, 1.0, 2.0, 1.0],
+        [f32::NAN, 0.0, 0.0, 1.0],
+        [2.0, 3.0, 4.0, 1.0],
+        [0.0, f32::INFINITY, 0.0, 1.0],
+    ];
+    let stats = FrameStats::of(&pixels);
+    assert_eq!(stats.non_finite_pixels, 2);
+    assert_eq!(stats.min, [0.0, 1.0, 2.0]);
+    assert_eq!(stats.max, [2.0, 3.0, 4.0]);
+    assert_eq!(stats.mean, [1.0, 2.0, 3.0]);
+    assert!(
+        stats.to_string().ends_with("non-finite pixels: 2"),
+        "{stats}"
+    );
+}
+
+#[test]
+fn extremes_set_from_the_command_line_render_finite_frames() {
+    let context = HeadlessContext::new().unwrap();
+    let extremes = [
+        "material.main_sphere.specular_exponent=0",
+        "material.main_sphere.specular_exponent=1000000",
+        "light.distance=0",
+        "light.colour_and_intensity=[1000000, 1000000, 1000000]",
+        "camera.pitch_deg=89",
+    ];
+    for step in all_steps() {
+        for extreme in extremes {
+            let options = Options {
+                set: vec![extreme.to_string()],
+                ..Options::with_size(64, 48)
+            };
+            let name = step.name;
+            let mut lab = Lab::new(&context.gl, step.clone(), &options).unwrap();
+            let target =
+                render_frame(&context.gl, &mut lab, 64, 48, TargetFormat::Float32).unwrap();
+            let stats = FrameStats::of(&target.read_rgba32f(&context.gl));
+            target.delete(&context.gl);
+            assert_eq!(
+                stats.non_finite_pixels, 0,
+                "{name} with --set {extreme}:\n{stats}"
+            );
+        }
+    }
+}
