@@ -121,3 +121,83 @@ fn the_library_shader_ball_is_the_committed_asset() {
     });
     coarse.check_winding().unwrap();
 }
+
+/// The variant shaders of `tests/shaders/tradeoffs/`, the step shader each copies, and
+/// how many lines its one change adds and removes.
+const VARIANTS: [(&str, usize, usize); 4] = [
+    ("encoding_pow22.glsl", 9, 13),
+    ("fresnel_exact_step07.glsl", 7, 35),
+    ("fresnel_exact_step09.glsl", 9, 37),
+    ("normalization_exact_step06.glsl", 6, 8),
+];
+
+fn variant_path(file: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("shaders/tradeoffs")
+        .join(file)
+}
+
+/// Lines in one text and not the other, by the longest common subsequence of lines.
+fn changed_lines(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
+    let mut lcs = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for i in (0..a.len()).rev() {
+        for j in (0..b.len()).rev() {
+            lcs[i][j] = if a[i] == b[j] {
+                lcs[i + 1][j + 1] + 1
+            } else {
+                lcs[i + 1][j].max(lcs[i][j + 1])
+            };
+        }
+    }
+    a.len() + b.len() - 2 * lcs[0][0]
+}
+
+#[test]
+fn each_variant_shader_is_its_step_shader_with_one_change() {
+    for (file, step, expected) in VARIANTS {
+        let variant = std::fs::read_to_string(variant_path(file)).unwrap();
+        let base = std::fs::read_to_string(tests::step(step).fragment_shader).unwrap();
+        let changed = changed_lines(&base, &variant);
+        assert!(
+            changed <= expected,
+            "{file} differs from step {step}'s shader in {changed} lines, not {expected}: the \
+             step shader changed; copy it again and reapply the variant's one change"
+        );
+    }
+}
+
+#[test]
+fn variant_shaders_compile_and_link() {
+    use common::shader::{build_program, read_source};
+    let context = common::headless::HeadlessContext::new().unwrap();
+    let gl = &context.gl;
+    let vertex = common::lab::vertex_shader_path();
+    let vertex_source = read_source(&vertex).unwrap();
+    for (file, _, _) in VARIANTS {
+        let path = variant_path(file);
+        let source = read_source(&path).unwrap();
+        let program = build_program(gl, (&vertex, &vertex_source), (&path, &source));
+        program.unwrap_or_else(|e| panic!("{e:#}")).delete(gl);
+    }
+    // Gouraud: the tool adds `#define STEP n` after the #version line.
+    let with_step = |path: &std::path::Path, step: usize| {
+        let source = read_source(path).unwrap();
+        let (version, rest) = source.split_once('\n').unwrap();
+        format!("{version}\n#define STEP {step}\n{rest}")
+    };
+    let (gv, gf) = (
+        variant_path("gouraud_vertex.glsl"),
+        variant_path("gouraud_fragment.glsl"),
+    );
+    for step in 5..=9 {
+        let program = build_program(
+            gl,
+            (&gv, &with_step(&gv, step)),
+            (&gf, &with_step(&gf, step)),
+        );
+        program
+            .unwrap_or_else(|e| panic!("step {step}: {e:#}"))
+            .delete(gl);
+    }
+}
