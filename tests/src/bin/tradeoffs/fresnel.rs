@@ -273,13 +273,18 @@ fn takeaway(
     format!(
         "Schlick is within {} in reflectance of the Fresnel equations for glass and {} for \
          gold given r0 from its index; with the lab's r0 (its specular colour) gold is off \
-         by up to {}, which on step 9's gold is {} codes at most (mean {}): the error is in \
-         the colour, not in the approximation. The equations change the frame time by {}.",
+         by up to {}, which on step 9's gold is {} codes at most (mean {}){}. The equations \
+         change the frame time by {}.",
         report::number(glass_curve),
         report::number(gold_ior_curve),
         report::number(gold_lab_curve),
         report::codes(e.max),
         report::codes(e.mean),
+        if gold_ior_curve < 0.25 * gold_lab_curve {
+            ": most of the error is in the lab's r0, not in Schlick's approximation"
+        } else {
+            ""
+        },
         report::cost_change(&timings[1], &timings[0]),
     )
 }

@@ -42,6 +42,14 @@ impl CodeImage {
         }
     }
 
+    /// Pixels that show the model (or the light marker): not exactly the clear colour,
+    /// which a shaded surface never is.
+    pub fn showing_model(&self) -> Vec<bool> {
+        let clear = common::settings::CLEAR_COLOUR.to_array();
+        let clear = clear.map(|c| 255.0 * linear_to_srgb(c as f64));
+        self.codes.iter().map(|c| *c != clear).collect()
+    }
+
     /// The codes an ideal 8-bit target stores: each value rounded to the nearest code.
     pub fn rounded(&self) -> CodeImage {
         CodeImage {

@@ -8,7 +8,7 @@
 //! Every number comes from the run. The variants live in `tests/` only: shaders in
 //! `tests/shaders/tradeoffs/`, each a copy of a step's shader with one change.
 //!
-//! Options: `--frames N` timed frames per contender (default and minimum 30),
+//! Options: `--frames N` timed frames per contender (default 60, at least 30),
 //! `--output PATH` (default `docs/tradeoffs.md`), `--no-write` to only print.
 
 mod antialiasing;
@@ -26,7 +26,7 @@ mod shading_rate;
 mod targets;
 mod timing;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context as _, Result};
@@ -36,6 +36,7 @@ use crate::machine::Machine;
 use crate::report::{Section, SummaryRow};
 
 const MINIMUM_FRAMES: usize = 30;
+const DEFAULT_FRAMES: usize = 60;
 
 struct Arguments {
     frames: usize,
@@ -44,8 +45,11 @@ struct Arguments {
 
 fn arguments() -> Result<Arguments> {
     let mut arguments = Arguments {
-        frames: MINIMUM_FRAMES,
-        output: Some(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/tradeoffs.md")),
+        frames: DEFAULT_FRAMES,
+        // The tests crate sits in the workspace root, beside docs/.
+        output: Path::new(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .map(|root| root.join("docs/tradeoffs.md")),
     };
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -69,6 +73,7 @@ fn main() -> Result<()> {
     let arguments = arguments()?;
     let started = Instant::now();
     let load_before = machine::load_average();
+    let idle_before = machine::load_one_minute();
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     let machine = Machine::describe(gl);
@@ -125,10 +130,10 @@ fn main() -> Result<()> {
         std::fs::write(path, &text).with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
     }
-    if machine::load_one_minute() > 0.5 {
+    if idle_before.is_nan() || idle_before >= 0.5 {
         eprintln!(
-            "note: the load average was {load_after} at the end; for final numbers rerun \
-             when the machine is idle (below 0.5)"
+            "note: the 1-minute load average was {idle_before} when the run started; for \
+             final numbers rerun when the machine is idle (below 0.5)"
         );
     }
     Ok(())
@@ -150,10 +155,12 @@ fn document(
     );
     text += &format!(
         "- Machine: {} ({} cores), `{}`\n- Renderer: {}, OpenGL {}\n- Date: {}; load \
-         average (1, 5, 15 min) {} before and {} after the run, which took {:.0} s\n- \
+         average (1, 5, 15 min) {} before and {} after the run (which itself keeps both \
+         llvmpipe threads busy), which took {:.0} s\n- \
          Frames: 960×640 headless; each time is the median of {} frames after {} warm-up \
          frames, from the first GL call to the return of `glFinish`, with the p10–p90 \
-         spread; the contenders of a comparison take turns frame by frame\n\n",
+         spread; the contenders of a comparison take turns frame by frame, so times compare \
+         best within a table (other processes' load moves whole rows)\n\n",
         machine.cpu,
         machine.cores,
         machine.uname,
@@ -169,8 +176,9 @@ fn document(
     text += "Errors are in 8-bit sRGB codes (0–255), the unit seen on screen: a linear float \
         frame is encoded with the exact sRGB curve (clamped to [0, 1]) and not rounded, so \
         sub-code errors show; frames read from 8-bit targets are their integer codes. \
-        *mean* is over all channels of the compared pixels, *p99* is the per-pixel largest \
-        channel error that 99% of pixels stay within, *PSNR* is 10·log10(255²/MSE). \
+        *mean* is over all channels of the compared pixels (each section says which), *p99* \
+        is the per-pixel largest channel error that 99% of those pixels stay within, *PSNR* \
+        is 10·log10(255²/MSE) over them. \
         The f64 reference is the independent CPU renderer in `tests/src/reference`.\n\n";
     text += "## Summary\n\n";
     text += &report::summary_table(summary).markdown();

@@ -6,7 +6,6 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result};
-use common::settings::CLEAR_COLOUR;
 use common::{glow, Lab, Options};
 use tests::ball::mesh::Mesh;
 use tests::ball::{self, Tessellation, DEFAULT_TESSELLATION};
@@ -18,6 +17,8 @@ use crate::targets::ColourFormat;
 use crate::timing::{self, Contender};
 
 const STEP: usize = 9;
+/// The same without the mirror reflection of the environment (step 8's addition).
+const NO_MIRROR_STEP: usize = 7;
 
 /// Segments around × rings per half turn, coarse to fine; the last is the reference.
 const TESSELLATIONS: [(u32, u32); 11] = [
@@ -61,14 +62,15 @@ fn write_ball(dir: &Path, tessellation: Tessellation) -> Result<(PathBuf, usize)
     Ok((obj, triangles))
 }
 
-/// Step 9's lab on the ball at `obj`, seen exactly as the default ball is: a coarser
-/// ball has a slightly smaller bounding box, which would move the camera and the light.
-fn lab_on(gl: &glow::Context, obj: &Path, default: &Lab) -> Result<Lab> {
+/// The lab of `step` on the ball at `obj`, seen exactly as the default ball is in
+/// `default` (the step's lab): a coarser ball has a slightly smaller bounding box,
+/// which would move the camera and the light.
+fn lab_on(gl: &glow::Context, step: usize, obj: &Path, default: &Lab) -> Result<Lab> {
     let options = Options {
         model: Some(obj.to_path_buf()),
         ..Options::with_size(WIDTH, HEIGHT)
     };
-    let mut lab = Lab::new(gl, tests::step(STEP), &options)?;
+    let mut lab = Lab::new(gl, tests::step(step), &options)?;
     lab.settings = default.settings.clone();
     lab.model.data.aabb_min = default.model.data.aabb_min;
     lab.model.data.aabb_max = default.model.data.aabb_max;
@@ -81,6 +83,7 @@ struct Level {
     triangles: usize,
     lab: Lab,
     image: CodeImage,
+    no_mirror_image: CodeImage,
 }
 
 pub fn measure(
@@ -90,20 +93,26 @@ pub fn measure(
 ) -> Result<Section> {
     let dir = std::env::temp_dir().join(format!("shading-lab-tradeoffs-{}", std::process::id()));
     let default = frames::lab(gl, tests::step(STEP), None)?;
+    let no_mirror_default = frames::lab(gl, tests::step(NO_MIRROR_STEP), None)?;
     let mut levels = Vec::new();
     for (segments, rings) in TESSELLATIONS {
         let tessellation = Tessellation { segments, rings };
         let (obj, triangles) = write_ball(&dir, tessellation)?;
-        let mut lab = lab_on(gl, &obj, &default)?;
+        let mut lab = lab_on(gl, STEP, &obj, &default)?;
         let image = frames::render_exact(gl, &mut lab)?;
+        let mut no_mirror = lab_on(gl, NO_MIRROR_STEP, &obj, &no_mirror_default)?;
+        let no_mirror_image = frames::render_exact(gl, &mut no_mirror)?;
+        no_mirror.delete(gl);
         levels.push(Level {
             tessellation,
             triangles,
             lab,
             image,
+            no_mirror_image,
         });
     }
     default.delete(gl);
+    no_mirror_default.delete(gl);
     let _ = std::fs::remove_dir_all(&dir);
 
     let timings = {
@@ -122,10 +131,9 @@ pub fn measure(
         t
     };
 
-    let clear = CodeImage::from_linear_f32(1, 1, &[CLEAR_COLOUR.to_array()]).codes[0];
-    let covered =
-        |image: &CodeImage| -> Vec<bool> { image.codes.iter().map(|c| *c != clear).collect() };
+    let covered = CodeImage::showing_model;
     let reference = &levels.last().expect("levels").image;
+    let no_mirror_reference = &levels.last().expect("levels").no_mirror_image;
     let reference_covered = covered(reference);
     let mut table = Table::new(&[
         "segments × rings",
@@ -137,7 +145,9 @@ pub fn measure(
         "model in either: mean",
         "p99",
         "model px > 1 code",
-        "PSNR",
+        "PSNR, all pixels",
+        "step 7 (no mirror), model: mean",
+        "p99",
         "ms / frame",
     ]);
     let mut passing = Vec::new();
@@ -162,6 +172,8 @@ pub fn measure(
         let model = ImageError::between(&level.image, reference, Some(&either));
         let shading = ImageError::between(&level.image, reference, Some(&both));
         let all = ImageError::between(&level.image, reference, None);
+        let no_mirror =
+            ImageError::between(&level.no_mirror_image, no_mirror_reference, Some(&either));
         let Tessellation { segments, rings } = level.tessellation;
         let is_reference = std::ptr::eq(&level.image, reference);
         let mut name = format!("{segments} × {rings}");
@@ -172,8 +184,13 @@ pub fn measure(
             name += " (reference)";
         }
         if !is_reference {
-            passing.push([model.mean < 1.0, model.p99 <= 1.0]);
-            candidates.push((name.clone(), level.triangles, model, *time));
+            passing.push([model.mean < 1.0, model.p99 <= 1.0, no_mirror.p99 <= 1.0]);
+            candidates.push((
+                name.clone(),
+                level.triangles,
+                [model, model, no_mirror],
+                *time,
+            ));
         }
         table.row(vec![
             name.clone(),
@@ -186,6 +203,8 @@ pub fn measure(
             report::codes(model.p99),
             report::percent(model.over_one_code),
             report::psnr(all.psnr),
+            report::codes(no_mirror.mean),
+            report::codes(no_mirror.p99),
             time.text(),
         ]);
         summary.push(SummaryRow {
@@ -197,7 +216,7 @@ pub fn measure(
         });
     }
     // For each criterion, the coarsest level from which every finer one also passes.
-    let coarsest_within = [0, 1].map(|c| {
+    let coarsest_within = [0, 1, 2].map(|c| {
         let last_failing = passing.iter().rposition(|p| !p[c]);
         let first = last_failing.map_or(0, |i| i + 1);
         candidates.get(first).cloned()
@@ -228,29 +247,34 @@ pub fn measure(
     );
     section.paragraph(format!(
         "Two criteria for \"within one code\": (a) {}; (b) {}. Each names the coarsest \
-         tessellation from which every finer one also passes.",
+         tessellation from which every finer one also passes; (c) is (b) for step \
+         {NO_MIRROR_STEP}, the same scene without the mirror reflection, which follows the \
+         interpolated normal and so shows the facets most.",
         CRITERIA[0], CRITERIA[1]
     ));
     section.table(&table);
+    let label = ["a", "b", "c"];
     let verdict = |c: usize| match &coarsest_within[c] {
-        Some((name, triangles, model, time)) => format!(
-            "by ({}) it is {name}, {triangles} triangles (mean {}, p99 {} codes), drawn in {}",
-            ["a", "b"][c],
-            report::codes(model.mean),
-            report::codes(model.p99),
-            timing::ms(time.median),
+        Some((name, triangles, errors, time)) => format!(
+            "by ({}) it is {name}, {triangles} triangles (mean {}, p99 {} codes){}",
+            label[c],
+            report::codes(errors[c].mean),
+            report::codes(errors[c].p99),
+            if c < 2 {
+                format!(", drawn in {}", timing::ms(time.median))
+            } else {
+                String::new()
+            },
         ),
-        None => format!(
-            "by ({}) none coarser than the reference passes",
-            ["a", "b"][c]
-        ),
+        None => format!("by ({}) none coarser than the reference passes", label[c]),
     };
     section.takeaway = format!(
         "The coarsest ball within one code of the {reference_triangles}-triangle reference: \
-         {}; {}. The asset's {} × {} draws in {} and the reference in {}: model only what \
+         {}; {}; {}. The asset's {} × {} draws in {} and the reference in {}: model only what \
          the scene requires.",
         verdict(0),
         verdict(1),
+        verdict(2),
         DEFAULT_TESSELLATION.segments,
         DEFAULT_TESSELLATION.rings,
         timing::ms(default_time.median),

@@ -90,9 +90,18 @@ pub fn measure(
         Some(variant_shader("normalization_exact_step06.glsl")),
     )?;
     let reference = frames::render_exact(gl, &mut exact)?;
+    let model = Some(reference.showing_model());
     let errors = [
-        ImageError::between(&frames::render_exact(gl, &mut none)?, &reference, None),
-        ImageError::between(&frames::render_exact(gl, &mut lab)?, &reference, None),
+        ImageError::between(
+            &frames::render_exact(gl, &mut none)?,
+            &reference,
+            model.as_deref(),
+        ),
+        ImageError::between(
+            &frames::render_exact(gl, &mut lab)?,
+            &reference,
+            model.as_deref(),
+        ),
     ];
     let timings = {
         let (a, ta) = frames::contender(gl, &mut none, ColourFormat::Srgb8)?;
@@ -133,7 +142,9 @@ pub fn measure(
             cost: Some(timings[i]),
         });
     }
-    section.paragraph("Step 6's frame with each factor against the exact one (all pixels, codes):");
+    section.paragraph(
+        "Step 6's frame with each factor against the exact one (the model's pixels, codes):",
+    );
     section.table(&images);
     section.takeaway = format!(
         "The lab's (s+2)/2 reflects up to {}× the light that arrives (max |E − 1| = {}), \
