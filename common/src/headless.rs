@@ -234,6 +234,7 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
     let [width, height] = lab.settings.size;
     if let Some(path) = &options.screenshot {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
+        mark_first_frame();
         let image = target.read_rgb8(gl);
         image
             .save(path)
@@ -246,10 +247,23 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
     }
     if options.stats {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
+        mark_first_frame();
         println!("{}", FrameStats::of(&target.read_rgba32f(gl)));
     }
     lab.print_messages();
     Ok(())
+}
+
+/// For the start-up benchmark: with `SHADING_LAB_MARK_FIRST_FRAME` set, the first
+/// finished frame (rendered and, in a window, swapped) prints `first frame done` to
+/// stderr, so a parent process can time start → first frame without the exit.
+pub fn mark_first_frame() {
+    static FIRST: std::sync::Once = std::sync::Once::new();
+    FIRST.call_once(|| {
+        if std::env::var_os("SHADING_LAB_MARK_FIRST_FRAME").is_some() {
+            eprintln!("first frame done");
+        }
+    });
 }
 
 /// Min, max and mean of a linear frame's colour channels, and its NaN/Inf pixels.

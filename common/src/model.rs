@@ -42,7 +42,9 @@ impl Model {
     }
 
     pub fn upload(gl: &glow::Context, mut data: ObjData) -> Result<Model> {
-        let white = texture::solid_texture(gl, [255; 4], ColourSpace::Linear);
+        // White reads as 1 in either encoding. Stored sRGB like the colour maps it stands
+        // in for, so llvmpipe can draw every chunk with one compiled shader variant.
+        let white = texture::solid_texture(gl, [255; 4], ColourSpace::Srgb);
         let flat_normal = texture::solid_texture(gl, [128, 128, 128, 255], ColourSpace::Linear);
         let mut owned_textures = vec![white, flat_normal];
         let mut textures = Vec::new();
@@ -89,6 +91,11 @@ impl Model {
             ("opacity", t.opacity),
             ("normal", t.normal),
         ]
+    }
+
+    /// The vertex array the chunks draw from (the frame benchmark replays the draws).
+    pub fn vertex_array(&self) -> glow::VertexArray {
+        self.vertex_array
     }
 
     pub fn materials(&self) -> &[Material] {

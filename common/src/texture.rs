@@ -1,9 +1,19 @@
 //! Textures and cube maps: colour maps are sRGB, data maps linear, all mipmapped.
+//!
+//! Loading is tuned for big cube maps (six 2048² JPEGs is 100 MB of texels): the faces
+//! are decoded on worker threads straight into RGBA buffers, their mipmaps made there
+//! too ([`mipmap`]), and each texture's storage is allocated once.
+
+mod mipmap;
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc;
 
 use anyhow::{anyhow, bail, Context as _, Result};
 use glow::HasContext;
+
+pub use mipmap::with_mip_levels;
 
 /// How the texels are to be read: colours are stored sRGB-encoded, data is not.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -17,9 +27,47 @@ pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz
 
 /// Decodes an image file to RGBA8; the error names the file.
 pub fn read_rgba(path: &Path) -> Result<image::RgbaImage> {
-    let image = image::open(path)
-        .with_context(|| format!("cannot load image {}: is it a PNG or JPEG?", path.display()))?;
-    Ok(image.to_rgba8())
+    decode_rgba(path)
+        .with_context(|| format!("cannot load image {}: is it a PNG or JPEG?", path.display()))
+}
+
+fn decode_rgba(path: &Path) -> image::ImageResult<image::RgbaImage> {
+    use image::ImageDecoder;
+    let decoder = image::ImageReader::open(path)?.into_decoder()?;
+    let (width, height) = decoder.dimensions();
+    let texels = width as usize * height as usize;
+    // 8-bit RGB (any colour JPEG) and RGBA are decoded straight into the RGBA buffer:
+    // for a big cube map, each extra copy of the faces costs more than the decoding.
+    let mut rgba = vec![0u8; texels * 4];
+    match decoder.color_type() {
+        image::ColorType::Rgb8 => {
+            decoder.read_image(&mut rgba[..texels * 3])?;
+            spread_rgb_to_rgba(&mut rgba, texels);
+        }
+        image::ColorType::Rgba8 => decoder.read_image(&mut rgba)?,
+        _ => return Ok(image::DynamicImage::from_decoder(decoder)?.to_rgba8()),
+    }
+    Ok(image::RgbaImage::from_raw(width, height, rgba).expect("decoded size"))
+}
+
+/// Turns the `texels` RGB triples at the start of `buffer` into RGBA with alpha 255, in
+/// place. It works from the end in blocks that do not overlap their own source.
+fn spread_rgb_to_rgba(buffer: &mut [u8], texels: usize) {
+    let mut end = texels;
+    while end >= 4 {
+        // Texels start..end move from byte 3·start to 4·start: apart when 4·start ≥ 3·end.
+        let start = (3 * end).div_ceil(4);
+        let (head, tail) = buffer.split_at_mut(4 * start);
+        let rgb = head[3 * start..3 * end].chunks_exact(3);
+        for (out, rgb) in tail[..4 * (end - start)].chunks_exact_mut(4).zip(rgb) {
+            out.copy_from_slice(&[rgb[0], rgb[1], rgb[2], 255]);
+        }
+        end = start;
+    }
+    for i in (0..end).rev() {
+        let [r, g, b] = [buffer[3 * i], buffer[3 * i + 1], buffer[3 * i + 2]];
+        buffer[4 * i..4 * i + 4].copy_from_slice(&[r, g, b, 255]);
+    }
 }
 
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
@@ -27,36 +75,25 @@ pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Resu
     let mut image = read_rgba(path)?;
     // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
     image::imageops::flip_vertical_in_place(&mut image);
-    Ok(upload_2d(gl, image.width(), image.height(), &image, space))
+    let levels = with_mip_levels(image, space);
+    Ok(upload_2d(gl, &levels, space))
 }
 
 /// A 1×1 texture of one colour, for maps a material does not have.
 pub fn solid_texture(gl: &glow::Context, rgba: [u8; 4], space: ColourSpace) -> glow::Texture {
-    upload_2d(gl, 1, 1, &rgba, space)
+    let image = image::RgbaImage::from_raw(1, 1, rgba.to_vec()).expect("one texel");
+    upload_2d(gl, &[image], space)
 }
 
-fn upload_2d(
-    gl: &glow::Context,
-    width: u32,
-    height: u32,
-    rgba: &[u8],
-    space: ColourSpace,
-) -> glow::Texture {
+/// Uploads every level given, level 0 first.
+fn upload_2d(gl: &glow::Context, levels: &[image::RgbaImage], space: ColourSpace) -> glow::Texture {
     unsafe {
         let texture = gl.create_texture().expect("create texture");
         gl.bind_texture(glow::TEXTURE_2D, Some(texture));
-        gl.tex_image_2d(
-            glow::TEXTURE_2D,
-            0,
-            internal_format(space) as i32,
-            width as i32,
-            height as i32,
-            0,
-            glow::RGBA,
-            glow::UNSIGNED_BYTE,
-            glow::PixelUnpackData::Slice(Some(rgba)),
-        );
-        gl.generate_mipmap(glow::TEXTURE_2D);
+        let storage = allocate(gl, glow::TEXTURE_2D, levels, space);
+        for (level, image) in levels.iter().enumerate() {
+            upload_level(gl, glow::TEXTURE_2D, level, image, space, storage);
+        }
         let parameters = [
             (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
             (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
@@ -68,6 +105,67 @@ fn upload_2d(
         }
         gl.bind_texture(glow::TEXTURE_2D, None);
         texture
+    }
+}
+
+/// Allocates all levels at once where the context can (GL 4.2 or ARB_texture_storage):
+/// Mesa otherwise allocates per image, then again when the texture is first drawn and
+/// copies it all (for a 2048² cube map, 130 MB more memory touched). `false` when it
+/// cannot, and each level is then specified with `glTexImage2D`.
+unsafe fn allocate(
+    gl: &glow::Context,
+    target: u32,
+    levels: &[image::RgbaImage],
+    space: ColourSpace,
+) -> bool {
+    let version = gl.version();
+    let has_storage = (version.major, version.minor) >= (4, 2)
+        || gl.supported_extensions().contains("GL_ARB_texture_storage");
+    if has_storage {
+        let (width, height) = levels[0].dimensions();
+        let count = levels.len() as i32;
+        let format = internal_format(space);
+        gl.tex_storage_2d(target, count, format, width as i32, height as i32);
+    }
+    has_storage
+}
+
+unsafe fn upload_level(
+    gl: &glow::Context,
+    target: u32,
+    level: usize,
+    image: &image::RgbaImage,
+    space: ColourSpace,
+    allocated: bool,
+) {
+    let (width, height) = (image.width() as i32, image.height() as i32);
+    let texels = glow::PixelUnpackData::Slice(Some(image.as_raw()));
+    let (format, kind) = (glow::RGBA, glow::UNSIGNED_BYTE);
+    if allocated {
+        gl.tex_sub_image_2d(
+            target,
+            level as i32,
+            0,
+            0,
+            width,
+            height,
+            format,
+            kind,
+            texels,
+        );
+    } else {
+        let internal = internal_format(space) as i32;
+        gl.tex_image_2d(
+            target,
+            level as i32,
+            internal,
+            width,
+            height,
+            0,
+            format,
+            kind,
+            texels,
+        );
     }
 }
 
@@ -95,60 +193,38 @@ pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
 
 /// Reads the six faces of a cube-map folder, checking they are square and of one size.
 pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
-    if !folder.is_dir() {
-        bail!("cube map folder not found: {}", folder.display());
-    }
-    let mut faces: Vec<image::RgbaImage> = Vec::new();
-    for face in CUBE_FACES {
-        let path = cube_face_path(folder, face)?;
-        let image = read_rgba(&path)?;
-        if image.width() != image.height() {
-            bail!(
-                "cube map face {} is {}×{}: faces must be square",
-                path.display(),
-                image.width(),
-                image.height()
-            );
-        }
-        if let Some(first) = faces.first() {
-            if first.dimensions() != image.dimensions() {
-                bail!(
-                    "cube map face {} is {}×{} but {} is {}×{}: all faces must be the same size",
-                    path.display(),
-                    image.width(),
-                    image.height(),
-                    CUBE_FACES[0],
-                    first.width(),
-                    first.height()
-                );
-            }
-        }
-        faces.push(image);
-    }
+    let mut faces = Vec::new();
+    read_cube_levels(folder, false, |_, levels| {
+        faces.extend(levels);
+        Ok(())
+    })?;
     Ok(faces)
 }
 
 /// Uploads a cube map from a folder of six sRGB faces, mipmapped. Faces are used as
 /// stored (top row first): that is the orientation GL's cube-map convention expects.
 pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
-    let faces = read_cube_faces(folder)?;
-    unsafe {
-        let texture = gl.create_texture().map_err(|e| anyhow!(e))?;
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
-        for (index, face) in faces.iter().enumerate() {
-            gl.tex_image_2d(
-                glow::TEXTURE_CUBE_MAP_POSITIVE_X + index as u32,
-                0,
-                glow::SRGB8_ALPHA8 as i32,
-                face.width() as i32,
-                face.height() as i32,
-                0,
-                glow::RGBA,
-                glow::UNSIGNED_BYTE,
-                glow::PixelUnpackData::Slice(Some(face.as_raw())),
-            );
+    let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
+    let mut storage = false;
+    let uploaded = read_cube_levels(folder, true, |face, levels| {
+        unsafe {
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
+            if face == 0 {
+                storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
+            }
+            let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
+            for (level, image) in levels.iter().enumerate() {
+                upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
+            }
         }
-        gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
+        Ok(())
+    });
+    unsafe {
+        if let Err(e) = uploaded {
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+            gl.delete_texture(texture);
+            return Err(e);
+        }
         let parameters = [
             (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
             (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
@@ -160,6 +236,88 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
             gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
         }
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-        Ok(texture)
     }
+    Ok(texture)
+}
+
+type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;
+
+/// Decodes the six faces (and, with `mips`, makes their mip levels) on one worker
+/// thread per core, taking faces in order, and hands each face's levels to `use_face`
+/// on this thread (the GL one) in face order, as soon as it and those before it are
+/// ready. The checks and errors are those of reading the faces one by one: the first
+/// face in order that is missing, undecodable, not square or not the size of the first.
+fn read_cube_levels(
+    folder: &Path,
+    mips: bool,
+    mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
+) -> Result<()> {
+    if !folder.is_dir() {
+        bail!("cube map folder not found: {}", folder.display());
+    }
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let next_face = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let (sender, decoded) = mpsc::channel::<(usize, DecodedFace)>();
+    std::thread::scope(|scope| {
+        for _ in 0..cores.min(CUBE_FACES.len()) {
+            let (sender, next_face, failed) = (sender.clone(), &next_face, &failed);
+            scope.spawn(move || loop {
+                let face = next_face.fetch_add(1, Ordering::Relaxed);
+                if face >= CUBE_FACES.len() || failed.load(Ordering::Relaxed) {
+                    break;
+                }
+                let result = cube_face_path(folder, CUBE_FACES[face]).and_then(|path| {
+                    let image = read_rgba(&path)?;
+                    let levels = match mips {
+                        true => with_mip_levels(image, ColourSpace::Srgb),
+                        false => vec![image],
+                    };
+                    Ok((path, levels))
+                });
+                if sender.send((face, result)).is_err() {
+                    break;
+                }
+            });
+        }
+        drop(sender);
+        let result = use_in_order(decoded, &mut use_face);
+        // Stop the workers early on an error (they finish the face in hand).
+        failed.store(result.is_err(), Ordering::Relaxed);
+        result
+    })
+}
+
+fn use_in_order(
+    decoded: mpsc::Receiver<(usize, DecodedFace)>,
+    use_face: &mut impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
+) -> Result<()> {
+    let mut waiting: Vec<Option<DecodedFace>> = CUBE_FACES.iter().map(|_| None).collect();
+    let mut next = 0;
+    let mut first_size = None;
+    for (face, result) in decoded {
+        waiting[face] = Some(result);
+        while let Some(result) = waiting.get_mut(next).and_then(Option::take) {
+            let (path, levels) = result?;
+            let (width, height) = levels[0].dimensions();
+            if width != height {
+                bail!(
+                    "cube map face {} is {width}×{height}: faces must be square",
+                    path.display()
+                );
+            }
+            let first = *first_size.get_or_insert(width);
+            if width != first {
+                bail!(
+                    "cube map face {} is {width}×{height} but {} is {first}×{first}: all faces must be the same size",
+                    path.display(),
+                    CUBE_FACES[0],
+                );
+            }
+            use_face(next, levels)?;
+            next += 1;
+        }
+    }
+    // Fewer faces only when a worker panicked; the scope passes that panic on.
+    Ok(())
 }

@@ -224,6 +224,7 @@ impl Running {
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
         }
+        crate::headless::mark_first_frame();
         Ok(())
     }
 

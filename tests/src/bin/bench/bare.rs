@@ -1,0 +1,318 @@
+//! The bare loop: the GL calls `Lab::render` makes for a frame, with every argument
+//! worked out once beforehand, so a frame costs the driver's work and nothing else.
+//! It uses the lab's own program, vertex array and textures; only the light sphere's
+//! tiny program is rebuilt here (the lab keeps it private) from the same source.
+
+use anyhow::{anyhow, Result};
+use common::glam::{Mat4, Vec3};
+use common::glow::{self, HasContext};
+use common::light_sphere::unit_sphere;
+use common::model::{set_vertex_layout, vertex_bytes};
+use common::settings::{self, MaterialSettings, CLEAR_COLOUR};
+use common::shader::build_program;
+use common::Lab;
+
+/// A uniform's location and value, read back from the program after a real frame.
+enum Value {
+    Int(i32),
+    Floats(u32, Vec<f32>),
+}
+
+struct Uniform {
+    location: glow::UniformLocation,
+    value: Value,
+}
+
+struct Draw {
+    transparent: bool,
+    material: Vec<Uniform>,
+    textures: [(u32, glow::Texture); 4],
+    first_index: i32,
+    count: i32,
+}
+
+pub struct BareFrame {
+    viewport: [i32; 4],
+    program: glow::Program,
+    frame_uniforms: Vec<Uniform>,
+    environment_map: Option<glow::Texture>,
+    vertex_array: glow::VertexArray,
+    draws: Vec<Draw>,
+    light_program: glow::Program,
+    light_vertex_array: glow::VertexArray,
+    light_buffers: [glow::Buffer; 2],
+    light_index_count: i32,
+    light_matrix: Uniform,
+    light_colour: Uniform,
+}
+
+const MATERIAL_UNIFORMS: [&str; 5] = [
+    "material_diffuse_color",
+    "material_specular_color",
+    "material_emissive_color",
+    "material_specular_exponent",
+    "material_alpha",
+];
+
+impl BareFrame {
+    /// Call after `lab.render` has drawn a frame at `viewport`, so the program holds the
+    /// frame's uniform values.
+    pub fn new(gl: &glow::Context, lab: &Lab, viewport: [i32; 4]) -> Result<BareFrame> {
+        let program = lab.program.program;
+        let mut frame_uniforms = Vec::new();
+        unsafe {
+            for index in 0..gl.get_active_uniforms(program) {
+                let Some(active) = gl.get_active_uniform(program, index) else {
+                    continue;
+                };
+                if MATERIAL_UNIFORMS.contains(&active.name.as_str()) {
+                    continue; // set per chunk below
+                }
+                if let Some(uniform) = read_uniform(gl, program, &active.name, active.utype) {
+                    frame_uniforms.push(uniform);
+                }
+            }
+        }
+        let environment_map = lab
+            .program
+            .is_active("environmentCubeTexture")
+            .then_some(lab.environment_map);
+
+        let data = &lab.model.data;
+        let mut draws = Vec::new();
+        for transparent in [false, true] {
+            for chunk in &data.chunks {
+                let source = &data.materials[chunk.material];
+                let current = (lab.settings.materials.get(&source.name).cloned())
+                    .unwrap_or_else(|| MaterialSettings::from(source));
+                let is_transparent = current.alpha < 1.0 || source.opacity_texture.is_some();
+                if is_transparent != transparent {
+                    continue;
+                }
+                let d = current.diffuse.to_array().to_vec();
+                let s = current.specular.to_array().to_vec();
+                let e = current.emissive.to_array().to_vec();
+                let values = [
+                    Value::Floats(glow::FLOAT_VEC3, d),
+                    Value::Floats(glow::FLOAT_VEC3, s),
+                    Value::Floats(glow::FLOAT_VEC3, e),
+                    Value::Floats(glow::FLOAT, vec![current.specular_exponent]),
+                    Value::Floats(glow::FLOAT, vec![current.alpha]),
+                ];
+                let mut material = Vec::new();
+                for (name, value) in MATERIAL_UNIFORMS.iter().zip(values) {
+                    if let Some(location) = unsafe { gl.get_uniform_location(program, name) } {
+                        material.push(Uniform { location, value });
+                    }
+                }
+                let maps = lab.model.textures_of(chunk.material);
+                let map = |name: &str| maps.iter().find(|(n, _)| *n == name).unwrap().1;
+                draws.push(Draw {
+                    transparent,
+                    material,
+                    // Units as Model::bind_material: diffuse 0, opacity 1, specular 2, normal 3.
+                    textures: [
+                        (0, map("diffuse")),
+                        (1, map("opacity")),
+                        (2, map("specular")),
+                        (3, map("normal")),
+                    ],
+                    first_index: (chunk.first_index * 4) as i32,
+                    count: chunk.index_count as i32,
+                });
+            }
+        }
+
+        // The light sphere, as LightSphere::draw places it.
+        let light = build_program(
+            gl,
+            ("light_sphere.vert".as_ref(), LIGHT_VERTEX_SHADER),
+            ("light_sphere.frag".as_ref(), LIGHT_FRAGMENT_SHADER),
+        )?;
+        let light_program = light.program;
+        let (vertices, indices) = unit_sphere(16, 8);
+        let centre = lab.model.centre();
+        let world_to_view = lab.settings.camera.world_to_view(centre);
+        let view_to_clip = settings::view_to_clip(viewport[2] as f32 / viewport[3] as f32);
+        let model_to_world = Mat4::from_translation(lab.settings.light.position(centre))
+            * Mat4::from_scale(Vec3::splat(0.03 * lab.model.radius()));
+        let matrix = view_to_clip * world_to_view * model_to_world;
+        unsafe {
+            let location = |name| {
+                gl.get_uniform_location(light_program, name)
+                    .ok_or_else(|| anyhow!("no {name}"))
+            };
+            let light_matrix = Uniform {
+                location: location("modelToClipTransform")?,
+                value: Value::Floats(glow::FLOAT_MAT4, matrix.to_cols_array().to_vec()),
+            };
+            let light_colour = Uniform {
+                location: location("colour")?,
+                value: Value::Floats(glow::FLOAT_VEC4, vec![1.0, 1.0, 0.0, 1.0]),
+            };
+            let light_vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
+            gl.bind_vertex_array(Some(light_vertex_array));
+            let vertex_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
+            gl.buffer_data_u8_slice(
+                glow::ARRAY_BUFFER,
+                vertex_bytes(&vertices),
+                glow::STATIC_DRAW,
+            );
+            let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
+            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
+            let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
+            gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+            set_vertex_layout(gl);
+            gl.bind_vertex_array(None);
+            Ok(BareFrame {
+                viewport,
+                program,
+                frame_uniforms,
+                environment_map,
+                vertex_array: lab.model.vertex_array(),
+                draws,
+                light_program,
+                light_vertex_array,
+                light_buffers: [vertex_buffer, index_buffer],
+                light_index_count: indices.len() as i32,
+                light_matrix,
+                light_colour,
+            })
+        }
+    }
+
+    /// The frame: the same state, uniforms, binds and draws as `Lab::render`, in order.
+    pub fn draw(&self, gl: &glow::Context) {
+        let [x, y, width, height] = self.viewport;
+        unsafe {
+            gl.enable(glow::FRAMEBUFFER_SRGB);
+            gl.viewport(x, y, width, height);
+            gl.enable(glow::SCISSOR_TEST);
+            gl.scissor(x, y, width, height);
+            gl.clear_color(CLEAR_COLOUR.x, CLEAR_COLOUR.y, CLEAR_COLOUR.z, 1.0);
+            gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
+            gl.disable(glow::SCISSOR_TEST);
+            gl.enable(glow::DEPTH_TEST);
+            gl.depth_func(glow::LEQUAL);
+            gl.enable(glow::CULL_FACE);
+            gl.cull_face(glow::BACK);
+            gl.use_program(Some(self.program));
+            for uniform in &self.frame_uniforms {
+                apply(gl, uniform);
+            }
+            if let Some(texture) = self.environment_map {
+                gl.active_texture(glow::TEXTURE4);
+                gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
+            }
+            gl.bind_vertex_array(Some(self.vertex_array));
+            let mut blending = false;
+            for draw in &self.draws {
+                if draw.transparent && !blending {
+                    blending = true;
+                    gl.enable(glow::BLEND);
+                    gl.blend_func(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA);
+                }
+                for uniform in &draw.material {
+                    apply(gl, uniform);
+                }
+                for (unit, texture) in draw.textures {
+                    gl.active_texture(glow::TEXTURE0 + unit);
+                    gl.bind_texture(glow::TEXTURE_2D, Some(texture));
+                }
+                gl.draw_elements(
+                    glow::TRIANGLES,
+                    draw.count,
+                    glow::UNSIGNED_INT,
+                    draw.first_index,
+                );
+            }
+            if !blending {
+                // Model::draw turns blending on for its second pass even when it is empty.
+                gl.enable(glow::BLEND);
+                gl.blend_func(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA);
+            }
+            gl.disable(glow::BLEND);
+            gl.bind_vertex_array(None);
+
+            gl.use_program(Some(self.light_program));
+            apply(gl, &self.light_matrix);
+            apply(gl, &self.light_colour);
+            gl.bind_vertex_array(Some(self.light_vertex_array));
+            gl.draw_elements(
+                glow::TRIANGLES,
+                self.light_index_count,
+                glow::UNSIGNED_INT,
+                0,
+            );
+            gl.bind_vertex_array(None);
+            gl.use_program(None);
+        }
+    }
+
+    pub fn delete(&self, gl: &glow::Context) {
+        unsafe {
+            gl.delete_program(self.light_program);
+            gl.delete_vertex_array(self.light_vertex_array);
+            for buffer in self.light_buffers {
+                gl.delete_buffer(buffer);
+            }
+        }
+    }
+}
+
+/// The light sphere's shaders, as in `common/src/light_sphere.rs`.
+const LIGHT_VERTEX_SHADER: &str = "#version 330
+in vec3 positionAttribute;
+uniform mat4 modelToClipTransform;
+void main() { gl_Position = modelToClipTransform * vec4(positionAttribute, 1.0); }
+";
+
+const LIGHT_FRAGMENT_SHADER: &str = "#version 330
+uniform vec4 colour;
+out vec4 fragmentColor;
+void main() { fragmentColor = colour; }
+";
+
+unsafe fn read_uniform(
+    gl: &glow::Context,
+    program: glow::Program,
+    name: &str,
+    kind: u32,
+) -> Option<Uniform> {
+    let location = gl.get_uniform_location(program, name)?;
+    let floats = match kind {
+        glow::FLOAT => 1,
+        glow::FLOAT_VEC2 => 2,
+        glow::FLOAT_VEC3 => 3,
+        glow::FLOAT_VEC4 => 4,
+        glow::FLOAT_MAT3 => 9,
+        glow::FLOAT_MAT4 => 16,
+        _ => 0, // int, bool and samplers
+    };
+    let value = if floats == 0 {
+        let mut v = [0i32];
+        gl.get_uniform_i32(program, &location, &mut v);
+        Value::Int(v[0])
+    } else {
+        let mut v = vec![0f32; floats];
+        gl.get_uniform_f32(program, &location, &mut v);
+        Value::Floats(kind, v)
+    };
+    Some(Uniform { location, value })
+}
+
+unsafe fn apply(gl: &glow::Context, uniform: &Uniform) {
+    let location = Some(&uniform.location);
+    match &uniform.value {
+        Value::Int(v) => gl.uniform_1_i32(location, *v),
+        Value::Floats(kind, v) => match *kind {
+            glow::FLOAT => gl.uniform_1_f32(location, v[0]),
+            glow::FLOAT_VEC2 => gl.uniform_2_f32(location, v[0], v[1]),
+            glow::FLOAT_VEC3 => gl.uniform_3_f32(location, v[0], v[1], v[2]),
+            glow::FLOAT_VEC4 => gl.uniform_4_f32(location, v[0], v[1], v[2], v[3]),
+            glow::FLOAT_MAT3 => gl.uniform_matrix_3_f32_slice(location, false, v),
+            _ => gl.uniform_matrix_4_f32_slice(location, false, v),
+        },
+    }
+}

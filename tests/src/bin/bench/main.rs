@@ -1,0 +1,279 @@
+//! `cargo run --release -p tests --bin bench`: measures the lab's performance on this
+//! machine and prints a table (and writes it into `docs/performance.md`): time to first
+//! frame, frame time per step next to a bare-loop limit, the app's CPU per frame, OBJ
+//! and cube-map loads, shader reload latency, and with `--build` the build times.
+//!
+//! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
+//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, phases,
+//! cubemap, frame, obj, reload), `--no-write` (print only). Large inputs are generated under
+//! `target/bench-inputs/` on first use.
+
+mod bare;
+mod compile_times;
+mod frame;
+mod inputs;
+mod loads;
+mod phases;
+mod reload;
+mod report;
+mod startup;
+mod stats;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+use anyhow::{bail, Context, Result};
+use common::headless::HeadlessContext;
+
+struct Flags {
+    build: bool,
+    frames: usize,
+    runs: usize,
+    only: Option<Vec<String>>,
+    write: bool,
+}
+
+impl Flags {
+    fn parse(mut args: impl Iterator<Item = String>) -> Result<Flags> {
+        let mut flags = Flags {
+            build: false,
+            frames: 300,
+            runs: 5,
+            only: None,
+            write: true,
+        };
+        while let Some(arg) = args.next() {
+            let mut value = || args.next().with_context(|| format!("{arg} needs a value"));
+            match arg.as_str() {
+                "--build" => flags.build = true,
+                "--frames" => flags.frames = value()?.parse()?,
+                "--runs" => flags.runs = value()?.parse()?,
+                "--only" => flags.only = Some(value()?.split(',').map(str::to_string).collect()),
+                "--no-write" => flags.write = false,
+                _ => bail!("unknown flag {arg} (see the top of tests/src/bin/bench/main.rs)"),
+            }
+        }
+        Ok(flags)
+    }
+
+    fn wants(&self, section: &str) -> bool {
+        self.only
+            .as_ref()
+            .is_none_or(|only| only.iter().any(|s| s == section))
+    }
+}
+
+fn main() -> ExitCode {
+    let mut args = std::env::args().skip(1).peekable();
+    let result = if args.peek().map(String::as_str) == Some("--load-obj") {
+        let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
+        loads::child_load_obj(&path)
+    } else {
+        Flags::parse(args).and_then(|flags| run(&flags))
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn workspace_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ sits in the workspace")
+        .to_path_buf()
+}
+
+fn cargo() -> PathBuf {
+    std::env::var_os("CARGO")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| "cargo".into())
+}
+
+/// The step binary beside this one, brought up to date by cargo (a no-op when it is).
+fn release_binary(name: &str) -> Result<PathBuf> {
+    let exe = std::env::current_exe()?;
+    let (Some(bin_dir), Some(target_dir)) = (exe.parent(), exe.parent().and_then(Path::parent))
+    else {
+        bail!("cannot tell the target folder from {}", exe.display());
+    };
+    let status = Command::new(cargo())
+        .args(["build", "--quiet", "--release", "-p", name, "--target-dir"])
+        .arg(target_dir)
+        .current_dir(workspace_dir())
+        .status();
+    let binary = bin_dir.join(name);
+    if !status.is_ok_and(|s| s.success()) || !binary.is_file() {
+        bail!(
+            "cannot build {}: run `cargo build --release --workspace` first",
+            binary.display()
+        );
+    }
+    Ok(binary)
+}
+
+fn run(flags: &Flags) -> Result<()> {
+    let exe = std::env::current_exe()?;
+    let target_dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .context("target folder")?
+        .to_path_buf();
+    eprintln!(
+        "generating inputs (first run only) under {} …",
+        target_dir.join("bench-inputs").display()
+    );
+    let inputs = inputs::prepare(&target_dir)?;
+    // First, in a process with no GL context yet, so that loading the driver is counted.
+    let phases = if flags.wants("phases") {
+        eprintln!("start-up phases …");
+        phases::measure(&inputs.cube_map)?
+    } else {
+        Vec::new()
+    };
+    let context = HeadlessContext::new()?;
+    let mut results = report::Results {
+        renderer: context.renderer(),
+        machine: machine(),
+        phases,
+        ..Default::default()
+    };
+
+    if flags.wants("startup") {
+        let binary = release_binary("step09_emissive")?;
+        let out = inputs.folder.join("first-frame.png");
+        let headless = |label, envmap: &Path, env: Vec<(&'static str, String)>| startup::Launch {
+            label,
+            args: vec![
+                "--screenshot".into(),
+                out.display().to_string(),
+                "--envmap".into(),
+                envmap.display().to_string(),
+            ],
+            env,
+        };
+        let sky = common::lab::environment_folder("Sky");
+        let cache_off = vec![("MESA_SHADER_CACHE_DISABLE", "true".to_string())];
+        let mut launches = vec![
+            headless(
+                "headless `--screenshot`, 2048² JPEG cube map",
+                &inputs.cube_map,
+                vec![],
+            ),
+            headless(
+                "headless, 2048² JPEG cube map, Mesa shader cache off",
+                &inputs.cube_map,
+                cache_off,
+            ),
+            headless("headless, bundled 256² Sky cube map", &sky, vec![]),
+        ];
+        let display = startup::Display::find();
+        if let Some(display) = &display {
+            let xvfb = if display.is_xvfb() { " (Xvfb)" } else { "" };
+            let window = |label, envmap: &Path| startup::Launch {
+                label,
+                args: vec![
+                    "--frames".into(),
+                    "1".into(),
+                    "--envmap".into(),
+                    envmap.display().to_string(),
+                ],
+                env: vec![("DISPLAY", display.name.clone())],
+            };
+            launches.push(window(
+                "window `--frames 1`, 2048² JPEG cube map",
+                &inputs.cube_map,
+            ));
+            launches.push(window(
+                "window `--frames 1`, bundled 256² Sky cube map",
+                &sky,
+            ));
+            eprintln!("windowed start-up on display {}{xvfb}", display.name);
+        } else {
+            eprintln!("no display and no Xvfb: the windowed start-up is skipped");
+        }
+        for launch in &launches {
+            eprintln!("start-up: {} …", launch.label);
+            results
+                .startups
+                .push(startup::measure(&binary, launch, flags.runs)?);
+        }
+    }
+    if flags.wants("cubemap") {
+        eprintln!("cube map load …");
+        results.cube_map = Some(loads::measure_cube_map(
+            &context,
+            &inputs.cube_map,
+            flags.runs,
+        )?);
+    }
+    if flags.wants("frame") {
+        for n in 1..=9 {
+            eprintln!("frames: step {n} …");
+            results
+                .frames
+                .push(frame::measure_step(&context, n, flags.frames)?);
+        }
+    }
+    if flags.wants("obj") {
+        eprintln!("OBJ loads …");
+        let ball = common::lab::default_model_path();
+        results
+            .objs
+            .push(loads::measure_obj("shader ball", &ball, flags.runs)?);
+        results.objs.push(loads::measure_obj(
+            "generated sphere",
+            &inputs.sphere_obj,
+            flags.runs,
+        )?);
+        let sphere = &results.objs[1];
+        if sphere.triangles != inputs.sphere_triangles {
+            bail!(
+                "the sphere loaded {} triangles, not {}",
+                sphere.triangles,
+                inputs.sphere_triangles
+            );
+        }
+    }
+    if flags.wants("reload") {
+        eprintln!("shader reload …");
+        results.reload = Some(reload::measure(&context, &inputs.folder, 24)?);
+    }
+    drop(context);
+    if flags.build {
+        results.build = Some(compile_times::measure(&workspace_dir(), &cargo())?);
+    }
+
+    let table = results.markdown();
+    println!("{table}");
+    if flags.write {
+        let doc = workspace_dir().join("docs/performance.md");
+        report::write_into(&doc, &table)?;
+        eprintln!("wrote {}", doc.display());
+    }
+    Ok(())
+}
+
+/// CPU model, core count and load, so a reader can judge the numbers.
+fn machine() -> String {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let model = cpuinfo
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("model name")?
+                .split(':')
+                .nth(1)
+                .map(str::trim)
+        })
+        .unwrap_or("unknown CPU");
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load: Vec<&str> = load.split_whitespace().take(3).collect();
+    format!(
+        "{model}, {cores} cores, load average {} at the start",
+        load.join(" ")
+    )
+}
