@@ -24,8 +24,8 @@ const DERIVATION: &str = "**Convention.** The lab's BRDFs carry no 1/π: its Lam
     normal, the half vector is halfway to the outgoing direction, n·h = cos(θo/2), and \
     u = cos(θo/2) (cos θo = 2u² − 1, sin θo dθo = 4u du) gives \
     E = 2c · 4(2^(−s/2) + s)/((s + 2)(s + 4)). \"Exact\" is the c that makes E = 1: \
-    c = (s + 2)(s + 4)/(8(2^(−s/2) + s)), π times F. Giesen's exact normalization of \
-    the Blinn-Phong BRDF for normal incidence (\"The Blinn-Phong normalization zoo\", 2009); (s + 8)/8 is its usual \
+    c = (s + 2)(s + 4)/(8(2^(−s/2) + s)), π times the exact normalization of the \
+    Blinn-Phong BRDF for light at normal incidence derived by Fabian Giesen (\"The Blinn-Phong normalization zoo\", 2009); (s + 8)/8 is its usual \
     approximation (Akenine-Möller et al., *Real-Time Rendering*). The lab's (s + 2)/2 is π \
     times (s + 2)/(2π), which normalizes the half-vector distribution \
     (∫ D(h)(n·h) dωh = 1), not the BRDF over outgoing directions, whose solid angle is \

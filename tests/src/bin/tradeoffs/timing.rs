@@ -1,7 +1,7 @@
 //! Frame times. A frame is timed from its first GL call to the return of `glFinish`:
 //! llvmpipe renders on its own threads, so only `glFinish` charges a frame its whole
 //! cost. The contenders of one comparison are run in turn, frame by frame, so that load
-//! from other processes falls on all of them alike.
+//! from other processes falls on all of them alike, in an order that rotates.
 
 use std::time::Instant;
 
@@ -79,14 +79,17 @@ pub fn time_in_turn(
     frames: usize,
 ) -> Vec<Timing> {
     let mut samples = vec![Vec::with_capacity(frames); contenders.len()];
+    let n = contenders.len();
     for round in 0..WARM_UP_FRAMES + frames {
-        for (contender, samples) in contenders.iter_mut().zip(&mut samples) {
+        // Each round starts with the next contender, so none always follows the same one.
+        for k in 0..n {
+            let i = (round + k) % n;
             unsafe { gl.finish() };
             let start = Instant::now();
-            contender(gl);
+            contenders[i](gl);
             unsafe { gl.finish() };
             if round >= WARM_UP_FRAMES {
-                samples.push(start.elapsed().as_secs_f64() * 1000.0);
+                samples[i].push(start.elapsed().as_secs_f64() * 1000.0);
             }
         }
     }
