@@ -42,9 +42,7 @@ impl Model {
     }
 
     pub fn upload(gl: &glow::Context, mut data: ObjData) -> Result<Model> {
-        // White reads as 1 in either encoding. Stored sRGB like the colour maps it stands
-        // in for, so llvmpipe can draw every chunk with one compiled shader variant.
-        let white = texture::solid_texture(gl, [255; 4], ColourSpace::Srgb);
+        let white = texture::white_colour_map(gl);
         let flat_normal = texture::solid_texture(gl, [128, 128, 128, 255], ColourSpace::Linear);
         let mut owned_textures = vec![white, flat_normal];
         let mut textures = Vec::new();

@@ -85,6 +85,20 @@ pub fn solid_texture(gl: &glow::Context, rgba: [u8; 4], space: ColourSpace) -> g
     upload_2d(gl, &[image], space)
 }
 
+/// White as a colour map: 1 wherever it is sampled, like [`solid_texture`], but sRGB and
+/// mipmapped (2×2 and 1×1) like the colour maps it stands in for. llvmpipe compiles a
+/// program once per combination of texture kinds it is drawn with, so a model whose
+/// materials mix a real map and this default then costs one compile, not two: half the
+/// wait after a shader edit, and at start-up.
+pub fn white_colour_map(gl: &glow::Context) -> glow::Texture {
+    let image = image::RgbaImage::from_pixel(2, 2, image::Rgba([255; 4]));
+    upload_2d(
+        gl,
+        &with_mip_levels(image, ColourSpace::Srgb),
+        ColourSpace::Srgb,
+    )
+}
+
 /// Uploads every level given, level 0 first.
 fn upload_2d(gl: &glow::Context, levels: &[image::RgbaImage], space: ColourSpace) -> glow::Texture {
     unsafe {

@@ -12,12 +12,22 @@ use common::texture;
 
 use crate::stats::{status_kb, Summary};
 
-/// The child's side: `bench --load-obj PATH` loads the file and prints one line of
-/// `key=value` numbers for the parent.
-pub fn child_load_obj(path: &Path) -> Result<()> {
+/// Which loader a child runs: `load_obj`, or the previous one (tobj alone).
+#[derive(Clone, Copy, PartialEq)]
+pub enum ObjLoader {
+    Current,
+    Previous,
+}
+
+/// The child's side: `bench --load-obj PATH` (or `--load-obj-tobj PATH`) loads the file
+/// and prints one line of `key=value` numbers for the parent.
+pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
     let resident_before = status_kb("VmRSS").unwrap_or(0);
     let start = Instant::now();
-    let data = common::obj::load_obj(path)?;
+    let data = match loader {
+        ObjLoader::Current => common::obj::load_obj(path)?,
+        ObjLoader::Previous => common::obj::load_obj_with_tobj(path)?,
+    };
     let seconds = start.elapsed().as_secs_f64();
     let peak = status_kb("VmHWM").unwrap_or(0);
     let vertex_bytes = std::mem::size_of_val(data.vertices.as_slice());
@@ -55,12 +65,16 @@ impl ObjResult {
     }
 }
 
-pub fn measure_obj(name: &str, path: &Path, runs: usize) -> Result<ObjResult> {
+pub fn measure_obj(name: &str, path: &Path, runs: usize, loader: ObjLoader) -> Result<ObjResult> {
     let exe = std::env::current_exe()?;
+    let flag = match loader {
+        ObjLoader::Current => "--load-obj",
+        ObjLoader::Previous => "--load-obj-tobj",
+    };
     let mut times = Vec::new();
     let mut last = Vec::new();
     for _ in 0..runs {
-        let output = Command::new(&exe).arg("--load-obj").arg(path).output()?;
+        let output = Command::new(&exe).arg(flag).arg(path).output()?;
         if !output.status.success() {
             bail!(
                 "loading {} failed: {}",
@@ -107,6 +121,8 @@ pub struct CubeMapResult {
     pub decode: Summary,
     /// Decoding, upload and mipmaps: `texture::load_cube_map`, ms.
     pub load: Summary,
+    /// The same with the previous loader, ms.
+    pub previous: Summary,
 }
 
 pub fn measure_cube_map(
@@ -115,9 +131,13 @@ pub fn measure_cube_map(
     runs: usize,
 ) -> Result<CubeMapResult> {
     let gl = &context.gl;
-    let mut decode = Vec::new();
-    let mut load = Vec::new();
+    let (mut decode, mut load, mut previous) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..runs {
+        let start = Instant::now();
+        let cube_map = crate::previous::load_cube_map(gl, folder)?;
+        unsafe { gl.finish() };
+        previous.push(start.elapsed().as_secs_f64() * 1000.0);
+        unsafe { gl.delete_texture(cube_map) };
         let start = Instant::now();
         let faces = texture::read_cube_faces(folder)?;
         decode.push(start.elapsed().as_secs_f64() * 1000.0);
@@ -131,5 +151,6 @@ pub fn measure_cube_map(
     Ok(CubeMapResult {
         decode: Summary::of(&decode),
         load: Summary::of(&load),
+        previous: Summary::of(&previous),
     })
 }

@@ -14,6 +14,7 @@ mod frame;
 mod inputs;
 mod loads;
 mod phases;
+mod previous;
 mod reload;
 mod report;
 mod startup;
@@ -65,9 +66,14 @@ impl Flags {
 
 fn main() -> ExitCode {
     let mut args = std::env::args().skip(1).peekable();
-    let result = if args.peek().map(String::as_str) == Some("--load-obj") {
+    let child = match args.peek().map(String::as_str) {
+        Some("--load-obj") => Some(loads::ObjLoader::Current),
+        Some("--load-obj-tobj") => Some(loads::ObjLoader::Previous),
+        _ => None,
+    };
+    let result = if let Some(loader) = child {
         let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
-        loads::child_load_obj(&path)
+        loads::child_load_obj(&path, loader)
     } else {
         Flags::parse(args).and_then(|flags| run(&flags))
     };
@@ -221,21 +227,24 @@ fn run(flags: &Flags) -> Result<()> {
     if flags.wants("obj") {
         eprintln!("OBJ loads …");
         let ball = common::lab::default_model_path();
-        results
-            .objs
-            .push(loads::measure_obj("shader ball", &ball, flags.runs)?);
-        results.objs.push(loads::measure_obj(
-            "generated sphere",
-            &inputs.sphere_obj,
-            flags.runs,
-        )?);
-        let sphere = &results.objs[1];
-        if sphere.triangles != inputs.sphere_triangles {
-            bail!(
-                "the sphere loaded {} triangles, not {}",
-                sphere.triangles,
-                inputs.sphere_triangles
-            );
+        for loader in [loads::ObjLoader::Current, loads::ObjLoader::Previous] {
+            for (name, path) in [
+                ("shader ball", &ball),
+                ("generated sphere", &inputs.sphere_obj),
+            ] {
+                let result = loads::measure_obj(name, path, flags.runs, loader)?;
+                if path == &inputs.sphere_obj && result.triangles != inputs.sphere_triangles {
+                    bail!(
+                        "the sphere loaded {} triangles, not {}",
+                        result.triangles,
+                        inputs.sphere_triangles
+                    );
+                }
+                match loader {
+                    loads::ObjLoader::Current => results.objs.push(result),
+                    loads::ObjLoader::Previous => results.previous_objs.push(result),
+                }
+            }
         }
     }
     if flags.wants("reload") {

@@ -15,31 +15,54 @@ use common::shader::load_program;
 use common::texture::{self, ColourSpace};
 use common::{lab, Lab, Options};
 
+use crate::frame::{HEIGHT, WIDTH};
 use crate::stats::thread_cpu_ns;
 
-/// (what, ms) in the order they happen.
-pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
-    let mut phases = Vec::new();
-    let mut clock = Instant::now();
-    let mut lap = |what: &str, gl: Option<&glow::Context>| {
+struct Stopwatch {
+    phases: Vec<(String, f64)>,
+    clock: Instant,
+}
+
+impl Stopwatch {
+    /// Ends a piece: waits for the GL work it queued (if given), notes its time.
+    fn lap(&mut self, what: &str, gl: Option<&glow::Context>) {
         if let Some(gl) = gl {
             unsafe { gl.finish() };
         }
-        phases.push((what.to_string(), clock.elapsed().as_secs_f64() * 1000.0));
-        clock = Instant::now();
+        let ms = self.clock.elapsed().as_secs_f64() * 1000.0;
+        self.phases.push((what.to_string(), ms));
+        self.clock = Instant::now();
+    }
+}
+
+/// (what, ms) in the order they happen.
+pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
+    let mut watch = Stopwatch {
+        phases: Vec::new(),
+        clock: Instant::now(),
     };
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    lap("EGL device context (loads the driver)", Some(gl));
+    watch.lap("EGL device context (loads the driver)", Some(gl));
     let model = Model::load(gl, &lab::default_model_path())?;
-    lap("shader ball: OBJ + its texture", Some(gl));
+    watch.lap("shader ball: OBJ + its texture", Some(gl));
     let step = tests::step(9);
     let program = load_program(gl, &lab::vertex_shader_path(), &step.fragment_shader)?;
-    lap("step 9 program: compile + link", Some(gl));
+    watch.lap("step 9 program: compile + link", Some(gl));
     let cube = texture::load_cube_map(gl, cube_map)?;
-    lap("cube map: `load_cube_map`, all of it", Some(gl));
+    watch.lap("cube map: `load_cube_map`, all of it", Some(gl));
+
+    // The cube map's parts on their own (they overlap in `load_cube_map`).
+    let faces = texture::read_cube_faces(cube_map)?;
+    watch.lap("  of which: decoding the six faces (a thread per core)", None);
+    let cpu = thread_cpu_ns();
+    for face in faces {
+        drop(texture::with_mip_levels(face, ColourSpace::Srgb));
+    }
+    watch.lap("  of which: the mip levels (six faces on one thread, CPU ms)", None);
+    watch.phases.last_mut().unwrap().1 = (thread_cpu_ns() - cpu) as f64 / 1e6;
     let light = LightSphere::new(gl)?;
-    lap("light sphere", Some(gl));
+    watch.lap("light sphere", Some(gl));
     unsafe {
         gl.delete_texture(cube);
         program.delete(gl);
@@ -47,60 +70,25 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
         light.delete(gl);
     }
 
-    // The cube map's parts on their own (they overlap in `load_cube_map`).
-    let faces = texture::read_cube_faces(cube_map)?;
-    lap(
-        "  of which: decoding the six faces (on a thread per core)",
-        None,
-    );
-    let cpu = thread_cpu_ns();
-    for face in faces {
-        drop(texture::with_mip_levels(face, ColourSpace::Srgb));
-    }
-    let mips = (thread_cpu_ns() - cpu) as f64 / 1e6;
-    lap(
-        "  of which: making the mip levels (all six faces on one thread)",
-        None,
-    );
-    phases.last_mut().unwrap().1 = mips; // CPU time, the same on a busy machine
-
     // The real thing, and the first frame.
     let options = Options {
         envmap: Some(cube_map.display().to_string()),
-        ..Options::with_size(crate::frame::WIDTH, crate::frame::HEIGHT)
+        ..Options::with_size(WIDTH, HEIGHT)
     };
-    clock = Instant::now();
+    watch.clock = Instant::now();
     let mut lab = Lab::new(gl, tests::step(9), &options)?;
-    unsafe { gl.finish() };
-    let all = clock.elapsed().as_secs_f64() * 1000.0;
-    phases.push(("`Lab::new`: the above together".into(), all));
-    clock = Instant::now();
-    let target = RenderTarget::new(
-        gl,
-        crate::frame::WIDTH,
-        crate::frame::HEIGHT,
-        TargetFormat::Srgb8,
-    )?;
+    watch.lap("`Lab::new`: the above together", Some(gl));
+    let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
     target.bind(gl);
     lab.render(gl, target.viewport());
-    let mut lap = |what: &str, gl: Option<&glow::Context>| {
-        if let Some(gl) = gl {
-            unsafe { gl.finish() };
-        }
-        phases.push((what.to_string(), clock.elapsed().as_secs_f64() * 1000.0));
-        clock = Instant::now();
-    };
-    lap(
-        "first frame (llvmpipe compiles the shader variants)",
-        Some(gl),
-    );
+    watch.lap("first frame (llvmpipe compiles the shader variants)", Some(gl));
     lab.render(gl, target.viewport());
-    lap("second frame", Some(gl));
+    watch.lap("second frame", Some(gl));
     let image = target.read_rgb8(gl);
-    lap("read back (`--screenshot`)", None);
+    watch.lap("read back (`--screenshot`)", None);
     image.save(cube_map.with_file_name("phases.png"))?;
-    lap("PNG write (`--screenshot`)", None);
+    watch.lap("PNG write (`--screenshot`)", None);
     lab.delete(gl);
     target.delete(gl);
-    Ok(phases)
+    Ok(watch.phases)
 }

@@ -1,6 +1,13 @@
-//! Shader reload latency: a fragment shader file is written, and the lab, rendering
-//! frame after frame as the window does, is timed until a frame drawn with the new
-//! program is finished (its centre pixel changes colour).
+//! Shader reload latency: the step 9 fragment shader file is written with a small real
+//! edit, and the lab, rendering frame after frame as the window does, is timed until a
+//! frame drawn with the new program is finished (its centre pixel changes as the edit
+//! says).
+//!
+//! Each edit keeps the whole shader alive and is new code, not only a new comment: the
+//! last line scales the colour by 1 + N·2⁻²⁰ (edit N, invisible at 8 bits) and every
+//! other edit also swaps the colour channels, which shows. An edit that replaced the
+//! colour with a constant would let the compiler drop the lighting and time a trivial
+//! shader; one that only changed a comment could be served by llvmpipe's cache.
 
 use std::fs;
 use std::path::Path;
@@ -9,8 +16,10 @@ use std::time::{Duration, Instant};
 use anyhow::{bail, Result};
 use common::glow::{self, HasContext};
 use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use common::reload::Reload;
 use common::{Lab, Options};
 
+use crate::frame::{HEIGHT, WIDTH};
 use crate::stats::Summary;
 
 pub struct ReloadResult {
@@ -18,6 +27,9 @@ pub struct ReloadResult {
     pub latency: Summary,
     /// Of which `check_shaders` (read, compile, link) when it built the new program, ms.
     pub build: Summary,
+    /// Of which the first frame with the new program (llvmpipe compiles it to machine
+    /// code at its first draw), ms.
+    pub first_frame: Summary,
     /// Frames drawn while waiting (the old program still drawing).
     pub frames_waited: Summary,
 }
@@ -32,49 +44,55 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
     fs::write(&shader, &original)?;
     let options = Options {
         fragment_shader: Some(shader.clone()),
-        ..Options::with_size(crate::frame::WIDTH, crate::frame::HEIGHT)
+        ..Options::with_size(WIDTH, HEIGHT)
     };
     let mut lab = Lab::new(gl, step, &options)?;
     lab.reloader.watch();
-    let target = RenderTarget::new(
-        gl,
-        crate::frame::WIDTH,
-        crate::frame::HEIGHT,
-        TargetFormat::Srgb8,
-    )?;
+    let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
+    target.bind(gl);
+    lab.render(gl, target.viewport());
+    let plain = centre_pixel(gl, &target);
+    let swapped = [plain[1], plain[2], plain[0]];
+    if plain == swapped {
+        bail!("the centre pixel {plain:?} is grey: a channel swap would not show");
+    }
     let closing = original.rfind('}').expect("a shader ends with }");
-    // Every edit is new text, as a real one is, so Mesa's shader cache cannot serve it.
-    let nonce = std::process::id();
+    // Scales that differ from run to run too (as f32s, 2^-20 apart, under a quarter of
+    // an 8-bit step in all), so that no earlier run's compiled code can be reused.
+    let first_step = std::process::id() as usize % 1000;
 
-    let (mut latency, mut build, mut waited) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut latency, mut build, mut first_frame, mut waited) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for edit in 0..edits {
-        let magenta = edit % 2 == 0;
-        let change = if magenta {
-            "    fragmentColor = vec4(1.0, 0.0, 1.0, 1.0);\n"
-        } else {
-            ""
-        };
+        let swap = edit % 2 == 0;
+        let scale = 1.0 + ((first_step + edit) % 1000) as f64 / (1 << 20) as f64;
+        let swizzle = if swap { ".gbr" } else { "" };
         let text = format!(
-            "{}{change}    // bench edit {nonce}-{edit}\n{}",
+            "{}    fragmentColor.rgb = fragmentColor.rgb{swizzle} * {scale:.9};\n{}",
             &original[..closing],
             &original[closing..]
         );
+        let want = if swap { swapped } else { plain };
         let start = Instant::now();
         fs::write(&shader, text)?;
         let mut frames = 0;
         loop {
             let before = Instant::now();
-            if let Some(common::reload::Reload::Loaded(_)) = lab.check_shaders(gl) {
-                build.push(before.elapsed().as_secs_f64() * 1000.0);
-            }
+            let rebuilt = matches!(lab.check_shaders(gl), Some(Reload::Loaded(_)));
+            let built = Instant::now();
             target.bind(gl);
             lab.render(gl, target.viewport());
-            if is_magenta(gl, &target) == magenta {
+            let pixel = centre_pixel(gl, &target);
+            if rebuilt {
+                build.push((built - before).as_secs_f64() * 1000.0);
+                first_frame.push(built.elapsed().as_secs_f64() * 1000.0);
+            }
+            if near(pixel, want) && !near(pixel, if swap { plain } else { swapped }) {
                 break;
             }
             frames += 1;
             if start.elapsed() > Duration::from_secs(10) {
-                bail!("edit {edit} did not show within 10 s: {:?}", lab.messages);
+                bail!("edit {edit} did not show within 10 s: {pixel:?} not {want:?} (before {plain:?}): {:?}", lab.messages);
             }
         }
         latency.push(start.elapsed().as_secs_f64() * 1000.0);
@@ -86,12 +104,17 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
     Ok(ReloadResult {
         latency: Summary::of(&latency),
         build: Summary::of(&build),
+        first_frame: Summary::of(&first_frame),
         frames_waited: Summary::of(&waited),
     })
 }
 
-/// Reads the centre pixel (which waits for the frame to finish).
-fn is_magenta(gl: &glow::Context, target: &RenderTarget) -> bool {
+fn near(a: [u8; 3], b: [u8; 3]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x.abs_diff(y) <= 2)
+}
+
+/// The centre pixel's sRGB codes (reading it waits for the frame to finish).
+fn centre_pixel(gl: &glow::Context, target: &RenderTarget) -> [u8; 3] {
     let mut pixel = [0u8; 4];
     unsafe {
         gl.read_pixels(
@@ -104,5 +127,5 @@ fn is_magenta(gl: &glow::Context, target: &RenderTarget) -> bool {
             glow::PixelPackData::Slice(Some(&mut pixel)),
         );
     }
-    pixel[0] > 200 && pixel[1] < 50 && pixel[2] > 200
+    [pixel[0], pixel[1], pixel[2]]
 }

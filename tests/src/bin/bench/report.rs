@@ -26,6 +26,8 @@ pub struct Results {
     pub cube_map: Option<CubeMapResult>,
     pub frames: Vec<FrameResult>,
     pub objs: Vec<ObjResult>,
+    /// The same files with the previous loader (tobj alone).
+    pub previous_objs: Vec<ObjResult>,
     pub reload: Option<ReloadResult>,
     pub build: Option<BuildResult>,
 }
@@ -34,6 +36,17 @@ fn spread_ms(s: &Summary) -> String {
     format!(
         "{:.0} ms ({:.0}–{:.0}, n={})",
         s.median, s.min, s.max, s.count
+    )
+}
+
+fn obj_numbers(o: &ObjResult) -> String {
+    format!(
+        "{:.0} ms, {:.2} M triangles/s, peak {:.1} MB = {:.1}× the {:.1} MB of vertex data",
+        o.seconds.median * 1000.0,
+        o.triangles_per_second() / 1e6,
+        o.peak_bytes.saturating_sub(o.before_bytes) as f64 / 1e6,
+        o.peak_ratio(),
+        o.data_bytes as f64 / 1e6
     )
 }
 
@@ -83,8 +96,9 @@ impl Results {
             );
             let _ = writeln!(
                 w,
-                "| cube map, six 2048² JPEGs: decode + upload + mipmaps | {} | 0.41–0.50 s | | |",
-                spread_ms(&c.load)
+                "| cube map, six 2048² JPEGs: decode + upload + mipmaps | {} (previous loader {}) | 0.41–0.50 s | | |",
+                spread_ms(&c.load),
+                spread_ms(&c.previous)
             );
         }
         if let Some(worst) = self
@@ -122,18 +136,18 @@ impl Results {
         }
         for o in &self.objs {
             let big = o.triangles > 100_000;
+            let previous = self.previous_objs.iter().find(|p| p.name == o.name);
+            let before = previous.map_or(String::new(), |p| {
+                format!("; previous loader: {}", obj_numbers(p))
+            });
             let _ = writeln!(
                 w,
-                "| OBJ {} ({} triangles, {} vertices, {:.1} MB) | {:.0} ms, {:.2} M triangles/s; peak {:.1} MB = {:.1}× the {:.1} MB of vertex data | {} | > 3 M/s, < 4× | {} |",
+                "| OBJ {} ({} triangles, {} vertices, {:.1} MB) | {}{before} | {} | > 3 M/s, < 4× | {} |",
                 o.name,
                 o.triangles,
                 o.vertices,
                 o.file_bytes as f64 / 1e6,
-                o.seconds.median * 1000.0,
-                o.triangles_per_second() / 1e6,
-                o.peak_bytes.saturating_sub(o.before_bytes) as f64 / 1e6,
-                o.peak_ratio(),
-                o.data_bytes as f64 / 1e6,
+                obj_numbers(o),
                 if big { "6.58 s (76k/s), 1.11 GB" } else { "" },
                 verdict(o.triangles_per_second() > 3e6 && o.peak_ratio() < 4.0)
             );
@@ -141,11 +155,12 @@ impl Results {
         if let Some(r) = &self.reload {
             let _ = writeln!(
                 w,
-                "| shader edit → new shader drawn | median {:.0} ms, p95 {:.0} ms (n={}); compile + link {:.0} ms, frames drawn meanwhile {:.0} | median 0.47 s | < 50 ms | {} |",
+                "| shader edit → new shader drawn | median {:.0} ms, p95 {:.0} ms (n={}); of it compile + link {:.0} ms, first frame {:.0} ms; old frames meanwhile {:.0} | median 0.47 s | < 50 ms | {} |",
                 r.latency.median,
                 r.latency.p95,
                 r.latency.count,
                 r.build.median,
+                r.first_frame.median,
                 r.frames_waited.median,
                 verdict(r.latency.median < 50.0)
             );
