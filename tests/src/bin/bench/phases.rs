@@ -54,12 +54,18 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
 
     // The cube map's parts on their own (they overlap in `load_cube_map`).
     let faces = texture::read_cube_faces(cube_map)?;
-    watch.lap("  of which: decoding the six faces (a thread per core)", None);
+    watch.lap(
+        "  of which: decoding the six faces (a thread per core)",
+        None,
+    );
     let cpu = thread_cpu_ns();
     for face in faces {
         drop(texture::with_mip_levels(face, ColourSpace::Srgb));
     }
-    watch.lap("  of which: the mip levels (six faces on one thread, CPU ms)", None);
+    watch.lap(
+        "  of which: the mip levels (six faces on one thread, CPU ms)",
+        None,
+    );
     watch.phases.last_mut().unwrap().1 = (thread_cpu_ns() - cpu) as f64 / 1e6;
     let light = LightSphere::new(gl)?;
     watch.lap("light sphere", Some(gl));
@@ -81,7 +87,10 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
     target.bind(gl);
     lab.render(gl, target.viewport());
-    watch.lap("first frame (llvmpipe compiles the shader variants)", Some(gl));
+    watch.lap(
+        "first frame (llvmpipe compiles the shader variants)",
+        Some(gl),
+    );
     lab.render(gl, target.viewport());
     watch.lap("second frame", Some(gl));
     let image = target.read_rgb8(gl);
