@@ -145,7 +145,9 @@ pub fn measure(
          linear light. Errors over all pixels, over the edge pixels (near a silhouette, \
          crease or depth step: the pixels the accuracy issue's mask leaves out) and over \
          the interior ones. MSAA frames are rendered to RGBA32F and resolved there for the \
-         errors, and to SRGB8 (with the resolve) for the times."
+         errors, and to SRGB8 (with the resolve) for the times. A software renderer such as \
+         llvmpipe rasterizes, depth-tests, stores and resolves every sample on the CPU; a \
+         GPU does that in fixed-function hardware, so MSAA's cost here is not a GPU's."
         ),
     );
     section.paragraph(format!(

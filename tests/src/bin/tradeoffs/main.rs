@@ -160,7 +160,9 @@ fn document(
          Frames: 960×640 headless; each time is the median of {} frames after {} warm-up \
          frames, from the first GL call to the return of `glFinish`, with the p10–p90 \
          spread; the contenders of a comparison take turns frame by frame, so times compare \
-         best within a table (other processes' load moves whole rows)\n\n",
+         best within a table (other processes' load moves whole rows). The costs are this \
+         renderer's: a software rasterizer pays for pixels, samples and triangles on the CPU \
+         cores, so on a GPU the ratios differ\n\n",
         machine.cpu,
         machine.cores,
         machine.uname,
