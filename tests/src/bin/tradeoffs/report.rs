@@ -163,6 +163,8 @@ pub fn psnr(db: f64) -> String {
 pub fn percent(share: f64) -> String {
     if share == 0.0 {
         "0%".into()
+    } else if share < 1e-5 {
+        "<0.001%".into()
     } else if share < 0.001 {
         format!("{:.3}%", share * 100.0)
     } else {
