@@ -150,63 +150,7 @@ fn run(flags: &Flags) -> Result<()> {
 
     if flags.wants("startup") {
         let binary = release_binary("step09_emissive")?;
-        let out = inputs.folder.join("first-frame.png");
-        let headless = |label, envmap: &Path, env: Vec<(&'static str, String)>| startup::Launch {
-            label,
-            args: vec![
-                "--screenshot".into(),
-                out.display().to_string(),
-                "--envmap".into(),
-                envmap.display().to_string(),
-            ],
-            env,
-        };
-        let sky = common::lab::environment_folder("Sky");
-        let cache_off = vec![("MESA_SHADER_CACHE_DISABLE", "true".to_string())];
-        let mut launches = vec![
-            headless(
-                "headless `--screenshot`, 2048² JPEG cube map",
-                &inputs.cube_map,
-                vec![],
-            ),
-            headless(
-                "headless, 2048² JPEG cube map, Mesa shader cache off",
-                &inputs.cube_map,
-                cache_off,
-            ),
-            headless("headless, bundled 256² Sky cube map", &sky, vec![]),
-        ];
-        let display = startup::Display::find();
-        if let Some(display) = &display {
-            let xvfb = if display.is_xvfb() { " (Xvfb)" } else { "" };
-            let window = |label, envmap: &Path| startup::Launch {
-                label,
-                args: vec![
-                    "--frames".into(),
-                    "1".into(),
-                    "--envmap".into(),
-                    envmap.display().to_string(),
-                ],
-                env: vec![("DISPLAY", display.name.clone())],
-            };
-            launches.push(window(
-                "window `--frames 1`, 2048² JPEG cube map",
-                &inputs.cube_map,
-            ));
-            launches.push(window(
-                "window `--frames 1`, bundled 256² Sky cube map",
-                &sky,
-            ));
-            eprintln!("windowed start-up on display {}{xvfb}", display.name);
-        } else {
-            eprintln!("no display and no Xvfb: the windowed start-up is skipped");
-        }
-        for launch in &launches {
-            eprintln!("start-up: {} …", launch.label);
-            results
-                .startups
-                .push(startup::measure(&binary, launch, flags.runs)?);
-        }
+        results.startups = startup::measure_all(&binary, &inputs, flags.runs)?;
     }
     if flags.wants("cubemap") {
         eprintln!("cube map load …");

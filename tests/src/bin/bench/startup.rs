@@ -10,6 +10,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 
+use crate::inputs::Inputs;
 use crate::stats::Summary;
 
 pub struct StartupResult {
@@ -18,6 +19,67 @@ pub struct StartupResult {
     pub first_frame: Summary,
     /// Spawn → process exited, ms (headless: includes writing the PNG).
     pub exit: Summary,
+}
+
+/// The start-ups the bench times: headless with the big cube map (Mesa's shader cache
+/// on and off) and with the small bundled one, and the same in a window when there is
+/// a display (or Xvfb).
+pub fn measure_all(binary: &Path, inputs: &Inputs, runs: usize) -> Result<Vec<StartupResult>> {
+    let screenshot = inputs.folder.join("first-frame.png").display().to_string();
+    let sky = common::lab::environment_folder("Sky");
+    let big = inputs.cube_map.as_path();
+    let envmap = |folder: &Path| vec!["--envmap".to_string(), folder.display().to_string()];
+    let headless = |label, folder: &Path, env| Launch {
+        label,
+        args: [
+            vec!["--screenshot".to_string(), screenshot.clone()],
+            envmap(folder),
+        ]
+        .concat(),
+        env,
+    };
+    let cache_off = vec![("MESA_SHADER_CACHE_DISABLE", "true".to_string())];
+    let mut launches = vec![
+        headless("headless `--screenshot`, 2048² JPEG cube map", big, vec![]),
+        headless(
+            "headless, 2048² JPEG cube map, Mesa shader cache off",
+            big,
+            cache_off,
+        ),
+        headless("headless, bundled 256² Sky cube map", &sky, vec![]),
+    ];
+    let display = Display::find();
+    match &display {
+        Some(display) => {
+            let window = |label, folder: &Path| Launch {
+                label,
+                args: [
+                    vec!["--frames".to_string(), "1".to_string()],
+                    envmap(folder),
+                ]
+                .concat(),
+                env: vec![("DISPLAY", display.name.clone())],
+            };
+            launches.push(window("window `--frames 1`, 2048² JPEG cube map", big));
+            launches.push(window(
+                "window `--frames 1`, bundled 256² Sky cube map",
+                &sky,
+            ));
+            let xvfb = if display.is_xvfb() {
+                " (an Xvfb started for it)"
+            } else {
+                ""
+            };
+            eprintln!("windowed start-up on display {}{xvfb}", display.name);
+        }
+        None => eprintln!("no display and no Xvfb: the windowed start-up is skipped"),
+    }
+    let mut results = Vec::new();
+    for launch in &launches {
+        eprintln!("start-up: {} …", launch.label);
+        results.push(measure(binary, launch, runs)?);
+    }
+    Ok(results)
 }
 
 /// One way to start the binary: its arguments and environment.
