@@ -187,7 +187,7 @@ fn parse_with_tobj(path: &Path) -> Result<Parsed> {
 fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     let Parsed {
         mut vertices,
-        meshes,
+        mut meshes,
         materials,
     } = parsed;
     let folder = path.parent().unwrap_or(Path::new("."));
@@ -209,44 +209,50 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     let default_material = materials.len();
     materials.push(Material::with_defaults("default"));
 
-    let mut indices_by_material: Vec<Vec<u32>> = vec![Vec::new(); materials.len()];
-    for mut mesh in meshes {
+    for mesh in &mut meshes {
         let range = mesh.first_vertex..mesh.first_vertex + mesh.vertex_count;
         if !mesh.has_normals {
             smooth_normals(&mut vertices[range], &mesh.indices);
         }
-        let material = match mesh.material_id {
-            Some(id) if id < default_material => id,
-            _ => default_material,
+        mesh.material_id = match mesh.material_id {
+            Some(id) if id < default_material => Some(id),
+            _ => Some(default_material),
         };
-        let base = mesh.first_vertex as u32;
-        let list = &mut indices_by_material[material];
-        if list.is_empty() && base == 0 {
-            *list = std::mem::take(&mut mesh.indices); // the usual single mesh: no copy
-        } else {
-            list.extend(mesh.indices.iter().map(|i| base + i));
-        }
     }
     if vertices.is_empty() {
         bail!("model {} has no triangles", path.display());
     }
 
+    // A chunk per material in material order, each the material's meshes in file order.
     let mut chunks = Vec::new();
     let mut offset = 0;
-    for (material, material_indices) in indices_by_material.iter().enumerate() {
-        if material_indices.is_empty() {
-            continue;
+    for material in 0..materials.len() {
+        let of_material = meshes.iter().filter(|m| m.material_id == Some(material));
+        let index_count: usize = of_material.map(|m| m.indices.len()).sum();
+        if index_count > 0 {
+            chunks.push(Chunk {
+                material,
+                first_index: offset,
+                index_count,
+            });
+            offset += index_count;
         }
-        chunks.push(Chunk {
-            material,
-            first_index: offset,
-            index_count: material_indices.len(),
-        });
-        offset += material_indices.len();
     }
-    let indices = match chunks.as_slice() {
-        [only] => std::mem::take(&mut indices_by_material[only.material]),
-        _ => indices_by_material.concat(),
+    let indices = match meshes.as_mut_slice() {
+        [only] => std::mem::take(&mut only.indices), // the usual single mesh: no copy
+        _ => {
+            let mut indices = Vec::with_capacity(offset);
+            for chunk in &chunks {
+                for mesh in meshes
+                    .iter()
+                    .filter(|m| m.material_id == Some(chunk.material))
+                {
+                    let base = mesh.first_vertex as u32;
+                    indices.extend(mesh.indices.iter().map(|i| base + i));
+                }
+            }
+            indices
+        }
     };
     if !chunks.iter().any(|c| c.material == default_material) {
         materials.pop(); // every triangle has a material of its own: no "default" to edit

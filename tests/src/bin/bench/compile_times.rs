@@ -11,6 +11,9 @@ use anyhow::{bail, Context, Result};
 
 pub struct BuildResult {
     pub cold_seconds: f64,
+    /// CPU time of the cold build (all rustc processes): the number a busy machine
+    /// changes least. On 2 cores the wall time is at least half of it.
+    pub cold_cpu_seconds: f64,
     /// `cargo build -p step05_specular` after touching its `src/lib.rs`.
     pub step_rebuild_seconds: f64,
     /// `cargo build --workspace` after the same touch (the tests crate relinks too).
@@ -24,6 +27,7 @@ pub fn measure(workspace: &Path, cargo: &Path) -> Result<BuildResult> {
     }
     let build = |args: &[&str]| -> Result<f64> {
         let start = Instant::now();
+        eprintln!("  cargo build {}", args.join(" "));
         let status = Command::new(cargo)
             .args(["build", "--quiet", "--target-dir"])
             .arg(&target)
@@ -44,7 +48,9 @@ pub fn measure(workspace: &Path, cargo: &Path) -> Result<BuildResult> {
         Ok(())
     };
     eprintln!("  cold build of the workspace into {} …", target.display());
+    let cpu_before = children_cpu_seconds();
     let cold_seconds = build(&["--workspace"])?;
+    let cold_cpu_seconds = children_cpu_seconds() - cpu_before;
     // `-p` alone may unify features differently from `--workspace`: build it once
     // untimed, as a student's first `cargo run -p step05_specular` would.
     build(&["-p", "step05_specular"])?;
@@ -56,7 +62,23 @@ pub fn measure(workspace: &Path, cargo: &Path) -> Result<BuildResult> {
     let _ = std::fs::remove_dir_all(&target);
     Ok(BuildResult {
         cold_seconds,
+        cold_cpu_seconds,
         step_rebuild_seconds,
         workspace_rebuild_seconds,
     })
+}
+
+/// User + system time of this process's finished children and their descendants
+/// (`cutime` and `cstime` in `/proc/self/stat`, in the kernel's 100 Hz ticks).
+fn children_cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    let after_name = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+    let fields: Vec<&str> = after_name.split_whitespace().collect();
+    let ticks = |i: usize| {
+        fields
+            .get(i)
+            .and_then(|f| f.parse::<f64>().ok())
+            .unwrap_or(0.0)
+    };
+    (ticks(13) + ticks(14)) / 100.0
 }

@@ -22,12 +22,22 @@ pub enum ObjLoader {
 /// The child's side: `bench --load-obj PATH` (or `--load-obj-tobj PATH`) loads the file
 /// and prints one line of `key=value` numbers for the parent.
 pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
+    let load = |path: &Path| match loader {
+        ObjLoader::Current => common::obj::load_obj(path),
+        ObjLoader::Previous => common::obj::load_obj_with_tobj(path),
+    };
+    // A tiny model first, so the loader's code is paged in and only its data is counted.
+    let warm_up = std::env::temp_dir().join(format!("bench-warm-up-{}", std::process::id()));
+    std::fs::create_dir_all(&warm_up)?;
+    std::fs::write(warm_up.join("tiny.mtl"), "newmtl m\nKd 1 1 1\n")?;
+    let tiny = "mtllib tiny.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nusemtl m\nf 1/1/1 2/1/1 3/1/1\nf 1 2 3\n";
+    std::fs::write(warm_up.join("tiny.obj"), tiny)?;
+    load(&warm_up.join("tiny.obj"))?;
+    std::fs::remove_dir_all(&warm_up)?;
+
     let resident_before = status_kb("VmRSS").unwrap_or(0);
     let start = Instant::now();
-    let data = match loader {
-        ObjLoader::Current => common::obj::load_obj(path)?,
-        ObjLoader::Previous => common::obj::load_obj_with_tobj(path)?,
-    };
+    let data = load(path)?;
     let seconds = start.elapsed().as_secs_f64();
     let peak = status_kb("VmHWM").unwrap_or(0);
     let vertex_bytes = std::mem::size_of_val(data.vertices.as_slice());

@@ -168,8 +168,9 @@ impl Results {
         if let Some(b) = &self.build {
             let _ = writeln!(
                 w,
-                "| cold `cargo build --workspace` (debug) | {:.0} s | | < 90 s | {} |",
+                "| cold `cargo build --workspace` (debug) | {:.0} s (CPU {:.0} s) | | < 90 s | {} |",
                 b.cold_seconds,
+                b.cold_cpu_seconds,
                 verdict(b.cold_seconds < 90.0)
             );
             let _ = writeln!(
