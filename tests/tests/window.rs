@@ -2,9 +2,8 @@
 //! pixels in the window's 3D view, read back from its framebuffer, as `--screenshot`.
 
 use std::fs;
-use std::path::Path;
-use std::process::{Child, Command};
-use std::time::{Duration, Instant};
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Command, Stdio};
 
 use common::cli::Size;
 use common::headless::HeadlessContext;
@@ -16,27 +15,35 @@ fn ensure_display() -> Option<Option<Child>> {
     if std::env::var_os("DISPLAY").is_some() {
         return Some(None);
     }
-    for number in 90..110 {
-        if Path::new(&format!("/tmp/.X11-unix/X{number}")).exists() {
-            continue;
-        }
-        let child = Command::new("Xvfb")
-            .arg(format!(":{number}"))
-            .args(["-screen", "0", "1280x800x24", "-nolisten", "tcp"])
-            .spawn()
-            .ok()?;
-        let start = Instant::now();
-        while start.elapsed() < Duration::from_secs(10) {
-            if Path::new(&format!("/tmp/.X11-unix/X{number}")).exists() {
-                // Only this test runs in this binary, so no other thread reads the environment.
-                unsafe { std::env::set_var("DISPLAY", format!(":{number}")) };
-                return Some(Some(child));
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        return None;
-    }
-    None
+    // -displayfd: Xvfb picks a free display itself (clearing stale locks) and writes its
+    // number to stdout once it is ready for clients.
+    let mut child = Command::new("Xvfb")
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "1280x800x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::piped())
+        .spawn()
+        .ok()?;
+    let mut line = String::new();
+    BufReader::new(child.stdout.take()?)
+        .read_line(&mut line)
+        .ok()?;
+    let number: u32 = line.trim().parse().ok()?;
+    // Only this test runs in this binary, so no other thread reads the environment.
+    unsafe { std::env::set_var("DISPLAY", format!(":{number}")) };
+    Some(Some(child))
+}
+
+/// Ends Xvfb with SIGTERM, so that it removes its socket and lock file.
+fn stop(mut xvfb: Child) {
+    let _ = Command::new("kill").arg(xvfb.id().to_string()).status();
+    let _ = xvfb.wait();
 }
 
 #[test]
@@ -77,8 +84,8 @@ fn the_window_shows_what_the_screenshot_shows() {
         ..Options::default()
     };
     let result = common::window::run(step(8), options);
-    if let Some(mut xvfb) = xvfb {
-        let _ = xvfb.kill();
+    if let Some(xvfb) = xvfb {
+        stop(xvfb);
     }
     result.expect("the window runs and closes cleanly");
 
