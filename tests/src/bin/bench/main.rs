@@ -200,6 +200,8 @@ fn run(flags: &Flags) -> Result<()> {
         results.build = Some(compile_times::measure(&workspace_dir(), &cargo())?);
     }
 
+    // Other processes' load changes every number here: say how it moved.
+    results.machine += &format!(", {} at the end", load_average());
     let table = results.markdown();
     println!("{table}");
     if flags.write {
@@ -223,10 +225,15 @@ fn machine() -> String {
         })
         .unwrap_or("unknown CPU");
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let load = load_average();
+    format!("{model}, {cores} cores, load average {load} at the start")
+}
+
+/// The 1, 5 and 15 minute load averages.
+fn load_average() -> String {
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
-    let load: Vec<&str> = load.split_whitespace().take(3).collect();
-    format!(
-        "{model}, {cores} cores, load average {} at the start",
-        load.join(" ")
-    )
+    load.split_whitespace()
+        .take(3)
+        .collect::<Vec<_>>()
+        .join(" ")
 }
