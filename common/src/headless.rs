@@ -160,23 +160,8 @@ impl RenderTarget {
 
     /// Linear RGBA floats, top row first: exact values, NaN and Inf included.
     pub fn read_rgba32f(&self, gl: &glow::Context) -> Vec<[f32; 4]> {
-        let (w, h) = (self.width as usize, self.height as usize);
-        let mut pixels = vec![[0f32; 4]; w * h];
-        unsafe {
-            self.bind(gl);
-            let bytes =
-                std::slice::from_raw_parts_mut(pixels.as_mut_ptr().cast::<u8>(), w * h * 16);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGBA,
-                glow::FLOAT,
-                glow::PixelPackData::Slice(Some(bytes)),
-            );
-        }
-        pixels.chunks_exact(w).rev().flatten().copied().collect()
+        self.bind(gl);
+        read_rgba32f(gl, [0, 0, self.width, self.height])
     }
 
     pub fn delete(&self, gl: &glow::Context) {
@@ -209,6 +194,27 @@ pub fn read_rgb8(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> image::
     }
     let flipped: Vec<u8> = pixels.chunks_exact(row).rev().flatten().copied().collect();
     image::RgbImage::from_raw(width, height, flipped).expect("buffer size")
+}
+
+/// Reads a rectangle (x, y, width, height) of the bound framebuffer as linear RGBA
+/// floats, top row first: exact values, NaN and Inf included.
+pub fn read_rgba32f(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> Vec<[f32; 4]> {
+    let (w, h) = (width as usize, height as usize);
+    let mut pixels = vec![[0f32; 4]; w * h];
+    unsafe {
+        let bytes = std::slice::from_raw_parts_mut(pixels.as_mut_ptr().cast::<u8>(), w * h * 16);
+        let data = glow::PixelPackData::Slice(Some(bytes));
+        gl.read_pixels(
+            x as i32,
+            y as i32,
+            width as i32,
+            height as i32,
+            glow::RGBA,
+            glow::FLOAT,
+            data,
+        );
+    }
+    pixels.chunks_exact(w).rev().flatten().copied().collect()
 }
 
 /// Renders one frame of a loaded lab into a new target of the given format.

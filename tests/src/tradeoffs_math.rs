@@ -231,26 +231,9 @@ pub fn blinn_phong_polar_integral(s: f64) -> f64 {
     4.0 * ((-s / 2.0).exp2() + s) / ((s + 2.0) * (s + 4.0))
 }
 
-/// The exact sRGB encode (IEC 61966-2-1) of a linear value, clamped to [0, 1] as a
-/// UNORM target stores it: what `GL_FRAMEBUFFER_SRGB` does.
-pub fn linear_to_srgb(linear: f64) -> f64 {
-    let v = linear.clamp(0.0, 1.0);
-    if v <= 0.0031308 {
-        12.92 * v
-    } else {
-        1.055 * v.powf(1.0 / 2.4) - 0.055
-    }
-}
-
-/// The exact sRGB decode of an 8-bit code.
-pub fn srgb_to_linear(code: u8) -> f64 {
-    let c = code as f64 / 255.0;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
+/// The exact sRGB curves (IEC 61966-2-1), shared with the reference renderer: the
+/// encode clamps to [0, 1] as a UNORM target stores it, as `GL_FRAMEBUFFER_SRGB` does.
+pub use crate::reference::sampling::{linear_to_srgb, srgb_to_linear};
 
 /// The lab's appendix `toSrgb`: `pow(c, 1/2.2)`, clamped as a UNORM target stores it.
 pub fn gamma22_encode(linear: f64) -> f64 {

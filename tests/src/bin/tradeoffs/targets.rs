@@ -143,26 +143,9 @@ impl Target {
     /// The linear floats of a `Float32` target, top row first.
     pub fn read_linear(&self, gl: &glow::Context) -> Vec<[f32; 3]> {
         assert!(self.samples == 0, "resolve a multisampled target first");
-        let (w, h) = (self.width as usize, self.height as usize);
-        let mut pixels = vec![[0f32; 4]; w * h];
-        unsafe {
-            self.bind(gl);
-            let bytes =
-                std::slice::from_raw_parts_mut(pixels.as_mut_ptr().cast::<u8>(), w * h * 16);
-            gl.read_pixels(
-                0,
-                0,
-                w as i32,
-                h as i32,
-                glow::RGBA,
-                glow::FLOAT,
-                glow::PixelPackData::Slice(Some(bytes)),
-            );
-        }
-        // GL reads bottom-up.
-        (pixels.chunks_exact(w).rev().flatten())
-            .map(|&[r, g, b, _]| [r, g, b])
-            .collect()
+        self.bind(gl);
+        let pixels = common::headless::read_rgba32f(gl, [0, 0, self.width, self.height]);
+        pixels.into_iter().map(|[r, g, b, _]| [r, g, b]).collect()
     }
 
     pub fn delete(&self, gl: &glow::Context) {
