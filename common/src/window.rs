@@ -15,7 +15,7 @@ use glutin::context::{
 use glutin::display::GetGlDisplay;
 use glutin::prelude::*;
 use glutin::surface::{Surface, SwapInterval, WindowSurface};
-use glutin_winit::{DisplayBuilder, GlWindow};
+use glutin_winit::{ApiPreference, DisplayBuilder, GlWindow};
 use raw_window_handle::HasWindowHandle;
 use winit::application::ApplicationHandler;
 use winit::dpi::{PhysicalPosition, PhysicalSize};
@@ -302,7 +302,10 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
         .with_inner_size(PhysicalSize::new(size.width, size.height))
         .with_resizable(true);
     let template = ConfigTemplateBuilder::new().with_depth_size(24);
+    // EGL before GLX: with Mesa, GLX's config search loads the driver a second way, and
+    // EGL is what the headless path uses too.
     let (window, config) = DisplayBuilder::new()
+        .with_preference(ApiPreference::PreferEgl)
         .with_window_attributes(Some(attributes))
         .build(event_loop, template, pick_config)
         .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
