@@ -5,10 +5,11 @@
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
 //! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, phases,
-//! cubemap, frame, obj, reload), `--no-write` (print only). Large inputs are generated under
+//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs are generated under
 //! `target/bench-inputs/` on first use.
 
 mod bare;
+mod compile_level;
 mod compile_times;
 mod frame;
 mod inputs;
@@ -71,7 +72,10 @@ fn main() -> ExitCode {
         Some("--load-obj-tobj") => Some(loads::ObjLoader::Previous),
         _ => None,
     };
-    let result = if let Some(loader) = child {
+    let result = if args.peek().map(String::as_str) == Some("--compile-level-child") {
+        let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
+        compile_level::child(&folder)
+    } else if let Some(loader) = child {
         let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
         loads::child_load_obj(&path, loader)
     } else {
@@ -196,6 +200,10 @@ fn run(flags: &Flags) -> Result<()> {
         results.reload = Some(reload::measure(&context, &inputs.folder, 24)?);
     }
     drop(context);
+    if flags.wants("compile-level") {
+        eprintln!("shader reload and frame time at LLVM -O2 and -O0 …");
+        results.compile_level = Some(compile_level::measure(&inputs.folder)?);
+    }
     if flags.build {
         results.build = Some(compile_times::measure(&workspace_dir(), &cargo())?);
     }

@@ -6,6 +6,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 
+use crate::compile_level::CompileLevel;
 use crate::compile_times::BuildResult;
 use crate::frame::FrameResult;
 use crate::loads::{CubeMapResult, ObjResult};
@@ -29,6 +30,7 @@ pub struct Results {
     /// The same files with the previous loader (tobj alone).
     pub previous_objs: Vec<ObjResult>,
     pub reload: Option<ReloadResult>,
+    pub compile_level: Option<CompileLevel>,
     pub build: Option<BuildResult>,
 }
 
@@ -163,6 +165,20 @@ impl Results {
                 r.first_frame.median,
                 r.frames_waited.median,
                 verdict(r.latency.median < 50.0)
+            );
+        }
+        if let Some(c) = &self.compile_level {
+            let (d, o) = (&c.default, &c.nopt);
+            let _ = writeln!(
+                w,
+                "| the same with `GALLIVM_PERF=nopt` (LLVM -O0), in turns with the default (-O2) | edit: median {:.0} ms against {:.0} ms; step 9 frame: {:.2} ms against {:.2} ms ({:+.0} %) (n={} processes each) | | < 50 ms | {} |",
+                o.reload.median,
+                d.reload.median,
+                o.frame.median,
+                d.frame.median,
+                (o.frame.median / d.frame.median - 1.0) * 100.0,
+                o.reload.count,
+                verdict(o.reload.median < 50.0)
             );
         }
         if let Some(b) = &self.build {

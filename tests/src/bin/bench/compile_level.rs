@@ -1,0 +1,83 @@
+//! llvmpipe's one knob between a shader edit and the frame rate: Mesa compiles every
+//! shader with LLVM at -O2, or at -O0 with `GALLIVM_PERF=nopt`. After an edit, the wait
+//! is one LLVM compile of the step's fragment shader, so -O0 shows the edit sooner and
+//! then draws every frame slower. The driver reads the setting once, when it loads, so
+//! each side runs in a child process (`bench --compile-level-child`), and the two sides
+//! take turns so that the machine's load hits both alike.
+
+use std::path::Path;
+use std::process::Command;
+
+use anyhow::{bail, Context, Result};
+use common::headless::HeadlessContext;
+
+use crate::stats::Summary;
+
+const ROUNDS: usize = 3;
+const EDITS: usize = 12;
+const FRAMES: usize = 100;
+
+pub struct Side {
+    /// Shader edit → new shader drawn, ms: each child's median.
+    pub reload: Summary,
+    /// Step 9 frame at 960×640, ms: each child's median.
+    pub frame: Summary,
+}
+
+pub struct CompileLevel {
+    pub default: Side,
+    pub nopt: Side,
+}
+
+/// The child's side: one reload measurement and one step-9 frame measurement, printed as
+/// one line of `key=value` numbers for the parent.
+pub fn child(folder: &Path) -> Result<()> {
+    let context = HeadlessContext::new()?;
+    let reload = crate::reload::measure(&context, folder, EDITS)?;
+    let frame = crate::frame::measure_step(&context, 9, FRAMES)?;
+    println!(
+        "reload_ms={} frame_ms={}",
+        reload.latency.median, frame.lab.median
+    );
+    Ok(())
+}
+
+pub fn measure(folder: &Path) -> Result<CompileLevel> {
+    let exe = std::env::current_exe()?;
+    let mut samples = [(Vec::new(), Vec::new()), (Vec::new(), Vec::new())];
+    for _ in 0..ROUNDS {
+        for (nopt, (reloads, frames)) in samples.iter_mut().enumerate() {
+            let mut command = Command::new(&exe);
+            command.arg("--compile-level-child").arg(folder);
+            command.env_remove("GALLIVM_PERF");
+            if nopt == 1 {
+                command.env("GALLIVM_PERF", "nopt");
+            }
+            let output = command.output().context("cannot run the bench's child")?;
+            let text = String::from_utf8_lossy(&output.stdout);
+            if !output.status.success() {
+                bail!(
+                    "the child failed: {}",
+                    String::from_utf8_lossy(&output.stderr)
+                );
+            }
+            let value = |key: &str| -> Result<f64> {
+                text.split_whitespace()
+                    .find_map(|pair| pair.strip_prefix(key)?.strip_prefix('='))
+                    .with_context(|| format!("no {key} in the child's output {text:?}"))?
+                    .parse()
+                    .map_err(Into::into)
+            };
+            reloads.push(value("reload_ms")?);
+            frames.push(value("frame_ms")?);
+        }
+    }
+    let side = |(reloads, frames): &(Vec<f64>, Vec<f64>)| Side {
+        reload: Summary::of(reloads),
+        frame: Summary::of(frames),
+    };
+    Ok(CompileLevel {
+        default: side(&samples[0]),
+        nopt: side(&samples[1]),
+    })
+}
