@@ -5,12 +5,14 @@
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
 //! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, phases,
-//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs are generated under
+//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). `--edit-count`
+//! is for counting a shader edit's instructions under callgrind (see `edit_count.rs`). Large inputs are generated under
 //! `target/bench-inputs/` on first use.
 
 mod bare;
 mod compile_level;
 mod compile_times;
+mod edit_count;
 mod frame;
 mod inputs;
 mod loads;
@@ -72,7 +74,9 @@ fn main() -> ExitCode {
         Some("--load-obj-tobj") => Some(loads::ObjLoader::Previous),
         _ => None,
     };
-    let result = if args.peek().map(String::as_str) == Some("--compile-level-child") {
+    let result = if args.peek().map(String::as_str) == Some("--edit-count") {
+        edit_count::run(&args.nth(1).unwrap_or_default())
+    } else if args.peek().map(String::as_str) == Some("--compile-level-child") {
         let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
         compile_level::child(&folder)
     } else if let Some(loader) = child {
