@@ -260,9 +260,9 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
     Ok(())
 }
 
-/// For the start-up benchmark: with `SHADING_LAB_MARK_FIRST_FRAME` set, the first
-/// finished frame (rendered and, in a window, swapped) prints `first frame done` to
-/// stderr, so a parent process can time start → first frame without the exit.
+/// For the benchmark: with `SHADING_LAB_MARK_FIRST_FRAME` set, the first finished frame
+/// (rendered and, in a window, swapped) prints `first frame done` to stderr, so a parent
+/// process can time start → first frame without the exit.
 pub fn mark_first_frame() {
     static FIRST: std::sync::Once = std::sync::Once::new();
     FIRST.call_once(|| {
@@ -270,6 +270,14 @@ pub fn mark_first_frame() {
             eprintln!("first frame done");
         }
     });
+}
+
+/// The same for a reload: the first finished frame drawn with a reloaded shader prints
+/// `reloaded frame done`, so a parent can time a file's save → the new shader on screen.
+pub fn mark_reloaded_frame() {
+    if std::env::var_os("SHADING_LAB_MARK_FIRST_FRAME").is_some() {
+        eprintln!("reloaded frame done");
+    }
 }
 
 /// Min, max and mean of a linear frame's colour channels, and its NaN/Inf pixels.

@@ -27,6 +27,7 @@ use winit::window::{Window, WindowId};
 use crate::cli::Options;
 use crate::headless::{read_rgb8, render_frame, TargetFormat};
 use crate::lab::Lab;
+use crate::reload::Reload;
 use crate::settings_file;
 use crate::step::Step;
 use crate::ui::{self, Action, UiState, PANEL_WIDTH};
@@ -39,6 +40,7 @@ pub fn run(step: Step, options: Options) -> Result<()> {
              To render without a display: --screenshot out.png (or run under xvfb-run)"
         );
     }
+    prefer_quick_shader_compiles();
     let mut builder = EventLoop::builder();
     // Tests open a window from a test thread; X11 and Wayland allow that.
     #[cfg(all(unix, not(target_os = "macos")))]
@@ -189,7 +191,7 @@ impl Running {
         let now = Instant::now();
         self.lab.advance((now - self.last_frame).as_secs_f32());
         self.last_frame = now;
-        self.lab.check_shaders(&self.gl);
+        let reloaded = matches!(self.lab.check_shaders(&self.gl), Some(Reload::Loaded(_)));
 
         let (lab, ui) = (&mut self.lab, &mut self.ui);
         let mut actions = Vec::new();
@@ -225,6 +227,9 @@ impl Running {
             eprintln!("warning: swap buffers failed: {e}");
         }
         crate::headless::mark_first_frame();
+        if reloaded {
+            crate::headless::mark_reloaded_frame();
+        }
         Ok(())
     }
 
@@ -354,6 +359,24 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
             cursor: PhysicalPosition::new(0.0, 0.0),
             dragging: None,
         })
+    }
+}
+
+/// The environment variables [`prefer_quick_shader_compiles`] sets, and their values.
+pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
+    [("GALLIVM_PERF", "nopt"), ("LP_NATIVE_VECTOR_WIDTH", "128")];
+
+/// On Mesa's llvmpipe (no GPU), a saved shader waits for one LLVM compile of it. The
+/// window is where shaders are edited, so it asks for the quicker compile (-O0, 128-bit
+/// vectors): an edit shows in about half the time, and a frame costs about a quarter
+/// more, at the default size still well inside a 60 Hz frame (docs/performance.md).
+/// Other drivers ignore both variables; one already set, even to "", is left as it is.
+/// Runs before the driver is loaded, which reads them once.
+fn prefer_quick_shader_compiles() {
+    for (name, value) in QUICK_SHADER_COMPILES {
+        if std::env::var_os(name).is_none() {
+            std::env::set_var(name, value);
+        }
     }
 }
 

@@ -62,6 +62,7 @@ fn every_step_renders_finite_values() {
 #[test]
 fn every_step_matches_its_golden_image() {
     let context = HeadlessContext::new().unwrap();
+    println!("renderer: {}", context.renderer());
     let update = std::env::var_os("UPDATE_GOLDENS").is_some();
     let mut failures = Vec::new();
     for step in all_steps() {
@@ -93,6 +94,37 @@ fn every_step_matches_its_golden_image() {
         failures.is_empty(),
         "renders differ from their goldens:\n{}",
         failures.join("\n")
+    );
+}
+
+/// The window asks llvmpipe for quicker, less optimised shader compiles (`window.rs`):
+/// they must draw the same goldens. The driver reads its settings once, when it loads,
+/// so the golden test runs again in a child process that has them.
+#[test]
+fn the_windows_quick_shader_compiles_draw_the_goldens() {
+    let output = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "every_step_matches_its_golden_image",
+            "--nocapture",
+        ])
+        .envs(common::window::QUICK_SHADER_COMPILES)
+        .env_remove("UPDATE_GOLDENS")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "with {:?}:\n{stdout}{}",
+        common::window::QUICK_SHADER_COMPILES,
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let renderer = stdout.lines().find_map(|l| l.strip_prefix("renderer: "));
+    let renderer = renderer.expect("the golden test names its renderer");
+    // On llvmpipe the settings show in its name; other drivers ignore them.
+    assert!(
+        !renderer.contains("llvmpipe") || renderer.contains("128 bits"),
+        "the child did not get the settings: {renderer}"
     );
 }
 

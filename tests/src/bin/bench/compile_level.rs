@@ -1,7 +1,8 @@
-//! llvmpipe's one knob between a shader edit and the frame rate: Mesa compiles every
-//! shader with LLVM at -O2, or at -O0 with `GALLIVM_PERF=nopt`. After an edit, the wait
-//! is one LLVM compile of the step's fragment shader, so -O0 shows the edit sooner and
-//! then draws every frame slower. The driver reads the setting once, when it loads, so
+//! llvmpipe's knobs between a shader edit and the frame rate: Mesa compiles every shader
+//! with LLVM at -O2 for the CPU's widest vectors, or at -O0 with `GALLIVM_PERF=nopt`, and
+//! for 128-bit vectors with `LP_NATIVE_VECTOR_WIDTH=128`. After an edit, the wait is one
+//! LLVM compile of the step's fragment shader, so each shows the edit sooner and then
+//! draws every frame slower. The driver reads the setting once, when it loads, so
 //! each side runs in a child process (`bench --compile-level-child`), and the two sides
 //! take turns so that the machine's load hits both alike.
 
@@ -24,9 +25,20 @@ pub struct Side {
     pub frame: Summary,
 }
 
+/// The driver settings compared, each with what it sets: the default, the window's
+/// (`window::QUICK_SHADER_COMPILES`), and -O0 alone.
+pub const SETTINGS: [(&str, &[(&str, &str)]); 3] = [
+    ("the driver's default compile (-O2, the CPU's widest vectors)", &[]),
+    (
+        "the window's quick compiles (`GALLIVM_PERF=nopt LP_NATIVE_VECTOR_WIDTH=128`: -O0, 128-bit vectors)",
+        &common::window::QUICK_SHADER_COMPILES,
+    ),
+    ("`GALLIVM_PERF=nopt` alone (-O0)", &[("GALLIVM_PERF", "nopt")]),
+];
+
+/// One [`Side`] per entry of [`SETTINGS`], in its order.
 pub struct CompileLevel {
-    pub default: Side,
-    pub nopt: Side,
+    pub sides: Vec<Side>,
 }
 
 /// The child's side: one reload measurement and one step-9 frame measurement, printed as
@@ -44,15 +56,15 @@ pub fn child(folder: &Path) -> Result<()> {
 
 pub fn measure(folder: &Path) -> Result<CompileLevel> {
     let exe = std::env::current_exe()?;
-    let mut samples = [(Vec::new(), Vec::new()), (Vec::new(), Vec::new())];
+    let mut samples = vec![(Vec::new(), Vec::new()); SETTINGS.len()];
     for _ in 0..ROUNDS {
-        for (nopt, (reloads, frames)) in samples.iter_mut().enumerate() {
+        for ((_, variables), (reloads, frames)) in SETTINGS.iter().zip(&mut samples) {
             let mut command = Command::new(&exe);
             command.arg("--compile-level-child").arg(folder);
-            command.env_remove("GALLIVM_PERF");
-            if nopt == 1 {
-                command.env("GALLIVM_PERF", "nopt");
-            }
+            command
+                .env_remove("GALLIVM_PERF")
+                .env_remove("LP_NATIVE_VECTOR_WIDTH");
+            command.envs(variables.iter().copied());
             let output = command.output().context("cannot run the bench's child")?;
             let text = String::from_utf8_lossy(&output.stdout);
             if !output.status.success() {
@@ -77,7 +89,6 @@ pub fn measure(folder: &Path) -> Result<CompileLevel> {
         frame: Summary::of(frames),
     };
     Ok(CompileLevel {
-        default: side(&samples[0]),
-        nopt: side(&samples[1]),
+        sides: samples.iter().map(side).collect(),
     })
 }

@@ -22,6 +22,7 @@ mod reload;
 mod report;
 mod startup;
 mod stats;
+mod window_reload;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -156,9 +157,13 @@ fn run(flags: &Flags) -> Result<()> {
         ..Default::default()
     };
 
+    // An X display for the windowed runs: the current one, or an Xvfb started for them.
+    let display = (flags.wants("startup") || flags.wants("reload"))
+        .then(startup::Display::find)
+        .flatten();
     if flags.wants("startup") {
         let binary = release_binary("step09_emissive")?;
-        results.startups = startup::measure_all(&binary, &inputs, flags.runs)?;
+        results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
     }
     if flags.wants("cubemap") {
         eprintln!("cube map load …");
@@ -202,6 +207,19 @@ fn run(flags: &Flags) -> Result<()> {
     if flags.wants("reload") {
         eprintln!("shader reload …");
         results.reload = Some(reload::measure(&context, &inputs.folder, 24)?);
+        match &display {
+            Some(display) => {
+                eprintln!("shader reload in a window on display {} …", display.name);
+                let binary = release_binary("step09_emissive")?;
+                results.window_reload = Some(window_reload::measure(
+                    &binary,
+                    display,
+                    &inputs.folder,
+                    24,
+                )?);
+            }
+            None => eprintln!("no display and no Xvfb: the window's reload is skipped"),
+        }
     }
     drop(context);
     if flags.wants("compile-level") {

@@ -56,22 +56,12 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
     if plain == swapped {
         bail!("the centre pixel {plain:?} is grey: a channel swap would not show");
     }
-    let closing = original.rfind('}').expect("a shader ends with }");
-    // Scales that differ from run to run too (as f32s, 2^-20 apart, under a quarter of
-    // an 8-bit step in all), so that no earlier run's compiled code can be reused.
-    let first_step = std::process::id() as usize % 1000;
+    let first_step = first_step();
 
     let (mut latency, mut build, mut first_frame, mut waited) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for edit in 0..edits {
-        let swap = edit % 2 == 0;
-        let scale = 1.0 + ((first_step + edit) % 1000) as f64 / (1 << 20) as f64;
-        let swizzle = if swap { ".gbr" } else { "" };
-        let text = format!(
-            "{}    fragmentColor.rgb = fragmentColor.rgb{swizzle} * {scale:.9};\n{}",
-            &original[..closing],
-            &original[closing..]
-        );
+        let (text, swap) = edited(&original, first_step + edit);
         let want = if swap { swapped } else { plain };
         let start = Instant::now();
         fs::write(&shader, text)?;
@@ -107,6 +97,27 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
         first_frame: Summary::of(&first_frame),
         frames_waited: Summary::of(&waited),
     })
+}
+
+/// Where a run's scales start: they differ from run to run too, so that no earlier
+/// run's compiled code can be reused.
+pub fn first_step() -> usize {
+    std::process::id() as usize % 1000
+}
+
+/// Edit `n` of the shader: the colour scaled by 1 + n·2⁻²⁰ (as f32s, 2⁻²⁰ apart, under
+/// a quarter of an 8-bit step in all) and, for even `n`, its channels swapped (`true`).
+pub fn edited(original: &str, n: usize) -> (String, bool) {
+    let closing = original.rfind('}').expect("a shader ends with }");
+    let swap = n % 2 == 0;
+    let scale = 1.0 + (n % 1000) as f64 / (1 << 20) as f64;
+    let swizzle = if swap { ".gbr" } else { "" };
+    let text = format!(
+        "{}    fragmentColor.rgb = fragmentColor.rgb{swizzle} * {scale:.9};\n{}",
+        &original[..closing],
+        &original[closing..]
+    );
+    (text, swap)
 }
 
 fn near(a: [u8; 3], b: [u8; 3]) -> bool {

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 
-use crate::compile_level::CompileLevel;
+use crate::compile_level::{CompileLevel, SETTINGS};
 use crate::compile_times::BuildResult;
 use crate::frame::FrameResult;
 use crate::loads::{CubeMapResult, ObjResult};
@@ -30,6 +30,8 @@ pub struct Results {
     /// The same files with the previous loader (tobj alone).
     pub previous_objs: Vec<ObjResult>,
     pub reload: Option<ReloadResult>,
+    /// Save → new shader on screen in the real window, ms.
+    pub window_reload: Option<Summary>,
     pub compile_level: Option<CompileLevel>,
     pub build: Option<BuildResult>,
 }
@@ -154,32 +156,42 @@ impl Results {
                 verdict(o.triangles_per_second() > 3e6 && o.peak_ratio() < 4.0)
             );
         }
+        if let Some(r) = &self.window_reload {
+            let _ = writeln!(
+                w,
+                "| shader edit → new shader on screen, in the window (step 9, its quick shader compiles) | median {:.0} ms, p95 {:.0} ms (n={}) | median 0.47 s | < 50 ms | {} |",
+                r.median,
+                r.p95,
+                r.count,
+                verdict(r.median < 50.0)
+            );
+        }
         if let Some(r) = &self.reload {
             let _ = writeln!(
                 w,
-                "| shader edit → new shader drawn | median {:.0} ms, p95 {:.0} ms (n={}); of it compile + link {:.0} ms, first frame {:.0} ms; old frames meanwhile {:.0} | median 0.47 s | < 50 ms | {} |",
+                "| shader edit → new shader drawn, headless, with the driver's default compile | median {:.0} ms, p95 {:.0} ms (n={}); of it compile + link {:.0} ms, first frame {:.0} ms; old frames meanwhile {:.0} | median 0.47 s | | |",
                 r.latency.median,
                 r.latency.p95,
                 r.latency.count,
                 r.build.median,
                 r.first_frame.median,
                 r.frames_waited.median,
-                verdict(r.latency.median < 50.0)
             );
         }
         if let Some(c) = &self.compile_level {
-            let (d, o) = (&c.default, &c.nopt);
-            let _ = writeln!(
-                w,
-                "| the same with `GALLIVM_PERF=nopt` (LLVM -O0), in turns with the default (-O2) | edit: median {:.0} ms against {:.0} ms; step 9 frame: {:.2} ms against {:.2} ms ({:+.0} %) (n={} processes each) | | < 50 ms | {} |",
-                o.reload.median,
-                d.reload.median,
-                o.frame.median,
-                d.frame.median,
-                (o.frame.median / d.frame.median - 1.0) * 100.0,
-                o.reload.count,
-                verdict(o.reload.median < 50.0)
-            );
+            let default = &c.sides[0];
+            for ((label, _), side) in SETTINGS.iter().zip(&c.sides).skip(1) {
+                let _ = writeln!(
+                    w,
+                    "| shader edit → new shader drawn with {label}, in turns with the default | median {:.0} ms against {:.0} ms; step 9 frame {:.2} ms against {:.2} ms ({:+.0} %) (n={} processes each) | | | |",
+                    side.reload.median,
+                    default.reload.median,
+                    side.frame.median,
+                    default.frame.median,
+                    (side.frame.median / default.frame.median - 1.0) * 100.0,
+                    side.reload.count,
+                );
+            }
         }
         if let Some(b) = &self.build {
             let _ = writeln!(

@@ -24,7 +24,12 @@ pub struct StartupResult {
 /// The start-ups the bench times: headless with the big cube map (Mesa's shader cache
 /// on and off) and with the small bundled one, and the same in a window when there is
 /// a display (or Xvfb).
-pub fn measure_all(binary: &Path, inputs: &Inputs, runs: usize) -> Result<Vec<StartupResult>> {
+pub fn measure_all(
+    binary: &Path,
+    inputs: &Inputs,
+    runs: usize,
+    display: Option<&Display>,
+) -> Result<Vec<StartupResult>> {
     let screenshot = inputs.folder.join("first-frame.png").display().to_string();
     let sky = common::lab::environment_folder("Sky");
     let big = inputs.cube_map.as_path();
@@ -48,8 +53,7 @@ pub fn measure_all(binary: &Path, inputs: &Inputs, runs: usize) -> Result<Vec<St
         ),
         headless("headless, bundled 256² Sky cube map", &sky, vec![]),
     ];
-    let display = Display::find();
-    match &display {
+    match display {
         Some(display) => {
             let window = |label, folder: &Path| Launch {
                 label,

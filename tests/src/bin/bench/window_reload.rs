@@ -1,0 +1,93 @@
+//! Shader reload as a student sees it: the real release step 9 binary in a window, on a
+//! copy of its fragment shader, edited and saved again and again. Each edit is timed
+//! from just before the file is written to the window's `reloaded frame done` line
+//! (printed with `SHADING_LAB_MARK_FIRST_FRAME`, after the buffer swap of the first
+//! frame drawn with the new shader). The window runs with its own driver settings (its
+//! quick shader compiles), the file watching and the panel, as a student runs it.
+
+use std::fs;
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context, Result};
+
+use crate::reload::{edited, first_step};
+use crate::startup::Display;
+use crate::stats::Summary;
+
+pub fn measure(binary: &Path, display: &Display, folder: &Path, edits: usize) -> Result<Summary> {
+    let original = fs::read_to_string(&tests::step(9).fragment_shader)?;
+    let dir = folder.join("window-reload");
+    fs::create_dir_all(&dir)?;
+    let shader = dir.join("fragment.glsl");
+    fs::write(&shader, &original)?;
+    let mut child = Command::new(binary)
+        .arg("--fragment-shader")
+        .arg(&shader)
+        .env("DISPLAY", &display.name)
+        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .with_context(|| format!("cannot start {}", binary.display()))?;
+    let lines = lines_of(child.stderr.take().expect("piped stderr"));
+    let result = edit_and_time(&lines, &original, &shader, edits);
+    let _ = child.kill();
+    let _ = child.wait();
+    result
+}
+
+fn edit_and_time(
+    lines: &Receiver<String>,
+    original: &str,
+    shader: &Path,
+    edits: usize,
+) -> Result<Summary> {
+    wait_for(lines, "first frame done", Duration::from_secs(30))?;
+    let first_step = first_step();
+    let mut latency = Vec::new();
+    for edit in 0..edits {
+        let (text, _) = edited(original, first_step + edit);
+        let start = Instant::now();
+        fs::write(shader, text)?;
+        wait_for(lines, "reloaded frame done", Duration::from_secs(10))
+            .with_context(|| format!("edit {edit}"))?;
+        latency.push(start.elapsed().as_secs_f64() * 1000.0);
+    }
+    Ok(Summary::of(&latency))
+}
+
+/// The child's stderr, line by line, on a channel (so that waiting for one can time out).
+fn lines_of(stderr: impl std::io::Read + Send + 'static) -> Receiver<String> {
+    let (sender, receiver) = channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            if sender.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    receiver
+}
+
+/// Waits for the line `want`; other lines are kept to say what went wrong.
+fn wait_for(lines: &Receiver<String>, want: &str, limit: Duration) -> Result<()> {
+    let start = Instant::now();
+    let mut other = Vec::new();
+    loop {
+        let left = limit.saturating_sub(start.elapsed());
+        match lines.recv_timeout(left) {
+            Ok(line) if line == want => return Ok(()),
+            Ok(line) => other.push(line),
+            Err(RecvTimeoutError::Timeout) => {
+                bail!("no `{want}` from the window within {limit:?}: {other:?}")
+            }
+            Err(RecvTimeoutError::Disconnected) => {
+                bail!("the window ended before `{want}`: {other:?}")
+            }
+        }
+    }
+}
