@@ -82,13 +82,8 @@ pub fn run(piece: &str) -> Result<()> {
     target.bind(gl);
     lab.render(gl, target.viewport());
     unsafe { gl.finish() };
-    // New code every run (a scale 2^-20 apart, invisible), so Mesa's cache cannot serve it.
-    let closing = shader.rfind('}').expect("a shader ends with }");
-    let scale = 1.0 + (std::process::id() % 100_000) as f64 / (1 << 20) as f64;
-    let edited = format!(
-        "{}    fragmentColor.rgb *= {scale:.9};\n}}\n",
-        &shader[..closing]
-    );
+    // New code every run, so Mesa's cache cannot serve it.
+    let (edited, _) = crate::reload::edited(&shader, crate::reload::first_step());
     let path = std::env::temp_dir().join(format!("bench-edit-{}.glsl", std::process::id()));
     std::fs::write(&path, edited)?;
     let outcome = lab.set_fragment_shader(gl, &path);

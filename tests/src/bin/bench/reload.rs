@@ -4,8 +4,8 @@
 //! says).
 //!
 //! Each edit keeps the whole shader alive and is new code, not only a new comment: the
-//! last line scales the colour by 1 + N·2⁻²⁰ (edit N, invisible at 8 bits) and every
-//! other edit also swaps the colour channels, which shows. An edit that replaced the
+//! last line adds N·2⁻⁴⁰ to the colour (edit N, invisible) and every other edit also
+//! swaps the colour channels, which shows. An edit that replaced the
 //! colour with a constant would let the compiler drop the lighting and time a trivial
 //! shader; one that only changed a comment could be served by llvmpipe's cache.
 
@@ -99,21 +99,25 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
     })
 }
 
-/// Where a run's scales start: they differ from run to run too, so that no earlier
-/// run's compiled code can be reused.
+/// Where a run's edits start: a number picked afresh each run, so that no earlier run's
+/// compiled code (Mesa keeps it on disk) can serve an edit. Runs use a few dozen each.
 pub fn first_step() -> usize {
-    std::process::id() as usize % 1000
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos() as usize);
+    (1 << 22) + (nanos ^ std::process::id() as usize) % (1 << 21)
 }
 
-/// Edit `n` of the shader: the colour scaled by 1 + n·2⁻²⁰ (as f32s, 2⁻²⁰ apart, under
-/// a quarter of an 8-bit step in all) and, for even `n`, its channels swapped (`true`).
+/// Edit `n` (below 2²³) of the shader: n·2⁻⁴⁰ added to the colour, which no 8-bit or
+/// float comparison here can see but makes new code for every `n`, and, for even `n`,
+/// the colour channels swapped (`true`), which shows.
 pub fn edited(original: &str, n: usize) -> (String, bool) {
     let closing = original.rfind('}').expect("a shader ends with }");
     let swap = n % 2 == 0;
-    let scale = 1.0 + (n % 1000) as f64 / (1 << 20) as f64;
+    let tiny = n as f64 / (1u64 << 40) as f64;
     let swizzle = if swap { ".gbr" } else { "" };
     let text = format!(
-        "{}    fragmentColor.rgb = fragmentColor.rgb{swizzle} * {scale:.9};\n{}",
+        "{}    fragmentColor.rgb = fragmentColor.rgb{swizzle} + vec3({tiny:.9e});\n{}",
         &original[..closing],
         &original[closing..]
     );

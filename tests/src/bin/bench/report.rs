@@ -13,6 +13,7 @@ use crate::loads::{CubeMapResult, ObjResult};
 use crate::reload::ReloadResult;
 use crate::startup::StartupResult;
 use crate::stats::Summary;
+use crate::window_reload::WindowReload;
 
 pub const BEGIN: &str =
     "<!-- bench results: begin (written by `cargo run --release -p tests --bin bench`) -->";
@@ -31,7 +32,7 @@ pub struct Results {
     pub previous_objs: Vec<ObjResult>,
     pub reload: Option<ReloadResult>,
     /// Save → new shader on screen in the real window, ms.
-    pub window_reload: Option<Summary>,
+    pub window_reload: Option<WindowReload>,
     pub compile_level: Option<CompileLevel>,
     pub build: Option<BuildResult>,
 }
@@ -159,11 +160,13 @@ impl Results {
         if let Some(r) = &self.window_reload {
             let _ = writeln!(
                 w,
-                "| shader edit → new shader on screen, in the window (step 9, its quick shader compiles) | median {:.0} ms, p95 {:.0} ms (n={}) | median 0.47 s | < 50 ms | {} |",
-                r.median,
-                r.p95,
-                r.count,
-                verdict(r.median < 50.0)
+                "| shader edit → new shader on screen, in the window (step 9, its quick shader compiles) | median {:.0} ms, p95 {:.0} ms (n={}); with the driver's defaults, in turns: median {:.0} ms, p95 {:.0} ms | median 0.47 s | < 50 ms | {} |",
+                r.quick.median,
+                r.quick.p95,
+                r.quick.count,
+                r.default.median,
+                r.default.p95,
+                verdict(r.quick.median < 50.0)
             );
         }
         if let Some(r) = &self.reload {

@@ -3,7 +3,8 @@
 //! from just before the file is written to the window's `reloaded frame done` line
 //! (printed with `SHADING_LAB_MARK_FIRST_FRAME`, after the buffer swap of the first
 //! frame drawn with the new shader). The window runs with its own driver settings (its
-//! quick shader compiles), the file watching and the panel, as a student runs it.
+//! quick shader compiles), the file watching and the panel, as a student runs it; and,
+//! in turns with that, with the driver's defaults (the variables set to nothing).
 
 use std::fs;
 use std::io::{BufRead, BufReader};
@@ -18,7 +19,48 @@ use crate::reload::{edited, first_step};
 use crate::startup::Display;
 use crate::stats::Summary;
 
-pub fn measure(binary: &Path, display: &Display, folder: &Path, edits: usize) -> Result<Summary> {
+pub struct WindowReload {
+    /// Save → new shader on screen, ms: with the window's quick compiles, and with the
+    /// driver's defaults.
+    pub quick: Summary,
+    pub default: Summary,
+}
+
+pub fn measure(
+    binary: &Path,
+    display: &Display,
+    folder: &Path,
+    edits: usize,
+) -> Result<WindowReload> {
+    let (mut quick, mut default) = (Vec::new(), Vec::new());
+    let keep_defaults = common::window::QUICK_SHADER_COMPILES.map(|(name, _)| (name, ""));
+    // Two windows of each, in turns, `edits` in all for each; every edit is new code.
+    let per_window = edits.div_ceil(2);
+    let mut next = first_step();
+    for _ in 0..2 {
+        quick.extend(measure_one(binary, display, folder, next, per_window, &[])?);
+        next += per_window;
+        let keep = &keep_defaults;
+        default.extend(measure_one(
+            binary, display, folder, next, per_window, keep,
+        )?);
+        next += per_window;
+    }
+    Ok(WindowReload {
+        quick: Summary::of(&quick),
+        default: Summary::of(&default),
+    })
+}
+
+/// One window, `edits` edits from edit number `first`: each save → swap, ms.
+fn measure_one(
+    binary: &Path,
+    display: &Display,
+    folder: &Path,
+    first: usize,
+    edits: usize,
+    env: &[(&str, &str)],
+) -> Result<Vec<f64>> {
     let original = fs::read_to_string(&tests::step(9).fragment_shader)?;
     let dir = folder.join("window-reload");
     fs::create_dir_all(&dir)?;
@@ -29,12 +71,13 @@ pub fn measure(binary: &Path, display: &Display, folder: &Path, edits: usize) ->
         .arg(&shader)
         .env("DISPLAY", &display.name)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .envs(env.iter().copied())
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
         .with_context(|| format!("cannot start {}", binary.display()))?;
     let lines = lines_of(child.stderr.take().expect("piped stderr"));
-    let result = edit_and_time(&lines, &original, &shader, edits);
+    let result = edit_and_time(&lines, &original, &shader, first, edits);
     let _ = child.kill();
     let _ = child.wait();
     result
@@ -44,20 +87,20 @@ fn edit_and_time(
     lines: &Receiver<String>,
     original: &str,
     shader: &Path,
+    first: usize,
     edits: usize,
-) -> Result<Summary> {
+) -> Result<Vec<f64>> {
     wait_for(lines, "first frame done", Duration::from_secs(30))?;
-    let first_step = first_step();
     let mut latency = Vec::new();
     for edit in 0..edits {
-        let (text, _) = edited(original, first_step + edit);
+        let (text, _) = edited(original, first + edit);
         let start = Instant::now();
         fs::write(shader, text)?;
         wait_for(lines, "reloaded frame done", Duration::from_secs(10))
             .with_context(|| format!("edit {edit}"))?;
         latency.push(start.elapsed().as_secs_f64() * 1000.0);
     }
-    Ok(Summary::of(&latency))
+    Ok(latency)
 }
 
 /// The child's stderr, line by line, on a channel (so that waiting for one can time out).
