@@ -149,6 +149,7 @@ fn run(flags: &Flags) -> Result<()> {
     } else {
         Vec::new()
     };
+    let reference = reference_task(&inputs.cube_map)?;
     let context = HeadlessContext::new()?;
     let mut results = report::Results {
         renderer: context.renderer(),
@@ -231,7 +232,7 @@ fn run(flags: &Flags) -> Result<()> {
     }
 
     // Other processes' load changes every number here: say how it moved.
-    results.machine += &format!(", {} at the end", load_average());
+    results.machine += &format!(", {} at the end; {reference}", load_average());
     let table = results.markdown();
     println!("{table}");
     if flags.write {
@@ -257,6 +258,22 @@ fn machine() -> String {
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
     let load = load_average();
     format!("{model}, {cores} cores, load average {load} at the start")
+}
+
+/// A fixed piece of CPU work, timed, so that tables from different days (a shared machine
+/// runs up to twice as fast on one day as on another) can be set side by side.
+fn reference_task(cube_map: &Path) -> Result<String> {
+    let face = std::fs::read(cube_map.join("posx.jpg"))?;
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        let start = std::time::Instant::now();
+        image::load_from_memory(&face)?;
+        times.push(start.elapsed().as_secs_f64() * 1000.0);
+    }
+    let median = stats::Summary::of(&times).median;
+    Ok(format!(
+        "reference task (decoding one 2048² JPEG face on one thread, median of 5): {median:.1} ms"
+    ))
 }
 
 /// The 1, 5 and 15 minute load averages.
