@@ -368,8 +368,9 @@ pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
 
 /// On Mesa's llvmpipe (no GPU), a saved shader waits for one LLVM compile of it. The
 /// window is where shaders are edited, so it asks for the quicker compile (-O0, 128-bit
-/// vectors): an edit shows in about half the time, and a frame costs about a quarter
-/// more, at the default size still well inside a 60 Hz frame (docs/performance.md).
+/// vectors): the compile takes about half as long, an edit shows about a quarter sooner,
+/// and a frame costs about a fifth more, at the default size still inside a 60 Hz frame
+/// (docs/performance.md).
 /// Other drivers ignore both variables; one already set, even to "", is left as it is.
 /// Runs before the driver is loaded, which reads them once.
 fn prefer_quick_shader_compiles() {

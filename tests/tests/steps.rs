@@ -102,6 +102,9 @@ fn every_step_matches_its_golden_image() {
 /// so the golden test runs again in a child process that has them.
 #[test]
 fn the_windows_quick_shader_compiles_draw_the_goldens() {
+    if std::env::var_os("UPDATE_GOLDENS").is_some() {
+        return; // the goldens are being rewritten beside it: nothing to compare with yet
+    }
     let output = std::process::Command::new(std::env::current_exe().unwrap())
         .args([
             "--exact",
@@ -109,7 +112,6 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
             "--nocapture",
         ])
         .envs(common::window::QUICK_SHADER_COMPILES)
-        .env_remove("UPDATE_GOLDENS")
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);

@@ -2,9 +2,9 @@
 //! with LLVM at -O2 for the CPU's widest vectors, or at -O0 with `GALLIVM_PERF=nopt`, and
 //! for 128-bit vectors with `LP_NATIVE_VECTOR_WIDTH=128`. After an edit, the wait is one
 //! LLVM compile of the step's fragment shader, so each shows the edit sooner and then
-//! draws every frame slower. The driver reads the setting once, when it loads, so
-//! each side runs in a child process (`bench --compile-level-child`), and the two sides
-//! take turns so that the machine's load hits both alike.
+//! draws every frame slower. The driver reads the settings once, when it loads, so each
+//! runs in a child process (`bench --compile-level-child`), and they take turns so that
+//! the machine's load hits all alike.
 
 use std::path::Path;
 use std::process::Command;
@@ -61,9 +61,9 @@ pub fn measure(folder: &Path) -> Result<CompileLevel> {
         for ((_, variables), (reloads, frames)) in SETTINGS.iter().zip(&mut samples) {
             let mut command = Command::new(&exe);
             command.arg("--compile-level-child").arg(folder);
-            command
-                .env_remove("GALLIVM_PERF")
-                .env_remove("LP_NATIVE_VECTOR_WIDTH");
+            for (name, _) in common::window::QUICK_SHADER_COMPILES {
+                command.env_remove(name);
+            }
             command.envs(variables.iter().copied());
             let output = command.output().context("cannot run the bench's child")?;
             let text = String::from_utf8_lossy(&output.stdout);

@@ -5,9 +5,9 @@
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
 //! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, phases,
-//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). `--edit-count`
-//! is for counting a shader edit's instructions under callgrind (see `edit_count.rs`). Large inputs are generated under
-//! `target/bench-inputs/` on first use.
+//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs
+//! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
+//! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
 
 mod bare;
 mod compile_level;
@@ -224,7 +224,7 @@ fn run(flags: &Flags) -> Result<()> {
     }
     drop(context);
     if flags.wants("compile-level") {
-        eprintln!("shader reload and frame time at LLVM -O2 and -O0 …");
+        eprintln!("shader reload and frame time with each driver setting …");
         results.compile_level = Some(compile_level::measure(&inputs.folder)?);
     }
     if flags.build {

@@ -66,7 +66,12 @@ fn measure_one(
     fs::create_dir_all(&dir)?;
     let shader = dir.join("fragment.glsl");
     fs::write(&shader, &original)?;
-    let mut child = Command::new(binary)
+    let mut command = Command::new(binary);
+    // The window sets its own settings where these are unset; `env` may set them.
+    for (name, _) in common::window::QUICK_SHADER_COMPILES {
+        command.env_remove(name);
+    }
+    let mut child = command
         .arg("--fragment-shader")
         .arg(&shader)
         .env("DISPLAY", &display.name)
