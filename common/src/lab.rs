@@ -206,10 +206,10 @@ impl Lab {
 
     /// Switches to another fragment shader file, with the same rules as a reload.
     pub fn set_fragment_shader(&mut self, gl: &glow::Context, path: &Path) -> Option<Reload> {
-        let watching = self.reloader.is_watching();
+        let (watching, wake) = (self.reloader.is_watching(), self.reloader.wake());
         self.reloader = ShaderReloader::new(&vertex_shader_path(), path, None);
         if watching {
-            self.reloader.watch();
+            self.reloader.watch_and_wake(wake);
         }
         let own = path == self.step.fragment_shader;
         self.settings.fragment_shader = (!own).then(|| path.to_path_buf());

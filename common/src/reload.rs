@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{channel, Receiver};
+use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime};
 
 use notify::{RecursiveMode, Watcher};
@@ -20,6 +21,9 @@ pub enum Reload {
     Failed(String),
 }
 
+/// Called on the watcher's thread after each file event: lets a waiting event loop wake.
+pub type Wake = Arc<dyn Fn() + Send + Sync>;
+
 pub struct ShaderReloader {
     pub vertex: PathBuf,
     pub fragment: PathBuf,
@@ -33,12 +37,13 @@ pub struct ShaderReloader {
         notify::RecommendedWatcher,
         Receiver<notify::Result<notify::Event>>,
     )>,
+    wake: Option<Wake>,
     last_look: Instant,
     last_stamps: [Option<(SystemTime, u64)>; 2],
 }
 
 /// The fallback: without events, look at the files' times and sizes this often.
-const POLL_INTERVAL: Duration = Duration::from_secs(1);
+pub const POLL_INTERVAL: Duration = Duration::from_secs(1);
 
 impl ShaderReloader {
     /// `current` is the source pair the running program was built from, if any.
@@ -54,6 +59,7 @@ impl ShaderReloader {
             error: None,
             attempts: 0,
             watcher: None,
+            wake: None,
             last_look: Instant::now(),
             last_stamps: [stamp(vertex), stamp(fragment)],
         }
@@ -61,9 +67,18 @@ impl ShaderReloader {
 
     /// Starts watching the shader files' folders; without it only the fallback looks.
     pub fn watch(&mut self) {
+        self.watch_and_wake(None);
+    }
+
+    /// The same, and `wake` is called after each file event (on the watcher's thread).
+    pub fn watch_and_wake(&mut self, wake: Option<Wake>) {
         let (sender, events) = channel();
+        self.wake = wake.clone();
         let watcher = notify::recommended_watcher(move |event| {
             let _ = sender.send(event);
+            if let Some(wake) = &wake {
+                wake();
+            }
         });
         let Ok(mut watcher) = watcher else {
             eprintln!("warning: cannot watch shader files; looking for changes once a second");
@@ -84,6 +99,11 @@ impl ShaderReloader {
 
     pub fn is_watching(&self) -> bool {
         self.watcher.is_some()
+    }
+
+    /// What [`Self::watch_and_wake`] was given, for a reloader that takes this one's place.
+    pub fn wake(&self) -> Option<Wake> {
+        self.wake.clone()
     }
 
     /// Something may have changed: a watched event for our files, or the fallback's time.

@@ -3,7 +3,7 @@
 use std::num::NonZeroU32;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::{Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, bail, Context as _, Result};
 use egui_glow::EguiGlow;
@@ -27,10 +27,13 @@ use winit::window::{Window, WindowId};
 use crate::cli::Options;
 use crate::headless::{read_rgb8, render_frame, TargetFormat};
 use crate::lab::Lab;
-use crate::reload::Reload;
+use crate::reload::{Reload, POLL_INTERVAL};
 use crate::settings_file;
 use crate::step::Step;
 use crate::ui::{self, Action, UiState, PANEL_WIDTH};
+
+mod redraw;
+use redraw::Redraw;
 
 /// Opens the window and runs the step until it is closed.
 pub fn run(step: Step, options: Options) -> Result<()> {
@@ -46,13 +49,14 @@ pub fn run(step: Step, options: Options) -> Result<()> {
     #[cfg(all(unix, not(target_os = "macos")))]
     winit::platform::x11::EventLoopBuilderExtX11::with_any_thread(&mut builder, true);
     let event_loop = builder.build()?;
-    event_loop.set_control_flow(ControlFlow::Poll);
+    let redraw = Redraw::new(event_loop.create_proxy());
     let mut app = App {
         step,
         options,
         running: None,
         error: None,
         frames: 0,
+        redraw,
     };
     event_loop.run_app(&mut app)?;
     match app.error {
@@ -67,6 +71,7 @@ struct App {
     running: Option<Running>,
     error: Option<anyhow::Error>,
     frames: u64,
+    redraw: Redraw,
 }
 
 struct Running {
@@ -82,6 +87,8 @@ struct Running {
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
     dragging: Option<MouseButton>,
+    /// A reloaded shader not yet drawn (for the benchmark's mark).
+    reloaded: bool,
 }
 
 impl ApplicationHandler for App {
@@ -89,7 +96,7 @@ impl ApplicationHandler for App {
         if self.running.is_some() {
             return;
         }
-        match open(event_loop, self.step.clone(), &self.options) {
+        match open(event_loop, self.step.clone(), &self.options, &self.redraw) {
             Ok(running) => self.running = Some(running),
             Err(error) => {
                 self.error = Some(error);
@@ -103,6 +110,9 @@ impl ApplicationHandler for App {
             return;
         };
         let response = running.egui.on_window_event(&running.window, &event);
+        if !matches!(event, WindowEvent::RedrawRequested) {
+            self.redraw.request(Duration::ZERO);
+        }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::KeyboardInput { event, .. }
@@ -165,9 +175,26 @@ impl ApplicationHandler for App {
         }
     }
 
-    fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
-        if let Some(running) = &self.running {
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(running) = &mut self.running else {
+            return;
+        };
+        // A saved shader is built here, so that it is drawn at once.
+        if let Some(outcome) = running.lab.check_shaders(&running.gl) {
+            running.reloaded |= matches!(outcome, Reload::Loaded(_));
+            self.redraw.request(Duration::ZERO);
+        }
+        let light = &running.lab.settings.light;
+        let animating = light.yaw_speed != 0.0 || light.pitch_speed != 0.0;
+        let now = Instant::now();
+        if self.options.frames.is_some() || animating || self.redraw.take_due(now) {
             running.window.request_redraw();
+            event_loop.set_control_flow(ControlFlow::Wait);
+        } else {
+            // Wake for the next request, or for the shader files' fallback look.
+            let look = now + POLL_INTERVAL;
+            let until = self.redraw.next().map_or(look, |at| at.min(look));
+            event_loop.set_control_flow(ControlFlow::WaitUntil(until));
         }
     }
 
@@ -189,9 +216,10 @@ impl Running {
     /// One frame: reload shaders, the UI, the 3D view to the right of the panel.
     fn draw(&mut self, capture: Option<&Path>) -> Result<()> {
         let now = Instant::now();
-        self.lab.advance((now - self.last_frame).as_secs_f32());
+        // After a pause without frames the light goes on from where it was.
+        let elapsed = (now - self.last_frame).min(Duration::from_millis(250));
+        self.lab.advance(elapsed.as_secs_f32());
         self.last_frame = now;
-        let reloaded = matches!(self.lab.check_shaders(&self.gl), Some(Reload::Loaded(_)));
 
         let (lab, ui) = (&mut self.lab, &mut self.ui);
         let mut actions = Vec::new();
@@ -227,7 +255,7 @@ impl Running {
             eprintln!("warning: swap buffers failed: {e}");
         }
         crate::headless::mark_first_frame();
-        if reloaded {
+        if std::mem::take(&mut self.reloaded) {
             crate::headless::mark_reloaded_frame();
         }
         Ok(())
@@ -299,7 +327,12 @@ fn register_thumbnails(egui: &mut EguiGlow, ui: &mut UiState, lab: &Lab) {
     }
 }
 
-fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<Running> {
+fn open(
+    event_loop: &ActiveEventLoop,
+    step: Step,
+    options: &Options,
+    redraw: &Redraw,
+) -> Result<Running> {
     // --size is the window's; a settings file's size is the 3D view's, beside the panel.
     let size = options.size.unwrap_or_default();
     let attributes = Window::default_attributes()
@@ -332,7 +365,8 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
             display.get_proc_address(name)
         }));
         let mut lab = Lab::new(&gl, step, options)?;
-        lab.reloader.watch();
+        let on_save = redraw.clone();
+        (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
         let mut egui = EguiGlow::new(
             event_loop,
             gl.clone(),
@@ -340,6 +374,8 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
             Some(window.scale_factor() as f32),
             true,
         );
+        let on_repaint = redraw.clone();
+        (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
         if options.settings.is_some() && options.size.is_none() {
             let [width, height] = lab.settings.size;
             let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
@@ -358,6 +394,7 @@ fn open(event_loop: &ActiveEventLoop, step: Step, options: &Options) -> Result<R
             last_frame: Instant::now(),
             cursor: PhysicalPosition::new(0.0, 0.0),
             dragging: None,
+            reloaded: false,
         })
     }
 }

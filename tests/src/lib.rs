@@ -7,6 +7,7 @@ use common::headless::{render_frame, HeadlessContext, TargetFormat};
 use common::{Lab, Step};
 
 pub mod ball;
+pub mod display;
 pub mod probe;
 pub mod reference;
 pub mod tradeoffs_math;

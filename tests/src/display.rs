@@ -1,0 +1,57 @@
+//! An X display for the window tests: the current one, or an Xvfb started for them.
+
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Command, Stdio};
+
+/// A display's name (`:N`), and the Xvfb behind it when a test started one.
+pub struct Display {
+    pub name: String,
+    xvfb: Option<Child>,
+}
+
+impl Display {
+    /// `$DISPLAY`, or a new Xvfb on a free display; `None` when there is neither.
+    pub fn find() -> Option<Display> {
+        if let Some(name) = std::env::var_os("DISPLAY") {
+            let name = name.to_string_lossy().into_owned();
+            return Some(Display { name, xvfb: None });
+        }
+        // -displayfd: Xvfb picks a free display itself (clearing stale locks) and writes
+        // its number to stdout once it is ready for clients.
+        let mut xvfb = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "1280x800x24"])
+            .args(["-nolisten", "tcp"])
+            .stdout(Stdio::piped())
+            .spawn()
+            .ok()?;
+        let mut line = String::new();
+        BufReader::new(xvfb.stdout.take()?)
+            .read_line(&mut line)
+            .ok()?;
+        let number: u32 = line.trim().parse().ok()?;
+        let name = format!(":{number}");
+        Some(Display {
+            name,
+            xvfb: Some(xvfb),
+        })
+    }
+
+    /// For a test that finds none: CI must have Xvfb, elsewhere the test is skipped.
+    pub fn skip_without() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have Xvfb (see .ci/run)"
+        );
+        eprintln!("skipped: no display and no Xvfb (apt-get install xvfb)");
+    }
+}
+
+impl Drop for Display {
+    /// Ends Xvfb with SIGTERM, so that it removes its socket and lock file.
+    fn drop(&mut self) {
+        if let Some(xvfb) = &mut self.xvfb {
+            let _ = Command::new("kill").arg(xvfb.id().to_string()).status();
+            let _ = xvfb.wait();
+        }
+    }
+}

@@ -1,0 +1,105 @@
+//! An idle window (no input, no animation: it draws nothing until something changes)
+//! still shows a saved shader, and reports a broken one by file and line. The window
+//! runs in a child process (this test binary again) under a real X display, so that it
+//! can run until the test ends it.
+
+use std::fs;
+use std::io::{BufRead, BufReader};
+use std::process::{Command, Stdio};
+use std::sync::mpsc::{channel, Receiver};
+use std::time::{Duration, Instant};
+
+use common::cli::Size;
+use common::Options;
+use tests::display::Display;
+use tests::{scratch_dir, step};
+
+const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SHADER";
+
+#[test]
+fn an_idle_window_draws_a_saved_shader_and_reports_a_broken_one() {
+    if let Some(shader) = std::env::var_os(CHILD) {
+        // The child: the window itself, until the parent ends it.
+        let options = Options {
+            fragment_shader: Some(shader.into()),
+            size: Some(Size {
+                width: 480,
+                height: 200,
+            }),
+            ..Options::default()
+        };
+        common::window::run(step(9), options).expect("the window runs");
+        return;
+    }
+    let Some(display) = Display::find() else {
+        return Display::skip_without();
+    };
+    let dir = scratch_dir("idle_window_reload");
+    let shader = dir.join("fragment.glsl");
+    let original = fs::read_to_string(&step(9).fragment_shader).unwrap();
+    fs::write(&shader, &original).unwrap();
+    let mut child = Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "--nocapture"])
+        .arg("an_idle_window_draws_a_saved_shader_and_reports_a_broken_one")
+        .env(CHILD, &shader)
+        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .env("DISPLAY", &display.name)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let lines = lines_of(child.stderr.take().unwrap());
+
+    let first = wait_for(&lines, |l| l == "first frame done");
+    // Long enough for the window to have gone idle (it draws a frame or two and waits).
+    std::thread::sleep(Duration::from_millis(300));
+    let closing = original.rfind('}').unwrap();
+    let edit = format!(
+        "{}    fragmentColor.rgb = fragmentColor.rgb.gbr;\n{}",
+        &original[..closing],
+        &original[closing..]
+    );
+    fs::write(&shader, edit).unwrap();
+    let reloaded = wait_for(&lines, |l| l == "reloaded frame done");
+    fs::write(
+        &shader,
+        original.replace("vec3 viewSpaceNormal =", "vec3 viewSpaceNormal"),
+    )
+    .unwrap();
+    let broken = wait_for(&lines, |l| {
+        l.starts_with("error:") && l.contains("fragment.glsl:")
+    });
+
+    let _ = child.kill();
+    let _ = child.wait();
+    drop(display);
+    first.expect("the window drew its first frame");
+    reloaded.expect("the idle window drew the saved shader");
+    broken.expect("the idle window reported the broken save by file and line");
+}
+
+/// The child's stderr, line by line, on a channel (so that waiting for one can time out).
+fn lines_of(stderr: impl std::io::Read + Send + 'static) -> Receiver<String> {
+    let (sender, receiver) = channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            if sender.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    receiver
+}
+
+/// Waits (at most 30 s: a liveness check, not a timing one) for a line that `matches`.
+fn wait_for(lines: &Receiver<String>, matches: impl Fn(&str) -> bool) -> Result<(), Vec<String>> {
+    let end = Instant::now() + Duration::from_secs(30);
+    let mut other = Vec::new();
+    while let Ok(line) = lines.recv_timeout(end.saturating_duration_since(Instant::now())) {
+        if matches(&line) {
+            return Ok(());
+        }
+        other.push(line);
+    }
+    Err(other)
+}
