@@ -8,7 +8,8 @@ use std::sync::mpsc::{channel, Receiver};
 use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime};
 
-use notify::{RecursiveMode, Watcher};
+use notify::event::{AccessKind, AccessMode, ModifyKind};
+use notify::{EventKind, RecursiveMode, Watcher};
 
 use crate::shader::{build_program, Program};
 
@@ -33,10 +34,8 @@ pub struct ShaderReloader {
     pub error: Option<String>,
     /// How many builds were tried (for the rule that a failing text is tried once).
     pub attempts: usize,
-    watcher: Option<(
-        notify::RecommendedWatcher,
-        Receiver<notify::Result<notify::Event>>,
-    )>,
+    /// The watcher, and a message from it for each event that may be new text.
+    watcher: Option<(notify::RecommendedWatcher, Receiver<()>)>,
     wake: Option<Wake>,
     last_look: Instant,
     last_stamps: [Option<(SystemTime, u64)>; 2],
@@ -74,10 +73,18 @@ impl ShaderReloader {
     pub fn watch_and_wake(&mut self, wake: Option<Wake>) {
         let (sender, events) = channel();
         self.wake = wake.clone();
-        let watcher = notify::recommended_watcher(move |event| {
-            let _ = sender.send(event);
-            if let Some(wake) = &wake {
-                wake();
+        let names = [&self.vertex, &self.fragment].map(|p| p.file_name().map(|n| n.to_owned()));
+        let watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+            let Ok(event) = event else { return };
+            let ours = event
+                .paths
+                .iter()
+                .any(|p| names.contains(&p.file_name().map(|n| n.to_owned())));
+            if ours && may_be_new_text(&event.kind) {
+                let _ = sender.send(());
+                if let Some(wake) = &wake {
+                    wake();
+                }
             }
         });
         let Ok(mut watcher) = watcher else {
@@ -110,13 +117,7 @@ impl ShaderReloader {
     fn may_have_changed(&mut self) -> bool {
         let mut changed = false;
         if let Some((_, events)) = &self.watcher {
-            for event in events.try_iter().flatten() {
-                let ours = |p: &PathBuf| {
-                    p.file_name() == self.vertex.file_name()
-                        || p.file_name() == self.fragment.file_name()
-                };
-                changed |= event.paths.iter().any(ours);
-            }
+            changed |= events.try_iter().count() > 0;
         }
         if self.last_look.elapsed() >= POLL_INTERVAL {
             self.last_look = Instant::now();
@@ -169,6 +170,21 @@ impl ShaderReloader {
                 Some(Reload::Failed(message))
             }
         }
+    }
+}
+
+/// Whether a file event may mean new, whole text: a write that closed the file, a rename
+/// onto it, a file made or removed. Not opens and reads (this reloader's own reads make
+/// those, and a window woken by them would read again, and again), and on Linux not the
+/// modifications of a save in place before its close: the first of them truncates the
+/// file, and building then reports a half-written shader as broken. (Other systems have
+/// no close event, so there a modification counts.)
+fn may_be_new_text(kind: &EventKind) -> bool {
+    match kind {
+        EventKind::Access(AccessKind::Close(AccessMode::Write)) => true,
+        EventKind::Access(_) | EventKind::Modify(ModifyKind::Metadata(_)) => false,
+        EventKind::Modify(ModifyKind::Data(_)) => !cfg!(target_os = "linux"),
+        _ => true,
     }
 }
 

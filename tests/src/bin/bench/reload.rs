@@ -63,6 +63,7 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
     for edit in 0..edits {
         let (text, swap) = edited(&original, first_step + edit);
         let want = if swap { swapped } else { plain };
+        std::thread::sleep(PAUSE);
         let start = Instant::now();
         fs::write(&shader, text)?;
         let mut frames = 0;
@@ -98,6 +99,11 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
         frames_waited: Summary::of(&waited),
     })
 }
+
+/// The pause before each save, as between a student's saves: each is timed from a lab
+/// that has settled (Mesa writes the last compile to its disk cache on a thread of its
+/// own meanwhile, and the two cores are all there is).
+pub const PAUSE: Duration = Duration::from_millis(250);
 
 /// Where a run's edits start: a number picked afresh each run, so that no earlier run's
 /// compiled code (Mesa keeps it on disk) can serve an edit. Runs use a few dozen each.

@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 
-use crate::reload::{edited, first_step};
+use crate::reload::{edited, first_step, PAUSE};
 use crate::startup::Display;
 use crate::stats::Summary;
 
@@ -99,6 +99,7 @@ fn edit_and_time(
     let mut latency = Vec::new();
     for edit in 0..edits {
         let (text, _) = edited(original, first + edit);
+        std::thread::sleep(PAUSE);
         let start = Instant::now();
         fs::write(shader, text)?;
         wait_for(lines, "reloaded frame done", Duration::from_secs(10))
