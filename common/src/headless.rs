@@ -280,6 +280,14 @@ pub fn mark_reloaded_frame() {
     }
 }
 
+/// With `SHADING_LAB_MARK_FRAMES` set, every finished frame prints `frame done`, so a
+/// test can tell an idle window (which draws nothing) from a busy one.
+pub fn mark_frame() {
+    if std::env::var_os("SHADING_LAB_MARK_FRAMES").is_some() {
+        eprintln!("frame done");
+    }
+}
+
 /// Min, max and mean of a linear frame's colour channels, and its NaN/Inf pixels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrameStats {

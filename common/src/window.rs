@@ -258,6 +258,7 @@ impl Running {
             eprintln!("warning: swap buffers failed: {e}");
         }
         crate::headless::mark_first_frame();
+        crate::headless::mark_frame();
         if std::mem::take(&mut self.reloaded) {
             crate::headless::mark_reloaded_frame();
         }

@@ -1,7 +1,8 @@
-//! An idle window (no input, no animation: it draws nothing until something changes)
-//! still shows a saved shader, and reports a broken one by file and line. The window
-//! runs in a child process (this test binary again) under a real X display, so that it
-//! can run until the test ends it.
+//! An idle window (no input, no animation) draws nothing until something changes, still
+//! shows a saved shader at once (with no error on the way: a save in place is not built
+//! half-written), goes idle again after it, and reports a broken save by file and line.
+//! The window runs in a child process (this test binary again) under a real X display,
+//! so that it can run until the test ends it.
 
 use std::fs;
 use std::io::{BufRead, BufReader};
@@ -17,7 +18,7 @@ use tests::{scratch_dir, step};
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SHADER";
 
 #[test]
-fn an_idle_window_draws_a_saved_shader_and_reports_a_broken_one() {
+fn an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one() {
     if let Some(shader) = std::env::var_os(CHILD) {
         // The child: the window itself, until the parent ends it.
         let options = Options {
@@ -40,9 +41,10 @@ fn an_idle_window_draws_a_saved_shader_and_reports_a_broken_one() {
     fs::write(&shader, &original).unwrap();
     let mut child = Command::new(std::env::current_exe().unwrap())
         .args(["--exact", "--nocapture"])
-        .arg("an_idle_window_draws_a_saved_shader_and_reports_a_broken_one")
+        .arg("an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one")
         .env(CHILD, &shader)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .env("SHADING_LAB_MARK_FRAMES", "1")
         .env("DISPLAY", &display.name)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
@@ -61,6 +63,12 @@ fn an_idle_window_draws_a_saved_shader_and_reports_a_broken_one() {
     );
     fs::write(&shader, edit).unwrap();
     let reloaded = wait_for(&lines, |l| l == "reloaded frame done");
+    // Settled, an idle window draws nothing, where one that kept drawing would draw
+    // dozens of frames a second. (A frame or two more would be egui's own.)
+    std::thread::sleep(Duration::from_millis(500));
+    let _settling: Vec<String> = lines.try_iter().collect();
+    std::thread::sleep(Duration::from_secs(1));
+    let idle_frames = lines.try_iter().filter(|l| l == "frame done").count();
     fs::write(
         &shader,
         original.replace("vec3 viewSpaceNormal =", "vec3 viewSpaceNormal"),
@@ -74,7 +82,13 @@ fn an_idle_window_draws_a_saved_shader_and_reports_a_broken_one() {
     let _ = child.wait();
     drop(display);
     first.expect("the window drew its first frame");
-    reloaded.expect("the idle window drew the saved shader");
+    let on_the_way = reloaded.expect("the idle window drew the saved shader");
+    let errors: Vec<&String> = on_the_way.iter().filter(|l| l.contains("error")).collect();
+    assert!(errors.is_empty(), "a good save reported errors: {errors:?}");
+    assert!(
+        idle_frames <= 2,
+        "the window kept drawing after the reload: {idle_frames} frames in 1 s"
+    );
     broken.expect("the idle window reported the broken save by file and line");
 }
 
@@ -91,13 +105,17 @@ fn lines_of(stderr: impl std::io::Read + Send + 'static) -> Receiver<String> {
     receiver
 }
 
-/// Waits (at most 30 s: a liveness check, not a timing one) for a line that `matches`.
-fn wait_for(lines: &Receiver<String>, matches: impl Fn(&str) -> bool) -> Result<(), Vec<String>> {
+/// Waits (at most 30 s: a liveness check, not a timing one) for a line that `matches`;
+/// gives the other lines seen on the way (as the error when it never comes).
+fn wait_for(
+    lines: &Receiver<String>,
+    matches: impl Fn(&str) -> bool,
+) -> Result<Vec<String>, Vec<String>> {
     let end = Instant::now() + Duration::from_secs(30);
     let mut other = Vec::new();
     while let Ok(line) = lines.recv_timeout(end.saturating_duration_since(Instant::now())) {
         if matches(&line) {
-            return Ok(());
+            return Ok(other);
         }
         other.push(line);
     }
