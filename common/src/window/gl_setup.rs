@@ -9,7 +9,7 @@ pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
 
 /// On Mesa's llvmpipe (no GPU), a saved shader waits for one LLVM compile of it. The
 /// window is where shaders are edited, so it asks for the quicker compile (-O0, 128-bit
-/// vectors): the compile takes about half as long, an edit shows about a quarter sooner,
+/// vectors): the compile takes about half as long, an edit shows about 40 % sooner,
 /// and a frame costs about a fifth more, at the default size still inside a 60 Hz frame
 /// (docs/performance.md).
 /// Other drivers ignore both variables; one already set, even to "", is left as it is.
