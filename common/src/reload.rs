@@ -22,7 +22,8 @@ pub enum Reload {
     Failed(String),
 }
 
-/// Called on the watcher's thread after each file event: lets a waiting event loop wake.
+/// Called on the watcher's thread after each event that may be new text: lets a waiting
+/// event loop wake.
 pub type Wake = Arc<dyn Fn() + Send + Sync>;
 
 pub struct ShaderReloader {
@@ -69,18 +70,16 @@ impl ShaderReloader {
         self.watch_and_wake(None);
     }
 
-    /// The same, and `wake` is called after each file event (on the watcher's thread).
+    /// The same, and `wake` is called after each event that may be new text (on the
+    /// watcher's thread).
     pub fn watch_and_wake(&mut self, wake: Option<Wake>) {
         let (sender, events) = channel();
         self.wake = wake.clone();
         let names = [&self.vertex, &self.fragment].map(|p| p.file_name().map(|n| n.to_owned()));
+        let ours = move |path: &PathBuf| names.iter().any(|n| path.file_name() == n.as_deref());
         let watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
             let Ok(event) = event else { return };
-            let ours = event
-                .paths
-                .iter()
-                .any(|p| names.contains(&p.file_name().map(|n| n.to_owned())));
-            if ours && may_be_new_text(&event.kind) {
+            if event.paths.iter().any(&ours) && may_be_new_text(&event.kind) {
                 let _ = sender.send(());
                 if let Some(wake) = &wake {
                     wake();
