@@ -1,7 +1,9 @@
-//! An X display for the window tests: the current one, or an Xvfb started for them.
+//! An X display for the window tests and the bench: the current one, or an Xvfb started
+//! for them; and a child process's output, line by line.
 
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::{channel, Receiver};
 
 /// A display's name (`:N`), and the Xvfb behind it when a test started one.
 pub struct Display {
@@ -36,6 +38,11 @@ impl Display {
         })
     }
 
+    /// Whether it is an Xvfb started here (not the user's display).
+    pub fn is_xvfb(&self) -> bool {
+        self.xvfb.is_some()
+    }
+
     /// For a test that finds none: CI must have Xvfb, elsewhere the test is skipped.
     pub fn skip_without() {
         assert!(
@@ -54,4 +61,18 @@ impl Drop for Display {
             let _ = xvfb.wait();
         }
     }
+}
+
+/// A child's output (its piped stderr, say), line by line on a channel, so that waiting
+/// for a line can time out.
+pub fn lines_of(output: impl std::io::Read + Send + 'static) -> Receiver<String> {
+    let (sender, receiver) = channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(output).lines().map_while(Result::ok) {
+            if sender.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    receiver
 }

@@ -5,14 +5,13 @@
 //! so that it can run until the test ends it.
 
 use std::fs;
-use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
-use std::sync::mpsc::{channel, Receiver};
+use std::sync::mpsc::Receiver;
 use std::time::{Duration, Instant};
 
 use common::cli::Size;
 use common::Options;
-use tests::display::Display;
+use tests::display::{lines_of, Display};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SHADER";
@@ -90,19 +89,6 @@ fn an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one(
         "the window kept drawing after the reload: {idle_frames} frames in 1 s"
     );
     broken.expect("the idle window reported the broken save by file and line");
-}
-
-/// The child's stderr, line by line, on a channel (so that waiting for one can time out).
-fn lines_of(stderr: impl std::io::Read + Send + 'static) -> Receiver<String> {
-    let (sender, receiver) = channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
-            if sender.send(line).is_err() {
-                break;
-            }
-        }
-    });
-    receiver
 }
 
 /// Waits (at most 30 s: a liveness check, not a timing one) for a line that `matches`;

@@ -160,7 +160,7 @@ fn run(flags: &Flags) -> Result<()> {
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
     let display = (flags.wants("startup") || flags.wants("reload"))
-        .then(startup::Display::find)
+        .then(tests::display::Display::find)
         .flatten();
     if flags.wants("startup") {
         let binary = release_binary("step09_emissive")?;

@@ -4,14 +4,15 @@
 //! `glFinish` headless, the buffer swap in a window). The exit is timed too.
 
 use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 
 use crate::inputs::Inputs;
 use crate::stats::Summary;
+use tests::display::Display;
 
 pub struct StartupResult {
     pub label: String,
@@ -140,62 +141,4 @@ pub fn measure(binary: &Path, launch: &Launch, runs: usize) -> Result<StartupRes
         first_frame: Summary::of(&first),
         exit: Summary::of(&exit),
     })
-}
-
-/// An X display for the windowed start: the current one, or an Xvfb started here (its
-/// own start-up is not timed). `None` when there is neither.
-pub struct Display {
-    pub name: String,
-    xvfb: Option<Child>,
-}
-
-impl Display {
-    pub fn find() -> Option<Display> {
-        if let Some(name) = std::env::var_os("DISPLAY") {
-            return Some(Display {
-                name: name.to_string_lossy().into_owned(),
-                xvfb: None,
-            });
-        }
-        for number in 120..140 {
-            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{number}"));
-            if socket.exists() || Path::new(&format!("/tmp/.X{number}-lock")).exists() {
-                continue;
-            }
-            let child = Command::new("Xvfb")
-                .arg(format!(":{number}"))
-                .args(["-screen", "0", "1280x800x24", "-nolisten", "tcp"])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .ok()?;
-            let display = Display {
-                name: format!(":{number}"),
-                xvfb: Some(child),
-            };
-            let start = Instant::now();
-            while start.elapsed() < Duration::from_secs(10) {
-                if socket.exists() {
-                    return Some(display);
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
-            return None;
-        }
-        None
-    }
-
-    pub fn is_xvfb(&self) -> bool {
-        self.xvfb.is_some()
-    }
-}
-
-impl Drop for Display {
-    fn drop(&mut self) {
-        if let Some(child) = &mut self.xvfb {
-            // SIGTERM (not Child::kill's SIGKILL), so Xvfb removes its socket and lock.
-            let _ = Command::new("kill").arg(child.id().to_string()).status();
-            let _ = child.wait();
-        }
-    }
 }

@@ -7,17 +7,16 @@
 //! in turns with that, with the driver's defaults (the variables set to nothing).
 
 use std::fs;
-use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Command, Stdio};
-use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
+use std::sync::mpsc::{Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
 
 use crate::reload::{edited, first_step, PAUSE};
-use crate::startup::Display;
 use crate::stats::Summary;
+use tests::display::{lines_of, Display};
 
 pub struct WindowReload {
     /// Save → new shader on screen, ms: with the window's quick compiles, and with the
@@ -107,19 +106,6 @@ fn edit_and_time(
         latency.push(start.elapsed().as_secs_f64() * 1000.0);
     }
     Ok(latency)
-}
-
-/// The child's stderr, line by line, on a channel (so that waiting for one can time out).
-fn lines_of(stderr: impl std::io::Read + Send + 'static) -> Receiver<String> {
-    let (sender, receiver) = channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
-            if sender.send(line).is_err() {
-                break;
-            }
-        }
-    });
-    receiver
 }
 
 /// Waits for the line `want`; other lines are kept to say what went wrong.
