@@ -275,7 +275,7 @@ pub fn mark_first_frame() {
 /// The same for a reload: the first finished frame drawn with a reloaded shader prints
 /// `reloaded frame done`, so a parent can time a file's save → the new shader on screen.
 pub fn mark_reloaded_frame() {
-    if std::env::var_os("SHADING_LAB_MARK_FIRST_FRAME").is_some() {
+    if env_is_set("SHADING_LAB_MARK_FIRST_FRAME") {
         eprintln!("reloaded frame done");
     }
 }
@@ -283,9 +283,14 @@ pub fn mark_reloaded_frame() {
 /// With `SHADING_LAB_MARK_FRAMES` set, every finished frame prints `frame done`, so a
 /// test can tell an idle window (which draws nothing) from a busy one.
 pub fn mark_frame() {
-    if std::env::var_os("SHADING_LAB_MARK_FRAMES").is_some() {
+    static MARK: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    if *MARK.get_or_init(|| env_is_set("SHADING_LAB_MARK_FRAMES")) {
         eprintln!("frame done");
     }
+}
+
+fn env_is_set(name: &str) -> bool {
+    std::env::var_os(name).is_some()
 }
 
 /// Min, max and mean of a linear frame's colour channels, and its NaN/Inf pixels.

@@ -4,6 +4,7 @@
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver};
+use std::time::{Duration, Instant};
 
 /// A display's name (`:N`), and the Xvfb behind it when a test started one.
 pub struct Display {
@@ -75,4 +76,22 @@ pub fn lines_of(output: impl std::io::Read + Send + 'static) -> Receiver<String>
         }
     });
     receiver
+}
+
+/// Waits at most `limit` for a line that `matches`; gives the other lines seen on the
+/// way (as the error when it never comes, or the sender ends first).
+pub fn wait_for_line(
+    lines: &Receiver<String>,
+    limit: Duration,
+    matches: impl Fn(&str) -> bool,
+) -> Result<Vec<String>, Vec<String>> {
+    let end = Instant::now() + limit;
+    let mut other = Vec::new();
+    while let Ok(line) = lines.recv_timeout(end.saturating_duration_since(Instant::now())) {
+        if matches(&line) {
+            return Ok(other);
+        }
+        other.push(line);
+    }
+    Err(other)
 }

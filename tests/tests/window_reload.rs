@@ -7,11 +7,11 @@
 use std::fs;
 use std::process::{Command, Stdio};
 use std::sync::mpsc::Receiver;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::cli::Size;
 use common::Options;
-use tests::display::{lines_of, Display};
+use tests::display::{lines_of, wait_for_line, Display};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SHADER";
@@ -91,19 +91,10 @@ fn an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one(
     broken.expect("the idle window reported the broken save by file and line");
 }
 
-/// Waits (at most 30 s: a liveness check, not a timing one) for a line that `matches`;
-/// gives the other lines seen on the way (as the error when it never comes).
+/// A liveness check, not a timing one: at most 30 s for a line that `matches`.
 fn wait_for(
     lines: &Receiver<String>,
     matches: impl Fn(&str) -> bool,
 ) -> Result<Vec<String>, Vec<String>> {
-    let end = Instant::now() + Duration::from_secs(30);
-    let mut other = Vec::new();
-    while let Ok(line) = lines.recv_timeout(end.saturating_duration_since(Instant::now())) {
-        if matches(&line) {
-            return Ok(other);
-        }
-        other.push(line);
-    }
-    Err(other)
+    wait_for_line(lines, Duration::from_secs(30), matches)
 }

@@ -9,14 +9,14 @@
 use std::fs;
 use std::path::Path;
 use std::process::{Command, Stdio};
-use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::sync::mpsc::Receiver;
 use std::time::{Duration, Instant};
 
-use anyhow::{bail, Context, Result};
+use anyhow::{anyhow, Context, Result};
 
 use crate::reload::{edited, first_step, PAUSE};
 use crate::stats::Summary;
-use tests::display::{lines_of, Display};
+use tests::display::{lines_of, wait_for_line, Display};
 
 pub struct WindowReload {
     /// Save → new shader on screen, ms: with the window's quick compiles, and with the
@@ -108,21 +108,9 @@ fn edit_and_time(
     Ok(latency)
 }
 
-/// Waits for the line `want`; other lines are kept to say what went wrong.
+/// Waits for the line `want`; the other lines seen say what went wrong.
 fn wait_for(lines: &Receiver<String>, want: &str, limit: Duration) -> Result<()> {
-    let start = Instant::now();
-    let mut other = Vec::new();
-    loop {
-        let left = limit.saturating_sub(start.elapsed());
-        match lines.recv_timeout(left) {
-            Ok(line) if line == want => return Ok(()),
-            Ok(line) => other.push(line),
-            Err(RecvTimeoutError::Timeout) => {
-                bail!("no `{want}` from the window within {limit:?}: {other:?}")
-            }
-            Err(RecvTimeoutError::Disconnected) => {
-                bail!("the window ended before `{want}`: {other:?}")
-            }
-        }
-    }
+    wait_for_line(lines, limit, |line| line == want)
+        .map(drop)
+        .map_err(|other| anyhow!("no `{want}` from the window within {limit:?}: {other:?}"))
 }
