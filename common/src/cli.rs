@@ -54,7 +54,7 @@ pub struct Options {
     #[arg(long, value_name = "PATH")]
     pub fragment_shader: Option<PathBuf>,
 
-    /// Camera orbit yaw around the model's centre [default: -25].
+    /// Camera orbit yaw, as in the lab: the camera orbits the world origin and looks at the model's centre [default: -25].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub camera_yaw: Option<f32>,
 
@@ -62,11 +62,11 @@ pub struct Options {
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub camera_pitch: Option<f32>,
 
-    /// Camera distance from the model's centre, at least 1 [default: 3.1 × |centre − bounding-box min|].
+    /// Camera distance from the world origin, at least 1 [default: 3.1 × |centre − bounding-box min|].
     #[arg(long, value_name = "D")]
     pub camera_distance: Option<f32>,
 
-    /// Light orbit yaw [default: 25].
+    /// Light orbit yaw around the model's centre [default: 25].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub light_yaw: Option<f32>,
 

@@ -84,8 +84,11 @@ impl Lab {
         let data = &model.data;
         let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
         (step.adjust_defaults)(&mut settings);
-        if let (Some(file), Some(path)) = (&file, &options.settings) {
-            settings = settings_file::merge(&settings, file, &path.display().to_string())?;
+        let mut messages = model.data.warnings.clone();
+        if let (Some(mut file), Some(path)) = (file, &options.settings) {
+            let source = path.display().to_string();
+            messages.extend(settings_file::upgrade(&mut file, model.centre(), &source));
+            settings = settings_file::merge(&settings, &file, &source)?;
         }
         let settings = options.apply(settings)?;
 
@@ -104,7 +107,6 @@ impl Lab {
         let environment_map =
             texture::load_cube_map(gl, &environment_folder(&settings.environment))?;
         let light_sphere = LightSphere::new(gl)?;
-        let messages = model.data.warnings.clone();
         unsafe {
             gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
         }

@@ -115,27 +115,43 @@ impl Settings {
     }
 }
 
-/// `target + RotY(yaw)·RotX(pitch)·(0, 0, distance)`: the orbit both camera and light use.
-pub fn orbit_position(target: Vec3, yaw_deg: f32, pitch_deg: f32, distance: f32) -> Vec3 {
-    let rotation =
-        Mat3::from_rotation_y(yaw_deg.to_radians()) * Mat3::from_rotation_x(pitch_deg.to_radians());
-    target + rotation * Vec3::new(0.0, 0.0, distance)
+/// The lab's rotation about Y (`make_rotation_y` in the original `lab_utils.py`): rows
+/// [cos a, 0, −sin a], [0, 1, 0], [sin a, 0, cos a]. This is the inverse of glam's
+/// `Mat3::from_rotation_y(a)`; glam's would show the lab's numbers mirrored left–right.
+pub fn lab_rotation_y(angle_deg: f32) -> Mat3 {
+    let (sin, cos) = angle_deg.to_radians().sin_cos();
+    Mat3::from_cols(Vec3::new(cos, 0.0, sin), Vec3::Y, Vec3::new(-sin, 0.0, cos))
+}
+
+/// The lab's rotation about X (`make_rotation_x`): rows [1, 0, 0], [0, cos a, −sin a],
+/// [0, sin a, cos a], which is glam's `Mat3::from_rotation_x(a)`.
+pub fn lab_rotation_x(angle_deg: f32) -> Mat3 {
+    Mat3::from_rotation_x(angle_deg.to_radians())
+}
+
+/// `RotY(yaw)·RotX(pitch)·(0, 0, distance)` with the lab's rotations: the offset that
+/// both the camera and the light are placed at.
+pub fn orbit_offset(yaw_deg: f32, pitch_deg: f32, distance: f32) -> Vec3 {
+    lab_rotation_y(yaw_deg) * lab_rotation_x(pitch_deg) * Vec3::new(0.0, 0.0, distance)
 }
 
 impl CameraSettings {
-    pub fn position(&self, target: Vec3) -> Vec3 {
-        orbit_position(target, self.yaw_deg, self.pitch_deg, self.distance)
+    /// As in the original program, the camera orbits the world origin (not the model's
+    /// centre) and looks at the centre.
+    pub fn position(&self) -> Vec3 {
+        orbit_offset(self.yaw_deg, self.pitch_deg, self.distance)
     }
 
     pub fn world_to_view(&self, target: Vec3) -> Mat4 {
-        glam::camera::rh::view::look_at_mat4(self.position(target), target, Vec3::Y)
+        glam::camera::rh::view::look_at_mat4(self.position(), target, Vec3::Y)
     }
 
-    /// Left-drag: degrees per pixel, so the speed does not depend on the frame rate.
+    /// Left-drag, in the original's directions: right increases yaw, down increases
+    /// pitch. Degrees per pixel, so the speed does not depend on the frame rate.
     pub fn orbit(&mut self, dx_pixels: f32, dy_pixels: f32) {
         const DEG_PER_PIXEL: f32 = 0.3;
-        self.yaw_deg -= dx_pixels * DEG_PER_PIXEL;
-        self.pitch_deg = (self.pitch_deg - dy_pixels * DEG_PER_PIXEL).clamp(-89.0, 89.0);
+        self.yaw_deg += dx_pixels * DEG_PER_PIXEL;
+        self.pitch_deg = (self.pitch_deg + dy_pixels * DEG_PER_PIXEL).clamp(-89.0, 89.0);
     }
 
     /// Right-drag: dragging down moves away; never closer than 1.
@@ -145,12 +161,98 @@ impl CameraSettings {
 }
 
 impl LightSettings {
-    pub fn position(&self, target: Vec3) -> Vec3 {
-        orbit_position(target, self.yaw_deg, self.pitch_deg, self.distance)
+    /// Unlike the camera, the light orbits the model's centre.
+    pub fn position(&self, centre: Vec3) -> Vec3 {
+        centre + orbit_offset(self.yaw_deg, self.pitch_deg, self.distance)
     }
 }
 
 /// Perspective of the original program: 45° vertical, near 0.1, far 1500.
 pub fn view_to_clip(aspect: f32) -> Mat4 {
     glam::camera::rh::proj::opengl::perspective(FIELD_OF_VIEW_DEG.to_radians(), aspect, NEAR, FAR)
+}
+
+#[cfg(test)]
+// The original program's numbers are quoted with the digits it printed.
+#[allow(clippy::excessive_precision)]
+mod tests {
+    use super::*;
+    use glam::Vec4;
+
+    // The numbers the original program computes for the lab's house (DESIGN.md).
+    const CENTRE: Vec3 = Vec3::new(0.0, 5.18284, 0.3108755);
+
+    fn assert_near(got: Vec3, want: Vec3) {
+        assert!(
+            (got - want).abs().max_element() < 1e-4,
+            "got {got}, want {want}"
+        );
+    }
+
+    #[test]
+    fn lab_rotations_are_the_original_ones() {
+        let y = lab_rotation_y(30.0);
+        let (s, c) = 30f32.to_radians().sin_cos();
+        assert_near(y.row(0), Vec3::new(c, 0.0, -s));
+        assert_near(y.row(2), Vec3::new(s, 0.0, c));
+        let x = lab_rotation_x(30.0);
+        assert_near(x.row(1), Vec3::new(0.0, c, -s));
+        assert_near(x.row(2), Vec3::new(0.0, s, c));
+    }
+
+    #[test]
+    fn camera_is_where_the_original_puts_it() {
+        let camera = CameraSettings {
+            yaw_deg: -25.0,
+            pitch_deg: -35.0,
+            distance: 56.178_757,
+        };
+        assert_near(
+            camera.position(),
+            Vec3::new(19.448446, 32.222811, 41.707327),
+        );
+        let view = camera.world_to_view(CENTRE);
+        let rows = [
+            Vec4::new(0.905090, 0.0, -0.425220, 0.132190),
+            Vec4::new(-0.216401, 0.860817, -0.460614, -4.318281),
+            Vec4::new(0.366036, 0.508915, 0.779117, -56.012389),
+            Vec4::new(0.0, 0.0, 0.0, 1.0),
+        ];
+        for (i, want) in rows.into_iter().enumerate() {
+            let got = view.row(i);
+            assert!(
+                (got - want).abs().max_element() < 1e-4,
+                "row {i}: got {got}, want {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn light_is_where_the_original_puts_it() {
+        let light = LightSettings {
+            yaw_deg: 25.0,
+            yaw_speed: 0.0,
+            pitch_deg: -75.0,
+            pitch_speed: 0.0,
+            distance: 250.0,
+            colour_and_intensity: Vec3::ONE,
+        };
+        assert_near(
+            light.position(CENTRE),
+            Vec3::new(-27.345414, 246.664297, 58.953305),
+        );
+    }
+
+    #[test]
+    fn dragging_right_and_down_increases_yaw_and_pitch() {
+        let mut camera = CameraSettings {
+            yaw_deg: -25.0,
+            pitch_deg: -35.0,
+            distance: 5.0,
+        };
+        camera.orbit(10.0, 20.0);
+        assert_eq!((camera.yaw_deg, camera.pitch_deg), (-22.0, -29.0));
+        camera.orbit(0.0, 1000.0);
+        assert_eq!(camera.pitch_deg, 89.0);
+    }
 }

@@ -125,6 +125,15 @@ impl ApplicationHandler for App {
             {
                 event_loop.exit()
             }
+            // F12 is the panel's Screenshot button; no key a student types into the panel.
+            WindowEvent::KeyboardInput { event, .. }
+                if event.state == ElementState::Pressed
+                    && !event.repeat
+                    && event.logical_key == Key::Named(NamedKey::F12)
+                    && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
+            {
+                running.act(Action::Screenshot)
+            }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.
                 if let (Some(w), Some(h)) =
@@ -268,6 +277,8 @@ impl Running {
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     fn act(&mut self, action: Action) {
         let gl = &*self.gl;
+        // What was written, and where, is worth a line in the terminal too.
+        let writes = matches!(action, Action::SaveSettings(_) | Action::Screenshot);
         let result = match action {
             Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
@@ -287,7 +298,12 @@ impl Running {
             Action::Screenshot => self.screenshot(),
         };
         self.ui.status = match result {
-            Ok(done) => done,
+            Ok(done) => {
+                if writes {
+                    println!("{done}");
+                }
+                done
+            }
             Err(error) => {
                 eprintln!("error: {error:#}");
                 format!("error: {error:#}")

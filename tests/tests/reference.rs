@@ -392,3 +392,35 @@ fn the_vertex_shader_turns_normals_by_the_inverse_transpose() {
         "a wrong normal matrix in the vertex shader is not caught"
     );
 }
+
+/// The reference's own camera and light code gives the original program's numbers
+/// (DESIGN.md), independently of `common`'s.
+#[test]
+fn reference_camera_and_light_are_the_original_programs() {
+    use reference::raster::{look_at, orbit_offset};
+    let near = |got: DVec3, want: DVec3| {
+        assert!(
+            (got - want).abs().max_element() < 1e-4,
+            "got {got}, want {want}"
+        );
+    };
+    let centre = DVec3::new(0.0, 5.18284, 0.3108755);
+    let eye = orbit_offset(-25.0, -35.0, 56.17875671386719);
+    near(eye, DVec3::new(19.448446, 32.222811, 41.707327));
+    let view = look_at(eye, centre, DVec3::Y);
+    near(view.row(0).truncate(), DVec3::new(0.905090, 0.0, -0.425220));
+    near(
+        view.row(1).truncate(),
+        DVec3::new(-0.216401, 0.860817, -0.460614),
+    );
+    near(
+        view.row(2).truncate(),
+        DVec3::new(0.366036, 0.508915, 0.779117),
+    );
+    let translation = DVec3::new(view.row(0).w, view.row(1).w, view.row(2).w);
+    near(translation, DVec3::new(0.132190, -4.318281, -56.012389));
+    near(
+        centre + orbit_offset(25.0, -75.0, 250.0),
+        DVec3::new(-27.345414, 246.664297, 58.953305),
+    );
+}

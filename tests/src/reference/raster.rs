@@ -6,12 +6,15 @@
 
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4};
 
-/// `target + RotY(yaw)·RotX(pitch)·(0, 0, distance)`, the orbit of camera and light.
-pub fn orbit_position(target: DVec3, yaw_deg: f64, pitch_deg: f64, distance: f64) -> DVec3 {
+/// `RotY(yaw)·RotX(pitch)·(0, 0, distance)` with the lab's own rotations (DESIGN.md):
+/// RotY has rows [cos, 0, −sin], [0, 1, 0], [sin, 0, cos]; RotX rows [1, 0, 0],
+/// [0, cos, −sin], [0, sin, cos]. The camera sits at this offset from the world origin,
+/// the light at this offset from the model's centre.
+pub fn orbit_offset(yaw_deg: f64, pitch_deg: f64, distance: f64) -> DVec3 {
     let (yaw, pitch) = (yaw_deg.to_radians(), pitch_deg.to_radians());
     // RotX(pitch)·(0, 0, d) = (0, −d sin pitch, d cos pitch); then RotY(yaw).
     let (y, z) = (-distance * pitch.sin(), distance * pitch.cos());
-    target + DVec3::new(z * yaw.sin(), y, z * yaw.cos())
+    DVec3::new(-z * yaw.sin(), y, z * yaw.cos())
 }
 
 /// A right-handed look-at: the eye at the origin looking down −z, y up.

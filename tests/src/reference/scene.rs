@@ -80,8 +80,7 @@ impl Scene {
         let (aabb_min, aabb_max) = (wide(data.aabb_min), wide(data.aabb_max));
         let centre = (aabb_min + aabb_max) * 0.5;
         let camera = &settings.camera;
-        let eye = raster::orbit_position(
-            centre,
+        let eye = raster::orbit_offset(
             camera.yaw_deg as f64,
             camera.pitch_deg as f64,
             camera.distance as f64,
@@ -93,12 +92,8 @@ impl Scene {
         let normal_transform =
             normal_transform.unwrap_or_else(|| raster::normal_matrix(world_to_view));
         let l = &settings.light;
-        let light_position = raster::orbit_position(
-            centre,
-            l.yaw_deg as f64,
-            l.pitch_deg as f64,
-            l.distance as f64,
-        );
+        let light_position =
+            centre + raster::orbit_offset(l.yaw_deg as f64, l.pitch_deg as f64, l.distance as f64);
         let light = Light {
             view_space_position: world_to_view.transform_point3(light_position),
             colour_and_intensity: wide(l.colour_and_intensity),
