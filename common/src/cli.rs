@@ -13,7 +13,7 @@ use crate::settings_file;
     about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.",
     long_about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.\n\n\
         With a display, opens a window: left-drag orbits the camera, right-drag changes its \
-        distance, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
+        distance, F12 takes a screenshot, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
         Without a display, use --screenshot PATH to render one frame to a PNG.",
     after_help = "Angles are in degrees; distances in model units (the defaults are scaled to the model)."
 )]
