@@ -26,6 +26,15 @@ pub struct Options {
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
     pub size: Option<Size>,
 
+    /// Show one of the lab's figures for this step (its settings and shader, from the
+    /// step's figures/ folder); --settings, the other flags and --set apply after it.
+    #[arg(long, value_name = "NAME")]
+    pub figure: Option<String>,
+
+    /// List this step's figures, a line each, and exit.
+    #[arg(long)]
+    pub list_figures: bool,
+
     /// Load the scene (camera, light, materials, shader, size…) from a TOML settings file,
     /// as saved by the UI; any key may be left out.
     #[arg(long, value_name = "FILE")]

@@ -8,6 +8,7 @@ use glam::Vec4Swizzles;
 use glow::HasContext;
 
 use crate::cli::Options;
+use crate::figures::{self, Figure};
 use crate::light_sphere::LightSphere;
 use crate::model::Model;
 use crate::reload::{Reload, ShaderReloader};
@@ -67,6 +68,8 @@ pub struct Lab {
     light_sphere: LightSphere,
     /// Warnings to show the user (printed by the window or the screenshot).
     pub messages: Vec<String>,
+    /// The lab figure shown (`--figure`, the panel's Figure combo), if any.
+    pub figure: Option<String>,
 }
 
 impl Lab {
@@ -84,6 +87,13 @@ impl Lab {
         let data = &model.data;
         let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
         (step.adjust_defaults)(&mut settings);
+        let figure = (options.figure.as_deref())
+            .map(|name| figures::find(&step, name))
+            .transpose()?;
+        if let Some(figure) = &figure {
+            let source = figure.path.display().to_string();
+            settings = settings_file::merge(&settings, &figure.settings, &source)?;
+        }
         let mut messages = model.data.warnings.clone();
         if let (Some(mut file), Some(path)) = (file, &options.settings) {
             let source = path.display().to_string();
@@ -119,6 +129,7 @@ impl Lab {
             environment_map,
             light_sphere,
             messages,
+            figure: figure.map(|f| f.name),
         })
     }
 
@@ -223,6 +234,29 @@ impl Lab {
             ));
         }
         outcome
+    }
+
+    /// Shows a lab figure, or with `None` the step's default view: the step's defaults
+    /// with the figure's settings and shader. The model and the view's size stay; on
+    /// failure everything stays as it was.
+    pub fn set_figure(&mut self, gl: &glow::Context, figure: Option<&Figure>) -> Result<()> {
+        let data = &self.model.data;
+        let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
+        (self.step.adjust_defaults)(&mut settings);
+        (settings.model, settings.size) = (self.settings.model.clone(), self.settings.size);
+        if let Some(figure) = figure {
+            let source = figure.path.display().to_string();
+            settings = settings_file::merge(&settings, &figure.settings, &source)?;
+        }
+        if settings.environment != self.settings.environment {
+            self.set_environment(gl, &settings.environment)?;
+        }
+        let shader =
+            (settings.fragment_shader.clone()).unwrap_or_else(|| self.step.fragment_shader.clone());
+        self.settings = settings;
+        self.set_fragment_shader(gl, &shader);
+        self.figure = figure.map(|f| f.name.clone());
+        Ok(())
     }
 
     /// Loads another model; the camera and light distances and the materials are reset

@@ -3,6 +3,7 @@
 //! [`Step`] and calls [`run`]; tests and tools use [`Lab`] and [`headless`] directly.
 
 pub mod cli;
+pub mod figures;
 pub mod headless;
 pub mod lab;
 pub mod light_sphere;
@@ -29,7 +30,9 @@ use std::process::ExitCode;
 /// `--screenshot`, renders one frame headless.
 pub fn run(step: Step) -> ExitCode {
     let options = Options::parse();
-    let result = if options.screenshot.is_some() || options.stats {
+    let result = if options.list_figures {
+        figures::describe(&step).map(|text| print!("{text}"))
+    } else if options.screenshot.is_some() || options.stats {
         headless::run(step, &options)
     } else {
         window::run(step, options)

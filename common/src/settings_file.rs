@@ -115,7 +115,8 @@ pub fn model_of(table: &Table) -> Option<PathBuf> {
 pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Settings> {
     let mut merged = Table::try_from(settings).context("settings to TOML")?;
     check_keys(&merged, overrides, "", source)?;
-    for (key, value) in overrides.iter().filter(|(key, _)| *key != "version") {
+    let about_the_file = |key: &str| key == "version" || key == "figure";
+    for (key, value) in overrides.iter().filter(|(key, _)| !about_the_file(key)) {
         merge_value(&mut merged, key, value.clone());
     }
     let text = toml::to_string(&merged).context("settings to TOML")?;
@@ -141,9 +142,12 @@ fn check_keys(defaults: &Table, overrides: &Table, prefix: &str, source: &str) -
                     known.join(", ")
                 );
             }
-            if ["model", "fragment_shader", "version"].contains(&key.as_str()) && prefix.is_empty()
+            if ["model", "fragment_shader", "version", "figure"].contains(&key.as_str())
+                && prefix.is_empty()
             {
-                continue; // optional paths and the file's version, absent from the defaults
+                // Optional paths, the file's version and a figure's description
+                // (crate::figures), absent from the defaults.
+                continue;
             }
             bail!(
                 "{source}: unknown setting `{name}` (known here: {})",

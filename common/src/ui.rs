@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use egui::{ComboBox, DragValue, RichText, Slider, Ui};
 
+use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
 use crate::settings::MaterialSettings;
 
@@ -19,6 +20,8 @@ pub enum Action {
     LoadEnvironment(String),
     SaveSettings(PathBuf),
     Screenshot,
+    /// A lab figure, or `None` for the step's default view.
+    ShowFigure(Option<Figure>),
 }
 
 /// What the panel remembers between frames.
@@ -26,6 +29,8 @@ pub struct UiState {
     pub models: Vec<PathBuf>,
     pub fragment_shaders: Vec<PathBuf>,
     pub environments: Vec<String>,
+    /// The step's lab figures.
+    pub figures: Vec<Figure>,
     pub selected_material: String,
     pub settings_path: String,
     /// The last thing a button did, shown under it.
@@ -47,13 +52,18 @@ impl UiState {
             environments.push(lab.settings.environment.clone());
         }
         let selected_material = first_material(lab);
+        let (figures, status) = match figures::list(&lab.step) {
+            Ok(figures) => (figures, String::new()),
+            Err(error) => (Vec::new(), format!("error: {error:#}")),
+        };
         UiState {
             models,
             fragment_shaders,
             environments,
+            figures,
             selected_material,
             settings_path: format!("{}.toml", lab.step.name),
-            status: String::new(),
+            status,
             thumbnails: HashMap::new(),
         }
     }
@@ -69,11 +79,45 @@ pub fn first_material(lab: &Lab) -> String {
     name.cloned().unwrap_or_default()
 }
 
+/// The Figure combo: the lab's figures for this step, or none (the step's default), with
+/// the chosen figure's caption under it. Returns a new choice.
+fn figure_combo(ui: &mut Ui, figures: &[Figure], current: Option<&str>) -> Option<Option<Figure>> {
+    if figures.is_empty() {
+        return None;
+    }
+    let shown = figures.iter().find(|f| Some(f.name.as_str()) == current);
+    let mut choice = None;
+    ComboBox::from_label("Figure")
+        .width(260.0)
+        .selected_text(shown.map_or("none: the step's default", |f| f.title.as_str()))
+        .show_ui(ui, |ui| {
+            if ui
+                .selectable_label(current.is_none(), "none: the step's default")
+                .clicked()
+            {
+                choice = Some(None);
+            }
+            for figure in figures {
+                let selected = current == Some(figure.name.as_str());
+                if ui.selectable_label(selected, &figure.title).clicked() {
+                    choice = Some(Some(figure.clone()));
+                }
+            }
+        });
+    if let Some(figure) = shown {
+        ui.label(RichText::new(&figure.caption).small());
+    }
+    choice.filter(|new| new.as_ref().map(|f| f.name.as_str()) != current)
+}
+
 /// Draws the panel; returns what the window must do with GL. Thumbnails are drawn for
 /// the textures in `state.thumbnails` (the window registers them with egui).
 pub fn panel(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) -> Vec<Action> {
     let mut actions = Vec::new();
     ui.heading(lab.step.title);
+    if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref()) {
+        actions.push(Action::ShowFigure(figure));
+    }
     if let Some(error) = &lab.reloader.error {
         ui.label(
             RichText::new("Shader error (the last good shader is drawing):")

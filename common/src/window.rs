@@ -296,6 +296,16 @@ impl Running {
             Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
                 .map(|()| format!("saved {}", path.display())),
             Action::Screenshot => self.screenshot(),
+            Action::ShowFigure(figure) => {
+                let name = figure.as_ref().map(|f| f.name.clone());
+                self.lab.set_figure(gl, figure.as_ref()).map(|()| {
+                    let shader = self.lab.fragment_shader().to_path_buf();
+                    if !self.ui.fragment_shaders.contains(&shader) {
+                        self.ui.fragment_shaders.push(shader);
+                    }
+                    name.map_or("the step's default view".into(), |n| format!("figure {n}"))
+                })
+            }
         };
         self.ui.status = match result {
             Ok(done) => {

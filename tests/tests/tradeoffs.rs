@@ -122,35 +122,25 @@ fn the_library_shader_ball_is_the_committed_asset() {
     coarse.check_winding().unwrap();
 }
 
-/// The variant shaders of `tests/shaders/tradeoffs/`, the step shader each copies, and
-/// how many lines its one change adds and removes.
+/// The variant shaders of `tests/shaders/tradeoffs/` (and the sRGB figure of step 9 the
+/// report reuses), the step shader each copies, and how many lines its one change adds
+/// and removes.
 const VARIANTS: [(&str, usize, usize); 4] = [
-    ("encoding_pow22.glsl", 9, 13),
+    ("../step09_emissive/figures/srgb-twice.glsl", 9, 11),
     ("fresnel_exact_step07.glsl", 7, 35),
     ("fresnel_exact_step09.glsl", 9, 37),
     ("normalization_exact_step06.glsl", 6, 8),
 ];
 
 fn variant_path(file: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("shaders/tradeoffs")
-        .join(file)
-}
-
-/// Lines in one text and not the other, by the longest common subsequence of lines.
-fn changed_lines(a: &str, b: &str) -> usize {
-    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
-    let mut lcs = vec![vec![0usize; b.len() + 1]; a.len() + 1];
-    for i in (0..a.len()).rev() {
-        for j in (0..b.len()).rev() {
-            lcs[i][j] = if a[i] == b[j] {
-                lcs[i + 1][j + 1] + 1
-            } else {
-                lcs[i + 1][j].max(lcs[i][j + 1])
-            };
-        }
+    match file.strip_prefix("../") {
+        Some(elsewhere) => std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("..")
+            .join(elsewhere),
+        None => std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("shaders/tradeoffs")
+            .join(file),
     }
-    a.len() + b.len() - 2 * lcs[0][0]
 }
 
 #[test]
@@ -158,7 +148,7 @@ fn each_variant_shader_is_its_step_shader_with_one_change() {
     for (file, step, expected) in VARIANTS {
         let variant = std::fs::read_to_string(variant_path(file)).unwrap();
         let base = std::fs::read_to_string(tests::step(step).fragment_shader).unwrap();
-        let changed = changed_lines(&base, &variant);
+        let changed = tests::changed_lines(&base, &variant);
         assert!(
             changed <= expected,
             "{file} differs from step {step}'s shader in {changed} lines, not {expected}: the \

@@ -7,7 +7,7 @@ use common::glow;
 use common::settings::CLEAR_COLOUR;
 use tests::tradeoffs_math::{encode_error, gamma22_encode, linear_to_srgb, no_encode};
 
-use crate::frames::{self, variant_shader, HEIGHT, WIDTH};
+use crate::frames::{self, HEIGHT, WIDTH};
 use crate::images::{CodeImage, ImageError};
 use crate::references::References;
 use crate::report::{self, Section, SummaryRow, Table, ERROR_COLUMNS};
@@ -24,7 +24,9 @@ pub fn measure(
 ) -> Result<Section> {
     let step = || tests::step(STEP);
     let mut exact = frames::lab(gl, step(), None)?;
-    let mut gamma = frames::lab(gl, step(), Some(variant_shader("encoding_pow22.glsl")))?;
+    // The sRGB appendix's figure of step 9: the lab's shader with pow(c, 1/2.2) added.
+    let pow_shader = common::figures::folder(&step()).map(|f| f.join("srgb-twice.glsl"));
+    let mut gamma = frames::lab(gl, step(), pow_shader)?;
     let mut none = frames::lab(gl, step(), None)?;
     let variants = [
         (
@@ -82,7 +84,7 @@ pub fn measure(
          `GL_FRAMEBUFFER_SRGB`, so GL encodes each value with the exact piecewise sRGB curve \
          as it is stored in the SRGB8 framebuffer. The mega-racer code instead writes \
          `pow(c, 1/2.2)` from the shader into a linear RGBA8 target \
-         (`tests/shaders/tradeoffs/encoding_pow22.glsl`); without either, linear values go \
+         (`step09_emissive/figures/srgb-twice.glsl`); without either, linear values go \
          to the screen as they are. Step {STEP} at {WIDTH}×{HEIGHT}; the reference is the f64 reference \
          frame encoded exactly and rounded to 8 bits. Errors are over the model's interior \
          pixels; the background is the clear colour, which `Lab::render` sets as a linear \

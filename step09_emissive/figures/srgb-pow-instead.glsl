@@ -1,8 +1,6 @@
 #version 330
-// Trade-off variant (tests/shaders/tradeoffs): step09_emissive's shader, encoding its
-// output itself with the lab appendix's toSrgb, pow(c, 1/2.2), as the mega-racer code
-// does, for a linear RGBA8 target (no GL_FRAMEBUFFER_SRGB). Diff it with
-// step09_emissive/shaders/fragment.glsl to see the one change.
+// §9 Emissive materials: light the surface gives off itself.
+// Figure: toSrgb, pow(c, 1/2.2), in the shader instead of the framebuffer encoding.
 
 // Interpolated input from the vertex shader
 in VertexData
@@ -42,16 +40,16 @@ vec3 fresnelSchlick(vec3 r0, float cosAngle)
     return r0 + (vec3(1.0) - r0) * pow(max(0.0, 1.0 - cosAngle), 5.0);
 }
 
+// Figure: the exact sRGB decode, so that the framebuffer's encoding of it gives back c.
+vec3 linearFromSrgb(vec3 c)
+{
+    return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
+}
+
 // normalize(v) is undefined for a zero vector: keep it zero (no direction) instead.
 vec3 safeNormalize(vec3 v)
 {
     return dot(v, v) > 0.0 ? normalize(v) : vec3(0.0);
-}
-
-// The lab appendix's approximation of the sRGB encode.
-vec3 toSrgb(vec3 color)
-{
-    return pow(color, vec3(1.0 / 2.2));
 }
 
 void main()
@@ -101,5 +99,5 @@ void main()
         incomingLight * specularIntensity * fresnelSpecular +
         envSample * fresnelSpecularEye +
         material_emissive_color;
-    fragmentColor = vec4(toSrgb(outgoingLight), material_alpha);
+    fragmentColor = vec4(linearFromSrgb(clamp(pow(outgoingLight, vec3(1.0 / 2.2)), 0.0, 1.0)), material_alpha);
 }
