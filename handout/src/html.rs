@@ -55,6 +55,9 @@ ul.uniforms li.new { background: #e6ffec; }
 .contents a { color: inherit; text-decoration: none; font-size: 8.5pt; }
 .contents img { display: block; width: 100%; height: auto; border: 1px solid #d0d7de; }
 .contents b { display: block; margin-top: 0.8mm; }
+.figrow { display: flex; gap: 3mm; margin-bottom: 2mm; break-inside: avoid; page-break-inside: avoid; }
+.figrow figure { flex: 0 1 calc((100% - 6mm) / 3); }
+.figrow figcaption b { color: #1f2328; }
 "#;
 
 /// The whole `index.html`.
@@ -150,6 +153,7 @@ fn step_page(html: &mut String, page: &StepPage, step_count: usize) {
     html.push_str("</div>\n");
     uniform_list(html, page);
     html.push_str("</div>\n");
+    lab_figures(html, page);
 
     match &page.diff {
         None => {
@@ -188,6 +192,49 @@ fn step_page(html: &mut String, page: &StepPage, step_count: usize) {
         }
     }
     html.push_str("</section>\n");
+}
+
+/// What changed on screen since the previous step, and the lab's figures for the step,
+/// each comparison on a row of its own.
+fn lab_figures(html: &mut String, page: &StepPage) {
+    let figure = |html: &mut String, image: &crate::Image, caption: &str| {
+        let _ = writeln!(
+            html,
+            "<figure><img src=\"{file}\" width=\"{w}\" height=\"{h}\" alt=\"{alt}\">\
+             <figcaption>{caption}</figcaption></figure>",
+            file = escape(&image.file),
+            w = image.width,
+            h = image.height,
+            alt = escape(&image.caption),
+        );
+    };
+    if let Some(change) = &page.change {
+        html.push_str("<h3>What changed on screen</h3>\n<div class=\"figrow\">\n");
+        figure(html, change, &escape(&change.caption));
+        html.push_str("</div>\n");
+    }
+    if page.figure_rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        html,
+        "<h3>The lab's figures <span class=\"counts\">(see one with <code>cargo run -p {} \
+         -- --figure NAME</code>, or the panel's Figure combo)</span></h3>",
+        escape(&page.source.name)
+    );
+    for row in &page.figure_rows {
+        html.push_str("<div class=\"figrow\">\n");
+        for shot in row {
+            let caption = format!(
+                "<b>{}</b> {} <code>{}</code>",
+                escape(&shot.title),
+                escape(&shot.caption),
+                escape(&shot.name)
+            );
+            figure(html, &shot.image, &caption);
+        }
+        html.push_str("</div>\n");
+    }
 }
 
 fn diff_block(html: &mut String, heading: &str, diff: &FileDiff) {

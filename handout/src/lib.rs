@@ -6,6 +6,7 @@
 //! shader is in the next handout without a rebuild.
 
 pub mod diff;
+pub mod heatmap;
 pub mod highlight;
 pub mod html;
 pub mod markdown;
@@ -19,7 +20,7 @@ use std::time::Instant;
 
 use anyhow::{Context as _, Result};
 use common::cli::Size;
-use common::{Options, Step};
+use common::{figures, Options, Step};
 
 use diff::{diff_steps, StepDiff};
 use render::Renderer;
@@ -91,7 +92,20 @@ pub struct StepPage {
     /// The changes since the previous step; none for the first.
     pub diff: Option<StepDiff>,
     pub images: Vec<Image>,
+    /// The difference from the previous step's default view; none for the first.
+    pub change: Option<Image>,
+    /// The lab's figures for the step, one row per comparison.
+    pub figure_rows: Vec<Vec<FigureShot>>,
     pub uniforms: Vec<Uniform>,
+}
+
+/// One of the lab's figures, rendered.
+#[derive(Clone, Debug)]
+pub struct FigureShot {
+    pub name: String,
+    pub title: String,
+    pub caption: String,
+    pub image: Image,
 }
 
 /// A whole handout: the pages and how the images were made.
@@ -120,6 +134,8 @@ pub fn read_pages(steps: &[Step]) -> Result<Vec<StepPage>> {
                 .checked_sub(1)
                 .map(|previous| diff_steps(&sources[previous], source)),
             images: Vec::new(),
+            change: None,
+            figure_rows: Vec::new(),
             uniforms: Vec::new(),
         })
         .collect())
@@ -133,6 +149,7 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
     let renderer = Renderer::new()?;
     let Size { width, height } = config.size;
     let mut previous_uniforms = BTreeSet::new();
+    let mut previous_image = None;
     for (page, step) in pages.iter_mut().zip(steps) {
         let started = Instant::now();
         let default_view = Options::with_size(width, height);
@@ -145,6 +162,22 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
         }
         previous_uniforms = page.uniforms.iter().map(|u| u.name.clone()).collect();
         report_messages(step.name, &render.messages);
+        if let Some(previous) = &previous_image {
+            let caption = format!(
+                "What changed on screen since step {}: {}",
+                page.source.number - 1,
+                heatmap::scale()
+            );
+            let map = heatmap::heat_map(previous, &render.image);
+            page.change = Some(save(
+                &map,
+                config,
+                &format!("{}-change", step.name),
+                &caption,
+            )?);
+        }
+        previous_image = Some(render.image);
+        page.figure_rows = figure_rows(&renderer, step, &default_view, config)?;
 
         if let Some(settings) = &config.closeup {
             let closeup = Options {
@@ -177,6 +210,48 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
         )?;
     }
     Ok(handout)
+}
+
+/// The step's figures rendered, in the lab's order, each comparison (a chain of
+/// `beside`) on one row.
+fn figure_rows(
+    renderer: &Renderer,
+    step: &Step,
+    view: &Options,
+    config: &Config,
+) -> Result<Vec<Vec<FigureShot>>> {
+    let figures = figures::list(step)?;
+    let mut shots = Vec::new();
+    for figure in &figures {
+        let options = Options {
+            figure: Some(figure.name.clone()),
+            ..view.clone()
+        };
+        let render = renderer.render(step, &options)?;
+        report_messages(step.name, &render.messages);
+        let file = format!("{}-figure-{}", step.name, figure.name);
+        shots.push(FigureShot {
+            name: figure.name.clone(),
+            title: figure.title.clone(),
+            caption: figure.caption.clone(),
+            image: save(&render.image, config, &file, &figure.title)?,
+        });
+    }
+    let mut rows: Vec<Vec<FigureShot>> = Vec::new();
+    let mut placed = BTreeSet::new();
+    for (index, figure) in figures.iter().enumerate() {
+        let mut row = Vec::new();
+        let mut next = Some((index, figure));
+        while let Some((i, f)) = next.filter(|(_, f)| placed.insert(f.name.clone())) {
+            row.push(shots[i].clone());
+            next = (f.beside.as_ref())
+                .and_then(|b| figures.iter().enumerate().find(|(_, g)| &g.name == b));
+        }
+        if !row.is_empty() {
+            rows.push(row);
+        }
+    }
+    Ok(rows)
 }
 
 /// The uniforms the fragment shader declares that the linked program keeps, i.e. that

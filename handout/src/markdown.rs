@@ -56,6 +56,27 @@ fn step(md: &mut String, page: &StepPage) {
             image.file
         );
     }
+    if let Some(change) = &page.change {
+        let _ = writeln!(md, "![{}]({})\n", change.caption, change.file);
+    }
+    if !page.figure_rows.is_empty() {
+        let _ = writeln!(
+            md,
+            "### The lab's figures\n\n`cargo run -p {} -- --figure NAME`\n",
+            source.name
+        );
+        for row in &page.figure_rows {
+            let cells: Vec<String> = row
+                .iter()
+                .map(|shot| format!("![{}]({})", shot.title, shot.image.file))
+                .collect();
+            let captions: Vec<String> = row
+                .iter()
+                .map(|shot| format!("**{}** (`{}`): {}", shot.title, shot.name, shot.caption))
+                .collect();
+            let _ = writeln!(md, "{}\n\n{}\n", cells.join(" "), captions.join("<br>"));
+        }
+    }
     match &page.diff {
         None => {
             let _ = writeln!(

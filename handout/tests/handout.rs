@@ -134,7 +134,19 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
 
     // Every image the page links is a file beside it.
     let links = image_links(&html);
-    assert_eq!(links.len(), 9 + 18, "9 thumbnails and 18 images");
+    let figures: usize = (handout.pages.iter())
+        .map(|p| p.figure_rows.iter().map(Vec::len).sum::<usize>())
+        .sum();
+    assert_eq!(figures, 26, "the lab's figures");
+    assert_eq!(
+        links.len(),
+        9 + 18 + 8 + figures,
+        "9 thumbnails, 18 images, 8 changes on screen and the figures"
+    );
+    // Comparisons side by side: step 6's three exponents on one row.
+    let rows: Vec<usize> = handout.pages[5].figure_rows.iter().map(Vec::len).collect();
+    assert_eq!(rows, [3, 1], "step 6's figure rows");
+    assert!(handout.pages[0].change.is_none() && handout.pages[8].change.is_some());
     for link in &links {
         assert!(dir.join(link).is_file(), "{link} is missing");
     }
