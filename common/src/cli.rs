@@ -87,6 +87,25 @@ pub struct Options {
     #[arg(long, value_name = "D")]
     pub light_distance: Option<f32>,
 
+    /// Exercise mode: write this step's shader yourself. Opens exercises/STEP.glsl (made
+    /// from the previous step's shader if it does not exist; never overwritten) with hot
+    /// reload, and the panel checks each good save against the step's own shader.
+    #[arg(long, conflicts_with = "fragment_shader")]
+    pub exercise: bool,
+
+    /// Check a fragment shader against this step's own on the check views: prints a table,
+    /// writes heat maps and a report, and exits 0 only when every view passes.
+    #[arg(long, value_name = "FILE")]
+    pub check: Option<PathBuf>,
+
+    /// With --check: the folder for the report and heat maps [default: NAME-check beside FILE].
+    #[arg(long, value_name = "DIR", requires = "check")]
+    pub report: Option<PathBuf>,
+
+    /// Internal, for --check: render FILE on the check views into DIR, one PNG each.
+    #[arg(long, num_args = 2, value_names = ["FILE", "DIR"], hide = true)]
+    pub check_render: Vec<PathBuf>,
+
     /// Close the window after N frames (for scripted checks).
     #[arg(long, value_name = "N")]
     pub frames: Option<u64>,

@@ -6,7 +6,7 @@
 //! shader is in the next handout without a rebuild.
 
 pub mod diff;
-pub mod heatmap;
+pub use common::exercise::heatmap;
 pub mod highlight;
 pub mod html;
 pub mod markdown;

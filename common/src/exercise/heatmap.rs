@@ -1,4 +1,5 @@
-//! "What changed on screen": the difference between two frames as an amplified heat map.
+//! "What changed on screen": the difference between two frames as an amplified heat map,
+//! for the handout's figures and the exercise check.
 
 /// Differences are multiplied by this before they are coloured, so that a change of
 /// `FULL_SCALE_CODES` or more is white.

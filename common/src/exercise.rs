@@ -1,0 +1,221 @@
+//! Exercise mode: a student writes each step's fragment shader, and the lab checks it
+//! against the step's own on a fixed set of views and names the mistake it looks like.
+//!
+//! - `--exercise` starts (or reopens) `exercises/STEP.glsl`, a copy of the previous
+//!   step's shader, and the window checks it after each good save.
+//! - `--check FILE` renders FILE (in a child process, see [`child`]) and the step's
+//!   shader on the [`views`], prints a table and writes heat maps beside a report.
+//! - [`check::References`] and [`child::render`] are what `handout grade` calls.
+
+pub mod check;
+pub mod child;
+pub mod heatmap;
+pub mod mistakes;
+pub mod views;
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{Context as _, Result};
+
+use crate::cli::Options;
+use crate::headless::HeadlessContext;
+use crate::lab::Lab;
+use crate::step::Step;
+use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
+
+/// Where a step's exercise file is: `exercises/STEP.glsl` in the workspace (git-ignored).
+pub fn exercise_path(step: &Step) -> PathBuf {
+    let workspace = mistakes::workspace_of(step).unwrap_or(Path::new("."));
+    workspace.join("exercises").join(format!("{}.glsl", step.name))
+}
+
+/// The lab's template shader, where step 1's exercise starts.
+pub fn template_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/template.glsl")
+}
+
+/// `--exercise`: makes the step's exercise file from the previous step's shader (step 1:
+/// the template) unless it exists, which is never overwritten. Returns its path.
+pub fn start(step: &Step) -> Result<PathBuf> {
+    let path = exercise_path(step);
+    if path.exists() {
+        println!(
+            "exercise: {} exists; opening it (it is never overwritten)",
+            path.display()
+        );
+        return Ok(path);
+    }
+    let from = check::previous_step_shader(step).unwrap_or_else(template_path);
+    let text = std::fs::read_to_string(&from)
+        .with_context(|| format!("cannot read {} to start the exercise", from.display()))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(folder)
+        .with_context(|| format!("cannot make the exercises folder {}", folder.display()))?;
+    // Written beside it and moved into place, so there is never half a file; the move
+    // does not replace a file made meanwhile.
+    let temporary = folder.join(format!(".{}.glsl.tmp", step.name));
+    std::fs::write(&temporary, text)
+        .with_context(|| format!("cannot write {}", temporary.display()))?;
+    let placed = std::fs::hard_link(&temporary, &path);
+    let _ = std::fs::remove_file(&temporary);
+    placed.with_context(|| format!("cannot make {}", path.display()))?;
+    println!(
+        "exercise: wrote {} (a copy of {}); edit it for {} and save: the panel checks each save",
+        path.display(),
+        from.display(),
+        step.title
+    );
+    Ok(path)
+}
+
+/// The command that starts this program again as a render child.
+pub fn self_command() -> Command {
+    Command::new(std::env::current_exe().unwrap_or_else(|_| PathBuf::from(std::env::args().next().unwrap_or_default())))
+}
+
+/// The outcome of checking one file.
+pub enum Outcome {
+    Checked(Verdict, Vec<image::RgbImage>),
+    Failed(child::Failure),
+}
+
+/// Checks `shader` against `references`, its frames rendered by a child from `command`.
+pub fn check_file(references: &References, command: Command, shader: &Path) -> Outcome {
+    let names: Vec<String> = references.views.iter().map(|v| v.name.clone()).collect();
+    match child::render(command, shader, &names, child::RENDER_CAP) {
+        Ok(frames) => Outcome::Checked(references.judge(&frames), frames),
+        Err(failure) => Outcome::Failed(failure),
+    }
+}
+
+/// The rule in words, for reports.
+pub fn tolerance() -> String {
+    format!(
+        "a view passes when no channel differs by more than {MAX_CODES} codes of 255 and 99 % \
+         of the pixels by at most {P99_CODES} (rendered at {}x{})",
+        CHECK_SIZE[0], CHECK_SIZE[1]
+    )
+}
+
+/// The table `--check` prints: a row per view, then the verdict.
+pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> String {
+    let width = references.views.iter().map(|v| v.name.len()).max().unwrap_or(4).max(4);
+    let mut text = format!("Check of {} for {}\n", shader.display(), references.step.title);
+    let _ = writeln!(text, "  {:width$}  result  mean    p99  max", "view");
+    for view in &verdict.views {
+        let d = &view.difference;
+        let result = if d.passes() { "pass" } else { "FAIL" };
+        let _ = writeln!(
+            text,
+            "  {:width$}  {result}    {:6.3}  {:3}  {:3}",
+            view.name, d.mean, d.p99, d.max
+        );
+    }
+    let _ = writeln!(text, "({})", tolerance());
+    text += &summary(verdict);
+    text
+}
+
+/// One line or two: pass, or fail and what it looks like.
+pub fn summary(verdict: &Verdict) -> String {
+    if verdict.pass {
+        return "PASS: every view matches the step's own shader.\n".to_string();
+    }
+    let failed = verdict.views.iter().filter(|v| !v.difference.passes()).count();
+    let mut text = format!("FAIL: {failed} of {} views differ.\n", verdict.views.len());
+    if let Some(looks) = &verdict.looks_like {
+        let _ = writeln!(
+            text,
+            "It looks like {} (mean {:.2} codes from that, {:.2} from the step's): see the lab's section {}.",
+            looks.candidate.title, looks.distance, looks.distance_to_step, looks.candidate.section
+        );
+    }
+    text
+}
+
+/// A file name for a view: `figure half-vector` → `figure-half-vector`.
+pub fn slug(name: &str) -> String {
+    let mut slug = String::new();
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            slug.push(c.to_ascii_lowercase());
+        } else if !slug.ends_with('-') {
+            slug.push('-');
+        }
+    }
+    slug.trim_matches('-').to_string()
+}
+
+/// Writes `bytes` to `path` through a temporary file beside it: no half-written files.
+pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    let name = path.file_name().unwrap_or_default().to_string_lossy();
+    let temporary = path.with_file_name(format!(".{name}.tmp"));
+    let result = write(&temporary).and_then(|()| {
+        std::fs::rename(&temporary, path).with_context(|| format!("cannot write {}", path.display()))
+    });
+    if result.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    result
+}
+
+fn save_png(image: &image::RgbImage, path: &Path) -> Result<()> {
+    write_atomically(path, |temporary| {
+        image
+            .save_with_format(temporary, image::ImageFormat::Png)
+            .with_context(|| format!("cannot write {}", path.display()))
+    })
+}
+
+/// The default report folder for a checked file: `NAME-check/` beside it.
+pub fn default_report_dir(shader: &Path) -> PathBuf {
+    let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
+    shader.with_file_name(format!("{stem}-check"))
+}
+
+/// Writes the heat maps (`NN-view-heat.png`) and then `report.txt` into `dir`.
+pub fn write_report(
+    dir: &Path,
+    references: &References,
+    frames: &[image::RgbImage],
+    text: &str,
+) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    let mut listing = String::new();
+    for (i, (view, frame)) in references.views.iter().zip(frames).enumerate() {
+        let name = format!("{i:02}-{}-heat.png", slug(&view.name));
+        save_png(&references.heat_map(i, frame), &dir.join(&name))?;
+        let _ = writeln!(listing, "  {name}: {}", view.name);
+    }
+    let report = format!(
+        "{text}\nHeat maps ({}):\n{listing}",
+        heatmap::scale()
+    );
+    write_atomically(&dir.join("report.txt"), |temporary| {
+        std::fs::write(temporary, report).with_context(|| format!("cannot write {}", temporary.display()))
+    })
+}
+
+/// `--check FILE`: prints the table, writes the report; true when every view passes.
+pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
+    let context = HeadlessContext::new()?;
+    let gl = &context.gl;
+    let mut lab = Lab::new(gl, step, &Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]))?;
+    let references = References::new(gl, &mut lab)?;
+    match check_file(&references, self_command(), shader) {
+        Outcome::Failed(failure) => {
+            println!("Check of {}: FAIL: {failure}", shader.display());
+            Ok(false)
+        }
+        Outcome::Checked(verdict, frames) => {
+            let text = table(&references, shader, &verdict);
+            print!("{text}");
+            let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
+            write_report(&dir, &references, &frames, &text)?;
+            println!("wrote {} and the heat maps beside it", dir.join("report.txt").display());
+            Ok(verdict.pass)
+        }
+    }
+}
