@@ -16,6 +16,7 @@ pub mod views;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::Duration;
 
 use anyhow::{Context as _, Result};
 
@@ -28,7 +29,9 @@ use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
 /// Where a step's exercise file is: `exercises/STEP.glsl` in the workspace (git-ignored).
 pub fn exercise_path(step: &Step) -> PathBuf {
     let workspace = mistakes::workspace_of(step).unwrap_or(Path::new("."));
-    workspace.join("exercises").join(format!("{}.glsl", step.name))
+    workspace
+        .join("exercises")
+        .join(format!("{}.glsl", step.name))
 }
 
 /// The lab's template shader, where step 1's exercise starts.
@@ -40,12 +43,19 @@ pub fn template_path() -> PathBuf {
 /// the template) unless it exists, which is never overwritten. Returns its path.
 pub fn start(step: &Step) -> Result<PathBuf> {
     let path = exercise_path(step);
+    start_at(step, &path)?;
+    Ok(path)
+}
+
+/// [`start`] with the exercise file at `path`.
+pub fn start_at(step: &Step, path: &Path) -> Result<()> {
+    let path = path.to_path_buf();
     if path.exists() {
         println!(
             "exercise: {} exists; opening it (it is never overwritten)",
             path.display()
         );
-        return Ok(path);
+        return Ok(());
     }
     let from = check::previous_step_shader(step).unwrap_or_else(template_path);
     let text = std::fs::read_to_string(&from)
@@ -67,12 +77,16 @@ pub fn start(step: &Step) -> Result<PathBuf> {
         from.display(),
         step.title
     );
-    Ok(path)
+    Ok(())
 }
 
-/// The command that starts this program again as a render child.
-pub fn self_command() -> Command {
-    Command::new(std::env::current_exe().unwrap_or_else(|_| PathBuf::from(std::env::args().next().unwrap_or_default())))
+/// Starts this step binary again as a render child (`--check-render FILE DIR`).
+pub fn step_child(shader: &Path, dir: &Path) -> Command {
+    let exe = std::env::current_exe()
+        .unwrap_or_else(|_| PathBuf::from(std::env::args().next().unwrap_or_default()));
+    let mut command = Command::new(exe);
+    command.arg("--check-render").arg(shader).arg(dir);
+    command
 }
 
 /// The outcome of checking one file.
@@ -81,10 +95,16 @@ pub enum Outcome {
     Failed(child::Failure),
 }
 
-/// Checks `shader` against `references`, its frames rendered by a child from `command`.
-pub fn check_file(references: &References, command: Command, shader: &Path) -> Outcome {
+/// Checks `shader` against `references`, its frames rendered by a child from `start`,
+/// each render capped at `cap`.
+pub fn check_file(
+    references: &References,
+    start: child::Starter,
+    shader: &Path,
+    cap: Duration,
+) -> Outcome {
     let names: Vec<String> = references.views.iter().map(|v| v.name.clone()).collect();
-    match child::render(command, shader, &names, child::RENDER_CAP) {
+    match child::render(start, shader, &names, cap) {
         Ok(frames) => Outcome::Checked(references.judge(&frames), frames),
         Err(failure) => Outcome::Failed(failure),
     }
@@ -101,8 +121,18 @@ pub fn tolerance() -> String {
 
 /// The table `--check` prints: a row per view, then the verdict.
 pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> String {
-    let width = references.views.iter().map(|v| v.name.len()).max().unwrap_or(4).max(4);
-    let mut text = format!("Check of {} for {}\n", shader.display(), references.step.title);
+    let width = references
+        .views
+        .iter()
+        .map(|v| v.name.len())
+        .max()
+        .unwrap_or(4)
+        .max(4);
+    let mut text = format!(
+        "Check of {} for {}\n",
+        shader.display(),
+        references.step.title
+    );
     let _ = writeln!(text, "  {:width$}  result  mean    p99  max", "view");
     for view in &verdict.views {
         let d = &view.difference;
@@ -123,7 +153,11 @@ pub fn summary(verdict: &Verdict) -> String {
     if verdict.pass {
         return "PASS: every view matches the step's own shader.\n".to_string();
     }
-    let failed = verdict.views.iter().filter(|v| !v.difference.passes()).count();
+    let failed = verdict
+        .views
+        .iter()
+        .filter(|v| !v.difference.passes())
+        .count();
     let mut text = format!("FAIL: {failed} of {} views differ.\n", verdict.views.len());
     if let Some(looks) = &verdict.looks_like {
         let _ = writeln!(
@@ -153,7 +187,8 @@ pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) ->
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let temporary = path.with_file_name(format!(".{name}.tmp"));
     let result = write(&temporary).and_then(|()| {
-        std::fs::rename(&temporary, path).with_context(|| format!("cannot write {}", path.display()))
+        std::fs::rename(&temporary, path)
+            .with_context(|| format!("cannot write {}", path.display()))
     });
     if result.is_err() {
         let _ = std::fs::remove_file(&temporary);
@@ -189,12 +224,10 @@ pub fn write_report(
         save_png(&references.heat_map(i, frame), &dir.join(&name))?;
         let _ = writeln!(listing, "  {name}: {}", view.name);
     }
-    let report = format!(
-        "{text}\nHeat maps ({}):\n{listing}",
-        heatmap::scale()
-    );
+    let report = format!("{text}\nHeat maps ({}):\n{listing}", heatmap::scale());
     write_atomically(&dir.join("report.txt"), |temporary| {
-        std::fs::write(temporary, report).with_context(|| format!("cannot write {}", temporary.display()))
+        std::fs::write(temporary, report)
+            .with_context(|| format!("cannot write {}", temporary.display()))
     })
 }
 
@@ -204,7 +237,7 @@ pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result
     let gl = &context.gl;
     let mut lab = Lab::new(gl, step, &Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]))?;
     let references = References::new(gl, &mut lab)?;
-    match check_file(&references, self_command(), shader) {
+    match check_file(&references, &step_child, shader, child::RENDER_CAP) {
         Outcome::Failed(failure) => {
             println!("Check of {}: FAIL: {failure}", shader.display());
             Ok(false)
@@ -214,7 +247,10 @@ pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result
             print!("{text}");
             let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
             write_report(&dir, &references, &frames, &text)?;
-            println!("wrote {} and the heat maps beside it", dir.join("report.txt").display());
+            println!(
+                "wrote {} and the heat maps beside it",
+                dir.join("report.txt").display()
+            );
             Ok(verdict.pass)
         }
     }

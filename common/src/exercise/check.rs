@@ -90,7 +90,10 @@ pub fn candidates(step: &Step) -> Result<Vec<Candidate>> {
     }
     if let Some(previous) = previous_step_shader(step) {
         let source = read_source(&previous)?;
-        let name = previous.parent().and_then(Path::parent).and_then(Path::file_name);
+        let name = previous
+            .parent()
+            .and_then(Path::parent)
+            .and_then(Path::file_name);
         list.push(Candidate {
             title: format!(
                 "the previous step's shader ({}): this section's change is missing",
@@ -155,7 +158,8 @@ pub fn render(
                 if let Some(program) = program {
                     std::mem::swap(&mut lab.program, program);
                 }
-                let target = render_frame(gl, lab, CHECK_SIZE[0], CHECK_SIZE[1], TargetFormat::Srgb8);
+                let target =
+                    render_frame(gl, lab, CHECK_SIZE[0], CHECK_SIZE[1], TargetFormat::Srgb8);
                 if let Some(program) = program {
                     std::mem::swap(&mut lab.program, program);
                 }
@@ -284,7 +288,9 @@ impl Verdict {
     pub fn worst(&self) -> Option<usize> {
         (0..self.views.len()).max_by(|&a, &b| {
             let (a, b) = (&self.views[a].difference, &self.views[b].difference);
-            (a.max, a.mean).partial_cmp(&(b.max, b.mean)).unwrap_or(std::cmp::Ordering::Equal)
+            (a.max, a.mean)
+                .partial_cmp(&(b.max, b.mean))
+                .unwrap_or(std::cmp::Ordering::Equal)
         })
     }
 }

@@ -1,8 +1,9 @@
 //! A student's shader renders in a child process with a time cap per view: an endless
 //! loop in a shader hangs the GL call itself (on llvmpipe, and on many drivers), so the
 //! only safe way to stop it is to kill the process. The child is the same program run
-//! again with a hidden flag (`--check-render FILE DIR`), which writes one PNG per view
-//! into DIR and a line `view N` on stdout after each.
+//! again (a step binary with the hidden flag `--check-render FILE DIR`, `handout` with a
+//! hidden command), which calls [`serve`]: it writes one PNG per view into DIR and a
+//! line `view N` on stdout after each.
 
 use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
@@ -54,10 +55,13 @@ impl std::fmt::Display for Failure {
 /// Exit status of a child whose shader does not build.
 const EXIT_COMPILE: i32 = 3;
 
-/// Renders `shader` on the step's check views in a child started by `command` with
-/// `--check-render SHADER DIR` appended; returns one frame per view.
+/// How to start a child that serves `(shader, dir)`.
+pub type Starter<'a> = &'a dyn Fn(&Path, &Path) -> Command;
+
+/// Renders `shader` on the step's check views in a child made by `start`; returns one
+/// frame per view.
 pub fn render(
-    mut command: Command,
+    start: Starter,
     shader: &Path,
     view_names: &[String],
     cap: Duration,
@@ -66,23 +70,19 @@ pub fn render(
         return Err(Failure::Missing(shader.to_path_buf()));
     }
     let dir = scratch_folder().map_err(|e| Failure::Crashed(format!("{e:#}")))?;
-    let result = run_child(&mut command, shader, &dir, view_names, cap);
+    let result = run_child(&mut start(shader, &dir), &dir, view_names, cap);
     let _ = std::fs::remove_dir_all(&dir);
     result
 }
 
 fn run_child(
     command: &mut Command,
-    shader: &Path,
     dir: &Path,
     view_names: &[String],
     cap: Duration,
 ) -> Result<Vec<image::RgbImage>, Failure> {
     let crashed = |e: std::io::Error| Failure::Crashed(e.to_string());
     let mut child = command
-        .arg("--check-render")
-        .arg(shader)
-        .arg(dir)
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -93,7 +93,8 @@ fn run_child(
     std::thread::spawn(move || {
         for line in BufReader::new(stdout.expect("piped")).lines() {
             let Ok(line) = line else { break };
-            if lines.send(line).is_err() {
+            // Only the child's progress lines: a test harness may print its own.
+            if line.starts_with("view ") && lines.send(line).is_err() {
                 break;
             }
         }
@@ -101,7 +102,10 @@ fn run_child(
     // At most 64 KiB of what the child says: enough for any compile log.
     let errors = std::thread::spawn(move || {
         let mut text = String::new();
-        let _ = stderr.expect("piped").take(64 * 1024).read_to_string(&mut text);
+        let _ = stderr
+            .expect("piped")
+            .take(64 * 1024)
+            .read_to_string(&mut text);
         text
     });
     for name in view_names {
@@ -175,11 +179,19 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
     let result = (|| -> Result<()> {
         let views = views::list(&step, &check::defaults(&lab))?;
         for (i, view) in views.iter().enumerate() {
-            let frame = check::render(gl, &mut lab, std::slice::from_ref(view), &mut [None], |_| {})?
-                .remove(0)
-                .remove(0);
+            let frame = check::render(
+                gl,
+                &mut lab,
+                std::slice::from_ref(view),
+                &mut [None],
+                |_| {},
+            )?
+            .remove(0)
+            .remove(0);
             let (path, temporary) = (dir.join(frame_name(i)), dir.join(format!("{i:02}.tmp.png")));
-            frame.save(&temporary).with_context(|| format!("cannot write {}", temporary.display()))?;
+            frame
+                .save(&temporary)
+                .with_context(|| format!("cannot write {}", temporary.display()))?;
             std::fs::rename(&temporary, &path)?;
             println!("view {i}");
         }

@@ -39,7 +39,8 @@ pub struct Mistake {
 impl Mistake {
     /// The mistake made in `shader` (a step's source), if its text is there once.
     pub fn apply(&self, shader: &str) -> Option<String> {
-        (shader.matches(&self.replace).count() == 1).then(|| shader.replace(&self.replace, &self.with))
+        (shader.matches(&self.replace).count() == 1)
+            .then(|| shader.replace(&self.replace, &self.with))
     }
 }
 
@@ -112,7 +113,11 @@ pub fn read(path: &Path) -> Result<Mistake> {
         .to_string_lossy()
         .into_owned();
     let mistake = Mistake {
-        name: path.file_stem().unwrap_or_default().to_string_lossy().into_owned(),
+        name: path
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned(),
         title: field("mistake")?,
         section: field("section")?,
         replace: field("replace")?,
@@ -129,6 +134,9 @@ pub fn read(path: &Path) -> Result<Mistake> {
 /// The file without its `//!` header: what the step's shader with the replacement
 /// must be.
 pub fn without_header(text: &str) -> String {
-    let lines: Vec<&str> = text.split('\n').filter(|l| !l.starts_with("//! ")).collect();
+    let lines: Vec<&str> = text
+        .split('\n')
+        .filter(|l| !l.starts_with("//! "))
+        .collect();
     lines.join("\n")
 }

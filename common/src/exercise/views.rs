@@ -61,7 +61,11 @@ impl Random {
     }
 
     fn colour(&mut self, low: f64, high: f64) -> Value {
-        Value::Array((0..3).map(|_| Value::Float(self.between(low, high))).collect())
+        Value::Array(
+            (0..3)
+                .map(|_| Value::Float(self.between(low, high)))
+                .collect(),
+        )
     }
 }
 

@@ -1,0 +1,328 @@
+//! Exercise mode's check (`common::exercise`): each step's own shader passes, the same
+//! maths in another order passes, each mistake the lab names fails and is named, a
+//! shader that does not compile is reported with its file and line, and a runaway shader
+//! times out instead of hanging.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use common::exercise::check::{References, Verdict};
+use common::exercise::child::{self, Failure};
+use common::exercise::{self, mistakes, views, Outcome};
+use common::headless::HeadlessContext;
+use common::shader::{build_program, read_source};
+use common::{Lab, Options};
+
+/// Set in a child this test binary starts: `STEP\nSHADER\nDIR`.
+const CHILD_JOB: &str = "SHADING_LAB_TEST_CHECK_CHILD";
+
+/// Not a test by itself: the render child the other tests start (a step binary would
+/// be started with `--check-render`; the test binary cannot take that flag).
+#[test]
+fn check_render_child() {
+    let Some(job) = std::env::var_os(CHILD_JOB) else {
+        return;
+    };
+    let job = job.to_string_lossy().into_owned();
+    let [step, shader, dir] = job.splitn(3, '\n').collect::<Vec<_>>()[..] else {
+        panic!("{CHILD_JOB}: want STEP, SHADER and DIR on three lines");
+    };
+    let step = tests::step(step.parse().expect("a step number"));
+    std::process::exit(child::serve(step, Path::new(shader), Path::new(dir)));
+}
+
+fn starter(step: usize) -> impl Fn(&Path, &Path) -> Command {
+    move |shader, dir| {
+        let mut command = Command::new(std::env::current_exe().unwrap());
+        command
+            .args(["check_render_child", "--exact", "-q", "--nocapture"])
+            .env(
+                CHILD_JOB,
+                format!("{step}\n{}\n{}", shader.display(), dir.display()),
+            );
+        command
+    }
+}
+
+fn exercise_shader(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("shaders/exercise")
+        .join(name)
+}
+
+fn references(context: &HeadlessContext, step: usize) -> (Lab, References) {
+    let options = Options::with_size(
+        exercise::check::CHECK_SIZE[0],
+        exercise::check::CHECK_SIZE[1],
+    );
+    let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
+    let references = References::new(&context.gl, &mut lab).unwrap();
+    (lab, references)
+}
+
+/// Checks a shader in a child, as `--check` does; `None` on a failure, with it.
+fn check(
+    references: &References,
+    step: usize,
+    shader: &Path,
+    cap: Duration,
+) -> Result<Verdict, Failure> {
+    match exercise::check_file(references, &starter(step), shader, cap) {
+        Outcome::Checked(verdict, _) => Ok(verdict),
+        Outcome::Failed(failure) => Err(failure),
+    }
+}
+
+/// Renders a shader source in this process and judges it.
+fn judge_source(
+    context: &HeadlessContext,
+    lab: &mut Lab,
+    references: &References,
+    path: &Path,
+    source: &str,
+) -> Verdict {
+    let gl = &context.gl;
+    let vertex = common::lab::vertex_shader_path();
+    let program = build_program(
+        gl,
+        (&vertex, &read_source(&vertex).unwrap()),
+        (path, source),
+    )
+    .unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+    let mut programs = [Some(program)];
+    let frames =
+        exercise::check::render(gl, lab, &references.views, &mut programs, |_| {}).unwrap();
+    programs[0].take().unwrap().delete(gl);
+    references.judge(&frames[0])
+}
+
+#[test]
+fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {
+    let workspace = mistakes::workspace_of(&tests::step(1))
+        .unwrap()
+        .to_path_buf();
+    let mut count = 0;
+    let titles: Vec<&str> = tests::all_steps().iter().map(|s| s.title).collect();
+    for folder in mistakes::step_folders(&workspace) {
+        let shader = std::fs::read_to_string(folder.join("shaders/fragment.glsl")).unwrap();
+        for mistake in mistakes::own(&folder).unwrap() {
+            let file = std::fs::read_to_string(&mistake.path).unwrap();
+            let made = mistake.apply(&shader);
+            assert_eq!(
+                made.as_deref(),
+                Some(mistakes::without_header(&file).as_str()),
+                "{}: not {}'s shader with `{}` replaced by `{}`",
+                mistake.path.display(),
+                folder.display(),
+                mistake.replace,
+                mistake.with
+            );
+            assert!(
+                titles
+                    .iter()
+                    .any(|t| t.eq_ignore_ascii_case(&mistake.section)),
+                "{}: section `{}` is not one of the lab's ({titles:?})",
+                mistake.path.display(),
+                mistake.section
+            );
+            count += 1;
+        }
+    }
+    // The eight the lab text warns about.
+    assert_eq!(count, 8, "mistake files in {}", workspace.display());
+    assert_eq!(mistakes::up_to(&tests::step(9)).unwrap().len(), 8);
+}
+
+#[test]
+fn each_mistake_fails_and_is_named_at_its_own_step_and_at_the_last() {
+    let context = HeadlessContext::new().unwrap();
+    let mut failures = Vec::new();
+    for n in 1..=9 {
+        let step = tests::step(n);
+        let folder = step
+            .fragment_shader
+            .parent()
+            .unwrap()
+            .parent()
+            .unwrap()
+            .to_path_buf();
+        let (mut lab, references) = references(&context, n);
+        let mut cases: Vec<(mistakes::Mistake, String)> = Vec::new();
+        for mistake in mistakes::own(&folder).unwrap() {
+            cases.push((
+                mistake.clone(),
+                std::fs::read_to_string(&mistake.path).unwrap(),
+            ));
+        }
+        if n == 9 {
+            let own = std::fs::read_to_string(&step.fragment_shader).unwrap();
+            for mistake in mistakes::up_to(&step).unwrap() {
+                let source = mistake
+                    .apply(&own)
+                    .expect("every mistake applies to step 9");
+                cases.push((mistake, source));
+            }
+        }
+        for (mistake, source) in cases {
+            let verdict = judge_source(&context, &mut lab, &references, &mistake.path, &source);
+            let named = verdict
+                .looks_like
+                .as_ref()
+                .map(|l| l.candidate.title.as_str());
+            println!(
+                "{} {}: pass {}, named {named:?}",
+                step.name, mistake.name, verdict.pass
+            );
+            if verdict.pass || named != Some(mistake.title.as_str()) {
+                failures.push(format!(
+                    "{} {}: pass {}, named {named:?}",
+                    step.name, mistake.name, verdict.pass
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn each_steps_own_shader_passes_its_check() {
+    let context = HeadlessContext::new().unwrap();
+    for n in 1..=9 {
+        let (_lab, references) = references(&context, n);
+        let shader = tests::step(n).fragment_shader;
+        let verdict = check(&references, n, &shader, Duration::from_secs(60)).unwrap();
+        assert!(
+            verdict.pass && verdict.looks_like.is_none(),
+            "step {n}: {verdict:?}"
+        );
+        assert!(
+            verdict.views.iter().all(|v| v.difference.max == 0),
+            "step {n}: {verdict:?}"
+        );
+    }
+}
+
+#[test]
+fn the_same_maths_in_another_order_passes() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 9);
+    let verdict = check(
+        &references,
+        9,
+        &exercise_shader("step09_reordered.glsl"),
+        Duration::from_secs(60),
+    )
+    .unwrap();
+    for view in &verdict.views {
+        let d = view.difference;
+        println!(
+            "{}: mean {:.4}, p99 {}, max {}",
+            view.name, d.mean, d.p99, d.max
+        );
+    }
+    assert!(verdict.pass, "{verdict:?}");
+}
+
+#[test]
+fn the_previous_steps_shader_is_named_as_the_missing_change() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 5);
+    let verdict = check(
+        &references,
+        5,
+        &tests::step(4).fragment_shader,
+        Duration::from_secs(60),
+    )
+    .unwrap();
+    let named = verdict
+        .looks_like
+        .map(|l| l.candidate.title)
+        .unwrap_or_default();
+    assert!(!verdict.pass && named.contains("previous step"), "{named}");
+}
+
+#[test]
+fn a_shader_that_does_not_compile_is_reported_with_its_file_and_line() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 1);
+    let shader = exercise_shader("does_not_compile.glsl");
+    match check(&references, 1, &shader, Duration::from_secs(60)) {
+        Err(Failure::Compile(log)) => {
+            assert!(log.contains(&format!("{}:35:", shader.display())), "{log}")
+        }
+        other => panic!("{other:?}"),
+    }
+    let missing = exercise_shader("no_such_shader.glsl");
+    assert_eq!(
+        check(&references, 1, &missing, Duration::from_secs(60)).unwrap_err(),
+        Failure::Missing(missing)
+    );
+}
+
+#[test]
+fn a_runaway_shader_times_out_instead_of_hanging() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 1);
+    let started = Instant::now();
+    let cap = Duration::from_secs(4);
+    let result = check(&references, 1, &exercise_shader("runaway.glsl"), cap);
+    assert!(
+        matches!(&result, Err(Failure::Timeout { view, .. }) if view == "default"),
+        "{result:?}"
+    );
+    assert!(
+        started.elapsed() < Duration::from_secs(30),
+        "took {:?}",
+        started.elapsed()
+    );
+}
+
+#[test]
+fn the_views_are_fixed_and_include_a_grazing_light_and_a_high_exponent() {
+    let context = HeadlessContext::new().unwrap();
+    let options = Options::with_size(64, 64);
+    for n in [1, 5, 8] {
+        let lab = Lab::new(&context.gl, tests::step(n), &options).unwrap();
+        let defaults = exercise::check::defaults(&lab);
+        let first = views::list(&lab.step, &defaults).unwrap();
+        assert_eq!(first, views::list(&lab.step, &defaults).unwrap());
+        let names: Vec<&str> = first.iter().map(|v| v.name.as_str()).collect();
+        let figures = common::figures::list(&lab.step).unwrap().len();
+        assert_eq!(first.len(), 1 + figures + views::SEEDED_VIEWS, "{names:?}");
+        const { assert!(views::SEEDED_VIEWS >= 4) };
+        assert_eq!(names[0], "default");
+        let seeded = &first[1 + figures..];
+        let light_pitch = |v: &views::View| v.overrides["light"]["pitch_deg"].as_float().unwrap();
+        assert!(
+            light_pitch(&seeded[0]).abs() < 5.0,
+            "grazing: {:?}",
+            seeded[0]
+        );
+        let exponents = seeded[1].overrides["materials"].as_table().unwrap();
+        assert!(exponents
+            .values()
+            .all(|m| m["specular_exponent"].as_float().unwrap() >= 500.0));
+    }
+}
+
+#[test]
+fn starting_an_exercise_copies_the_previous_step_and_never_overwrites() {
+    let dir = tests::scratch_dir("exercise-start");
+    let path = dir.join("exercises/step05_specular.glsl");
+    exercise::start_at(&tests::step(5), &path).unwrap();
+    let previous = std::fs::read_to_string(tests::step(4).fragment_shader).unwrap();
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), previous);
+    std::fs::write(&path, "// my work").unwrap();
+    exercise::start_at(&tests::step(5), &path).unwrap();
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "// my work");
+    let first = dir.join("exercises/step01_basic.glsl");
+    exercise::start_at(&tests::step(1), &first).unwrap();
+    let template = std::fs::read_to_string(exercise::template_path()).unwrap();
+    assert_eq!(std::fs::read_to_string(&first).unwrap(), template);
+    let names: Vec<_> = std::fs::read_dir(dir.join("exercises"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 2, "no temporary files left: {names:?}");
+}
