@@ -25,6 +25,7 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
+use crate::exercise::live::LiveCheck;
 use crate::headless::{read_rgb8, render_frame, TargetFormat};
 use crate::lab::Lab;
 use crate::reload::{Reload, POLL_INTERVAL};
@@ -92,6 +93,8 @@ struct Running {
     dragging: Option<MouseButton>,
     /// A reloaded shader not yet drawn (for the benchmark's mark).
     reloaded: bool,
+    /// `--exercise`: the check of each good save.
+    exercise: Option<LiveCheck>,
 }
 
 impl ApplicationHandler for App {
@@ -194,6 +197,9 @@ impl ApplicationHandler for App {
         // A saved shader is built here, so that it is drawn at once.
         if let Some(outcome) = running.lab.check_shaders(&running.gl) {
             running.reloaded |= matches!(outcome, Reload::Loaded(_));
+            if let (Reload::Loaded(_), Some(live)) = (&outcome, &mut running.exercise) {
+                live.recheck(&running.gl, &mut running.lab);
+            }
             self.redraw.request(Duration::ZERO);
         }
         let light = &running.lab.settings.light;
@@ -233,15 +239,21 @@ impl Running {
         self.lab.advance(elapsed.as_secs_f32());
         self.last_frame = now;
 
-        let (lab, ui) = (&mut self.lab, &mut self.ui);
+        let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
             egui::Panel::left("lab")
                 .exact_size(PANEL_WIDTH)
                 .resizable(false)
                 .show(root, |panel_ui| {
+                    if let Some(live) = exercise.as_mut() {
+                        live.panel(panel_ui);
+                    }
                     actions = ui::panel(panel_ui, ui, lab);
                 });
+            if let Some(live) = exercise.as_mut() {
+                live.overlay(root);
+            }
         });
         for action in actions {
             self.act(action);
@@ -411,6 +423,10 @@ fn open(
             let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
             let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
         }
+        let exercise = match options.exercise {
+            true => Some(LiveCheck::new(&gl, &mut lab)?),
+            false => None,
+        };
         let mut ui = UiState::new(&lab);
         register_thumbnails(&mut egui, &mut ui, &lab);
         Ok(Running {
@@ -425,6 +441,7 @@ fn open(
             cursor: PhysicalPosition::new(0.0, 0.0),
             dragging: None,
             reloaded: false,
+            exercise,
         })
     }
 }
