@@ -6,6 +6,7 @@
 //! shader is in the next handout without a rebuild.
 
 pub mod diff;
+pub mod grade;
 pub use common::exercise::heatmap;
 pub mod highlight;
 pub mod html;

@@ -29,8 +29,8 @@ struct Cli {
     #[arg(long, value_name = "FILE")]
     closeup: Option<PathBuf>,
 
-    /// Folder to write into [default: <workspace>/target/handout].
-    #[arg(long, value_name = "DIR")]
+    /// Folder to write into [default: <workspace>/target/handout, for grade its grade/].
+    #[arg(long, value_name = "DIR", global = true)]
     out: Option<PathBuf>,
 
     /// Also write the handout as Markdown (handout.md, with the same PNGs).
@@ -47,6 +47,23 @@ enum Command {
         /// A step number (1 to 9) or name.
         to: String,
     },
+    /// Check a class's exercise files: DIR holds one folder per student with files
+    /// named by step (e.g. alice/step05_specular.glsl). Writes grade.html, students ×
+    /// steps, into --out.
+    Grade {
+        /// The class folder.
+        dir: PathBuf,
+        /// The longest one render may take before it counts as a timeout, in seconds.
+        #[arg(long, value_name = "SECONDS", default_value_t = 20)]
+        cap: u64,
+    },
+    /// Internal, for `grade`: render FILE with step STEP's setup on its check views into DIR.
+    #[command(hide = true)]
+    CheckRender {
+        step: usize,
+        file: PathBuf,
+        dir: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -61,6 +78,42 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     let steps = tests::all_steps();
+    if let Some(Command::CheckRender { step, file, dir }) = &cli.command {
+        let step = (steps.get(step.wrapping_sub(1)).cloned())
+            .ok_or_else(|| anyhow::anyhow!("no step {step}: the steps are 1 to 9"))?;
+        std::process::exit(common::exercise::child::serve(step, file, dir));
+    }
+    if let Some(Command::Grade { dir, cap }) = &cli.command {
+        let out = cli
+            .out
+            .clone()
+            .unwrap_or_else(|| handout::default_out_dir().join("grade"));
+        let start = |step: usize, file: &std::path::Path, folder: &std::path::Path| {
+            let mut command = std::process::Command::new(
+                std::env::current_exe().unwrap_or_else(|_| "handout".into()),
+            );
+            command
+                .arg("check-render")
+                .arg(step.to_string())
+                .arg(file)
+                .arg(folder);
+            command
+        };
+        let grades = handout::grade::grade(
+            dir,
+            &out,
+            &steps,
+            &start,
+            std::time::Duration::from_secs((*cap).max(1)),
+        )?;
+        println!(
+            "wrote {} ({} students × {} steps)",
+            out.join(handout::grade::GRADE_HTML).display(),
+            grades.students.len(),
+            grades.steps.len()
+        );
+        return Ok(());
+    }
     if let Some(Command::Diff { from, to }) = &cli.command {
         let from = handout::find_step(&steps, from)?;
         let to = handout::find_step(&steps, to)?;
