@@ -100,6 +100,10 @@ fn cover(html: &mut String, handout: &Handout) {
          <p class=\"note\">Made by <code>cargo run -p handout</code> from the step crates' \
          files. Images: the default view at {size}{closeup}, rendered headless{renderer}. \
          To see one change in a terminal: <code>cargo run -p handout -- diff 4 5</code>.</p>\n\
+         <p class=\"note\">Exercises: <code>cargo run -p step05_specular -- --exercise</code> \
+         starts step 5 from step 4's shader in <code>exercises/</code> and checks each save \
+         against the step's own shader, naming the mistake it looks like; a teacher grades \
+         a class with <code>cargo run -p handout -- grade DIR</code> (see the README).</p>\n\
          <div class=\"contents\">\n"
     );
     for page in &handout.pages {
@@ -154,6 +158,7 @@ fn step_page(html: &mut String, page: &StepPage, step_count: usize) {
     uniform_list(html, page);
     html.push_str("</div>\n");
     lab_figures(html, page);
+    exercise_note(html, source);
 
     match &page.diff {
         None => {
@@ -192,6 +197,36 @@ fn step_page(html: &mut String, page: &StepPage, step_count: usize) {
         }
     }
     html.push_str("</section>\n");
+}
+
+/// How to do the step as an exercise, and the mistakes its check can first name here.
+fn exercise_note(html: &mut String, source: &crate::source::StepSource) {
+    let start = match source.number {
+        1 => "the lab's template shader".to_string(),
+        n => format!("step {}'s shader", n - 1),
+    };
+    let _ = write!(
+        html,
+        "<p class=\"note\"><b>Exercise:</b> <code>cargo run -p {name} -- --exercise</code> \
+         opens <code>exercises/{name}.glsl</code> (made from {start}) and checks each save; \
+         <code>cargo run -p {name} -- --check FILE</code> checks a file.",
+        name = escape(&source.name),
+    );
+    let mistakes = common::exercise::mistakes::own(&source.crate_dir).unwrap_or_default();
+    if !mistakes.is_empty() {
+        html.push_str(" From this step on, the check recognises these mistakes:");
+        for (i, mistake) in mistakes.iter().enumerate() {
+            let separator = if i == 0 { " " } else { "; " };
+            let _ = write!(
+                html,
+                "{separator}{} (§{})",
+                escape(&mistake.title),
+                escape(&mistake.section)
+            );
+        }
+        html.push('.');
+    }
+    html.push_str("</p>\n");
 }
 
 /// What changed on screen since the previous step, and the lab's figures for the step,
