@@ -81,6 +81,27 @@ pub fn start_at(step: &Step, path: &Path) -> Result<()> {
     Ok(())
 }
 
+/// The window's lab in exercise mode. An exercise file that does not compile still
+/// opens: the shader it was made from draws, the error shows in the panel, and the
+/// first good save replaces it, as with any reload.
+pub fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+    let error = match Lab::new(gl, step.clone(), options) {
+        Ok(lab) => return Ok(lab),
+        Err(error) => error,
+    };
+    let Some(exercise) = options.fragment_shader.clone().filter(|p| p.is_file()) else {
+        return Err(error);
+    };
+    let from = check::previous_step_shader(&step).unwrap_or_else(template_path);
+    let start = Options {
+        fragment_shader: Some(from),
+        ..options.clone()
+    };
+    let mut lab = Lab::new(gl, step, &start).map_err(|_| error)?;
+    lab.set_fragment_shader(gl, &exercise);
+    Ok(lab)
+}
+
 /// Starts this step binary again as a render child (`--check-render FILE DIR`).
 pub fn step_child(shader: &Path, dir: &Path) -> Command {
     let exe = std::env::current_exe()
@@ -183,7 +204,7 @@ pub fn slug(name: &str) -> String {
     slug.trim_matches('-').to_string()
 }
 
-/// Writes `bytes` to `path` through a temporary file beside it: no half-written files.
+/// Writes `path` through a temporary file beside it (`write` fills it): no half-written files.
 pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let temporary = path.with_file_name(format!(".{name}.tmp"));

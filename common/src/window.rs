@@ -406,7 +406,10 @@ fn open(
         let gl = Arc::new(glow::Context::from_loader_function_cstr(|name| {
             display.get_proc_address(name)
         }));
-        let mut lab = Lab::new(&gl, step, options)?;
+        let mut lab = match options.exercise {
+            true => crate::exercise::open_lab(&gl, step, options)?,
+            false => Lab::new(&gl, step, options)?,
+        };
         let on_save = redraw.clone();
         (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
         let mut egui = EguiGlow::new(
