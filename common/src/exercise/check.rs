@@ -140,13 +140,12 @@ pub fn render(
     lab: &mut Lab,
     views: &[View],
     programs: &mut [Option<Program>],
-    mut each: impl FnMut(usize),
 ) -> Result<Vec<Vec<image::RgbImage>>> {
     let saved = lab.settings.clone();
     let base = defaults(lab);
     let mut frames = vec![Vec::new(); programs.len()];
     let result = (|| {
-        for (v, view) in views.iter().enumerate() {
+        for view in views {
             let mut settings = settings_file::merge(&base, &view.overrides, &view.name)?;
             settings.size = CHECK_SIZE;
             settings.fragment_shader = saved.fragment_shader.clone();
@@ -167,7 +166,6 @@ pub fn render(
                 frames[p].push(target.read_rgb8(gl));
                 target.delete(gl);
             }
-            each(v);
         }
         Ok(())
     })();
@@ -204,7 +202,7 @@ impl References {
         for candidate in &candidates {
             programs.push(Some(build(&candidate.path, &candidate.source)?));
         }
-        let frames = render(gl, lab, &views, &mut programs, |_| {});
+        let frames = render(gl, lab, &views, &mut programs);
         for program in programs.iter().flatten() {
             program.delete(gl);
         }

@@ -99,14 +99,14 @@ fn run_child(
             }
         }
     });
-    // At most 64 KiB of what the child says: enough for any compile log.
+    // The first 64 KiB of what the child says (enough for any compile log); the rest is
+    // read and dropped, so that a child saying more never blocks on a full pipe.
     let errors = std::thread::spawn(move || {
-        let mut text = String::new();
-        let _ = stderr
-            .expect("piped")
-            .take(64 * 1024)
-            .read_to_string(&mut text);
-        text
+        let mut pipe = stderr.expect("piped");
+        let mut text = Vec::new();
+        let _ = (&mut pipe).take(64 * 1024).read_to_end(&mut text);
+        let _ = std::io::copy(&mut pipe, &mut std::io::sink());
+        String::from_utf8_lossy(&text).into_owned()
     });
     for name in view_names {
         match done.recv_timeout(cap) {
@@ -179,15 +179,9 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
     let result = (|| -> Result<()> {
         let views = views::list(&step, &check::defaults(&lab))?;
         for (i, view) in views.iter().enumerate() {
-            let frame = check::render(
-                gl,
-                &mut lab,
-                std::slice::from_ref(view),
-                &mut [None],
-                |_| {},
-            )?
-            .remove(0)
-            .remove(0);
+            let frame = check::render(gl, &mut lab, std::slice::from_ref(view), &mut [None])?
+                .remove(0)
+                .remove(0);
             let (path, temporary) = (dir.join(frame_name(i)), dir.join(format!("{i:02}.tmp.png")));
             frame
                 .save(&temporary)

@@ -41,13 +41,17 @@ impl LiveCheck {
     /// Checks the program the lab draws with now (after a good save).
     pub fn recheck(&mut self, gl: &glow::Context, lab: &mut Lab) {
         let views = &self.references.views;
-        let result = check::render(gl, lab, views, &mut [None], |_| {});
+        let result = check::render(gl, lab, views, &mut [None]);
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
         self.heat_map = None;
         match result {
             Ok(mut frames) => {
                 self.frames = frames.remove(0);
-                self.verdict = Some(self.references.judge(&self.frames));
+                let verdict = self.references.judge(&self.frames);
+                // In the terminal too, a line per check.
+                let words = summary(&verdict).trim_end().replace('\n', " ");
+                lab.messages.push(format!("check: {words}"));
+                self.verdict = Some(verdict);
                 self.error = None;
             }
             Err(error) => self.error = Some(format!("{error:#}")),
