@@ -14,7 +14,9 @@ use crate::settings_file;
     long_about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.\n\n\
         With a display, opens a window: left-drag orbits the camera, right-drag changes its \
         distance, F12 takes a screenshot, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
-        Without a display, use --screenshot PATH to render one frame to a PNG.",
+        Without a display, use --screenshot PATH to render one frame to a PNG.\n\
+        To write the step's shader yourself: --exercise (the panel checks each save), or \
+        --check FILE to check a file.",
     after_help = "Angles are in degrees; distances in model units (the defaults are scaled to the model)."
 )]
 pub struct Options {

@@ -261,7 +261,11 @@ pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result
     let references = References::new(gl, &mut lab)?;
     match check_file(&references, &step_child, shader, child::RENDER_CAP) {
         Outcome::Failed(failure) => {
-            println!("Check of {}: FAIL: {failure}", shader.display());
+            let text = format!("Check of {}: FAIL: {failure}\n", shader.display());
+            print!("{text}");
+            let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
+            write_report(&dir, &references, &[], &text)?;
+            println!("wrote {}", dir.join("report.txt").display());
             Ok(false)
         }
         Outcome::Checked(verdict, frames) => {
