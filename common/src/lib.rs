@@ -3,6 +3,7 @@
 //! [`Step`] and calls [`run`]; tests and tools use [`Lab`] and [`headless`] directly.
 
 pub mod cli;
+pub mod files;
 pub mod headless;
 pub mod lab;
 pub mod light_sphere;

@@ -1,13 +1,19 @@
 //! OBJ/MTL loading on the CPU (no GL): one chunk per material, polygons triangulated,
 //! smooth normals where the file has none, the defaults of the lab's ObjModel.
 
+mod check;
 mod fast;
+mod mtl;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Context as _, Result};
+use std::panic::AssertUnwindSafe;
+
+use anyhow::{bail, Result};
 use glam::{Vec2, Vec3};
+
+use crate::files;
 
 /// One vertex as uploaded: position, normal, texture coordinate.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -126,13 +132,13 @@ pub fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
 }
 
 fn check_exists(path: &Path) -> Result<()> {
-    if !path.is_file() {
+    if !path.exists() {
         bail!(
             "model not found: {} (give an .obj file with --model)",
             path.display()
         );
     }
-    Ok(())
+    files::open(path, files::Kind::Model).map(|_| ())
 }
 
 /// A parsed file, as tobj splits it: meshes (a new one at each `o`, `g` or change of
@@ -141,7 +147,9 @@ struct Parsed {
     /// Every mesh's vertices, one mesh after the other.
     vertices: Vec<Vertex>,
     meshes: Vec<Mesh>,
-    materials: Result<Vec<tobj::Material>, tobj::LoadError>,
+    materials: Vec<tobj::Material>,
+    /// What the readers found wrong but could read past, for the user.
+    warnings: Vec<String>,
 }
 
 struct Mesh {
@@ -154,14 +162,49 @@ struct Mesh {
 }
 
 fn parse_with_tobj(path: &Path) -> Result<Parsed> {
+    let text = files::read_text(path, files::Kind::Model)?;
     let options = tobj::LoadOptions {
         single_index: true,
         triangulate: true,
         ignore_points: true,
         ignore_lines: true,
     };
-    let (models, materials) = tobj::load_obj(path, &options)
-        .with_context(|| format!("cannot parse OBJ {}", path.display()))?;
+    let libraries = std::cell::RefCell::new(Materials::default());
+    let folder = path.parent().unwrap_or(Path::new(""));
+    let loaded = std::panic::catch_unwind(AssertUnwindSafe(|| {
+        tobj::load_obj_buf(&mut text.as_bytes(), &options, |name| {
+            let library = folder.join(name);
+            let mut libraries = libraries.borrow_mut();
+            match mtl::load(&library) {
+                Ok(loaded) => {
+                    let ids = loaded.ids.iter().map(|(k, v)| (k.clone(), *v)).collect();
+                    let result = Ok((loaded.materials.clone(), ids));
+                    libraries.merge(path, Ok(loaded));
+                    result
+                }
+                Err(e) => {
+                    libraries.merge(path, Err(e));
+                    Err(tobj::LoadError::OpenFileFailed)
+                }
+            }
+        })
+    }));
+    let models = match loaded {
+        Ok(Ok((models, _))) => models,
+        Ok(Err(e)) => bail!(
+            "cannot read OBJ {}",
+            check::locate_error(path, &text, &e)
+        ),
+        Err(_) => bail!(
+            "cannot read OBJ {}: the OBJ reader failed on this file",
+            path.display()
+        ),
+    };
+    let Materials {
+        list, mut warnings, ..
+    } = libraries.into_inner();
+    let names = list.iter().map(|m| m.name.as_str()).collect();
+    warnings.extend(check::warnings(path, &text, &names));
     let mut vertices = Vec::new();
     let mut meshes = Vec::new();
     for model in models {
@@ -179,8 +222,35 @@ fn parse_with_tobj(path: &Path) -> Result<Parsed> {
     Ok(Parsed {
         vertices,
         meshes,
-        materials,
+        materials: list,
+        warnings,
     })
+}
+
+/// Material libraries merged as tobj merges them, with the warnings of their lines and
+/// of those that could not be read.
+#[derive(Default)]
+struct Materials {
+    list: Vec<tobj::Material>,
+    ids: HashMap<String, usize>,
+    warnings: Vec<String>,
+}
+
+impl Materials {
+    fn merge(&mut self, obj: &Path, loaded: Result<mtl::Library>) {
+        match loaded {
+            Ok(library) => {
+                let offset = self.list.len();
+                self.list.extend(library.materials);
+                (self.ids).extend(library.ids.into_iter().map(|(name, id)| (name, id + offset)));
+                self.warnings.extend(library.warnings);
+            }
+            Err(e) => self.warnings.push(format!(
+                "warning: {e:#} (a material library of {}); using the default material",
+                obj.display()
+            )),
+        }
+    }
 }
 
 /// Smooth normals where a mesh has none, a chunk per material, the bounding box.
@@ -189,37 +259,36 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         mut vertices,
         mut meshes,
         materials,
+        warnings,
     } = parsed;
     let folder = path.parent().unwrap_or(Path::new("."));
-    let mut warnings = Vec::new();
-    let mut materials: Vec<Material> = match materials {
-        Ok(materials) => materials
-            .iter()
-            .map(|m| convert_material(m, folder))
-            .collect(),
-        Err(e) => {
-            warnings.push(format!(
-                "warning: {}: cannot load its material library ({e}); using the default material",
-                path.display()
-            ));
-            Vec::new()
-        }
-    };
+    let mut materials: Vec<Material> = materials
+        .iter()
+        .map(|m| convert_material(m, folder))
+        .collect();
     // Triangles with no (or an unknown) material get the defaults, as the lab's loader.
     let default_material = materials.len();
     materials.push(Material::with_defaults("default"));
 
+    for vertex in &mut vertices {
+        if !vertex.tex_coord.is_finite() {
+            vertex.tex_coord = Vec2::ZERO; // the reader warned, naming the line
+        }
+    }
     for mesh in &mut meshes {
         let range = mesh.first_vertex..mesh.first_vertex + mesh.vertex_count;
+        drop_non_finite_triangles(&vertices[range.clone()], &mut mesh.indices);
         if !mesh.has_normals {
             smooth_normals(&mut vertices[range], &mesh.indices);
+        } else {
+            fill_missing_normals(&mut vertices[range], &mesh.indices);
         }
         mesh.material_id = match mesh.material_id {
             Some(id) if id < default_material => Some(id),
             _ => Some(default_material),
         };
     }
-    if vertices.is_empty() {
+    if meshes.iter().all(|m| m.indices.is_empty()) {
         bail!("model {} has no triangles", path.display());
     }
 
@@ -257,10 +326,14 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     if !chunks.iter().any(|c| c.material == default_material) {
         materials.pop(); // every triangle has a material of its own: no "default" to edit
     }
-    let (aabb_min, aabb_max) = vertices.iter().fold(
-        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
-        |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
-    );
+    // The box of what is drawn: a vertex no triangle uses (or a non-finite one) is not.
+    let (aabb_min, aabb_max) = vertices
+        .iter()
+        .filter(|v| v.position.is_finite())
+        .fold(
+            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+            |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+        );
     Ok(ObjData {
         path: path.to_path_buf(),
         vertices,
@@ -271,6 +344,38 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         aabb_max,
         warnings,
     })
+}
+
+/// Leaves out the triangles with a corner that is not a finite position (the readers
+/// warn, naming the line): one such corner would make the whole frame NaN.
+fn drop_non_finite_triangles(vertices: &[Vertex], indices: &mut Vec<u32>) {
+    let finite = |i: &u32| vertices[*i as usize].position.is_finite();
+    if indices.iter().all(finite) {
+        return;
+    }
+    let kept: Vec<u32> = indices
+        .chunks_exact(3)
+        .filter(|t| t.iter().all(finite))
+        .flatten()
+        .copied()
+        .collect();
+    *indices = kept;
+}
+
+/// Smooth normals for the vertices of a mesh with normals that have none: corners
+/// without `vn` (read as 0) or with a zero or non-finite one would draw black or NaN.
+fn fill_missing_normals(vertices: &mut [Vertex], indices: &[u32]) {
+    let missing = |v: &Vertex| !v.normal.is_finite() || v.normal == Vec3::ZERO;
+    if !vertices.iter().any(missing) {
+        return;
+    }
+    let mut smooth = vertices.to_vec();
+    smooth_normals(&mut smooth, indices);
+    for (vertex, smooth) in vertices.iter_mut().zip(smooth) {
+        if missing(vertex) {
+            vertex.normal = smooth.normal;
+        }
+    }
 }
 
 fn mesh_vertices(mesh: &tobj::Mesh) -> Vec<Vertex> {

@@ -11,7 +11,7 @@ use std::time::{Duration, Instant, SystemTime};
 use notify::event::{AccessKind, AccessMode, ModifyKind};
 use notify::{EventKind, RecursiveMode, Watcher};
 
-use crate::shader::{build_program, Program};
+use crate::shader::{build_program, read_source, Program};
 
 /// What a check found.
 #[derive(Debug, PartialEq)]
@@ -38,6 +38,9 @@ pub struct ShaderReloader {
     /// The watcher, and a message from it for each event that may be new text.
     watcher: Option<(notify::RecommendedWatcher, Receiver<()>)>,
     wake: Option<Wake>,
+    /// The last file that could not be read, so its message is given once.
+    read_error: Option<String>,
+    pending_failure: Option<String>,
     last_look: Instant,
     last_stamps: [Option<(SystemTime, u64)>; 2],
 }
@@ -60,6 +63,8 @@ impl ShaderReloader {
             attempts: 0,
             watcher: None,
             wake: None,
+            read_error: None,
+            pending_failure: None,
             last_look: Instant::now(),
             last_stamps: [stamp(vertex), stamp(fragment)],
         }
@@ -142,10 +147,16 @@ impl ShaderReloader {
         gl: &glow::Context,
         program: &mut Program,
     ) -> Option<Reload> {
-        // A file missing for a moment (an editor's rename) or unreadable is tried again
-        // on the next event or look.
-        let vertex = std::fs::read_to_string(&self.vertex).ok()?;
-        let fragment = std::fs::read_to_string(&self.fragment).ok()?;
+        let vertex = self.read(&self.vertex.clone());
+        let fragment = self.read(&self.fragment.clone());
+        let (Some(vertex), Some(fragment)) = (vertex, fragment) else {
+            return self.take_read_failure();
+        };
+        if let Some(read_error) = self.read_error.take() {
+            if self.error.as_ref() == Some(&read_error) {
+                self.error = None; // readable again: the shown error is stale
+            }
+        }
         let sources = (vertex, fragment);
         if self.last_sources.as_ref() == Some(&sources) {
             return None;
@@ -169,6 +180,36 @@ impl ShaderReloader {
                 Some(Reload::Failed(message))
             }
         }
+    }
+}
+
+impl ShaderReloader {
+    /// A shader's text, or `None` to wait: a file missing for a moment (an editor's
+    /// rename) or empty (made and not yet written: building it would report a false
+    /// "unexpected end of file") is tried again on the next event or look. A file that
+    /// cannot be used (not UTF-8, too big, not a regular file) is reported once.
+    fn read(&mut self, path: &Path) -> Option<String> {
+        if !path.exists() {
+            return None;
+        }
+        match read_source(path) {
+            Ok(text) if text.is_empty() => None,
+            Ok(text) => Some(text),
+            Err(e) => {
+                let message = format!("{e:#}");
+                if self.read_error.as_ref() != Some(&message) {
+                    self.read_error = Some(message.clone());
+                    self.error = Some(message.clone());
+                    self.pending_failure = Some(message);
+                }
+                None
+            }
+        }
+    }
+
+    /// A read failure found by [`Self::read`], to report as a failed reload.
+    fn take_read_failure(&mut self) -> Option<Reload> {
+        self.pending_failure.take().map(Reload::Failed)
     }
 }
 

@@ -7,12 +7,12 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context as _, Result};
 use toml::{Table, Value};
 
+use crate::files;
 use crate::settings::Settings;
 
 /// Reads a settings file; relative paths in it are taken from the file's folder.
 pub fn read(path: &Path) -> Result<Table> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read settings {}: check the path", path.display()))?;
+    let text = files::read_text(path, files::Kind::Settings)?;
     let mut table: Table =
         toml::from_str(&text).map_err(|e| anyhow!("settings {}: {e}", path.display()))?;
     let folder = path.parent().unwrap_or(Path::new("."));
@@ -143,8 +143,7 @@ pub fn set(settings: &Settings, assignment: &str) -> Result<Settings> {
 pub fn save(settings: &Settings, path: &Path) -> Result<()> {
     let text = toml::to_string_pretty(settings).context("settings to TOML")?;
     let header = "# Shading Lab settings: load with --settings FILE (any key may be left out).\n";
-    std::fs::write(path, format!("{header}{text}"))
-        .with_context(|| format!("cannot write settings {}", path.display()))
+    files::write_atomic(path, format!("{header}{text}").as_bytes())
 }
 
 fn parse_value(text: &str) -> Value {

@@ -4,9 +4,11 @@
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
-use anyhow::{anyhow, Context as _, Result};
+use anyhow::{anyhow, Result};
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use glow::HasContext;
+
+use crate::files;
 
 /// Where the lab's vertex attributes live; the lab's ObjModel binds these names.
 pub const ATTRIBUTES: [(u32, &str); 3] = [
@@ -28,10 +30,9 @@ pub struct Program {
     reported: BTreeSet<String>,
 }
 
-/// Reads a shader file; the error names the path.
+/// Reads a shader file (a regular UTF-8 file of at most 1 MiB); the error names the path.
 pub fn read_source(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read shader {}: check the path", path.display()))
+    files::read_text(path, files::Kind::Shader)
 }
 
 /// Builds a program from a vertex and a fragment shader file.

@@ -10,8 +10,12 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-use anyhow::{anyhow, bail, Context as _, Result};
+use std::panic::AssertUnwindSafe;
+
+use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
+
+use crate::files::{self, Kind};
 
 pub use mipmap::with_mip_levels;
 
@@ -25,16 +29,64 @@ pub enum ColourSpace {
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
 pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
 
+/// The largest side an image may declare when no GL limit applies (as `--size`).
+pub const MAX_IMAGE_SIDE: u32 = 16384;
+
 /// Decodes an image file to RGBA8; the error names the file.
 pub fn read_rgba(path: &Path) -> Result<image::RgbaImage> {
-    decode_rgba(path)
-        .with_context(|| format!("cannot load image {}: is it a PNG or JPEG?", path.display()))
+    read_rgba_within(path, MAX_IMAGE_SIDE)
 }
 
-fn decode_rgba(path: &Path) -> image::ImageResult<image::RgbaImage> {
+/// [`read_rgba`] for an image no wider or taller than `max_side` (a GL limit): the size
+/// its header declares is checked before anything is allocated, so a small file that
+/// claims to be 100000×100000 is an error, not an abort. A panic in the decoder is
+/// caught here and is an error naming the file too.
+pub fn read_rgba_within(path: &Path, max_side: u32) -> Result<image::RgbaImage> {
+    let bytes = files::read(path, Kind::Image)?;
+    let decoded = std::panic::catch_unwind(AssertUnwindSafe(|| decode_rgba(&bytes, max_side)));
+    match decoded {
+        Ok(Ok(image)) => Ok(image),
+        Ok(Err(Failure::TooLarge(width, height))) => bail!(
+            "image {} is {width}×{height}: larger than the {max_side}×{max_side} a texture may be here",
+            path.display()
+        ),
+        // The image error's own text already has its cause: printed once, not twice.
+        Ok(Err(Failure::Image(e))) => bail!(
+            "cannot load image {}: {e} (is it a PNG or JPEG?)",
+            path.display()
+        ),
+        Err(_) => bail!(
+            "cannot load image {}: the decoder failed on it (is the file damaged?)",
+            path.display()
+        ),
+    }
+}
+
+enum Failure {
+    TooLarge(u32, u32),
+    Image(image::ImageError),
+}
+
+impl From<image::ImageError> for Failure {
+    fn from(e: image::ImageError) -> Failure {
+        Failure::Image(e)
+    }
+}
+
+fn decode_rgba(bytes: &[u8], max_side: u32) -> Result<image::RgbaImage, Failure> {
     use image::ImageDecoder;
-    let decoder = image::ImageReader::open(path)?.into_decoder()?;
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(image::ImageError::IoError)?;
+    let mut limits = image::Limits::default();
+    // The decoder's own buffers: at most what the largest allowed image takes.
+    limits.max_alloc = Some(4 * max_side as u64 * max_side as u64 + (64 << 20));
+    reader.limits(limits);
+    let decoder = reader.into_decoder()?;
     let (width, height) = decoder.dimensions();
+    if width > max_side || height > max_side || width == 0 || height == 0 {
+        return Err(Failure::TooLarge(width, height));
+    }
     let texels = width as usize * height as usize;
     // 8-bit RGB (any colour JPEG) and RGBA are decoded straight into the RGBA buffer:
     // for a big cube map, each extra copy of the faces costs more than the decoding.
@@ -72,11 +124,47 @@ fn spread_rgb_to_rgba(buffer: &mut [u8], texels: usize) {
 
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
 pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
-    let mut image = read_rgba(path)?;
+    let max_side = gl_limit(gl, glow::MAX_TEXTURE_SIZE);
+    let mut image = read_rgba_within(path, max_side)?;
     // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
     image::imageops::flip_vertical_in_place(&mut image);
+    let (width, height) = image.dimensions();
     let levels = with_mip_levels(image, space);
-    Ok(upload_2d(gl, &levels, space))
+    clear_gl_errors(gl);
+    let texture = upload_2d(gl, &levels, space);
+    if let Err(e) = check_upload(gl) {
+        unsafe { gl.delete_texture(texture) };
+        bail!(
+            "texture {} ({width}×{height}) could not be uploaded: {e}",
+            path.display()
+        );
+    }
+    Ok(texture)
+}
+
+/// A GL size limit such as `MAX_TEXTURE_SIZE`, at most [`MAX_IMAGE_SIDE`].
+pub fn gl_limit(gl: &glow::Context, name: u32) -> u32 {
+    let value = unsafe { gl.get_parameter_i32(name) };
+    (value.max(1) as u32).min(MAX_IMAGE_SIDE)
+}
+
+fn clear_gl_errors(gl: &glow::Context) {
+    for _ in 0..16 {
+        if unsafe { gl.get_error() } == glow::NO_ERROR {
+            break;
+        }
+    }
+}
+
+/// The GL error an upload left, in words: a texture the driver cannot hold is otherwise
+/// black with no message.
+fn check_upload(gl: &glow::Context) -> Result<()> {
+    match unsafe { gl.get_error() } {
+        glow::NO_ERROR => Ok(()),
+        glow::OUT_OF_MEMORY => bail!("the driver is out of memory for it (GL_OUT_OF_MEMORY)"),
+        glow::INVALID_VALUE => bail!("the driver refused its size (GL_INVALID_VALUE)"),
+        other => bail!("the driver reported GL error {other:#x}"),
+    }
 }
 
 /// A 1×1 texture of one colour, for maps a material does not have.
@@ -208,7 +296,7 @@ pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
 /// Reads the six faces of a cube-map folder, checking they are square and of one size.
 pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
     let mut faces = Vec::new();
-    read_cube_levels(folder, false, |_, levels| {
+    read_cube_levels(folder, false, MAX_IMAGE_SIDE, |_, levels| {
         faces.extend(levels);
         Ok(())
     })?;
@@ -218,9 +306,11 @@ pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
 /// Uploads a cube map from a folder of six sRGB faces, mipmapped. Faces are used as
 /// stored (top row first): that is the orientation GL's cube-map convention expects.
 pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
+    let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
+    clear_gl_errors(gl);
     let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
     let mut storage = false;
-    let uploaded = read_cube_levels(folder, true, |face, levels| {
+    let uploaded = read_cube_levels(folder, true, max_side, |face, levels| {
         unsafe {
             gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
             if face == 0 {
@@ -231,7 +321,14 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
                 upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
             }
         }
-        Ok(())
+        let size = levels[0].width();
+        check_upload(gl).map_err(|e| {
+            anyhow!(
+                "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
+                 try smaller faces (this driver allows at most {max_side}×{max_side}, memory permitting)",
+                folder.display()
+            )
+        })
     });
     unsafe {
         if let Err(e) = uploaded {
@@ -264,6 +361,7 @@ type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;
 fn read_cube_levels(
     folder: &Path,
     mips: bool,
+    max_side: u32,
     mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
 ) -> Result<()> {
     if !folder.is_dir() {
@@ -282,7 +380,7 @@ fn read_cube_levels(
                     break;
                 }
                 let result = cube_face_path(folder, CUBE_FACES[face]).and_then(|path| {
-                    let image = read_rgba(&path)?;
+                    let image = read_rgba_within(&path, max_side)?;
                     let levels = match mips {
                         true => with_mip_levels(image, ColourSpace::Srgb),
                         false => vec![image],

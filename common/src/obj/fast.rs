@@ -4,23 +4,29 @@
 //! and only then builds the meshes: for a 500k-triangle file that is 2 M triangles/s
 //! and 7× the final data in memory. This reads lines into one buffer and builds the
 //! vertices and triangles as it goes. Anything outside the subset (`l` lines, `v` with
-//! a `w` or colours, mixed corner shapes in a mesh, indices to data not yet defined,
-//! non-ASCII text, anything tobj would reject) makes it return `None`, and tobj reads
-//! the file instead, with its own results and errors.
+//! a `w` or colours, corners that mix texture coordinates and none in a mesh, indices
+//! to data not yet defined, numbers that are not finite, non-ASCII text, anything tobj
+//! would reject) makes it return `None`, and tobj reads the file instead, with its own
+//! results and errors.
+//!
+//! Two things it reads better than tobj: corners that mix normals and none in one mesh
+//! (tobj gives those another corner's normal; here they get smooth normals), and a
+//! UTF-8 byte-order mark at the start (skipped).
 
-use std::collections::HashMap;
-use std::fs::File;
-use std::io::{BufRead, BufReader};
+use std::collections::HashSet;
+use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
 
 use anyhow::Result;
 use glam::{Vec2, Vec3};
 
-use super::{Mesh, Parsed, Vertex};
+use super::{check, mtl, Materials, Mesh, Parsed, Vertex};
+use crate::files::{self, Kind};
 
 /// `None`: the file is outside the subset (tobj reads it).
 pub(super) fn parse(path: &Path) -> Result<Option<Parsed>> {
-    let mut reader = BufReader::with_capacity(1 << 16, File::open(path)?);
+    let (file, _) = files::open(path, Kind::Model)?;
+    let mut reader = BufReader::with_capacity(1 << 16, file.take(Kind::Model.cap()));
     let mut state = State::default();
     let mut line = Vec::new();
     loop {
@@ -28,18 +34,24 @@ pub(super) fn parse(path: &Path) -> Result<Option<Parsed>> {
         if reader.read_until(b'\n', &mut line)? == 0 {
             break;
         }
+        state.line_number += 1;
         // As `BufRead::lines`: without the "\n" or "\r\n".
         let mut text = line.strip_suffix(b"\n").unwrap_or(&line);
         text = text.strip_suffix(b"\r").unwrap_or(text);
+        if state.line_number == 1 {
+            text = text.strip_prefix("\u{feff}".as_bytes()).unwrap_or(text);
+        }
         if !text.is_ascii() || state.line(path, text).is_none() {
             return Ok(None);
         }
     }
     state.end_mesh();
+    let Materials { list, warnings, .. } = state.materials;
     Ok(Some(Parsed {
         vertices: state.vertices,
         meshes: state.meshes,
-        materials: state.materials.into_result(),
+        materials: list,
+        warnings: [warnings, state.warnings].concat(),
     }))
 }
 
@@ -55,14 +67,18 @@ struct State {
     vertices: Vec<Vertex>,
     meshes: Vec<Mesh>,
     materials: Materials,
+    warnings: Vec<String>,
+    line_number: usize,
     // The mesh being read.
     material_id: Option<usize>,
     first_vertex: usize,
     indices: Vec<u32>,
     /// `f` lines so far, points and lines included (tobj starts a mesh only after one).
     faces: usize,
-    /// Which of texture coordinate and normal the corners have: one shape per mesh.
-    shape: Option<(bool, bool)>,
+    /// Whether the corners have a texture coordinate: all or none in a mesh.
+    shape: Option<bool>,
+    /// Whether any corner of the mesh has a normal (the others get smooth ones).
+    has_normals: bool,
     corners: Vec<Corner>,
     // Finding a corner's vertex, without a hash map (whose random accesses were most
     // of the time): the last vertex made from each position (stale when from an
@@ -84,7 +100,7 @@ impl State {
         match words.next() {
             Some("v") => {
                 let position = floats::<3>(&mut words)?;
-                if words.next().is_some() {
+                if words.next().is_some() || !position.iter().all(|p| p.is_finite()) {
                     return None; // a w or colours: tobj's business
                 }
                 self.positions.push(Vec3::from(position));
@@ -92,11 +108,17 @@ impl State {
             }
             Some("vt") => {
                 let tex_coord = floats::<2>(&mut words)?; // tobj ignores a third
+                if !tex_coord.iter().all(|t| t.is_finite()) {
+                    return None; // tobj reads it, and the warning names the line
+                }
                 self.tex_coords.push(Vec2::from(tex_coord));
                 Some(())
             }
             Some("vn") => {
                 let normal = floats::<3>(&mut words)?;
+                if !normal.iter().all(|n| n.is_finite()) {
+                    return None;
+                }
                 self.normals.push(Vec3::from(normal));
                 Some(())
             }
@@ -115,7 +137,7 @@ impl State {
                     Some(folder) => folder.join(name),
                     None => name.into(),
                 };
-                self.materials.merge(tobj::load_mtl(library));
+                self.materials.merge(path, mtl::load(&library));
                 Some(())
             }
             Some("usemtl") => {
@@ -124,6 +146,11 @@ impl State {
                     return None; // tobj's error
                 }
                 let material = self.materials.ids.get(name).copied();
+                if material.is_none() {
+                    let known: HashSet<&str> = self.materials.ids.keys().map(String::as_str).collect();
+                    let warning = check::unknown_material(path, self.line_number, name, &known);
+                    self.warnings.push(warning);
+                }
                 if material != self.material_id && self.faces > 0 {
                     self.end_mesh();
                 }
@@ -173,9 +200,10 @@ impl State {
         if parts.next().is_some() {
             return None;
         }
-        let shape = (vt != MISSING, vn != MISSING);
-        // tobj lines up a mesh's texture coordinates and normals only when every corner
-        // has them or none does.
+        let shape = vt != MISSING;
+        self.has_normals |= vn != MISSING;
+        // tobj lines up a mesh's texture coordinates only when every corner has one or
+        // none does.
         (*self.shape.get_or_insert(shape) == shape).then_some((v, vt, vn))
     }
 
@@ -216,11 +244,12 @@ impl State {
             vertex_count: self.vertices.len() - self.first_vertex,
             indices: std::mem::take(&mut self.indices),
             material_id: self.material_id,
-            has_normals: self.shape.is_some_and(|(_, normal)| normal),
+            has_normals: self.has_normals,
         });
         self.first_vertex = self.vertices.len();
         self.faces = 0;
         self.shape = None;
+        self.has_normals = false;
     }
 }
 
@@ -289,35 +318,6 @@ fn resolve(text: &[u8], count: usize) -> Option<u32> {
         number - 1
     };
     (0..count as i64).contains(&index).then_some(index as u32)
-}
-
-/// Material libraries merged as tobj merges them.
-#[derive(Default)]
-struct Materials {
-    list: Vec<tobj::Material>,
-    ids: HashMap<String, usize>,
-    error: Option<tobj::LoadError>,
-}
-
-impl Materials {
-    fn merge(&mut self, loaded: tobj::MTLLoadResult) {
-        match loaded {
-            Ok((materials, ids)) => {
-                let offset = self.list.len();
-                self.list.extend(materials);
-                self.ids
-                    .extend(ids.into_iter().map(|(name, id)| (name, id + offset)));
-            }
-            Err(e) => self.error = Some(e),
-        }
-    }
-
-    fn into_result(self) -> Result<Vec<tobj::Material>, tobj::LoadError> {
-        match self.error {
-            Some(error) if self.list.is_empty() => Err(error),
-            _ => Ok(self.list),
-        }
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,249 @@
+//! Reading and writing the user's files safely: every file the program reads is a
+//! regular file under a size cap (so `/dev/zero` or a FIFO is an error, not a hang or
+//! unbounded memory), and every file it writes appears whole or not at all.
+
+use std::fs::{File, OpenOptions};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use anyhow::{anyhow, bail, Context as _, Result};
+
+/// What kind of file is read, with its size cap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A GLSL shader: 1 MiB, far more than any lab shader.
+    Shader,
+    /// A settings TOML file: 1 MiB.
+    Settings,
+    /// An OBJ model: 1 GiB, room for models many times the 500k-triangle benchmark one.
+    Model,
+    /// An MTL material library: 16 MiB.
+    Materials,
+    /// A PNG or JPEG file: 256 MiB (what is decoded is capped separately, by its size).
+    Image,
+}
+
+impl Kind {
+    /// The largest file of this kind that is read, in bytes.
+    pub const fn cap(self) -> u64 {
+        const MIB: u64 = 1 << 20;
+        match self {
+            Kind::Shader | Kind::Settings => MIB,
+            Kind::Model => 1024 * MIB,
+            Kind::Materials => 16 * MIB,
+            Kind::Image => 256 * MIB,
+        }
+    }
+
+    fn noun(self) -> &'static str {
+        match self {
+            Kind::Shader => "shader",
+            Kind::Settings => "settings file",
+            Kind::Model => "model",
+            Kind::Materials => "material library",
+            Kind::Image => "image",
+        }
+    }
+}
+
+/// Opens a file to read, checking that it is a regular file within the cap. The file is
+/// opened without waiting for a writer, so a FIFO is refused rather than blocking.
+pub fn open(path: &Path, kind: Kind) -> Result<(File, u64)> {
+    let noun = kind.noun();
+    let metadata = std::fs::metadata(path)
+        .with_context(|| format!("cannot read {noun} {}: check the path", path.display()))?;
+    check_regular(path, kind, &metadata)?;
+    let mut options = OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc_nonblock());
+    }
+    let file = options
+        .open(path)
+        .with_context(|| format!("cannot read {noun} {}", path.display()))?;
+    // Checked again on the file opened, in case the path changed in between.
+    let metadata = file
+        .metadata()
+        .with_context(|| format!("cannot read {noun} {}", path.display()))?;
+    check_regular(path, kind, &metadata)?;
+    Ok((file, metadata.len()))
+}
+
+#[cfg(unix)]
+fn libc_nonblock() -> i32 {
+    // O_NONBLOCK: the same value on every Linux architecture but alpha/sparc/parisc/mips,
+    // which this lab does not target; macOS and the BSDs use 4.
+    if cfg!(any(target_os = "macos", target_os = "ios", target_os = "freebsd")) {
+        0x0004
+    } else {
+        0o4000
+    }
+}
+
+fn check_regular(path: &Path, kind: Kind, metadata: &std::fs::Metadata) -> Result<()> {
+    let noun = kind.noun();
+    if metadata.is_dir() {
+        bail!(
+            "cannot read {noun} {}: it is a folder, not a file",
+            path.display()
+        );
+    }
+    if !metadata.is_file() {
+        bail!(
+            "cannot read {noun} {}: it is not a regular file (a device, pipe or socket)",
+            path.display()
+        );
+    }
+    if metadata.len() > kind.cap() {
+        bail!(
+            "cannot read {noun} {}: it is {} MiB, more than the {} MiB a {noun} may be",
+            path.display(),
+            metadata.len().div_ceil(1 << 20),
+            kind.cap() >> 20
+        );
+    }
+    Ok(())
+}
+
+/// The whole file as bytes: a regular file within the cap, or an error naming it.
+pub fn read(path: &Path, kind: Kind) -> Result<Vec<u8>> {
+    let (file, length) = open(path, kind)?;
+    let mut bytes = Vec::with_capacity(length as usize);
+    // One byte more than the cap is how a file that grew since the check is noticed.
+    file.take(kind.cap() + 1)
+        .read_to_end(&mut bytes)
+        .with_context(|| format!("cannot read {} {}", kind.noun(), path.display()))?;
+    if bytes.len() as u64 > kind.cap() {
+        bail!(
+            "cannot read {} {}: it grew past the {} MiB cap while being read",
+            kind.noun(),
+            path.display(),
+            kind.cap() >> 20
+        );
+    }
+    Ok(bytes)
+}
+
+/// The whole file as UTF-8 text, without a byte-order mark. Text that is not UTF-8 is
+/// an error naming the line, for the binary file given by mistake.
+pub fn read_text(path: &Path, kind: Kind) -> Result<String> {
+    let bytes = read(path, kind)?;
+    text_of(path, kind, bytes)
+}
+
+/// `bytes` as UTF-8 text without a byte-order mark; the error names the file and line.
+pub fn text_of(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<String> {
+    let mut text = String::from_utf8(bytes).map_err(|e| {
+        let good = e.utf8_error().valid_up_to();
+        let line = 1 + e.as_bytes()[..good].iter().filter(|&&b| b == b'\n').count();
+        anyhow!(
+            "{}:{line}: not UTF-8 text (byte {good}): is it really a {}?",
+            path.display(),
+            kind.noun()
+        )
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
+}
+
+/// The image formats the program can write, by extension; anything else is refused
+/// before a file is made.
+pub fn image_format(path: &Path) -> Result<image::ImageFormat> {
+    let extension = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match extension.as_deref() {
+        Some("png") => Ok(image::ImageFormat::Png),
+        Some("jpg" | "jpeg") => Ok(image::ImageFormat::Jpeg),
+        _ => bail!(
+            "cannot write {}: give a .png (or .jpg) name; other image formats are not supported",
+            path.display()
+        ),
+    }
+}
+
+/// Encodes an image in the format its name asks for, in memory.
+pub fn encode_image(image: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
+    let format = image_format(path)?;
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image
+        .write_to(&mut bytes, format)
+        .with_context(|| format!("cannot encode {}", path.display()))?;
+    Ok(bytes.into_inner())
+}
+
+/// Writes an image (PNG or JPEG, by its name) whole or not at all, as [`write_atomic`].
+pub fn save_image(image: &image::RgbImage, path: &Path) -> Result<()> {
+    write_atomic(path, &encode_image(image, path)?)
+}
+
+/// Writes `bytes` to `path` whole or not at all: into a temporary file beside it, which
+/// is flushed to the disk and then renamed over the target, so a full disk or a failed
+/// write leaves the old file (or none) and never a cut one. A symbolic link is followed,
+/// so its target is written and the link stays. On any error the temporary file is
+/// removed.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let target = resolve_link(path)?;
+    if let Ok(metadata) = std::fs::metadata(&target) {
+        if !metadata.is_file() {
+            bail!(
+                "cannot write {}: it is not a regular file{}",
+                path.display(),
+                if metadata.is_dir() { " but a folder" } else { "" }
+            );
+        }
+    }
+    let folder = match target.parent() {
+        Some(folder) if !folder.as_os_str().is_empty() => folder.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = target
+        .file_name()
+        .ok_or_else(|| anyhow!("cannot write {}: it names no file", path.display()))?;
+    let temporary = folder.join(format!(
+        ".{}.{}.partial",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let written = (|| -> std::io::Result<()> {
+        let mut file = OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&temporary)?;
+        file.write_all(bytes)?;
+        file.flush()?;
+        file.sync_all()?;
+        std::fs::rename(&temporary, &target)
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&temporary);
+        return Err(anyhow!(e).context(format!("cannot write {}", path.display())));
+    }
+    Ok(())
+}
+
+/// The file a path finally names, links followed (a missing target is fine: it is made).
+fn resolve_link(path: &Path) -> Result<PathBuf> {
+    let mut current = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&current) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let link = std::fs::read_link(&current)
+                    .with_context(|| format!("cannot write {}", path.display()))?;
+                current = match current.parent() {
+                    Some(folder) => folder.join(link),
+                    None => link,
+                };
+            }
+            _ => return Ok(current),
+        }
+    }
+    bail!(
+        "cannot write {}: too many symbolic links in a loop",
+        path.display()
+    )
+}
