@@ -201,10 +201,13 @@ fn parse_with_tobj(path: &Path) -> Result<Parsed> {
         ),
     };
     let Materials {
-        list, mut warnings, ..
+        list,
+        mut warnings,
+        failed,
+        names,
+        ..
     } = libraries.into_inner();
-    let names = list.iter().map(|m| m.name.as_str()).collect();
-    warnings.extend(check::warnings(path, &text, &names));
+    warnings.extend(check::warnings(path, &text, (!failed).then_some(&names)));
     let mut vertices = Vec::new();
     let mut meshes = Vec::new();
     for model in models {
@@ -234,21 +237,30 @@ struct Materials {
     list: Vec<tobj::Material>,
     ids: HashMap<String, usize>,
     warnings: Vec<String>,
+    /// A library could not be read: its warning covers the `usemtl` lines naming it.
+    failed: bool,
+    /// The names each library gave, in the order they were read.
+    names: Vec<Vec<String>>,
 }
 
 impl Materials {
     fn merge(&mut self, obj: &Path, loaded: Result<mtl::Library>) {
         match loaded {
             Ok(library) => {
+                (self.names).push(library.materials.iter().map(|m| m.name.clone()).collect());
                 let offset = self.list.len();
                 self.list.extend(library.materials);
                 (self.ids).extend(library.ids.into_iter().map(|(name, id)| (name, id + offset)));
                 self.warnings.extend(library.warnings);
             }
-            Err(e) => self.warnings.push(format!(
-                "warning: {e:#} (a material library of {}); using the default material",
-                obj.display()
-            )),
+            Err(e) => {
+                self.failed = true;
+                self.names.push(Vec::new());
+                self.warnings.push(format!(
+                    "warning: {e:#} (a material library of {}); using the default material",
+                    obj.display()
+                ))
+            }
         }
     }
 }

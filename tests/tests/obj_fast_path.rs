@@ -104,8 +104,8 @@ fn files_outside_the_subset_are_left_to_tobj() {
             "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n".to_string(),
         ),
         (
-            "mixed_shapes",
-            format!("{QUAD}vn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n"),
+            "mixed_texture_coordinates",
+            format!("{QUAD}vt 0 0\nf 1/1 2/1 3/1\nf 1 3 4\n"),
         ),
         (
             "defined_later",
@@ -159,10 +159,16 @@ fn random_files_read_the_same_as_with_tobj() {
                     vn += 1;
                 }
                 5 => {
-                    text += ["o a\n", "g b\n", "usemtl red\n", "usemtl blue\n"][next(4) as usize];
-                    shape = next(4); // a new mesh may use another corner shape
+                    let kind = next(4) as usize;
+                    text += ["o a\n", "g b\n", "usemtl red\n", "usemtl blue\n"][kind];
+                    if kind < 2 {
+                        shape = next(4); // a new mesh may use another corner shape
+                    }
                 }
-                _ if v >= 3 => {
+                // Corners that mix normals and none are read better than tobj reads
+                // them (tests/loaders.rs): only files where the two agree are made.
+                _ if v >= 3 && (shape != 1 || vt > 0) && (shape != 2 || vn > 0)
+                    && (shape != 3 || vt > 0 && vn > 0) => {
                     let corners = 3 + next(3);
                     text += "f";
                     for _ in 0..corners {

@@ -96,9 +96,17 @@ fn corner_problem(corner: &str, so_far: &[usize; 3], totals: &[usize; 3]) -> Opt
 
 /// Warnings for what tobj took silently: data lines with numbers that are not finite,
 /// `usemtl` lines naming no loaded material, and meshes whose corners mix normals and
-/// none (tobj gives those corners another corner's normal).
-pub(super) fn warnings(path: &Path, text: &str, material_names: &HashSet<&str>) -> Vec<String> {
+/// none (tobj gives those corners another corner's normal). `libraries` holds the
+/// names each `mtllib` line gave, in order; `None` when one could not be read (its own
+/// warning covers the `usemtl` lines).
+pub(super) fn warnings(
+    path: &Path,
+    text: &str,
+    libraries: Option<&Vec<Vec<String>>>,
+) -> Vec<String> {
     let mut warnings = Vec::new();
+    let mut libraries = libraries.map(|l| l.iter());
+    let mut known: HashSet<&str> = HashSet::new();
     let mut non_finite = Vec::new();
     let mut mixed_reported = false;
     let mut shape: Option<bool> = None;
@@ -112,10 +120,15 @@ pub(super) fn warnings(path: &Path, text: &str, material_names: &HashSet<&str>) 
                     non_finite.push((number, key));
                 }
             }
+            Some("mtllib") => {
+                if let Some(names) = libraries.as_mut().and_then(Iterator::next) {
+                    known.extend(names.iter().map(String::as_str));
+                }
+            }
             Some("usemtl") => {
                 let name = line.trim_start()["usemtl".len()..].trim();
-                if !name.is_empty() && !material_names.contains(name) {
-                    warnings.push(unknown_material(path, number, name, material_names));
+                if libraries.is_some() && !name.is_empty() && !known.contains(name) {
+                    warnings.push(unknown_material(path, number, name, &known));
                 }
                 shape = None;
             }

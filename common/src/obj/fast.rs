@@ -146,7 +146,7 @@ impl State {
                     return None; // tobj's error
                 }
                 let material = self.materials.ids.get(name).copied();
-                if material.is_none() {
+                if material.is_none() && !self.materials.failed {
                     let known: HashSet<&str> = self.materials.ids.keys().map(String::as_str).collect();
                     let warning = check::unknown_material(path, self.line_number, name, &known);
                     self.warnings.push(warning);
