@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Parser;
 
-use crate::settings::Settings;
+use crate::settings::{Settings, LARGEST_VALUE};
 use crate::settings_file;
 
 #[derive(Parser, Clone, Debug, Default)]
@@ -55,27 +55,27 @@ pub struct Options {
     pub fragment_shader: Option<PathBuf>,
 
     /// Camera orbit yaw around the model's centre [default: -25].
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_yaw: Option<f32>,
 
     /// Camera orbit pitch, clamped to ±89 [default: -35].
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_pitch: Option<f32>,
 
     /// Camera distance from the model's centre, at least 1 [default: 3.1 × |centre − bounding-box min|].
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", value_parser = parse_finite)]
     pub camera_distance: Option<f32>,
 
     /// Light orbit yaw [default: 25].
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub light_yaw: Option<f32>,
 
     /// Light orbit pitch [default: -75].
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub light_pitch: Option<f32>,
 
     /// Light distance from the model's centre [default: 1.3 × half the bounding-box diagonal].
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", value_parser = parse_finite)]
     pub light_distance: Option<f32>,
 
     /// Close the window after N frames (for scripted checks).
@@ -115,6 +115,21 @@ pub fn parse_size(text: &str) -> Result<Size, String> {
         ));
     }
     Ok(Size { width, height })
+}
+
+/// A number that is finite: `nan` or `inf` would draw an empty or all-NaN frame.
+pub fn parse_finite(text: &str) -> Result<f32, String> {
+    let value: f32 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number"))?;
+    if !value.is_finite() {
+        return Err(format!("`{text}` is not a finite number"));
+    }
+    if value.abs() > LARGEST_VALUE {
+        return Err(format!("`{text}` is too large: at most {LARGEST_VALUE:e} in size"));
+    }
+    Ok(value)
 }
 
 impl Options {
@@ -161,6 +176,9 @@ impl Options {
         for assignment in &self.set {
             settings = settings_file::set(&settings, assignment)?;
         }
+        settings
+            .check()
+            .map_err(|e| anyhow::anyhow!("the command line: {e}"))?;
         Ok(settings)
     }
 }

@@ -9,6 +9,7 @@ use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, Version};
 use glutin::prelude::*;
 
 use crate::cli::Options;
+use crate::files;
 use crate::lab::Lab;
 use crate::step::Step;
 
@@ -100,6 +101,13 @@ impl RenderTarget {
             TargetFormat::Float32 => glow::RGBA32F,
         };
         unsafe {
+            let largest = gl.get_parameter_i32(glow::MAX_RENDERBUFFER_SIZE).max(1) as u32;
+            if width > largest || height > largest {
+                bail!(
+                    "size {width}x{height} is too large to render here: this driver's largest \
+                     render target is {largest}x{largest}; give a smaller --size"
+                );
+            }
             let framebuffer = gl.create_framebuffer().map_err(|e| anyhow!(e))?;
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
             let colour = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
@@ -132,7 +140,15 @@ impl RenderTarget {
             );
             let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
             if status != glow::FRAMEBUFFER_COMPLETE {
-                bail!("framebuffer {width}x{height} incomplete (status {status:#x})");
+                gl.delete_framebuffer(framebuffer);
+                gl.delete_renderbuffer(colour);
+                gl.delete_renderbuffer(depth);
+                // Incomplete attachments, when the size is allowed, mean the driver
+                // could not allocate them: the size is too large for its memory.
+                bail!(
+                    "cannot render at {width}x{height}: the driver could not make a render \
+                     target that large (framebuffer status {status:#x}); give a smaller --size"
+                );
             }
             Ok(RenderTarget {
                 framebuffer,
@@ -234,6 +250,9 @@ pub fn render_frame(
 
 /// `--screenshot` and `--stats`: renders the step headless at the settings' size.
 pub fn run(step: Step, options: &Options) -> Result<()> {
+    if let Some(path) = &options.screenshot {
+        files::image_format(path)?; // before any work, and before any file is made
+    }
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     let mut lab = Lab::new(gl, step, options)?;
@@ -242,9 +261,7 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
         mark_first_frame();
         let image = target.read_rgb8(gl);
-        image
-            .save(path)
-            .with_context(|| format!("cannot write screenshot {}", path.display()))?;
+        files::save_image(&image, path)?;
         println!(
             "wrote {} ({width}x{height}, {})",
             path.display(),

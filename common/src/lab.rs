@@ -77,7 +77,9 @@ impl Lab {
             .as_deref()
             .map(settings_file::read)
             .transpose()?;
-        let model_path = (options.model.clone())
+        // As the settings are applied: `--set model=` over `--model` over the file.
+        let model_path = settings_file::model_of_sets(&options.set)
+            .or_else(|| options.model.clone())
             .or_else(|| file.as_ref().and_then(settings_file::model_of))
             .unwrap_or_else(default_model_path);
         let model = Model::load(gl, &model_path)?;
@@ -128,7 +130,8 @@ impl Lab {
         }
         let centre = self.model.centre();
         let world_to_view = self.settings.camera.world_to_view(centre);
-        let view_to_clip = settings::view_to_clip(width as f32 / height as f32);
+        let planes = settings::near_far(self.model.radius(), self.settings.camera.distance);
+        let view_to_clip = settings::view_to_clip(width as f32 / height as f32, planes);
         let light_position = self.settings.light.position(centre);
         unsafe {
             // egui switches sRGB encoding off while it paints: the 3D pass wants it on.

@@ -150,7 +150,80 @@ impl LightSettings {
     }
 }
 
-/// Perspective of the original program: 45° vertical, near 0.1, far 1500.
-pub fn view_to_clip(aspect: f32) -> Mat4 {
-    glam::camera::rh::proj::opengl::perspective(FIELD_OF_VIEW_DEG.to_radians(), aspect, NEAR, FAR)
+/// Perspective of the original program: 45° vertical, near and far from [`near_far`].
+pub fn view_to_clip(aspect: f32, (near, far): (f32, f32)) -> Mat4 {
+    glam::camera::rh::proj::opengl::perspective(FIELD_OF_VIEW_DEG.to_radians(), aspect, near, far)
+}
+
+/// Near and far planes for a model of this radius seen from this distance: the
+/// original's 0.1 and 1500 while the model's farthest point lies between 1 and 1500
+/// (the lab's models), else planes scaled to the model with the same ratio, so that a
+/// model in millimetres or kilometres is not clipped away whole.
+pub fn near_far(model_radius: f32, camera_distance: f32) -> (f32, f32) {
+    let farthest = camera_distance.abs() + model_radius.abs();
+    if !farthest.is_finite() || farthest <= 0.0 || (1.0..=FAR).contains(&farthest) {
+        return (NEAR, FAR);
+    }
+    let far = 2.0 * farthest;
+    (far * (NEAR / FAR), far)
+}
+
+/// The largest distance or value a setting may have: beyond it the frame's arithmetic
+/// overflows to infinity and draws nothing.
+pub const LARGEST_VALUE: f32 = 1e15;
+
+impl Settings {
+    /// The first setting that cannot be drawn, by its key: a number that is not finite
+    /// or is beyond [`LARGEST_VALUE`], or a camera distance that is not above 0.
+    pub fn check(&self) -> Result<(), String> {
+        let c = &self.camera;
+        let l = &self.light;
+        let mut numbers = vec![
+            ("camera.yaw_deg", c.yaw_deg),
+            ("camera.pitch_deg", c.pitch_deg),
+            ("camera.distance", c.distance),
+            ("light.yaw_deg", l.yaw_deg),
+            ("light.yaw_speed", l.yaw_speed),
+            ("light.pitch_deg", l.pitch_deg),
+            ("light.pitch_speed", l.pitch_speed),
+            ("light.distance", l.distance),
+        ];
+        let mut keys = Vec::new();
+        let colours = [
+            ("light.colour_and_intensity".to_string(), l.colour_and_intensity),
+            (
+                "ambient_colour_and_intensity".to_string(),
+                self.ambient_colour_and_intensity,
+            ),
+        ];
+        let mut vectors: Vec<(String, Vec3)> = colours.to_vec();
+        for (name, m) in &self.materials {
+            vectors.push((format!("materials.{name}.diffuse"), m.diffuse));
+            vectors.push((format!("materials.{name}.specular"), m.specular));
+            vectors.push((format!("materials.{name}.emissive"), m.emissive));
+            keys.push((format!("materials.{name}.specular_exponent"), m.specular_exponent));
+            keys.push((format!("materials.{name}.alpha"), m.alpha));
+        }
+        for (key, v) in &vectors {
+            keys.extend([v.x, v.y, v.z].map(|c| (key.clone(), c)));
+        }
+        numbers.extend(keys.iter().map(|(k, v)| (k.as_str(), *v)));
+        for (key, value) in numbers {
+            if !value.is_finite() {
+                return Err(format!("`{key}` must be a finite number, not {value}"));
+            }
+            if value.abs() > LARGEST_VALUE {
+                return Err(format!(
+                    "`{key}` = {value} is too large: at most {LARGEST_VALUE:e} in size"
+                ));
+            }
+        }
+        if c.distance <= 0.0 {
+            return Err(format!(
+                "`camera.distance` must be above 0, not {}: the camera cannot be at the centre",
+                c.distance
+            ));
+        }
+        Ok(())
+    }
 }

@@ -32,6 +32,18 @@ pub fn model_of(table: &Table) -> Option<PathBuf> {
         .map(PathBuf::from)
 }
 
+/// The model the last `--set model=PATH` names, if any (needed, like [`model_of`],
+/// before the defaults can be made).
+pub fn model_of_sets(assignments: &[String]) -> Option<PathBuf> {
+    assignments.iter().rev().find_map(|assignment| {
+        let (key, value) = assignment.split_once('=')?;
+        (key.trim() == "model").then(|| match parse_value(value.trim()) {
+            Value::String(path) => PathBuf::from(path),
+            other => PathBuf::from(other.to_string()),
+        })
+    })
+}
+
 /// Lays `overrides` over `settings`. `source` names where they came from, for errors.
 pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Settings> {
     let mut merged = Table::try_from(settings).context("settings to TOML")?;
@@ -44,8 +56,9 @@ pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Set
         toml::from_str(&text).map_err(|e: toml::de::Error| anyhow!("{source}: {}", e.message()))?;
     let [width, height] = merged.size;
     if !(1..=16384).contains(&width) || !(1..=16384).contains(&height) {
-        bail!("{source}: size {width}x{height} is out of range: each side must be 1 to 16384");
+        bail!("{source}: `size` {width}x{height} is out of range: each side must be 1 to 16384");
     }
+    merged.check().map_err(|e| anyhow!("{source}: {e}"))?;
     Ok(merged)
 }
 
@@ -83,12 +96,23 @@ fn check_keys(defaults: &Table, overrides: &Table, prefix: &str, source: &str) -
         match (default, value) {
             (Value::Table(d), Value::Table(o)) => check_keys(d, o, &format!("{name}."), source)?,
             (Value::Float(_), Value::Float(_) | Value::Integer(_)) => {}
-            (Value::Array(d), Value::Array(o)) if d.len() == o.len() => {
-                if o.iter()
-                    .any(|v| !matches!(v, Value::Float(_) | Value::Integer(_)))
-                {
-                    bail!("{source}: `{name}` takes {} numbers, not {value}", d.len());
+            (Value::Array(d), Value::Array(o)) => {
+                let whole = d.iter().all(|v| matches!(v, Value::Integer(_)));
+                let fits = |v: &Value| match v {
+                    Value::Integer(i) => !whole || *i >= 0,
+                    Value::Float(_) => !whole,
+                    _ => false,
+                };
+                if d.len() != o.len() || !o.iter().all(fits) {
+                    let kind = if whole { "whole numbers of at least 0" } else { "numbers" };
+                    bail!(
+                        "{source}: `{name}` takes {} {kind}, e.g. {default}, not {value}",
+                        d.len()
+                    );
                 }
+            }
+            (Value::Integer(_), o) if !matches!(o, Value::Integer(i) if *i >= 0) => {
+                bail!("{source}: `{name}` takes a whole number, e.g. {default}, not {o}")
             }
             (d, o) if d.type_str() == o.type_str() => {}
             (d, o) => bail!("{source}: `{name}` takes {}, not {o}", describe(d)),

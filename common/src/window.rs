@@ -25,6 +25,7 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
+use crate::files;
 use crate::headless::{read_rgb8, render_frame, TargetFormat};
 use crate::lab::Lab;
 use crate::reload::{Reload, POLL_INTERVAL};
@@ -46,12 +47,21 @@ pub fn run(step: Step, options: Options) -> Result<()> {
              To render without a display: --screenshot out.png (or run under xvfb-run)"
         );
     }
+    if let Some(path) = &options.window_capture {
+        files::image_format(path)?; // before any work, and before any file is made
+    }
     prefer_quick_shader_compiles();
     let mut builder = EventLoop::builder();
     // Tests open a window from a test thread; X11 and Wayland allow that.
     #[cfg(all(unix, not(target_os = "macos")))]
     winit::platform::x11::EventLoopBuilderExtX11::with_any_thread(&mut builder, true);
-    let event_loop = builder.build()?;
+    // winit's error names its own source file; a panic in it would be a crash.
+    let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| builder.build()));
+    let event_loop = match built {
+        Ok(Ok(event_loop)) => event_loop,
+        Ok(Err(e)) => bail!("{}", cannot_open_display(&e.to_string())),
+        Err(_) => bail!("{}", cannot_open_display("the window library failed")),
+    };
     let redraw = Redraw::new(event_loop.create_proxy());
     let mut app = App {
         step,
@@ -66,6 +76,23 @@ pub fn run(step: Step, options: Options) -> Result<()> {
         Some(error) => Err(error),
         None => Ok(()),
     }
+}
+
+/// "cannot open display :999", the cause without winit's source path, and what to do.
+fn cannot_open_display(cause: &str) -> String {
+    let display = std::env::var("WAYLAND_DISPLAY")
+        .or_else(|_| std::env::var("DISPLAY"))
+        .unwrap_or_default();
+    // "os error at /…/winit-0.30/src/…/mod.rs:788: Failed to open connection to X server"
+    let cause = match cause.split_once(".rs:") {
+        Some((_, rest)) => rest.split_once(": ").map_or(rest, |(_, c)| c),
+        None => cause,
+    };
+    format!(
+        "cannot open display {display}: {cause}.\n\
+         Is an X server running there? Run under one with xvfb-run -a …, \
+         or render without a display: --screenshot out.png"
+    )
 }
 
 struct App {
@@ -92,6 +119,8 @@ struct Running {
     dragging: Option<MouseButton>,
     /// A reloaded shader not yet drawn (for the benchmark's mark).
     reloaded: bool,
+    /// The last settings that passed `Settings::check`.
+    good_settings: crate::settings::Settings,
 }
 
 impl ApplicationHandler for App {
@@ -237,6 +266,14 @@ impl Running {
         for action in actions {
             self.act(action);
         }
+        // A value typed into the panel (`inf`, say) that cannot be drawn: keep the last
+        // good settings and say why.
+        if let Err(e) = self.lab.settings.check() {
+            self.lab.settings = self.good_settings.clone();
+            self.ui.status = format!("error: {e}; the last good value is kept");
+        } else if self.lab.settings != self.good_settings {
+            self.good_settings = self.lab.settings.clone();
+        }
 
         let gl = &*self.gl;
         let PhysicalSize { width, height } = self.window.inner_size();
@@ -247,10 +284,16 @@ impl Running {
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
             if let Some(path) = capture {
                 let image = read_rgb8(gl, [panel, 0, width - panel, height]);
-                image
-                    .save(path)
-                    .with_context(|| format!("cannot write {}", path.display()))?;
+                files::save_image(&image, path)?;
             }
+        } else if let Some(path) = capture {
+            bail!(
+                "cannot write {}: the window is {width}×{height}, which leaves no 3D view beside \
+                 the {panel} px panel; give --size wider than {panel}, e.g. --size {}x{}",
+                path.display(),
+                panel + 320,
+                height.max(240)
+            );
         }
         self.egui.paint(&self.window);
         self.lab.print_messages();
@@ -312,9 +355,7 @@ impl Running {
         let image = target.read_rgb8(gl);
         target.delete(gl);
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
-        image
-            .save(&png)
-            .with_context(|| format!("cannot write {}", png.display()))?;
+        files::save_image(&image, &png)?;
         settings_file::save(&self.lab.settings, &png.with_extension("toml"))?;
         Ok(format!("wrote {} and its .toml", png.display()))
     }
@@ -386,6 +427,7 @@ fn open(
             let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
         }
         let mut ui = UiState::new(&lab);
+        let lab_settings = lab.settings.clone();
         register_thumbnails(&mut egui, &mut ui, &lab);
         Ok(Running {
             egui,
@@ -399,6 +441,7 @@ fn open(
             cursor: PhysicalPosition::new(0.0, 0.0),
             dragging: None,
             reloaded: false,
+            good_settings: lab_settings,
         })
     }
 }

@@ -133,7 +133,8 @@ impl BareFrame {
         let (vertices, indices) = unit_sphere(16, 8);
         let centre = lab.model.centre();
         let world_to_view = lab.settings.camera.world_to_view(centre);
-        let view_to_clip = settings::view_to_clip(viewport[2] as f32 / viewport[3] as f32);
+        let planes = settings::near_far(lab.model.radius(), lab.settings.camera.distance);
+        let view_to_clip = settings::view_to_clip(viewport[2] as f32 / viewport[3] as f32, planes);
         let model_to_world = Mat4::from_translation(lab.settings.light.position(centre))
             * Mat4::from_scale(Vec3::splat(0.03 * lab.model.radius()));
         let matrix = view_to_clip * world_to_view * model_to_world;
