@@ -104,10 +104,14 @@ fn check_keys(defaults: &Table, overrides: &Table, prefix: &str, source: &str) -
                     _ => false,
                 };
                 if d.len() != o.len() || !o.iter().all(fits) {
-                    let kind = if whole { "whole numbers of at least 0" } else { "numbers" };
+                    let (kind, example) = match whole {
+                        true => ("whole numbers", default.to_string()),
+                        false => ("numbers", ["1", "0.5", "0"][..d.len().min(3)].join(", ")),
+                    };
                     bail!(
-                        "{source}: `{name}` takes {} {kind}, e.g. {default}, not {value}",
-                        d.len()
+                        "{source}: `{name}` takes {} {kind}, e.g. [{}], not {value}",
+                        d.len(),
+                        example.trim_matches(['[', ']'])
                     );
                 }
             }

@@ -307,6 +307,7 @@ pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
 /// stored (top row first): that is the orientation GL's cube-map convention expects.
 pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
     let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
+    check_cube_map_fits(gl, folder, max_side)?;
     clear_gl_errors(gl);
     let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
     let mut storage = false;
@@ -349,6 +350,44 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
     }
     Ok(texture)
+}
+
+/// Asks the driver, before anything is decoded, whether it can hold a mipmapped cube
+/// map of the first face's size (a proxy texture: its width reads 0 when it cannot).
+/// The check after the upload stays, for drivers whose proxies say yes too easily.
+fn check_cube_map_fits(gl: &glow::Context, folder: &Path, max_side: u32) -> Result<()> {
+    let Ok(first) = cube_face_path(folder, CUBE_FACES[0]) else {
+        return Ok(()); // the decoding reports the missing face in order
+    };
+    let Ok((width, height)) = image::image_dimensions(&first) else {
+        return Ok(()); // and what is wrong with it
+    };
+    if width != height || width == 0 || width > max_side {
+        return Ok(());
+    }
+    let fits = unsafe {
+        clear_gl_errors(gl);
+        let levels = 32 - width.leading_zeros();
+        let mut fits = true;
+        for level in 0..levels {
+            let side = (width >> level).max(1) as i32;
+            let format = internal_format(ColourSpace::Srgb) as i32;
+            let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
+            let proxy = glow::PROXY_TEXTURE_CUBE_MAP;
+            gl.tex_image_2d(proxy, level as i32, format, side, side, 0, glow::RGBA, kind, pixels);
+            fits &= gl.get_tex_level_parameter_i32(proxy, level as i32, glow::TEXTURE_WIDTH) != 0;
+        }
+        clear_gl_errors(gl);
+        fits
+    };
+    if !fits {
+        bail!(
+            "cube map {}: the driver cannot hold {width}×{width} faces (it refuses that size, \
+             for its memory, though its limit is {max_side}×{max_side}); try smaller faces",
+            folder.display()
+        );
+    }
+    Ok(())
 }
 
 type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;
