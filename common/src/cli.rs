@@ -127,7 +127,9 @@ pub fn parse_finite(text: &str) -> Result<f32, String> {
         return Err(format!("`{text}` is not a finite number"));
     }
     if value.abs() > LARGEST_VALUE {
-        return Err(format!("`{text}` is too large: at most {LARGEST_VALUE:e} in size"));
+        return Err(format!(
+            "`{text}` is too large: at most {LARGEST_VALUE:e} in size"
+        ));
     }
     Ok(value)
 }

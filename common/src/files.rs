@@ -75,7 +75,11 @@ pub fn open(path: &Path, kind: Kind) -> Result<(File, u64)> {
 fn libc_nonblock() -> i32 {
     // O_NONBLOCK: the same value on every Linux architecture but alpha/sparc/parisc/mips,
     // which this lab does not target; macOS and the BSDs use 4.
-    if cfg!(any(target_os = "macos", target_os = "ios", target_os = "freebsd")) {
+    if cfg!(any(
+        target_os = "macos",
+        target_os = "ios",
+        target_os = "freebsd"
+    )) {
         0x0004
     } else {
         0o4000
@@ -193,7 +197,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
             bail!(
                 "cannot write {}: it is not a regular file{}",
                 path.display(),
-                if metadata.is_dir() { " but a folder" } else { "" }
+                if metadata.is_dir() {
+                    " but a folder"
+                } else {
+                    ""
+                }
             );
         }
     }

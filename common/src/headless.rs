@@ -146,8 +146,8 @@ impl RenderTarget {
                 // Incomplete attachments, when the size is allowed, mean the driver
                 // could not allocate them: the size is too large for its memory.
                 bail!(
-                    "cannot render at {width}x{height}: the driver could not make a render \
-                     target that large (framebuffer status {status:#x}); give a smaller --size"
+                    "cannot render at {width}x{height}: the size is too large for the driver's \
+                     memory (framebuffer status {status:#x}); give a smaller --size"
                 );
             }
             Ok(RenderTarget {

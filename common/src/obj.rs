@@ -191,10 +191,7 @@ fn parse_with_tobj(path: &Path) -> Result<Parsed> {
     }));
     let models = match loaded {
         Ok(Ok((models, _))) => models,
-        Ok(Err(e)) => bail!(
-            "cannot read OBJ {}",
-            check::locate_error(path, &text, &e)
-        ),
+        Ok(Err(e)) => bail!("cannot read OBJ {}", check::locate_error(path, &text, &e)),
         Err(_) => bail!(
             "cannot read OBJ {}: the OBJ reader failed on this file",
             path.display()
@@ -250,7 +247,12 @@ impl Materials {
                 (self.names).push(library.materials.iter().map(|m| m.name.clone()).collect());
                 let offset = self.list.len();
                 self.list.extend(library.materials);
-                (self.ids).extend(library.ids.into_iter().map(|(name, id)| (name, id + offset)));
+                (self.ids).extend(
+                    library
+                        .ids
+                        .into_iter()
+                        .map(|(name, id)| (name, id + offset)),
+                );
                 self.warnings.extend(library.warnings);
             }
             Err(e) => {
@@ -339,13 +341,10 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         materials.pop(); // every triangle has a material of its own: no "default" to edit
     }
     // The box of what is drawn: a vertex no triangle uses (or a non-finite one) is not.
-    let (aabb_min, aabb_max) = vertices
-        .iter()
-        .filter(|v| v.position.is_finite())
-        .fold(
-            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
-            |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
-        );
+    let (aabb_min, aabb_max) = vertices.iter().filter(|v| v.position.is_finite()).fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+    );
     Ok(ObjData {
         path: path.to_path_buf(),
         vertices,

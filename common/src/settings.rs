@@ -190,7 +190,10 @@ impl Settings {
         ];
         let mut keys = Vec::new();
         let colours = [
-            ("light.colour_and_intensity".to_string(), l.colour_and_intensity),
+            (
+                "light.colour_and_intensity".to_string(),
+                l.colour_and_intensity,
+            ),
             (
                 "ambient_colour_and_intensity".to_string(),
                 self.ambient_colour_and_intensity,
@@ -201,7 +204,10 @@ impl Settings {
             vectors.push((format!("materials.{name}.diffuse"), m.diffuse));
             vectors.push((format!("materials.{name}.specular"), m.specular));
             vectors.push((format!("materials.{name}.emissive"), m.emissive));
-            keys.push((format!("materials.{name}.specular_exponent"), m.specular_exponent));
+            keys.push((
+                format!("materials.{name}.specular_exponent"),
+                m.specular_exponent,
+            ));
             keys.push((format!("materials.{name}.alpha"), m.alpha));
         }
         for (key, v) in &vectors {

@@ -56,7 +56,7 @@ pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Set
         toml::from_str(&text).map_err(|e: toml::de::Error| anyhow!("{source}: {}", e.message()))?;
     let [width, height] = merged.size;
     if !(1..=16384).contains(&width) || !(1..=16384).contains(&height) {
-        bail!("{source}: `size` {width}x{height} is out of range: each side must be 1 to 16384");
+        bail!("{source}: size {width}x{height} is out of range: each side of `size` must be 1 to 16384");
     }
     merged.check().map_err(|e| anyhow!("{source}: {e}"))?;
     Ok(merged)

@@ -374,7 +374,17 @@ fn check_cube_map_fits(gl: &glow::Context, folder: &Path, max_side: u32) -> Resu
             let format = internal_format(ColourSpace::Srgb) as i32;
             let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
             let proxy = glow::PROXY_TEXTURE_CUBE_MAP;
-            gl.tex_image_2d(proxy, level as i32, format, side, side, 0, glow::RGBA, kind, pixels);
+            gl.tex_image_2d(
+                proxy,
+                level as i32,
+                format,
+                side,
+                side,
+                0,
+                glow::RGBA,
+                kind,
+                pixels,
+            );
             fits &= gl.get_tex_level_parameter_i32(proxy, level as i32, glow::TEXTURE_WIDTH) != 0;
         }
         clear_gl_errors(gl);

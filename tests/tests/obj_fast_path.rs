@@ -167,8 +167,11 @@ fn random_files_read_the_same_as_with_tobj() {
                 }
                 // Corners that mix normals and none are read better than tobj reads
                 // them (tests/loaders.rs): only files where the two agree are made.
-                _ if v >= 3 && (shape != 1 || vt > 0) && (shape != 2 || vn > 0)
-                    && (shape != 3 || vt > 0 && vn > 0) => {
+                _ if v >= 3
+                    && (shape != 1 || vt > 0)
+                    && (shape != 2 || vn > 0)
+                    && (shape != 3 || vt > 0 && vn > 0) =>
+                {
                     let corners = 3 + next(3);
                     text += "f";
                     for _ in 0..corners {

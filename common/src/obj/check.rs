@@ -176,10 +176,10 @@ pub(super) fn unknown_material(
 ) -> String {
     let nearest = known
         .iter()
-        .map(|k| (strsim::levenshtein(name, k), *k))
+        .map(|k| (strsim::damerau_levenshtein(name, k), *k))
         .min();
     let hint = match nearest {
-        Some((distance, k)) if distance <= name.len().max(3) / 3 => {
+        Some((distance, k)) if distance <= (name.len() / 3).max(1) => {
             format!(" (did you mean `{k}`?)")
         }
         _ if known.is_empty() => " (no material library was loaded)".to_string(),

@@ -147,7 +147,8 @@ impl State {
                 }
                 let material = self.materials.ids.get(name).copied();
                 if material.is_none() && !self.materials.failed {
-                    let known: HashSet<&str> = self.materials.ids.keys().map(String::as_str).collect();
+                    let known: HashSet<&str> =
+                        self.materials.ids.keys().map(String::as_str).collect();
                     let warning = check::unknown_material(path, self.line_number, name, &known);
                     self.warnings.push(warning);
                 }

@@ -51,11 +51,7 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
     let mut warnings = Vec::new();
     for (index, line) in text.lines().enumerate() {
         let mut warn = |what: String| {
-            warnings.push(format!(
-                "warning: {}:{}: {what}",
-                path.display(),
-                index + 1
-            ))
+            warnings.push(format!("warning: {}:{}: {what}", path.display(), index + 1))
         };
         let mut words = line.split_whitespace();
         let key = words.next().unwrap_or("");
@@ -86,7 +82,9 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
             }
         } else if NUMBERS.contains(&key) || key == "illum" {
             match numbers.as_deref() {
-                Some([n, ..]) if n.is_finite() && (key != "illum" || values[0].parse::<u8>().is_ok()) => {
+                Some([n, ..])
+                    if n.is_finite() && (key != "illum" || values[0].parse::<u8>().is_ok()) =>
+                {
                     out.push_str(line)
                 }
                 _ => warn(format!(
