@@ -148,12 +148,16 @@ proptest! {
         read_model(&dir.join("random.obj"), &obj);
     }
 
+    /// A bad line costs its own value only: the library's materials are all there.
     #[test]
-    fn any_mtl_file_gives_finite_materials(mtl in lines(mtl_line(), 20)) {
+    fn any_mtl_file_gives_its_materials_finite(mtl in lines(mtl_line(), 20)) {
         let dir = scratch_dir("fuzz_mtl");
-        fs::write(dir.join("lib.mtl"), &mtl).unwrap();
+        fs::write(dir.join("lib.mtl"), format!("newmtl red\n{mtl}")).unwrap();
         let obj = "mtllib lib.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl blue\nf 1 3 2\n";
-        read_model(&dir.join("model.obj"), obj);
+        let path = dir.join("model.obj");
+        read_model(&path, obj);
+        let data = load_obj(&path).unwrap();
+        assert!(data.materials.iter().any(|m| m.name == "red"), "{:?}", data.warnings);
     }
 
     #[test]

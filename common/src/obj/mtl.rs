@@ -50,6 +50,7 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
     let mut out = String::with_capacity(text.len());
     let mut warnings = Vec::new();
     for (index, line) in text.lines().enumerate() {
+        let line = line.trim_start(); // tobj finds a map's file name by its offset
         let mut warn = |what: String| {
             warnings.push(format!("warning: {}:{}: {what}", path.display(), index + 1))
         };
