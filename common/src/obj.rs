@@ -345,6 +345,14 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
     );
+    let span = (aabb_max - aabb_min).length();
+    if !(span <= crate::settings::LARGEST_VALUE) {
+        bail!(
+            "model {} is too large to draw: it spans {span:e} units (at most {:e}); scale it down",
+            path.display(),
+            crate::settings::LARGEST_VALUE
+        );
+    }
     Ok(ObjData {
         path: path.to_path_buf(),
         vertices,

@@ -148,6 +148,18 @@ proptest! {
         read_model(&dir.join("random.obj"), &obj);
     }
 
+    /// Files that parse, with numbers that are not finite among good ones: what is
+    /// drawn is finite and the lines are named.
+    #[test]
+    fn parseable_obj_files_draw_only_finite_values(
+        data in lines(parseable_obj_line(), 30),
+        extra in numbers_parseable(3),
+    ) {
+        let dir = scratch_dir("fuzz_obj_parseable");
+        let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nv {extra}\nvt 0 0\nvn 0 0 1\n{data}\nf 1 2 3 4\n");
+        read_model(&dir.join("parseable.obj"), &obj);
+    }
+
     /// A bad line costs its own value only: the library's materials are all there.
     #[test]
     fn any_mtl_file_gives_its_materials_finite(mtl in lines(mtl_line(), 20)) {
@@ -194,6 +206,33 @@ proptest! {
             Err(e) => assert!(format!("{e:#}").contains("--set"), "{e:#}"),
         }
     }
+}
+
+/// A number that parses, finite or not.
+fn parseable_number() -> impl Strategy<Value = String> {
+    prop_oneof![
+        6 => (-2.0f32..2.0).prop_map(|f| f.to_string()),
+        1 => prop::sample::select(vec!["nan", "inf", "-inf", "1e39"]).prop_map(String::from),
+    ]
+}
+
+fn numbers_parseable(count: usize) -> impl Strategy<Value = String> {
+    prop::collection::vec(parseable_number(), count).prop_map(|n| n.join(" "))
+}
+
+fn parseable_obj_line() -> impl Strategy<Value = String> {
+    let corner = (1..5i32, 0..3usize).prop_map(|(v, shape)| match shape {
+        0 => v.to_string(),
+        1 => format!("{v}//1"),
+        _ => format!("-{v}"),
+    });
+    prop_oneof![
+        3 => numbers_parseable(3).prop_map(|n| format!("v {n}")),
+        1 => numbers_parseable(2).prop_map(|n| format!("vt {n}")),
+        1 => numbers_parseable(3).prop_map(|n| format!("vn {n}")),
+        4 => prop::collection::vec(corner, 3..5).prop_map(|c| format!("f {}", c.join(" "))),
+        1 => Just("o next".to_string()),
+    ]
 }
 
 fn settings_line() -> impl Strategy<Value = String> {
