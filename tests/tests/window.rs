@@ -14,7 +14,7 @@ fn the_window_shows_what_the_screenshot_shows() {
     let Some(display) = Display::find() else {
         return Display::skip_without();
     };
-    // Only this test runs in this binary, so no other thread reads the environment.
+    // The other test of this binary only reads the environment in its own child.
     unsafe { std::env::set_var("DISPLAY", &display.name) };
     let dir = scratch_dir("window_vs_screenshot");
     let settings_path = dir.join("view.toml");
@@ -44,7 +44,21 @@ fn the_window_shows_what_the_screenshot_shows() {
         ..Options::default()
     };
     let result = common::window::run(step(8), options);
+    // A window no wider than the panel has no 3D view to capture: an error, no file.
+    // (A process has one event loop, so this window opens in a child.)
+    let narrow = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "a_window_too_narrow_to_capture", "--nocapture"])
+        .env("SHADING_LAB_NARROW_CHILD", dir.join("narrow.png"))
+        .env("DISPLAY", &display.name)
+        .output()
+        .unwrap();
     drop(display);
+    let narrow = String::from_utf8_lossy(&narrow.stdout);
+    assert!(
+        narrow.contains("narrow.png") && narrow.contains("panel"),
+        "{narrow}"
+    );
+    assert!(!dir.join("narrow.png").exists());
     result.expect("the window runs and closes cleanly");
 
     let window = image::open(&capture)
@@ -57,4 +71,23 @@ fn the_window_shows_what_the_screenshot_shows() {
         difference.mean < 0.5 && difference.outlier_share < 0.005,
         "{difference:?}"
     );
+}
+
+/// The child of the test above: a 300 px window (under the 400 px panel) with a capture.
+#[test]
+fn a_window_too_narrow_to_capture() {
+    let Some(capture) = std::env::var_os("SHADING_LAB_NARROW_CHILD") else {
+        return; // run by the test above only
+    };
+    let options = Options {
+        size: Some(Size {
+            width: 300,
+            height: 150,
+        }),
+        frames: Some(2),
+        window_capture: Some(capture.into()),
+        ..Options::default()
+    };
+    let error = common::window::run(step(1), options).unwrap_err();
+    println!("error: {error:#}");
 }
