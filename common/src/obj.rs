@@ -346,7 +346,7 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
     );
     let span = (aabb_max - aabb_min).length();
-    if !(span <= crate::settings::LARGEST_VALUE) {
+    if !span.is_finite() || span > crate::settings::LARGEST_VALUE {
         bail!(
             "model {} is too large to draw: it spans {span:e} units (at most {:e}); scale it down",
             path.display(),
