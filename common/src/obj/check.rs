@@ -107,6 +107,7 @@ pub(super) fn warnings(
     let mut warnings = Vec::new();
     let mut libraries = libraries.map(|l| l.iter());
     let mut known: HashSet<&str> = HashSet::new();
+    let mut warned: HashSet<&str> = HashSet::new();
     let mut non_finite = Vec::new();
     let mut mixed_reported = false;
     let mut shape: Option<bool> = None;
@@ -127,7 +128,9 @@ pub(super) fn warnings(
             }
             Some("usemtl") => {
                 let name = line.trim_start()["usemtl".len()..].trim();
-                if libraries.is_some() && !name.is_empty() && !known.contains(name) {
+                let unknown = !name.is_empty() && !known.contains(name);
+                // Once per name: a file may switch to it thousands of times.
+                if libraries.is_some() && unknown && warned.insert(name) {
                     warnings.push(unknown_material(path, number, name, &known));
                 }
                 shape = None;

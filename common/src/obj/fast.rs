@@ -68,6 +68,8 @@ struct State {
     meshes: Vec<Mesh>,
     materials: Materials,
     warnings: Vec<String>,
+    /// Unknown material names already warned about.
+    warned: HashSet<String>,
     line_number: usize,
     // The mesh being read.
     material_id: Option<usize>,
@@ -146,7 +148,8 @@ impl State {
                     return None; // tobj's error
                 }
                 let material = self.materials.ids.get(name).copied();
-                if material.is_none() && !self.materials.failed {
+                // Once per name: a file may switch to it thousands of times.
+                if material.is_none() && !self.materials.failed && self.warned.insert(name.into()) {
                     let known: HashSet<&str> =
                         self.materials.ids.keys().map(String::as_str).collect();
                     let warning = check::unknown_material(path, self.line_number, name, &known);
