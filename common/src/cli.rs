@@ -13,7 +13,7 @@ use crate::settings_file;
     about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.",
     long_about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.\n\n\
         With a display, opens a window: left-drag orbits the camera, right-drag changes its \
-        distance, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
+        distance, F12 takes a screenshot, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
         Without a display, use --screenshot PATH to render one frame to a PNG.",
     after_help = "Angles are in degrees; distances in model units (the defaults are scaled to the model)."
 )]
@@ -25,6 +25,15 @@ pub struct Options {
     /// Size of the window or screenshot, WIDTHxHEIGHT [default: 960x640].
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
     pub size: Option<Size>,
+
+    /// Show one of the lab's figures for this step (its settings and shader, from the
+    /// step's figures/ folder); --settings, the other flags and --set apply after it.
+    #[arg(long, value_name = "NAME")]
+    pub figure: Option<String>,
+
+    /// List this step's figures, a line each, and exit.
+    #[arg(long)]
+    pub list_figures: bool,
 
     /// Load the scene (camera, light, materials, shader, size…) from a TOML settings file,
     /// as saved by the UI; any key may be left out.
@@ -54,7 +63,7 @@ pub struct Options {
     #[arg(long, value_name = "PATH")]
     pub fragment_shader: Option<PathBuf>,
 
-    /// Camera orbit yaw around the model's centre [default: -25].
+    /// Camera orbit yaw, as in the lab: the camera orbits the world origin and looks at the model's centre [default: -25].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_yaw: Option<f32>,
 
@@ -62,11 +71,11 @@ pub struct Options {
     #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_pitch: Option<f32>,
 
-    /// Camera distance from the model's centre, at least 1 [default: 3.1 × |centre − bounding-box min|].
+    /// Camera distance from the world origin, at least 1 [default: 3.1 × |centre − bounding-box min|].
     #[arg(long, value_name = "D", value_parser = parse_finite)]
     pub camera_distance: Option<f32>,
 
-    /// Light orbit yaw [default: 25].
+    /// Light orbit yaw around the model's centre [default: 25].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub light_yaw: Option<f32>,
 

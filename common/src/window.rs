@@ -154,6 +154,15 @@ impl ApplicationHandler for App {
             {
                 event_loop.exit()
             }
+            // F12 is the panel's Screenshot button; no key a student types into the panel.
+            WindowEvent::KeyboardInput { event, .. }
+                if event.state == ElementState::Pressed
+                    && !event.repeat
+                    && event.logical_key == Key::Named(NamedKey::F12)
+                    && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
+            {
+                running.act(Action::Screenshot)
+            }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.
                 if let (Some(w), Some(h)) =
@@ -311,6 +320,8 @@ impl Running {
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     fn act(&mut self, action: Action) {
         let gl = &*self.gl;
+        // What was written, and where, is worth a line in the terminal too.
+        let writes = matches!(action, Action::SaveSettings(_) | Action::Screenshot);
         let result = match action {
             Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
@@ -328,9 +339,24 @@ impl Running {
             Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
                 .map(|()| format!("saved {}", path.display())),
             Action::Screenshot => self.screenshot(),
+            Action::ShowFigure(figure) => {
+                let name = figure.as_ref().map(|f| f.name.clone());
+                self.lab.set_figure(gl, figure.as_ref()).map(|()| {
+                    let shader = self.lab.fragment_shader().to_path_buf();
+                    if !self.ui.fragment_shaders.contains(&shader) {
+                        self.ui.fragment_shaders.push(shader);
+                    }
+                    name.map_or("the step's default view".into(), |n| format!("figure {n}"))
+                })
+            }
         };
         self.ui.status = match result {
-            Ok(done) => done,
+            Ok(done) => {
+                if writes {
+                    println!("{done}");
+                }
+                done
+            }
             Err(error) => {
                 eprintln!("error: {error:#}");
                 format!("error: {error:#}")

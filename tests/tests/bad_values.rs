@@ -62,7 +62,9 @@ fn models_of_any_size_are_drawn() {
     for path in models.map(|e| e.unwrap().path()) {
         if path.extension().is_some_and(|e| e == "obj") {
             let mut lab = Lab::new(&context.gl, step(1), &model_options(&path)).unwrap();
-            let planes = settings::near_far(lab.model.radius(), lab.settings.camera.distance);
+            let centre = lab.model.centre();
+            let to_centre = (lab.settings.camera.position() - centre).length();
+            let planes = settings::near_far(lab.model.radius(), to_centre);
             assert_eq!(
                 planes,
                 (settings::NEAR, settings::FAR),
