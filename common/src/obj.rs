@@ -4,11 +4,13 @@
 mod check;
 mod fast;
 mod mtl;
+mod with_tobj;
+
+use mtl::Materials;
+use with_tobj::parse_with_tobj;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-
-use std::panic::AssertUnwindSafe;
 
 use anyhow::{bail, Result};
 use glam::{Vec2, Vec3};
@@ -161,112 +163,6 @@ struct Mesh {
     has_normals: bool,
 }
 
-fn parse_with_tobj(path: &Path) -> Result<Parsed> {
-    let text = files::read_text(path, files::Kind::Model)?;
-    let options = tobj::LoadOptions {
-        single_index: true,
-        triangulate: true,
-        ignore_points: true,
-        ignore_lines: true,
-    };
-    let libraries = std::cell::RefCell::new(Materials::default());
-    let folder = path.parent().unwrap_or(Path::new(""));
-    let loaded = std::panic::catch_unwind(AssertUnwindSafe(|| {
-        tobj::load_obj_buf(&mut text.as_bytes(), &options, |name| {
-            let library = folder.join(name);
-            let mut libraries = libraries.borrow_mut();
-            match mtl::load(&library) {
-                Ok(loaded) => {
-                    let ids = loaded.ids.iter().map(|(k, v)| (k.clone(), *v)).collect();
-                    let result = Ok((loaded.materials.clone(), ids));
-                    libraries.merge(path, Ok(loaded));
-                    result
-                }
-                Err(e) => {
-                    libraries.merge(path, Err(e));
-                    Err(tobj::LoadError::OpenFileFailed)
-                }
-            }
-        })
-    }));
-    let models = match loaded {
-        Ok(Ok((models, _))) => models,
-        Ok(Err(e)) => bail!("cannot read OBJ {}", check::locate_error(path, &text, &e)),
-        Err(_) => bail!(
-            "cannot read OBJ {}: the OBJ reader failed on this file",
-            path.display()
-        ),
-    };
-    let Materials {
-        list,
-        mut warnings,
-        failed,
-        names,
-        ..
-    } = libraries.into_inner();
-    warnings.extend(check::warnings(path, &text, (!failed).then_some(&names)));
-    let mut vertices = Vec::new();
-    let mut meshes = Vec::new();
-    for model in models {
-        let mesh = model.mesh;
-        let first_vertex = vertices.len();
-        vertices.extend(mesh_vertices(&mesh));
-        meshes.push(Mesh {
-            first_vertex,
-            vertex_count: vertices.len() - first_vertex,
-            indices: mesh.indices,
-            material_id: mesh.material_id,
-            has_normals: !mesh.normals.is_empty(),
-        });
-    }
-    Ok(Parsed {
-        vertices,
-        meshes,
-        materials: list,
-        warnings,
-    })
-}
-
-/// Material libraries merged as tobj merges them, with the warnings of their lines and
-/// of those that could not be read.
-#[derive(Default)]
-struct Materials {
-    list: Vec<tobj::Material>,
-    ids: HashMap<String, usize>,
-    warnings: Vec<String>,
-    /// A library could not be read: its warning covers the `usemtl` lines naming it.
-    failed: bool,
-    /// The names each library gave, in the order they were read.
-    names: Vec<Vec<String>>,
-}
-
-impl Materials {
-    fn merge(&mut self, obj: &Path, loaded: Result<mtl::Library>) {
-        match loaded {
-            Ok(library) => {
-                (self.names).push(library.materials.iter().map(|m| m.name.clone()).collect());
-                let offset = self.list.len();
-                self.list.extend(library.materials);
-                (self.ids).extend(
-                    library
-                        .ids
-                        .into_iter()
-                        .map(|(name, id)| (name, id + offset)),
-                );
-                self.warnings.extend(library.warnings);
-            }
-            Err(e) => {
-                self.failed = true;
-                self.names.push(Vec::new());
-                self.warnings.push(format!(
-                    "warning: {e:#} (a material library of {}); using the default material",
-                    obj.display()
-                ))
-            }
-        }
-    }
-}
-
 /// Smooth normals where a mesh has none, a chunk per material, the bounding box.
 fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     let Parsed {
@@ -395,23 +291,6 @@ fn fill_missing_normals(vertices: &mut [Vertex], indices: &[u32]) {
             vertex.normal = smooth.normal;
         }
     }
-}
-
-fn mesh_vertices(mesh: &tobj::Mesh) -> Vec<Vertex> {
-    let count = mesh.positions.len() / 3;
-    (0..count)
-        .map(|i| Vertex {
-            position: Vec3::from_slice(&mesh.positions[3 * i..3 * i + 3]),
-            normal: match mesh.normals.get(3 * i..3 * i + 3) {
-                Some(n) => Vec3::from_slice(n),
-                None => Vec3::ZERO,
-            },
-            tex_coord: match mesh.texcoords.get(2 * i..2 * i + 2) {
-                Some(t) => Vec2::from_slice(t),
-                None => Vec2::ZERO,
-            },
-        })
-        .collect()
 }
 
 /// Angle-weighted vertex normals, shared by all vertices at the same position, so that

@@ -4,19 +4,20 @@
 //! are decoded on worker threads straight into RGBA buffers, their mipmaps made there
 //! too ([`mipmap`]), and each texture's storage is allocated once.
 
+mod decode;
+mod limits;
 mod mipmap;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-use std::panic::AssertUnwindSafe;
-
 use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
-use crate::files::{self, Kind};
-
+pub use decode::{read_rgba, read_rgba_within, MAX_IMAGE_SIDE};
+pub use limits::gl_limit;
+use limits::{check_cube_map_fits, check_upload, clear_gl_errors};
 pub use mipmap::with_mip_levels;
 
 /// How the texels are to be read: colours are stored sRGB-encoded, data is not.
@@ -28,99 +29,6 @@ pub enum ColourSpace {
 
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
 pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
-
-/// The largest side an image may declare when no GL limit applies (as `--size`).
-pub const MAX_IMAGE_SIDE: u32 = 16384;
-
-/// Decodes an image file to RGBA8; the error names the file.
-pub fn read_rgba(path: &Path) -> Result<image::RgbaImage> {
-    read_rgba_within(path, MAX_IMAGE_SIDE)
-}
-
-/// [`read_rgba`] for an image no wider or taller than `max_side` (a GL limit): the size
-/// its header declares is checked before anything is allocated, so a small file that
-/// claims to be 100000×100000 is an error, not an abort. A panic in the decoder is
-/// caught here and is an error naming the file too.
-pub fn read_rgba_within(path: &Path, max_side: u32) -> Result<image::RgbaImage> {
-    let bytes = files::read(path, Kind::Image)?;
-    let decoded = std::panic::catch_unwind(AssertUnwindSafe(|| decode_rgba(&bytes, max_side)));
-    match decoded {
-        Ok(Ok(image)) => Ok(image),
-        Ok(Err(Failure::TooLarge(width, height))) => bail!(
-            "image {} is {width}×{height}: larger than the {max_side}×{max_side} a texture may be here",
-            path.display()
-        ),
-        // The image error's own text already has its cause: printed once, not twice.
-        Ok(Err(Failure::Image(e))) => bail!(
-            "cannot load image {}: {e} (is it a PNG or JPEG?)",
-            path.display()
-        ),
-        Err(_) => bail!(
-            "cannot load image {}: the decoder failed on it (is the file damaged?)",
-            path.display()
-        ),
-    }
-}
-
-enum Failure {
-    TooLarge(u32, u32),
-    Image(image::ImageError),
-}
-
-impl From<image::ImageError> for Failure {
-    fn from(e: image::ImageError) -> Failure {
-        Failure::Image(e)
-    }
-}
-
-fn decode_rgba(bytes: &[u8], max_side: u32) -> Result<image::RgbaImage, Failure> {
-    use image::ImageDecoder;
-    let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(image::ImageError::IoError)?;
-    let mut limits = image::Limits::default();
-    // The decoder's own buffers: at most what the largest allowed image takes.
-    limits.max_alloc = Some(4 * max_side as u64 * max_side as u64 + (64 << 20));
-    reader.limits(limits);
-    let decoder = reader.into_decoder()?;
-    let (width, height) = decoder.dimensions();
-    if width > max_side || height > max_side || width == 0 || height == 0 {
-        return Err(Failure::TooLarge(width, height));
-    }
-    let texels = width as usize * height as usize;
-    // 8-bit RGB (any colour JPEG) and RGBA are decoded straight into the RGBA buffer:
-    // for a big cube map, each extra copy of the faces costs more than the decoding.
-    let mut rgba = vec![0u8; texels * 4];
-    match decoder.color_type() {
-        image::ColorType::Rgb8 => {
-            decoder.read_image(&mut rgba[..texels * 3])?;
-            spread_rgb_to_rgba(&mut rgba, texels);
-        }
-        image::ColorType::Rgba8 => decoder.read_image(&mut rgba)?,
-        _ => return Ok(image::DynamicImage::from_decoder(decoder)?.to_rgba8()),
-    }
-    Ok(image::RgbaImage::from_raw(width, height, rgba).expect("decoded size"))
-}
-
-/// Turns the `texels` RGB triples at the start of `buffer` into RGBA with alpha 255, in
-/// place. It works from the end in blocks that do not overlap their own source.
-fn spread_rgb_to_rgba(buffer: &mut [u8], texels: usize) {
-    let mut end = texels;
-    while end >= 4 {
-        // Texels start..end move from byte 3·start to 4·start: apart when 4·start ≥ 3·end.
-        let start = (3 * end).div_ceil(4);
-        let (head, tail) = buffer.split_at_mut(4 * start);
-        let rgb = head[3 * start..3 * end].chunks_exact(3);
-        for (out, rgb) in tail[..4 * (end - start)].chunks_exact_mut(4).zip(rgb) {
-            out.copy_from_slice(&[rgb[0], rgb[1], rgb[2], 255]);
-        }
-        end = start;
-    }
-    for i in (0..end).rev() {
-        let [r, g, b] = [buffer[3 * i], buffer[3 * i + 1], buffer[3 * i + 2]];
-        buffer[4 * i..4 * i + 4].copy_from_slice(&[r, g, b, 255]);
-    }
-}
 
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
 pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
@@ -140,31 +48,6 @@ pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Resu
         );
     }
     Ok(texture)
-}
-
-/// A GL size limit such as `MAX_TEXTURE_SIZE`, at most [`MAX_IMAGE_SIDE`].
-pub fn gl_limit(gl: &glow::Context, name: u32) -> u32 {
-    let value = unsafe { gl.get_parameter_i32(name) };
-    (value.max(1) as u32).min(MAX_IMAGE_SIDE)
-}
-
-fn clear_gl_errors(gl: &glow::Context) {
-    for _ in 0..16 {
-        if unsafe { gl.get_error() } == glow::NO_ERROR {
-            break;
-        }
-    }
-}
-
-/// The GL error an upload left, in words: a texture the driver cannot hold is otherwise
-/// black with no message.
-fn check_upload(gl: &glow::Context) -> Result<()> {
-    match unsafe { gl.get_error() } {
-        glow::NO_ERROR => Ok(()),
-        glow::OUT_OF_MEMORY => bail!("the driver is out of memory for it (GL_OUT_OF_MEMORY)"),
-        glow::INVALID_VALUE => bail!("the driver refused its size (GL_INVALID_VALUE)"),
-        other => bail!("the driver reported GL error {other:#x}"),
-    }
 }
 
 /// A 1×1 texture of one colour, for maps a material does not have.
@@ -350,54 +233,6 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
     }
     Ok(texture)
-}
-
-/// Asks the driver, before anything is decoded, whether it can hold a mipmapped cube
-/// map of the first face's size (a proxy texture: its width reads 0 when it cannot).
-/// The check after the upload stays, for drivers whose proxies say yes too easily.
-fn check_cube_map_fits(gl: &glow::Context, folder: &Path, max_side: u32) -> Result<()> {
-    let Ok(first) = cube_face_path(folder, CUBE_FACES[0]) else {
-        return Ok(()); // the decoding reports the missing face in order
-    };
-    let Ok((width, height)) = image::image_dimensions(&first) else {
-        return Ok(()); // and what is wrong with it
-    };
-    if width != height || width == 0 || width > max_side {
-        return Ok(());
-    }
-    let fits = unsafe {
-        clear_gl_errors(gl);
-        let levels = 32 - width.leading_zeros();
-        let mut fits = true;
-        for level in 0..levels {
-            let side = (width >> level).max(1) as i32;
-            let format = internal_format(ColourSpace::Srgb) as i32;
-            let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
-            let proxy = glow::PROXY_TEXTURE_CUBE_MAP;
-            gl.tex_image_2d(
-                proxy,
-                level as i32,
-                format,
-                side,
-                side,
-                0,
-                glow::RGBA,
-                kind,
-                pixels,
-            );
-            fits &= gl.get_tex_level_parameter_i32(proxy, level as i32, glow::TEXTURE_WIDTH) != 0;
-        }
-        clear_gl_errors(gl);
-        fits
-    };
-    if !fits {
-        bail!(
-            "cube map {}: the driver cannot hold {width}×{width} faces (it refuses that size, \
-             for its memory, though its limit is {max_side}×{max_side}); try smaller faces",
-            folder.display()
-        );
-    }
-    Ok(())
 }
 
 type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;

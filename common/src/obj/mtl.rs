@@ -109,3 +109,43 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
     }
     (out, warnings)
 }
+
+/// Material libraries merged as tobj merges them, with the warnings of their lines and
+/// of those that could not be read.
+#[derive(Default)]
+pub(super) struct Materials {
+    pub list: Vec<tobj::Material>,
+    pub ids: HashMap<String, usize>,
+    pub warnings: Vec<String>,
+    /// A library could not be read: its warning covers the `usemtl` lines naming it.
+    pub failed: bool,
+    /// The names each library gave, in the order they were read.
+    pub names: Vec<Vec<String>>,
+}
+
+impl Materials {
+    pub fn merge(&mut self, obj: &Path, loaded: Result<Library>) {
+        match loaded {
+            Ok(library) => {
+                (self.names).push(library.materials.iter().map(|m| m.name.clone()).collect());
+                let offset = self.list.len();
+                self.list.extend(library.materials);
+                (self.ids).extend(
+                    library
+                        .ids
+                        .into_iter()
+                        .map(|(name, id)| (name, id + offset)),
+                );
+                self.warnings.extend(library.warnings);
+            }
+            Err(e) => {
+                self.failed = true;
+                self.names.push(Vec::new());
+                self.warnings.push(format!(
+                    "warning: {e:#} (a material library of {}); using the default material",
+                    obj.display()
+                ))
+            }
+        }
+    }
+}
