@@ -212,8 +212,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let name = target
         .file_name()
         .ok_or_else(|| anyhow!("cannot write {}: it names no file", path.display()))?;
+    // Unique to this process and moment, so a stale one from a crash is never in the way.
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
     let temporary = folder.join(format!(
-        ".{}.{}.partial",
+        ".{}.{}-{nanos}.partial",
         name.to_string_lossy(),
         std::process::id()
     ));

@@ -111,6 +111,14 @@ fn numbers_that_are_not_finite_are_refused_or_left_out() {
         let key = set.split('=').next().unwrap();
         assert!(error.contains(key), "{error}");
     }
+    // What the panel's check (and every other source's) names: the key.
+    let material = common::obj::Material::with_defaults("gold");
+    let mut settings = settings::Settings::for_model(Vec3::ZERO, Vec3::ONE, &[material]);
+    assert_eq!(settings.check(), Ok(()));
+    settings.materials.get_mut("gold").unwrap().diffuse.y = f32::INFINITY;
+    let error = settings.check().unwrap_err();
+    assert!(error.contains("materials.gold.diffuse"), "{error}");
+
     // In a model: the line is named, and the frame has no NaN.
     let dir = scratch_dir("non_finite_obj");
     let path = dir.join("inf.obj");
