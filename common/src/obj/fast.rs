@@ -103,7 +103,7 @@ impl State {
             Some("v") => {
                 let position = floats::<3>(&mut words)?;
                 if words.next().is_some() || !position.iter().all(|p| p.is_finite()) {
-                    return None; // a w or colours: tobj's business
+                    return None; // a w or colours, or a number to warn about: tobj's path
                 }
                 self.positions.push(Vec3::from(position));
                 Some(())
