@@ -17,7 +17,7 @@ use glow::HasContext;
 
 pub use decode::{read_rgba, read_rgba_within, MAX_IMAGE_SIDE};
 pub use limits::gl_limit;
-use limits::{check_cube_map_fits, check_upload, clear_gl_errors};
+use limits::{check_cube_map_fits, check_texture_fits, check_upload, clear_gl_errors};
 pub use mipmap::with_mip_levels;
 
 /// How the texels are to be read: colours are stored sRGB-encoded, data is not.
@@ -33,6 +33,7 @@ pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
 pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
     let max_side = gl_limit(gl, glow::MAX_TEXTURE_SIZE);
+    check_texture_fits(gl, path, max_side)?;
     let mut image = read_rgba_within(path, max_side)?;
     // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
     image::imageops::flip_vertical_in_place(&mut image);

@@ -7,6 +7,7 @@ use anyhow::{bail, Result};
 use glow::HasContext;
 
 use super::{cube_face_path, internal_format, ColourSpace, CUBE_FACES, MAX_IMAGE_SIDE};
+use crate::files::{self, Kind};
 
 /// A GL size limit such as `MAX_TEXTURE_SIZE`, at most [`MAX_IMAGE_SIDE`].
 pub fn gl_limit(gl: &glow::Context, name: u32) -> u32 {
@@ -34,44 +35,19 @@ pub(super) fn check_upload(gl: &glow::Context) -> Result<()> {
 }
 
 /// Asks the driver, before anything is decoded, whether it can hold a mipmapped cube
-/// map of the first face's size (a proxy texture: its width reads 0 when it cannot).
-/// The check after the upload stays, for drivers whose proxies say yes too easily.
+/// map of the first face's size. The check after the upload stays, for drivers whose
+/// proxies say yes too easily.
 pub(super) fn check_cube_map_fits(gl: &glow::Context, folder: &Path, max_side: u32) -> Result<()> {
     let Ok(first) = cube_face_path(folder, CUBE_FACES[0]) else {
         return Ok(()); // the decoding reports the missing face in order
     };
-    let Ok((width, height)) = image::image_dimensions(&first) else {
+    let Some((width, height)) = declared_size(&first) else {
         return Ok(()); // and what is wrong with it
     };
-    if width != height || width == 0 || width > max_side {
+    if width != height || width > max_side {
         return Ok(());
     }
-    let fits = unsafe {
-        clear_gl_errors(gl);
-        let levels = 32 - width.leading_zeros();
-        let mut fits = true;
-        for level in 0..levels {
-            let side = (width >> level).max(1) as i32;
-            let format = internal_format(ColourSpace::Srgb) as i32;
-            let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
-            let proxy = glow::PROXY_TEXTURE_CUBE_MAP;
-            gl.tex_image_2d(
-                proxy,
-                level as i32,
-                format,
-                side,
-                side,
-                0,
-                glow::RGBA,
-                kind,
-                pixels,
-            );
-            fits &= gl.get_tex_level_parameter_i32(proxy, level as i32, glow::TEXTURE_WIDTH) != 0;
-        }
-        clear_gl_errors(gl);
-        fits
-    };
-    if !fits {
+    if !fits(gl, glow::PROXY_TEXTURE_CUBE_MAP, width, height) {
         bail!(
             "cube map {}: the driver cannot hold {width}×{width} faces (it refuses that size, \
              for its memory, though its limit is {max_side}×{max_side}); try smaller faces",
@@ -79,4 +55,48 @@ pub(super) fn check_cube_map_fits(gl: &glow::Context, folder: &Path, max_side: u
         );
     }
     Ok(())
+}
+
+/// The same for a 2D texture: a size the driver cannot hold is refused before the
+/// image is decoded (which for a big one takes seconds and gigabytes).
+pub(super) fn check_texture_fits(gl: &glow::Context, path: &Path, max_side: u32) -> Result<()> {
+    let Some((width, height)) = declared_size(path) else {
+        return Ok(()); // the decoding says what is wrong
+    };
+    if width <= max_side && height <= max_side && !fits(gl, glow::PROXY_TEXTURE_2D, width, height) {
+        bail!(
+            "texture {} is {width}×{height}: the driver cannot hold a texture that large \
+             (it refuses that size, for its memory, though its limit is {max_side}×{max_side})",
+            path.display()
+        );
+    }
+    Ok(())
+}
+
+/// The size a regular image file's header declares, if it can be read.
+fn declared_size(path: &Path) -> Option<(u32, u32)> {
+    let (file, _) = files::open(path, Kind::Image).ok()?;
+    let reader = image::ImageReader::new(std::io::BufReader::new(file));
+    let size = reader.with_guessed_format().ok()?.into_dimensions().ok()?;
+    (size.0 > 0 && size.1 > 0).then_some(size)
+}
+
+/// Whether a mipmapped sRGB texture of this size fits, asked of a proxy texture (its
+/// width reads 0 at a level the driver cannot hold).
+fn fits(gl: &glow::Context, proxy: u32, width: u32, height: u32) -> bool {
+    unsafe {
+        clear_gl_errors(gl);
+        let levels = 32 - width.max(height).leading_zeros();
+        let format = internal_format(ColourSpace::Srgb) as i32;
+        let mut fits = true;
+        for level in 0..levels as i32 {
+            let w = (width >> level).max(1) as i32;
+            let h = (height >> level).max(1) as i32;
+            let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
+            gl.tex_image_2d(proxy, level, format, w, h, 0, glow::RGBA, kind, pixels);
+            fits &= gl.get_tex_level_parameter_i32(proxy, level, glow::TEXTURE_WIDTH) != 0;
+        }
+        clear_gl_errors(gl);
+        fits
+    }
 }
