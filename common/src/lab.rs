@@ -50,7 +50,7 @@ pub fn bundled_environments() -> Vec<String> {
 /// A bundled cube map by name, or any folder of six faces.
 pub fn environment_folder(name_or_dir: &str) -> PathBuf {
     let bundled = assets_dir().join("envmaps").join(name_or_dir);
-    if bundled.is_dir() {
+    if !name_or_dir.is_empty() && bundled.is_dir() {
         bundled
     } else {
         PathBuf::from(name_or_dir)

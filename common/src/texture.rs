@@ -250,7 +250,11 @@ fn read_cube_levels(
     mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
 ) -> Result<()> {
     if !folder.is_dir() {
-        bail!("cube map folder not found: {}", folder.display());
+        bail!(
+            "cube map folder not found: `{}` (give a bundled cube map's name or a folder with {})",
+            folder.display(),
+            CUBE_FACES.join(" ")
+        );
     }
     let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
     let next_face = AtomicUsize::new(0);

@@ -31,8 +31,9 @@ pub fn read_rgba_within(path: &Path, max_side: u32) -> Result<image::RgbaImage> 
         ),
         // The image error's own text already has its cause: printed once, not twice.
         Ok(Err(Failure::Image(e))) => bail!(
-            "cannot load image {}: {e} (is it a PNG or JPEG?)",
-            path.display()
+            "cannot load image {}: {} (is it a PNG or JPEG?)",
+            path.display(),
+            e.to_string().trim_end()
         ),
         Err(_) => bail!(
             "cannot load image {}: the decoder failed on it (is the file damaged?)",
