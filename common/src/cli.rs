@@ -127,7 +127,7 @@ pub fn parse_size(text: &str) -> Result<Size, String> {
 }
 
 /// A number that is finite: `nan` or `inf` would draw an empty or all-NaN frame.
-pub fn parse_finite(text: &str) -> Result<f32, String> {
+fn parse_finite(text: &str) -> Result<f32, String> {
     let value: f32 = text
         .trim()
         .parse()

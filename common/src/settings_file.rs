@@ -113,7 +113,7 @@ pub fn model_of(table: &Table) -> Option<PathBuf> {
 
 /// The model the last `--set model=PATH` names, if any (needed, like [`model_of`],
 /// before the defaults can be made).
-pub fn model_of_sets(assignments: &[String]) -> Option<PathBuf> {
+pub(crate) fn model_of_sets(assignments: &[String]) -> Option<PathBuf> {
     assignments.iter().rev().find_map(|assignment| {
         let (key, value) = assignment.split_once('=')?;
         (key.trim() == "model").then(|| match parse_value(value.trim()) {

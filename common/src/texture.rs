@@ -15,7 +15,8 @@ use std::sync::mpsc;
 use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
-pub use decode::{read_rgba, read_rgba_within, MAX_IMAGE_SIDE};
+use decode::read_rgba_within;
+pub use decode::{read_rgba, MAX_IMAGE_SIDE};
 pub use limits::gl_limit;
 use limits::{check_cube_map_fits, check_texture_fits, check_upload, clear_gl_errors};
 pub use mipmap::with_mip_levels;

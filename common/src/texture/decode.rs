@@ -20,7 +20,7 @@ pub fn read_rgba(path: &Path) -> Result<image::RgbaImage> {
 /// its header declares is checked before anything is allocated, so a small file that
 /// claims to be 100000×100000 is an error, not an abort. A panic in the decoder is
 /// caught here and is an error naming the file too.
-pub fn read_rgba_within(path: &Path, max_side: u32) -> Result<image::RgbaImage> {
+pub(crate) fn read_rgba_within(path: &Path, max_side: u32) -> Result<image::RgbaImage> {
     let bytes = files::read(path, Kind::Image)?;
     let decoded = std::panic::catch_unwind(AssertUnwindSafe(|| decode_rgba(&bytes, max_side)));
     match decoded {
