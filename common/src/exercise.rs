@@ -22,6 +22,7 @@ use std::time::Duration;
 use anyhow::{Context as _, Result};
 
 use crate::cli::Options;
+use crate::files;
 use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
@@ -59,8 +60,8 @@ pub fn start_at(step: &Step, path: &Path) -> Result<()> {
         return Ok(());
     }
     let from = check::previous_step_shader(step).unwrap_or_else(template_path);
-    let text = std::fs::read_to_string(&from)
-        .with_context(|| format!("cannot read {} to start the exercise", from.display()))?;
+    let text = files::read_text(&from, files::Kind::Shader)
+        .with_context(|| format!("cannot start the exercise from {}", from.display()))?;
     let folder = path.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(folder)
         .with_context(|| format!("cannot make the exercises folder {}", folder.display()))?;
@@ -204,28 +205,6 @@ pub fn slug(name: &str) -> String {
     slug.trim_matches('-').to_string()
 }
 
-/// Writes `path` through a temporary file beside it (`write` fills it): no half-written files.
-pub fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    let name = path.file_name().unwrap_or_default().to_string_lossy();
-    let temporary = path.with_file_name(format!(".{name}.tmp"));
-    let result = write(&temporary).and_then(|()| {
-        std::fs::rename(&temporary, path)
-            .with_context(|| format!("cannot write {}", path.display()))
-    });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temporary);
-    }
-    result
-}
-
-fn save_png(image: &image::RgbImage, path: &Path) -> Result<()> {
-    write_atomically(path, |temporary| {
-        image
-            .save_with_format(temporary, image::ImageFormat::Png)
-            .with_context(|| format!("cannot write {}", path.display()))
-    })
-}
-
 /// The default report folder for a checked file: `NAME-check/` beside it.
 pub fn default_report_dir(shader: &Path) -> PathBuf {
     let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
@@ -243,14 +222,11 @@ pub fn write_report(
     let mut listing = String::new();
     for (i, (view, frame)) in references.views.iter().zip(frames).enumerate() {
         let name = format!("{i:02}-{}-heat.png", slug(&view.name));
-        save_png(&references.heat_map(i, frame), &dir.join(&name))?;
+        files::save_image(&references.heat_map(i, frame), &dir.join(&name))?;
         let _ = writeln!(listing, "  {name}: {}", view.name);
     }
     let report = format!("{text}\nHeat maps ({}):\n{listing}", heatmap::scale());
-    write_atomically(&dir.join("report.txt"), |temporary| {
-        std::fs::write(temporary, report)
-            .with_context(|| format!("cannot write {}", temporary.display()))
-    })
+    files::write_atomic(&dir.join("report.txt"), report.as_bytes())
 }
 
 /// `--check FILE`: prints the table, writes the report; true when every view passes.

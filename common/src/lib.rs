@@ -5,6 +5,7 @@
 pub mod cli;
 pub mod exercise;
 pub mod figures;
+pub mod files;
 pub mod headless;
 pub mod lab;
 pub mod light_sphere;

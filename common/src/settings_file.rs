@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context as _, Result};
 use toml::{Table, Value};
 
+use crate::files;
 use crate::settings::{orbit_offset, Settings};
 
 /// The settings files' version. Version 1 (files with no `version`) was written before
@@ -26,8 +27,7 @@ const SAVED_KEYS: [&str; 6] = [
 
 /// Reads a settings file; relative paths in it are taken from the file's folder.
 pub fn read(path: &Path) -> Result<Table> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read settings {}: check the path", path.display()))?;
+    let text = files::read_text(path, files::Kind::Settings)?;
     let mut table: Table =
         toml::from_str(&text).map_err(|e| anyhow!("settings {}: {e}", path.display()))?;
     match table.get("version") {
@@ -111,6 +111,18 @@ pub fn model_of(table: &Table) -> Option<PathBuf> {
         .map(PathBuf::from)
 }
 
+/// The model the last `--set model=PATH` names, if any (needed, like [`model_of`],
+/// before the defaults can be made).
+pub(crate) fn model_of_sets(assignments: &[String]) -> Option<PathBuf> {
+    assignments.iter().rev().find_map(|assignment| {
+        let (key, value) = assignment.split_once('=')?;
+        (key.trim() == "model").then(|| match parse_value(value.trim()) {
+            Value::String(path) => PathBuf::from(path),
+            other => PathBuf::from(other.to_string()),
+        })
+    })
+}
+
 /// Lays `overrides` over `settings`. `source` names where they came from, for errors.
 pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Settings> {
     let mut merged = Table::try_from(settings).context("settings to TOML")?;
@@ -124,8 +136,9 @@ pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Set
         toml::from_str(&text).map_err(|e: toml::de::Error| anyhow!("{source}: {}", e.message()))?;
     let [width, height] = merged.size;
     if !(1..=16384).contains(&width) || !(1..=16384).contains(&height) {
-        bail!("{source}: size {width}x{height} is out of range: each side must be 1 to 16384");
+        bail!("{source}: size {width}x{height} is out of range: each side of `size` must be 1 to 16384");
     }
+    merged.check().map_err(|e| anyhow!("{source}: {e}"))?;
     Ok(merged)
 }
 
@@ -167,12 +180,27 @@ fn check_keys(defaults: &Table, overrides: &Table, prefix: &str, source: &str) -
         match (default, value) {
             (Value::Table(d), Value::Table(o)) => check_keys(d, o, &format!("{name}."), source)?,
             (Value::Float(_), Value::Float(_) | Value::Integer(_)) => {}
-            (Value::Array(d), Value::Array(o)) if d.len() == o.len() => {
-                if o.iter()
-                    .any(|v| !matches!(v, Value::Float(_) | Value::Integer(_)))
-                {
-                    bail!("{source}: `{name}` takes {} numbers, not {value}", d.len());
+            (Value::Array(d), Value::Array(o)) => {
+                let whole = d.iter().all(|v| matches!(v, Value::Integer(_)));
+                let fits = |v: &Value| match v {
+                    Value::Integer(i) => !whole || *i >= 0,
+                    Value::Float(_) => !whole,
+                    _ => false,
+                };
+                if d.len() != o.len() || !o.iter().all(fits) {
+                    let (kind, example) = match whole {
+                        true => ("whole numbers", default.to_string()),
+                        false => ("numbers", ["1", "0.5", "0"][..d.len().min(3)].join(", ")),
+                    };
+                    bail!(
+                        "{source}: `{name}` takes {} {kind}, e.g. [{}], not {value}",
+                        d.len(),
+                        example.trim_matches(['[', ']'])
+                    );
                 }
+            }
+            (Value::Integer(_), o) if !matches!(o, Value::Integer(i) if *i >= 0) => {
+                bail!("{source}: `{name}` takes a whole number, e.g. {default}, not {o}")
             }
             (d, o) if d.type_str() == o.type_str() => {}
             (d, o) => bail!("{source}: `{name}` takes {}, not {o}", describe(d)),
@@ -230,8 +258,7 @@ pub fn save(settings: &Settings, path: &Path) -> Result<()> {
         "# Shading Lab settings: load with --settings FILE (any key may be left out).\n\
          version = {VERSION}\n"
     );
-    std::fs::write(path, format!("{header}{text}"))
-        .with_context(|| format!("cannot write settings {}", path.display()))
+    files::write_atomic(path, format!("{header}{text}").as_bytes())
 }
 
 fn parse_value(text: &str) -> Value {

@@ -117,11 +117,7 @@ pub fn grade(
                         CHECK_SIZE[0] / 2,
                         CHECK_SIZE[1] / 2,
                     );
-                    exercise::write_atomically(&out.join(&thumbnail), |temporary| {
-                        small
-                            .save_with_format(temporary, image::ImageFormat::Png)
-                            .with_context(|| format!("cannot write {}", temporary.display()))
-                    })?;
+                    common::files::save_image(&small, &out.join(&thumbnail))?;
                     if verdict.pass {
                         Cell::Pass { thumbnail }
                     } else {
@@ -159,10 +155,7 @@ pub fn grade(
         cap,
     };
     let html = document(&grades);
-    exercise::write_atomically(&out.join(GRADE_HTML), |temporary| {
-        std::fs::write(temporary, html)
-            .with_context(|| format!("cannot write {}", temporary.display()))
-    })?;
+    common::files::write_atomic(&out.join(GRADE_HTML), html.as_bytes())?;
     Ok(grades)
 }
 

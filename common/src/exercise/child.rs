@@ -16,6 +16,7 @@ use anyhow::{Context as _, Result};
 use super::check::{self, CHECK_SIZE};
 use super::views;
 use crate::cli::Options;
+use crate::files;
 use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
@@ -182,11 +183,7 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
             let frame = check::render(gl, &mut lab, std::slice::from_ref(view), &mut [None])?
                 .remove(0)
                 .remove(0);
-            let (path, temporary) = (dir.join(frame_name(i)), dir.join(format!("{i:02}.tmp.png")));
-            frame
-                .save(&temporary)
-                .with_context(|| format!("cannot write {}", temporary.display()))?;
-            std::fs::rename(&temporary, &path)?;
+            files::save_image(&frame, &dir.join(frame_name(i)))?;
             println!("view {i}");
         }
         Ok(())

@@ -96,8 +96,7 @@ pub fn up_to(step: &Step) -> Result<Vec<Mistake>> {
 
 /// Reads a mistake file's header.
 pub fn read(path: &Path) -> Result<Mistake> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read mistake {}", path.display()))?;
+    let text = crate::files::read_text(path, crate::files::Kind::Shader)?;
     let field = |key: &str| {
         let prefix = format!("//! {key}: ");
         text.lines()
