@@ -325,3 +325,42 @@ fn starting_an_exercise_copies_the_previous_step_and_never_overwrites() {
         .collect();
     assert_eq!(names.len(), 2, "no temporary files left: {names:?}");
 }
+
+#[test]
+fn the_report_has_the_table_and_a_heat_map_per_view() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 5);
+    let mistake = mistakes::workspace_of(&tests::step(5))
+        .unwrap()
+        .join("step05_specular/mistakes/half-vector-not-normalized.glsl");
+    let Outcome::Checked(verdict, frames) =
+        exercise::check_file(&references, &starter(5), &mistake, Duration::from_secs(60))
+    else {
+        panic!("the mistake renders");
+    };
+    let text = exercise::table(&references, &mistake, &verdict);
+    assert!(
+        text.contains("FAIL") && text.contains("half vector is not normalized"),
+        "{text}"
+    );
+    let dir = tests::scratch_dir("exercise-report");
+    exercise::write_report(&dir, &references, &frames, &text).unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), references.views.len() + 1, "{names:?}");
+    assert_eq!(names[0], "00-default-heat.png");
+    assert_eq!(names.last().unwrap(), "report.txt");
+    let report = std::fs::read_to_string(dir.join("report.txt")).unwrap();
+    assert!(
+        report.starts_with(&text) && report.contains("00-default-heat.png"),
+        "{report}"
+    );
+    // The default view fails, so its heat map shows where.
+    let heat = image::open(dir.join("00-default-heat.png"))
+        .unwrap()
+        .to_rgb8();
+    assert!(heat.pixels().any(|p| p.0 != [0, 0, 0]));
+}
