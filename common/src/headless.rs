@@ -232,6 +232,20 @@ pub fn render_frame(
     Ok(target)
 }
 
+/// One frame as sRGB bytes, what a PNG holds; the default framebuffer is bound after.
+pub fn render_srgb(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    width: u32,
+    height: u32,
+) -> Result<image::RgbImage> {
+    let target = render_frame(gl, lab, width, height, TargetFormat::Srgb8)?;
+    let image = target.read_rgb8(gl);
+    target.delete(gl);
+    unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+    Ok(image)
+}
+
 /// `--screenshot` and `--stats`: renders the step headless at the settings' size.
 pub fn run(step: Step, options: &Options) -> Result<()> {
     let context = HeadlessContext::new()?;

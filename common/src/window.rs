@@ -7,7 +7,6 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, bail, Context as _, Result};
 use egui_glow::EguiGlow;
-use glow::HasContext;
 use glutin::config::ConfigTemplateBuilder;
 use glutin::context::{
     ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version,
@@ -25,7 +24,7 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
-use crate::headless::{read_rgb8, render_frame, TargetFormat};
+use crate::headless::{read_rgb8, render_srgb};
 use crate::lab::Lab;
 use crate::reload::{Reload, POLL_INTERVAL};
 use crate::settings_file;
@@ -308,10 +307,7 @@ impl Running {
             .unwrap_or(0);
         let png = folder.join(format!("{}-{seconds}.png", self.lab.step.name));
         let [width, height] = self.lab.settings.size;
-        let target = render_frame(gl, &mut self.lab, width, height, TargetFormat::Srgb8)?;
-        let image = target.read_rgb8(gl);
-        target.delete(gl);
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+        let image = render_srgb(gl, &mut self.lab, width, height)?;
         image
             .save(&png)
             .with_context(|| format!("cannot write {}", png.display()))?;

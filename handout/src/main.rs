@@ -60,7 +60,7 @@ fn main() -> ExitCode {
 }
 
 fn run(cli: Cli) -> Result<()> {
-    let steps = tests::all_steps();
+    let steps = all_steps::all_steps();
     if let Some(Command::Diff { from, to }) = &cli.command {
         let from = handout::find_step(&steps, from)?;
         let to = handout::find_step(&steps, to)?;

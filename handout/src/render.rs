@@ -38,7 +38,7 @@ impl Renderer {
         let mut lab = Lab::new(gl, step.clone(), options)
             .with_context(|| format!("cannot load {}", step.name))?;
         let [width, height] = lab.settings.size;
-        let image = tests::render_srgb(&self.context, &mut lab, width, height);
+        let image = common::headless::render_srgb(&self.context.gl, &mut lab, width, height);
         let render = image.map(|image| Render {
             image,
             active_uniforms: lab.program.active_uniforms().map(String::from).collect(),

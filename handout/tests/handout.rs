@@ -2,6 +2,7 @@
 //! at run time, and an index.html that Chromium opens and draws without errors.
 
 use std::collections::HashSet;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
@@ -20,7 +21,7 @@ const HEIGHT: u32 = 160;
 fn full_handout() -> &'static (PathBuf, Handout) {
     static HANDOUT: OnceLock<(PathBuf, Handout)> = OnceLock::new();
     HANDOUT.get_or_init(|| {
-        let dir = tests::scratch_dir("handout-full");
+        let dir = scratch_dir("handout-full");
         let config = Config {
             out_dir: dir.clone(),
             size: Size {
@@ -30,9 +31,19 @@ fn full_handout() -> &'static (PathBuf, Handout) {
             closeup: Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("closeup.toml")),
             markdown: true,
         };
-        let handout = handout::generate(&tests::all_steps(), &config).expect("generate");
+        let handout = handout::generate(&all_steps::all_steps(), &config).expect("generate");
         (dir, handout)
     })
+}
+
+/// A fresh, empty folder under the target directory for a test's files.
+fn scratch_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../target/test-scratch")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create scratch folder");
+    dir
 }
 
 fn read(path: &Path) -> String {
@@ -55,7 +66,7 @@ fn image_links(html: &str) -> Vec<String> {
 fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     let (dir, handout) = full_handout();
     let html = read(&dir.join("index.html"));
-    let steps = tests::all_steps();
+    let steps = all_steps::all_steps();
     assert_eq!(handout.pages.len(), 9);
     for (index, step) in steps.iter().enumerate() {
         let page = &handout.pages[index];
@@ -172,9 +183,9 @@ fn edit(path: &Path, edit: impl FnOnce(&str) -> String) {
 
 #[test]
 fn an_edited_shader_shows_in_the_diff_and_the_handout() {
-    let dir = tests::scratch_dir("handout-edit");
-    let old = copy_step(&tests::step(4), &dir);
-    let new = copy_step(&tests::step(5), &dir);
+    let dir = scratch_dir("handout-edit");
+    let old = copy_step(&all_steps::step(4), &dir);
+    let new = copy_step(&all_steps::step(5), &dir);
     let read_both = || {
         (
             StepSource::read(4, &old).unwrap(),
@@ -220,11 +231,17 @@ fn an_edited_shader_shows_in_the_diff_and_the_handout() {
     assert!(document.contains("+++ step05_specular/src/lib.rs"));
 }
 
-/// Debian's `chromium`, or one on PATH.
+/// Debian's `chromium`, or a Chromium or Chrome on PATH.
 fn find_chromium() -> Option<PathBuf> {
+    const NAMES: [&str; 4] = [
+        "chromium",
+        "chromium-browser",
+        "google-chrome",
+        "google-chrome-stable",
+    ];
     let on_path = std::env::var_os("PATH").into_iter().flat_map(|path| {
         std::env::split_paths(&path)
-            .flat_map(|dir| ["chromium", "chromium-browser"].map(|name| dir.join(name)))
+            .flat_map(|dir| NAMES.map(|name| dir.join(name)))
             .collect::<Vec<_>>()
     });
     std::iter::once(PathBuf::from("/usr/bin/chromium"))
@@ -282,15 +299,22 @@ fn chromium(chromium: &Path, page: &Path, scratch: &Path, action: &str) -> Strin
 #[test]
 fn chromium_opens_the_handout_without_errors_and_draws_it() {
     let Some(chromium_path) = find_chromium() else {
-        if std::env::var_os("CI").is_some() {
-            panic!("chromium is missing: .ci/run installs it (apt-get install chromium)");
+        // The project's CI (CI=true) must run it; elsewhere, e.g. a course's CI, a browser
+        // is optional. Written past the test harness's capture, so the skip is seen.
+        let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
+        if ci {
+            panic!("no Chromium found under CI=true: .ci/run installs it (apt-get install chromium)");
         }
-        eprintln!("note: chromium not found, skipping (apt-get install chromium to run this)");
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped chromium_opens_the_handout_without_errors_and_draws_it: no Chromium or \
+             Chrome found (apt-get install chromium to run it)"
+        );
         return;
     };
     let (dir, _) = full_handout();
     let page = dir.canonicalize().unwrap().join("index.html");
-    let scratch = tests::scratch_dir("handout-chromium");
+    let scratch = scratch_dir("handout-chromium");
     let screenshot = scratch.join("screenshot.png");
     let log = chromium(
         &chromium_path,

@@ -1,36 +1,17 @@
-//! Helpers for the workspace tests and tools: every step, headless renders, image checks.
+//! Helpers for the workspace tests (and the tools in `xtask`): every step, headless
+//! renders, image checks, the f64 reference renderer, an X display for window tests.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use common::headless::{render_frame, HeadlessContext, TargetFormat};
-use common::{Lab, Step};
+use common::Lab;
 
-pub mod ball;
 pub mod display;
 pub mod probe;
 pub mod reference;
-pub mod tradeoffs_math;
 
-/// The nine steps, in lab order.
-pub fn all_steps() -> Vec<Step> {
-    vec![
-        step01_basic::step(),
-        step02_incoming::step(),
-        step03_lambert::step(),
-        step04_ambient::step(),
-        step05_specular::step(),
-        step06_normalized::step(),
-        step07_fresnel::step(),
-        step08_envmap::step(),
-        step09_emissive::step(),
-    ]
-}
-
-/// Step `n` (1 to 9).
-pub fn step(n: usize) -> Step {
-    all_steps().swap_remove(n - 1)
-}
+pub use all_steps::{all_steps, step};
 
 /// A frame read back from a linear RGBA32F target: exact shader output.
 pub struct FloatImage {
@@ -60,10 +41,7 @@ pub fn render_srgb(
     width: u32,
     height: u32,
 ) -> Result<image::RgbImage> {
-    let target = render_frame(&context.gl, lab, width, height, TargetFormat::Srgb8)?;
-    let image = target.read_rgb8(&context.gl);
-    target.delete(&context.gl);
-    Ok(image)
+    common::headless::render_srgb(&context.gl, lab, width, height)
 }
 
 /// One frame of a step as linear floats.

@@ -1,0 +1,287 @@
+//! `cargo xtask bench`: measures the lab's performance on this
+//! machine and prints a table (and writes it into `docs/performance.md`): time to first
+//! frame, frame time per step next to a bare-loop limit, the app's CPU per frame, OBJ
+//! and cube-map loads, shader reload latency, and with `--build` the build times.
+//!
+//! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
+//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, phases,
+//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs
+//! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
+//! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
+
+mod bare;
+mod compile_level;
+mod compile_times;
+mod edit_count;
+mod frame;
+mod inputs;
+mod loads;
+mod phases;
+mod previous;
+mod reload;
+mod report;
+mod startup;
+mod stats;
+mod window_reload;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{bail, Context, Result};
+use common::headless::HeadlessContext;
+
+struct Flags {
+    build: bool,
+    frames: usize,
+    runs: usize,
+    only: Option<Vec<String>>,
+    write: bool,
+}
+
+impl Flags {
+    fn parse(mut args: impl Iterator<Item = String>) -> Result<Flags> {
+        let mut flags = Flags {
+            build: false,
+            frames: 300,
+            runs: 5,
+            only: None,
+            write: true,
+        };
+        while let Some(arg) = args.next() {
+            let mut value = || args.next().with_context(|| format!("{arg} needs a value"));
+            match arg.as_str() {
+                "--build" => flags.build = true,
+                "--frames" => flags.frames = value()?.parse()?,
+                "--runs" => flags.runs = value()?.parse()?,
+                "--only" => flags.only = Some(value()?.split(',').map(str::to_string).collect()),
+                "--no-write" => flags.write = false,
+                _ => bail!("unknown flag {arg} (see the top of xtask/src/bench/mod.rs)"),
+            }
+        }
+        Ok(flags)
+    }
+
+    fn wants(&self, section: &str) -> bool {
+        self.only
+            .as_ref()
+            .is_none_or(|only| only.iter().any(|s| s == section))
+    }
+}
+
+/// `cargo xtask bench [FLAGS]`; `args` are the flags.
+pub fn main(args: Vec<String>) -> Result<()> {
+    let mut args = args.into_iter().peekable();
+    let child = match args.peek().map(String::as_str) {
+        Some("--load-obj") => Some(loads::ObjLoader::Current),
+        Some("--load-obj-tobj") => Some(loads::ObjLoader::Previous),
+        _ => None,
+    };
+    if args.peek().map(String::as_str) == Some("--edit-count") {
+        edit_count::run(&args.nth(1).unwrap_or_default())
+    } else if args.peek().map(String::as_str) == Some("--compile-level-child") {
+        let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
+        compile_level::child(&folder)
+    } else if let Some(loader) = child {
+        let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
+        loads::child_load_obj(&path, loader)
+    } else {
+        Flags::parse(args).and_then(|flags| run(&flags))
+    }
+}
+
+/// This program again, as one of the bench's child processes (`xtask bench FLAG …`).
+fn child_process() -> Result<Command> {
+    let mut command = Command::new(std::env::current_exe()?);
+    command.arg("bench");
+    Ok(command)
+}
+
+fn workspace_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask/ sits in the workspace")
+        .to_path_buf()
+}
+
+fn cargo() -> PathBuf {
+    std::env::var_os("CARGO")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| "cargo".into())
+}
+
+/// The step binary beside this one, brought up to date by cargo (a no-op when it is).
+fn release_binary(name: &str) -> Result<PathBuf> {
+    let exe = std::env::current_exe()?;
+    let (Some(bin_dir), Some(target_dir)) = (exe.parent(), exe.parent().and_then(Path::parent))
+    else {
+        bail!("cannot tell the target folder from {}", exe.display());
+    };
+    let status = Command::new(cargo())
+        .args(["build", "--quiet", "--release", "-p", name, "--target-dir"])
+        .arg(target_dir)
+        .current_dir(workspace_dir())
+        .status();
+    let binary = bin_dir.join(name);
+    if !status.is_ok_and(|s| s.success()) || !binary.is_file() {
+        bail!(
+            "cannot build {}: run `cargo build --release --workspace` first",
+            binary.display()
+        );
+    }
+    Ok(binary)
+}
+
+fn run(flags: &Flags) -> Result<()> {
+    let exe = std::env::current_exe()?;
+    let target_dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .context("target folder")?
+        .to_path_buf();
+    eprintln!(
+        "generating inputs (first run only) under {} …",
+        target_dir.join("bench-inputs").display()
+    );
+    let inputs = inputs::prepare(&target_dir)?;
+    // First, in a process with no GL context yet, so that loading the driver is counted.
+    let phases = if flags.wants("phases") {
+        eprintln!("start-up phases …");
+        phases::measure(&inputs.cube_map)?
+    } else {
+        Vec::new()
+    };
+    let reference = reference_task(&inputs.cube_map)?;
+    let context = HeadlessContext::new()?;
+    let mut results = report::Results {
+        renderer: context.renderer(),
+        machine: machine(),
+        phases,
+        ..Default::default()
+    };
+
+    // An X display for the windowed runs: the current one, or an Xvfb started for them.
+    let display = (flags.wants("startup") || flags.wants("reload"))
+        .then(tests::display::Display::find)
+        .flatten();
+    if flags.wants("startup") {
+        let binary = release_binary("step09_emissive")?;
+        results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
+    }
+    if flags.wants("cubemap") {
+        eprintln!("cube map load …");
+        results.cube_map = Some(loads::measure_cube_map(
+            &context,
+            &inputs.cube_map,
+            flags.runs,
+        )?);
+    }
+    if flags.wants("frame") {
+        for n in 1..=9 {
+            eprintln!("frames: step {n} …");
+            results
+                .frames
+                .push(frame::measure_step(&context, n, flags.frames)?);
+        }
+    }
+    if flags.wants("obj") {
+        eprintln!("OBJ loads …");
+        let ball = common::lab::default_model_path();
+        for loader in [loads::ObjLoader::Current, loads::ObjLoader::Previous] {
+            for (name, path) in [
+                ("shader ball", &ball),
+                ("generated sphere", &inputs.sphere_obj),
+            ] {
+                let result = loads::measure_obj(name, path, flags.runs, loader)?;
+                if path == &inputs.sphere_obj && result.triangles != inputs.sphere_triangles {
+                    bail!(
+                        "the sphere loaded {} triangles, not {}",
+                        result.triangles,
+                        inputs.sphere_triangles
+                    );
+                }
+                match loader {
+                    loads::ObjLoader::Current => results.objs.push(result),
+                    loads::ObjLoader::Previous => results.previous_objs.push(result),
+                }
+            }
+        }
+    }
+    if flags.wants("reload") {
+        eprintln!("shader reload …");
+        results.reload = Some(reload::measure(&context, &inputs.folder, 24)?);
+        match &display {
+            Some(display) => {
+                eprintln!("shader reload in a window on display {} …", display.name);
+                let binary = release_binary("step09_emissive")?;
+                results.window_reload = Some(window_reload::measure(
+                    &binary,
+                    display,
+                    &inputs.folder,
+                    24,
+                )?);
+            }
+            None => eprintln!("no display and no Xvfb: the window's reload is skipped"),
+        }
+    }
+    drop(context);
+    if flags.wants("compile-level") {
+        eprintln!("shader reload and frame time with each driver setting …");
+        results.compile_level = Some(compile_level::measure(&inputs.folder)?);
+    }
+    if flags.build {
+        results.build = Some(compile_times::measure(&workspace_dir(), &cargo())?);
+    }
+
+    // Other processes' load changes every number here: say how it moved.
+    results.machine += &format!(", {} at the end; {reference}", load_average());
+    let table = results.markdown();
+    println!("{table}");
+    if flags.write {
+        let doc = workspace_dir().join("docs/performance.md");
+        report::write_into(&doc, &table)?;
+        eprintln!("wrote {}", doc.display());
+    }
+    Ok(())
+}
+
+/// CPU model, core count and load, so a reader can judge the numbers.
+fn machine() -> String {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let model = cpuinfo
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("model name")?
+                .split(':')
+                .nth(1)
+                .map(str::trim)
+        })
+        .unwrap_or("unknown CPU");
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let load = load_average();
+    format!("{model}, {cores} cores, load average {load} at the start")
+}
+
+/// A fixed piece of CPU work, timed, so that tables from different days (a shared machine
+/// runs up to twice as fast on one day as on another) can be set side by side.
+fn reference_task(cube_map: &Path) -> Result<String> {
+    let face = std::fs::read(cube_map.join("posx.jpg"))?;
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        let start = std::time::Instant::now();
+        image::load_from_memory(&face)?;
+        times.push(start.elapsed().as_secs_f64() * 1000.0);
+    }
+    let median = stats::Summary::of(&times).median;
+    Ok(format!(
+        "reference task (decoding one 2048² JPEG face on one thread, median of 5): {median:.1} ms"
+    ))
+}
+
+/// The 1, 5 and 15 minute load averages.
+fn load_average() -> String {
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    load.split_whitespace()
+        .take(3)
+        .collect::<Vec<_>>()
+        .join(" ")
+}

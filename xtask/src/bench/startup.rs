@@ -1,0 +1,144 @@
+//! Time to first frame: the real release step binary, started as a user starts it, timed
+//! from just before the spawn to its `first frame done` line (printed when the binary
+//! runs with `SHADING_LAB_MARK_FIRST_FRAME`, right after the first frame is finished:
+//! `glFinish` headless, the buffer swap in a window). The exit is timed too.
+
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+
+use super::inputs::Inputs;
+use super::stats::Summary;
+use tests::display::Display;
+
+pub struct StartupResult {
+    pub label: String,
+    /// Spawn → first frame done, ms.
+    pub first_frame: Summary,
+    /// Spawn → process exited, ms (headless: includes writing the PNG).
+    pub exit: Summary,
+}
+
+/// The start-ups the bench times: headless with the big cube map (Mesa's shader cache
+/// on and off) and with the small bundled one, and the same in a window when there is
+/// a display (or Xvfb).
+pub fn measure_all(
+    binary: &Path,
+    inputs: &Inputs,
+    runs: usize,
+    display: Option<&Display>,
+) -> Result<Vec<StartupResult>> {
+    let screenshot = inputs.folder.join("first-frame.png").display().to_string();
+    let sky = common::lab::environment_folder("Sky");
+    let big = inputs.cube_map.as_path();
+    let envmap = |folder: &Path| vec!["--envmap".to_string(), folder.display().to_string()];
+    let headless = |label, folder: &Path, env| Launch {
+        label,
+        args: [
+            vec!["--screenshot".to_string(), screenshot.clone()],
+            envmap(folder),
+        ]
+        .concat(),
+        env,
+    };
+    let cache_off = vec![("MESA_SHADER_CACHE_DISABLE", "true".to_string())];
+    let mut launches = vec![
+        headless("headless `--screenshot`, 2048² JPEG cube map", big, vec![]),
+        headless(
+            "headless, 2048² JPEG cube map, Mesa shader cache off",
+            big,
+            cache_off,
+        ),
+        headless("headless, bundled 256² Sky cube map", &sky, vec![]),
+    ];
+    match display {
+        Some(display) => {
+            let window = |label, folder: &Path| Launch {
+                label,
+                args: [
+                    vec!["--frames".to_string(), "1".to_string()],
+                    envmap(folder),
+                ]
+                .concat(),
+                env: vec![("DISPLAY", display.name.clone())],
+            };
+            launches.push(window("window `--frames 1`, 2048² JPEG cube map", big));
+            launches.push(window(
+                "window `--frames 1`, bundled 256² Sky cube map",
+                &sky,
+            ));
+            let xvfb = if display.is_xvfb() {
+                " (an Xvfb started for it)"
+            } else {
+                ""
+            };
+            eprintln!("windowed start-up on display {}{xvfb}", display.name);
+        }
+        None => eprintln!("no display and no Xvfb: the windowed start-up is skipped"),
+    }
+    let mut results = Vec::new();
+    for launch in &launches {
+        eprintln!("start-up: {} …", launch.label);
+        results.push(measure(binary, launch, runs)?);
+    }
+    Ok(results)
+}
+
+/// One way to start the binary: its arguments and environment.
+pub struct Launch<'a> {
+    pub label: &'a str,
+    pub args: Vec<String>,
+    pub env: Vec<(&'a str, String)>,
+}
+
+pub fn measure(binary: &Path, launch: &Launch, runs: usize) -> Result<StartupResult> {
+    let mut first = Vec::new();
+    let mut exit = Vec::new();
+    for _ in 0..runs {
+        let mut command = Command::new(binary);
+        command
+            .args(&launch.args)
+            .env("SHADING_LAB_MARK_FIRST_FRAME", "1");
+        for (key, value) in &launch.env {
+            command.env(key, value);
+        }
+        command.stdout(Stdio::null()).stderr(Stdio::piped());
+        let start = Instant::now();
+        let mut child = command
+            .spawn()
+            .with_context(|| format!("cannot start {}", binary.display()))?;
+        let stderr = child.stderr.take().expect("piped stderr");
+        let mut seen = None;
+        let mut other = Vec::new();
+        for line in BufReader::new(stderr).lines() {
+            let line = line?;
+            if line == "first frame done" && seen.is_none() {
+                seen = Some(start.elapsed());
+            } else {
+                other.push(line);
+            }
+        }
+        let status = child.wait()?;
+        let ended = start.elapsed();
+        match seen {
+            Some(at) if status.success() => {
+                first.push(at.as_secs_f64() * 1000.0);
+                exit.push(ended.as_secs_f64() * 1000.0);
+            }
+            _ => bail!(
+                "{} {:?} failed ({status}): {}",
+                binary.display(),
+                launch.args,
+                other.join("\n")
+            ),
+        }
+    }
+    Ok(StartupResult {
+        label: launch.label.to_string(),
+        first_frame: Summary::of(&first),
+        exit: Summary::of(&exit),
+    })
+}

@@ -1,0 +1,116 @@
+//! Shader reload as a student sees it: the real release step 9 binary in a window, on a
+//! copy of its fragment shader, edited and saved again and again. Each edit is timed
+//! from just before the file is written to the window's `reloaded frame done` line
+//! (printed with `SHADING_LAB_MARK_FIRST_FRAME`, after the buffer swap of the first
+//! frame drawn with the new shader). The window runs with its own driver settings (its
+//! quick shader compiles), the file watching and the panel, as a student runs it; and,
+//! in turns with that, with the driver's defaults (the variables set to nothing).
+
+use std::fs;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::sync::mpsc::Receiver;
+use std::time::{Duration, Instant};
+
+use anyhow::{anyhow, Context, Result};
+
+use super::reload::{edited, first_step, PAUSE};
+use super::stats::Summary;
+use tests::display::{lines_of, wait_for_line, Display};
+
+pub struct WindowReload {
+    /// Save → new shader on screen, ms: with the window's quick compiles, and with the
+    /// driver's defaults.
+    pub quick: Summary,
+    pub default: Summary,
+}
+
+pub fn measure(
+    binary: &Path,
+    display: &Display,
+    folder: &Path,
+    edits: usize,
+) -> Result<WindowReload> {
+    let (mut quick, mut default) = (Vec::new(), Vec::new());
+    let keep_defaults = common::window::QUICK_SHADER_COMPILES.map(|(name, _)| (name, ""));
+    // Two windows of each, in turns, `edits` in all for each; every edit is new code.
+    let per_window = edits.div_ceil(2);
+    let mut next = first_step();
+    for _ in 0..2 {
+        quick.extend(measure_one(binary, display, folder, next, per_window, &[])?);
+        next += per_window;
+        let keep = &keep_defaults;
+        default.extend(measure_one(
+            binary, display, folder, next, per_window, keep,
+        )?);
+        next += per_window;
+    }
+    Ok(WindowReload {
+        quick: Summary::of(&quick),
+        default: Summary::of(&default),
+    })
+}
+
+/// One window, `edits` edits from edit number `first`: each save → swap, ms.
+fn measure_one(
+    binary: &Path,
+    display: &Display,
+    folder: &Path,
+    first: usize,
+    edits: usize,
+    env: &[(&str, &str)],
+) -> Result<Vec<f64>> {
+    let original = fs::read_to_string(&tests::step(9).fragment_shader)?;
+    let dir = folder.join("window-reload");
+    fs::create_dir_all(&dir)?;
+    let shader = dir.join("fragment.glsl");
+    fs::write(&shader, &original)?;
+    let mut command = Command::new(binary);
+    // The window sets its own settings where these are unset; `env` may set them.
+    for (name, _) in common::window::QUICK_SHADER_COMPILES {
+        command.env_remove(name);
+    }
+    let mut child = command
+        .arg("--fragment-shader")
+        .arg(&shader)
+        .env("DISPLAY", &display.name)
+        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .envs(env.iter().copied())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .with_context(|| format!("cannot start {}", binary.display()))?;
+    let lines = lines_of(child.stderr.take().expect("piped stderr"));
+    let result = edit_and_time(&lines, &original, &shader, first, edits);
+    let _ = child.kill();
+    let _ = child.wait();
+    result
+}
+
+fn edit_and_time(
+    lines: &Receiver<String>,
+    original: &str,
+    shader: &Path,
+    first: usize,
+    edits: usize,
+) -> Result<Vec<f64>> {
+    wait_for(lines, "first frame done", Duration::from_secs(30))?;
+    let mut latency = Vec::new();
+    for edit in 0..edits {
+        let (text, _) = edited(original, first + edit);
+        std::thread::sleep(PAUSE);
+        let start = Instant::now();
+        fs::write(shader, text)?;
+        wait_for(lines, "reloaded frame done", Duration::from_secs(10))
+            .with_context(|| format!("edit {edit}"))?;
+        latency.push(start.elapsed().as_secs_f64() * 1000.0);
+    }
+    Ok(latency)
+}
+
+/// Waits for the line `want`; the other lines seen say what went wrong.
+fn wait_for(lines: &Receiver<String>, want: &str, limit: Duration) -> Result<()> {
+    wait_for_line(lines, limit, |line| line == want)
+        .map(drop)
+        .map_err(|other| anyhow!("no `{want}` from the window within {limit:?}: {other:?}"))
+}

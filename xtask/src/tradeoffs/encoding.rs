@@ -1,0 +1,155 @@
+//! Row 1, output encoding: GL's exact sRGB encode (`FRAMEBUFFER_SRGB` into an SRGB8
+//! target, what the lab does) against the shader's own `pow(c, 1/2.2)` into a linear
+//! RGBA8 target (the mega-racer code) and against no encoding at all.
+
+use anyhow::Result;
+use common::glow;
+use common::settings::CLEAR_COLOUR;
+use xtask::tradeoffs_math::{encode_error, gamma22_encode, linear_to_srgb, no_encode};
+
+use super::frames::{self, variant_shader, HEIGHT, WIDTH};
+use super::images::{CodeImage, ImageError};
+use super::references::References;
+use super::report::{self, Section, SummaryRow, Table, ERROR_COLUMNS};
+use super::targets::ColourFormat;
+use super::timing;
+
+const STEP: usize = 9;
+
+pub fn measure(
+    gl: &glow::Context,
+    references: &References,
+    frames_to_time: usize,
+    summary: &mut Vec<SummaryRow>,
+) -> Result<Section> {
+    let step = || tests::step(STEP);
+    let mut exact = frames::lab(gl, step(), None)?;
+    let mut gamma = frames::lab(gl, step(), Some(variant_shader("encoding_pow22.glsl")))?;
+    let mut none = frames::lab(gl, step(), None)?;
+    let variants = [
+        (
+            "FRAMEBUFFER_SRGB, SRGB8 target (the lab)",
+            ColourFormat::Srgb8,
+            encode_error(linear_to_srgb),
+        ),
+        (
+            "pow(c, 1/2.2) in the shader, RGBA8 target",
+            ColourFormat::Unorm8,
+            encode_error(gamma22_encode),
+        ),
+        (
+            "no encoding, RGBA8 target",
+            ColourFormat::Unorm8,
+            encode_error(no_encode),
+        ),
+    ];
+
+    // The reference is what an exact encode stores: the f64 frame's codes, rounded.
+    let reference = references.step(STEP).rounded();
+    let model = references.interior_model();
+    let background: Vec<bool> = (references.interior.iter().zip(&references.covered))
+        .map(|(&i, &c)| i && !c)
+        .collect();
+    let mut errors = Vec::new();
+    for (lab, (_, format, _)) in [&mut exact, &mut gamma, &mut none]
+        .into_iter()
+        .zip(&variants)
+    {
+        let image: CodeImage = frames::render(gl, lab, *format, WIDTH, HEIGHT)?;
+        errors.push((
+            ImageError::between(&image, &reference, Some(&model)),
+            ImageError::between(&image, &reference, Some(&background)),
+        ));
+    }
+
+    let timings = {
+        let (a, ta) = frames::contender(gl, &mut exact, ColourFormat::Srgb8)?;
+        let (b, tb) = frames::contender(gl, &mut gamma, ColourFormat::Unorm8)?;
+        let (c, tc) = frames::contender(gl, &mut none, ColourFormat::Unorm8)?;
+        let timings = timing::time_in_turn(gl, &mut [a, b, c], frames_to_time);
+        for t in [ta, tb, tc] {
+            t.delete(gl);
+        }
+        timings
+    };
+    for lab in [exact, gamma, none] {
+        lab.delete(gl);
+    }
+
+    let mut section = Section::new(
+        "1. Output encoding",
+        &format!("The shaders compute linear light; a display expects sRGB codes. The lab turns on \
+         `GL_FRAMEBUFFER_SRGB`, so GL encodes each value with the exact piecewise sRGB curve \
+         as it is stored in the SRGB8 framebuffer. The mega-racer code instead writes \
+         `pow(c, 1/2.2)` from the shader into a linear RGBA8 target \
+         (`xtask/shaders/tradeoffs/encoding_pow22.glsl`); without either, linear values go \
+         to the screen as they are. Step {STEP} at {WIDTH}×{HEIGHT}; the reference is the f64 reference \
+         frame encoded exactly and rounded to 8 bits. Errors are over the model's interior \
+         pixels; the background is the clear colour, which `Lab::render` sets as a linear \
+         value, so it is only encoded where GL encodes."),
+    );
+    let mut curve = Table::new(&[
+        "encode",
+        "curve error, max (codes)",
+        "at linear value",
+        "curve error, mean over the 256 codes",
+    ]);
+    let mut image = Table::new(
+        &[
+            &["encode"][..],
+            &ERROR_COLUMNS[..],
+            &["background codes off", "ms / frame"],
+        ]
+        .concat(),
+    );
+    for (i, (name, _, curve_error)) in variants.iter().enumerate() {
+        curve.row(vec![
+            name.to_string(),
+            report::codes(curve_error.max_codes),
+            report::number(curve_error.worst_linear),
+            report::codes(curve_error.mean_codes_over_codes),
+        ]);
+        let (model_error, background_error) = &errors[i];
+        let mut cells = vec![name.to_string()];
+        cells.extend(report::error_cells(model_error));
+        cells.push(report::codes(background_error.max));
+        cells.push(timings[i].text());
+        image.row(cells);
+        summary.push(SummaryRow {
+            trade: "1. output encoding".into(),
+            variant: name.to_string(),
+            error: Some(*model_error),
+            quantity: format!("curve max {} codes", report::codes(curve_error.max_codes)),
+            cost: Some(timings[i]),
+        });
+    }
+    section.paragraph("The encode curves against the exact sRGB curve, computed in f64:");
+    section.table(&curve);
+    section.paragraph("The frames against the reference (codes):");
+    section.table(&image);
+    let clear_codes = |f: fn(f64) -> f64| {
+        CLEAR_COLOUR
+            .to_array()
+            .map(|c| (255.0 * f(c as f64)).round() as u8)
+    };
+    section.paragraph(format!(
+        "The clear colour {} is stored as {:?} by the exact encode and as {:?} unencoded; a \
+         program that encodes in its shader must encode its clear colour too.",
+        CLEAR_COLOUR,
+        clear_codes(linear_to_srgb),
+        clear_codes(no_encode)
+    ));
+    let (gamma_error, none_error) = (&errors[1].0, &errors[2].0);
+    section.takeaway = format!(
+        "`pow(c, 1/2.2)` is off by up to {} codes (mean {}) on the model, most in the \
+         darks, and changes the frame time against the exact encode by {}; no encoding is \
+         off by up to {} codes (mean {}), at {}.",
+        report::codes(gamma_error.max),
+        report::codes(gamma_error.mean),
+        report::cost_change(&timings[1], &timings[0]),
+        report::codes(none_error.max),
+        report::codes(none_error.mean),
+        report::cost_change(&timings[2], &timings[0]),
+    );
+    Ok(section)
+}

@@ -1,0 +1,139 @@
+//! Row 5, shading rate: the lighting of the specular steps (5 to 9) per pixel (the
+//! lab) or per vertex (Gouraud), against the f64 reference.
+//!
+//! Gouraud needs its own vertex shader, so its program is built here with common's
+//! `build_program` from `xtask/shaders/tradeoffs/gouraud_*.glsl` and put in the Lab in
+//! place of the step's; the Lab still sets every uniform and draws.
+
+use anyhow::Result;
+use common::glow;
+use common::shader::{build_program, read_source};
+use common::Lab;
+
+use super::frames::{self, variant_shader};
+use super::images::ImageError;
+use super::references::References;
+use super::report::{self, Section, SummaryRow, Table, ERROR_COLUMNS};
+use super::targets::ColourFormat;
+use super::timing;
+
+/// `source` with `#define STEP n` after its `#version` line.
+fn with_step(source: &str, step: usize) -> String {
+    let (version, rest) = source.split_once('\n').unwrap_or((source, ""));
+    format!("{version}\n#define STEP {step}\n{rest}")
+}
+
+/// The lab of `step` drawing with the Gouraud program.
+pub fn gouraud_lab(gl: &glow::Context, step: usize) -> Result<Lab> {
+    let mut lab = frames::lab(gl, tests::step(step), None)?;
+    let (vertex, fragment) = (
+        variant_shader("gouraud_vertex.glsl"),
+        variant_shader("gouraud_fragment.glsl"),
+    );
+    let vertex_source = with_step(&read_source(&vertex)?, step);
+    let fragment_source = with_step(&read_source(&fragment)?, step);
+    let program = build_program(gl, (&vertex, &vertex_source), (&fragment, &fragment_source))?;
+    lab.program.delete(gl);
+    lab.program = program;
+    Ok(lab)
+}
+
+pub fn measure(
+    gl: &glow::Context,
+    references: &References,
+    frames_to_time: usize,
+    summary: &mut Vec<SummaryRow>,
+) -> Result<Section> {
+    let mut section = Section::new(
+        "5. Shading rate: per pixel or per vertex (Gouraud)",
+        "The lab shades every pixel: the vertex shader only hands on the position and the \
+         normal. Gouraud shading computes the same lighting once per vertex and interpolates \
+         the light over the triangle (`xtask/shaders/tradeoffs/gouraud_vertex.glsl` and \
+         `gouraud_fragment.glsl`, the diffuse texture still applied per pixel, the \
+         environment looked up per vertex at its top level). Both against the f64 \
+         reference on the interior pixels, steps 5 to 9, on the default shader ball.",
+    );
+    let mut table = Table::new(
+        &[
+            &["step", "shading"][..],
+            &ERROR_COLUMNS[..],
+            &["ms / frame", "against per pixel"],
+        ]
+        .concat(),
+    );
+    let mut step9 = None;
+    for n in 5..=9 {
+        let mut per_pixel = frames::lab(gl, tests::step(n), None)?;
+        let mut gouraud = gouraud_lab(gl, n)?;
+        let reference = references.step(n);
+        let interior = Some(&references.interior[..]);
+        let pixel_error = ImageError::between(
+            &frames::render_exact(gl, &mut per_pixel)?,
+            reference,
+            interior,
+        );
+        let vertex_error = ImageError::between(
+            &frames::render_exact(gl, &mut gouraud)?,
+            reference,
+            interior,
+        );
+        let timings = {
+            let (a, ta) = frames::contender(gl, &mut per_pixel, ColourFormat::Srgb8)?;
+            let (b, tb) = frames::contender(gl, &mut gouraud, ColourFormat::Srgb8)?;
+            let t = timing::time_in_turn(gl, &mut [a, b], frames_to_time);
+            ta.delete(gl);
+            tb.delete(gl);
+            t
+        };
+        per_pixel.delete(gl);
+        gouraud.delete(gl);
+        for (name, error, time) in [
+            ("per pixel (the lab)", pixel_error, timings[0]),
+            ("per vertex (Gouraud)", vertex_error, timings[1]),
+        ] {
+            let mut cells = vec![tests::step(n).name.to_string(), name.into()];
+            cells.extend(report::error_cells(&error));
+            cells.push(time.text());
+            cells.push(if name.starts_with("per vertex") {
+                report::cost_change(&time, &timings[0])
+            } else {
+                String::new()
+            });
+            table.row(cells);
+            if n == 9 || n == 6 {
+                summary.push(SummaryRow {
+                    trade: format!("5. shading rate, step {n}"),
+                    variant: name.into(),
+                    error: Some(error),
+                    quantity: String::new(),
+                    cost: Some(time),
+                });
+            }
+        }
+        if n == 9 {
+            step9 = Some((pixel_error, vertex_error, timings));
+        }
+    }
+    section.table(&table);
+    let (pixel, vertex, timings) = step9.expect("step 9 measured");
+    section.takeaway = format!(
+        "On step 9, Gouraud shading is off by up to {} codes (mean {}, {} of the pixels \
+         more than one code) where per-pixel shading is off by {} at most; per-vertex \
+         lighting changes the frame time by {} on this {}-triangle ball.",
+        report::codes(vertex.max),
+        report::codes(vertex.mean),
+        report::percent(vertex.over_one_code),
+        report::codes(pixel.max),
+        report::cost_change(&timings[1], &timings[0]),
+        ball_triangles(),
+    );
+    Ok(section)
+}
+
+fn ball_triangles() -> usize {
+    let mesh = xtask::ball::shader_ball(xtask::ball::DEFAULT_TESSELLATION);
+    mesh.groups
+        .iter()
+        .map(xtask::ball::mesh::Mesh::triangle_count)
+        .sum()
+}

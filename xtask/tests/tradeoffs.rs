@@ -1,0 +1,203 @@
+//! The mathematics behind `cargo xtask tradeoffs`, at values
+//! known from the literature, and its variant shaders: that they compile, and that
+//! each is still its step's shader with one change. No timings are checked here.
+
+use xtask::ball::{self, Tessellation, DEFAULT_TESSELLATION};
+use xtask::tradeoffs_math::*;
+
+fn close(a: f64, b: f64, tolerance: f64) -> bool {
+    (a - b).abs() <= tolerance
+}
+
+#[test]
+fn fresnel_equations_at_known_angles() {
+    // Straight on, glass reflects ((n − 1) / (n + 1))² = 4%.
+    let glass = DIELECTRIC_IOR;
+    assert!(close(fresnel_exact(1.0, glass), 0.04, 1e-12));
+    assert!(close(normal_incidence_reflectance(glass), 0.04, 1e-12));
+    // At Brewster's angle, atan(1.5) = 56.31°, p-polarised light is not reflected,
+    // so the unpolarised reflectance is half the s one: 0.0739.
+    let brewster = 1.5f64.atan();
+    let cos_i = brewster.cos();
+    let cos_t = (1.0 - (brewster.sin() / 1.5).powi(2)).sqrt();
+    let rs = ((cos_i - 1.5 * cos_t) / (cos_i + 1.5 * cos_t)).powi(2);
+    assert!(close(fresnel_exact(cos_i, glass), rs / 2.0, 1e-12));
+    assert!(close(rs / 2.0, 0.0739, 1e-4));
+    // Everything is a mirror at grazing incidence.
+    for ior in [glass, GOLD_IOR[0], GOLD_IOR[1], GOLD_IOR[2]] {
+        assert!(close(fresnel_exact(0.0, ior), 1.0, 1e-12), "{ior:?}");
+    }
+}
+
+#[test]
+fn the_real_and_complex_forms_of_the_fresnel_equations_agree() {
+    for ior in [DIELECTRIC_IOR, GOLD_IOR[0], GOLD_IOR[1], GOLD_IOR[2]] {
+        for i in 0..=90 {
+            let cos = (i as f64).to_radians().cos();
+            let (real, complex) = (fresnel_exact(cos, ior), fresnel_complex(cos, ior));
+            assert!(
+                close(real, complex, 1e-12),
+                "{ior:?} at {i}°: {real} {complex}"
+            );
+        }
+        let r0 = normal_incidence_reflectance(ior);
+        assert!(close(fresnel_complex(1.0, ior), r0, 1e-12));
+    }
+}
+
+#[test]
+fn gold_reflects_most_red_and_least_blue() {
+    let r0 = GOLD_IOR.map(normal_incidence_reflectance);
+    assert!(
+        r0[0] > 0.9 && r0[0] > r0[1] && r0[1] > r0[2] && r0[2] > 0.3,
+        "{r0:?}"
+    );
+}
+
+#[test]
+fn schlick_is_exact_at_both_ends_and_close_for_glass() {
+    let r0 = normal_incidence_reflectance(DIELECTRIC_IOR);
+    assert!(close(schlick(r0, 1.0), 0.04, 1e-12));
+    assert!(close(schlick(r0, 0.0), 1.0, 1e-12));
+    let error = curve_error_over_angle(
+        |cos| schlick(r0, cos),
+        |cos| fresnel_exact(cos, DIELECTRIC_IOR),
+    );
+    // For n = 1.5 Schlick overshoots near grazing, by 0.0357 at 85°, undershoots by
+    // up to 0.019 near 60°, and is within 0.0015 below 30° (checked with an
+    // independent script).
+    assert!(close(error.max, 0.0357, 5e-4), "{error:?}");
+    assert!(close(error.worst_angle_deg, 85.0, 0.5), "{error:?}");
+    for degrees in 0..=30 {
+        let cos = (degrees as f64).to_radians().cos();
+        assert!((schlick(r0, cos) - fresnel_exact(cos, DIELECTRIC_IOR)).abs() < 1.5e-3);
+    }
+    let at_60 = schlick(r0, 0.5) - fresnel_exact(0.5, DIELECTRIC_IOR);
+    assert!(close(at_60, -0.0192, 5e-4), "{at_60}");
+}
+
+#[test]
+fn exact_blinn_phong_normalization_reflects_all_the_light() {
+    for s in [1.0, 2.0, 5.0, 22.0, 55.0, 500.0, 2000.0] {
+        let energy = |n: Normalization| specular_energy_at_normal_incidence(n.factor(s), s);
+        assert!(close(energy(Normalization::Exact), 1.0, 1e-6), "s = {s}");
+        // The numerical integral agrees with its closed form.
+        let closed = 2.0 * blinn_phong_polar_integral(s);
+        assert!(close(energy(Normalization::None), closed, 1e-9), "s = {s}");
+        // The lab's factor reflects more than arrives: about 4× for a tight lobe.
+        assert!(energy(Normalization::Lab) > 1.0, "s = {s}");
+    }
+    let lab = specular_energy_at_normal_incidence(Normalization::Lab.factor(2000.0), 2000.0);
+    assert!(close(lab, 4.0, 0.01), "{lab}");
+    // s = 0 is a constant BRDF: Lambert's, which reflects everything with factor 1.
+    assert!(close(Normalization::Exact.factor(0.0), 1.0, 1e-12));
+}
+
+#[test]
+fn gamma_2_2_differs_from_srgb_most_in_the_darks() {
+    let gamma = encode_error(gamma22_encode);
+    assert!(gamma.max_codes > 5.0 && gamma.max_codes < 12.0, "{gamma:?}");
+    assert!(gamma.worst_linear < 0.01, "{gamma:?}");
+    let none = encode_error(no_encode);
+    assert!(none.max_codes > 50.0, "{none:?}");
+    let exact = encode_error(linear_to_srgb);
+    assert_eq!(exact.max_codes, 0.0);
+}
+
+#[test]
+fn the_library_shader_ball_is_the_committed_asset() {
+    let obj = std::fs::read_to_string(common::lab::default_model_path()).unwrap();
+    let mesh = ball::shader_ball(DEFAULT_TESSELLATION);
+    let committed_geometry = obj.lines().filter(|l| !l.starts_with('#'));
+    let generated = mesh.to_obj("", "shader_ball.mtl");
+    assert!(
+        committed_geometry.eq(generated.lines().filter(|l| !l.starts_with('#'))),
+        "xtask/src/ball no longer makes common/assets/models/shader_ball.obj"
+    );
+    // Coarser balls are still closed, correctly wound meshes.
+    let coarse = ball::shader_ball(Tessellation {
+        segments: 8,
+        rings: 4,
+    });
+    coarse.check_winding().unwrap();
+}
+
+/// The variant shaders of `xtask/shaders/tradeoffs/`, the step shader each copies, and
+/// how many lines its one change adds and removes.
+const VARIANTS: [(&str, usize, usize); 4] = [
+    ("encoding_pow22.glsl", 9, 13),
+    ("fresnel_exact_step07.glsl", 7, 35),
+    ("fresnel_exact_step09.glsl", 9, 37),
+    ("normalization_exact_step06.glsl", 6, 8),
+];
+
+fn variant_path(file: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("shaders/tradeoffs")
+        .join(file)
+}
+
+/// Lines in one text and not the other, by the longest common subsequence of lines.
+fn changed_lines(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
+    let mut lcs = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for i in (0..a.len()).rev() {
+        for j in (0..b.len()).rev() {
+            lcs[i][j] = if a[i] == b[j] {
+                lcs[i + 1][j + 1] + 1
+            } else {
+                lcs[i + 1][j].max(lcs[i][j + 1])
+            };
+        }
+    }
+    a.len() + b.len() - 2 * lcs[0][0]
+}
+
+#[test]
+fn each_variant_shader_is_its_step_shader_with_one_change() {
+    for (file, step, expected) in VARIANTS {
+        let variant = std::fs::read_to_string(variant_path(file)).unwrap();
+        let base = std::fs::read_to_string(tests::step(step).fragment_shader).unwrap();
+        let changed = changed_lines(&base, &variant);
+        assert!(
+            changed <= expected,
+            "{file} differs from step {step}'s shader in {changed} lines, not {expected}: the \
+             step shader changed; copy it again and reapply the variant's one change"
+        );
+    }
+}
+
+#[test]
+fn variant_shaders_compile_and_link() {
+    use common::shader::{build_program, read_source};
+    let context = common::headless::HeadlessContext::new().unwrap();
+    let gl = &context.gl;
+    let vertex = common::lab::vertex_shader_path();
+    let vertex_source = read_source(&vertex).unwrap();
+    for (file, _, _) in VARIANTS {
+        let path = variant_path(file);
+        let source = read_source(&path).unwrap();
+        let program = build_program(gl, (&vertex, &vertex_source), (&path, &source));
+        program.unwrap_or_else(|e| panic!("{e:#}")).delete(gl);
+    }
+    // Gouraud: the tool adds `#define STEP n` after the #version line.
+    let with_step = |path: &std::path::Path, step: usize| {
+        let source = read_source(path).unwrap();
+        let (version, rest) = source.split_once('\n').unwrap();
+        format!("{version}\n#define STEP {step}\n{rest}")
+    };
+    let (gv, gf) = (
+        variant_path("gouraud_vertex.glsl"),
+        variant_path("gouraud_fragment.glsl"),
+    );
+    for step in 5..=9 {
+        let program = build_program(
+            gl,
+            (&gv, &with_step(&gv, step)),
+            (&gf, &with_step(&gf, step)),
+        );
+        program
+            .unwrap_or_else(|e| panic!("step {step}: {e:#}"))
+            .delete(gl);
+    }
+}
