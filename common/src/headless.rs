@@ -254,7 +254,7 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
     let [width, height] = lab.settings.size;
     if let Some(path) = &options.screenshot {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
-        mark_first_frame();
+        crate::tools::mark_first_frame();
         let image = target.read_rgb8(gl);
         image
             .save(path)
@@ -267,44 +267,11 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
     }
     if options.stats {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
-        mark_first_frame();
+        crate::tools::mark_first_frame();
         println!("{}", FrameStats::of(&target.read_rgba32f(gl)));
     }
     lab.print_messages();
     Ok(())
-}
-
-/// For the benchmark: with `SHADING_LAB_MARK_FIRST_FRAME` set, the first finished frame
-/// (rendered and, in a window, swapped) prints `first frame done` to stderr, so a parent
-/// process can time start → first frame without the exit.
-pub fn mark_first_frame() {
-    static FIRST: std::sync::Once = std::sync::Once::new();
-    FIRST.call_once(|| {
-        if std::env::var_os("SHADING_LAB_MARK_FIRST_FRAME").is_some() {
-            eprintln!("first frame done");
-        }
-    });
-}
-
-/// The same for a reload: the first finished frame drawn with a reloaded shader prints
-/// `reloaded frame done`, so a parent can time a file's save → the new shader on screen.
-pub fn mark_reloaded_frame() {
-    if env_is_set("SHADING_LAB_MARK_FIRST_FRAME") {
-        eprintln!("reloaded frame done");
-    }
-}
-
-/// With `SHADING_LAB_MARK_FRAMES` set, every finished frame prints `frame done`, so a
-/// test can tell an idle window (which draws nothing) from a busy one.
-pub fn mark_frame() {
-    static MARK: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    if *MARK.get_or_init(|| env_is_set("SHADING_LAB_MARK_FRAMES")) {
-        eprintln!("frame done");
-    }
-}
-
-fn env_is_set(name: &str) -> bool {
-    std::env::var_os(name).is_some()
 }
 
 /// Min, max and mean of a linear frame's colour channels, and its NaN/Inf pixels.

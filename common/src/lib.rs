@@ -2,8 +2,13 @@
 //! `magic`. A step crate names its fragment shader and its section's setup in a
 //! [`Step`] and calls [`run`]; tests and tools use [`Lab`] and [`headless`] directly.
 
+// What a step uses: its description and the frame it sets uniforms on.
+pub mod step;
+pub use step::{Frame, Step};
+pub use {glam, glow};
+
+// The lab itself: the scene, its settings, and what it is loaded from.
 pub mod cli;
-pub mod headless;
 pub mod lab;
 pub mod light_sphere;
 pub mod model;
@@ -12,33 +17,37 @@ pub mod reload;
 pub mod settings;
 pub mod settings_file;
 pub mod shader;
-pub mod step;
 pub mod texture;
-pub mod ui;
-pub mod window;
-
 pub use cli::Options;
 pub use lab::Lab;
-pub use step::{Frame, Step};
-pub use {glam, glow};
+
+// Where it is drawn: a window with the panel, or headless into an image.
+pub mod headless;
+mod ui;
+mod window;
+
+/// Not the lab: hooks for the workspace's tests and tools.
+pub mod tools;
 
 use clap::Parser;
 use std::process::ExitCode;
 
-/// A step binary's `main`: parses the command line, then opens a window or, with
-/// `--screenshot`, renders one frame headless.
+/// A step binary's `main`: parses the command line, then runs the step.
 pub fn run(step: Step) -> ExitCode {
-    let options = Options::parse();
-    let result = if options.screenshot.is_some() || options.stats {
-        headless::run(step, &options)
-    } else {
-        window::run(step, options)
-    };
-    match result {
+    match run_with(step, Options::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("error: {error:#}");
             ExitCode::FAILURE
         }
+    }
+}
+
+/// Opens a window or, with `--screenshot` or `--stats`, renders one frame headless.
+pub fn run_with(step: Step, options: Options) -> anyhow::Result<()> {
+    if options.screenshot.is_some() || options.stats {
+        headless::run(step, &options)
+    } else {
+        window::run(step, options)
     }
 }

@@ -28,7 +28,7 @@ struct MaterialTextures {
 
 pub struct Model {
     pub data: ObjData,
-    vertex_array: glow::VertexArray,
+    pub(crate) vertex_array: glow::VertexArray,
     buffers: [glow::Buffer; 2],
     textures: Vec<MaterialTextures>,
     owned_textures: Vec<glow::Texture>,
@@ -89,11 +89,6 @@ impl Model {
             ("opacity", t.opacity),
             ("normal", t.normal),
         ]
-    }
-
-    /// The vertex array the chunks draw from (the frame benchmark replays the draws).
-    pub fn vertex_array(&self) -> glow::VertexArray {
-        self.vertex_array
     }
 
     pub fn materials(&self) -> &[Material] {

@@ -111,7 +111,7 @@ pub fn load_obj(path: &Path) -> Result<ObjData> {
 
 /// [`load_obj`] with the fast reader alone: `Ok(None)` when the file is outside its
 /// subset. For tests, which check it against [`load_obj_with_tobj`].
-pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
+pub(crate) fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
     check_exists(path)?;
     match fast::parse(path)? {
         Some(parsed) => assemble(path, parsed).map(Some),
@@ -120,7 +120,7 @@ pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
 }
 
 /// [`load_obj`] with tobj alone: the reference the fast reader is tested against.
-pub fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
+pub(crate) fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
     check_exists(path)?;
     assemble(path, parse_with_tobj(path)?)
 }

@@ -34,7 +34,7 @@ pub struct ShaderReloader {
     /// The error of the last attempt, shown in the UI until fixed.
     pub error: Option<String>,
     /// How many builds were tried (for the rule that a failing text is tried once).
-    pub attempts: usize,
+    pub(crate) attempts: usize,
     /// The watcher, and a message from it for each event that may be new text.
     watcher: Option<(notify::RecommendedWatcher, Receiver<()>)>,
     wake: Option<Wake>,

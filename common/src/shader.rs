@@ -34,13 +34,6 @@ pub fn read_source(path: &Path) -> Result<String> {
         .with_context(|| format!("cannot read shader {}: check the path", path.display()))
 }
 
-/// Builds a program from a vertex and a fragment shader file.
-pub fn load_program(gl: &glow::Context, vertex: &Path, fragment: &Path) -> Result<Program> {
-    let vertex_source = read_source(vertex)?;
-    let fragment_source = read_source(fragment)?;
-    build_program(gl, (vertex, &vertex_source), (fragment, &fragment_source))
-}
-
 /// Builds a program from sources; the paths are used in messages only.
 pub fn build_program(
     gl: &glow::Context,

@@ -206,7 +206,7 @@ pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
 }
 
 /// Reads the six faces of a cube-map folder, checking they are square and of one size.
-pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
+pub(crate) fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
     let mut faces = Vec::new();
     read_cube_levels(folder, false, |_, levels| {
         faces.extend(levels);

@@ -26,9 +26,10 @@ use winit::window::{Window, WindowId};
 use crate::cli::Options;
 use crate::headless::{read_rgb8, render_srgb};
 use crate::lab::Lab;
-use crate::reload::{Reload, POLL_INTERVAL};
+use crate::reload::POLL_INTERVAL;
 use crate::settings_file;
 use crate::step::Step;
+use crate::tools::FrameMarks;
 use crate::ui::{self, Action, UiState, PANEL_WIDTH};
 
 mod gl_setup;
@@ -89,8 +90,7 @@ struct Running {
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
     dragging: Option<MouseButton>,
-    /// A reloaded shader not yet drawn (for the benchmark's mark).
-    reloaded: bool,
+    marks: FrameMarks,
 }
 
 impl ApplicationHandler for App {
@@ -183,7 +183,7 @@ impl ApplicationHandler for App {
         };
         // A saved shader is built here, so that it is drawn at once.
         if let Some(outcome) = running.lab.check_shaders(&running.gl) {
-            running.reloaded |= matches!(outcome, Reload::Loaded(_));
+            running.marks.reload(&outcome);
             self.redraw.request(Duration::ZERO);
         }
         let light = &running.lab.settings.light;
@@ -256,11 +256,7 @@ impl Running {
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
         }
-        crate::headless::mark_first_frame();
-        crate::headless::mark_frame();
-        if std::mem::take(&mut self.reloaded) {
-            crate::headless::mark_reloaded_frame();
-        }
+        self.marks.frame_done();
         Ok(())
     }
 
@@ -394,7 +390,7 @@ fn open(
             last_frame: Instant::now(),
             cursor: PhysicalPosition::new(0.0, 0.0),
             dragging: None,
-            reloaded: false,
+            marks: FrameMarks::default(),
         })
     }
 }

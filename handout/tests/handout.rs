@@ -303,7 +303,9 @@ fn chromium_opens_the_handout_without_errors_and_draws_it() {
         // is optional. Written past the test harness's capture, so the skip is seen.
         let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
         if ci {
-            panic!("no Chromium found under CI=true: .ci/run installs it (apt-get install chromium)");
+            panic!(
+                "no Chromium found under CI=true: .ci/run installs it (apt-get install chromium)"
+            );
         }
         let _ = writeln!(
             std::io::stderr(),

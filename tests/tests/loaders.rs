@@ -7,7 +7,7 @@ use std::path::Path;
 use common::headless::HeadlessContext;
 use common::model::Model;
 use common::obj::load_obj;
-use common::shader::load_program;
+use common::tools::load_program;
 use common::{lab, texture, Lab, Options};
 use tests::{render_float, scratch_dir, step};
 

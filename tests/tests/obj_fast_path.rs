@@ -4,7 +4,8 @@
 use std::fs;
 use std::path::Path;
 
-use common::obj::{load_obj, load_obj_fast, load_obj_with_tobj, ObjData};
+use common::obj::{load_obj, ObjData};
+use common::tools::{load_obj_fast, load_obj_with_tobj};
 use tests::scratch_dir;
 
 fn assert_same(fast: &ObjData, tobj: &ObjData, what: &str) {

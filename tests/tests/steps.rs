@@ -111,14 +111,14 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
             "every_step_matches_its_golden_image",
             "--nocapture",
         ])
-        .envs(common::window::QUICK_SHADER_COMPILES)
+        .envs(common::tools::QUICK_SHADER_COMPILES)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(
         output.status.success(),
         "with {:?}:\n{stdout}{}",
-        common::window::QUICK_SHADER_COMPILES,
+        common::tools::QUICK_SHADER_COMPILES,
         String::from_utf8_lossy(&output.stderr)
     );
     let renderer = stdout.lines().find_map(|l| l.strip_prefix("renderer: "));

@@ -43,7 +43,7 @@ fn the_window_shows_what_the_screenshot_shows() {
         window_capture: Some(capture.clone()),
         ..Options::default()
     };
-    let result = common::window::run(step(8), options);
+    let result = common::run_with(step(8), options);
     drop(display);
     result.expect("the window runs and closes cleanly");
 

@@ -28,7 +28,7 @@ fn an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one(
             }),
             ..Options::default()
         };
-        common::window::run(step(9), options).expect("the window runs");
+        common::run_with(step(9), options).expect("the window runs");
         return;
     }
     let Some(display) = Display::find() else {

@@ -3,7 +3,8 @@
 
 use glutin::config::{Config, GlConfig};
 
-/// The environment variables [`prefer_quick_shader_compiles`] sets, and their values.
+/// The environment variables [`prefer_quick_shader_compiles`] sets, and their values
+/// (also `common::tools::QUICK_SHADER_COMPILES`, for the tests and the bench).
 pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
     [("GALLIVM_PERF", "nopt"), ("LP_NATIVE_VECTOR_WIDTH", "128")];
 

@@ -170,7 +170,7 @@ impl BareFrame {
                 program,
                 frame_uniforms,
                 environment_map,
-                vertex_array: lab.model.vertex_array(),
+                vertex_array: common::tools::vertex_array(&lab.model),
                 draws,
                 light_program,
                 light_vertex_array,

@@ -25,12 +25,12 @@ pub struct Side {
 }
 
 /// The driver settings compared, each with what it sets: the default, the window's
-/// (`window::QUICK_SHADER_COMPILES`), and -O0 alone.
+/// (`tools::QUICK_SHADER_COMPILES`), and -O0 alone.
 pub const SETTINGS: [(&str, &[(&str, &str)]); 3] = [
     ("the driver's default compile (-O2, the CPU's widest vectors)", &[]),
     (
         "the window's quick compiles (`GALLIVM_PERF=nopt LP_NATIVE_VECTOR_WIDTH=128`: -O0, 128-bit vectors)",
-        &common::window::QUICK_SHADER_COMPILES,
+        &common::tools::QUICK_SHADER_COMPILES,
     ),
     ("`GALLIVM_PERF=nopt` alone (-O0)", &[("GALLIVM_PERF", "nopt")]),
 ];
@@ -59,7 +59,7 @@ pub fn measure(folder: &Path) -> Result<CompileLevel> {
         for ((_, variables), (reloads, frames)) in SETTINGS.iter().zip(&mut samples) {
             let mut command = super::child_process()?;
             command.arg("--compile-level-child").arg(folder);
-            for (name, _) in common::window::QUICK_SHADER_COMPILES {
+            for (name, _) in common::tools::QUICK_SHADER_COMPILES {
                 command.env_remove(name);
             }
             command.envs(variables.iter().copied());

@@ -11,8 +11,8 @@ use common::glow::{self, HasContext};
 use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
 use common::light_sphere::LightSphere;
 use common::model::Model;
-use common::shader::load_program;
 use common::texture::{self, ColourSpace};
+use common::tools::load_program;
 use common::{lab, Lab, Options};
 
 use super::frame::{HEIGHT, WIDTH};
@@ -53,7 +53,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.lap("cube map: `load_cube_map`, all of it", Some(gl));
 
     // The cube map's parts on their own (they overlap in `load_cube_map`).
-    let faces = texture::read_cube_faces(cube_map)?;
+    let faces = common::tools::read_cube_faces(cube_map)?;
     watch.lap(
         "  of which: decoding the six faces (a thread per core)",
         None,

@@ -15,8 +15,7 @@ use super::startup::StartupResult;
 use super::stats::Summary;
 use super::window_reload::WindowReload;
 
-pub const BEGIN: &str =
-    "<!-- bench results: begin (written by `cargo xtask bench`) -->";
+pub const BEGIN: &str = "<!-- bench results: begin (written by `cargo xtask bench`) -->";
 pub const END: &str = "<!-- bench results: end -->";
 
 #[derive(Default)]

@@ -32,7 +32,7 @@ pub fn measure(
     edits: usize,
 ) -> Result<WindowReload> {
     let (mut quick, mut default) = (Vec::new(), Vec::new());
-    let keep_defaults = common::window::QUICK_SHADER_COMPILES.map(|(name, _)| (name, ""));
+    let keep_defaults = common::tools::QUICK_SHADER_COMPILES.map(|(name, _)| (name, ""));
     // Two windows of each, in turns, `edits` in all for each; every edit is new code.
     let per_window = edits.div_ceil(2);
     let mut next = first_step();
@@ -67,7 +67,7 @@ fn measure_one(
     fs::write(&shader, &original)?;
     let mut command = Command::new(binary);
     // The window sets its own settings where these are unset; `env` may set them.
-    for (name, _) in common::window::QUICK_SHADER_COMPILES {
+    for (name, _) in common::tools::QUICK_SHADER_COMPILES {
         command.env_remove(name);
     }
     let mut child = command

@@ -1,0 +1,95 @@
+//! For the workspace's tests and tools (`xtask`), not for a step: the benchmark's frame
+//! marks and the pieces the tests and the bench take apart. A step needs none of this.
+
+use std::path::Path;
+
+use anyhow::Result;
+
+use crate::model::Model;
+use crate::obj::ObjData;
+use crate::reload::{Reload, ShaderReloader};
+use crate::shader::{build_program, read_source, Program};
+
+/// The environment variables the window sets for llvmpipe's quicker shader compiles
+/// (unless already set), and their values.
+pub use crate::window::QUICK_SHADER_COMPILES;
+
+/// [`crate::obj::load_obj`] with the fast reader alone: `Ok(None)` when the file is
+/// outside its subset. The tests check it against [`load_obj_with_tobj`].
+pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
+    crate::obj::load_obj_fast(path)
+}
+
+/// [`crate::obj::load_obj`] with tobj alone: what the fast reader is checked against.
+pub fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
+    crate::obj::load_obj_with_tobj(path)
+}
+
+/// The six faces of a cube-map folder, decoded and checked, without GL.
+pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
+    crate::texture::read_cube_faces(folder)
+}
+
+/// Builds a program from a vertex and a fragment shader file.
+pub fn load_program(gl: &glow::Context, vertex: &Path, fragment: &Path) -> Result<Program> {
+    let vertex_source = read_source(vertex)?;
+    let fragment_source = read_source(fragment)?;
+    build_program(gl, (vertex, &vertex_source), (fragment, &fragment_source))
+}
+
+/// How many builds the reloader has tried (a failing text is tried once).
+pub fn reload_attempts(reloader: &ShaderReloader) -> usize {
+    reloader.attempts
+}
+
+/// The vertex array a model's chunks draw from, for replaying its draws.
+pub fn vertex_array(model: &Model) -> glow::VertexArray {
+    model.vertex_array
+}
+
+/// Lines on stderr that let a parent process time a run without its exit: with
+/// `SHADING_LAB_MARK_FIRST_FRAME` set, `first frame done` after the first finished frame
+/// (rendered and, in a window, swapped) and `reloaded frame done` after the first frame
+/// drawn with a reloaded shader; with `SHADING_LAB_MARK_FRAMES` set, `frame done` after
+/// every frame, so a test can tell an idle window (which draws nothing) from a busy one.
+#[derive(Default)]
+pub(crate) struct FrameMarks {
+    /// A reloaded shader not drawn yet.
+    reloaded: bool,
+}
+
+impl FrameMarks {
+    pub(crate) fn reload(&mut self, outcome: &Reload) {
+        self.reloaded |= matches!(outcome, Reload::Loaded(_));
+    }
+
+    pub(crate) fn frame_done(&mut self) {
+        mark_first_frame();
+        if marks_every_frame() {
+            eprintln!("frame done");
+        }
+        if std::mem::take(&mut self.reloaded) && marks_first_frames() {
+            eprintln!("reloaded frame done");
+        }
+    }
+}
+
+/// `first frame done`, once per process, as [`FrameMarks`] says.
+pub(crate) fn mark_first_frame() {
+    static FIRST: std::sync::Once = std::sync::Once::new();
+    FIRST.call_once(|| {
+        if marks_first_frames() {
+            eprintln!("first frame done");
+        }
+    });
+}
+
+fn marks_first_frames() -> bool {
+    std::env::var_os("SHADING_LAB_MARK_FIRST_FRAME").is_some()
+}
+
+/// Read once: it is asked after every frame.
+fn marks_every_frame() -> bool {
+    static MARK: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *MARK.get_or_init(|| std::env::var_os("SHADING_LAB_MARK_FRAMES").is_some())
+}
