@@ -5,24 +5,48 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Parser;
 
-use crate::settings::Settings;
+use crate::settings::{check_size, Settings, DEFAULT_SIZE};
 use crate::settings_file;
+
+/// What the mouse and the keys do in the window, for `--help` and the panel.
+macro_rules! controls {
+    () => {
+        "In the window (over the 3D view):
+  left-drag     orbit the camera around the model
+  right-drag    move the camera nearer or farther
+  mouse wheel   zoom: the same, in steps
+  R             reset the view to the one the window opened with
+  Space         stop or restart the light's animation (the panel's speeds)
+  F5            reload the shaders from disk, even unchanged
+  F12           screenshot, as the panel's button
+  Esc           quit
+While a text field in the panel has the focus, keys go to it (Ctrl+V pastes)."
+    };
+}
+
+/// The window's mouse and keys (see `--help`).
+pub const CONTROLS: &str = controls!();
 
 #[derive(Parser, Clone, Debug, Default)]
 #[command(
     about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.",
     long_about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.\n\n\
-        With a display, opens a window: left-drag orbits the camera, right-drag changes its \
-        distance, Esc quits. Edit the step's shaders/fragment.glsl while it runs.\n\
+        With a display, opens a window with the lab's panel on the left and the 3D view on \
+        the right. Edit the step's shaders/fragment.glsl while it runs: a save shows at once.\n\
         Without a display, use --screenshot PATH to render one frame to a PNG.",
-    after_help = "Angles are in degrees; distances in model units (the defaults are scaled to the model)."
+    after_help = concat!(
+        controls!(),
+        "\n\nAngles are in degrees; distances in model units (the defaults are scaled to the model)."
+    )
 )]
 pub struct Options {
     /// Render one frame without a window, write it to PATH as a PNG, and exit (no display needed).
     #[arg(long, value_name = "PATH")]
     pub screenshot: Option<PathBuf>,
 
-    /// Size of the window or screenshot, WIDTHxHEIGHT [default: 960x640].
+    /// Size of the window in logical pixels (the desktop's scale factor multiplies them),
+    /// or of a --screenshot in pixels, WIDTHxHEIGHT [default: 960x640]. The 3D view is the
+    /// window less the 400-point panel.
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
     pub size: Option<Size>,
 
@@ -83,7 +107,8 @@ pub struct Options {
     pub frames: Option<u64>,
 
     /// With --frames: after the last frame, write the window's 3D view, read back from
-    /// its framebuffer, to PATH as a PNG (to check it against --screenshot).
+    /// its framebuffer, to PATH as a PNG (to check it against --screenshot). It holds the
+    /// view's physical pixels: at a scale factor of 2, twice its logical width and height.
     #[arg(long, value_name = "PATH", requires = "frames")]
     pub window_capture: Option<PathBuf>,
 }
@@ -97,10 +122,8 @@ pub struct Size {
 
 impl Default for Size {
     fn default() -> Self {
-        Size {
-            width: 960,
-            height: 640,
-        }
+        let [width, height] = DEFAULT_SIZE;
+        Size { width, height }
     }
 }
 
@@ -109,11 +132,7 @@ pub fn parse_size(text: &str) -> Result<Size, String> {
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(error)?;
     let width: u32 = w.trim().parse().map_err(|_| error())?;
     let height: u32 = h.trim().parse().map_err(|_| error())?;
-    if width == 0 || height == 0 || width > 16384 || height > 16384 {
-        return Err(format!(
-            "size {width}x{height} is out of range: each side must be 1 to 16384"
-        ));
-    }
+    check_size([width, height])?;
     Ok(Size { width, height })
 }
 

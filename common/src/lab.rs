@@ -56,6 +56,18 @@ pub fn environment_folder(name_or_dir: &str) -> PathBuf {
     }
 }
 
+/// What a failed build or reload says: the error, and that drawing goes on.
+fn kept_last_good(error: &str) -> String {
+    format!("error: {error}\n(keeping the last good shader)")
+}
+
+fn reload_message(outcome: &Reload) -> String {
+    match outcome {
+        Reload::Loaded(message) => message.clone(),
+        Reload::Failed(message) => kept_last_good(message),
+    }
+}
+
 pub struct Lab {
     pub step: Step,
     pub settings: Settings,
@@ -194,13 +206,16 @@ impl Lab {
     /// The outcome is also added to `messages`.
     pub fn check_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
         let outcome = self.reloader.check(gl, &mut self.program)?;
-        self.messages.push(match &outcome {
-            Reload::Loaded(message) => message.clone(),
-            Reload::Failed(message) => format!(
-                "error: {message}
-(keeping the last good shader)"
-            ),
-        });
+        self.messages.push(reload_message(&outcome));
+        Some(outcome)
+    }
+
+    /// Rebuilds the program from the files even if they are unchanged (the window's F5),
+    /// with the same rules and messages; `None` if a file cannot be read just now.
+    pub fn reload_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
+        self.reloader.forget_sources();
+        let outcome = self.reloader.reload_if_changed(gl, &mut self.program)?;
+        self.messages.push(reload_message(&outcome));
         Some(outcome)
     }
 
@@ -215,10 +230,7 @@ impl Lab {
         self.settings.fragment_shader = (!own).then(|| path.to_path_buf());
         let outcome = self.reloader.reload_if_changed(gl, &mut self.program);
         if let Some(Reload::Failed(message)) = &outcome {
-            self.messages.push(format!(
-                "error: {message}
-(keeping the last good shader)"
-            ));
+            self.messages.push(kept_last_good(message));
         }
         outcome
     }

@@ -135,10 +135,8 @@ impl Model {
                 }
                 for chunk in &self.data.chunks {
                     let settings = current(chunk.material);
-                    let has_opacity_map = self.data.materials[chunk.material]
-                        .opacity_texture
-                        .is_some();
-                    if (settings.alpha < 1.0 || has_opacity_map) != transparent {
+                    let material = &self.data.materials[chunk.material];
+                    if material.is_transparent_at(settings.alpha) != transparent {
                         continue;
                     }
                     self.bind_material(gl, program, chunk.material, &settings);
@@ -191,9 +189,9 @@ impl Model {
         }
     }
 
-    /// Half the bounding-box diagonal: the model's size for light and camera defaults.
+    /// Half the bounding-box diagonal (see [`crate::obj::bounding_radius`]).
     pub fn radius(&self) -> f32 {
-        (self.data.aabb_max - self.data.aabb_min).length() * 0.5
+        self.data.radius()
     }
 
     pub fn centre(&self) -> Vec3 {

@@ -55,7 +55,12 @@ impl Material {
 
     /// Drawn after the opaque chunks, with blending.
     pub fn is_transparent(&self) -> bool {
-        self.alpha < 1.0 || self.opacity_texture.is_some()
+        self.is_transparent_at(self.alpha)
+    }
+
+    /// The same with `alpha` as edited in the panel: below 1, or an opacity map.
+    pub fn is_transparent_at(&self, alpha: f32) -> bool {
+        alpha < 1.0 || self.opacity_texture.is_some()
     }
 }
 
@@ -87,9 +92,20 @@ impl ObjData {
         (self.aabb_min + self.aabb_max) * 0.5
     }
 
+    /// The model's size, see [`bounding_radius`].
+    pub fn radius(&self) -> f32 {
+        bounding_radius(self.aabb_min, self.aabb_max)
+    }
+
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
+}
+
+/// Half the bounding box's diagonal: the model's size, for the camera's and light's
+/// default distances and the light sphere's radius.
+pub fn bounding_radius(aabb_min: Vec3, aabb_max: Vec3) -> f32 {
+    (aabb_max - aabb_min).length() * 0.5
 }
 
 /// Loads an OBJ file and its materials. A missing model is an error naming the path;

@@ -136,6 +136,11 @@ impl ShaderReloader {
         self.reload_if_changed(gl, program)
     }
 
+    /// Forgets the sources of the last attempt, so the next look builds them again.
+    pub fn forget_sources(&mut self) {
+        self.last_sources = None;
+    }
+
     /// Reads both files and builds them if their text differs from the last attempt.
     pub fn reload_if_changed(
         &mut self,

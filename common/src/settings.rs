@@ -14,6 +14,23 @@ pub const FIELD_OF_VIEW_DEG: f32 = 45.0;
 pub const NEAR: f32 = 0.1;
 pub const FAR: f32 = 1500.0;
 
+/// The 3D view's size in pixels unless `--size` or a settings file says otherwise.
+pub const DEFAULT_SIZE: [u32; 2] = [960, 640];
+/// The largest width or height `--size` and a settings file may ask for.
+pub const MAX_SIDE: u32 = 16384;
+
+/// Whether a size is one a frame can be rendered at; the message says the range.
+pub fn check_size([width, height]: [u32; 2]) -> Result<(), String> {
+    let range = 1..=MAX_SIDE;
+    if range.contains(&width) && range.contains(&height) {
+        Ok(())
+    } else {
+        Err(format!(
+            "size {width}x{height} is out of range: each side must be 1 to {MAX_SIDE}"
+        ))
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraSettings {
@@ -81,11 +98,11 @@ impl Settings {
     /// The original program's defaults for a model with this bounding box and materials.
     pub fn for_model(aabb_min: Vec3, aabb_max: Vec3, materials: &[Material]) -> Settings {
         let centre = (aabb_min + aabb_max) * 0.5;
-        let half_diagonal = (aabb_max - aabb_min).length() * 0.5;
+        let half_diagonal = crate::obj::bounding_radius(aabb_min, aabb_max);
         Settings {
             model: None,
             fragment_shader: None,
-            size: [960, 640],
+            size: DEFAULT_SIZE,
             camera: CameraSettings {
                 yaw_deg: -25.0,
                 pitch_deg: -35.0,

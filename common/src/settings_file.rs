@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context as _, Result};
 use toml::{Table, Value};
 
-use crate::settings::Settings;
+use crate::settings::{check_size, Settings};
 
 /// Reads a settings file; relative paths in it are taken from the file's folder.
 pub fn read(path: &Path) -> Result<Table> {
@@ -42,10 +42,7 @@ pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Set
     let text = toml::to_string(&merged).context("settings to TOML")?;
     let merged: Settings =
         toml::from_str(&text).map_err(|e: toml::de::Error| anyhow!("{source}: {}", e.message()))?;
-    let [width, height] = merged.size;
-    if !(1..=16384).contains(&width) || !(1..=16384).contains(&height) {
-        bail!("{source}: size {width}x{height} is out of range: each side must be 1 to 16384");
-    }
+    check_size(merged.size).map_err(|message| anyhow!("{source}: {message}"))?;
     Ok(merged)
 }
 

@@ -1,4 +1,4 @@
-//! The 400 px panel on the left of the window: everything the original program's panel
+//! The 400-point panel on the left of the window: everything the original program's panel
 //! had. It edits `Lab::settings` directly; what needs GL (a new model, shader or cube
 //! map, a screenshot) comes back as an [`Action`] for the window to carry out.
 
@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 use egui::{ComboBox, DragValue, RichText, Slider, Ui};
 
 use crate::lab::{self, Lab};
-use crate::settings::MaterialSettings;
+use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
 
-/// Width of the panel in logical pixels, as in the original program.
+/// Width of the panel in logical pixels (egui's points), as in the original program.
 pub const PANEL_WIDTH: f32 = 400.0;
 
 pub enum Action {
@@ -74,136 +74,161 @@ pub fn first_material(lab: &Lab) -> String {
 pub fn panel(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) -> Vec<Action> {
     let mut actions = Vec::new();
     ui.heading(lab.step.title);
-    if let Some(error) = &lab.reloader.error {
-        ui.label(
-            RichText::new("Shader error (the last good shader is drawing):")
-                .color(egui::Color32::RED),
-        );
-        ui.label(
-            RichText::new(error)
-                .monospace()
-                .small()
-                .color(egui::Color32::LIGHT_RED),
-        );
-    }
+    shader_error(ui, lab);
     egui::ScrollArea::vertical().show(ui, |ui| {
-        let current_model = lab.model.data.path.clone();
-        if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
-            actions.push(Action::LoadModel(path));
-        }
-        let current_shader = lab.fragment_shader().to_path_buf();
-        if let Some(path) = path_combo(
-            ui,
-            "Fragment Shader",
-            &state.fragment_shaders,
-            &current_shader,
-        ) {
-            actions.push(Action::LoadFragmentShader(path));
-        }
-        let settings = &mut lab.settings;
-        egui::CollapsingHeader::new("Light")
-            .default_open(true)
-            .show(ui, |ui| {
-                let light = &mut settings.light;
-                angle(ui, "Yaw", &mut light.yaw_deg);
-                ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
-                angle(ui, "Pitch", &mut light.pitch_deg);
-                ui.add(
-                    Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"),
-                );
-                ui.add(
-                    DragValue::new(&mut light.distance)
-                        .speed(0.01)
-                        .range(0.0..=f32::MAX)
-                        .prefix("Distance "),
-                );
-                colour(ui, "Colour and intensity", &mut light.colour_and_intensity);
-            });
-        egui::CollapsingHeader::new("Environment")
-            .default_open(true)
-            .show(ui, |ui| {
-                colour(
-                    ui,
-                    "Ambient light",
-                    &mut settings.ambient_colour_and_intensity,
-                );
-                let current = settings.environment.clone();
-                ComboBox::from_label("Environment map")
-                    .selected_text(current.clone())
-                    .show_ui(ui, |ui| {
-                        for name in &state.environments {
-                            if ui.selectable_label(*name == current, name).clicked()
-                                && *name != current
-                            {
-                                actions.push(Action::LoadEnvironment(name.clone()));
-                            }
-                        }
-                    });
-            });
-        egui::CollapsingHeader::new("Camera")
-            .default_open(true)
-            .show(ui, |ui| {
-                let camera = &mut settings.camera;
-                angle(ui, "Yaw", &mut camera.yaw_deg);
-                ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
-                ui.add(
-                    DragValue::new(&mut camera.distance)
-                        .speed(0.01)
-                        .range(1.0..=f32::MAX)
-                        .prefix("Distance "),
-                );
-            });
-        egui::CollapsingHeader::new("Materials")
-            .default_open(true)
-            .show(ui, |ui| {
-                ComboBox::from_label("Material")
-                    .selected_text(state.selected_material.clone())
-                    .show_ui(ui, |ui| {
-                        for name in settings.materials.keys() {
-                            ui.selectable_value(&mut state.selected_material, name.clone(), name);
-                        }
-                    });
-                if let Some(material) = settings.materials.get_mut(&state.selected_material) {
-                    material_editor(ui, material);
-                }
-                if let Some(index) = lab
-                    .model
-                    .materials()
-                    .iter()
-                    .position(|m| m.name == state.selected_material)
-                {
-                    ui.horizontal_wrapped(|ui| {
-                        for (label, texture) in lab.model.textures_of(index) {
-                            let Some(&id) = state.thumbnails.get(&texture) else {
-                                continue;
-                            };
-                            ui.vertical(|ui| {
-                                ui.image((id, egui::vec2(64.0, 64.0)));
-                                ui.small(label);
-                            });
-                        }
-                    });
-                }
-            });
-        ui.separator();
-        ui.horizontal(|ui| {
-            ui.text_edit_singleline(&mut state.settings_path);
-            if ui.button("Save settings").clicked() {
-                actions.push(Action::SaveSettings(PathBuf::from(&state.settings_path)));
-            }
+        files(ui, state, lab, &mut actions);
+        section(ui, "Light", |ui| light(ui, &mut lab.settings.light));
+        section(ui, "Environment", |ui| {
+            environment(ui, state, &mut lab.settings, &mut actions)
         });
-        if ui
-            .button("Screenshot")
-            .on_hover_text("Writes the 3D view as a PNG and its settings beside it")
-            .clicked()
-        {
-            actions.push(Action::Screenshot);
-        }
-        if !state.status.is_empty() {
-            ui.small(&state.status);
-        }
+        section(ui, "Camera", |ui| camera(ui, &mut lab.settings.camera));
+        section(ui, "Materials", |ui| materials(ui, state, lab));
+        ui.separator();
+        save_and_screenshot(ui, state, &mut actions);
+        section(ui, "Mouse and keys", keys);
     });
     actions
+}
+
+/// A section of the panel, open at the start.
+fn section(ui: &mut Ui, title: &str, add_contents: impl FnOnce(&mut Ui)) {
+    egui::CollapsingHeader::new(title)
+        .default_open(true)
+        .show(ui, add_contents);
+}
+
+/// The last reload's error, in red, while the last good shader draws.
+fn shader_error(ui: &mut Ui, lab: &Lab) {
+    let Some(error) = &lab.reloader.error else {
+        return;
+    };
+    ui.label(
+        RichText::new("Shader error (the last good shader is drawing):").color(egui::Color32::RED),
+    );
+    ui.label(
+        RichText::new(error)
+            .monospace()
+            .small()
+            .color(egui::Color32::LIGHT_RED),
+    );
+}
+
+/// The Model and Fragment Shader combos.
+fn files(ui: &mut Ui, state: &UiState, lab: &Lab, actions: &mut Vec<Action>) {
+    let current_model = lab.model.data.path.clone();
+    if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
+        actions.push(Action::LoadModel(path));
+    }
+    let current_shader = lab.fragment_shader().to_path_buf();
+    if let Some(path) = path_combo(
+        ui,
+        "Fragment Shader",
+        &state.fragment_shaders,
+        &current_shader,
+    ) {
+        actions.push(Action::LoadFragmentShader(path));
+    }
+}
+
+fn light(ui: &mut Ui, light: &mut LightSettings) {
+    angle(ui, "Yaw", &mut light.yaw_deg);
+    ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
+    angle(ui, "Pitch", &mut light.pitch_deg);
+    ui.add(Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"));
+    ui.add(
+        DragValue::new(&mut light.distance)
+            .speed(0.01)
+            .range(0.0..=f32::MAX)
+            .prefix("Distance "),
+    );
+    colour(ui, "Colour and intensity", &mut light.colour_and_intensity);
+}
+
+/// The ambient light and the cube map.
+fn environment(ui: &mut Ui, state: &UiState, settings: &mut Settings, actions: &mut Vec<Action>) {
+    colour(
+        ui,
+        "Ambient light",
+        &mut settings.ambient_colour_and_intensity,
+    );
+    let current = settings.environment.clone();
+    ComboBox::from_label("Environment map")
+        .selected_text(current.clone())
+        .show_ui(ui, |ui| {
+            for name in &state.environments {
+                if ui.selectable_label(*name == current, name).clicked() && *name != current {
+                    actions.push(Action::LoadEnvironment(name.clone()));
+                }
+            }
+        });
+}
+
+fn camera(ui: &mut Ui, camera: &mut CameraSettings) {
+    angle(ui, "Yaw", &mut camera.yaw_deg);
+    ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
+    ui.add(
+        DragValue::new(&mut camera.distance)
+            .speed(0.01)
+            .range(1.0..=f32::MAX)
+            .prefix("Distance "),
+    );
+}
+
+/// Pick a material, edit it, and see its texture maps.
+fn materials(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) {
+    let materials = &mut lab.settings.materials;
+    ComboBox::from_label("Material")
+        .selected_text(state.selected_material.clone())
+        .show_ui(ui, |ui| {
+            for name in materials.keys() {
+                ui.selectable_value(&mut state.selected_material, name.clone(), name);
+            }
+        });
+    if let Some(material) = materials.get_mut(&state.selected_material) {
+        material_editor(ui, material);
+    }
+    let model = &lab.model;
+    let Some(index) = (model.materials().iter()).position(|m| m.name == state.selected_material)
+    else {
+        return;
+    };
+    ui.horizontal_wrapped(|ui| {
+        for (label, texture) in model.textures_of(index) {
+            let Some(&id) = state.thumbnails.get(&texture) else {
+                continue;
+            };
+            ui.vertical(|ui| {
+                ui.image((id, egui::vec2(64.0, 64.0)));
+                ui.small(label);
+            });
+        }
+    });
+}
+
+fn save_and_screenshot(ui: &mut Ui, state: &mut UiState, actions: &mut Vec<Action>) {
+    ui.horizontal(|ui| {
+        ui.text_edit_singleline(&mut state.settings_path);
+        if ui.button("Save settings").clicked() {
+            actions.push(Action::SaveSettings(PathBuf::from(&state.settings_path)));
+        }
+    });
+    if ui
+        .button("Screenshot")
+        .on_hover_text("Writes the 3D view as a PNG (F12) and its settings beside it")
+        .clicked()
+    {
+        actions.push(Action::Screenshot);
+    }
+    if !state.status.is_empty() {
+        ui.small(&state.status);
+    }
+}
+
+/// What the mouse and the keys do in the 3D view (`--help` and the README say the same).
+fn keys(ui: &mut Ui) {
+    for line in crate::cli::CONTROLS.lines() {
+        ui.label(RichText::new(line).small().monospace());
+    }
 }
 
 fn material_editor(ui: &mut Ui, material: &mut MaterialSettings) {

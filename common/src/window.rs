@@ -5,20 +5,14 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
-use anyhow::{anyhow, bail, Context as _, Result};
+use anyhow::{bail, Context as _, Result};
 use egui_glow::EguiGlow;
-use glutin::config::ConfigTemplateBuilder;
-use glutin::context::{
-    ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version,
-};
-use glutin::display::GetGlDisplay;
+use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
-use glutin::surface::{Surface, SwapInterval, WindowSurface};
-use glutin_winit::{ApiPreference, DisplayBuilder, GlWindow};
-use raw_window_handle::HasWindowHandle;
+use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
-use winit::dpi::{PhysicalPosition, PhysicalSize};
-use winit::event::{ElementState, MouseButton, WindowEvent};
+use winit::dpi::{LogicalSize, PhysicalPosition, PhysicalSize};
+use winit::event::{ElementState, KeyEvent, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
@@ -27,6 +21,7 @@ use crate::cli::Options;
 use crate::headless::{read_rgb8, render_srgb};
 use crate::lab::Lab;
 use crate::reload::POLL_INTERVAL;
+use crate::settings::CameraSettings;
 use crate::settings_file;
 use crate::step::Step;
 use crate::tools::FrameMarks;
@@ -35,7 +30,7 @@ use crate::ui::{self, Action, UiState, PANEL_WIDTH};
 mod gl_setup;
 mod redraw;
 pub use gl_setup::QUICK_SHADER_COMPILES;
-use gl_setup::{pick_config, prefer_quick_shader_compiles};
+use gl_setup::{create_window, prefer_quick_shader_compiles, GlWindowParts};
 use redraw::Redraw;
 
 /// Opens the window and runs the step until it is closed.
@@ -90,6 +85,10 @@ struct Running {
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
     dragging: Option<MouseButton>,
+    /// The camera the window opened with, for the reset key.
+    start_camera: CameraSettings,
+    /// The light's animation speeds (yaw, pitch) while it is stopped by its key.
+    paused_light: Option<(f32, f32)>,
     marks: FrameMarks,
 }
 
@@ -117,12 +116,14 @@ impl ApplicationHandler for App {
         }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
+            // Keys typed into the panel's text fields are the panel's.
             WindowEvent::KeyboardInput { event, .. }
                 if event.state == ElementState::Pressed
-                    && event.logical_key == Key::Named(NamedKey::Escape)
                     && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
             {
-                event_loop.exit()
+                if running.key(&event) {
+                    event_loop.exit()
+                }
             }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.
@@ -156,6 +157,16 @@ impl ApplicationHandler for App {
                     Some(MouseButton::Right) => camera.zoom(dy),
                     _ => {}
                 }
+            }
+            WindowEvent::MouseWheel { delta, .. }
+                if running.cursor.x as f32 >= running.panel_pixels() && !response.consumed =>
+            {
+                // One notch as 20 px of right-drag; wheel up (away from the user) zooms in.
+                let notches = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(pixels) => pixels.y as f32 / 20.0,
+                };
+                running.lab.settings.camera.zoom(-20.0 * notches);
             }
             WindowEvent::RedrawRequested => {
                 self.frames += 1;
@@ -260,6 +271,39 @@ impl Running {
         Ok(())
     }
 
+    /// A key pressed while no text field has the focus (see `cli::CONTROLS`); true to quit.
+    fn key(&mut self, event: &KeyEvent) -> bool {
+        match event.logical_key.as_ref() {
+            Key::Named(NamedKey::Escape) => return true,
+            _ if event.repeat => {}
+            Key::Named(NamedKey::F5) => {
+                if let Some(outcome) = self.lab.reload_shaders(&self.gl) {
+                    self.marks.reload(&outcome);
+                }
+            }
+            Key::Named(NamedKey::F12) => self.act(Action::Screenshot),
+            Key::Named(NamedKey::Space) => self.toggle_light_animation(),
+            Key::Character("r" | "R") => self.lab.settings.camera = self.start_camera.clone(),
+            _ => {}
+        }
+        false
+    }
+
+    /// Stops the light's animation, keeping its speeds, or starts it again with them.
+    /// A light that never moved starts turning around the model.
+    fn toggle_light_animation(&mut self) {
+        const FIRST_YAW_SPEED: f32 = 30.0;
+        let light = &mut self.lab.settings.light;
+        let speeds = (light.yaw_speed, light.pitch_speed);
+        if speeds != (0.0, 0.0) {
+            self.paused_light = Some(speeds);
+            (light.yaw_speed, light.pitch_speed) = (0.0, 0.0);
+        } else {
+            (light.yaw_speed, light.pitch_speed) =
+                self.paused_light.take().unwrap_or((FIRST_YAW_SPEED, 0.0));
+        }
+    }
+
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     fn act(&mut self, action: Action) {
         let gl = &*self.gl;
@@ -308,7 +352,11 @@ impl Running {
             .save(&png)
             .with_context(|| format!("cannot write {}", png.display()))?;
         settings_file::save(&self.lab.settings, &png.with_extension("toml"))?;
-        Ok(format!("wrote {} and its .toml", png.display()))
+        let scale = self.window.scale_factor();
+        Ok(format!(
+            "wrote {} ({width}x{height} pixels, the 3D view at scale factor {scale}) and its .toml",
+            png.display()
+        ))
     }
 }
 
@@ -329,68 +377,51 @@ fn open(
     options: &Options,
     redraw: &Redraw,
 ) -> Result<Running> {
-    // --size is the window's; a settings file's size is the 3D view's, beside the panel.
+    // --size is the window's, in logical pixels, so the panel keeps its share at any
+    // scale factor; a settings file's size is the 3D view's in pixels, beside the panel.
     let size = options.size.unwrap_or_default();
     let attributes = Window::default_attributes()
         .with_title(format!("Shading Lab — {}", step.title))
-        .with_inner_size(PhysicalSize::new(size.width, size.height))
+        .with_inner_size(LogicalSize::new(size.width, size.height))
         .with_resizable(true);
-    let template = ConfigTemplateBuilder::new().with_depth_size(24);
-    // EGL before GLX: with Mesa, GLX's config search loads the driver a second way, and
-    // EGL is what the headless path uses too.
-    let (window, config) = DisplayBuilder::new()
-        .with_preference(ApiPreference::PreferEgl)
-        .with_window_attributes(Some(attributes))
-        .build(event_loop, template, pick_config)
-        .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
-    let window = window.ok_or_else(|| anyhow!("no window was created"))?;
-    let display = config.display();
-    let context_attributes = ContextAttributesBuilder::new()
-        .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
-        .with_profile(GlProfile::Core)
-        .build(window.window_handle().ok().map(|h| h.as_raw()));
-    let surface_attributes = window.build_surface_attributes(
-        glutin::surface::SurfaceAttributesBuilder::<WindowSurface>::new().with_srgb(Some(true)),
-    )?;
-    unsafe {
-        let context = display.create_context(&config, &context_attributes)?;
-        let surface = display.create_window_surface(&config, &surface_attributes)?;
-        let context = context.make_current(&surface)?;
-        let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
-        let gl = Arc::new(glow::Context::from_loader_function_cstr(|name| {
-            display.get_proc_address(name)
-        }));
-        let mut lab = Lab::new(&gl, step, options)?;
-        let on_save = redraw.clone();
-        (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
-        let mut egui = EguiGlow::new(
-            event_loop,
-            gl.clone(),
-            None,
-            Some(window.scale_factor() as f32),
-            true,
-        );
-        let on_repaint = redraw.clone();
-        (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
-        if options.settings.is_some() && options.size.is_none() {
-            let [width, height] = lab.settings.size;
-            let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
-            let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
-        }
-        let mut ui = UiState::new(&lab);
-        register_thumbnails(&mut egui, &mut ui, &lab);
-        Ok(Running {
-            egui,
-            ui,
-            lab,
-            gl,
-            surface,
-            context,
-            window,
-            last_frame: Instant::now(),
-            cursor: PhysicalPosition::new(0.0, 0.0),
-            dragging: None,
-            marks: FrameMarks::default(),
-        })
+    let GlWindowParts {
+        gl,
+        surface,
+        context,
+        window,
+    } = create_window(event_loop, attributes)?;
+    let mut lab = Lab::new(&gl, step, options)?;
+    let on_save = redraw.clone();
+    (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
+    let mut egui = EguiGlow::new(
+        event_loop,
+        gl.clone(),
+        None,
+        Some(window.scale_factor() as f32),
+        true,
+    );
+    let on_repaint = redraw.clone();
+    (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
+    if options.settings.is_some() && options.size.is_none() {
+        let [width, height] = lab.settings.size;
+        let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
+        let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
     }
+    let mut ui = UiState::new(&lab);
+    register_thumbnails(&mut egui, &mut ui, &lab);
+    Ok(Running {
+        start_camera: lab.settings.camera.clone(),
+        paused_light: None,
+        egui,
+        ui,
+        lab,
+        gl,
+        surface,
+        context,
+        window,
+        last_frame: Instant::now(),
+        cursor: PhysicalPosition::new(0.0, 0.0),
+        dragging: None,
+        marks: FrameMarks::default(),
+    })
 }

@@ -1,7 +1,68 @@
 //! The GL side of opening the window: the driver settings asked for before the driver
 //! loads, and the framebuffer config.
 
-use glutin::config::{Config, GlConfig};
+use std::num::NonZeroU32;
+use std::sync::Arc;
+
+use anyhow::{anyhow, Result};
+use glutin::config::{Config, ConfigTemplateBuilder, GlConfig};
+use glutin::context::{
+    ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version,
+};
+use glutin::display::GetGlDisplay;
+use glutin::prelude::*;
+use glutin::surface::{Surface, SurfaceAttributesBuilder, SwapInterval, WindowSurface};
+use glutin_winit::{ApiPreference, DisplayBuilder, GlWindow};
+use raw_window_handle::HasWindowHandle;
+use winit::event_loop::ActiveEventLoop;
+use winit::window::{Window, WindowAttributes};
+
+/// The window with a GL 3.3 core context current on its sRGB surface.
+pub struct GlWindowParts {
+    pub gl: Arc<glow::Context>,
+    // The context and surface go before the window they draw into.
+    pub surface: Surface<WindowSurface>,
+    pub context: PossiblyCurrentContext,
+    pub window: Window,
+}
+
+/// Opens the window and makes its GL context current on this thread.
+pub fn create_window(
+    event_loop: &ActiveEventLoop,
+    attributes: WindowAttributes,
+) -> Result<GlWindowParts> {
+    let template = ConfigTemplateBuilder::new().with_depth_size(24);
+    // EGL before GLX: with Mesa, GLX's config search loads the driver a second way, and
+    // EGL is what the headless path uses too.
+    let (window, config) = DisplayBuilder::new()
+        .with_preference(ApiPreference::PreferEgl)
+        .with_window_attributes(Some(attributes))
+        .build(event_loop, template, pick_config)
+        .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
+    let window = window.ok_or_else(|| anyhow!("no window was created"))?;
+    let display = config.display();
+    let context_attributes = ContextAttributesBuilder::new()
+        .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
+        .with_profile(GlProfile::Core)
+        .build(window.window_handle().ok().map(|h| h.as_raw()));
+    let surface_attributes =
+        window.build_surface_attributes(SurfaceAttributesBuilder::new().with_srgb(Some(true)))?;
+    // SAFETY: the raw window handle in both attribute sets is `window`'s, and `window`
+    // outlives the context and surface (they are dropped first, see `GlWindowParts`).
+    let context = unsafe { display.create_context(&config, &context_attributes)? };
+    let surface = unsafe { display.create_window_surface(&config, &surface_attributes)? };
+    let context = context.make_current(&surface)?;
+    let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
+    // SAFETY: the context is current on this thread, and the loader is its display's.
+    let gl =
+        unsafe { glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name)) };
+    Ok(GlWindowParts {
+        gl: Arc::new(gl),
+        surface,
+        context,
+        window,
+    })
+}
 
 /// The environment variables [`prefer_quick_shader_compiles`] sets, and their values
 /// (also `common::tools::QUICK_SHADER_COMPILES`, for the tests and the bench).
