@@ -119,11 +119,10 @@ impl ApplicationHandler for App {
             // Keys typed into the panel's text fields are the panel's.
             WindowEvent::KeyboardInput { event, .. }
                 if event.state == ElementState::Pressed
-                    && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
+                    && !running.egui.egui_ctx.egui_wants_keyboard_input()
+                    && running.key(&event) =>
             {
-                if running.key(&event) {
-                    event_loop.exit()
-                }
+                event_loop.exit()
             }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.

@@ -119,7 +119,7 @@ pub fn first_step() -> usize {
 /// the colour channels swapped (`true`), which shows.
 pub fn edited(original: &str, n: usize) -> (String, bool) {
     let closing = original.rfind('}').expect("a shader ends with }");
-    let swap = n % 2 == 0;
+    let swap = n.is_multiple_of(2);
     let tiny = n as f64 / (1u64 << 40) as f64;
     let swizzle = if swap { ".gbr" } else { "" };
     let text = format!(
