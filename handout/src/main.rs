@@ -5,8 +5,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use anstream::ColorChoice;
 use anyhow::Result;
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
 use common::cli::{parse_size, Size};
 
 #[derive(Parser)]
@@ -46,7 +47,27 @@ enum Command {
         from: String,
         /// A step number (1 to 9) or name.
         to: String,
+        /// When to colour: auto (on a terminal, unless NO_COLOR is set), always or never.
+        #[arg(long, value_name = "WHEN", default_value = "auto")]
+        color: Colour,
     },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Colour {
+    Auto,
+    Always,
+    Never,
+}
+
+impl Colour {
+    fn choice(self) -> ColorChoice {
+        match self {
+            Colour::Auto => ColorChoice::Auto,
+            Colour::Always => ColorChoice::Always,
+            Colour::Never => ColorChoice::Never,
+        }
+    }
 }
 
 fn main() -> ExitCode {
@@ -61,10 +82,10 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     let steps = all_steps::all_steps();
-    if let Some(Command::Diff { from, to }) = &cli.command {
+    if let Some(Command::Diff { from, to, color }) = &cli.command {
         let from = handout::find_step(&steps, from)?;
         let to = handout::find_step(&steps, to)?;
-        return handout::terminal::print_diff(&from, &to);
+        return handout::terminal::print_diff(&from, &to, color.choice());
     }
     let started = Instant::now();
     let config = handout::Config {

@@ -1,28 +1,31 @@
 //! `handout diff A B`: the shader and Rust diffs of two steps, coloured on a terminal.
 
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write as _};
+use std::io::Write as _;
 
+use anstream::ColorChoice;
+use anstyle::{AnsiColor, Style};
 use anyhow::Result;
 use common::Step;
 
 use crate::diff::{diff_steps, FileDiff, LineKind};
 use crate::source::StepSource;
 
-const BOLD: &str = "\x1b[1m";
-const RED: &str = "\x1b[31m";
-const GREEN: &str = "\x1b[32m";
-const CYAN: &str = "\x1b[36m";
-const RESET: &str = "\x1b[0m";
+const PLAIN: Style = Style::new();
+const BOLD: Style = Style::new().bold();
+const RED: Style = AnsiColor::Red.on_default();
+const GREEN: Style = AnsiColor::Green.on_default();
+const CYAN: Style = AnsiColor::Cyan.on_default();
 
-/// Prints the diff of two steps to stdout, in colour when stdout is a terminal.
-pub fn print_diff(old: &Step, new: &Step) -> Result<()> {
+/// Prints the diff of two steps to stdout. With `ColorChoice::Auto`, in colour on a
+/// terminal unless `NO_COLOR` is set (or `CLICOLOR_FORCE` asks for it anyway).
+pub fn print_diff(old: &Step, new: &Step, colour: ColorChoice) -> Result<()> {
     // The numbers only matter for the handout's pages.
     let old = StepSource::read(0, old)?;
     let new = StepSource::read(0, new)?;
-    let colour = std::io::stdout().is_terminal();
-    let text = format_diff(&old, &new, colour);
-    let mut stdout = std::io::stdout().lock();
+    let text = format_diff(&old, &new, true);
+    // anstream drops the colours where they are not wanted.
+    let mut stdout = anstream::AutoStream::new(std::io::stdout().lock(), colour);
     // A closed pipe (`| head`) is not an error worth a message.
     match stdout.write_all(text.as_bytes()) {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
@@ -53,15 +56,15 @@ fn file_diff(text: &mut String, diff: &FileDiff, colour: bool) {
             LineKind::Hunk => CYAN,
             LineKind::Added => GREEN,
             LineKind::Removed => RED,
-            LineKind::Context | LineKind::Note => "",
+            LineKind::Context | LineKind::Note => PLAIN,
         };
         let _ = writeln!(text, "{}", paint(line, style, colour));
     }
 }
 
-fn paint(line: &str, style: &str, colour: bool) -> String {
-    if colour && !style.is_empty() {
-        format!("{style}{line}{RESET}")
+fn paint(line: &str, style: Style, colour: bool) -> String {
+    if colour && style != PLAIN {
+        format!("{style}{line}{style:#}")
     } else {
         line.to_string()
     }

@@ -379,3 +379,62 @@ fn media_boxes(pdf: &[u8]) -> Vec<[f64; 2]> {
         })
         .collect()
 }
+
+/// `handout diff` with this environment and these flags; its stdout. With `on_terminal`,
+/// under `script`, which gives it a pseudo-terminal (`None` without `script`).
+fn diff_output(env: &[(&str, &str)], flags: &[&str], on_terminal: bool) -> Option<String> {
+    let binary = env!("CARGO_BIN_EXE_handout");
+    let mut command = if on_terminal {
+        let mut script = Command::new("script");
+        let line = std::iter::once(binary)
+            .chain(["diff", "4", "5"])
+            .chain(flags.iter().copied())
+            .collect::<Vec<_>>()
+            .join(" ");
+        script.args(["-qec", &line, "/dev/null"]);
+        script
+    } else {
+        let mut direct = Command::new(binary);
+        direct.args(["diff", "4", "5"]).args(flags);
+        direct
+    };
+    for name in ["NO_COLOR", "CLICOLOR", "CLICOLOR_FORCE", "TERM"] {
+        command.env_remove(name);
+    }
+    command.env("TERM", "xterm").envs(env.iter().copied());
+    let output = command.stdin(Stdio::null()).output().ok()?;
+    assert!(output.status.success(), "handout diff {flags:?} failed");
+    Some(String::from_utf8_lossy(&output.stdout).into_owned())
+}
+
+#[test]
+fn handout_diff_colours_follow_the_flag_no_color_and_the_terminal() {
+    let has_colour = |text: &str| text.contains("\x1b[32m+");
+    let piped = diff_output(&[], &[], false).unwrap();
+    assert!(piped.contains("diff -u"), "{piped:.200}");
+    assert!(!piped.contains('\x1b'), "piped output is plain");
+    assert!(has_colour(
+        &diff_output(&[], &["--color", "always"], false).unwrap()
+    ));
+    let never = diff_output(&[("CLICOLOR_FORCE", "1")], &["--color", "never"], false).unwrap();
+    assert!(!never.contains('\x1b'), "--color never is plain");
+
+    let Some(terminal) = diff_output(&[], &[], true) else {
+        let _ = writeln!(
+            std::io::stderr(),
+            "note: no `script`, terminal cases skipped"
+        );
+        return;
+    };
+    assert!(
+        has_colour(&terminal),
+        "a terminal gets colour: {terminal:.200}"
+    );
+    let no_color = diff_output(&[("NO_COLOR", "1")], &[], true).unwrap();
+    assert!(
+        !no_color.contains('\x1b'),
+        "NO_COLOR on a terminal is plain"
+    );
+    let forced = diff_output(&[("NO_COLOR", "1")], &["--color", "always"], true).unwrap();
+    assert!(has_colour(&forced), "--color always wins over NO_COLOR");
+}
