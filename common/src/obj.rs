@@ -113,7 +113,7 @@ pub fn bounding_radius(aabb_min: Vec3, aabb_max: Vec3) -> f32 {
 ///
 /// Files in the common subset of OBJ (`v x y z`, `vt`, `vn`, `f` with one corner
 /// shape per mesh, `o`, `g`, `usemtl`, `mtllib`) are read by [`fast`], which gives what
-/// tobj gives for them at 10× the speed and a third of the memory; any other file is
+/// tobj gives for them, faster and in less memory (docs/performance.md); any other file is
 /// read by tobj ([`load_obj_with_tobj`]).
 pub fn load_obj(path: &Path) -> Result<ObjData> {
     check_exists(path)?;

@@ -124,7 +124,7 @@ fn upload_2d(gl: &glow::Context, levels: &[image::RgbaImage], space: ColourSpace
 
 /// Allocates all levels at once where the context can (GL 4.2 or ARB_texture_storage):
 /// Mesa otherwise allocates per image, then again when the texture is first drawn and
-/// copies it all (for a 2048² cube map, 130 MB more memory touched). `false` when it
+/// copies it all (for a big cube map, much more memory touched). `false` when it
 /// cannot, and each level is then specified with `glTexImage2D`.
 unsafe fn allocate(
     gl: &glow::Context,

@@ -1,12 +1,12 @@
 //! A fast reader for the common subset of OBJ, giving exactly what tobj gives for it.
 //!
 //! tobj reads a line into a new `String`, keeps every face as a `Vec` of index triples
-//! and only then builds the meshes: for a 500k-triangle file that is 2 M triangles/s
-//! and 7× the final data in memory. This reads lines into one buffer and builds the
-//! vertices and triangles as it goes. Anything outside the subset (`l` lines, `v` with
-//! a `w` or colours, mixed corner shapes in a mesh, indices to data not yet defined,
-//! non-ASCII text, anything tobj would reject) makes it return `None`, and tobj reads
-//! the file instead, with its own results and errors.
+//! and only then builds the meshes, which is slow and holds several times the final
+//! data in memory for a big file (docs/performance.md). This reads lines into one
+//! buffer and builds the vertices and triangles as it goes. Anything outside the subset
+//! (`l` lines, `v` with a `w` or colours, mixed corner shapes in a mesh, indices to data
+//! not yet defined, non-ASCII text, anything tobj would reject) makes it return `None`,
+//! and tobj reads the file instead, with its own results and errors.
 
 use std::collections::HashMap;
 use std::fs::File;

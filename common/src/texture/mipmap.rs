@@ -1,8 +1,8 @@
 //! Mipmaps made on the CPU, as `glGenerateMipmap` would make them.
 //!
 //! llvmpipe's own `glGenerateMipmap` renders each level with a shader that it compiles
-//! on first use: ~100 ms for the first sRGB texture of a run, ~200 ms for a 2048² cube
-//! map. This is a few milliseconds per 2048² face, on the threads that decode them.
+//! on first use, which delays the first texture of a run. This is plain arithmetic on
+//! the threads that decode the faces (docs/performance.md has the start-up's phases).
 
 use super::ColourSpace;
 

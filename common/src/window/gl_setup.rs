@@ -71,9 +71,8 @@ pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
 
 /// On Mesa's llvmpipe (no GPU), a saved shader waits for one LLVM compile of it. The
 /// window is where shaders are edited, so it asks for the quicker compile (-O0, 128-bit
-/// vectors): the compile takes about half as long, an edit shows about 40 % sooner,
-/// and a frame costs about a fifth more, at the default size still inside a 60 Hz frame
-/// (docs/performance.md).
+/// vectors): an edit shows sooner and a frame costs a little more; what each costs and
+/// buys is measured in docs/performance.md.
 /// Other drivers ignore both variables; one already set, even to "", is left as it is.
 /// Runs before the driver is loaded, which reads them once.
 pub fn prefer_quick_shader_compiles() {
