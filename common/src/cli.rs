@@ -50,6 +50,15 @@ pub struct Options {
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
     pub size: Option<Size>,
 
+    /// Show one of the lab's figures for this step (its settings and shader, from the
+    /// step's figures/ folder); --settings, the other flags and --set apply after it.
+    #[arg(long, value_name = "NAME")]
+    pub figure: Option<String>,
+
+    /// List this step's figures, a line each, and exit.
+    #[arg(long)]
+    pub list_figures: bool,
+
     /// Load the scene (camera, light, materials, shader, size…) from a TOML settings file,
     /// as saved by the UI; any key may be left out.
     #[arg(long, value_name = "FILE")]
@@ -78,7 +87,7 @@ pub struct Options {
     #[arg(long, value_name = "PATH")]
     pub fragment_shader: Option<PathBuf>,
 
-    /// Camera orbit yaw around the model's centre [default: -25].
+    /// Camera orbit yaw, as in the lab: the camera orbits the world origin and looks at the model's centre [default: -25].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub camera_yaw: Option<f32>,
 
@@ -86,11 +95,11 @@ pub struct Options {
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub camera_pitch: Option<f32>,
 
-    /// Camera distance from the model's centre, at least 1 [default: 3.1 × |centre − bounding-box min|].
+    /// Camera distance from the world origin, at least 1 [default: 3.1 × |centre − bounding-box min|].
     #[arg(long, value_name = "D")]
     pub camera_distance: Option<f32>,
 
-    /// Light orbit yaw [default: 25].
+    /// Light orbit yaw around the model's centre [default: 25].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub light_yaw: Option<f32>,
 

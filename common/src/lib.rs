@@ -9,6 +9,7 @@ pub use {glam, glow};
 
 // The lab itself: the scene, its settings, and what it is loaded from.
 pub mod cli;
+pub mod figures;
 pub mod lab;
 pub mod light_sphere;
 pub mod model;
@@ -43,9 +44,12 @@ pub fn run(step: Step) -> ExitCode {
     }
 }
 
-/// Opens a window or, with `--screenshot` or `--stats`, renders one frame headless.
+/// Opens a window or, with `--screenshot` or `--stats`, renders one frame headless;
+/// `--list-figures` lists the step's figures.
 pub fn run_with(step: Step, options: Options) -> anyhow::Result<()> {
-    if options.screenshot.is_some() || options.stats {
+    if options.list_figures {
+        figures::describe(&step).map(|text| print!("{text}"))
+    } else if options.screenshot.is_some() || options.stats {
         headless::run(step, &options)
     } else {
         window::run(step, options)

@@ -116,7 +116,8 @@ impl ApplicationHandler for App {
         }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
-            // Keys typed into the panel's text fields are the panel's.
+            // The window's keys (F12 is the panel's Screenshot button); no key a student
+            // types into the panel's text fields.
             WindowEvent::KeyboardInput { event, .. }
                 if event.state == ElementState::Pressed
                     && !running.egui.egui_ctx.egui_wants_keyboard_input()
@@ -306,6 +307,8 @@ impl Running {
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     fn act(&mut self, action: Action) {
         let gl = &*self.gl;
+        // What was written, and where, is worth a line in the terminal too.
+        let writes = matches!(action, Action::SaveSettings(_) | Action::Screenshot);
         let result = match action {
             Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
@@ -323,9 +326,24 @@ impl Running {
             Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
                 .map(|()| format!("saved {}", path.display())),
             Action::Screenshot => self.screenshot(),
+            Action::ShowFigure(figure) => {
+                let name = figure.as_ref().map(|f| f.name.clone());
+                self.lab.set_figure(gl, figure.as_ref()).map(|()| {
+                    let shader = self.lab.fragment_shader().to_path_buf();
+                    if !self.ui.fragment_shaders.contains(&shader) {
+                        self.ui.fragment_shaders.push(shader);
+                    }
+                    name.map_or("the step's default view".into(), |n| format!("figure {n}"))
+                })
+            }
         };
         self.ui.status = match result {
-            Ok(done) => done,
+            Ok(done) => {
+                if writes {
+                    println!("{done}");
+                }
+                done
+            }
             Err(error) => {
                 eprintln!("error: {error:#}");
                 format!("error: {error:#}")
