@@ -270,8 +270,18 @@ fn save_and_screenshot(ui: &mut Ui, state: &mut UiState, actions: &mut Vec<Actio
 
 /// What the mouse and the keys do in the 3D view (`--help` and the README say the same).
 fn keys(ui: &mut Ui) {
-    for line in crate::cli::CONTROLS.lines() {
-        ui.label(RichText::new(line).small().monospace());
+    let (rows, notes): (Vec<&str>, Vec<&str>) =
+        (crate::cli::CONTROLS.lines()).partition(|line| line.starts_with("  "));
+    egui::Grid::new("keys").num_columns(2).show(ui, |ui| {
+        for row in rows {
+            let (keys, what) = row.trim().split_once("  ").unwrap_or((row, ""));
+            ui.small(keys);
+            ui.small(what.trim());
+            ui.end_row();
+        }
+    });
+    for note in notes.into_iter().skip(1) {
+        ui.small(note);
     }
 }
 

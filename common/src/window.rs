@@ -12,9 +12,8 @@ use glutin::prelude::*;
 use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
 use winit::dpi::{LogicalSize, PhysicalPosition, PhysicalSize};
-use winit::event::{ElementState, KeyEvent, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event::{ElementState, MouseButton, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
@@ -28,6 +27,7 @@ use crate::tools::FrameMarks;
 use crate::ui::{self, Action, UiState, PANEL_WIDTH};
 
 mod gl_setup;
+mod keys;
 mod redraw;
 pub use gl_setup::QUICK_SHADER_COMPILES;
 use gl_setup::{create_window, prefer_quick_shader_compiles, GlWindowParts};
@@ -161,12 +161,7 @@ impl ApplicationHandler for App {
             WindowEvent::MouseWheel { delta, .. }
                 if running.cursor.x as f32 >= running.panel_pixels() && !response.consumed =>
             {
-                // One notch as 20 px of right-drag; wheel up (away from the user) zooms in.
-                let notches = match delta {
-                    MouseScrollDelta::LineDelta(_, y) => y,
-                    MouseScrollDelta::PixelDelta(pixels) => pixels.y as f32 / 20.0,
-                };
-                running.lab.settings.camera.zoom(-20.0 * notches);
+                running.wheel(delta)
             }
             WindowEvent::RedrawRequested => {
                 self.frames += 1;
@@ -269,39 +264,6 @@ impl Running {
         }
         self.marks.frame_done();
         Ok(())
-    }
-
-    /// A key pressed while no text field has the focus (see `cli::CONTROLS`); true to quit.
-    fn key(&mut self, event: &KeyEvent) -> bool {
-        match event.logical_key.as_ref() {
-            Key::Named(NamedKey::Escape) => return true,
-            _ if event.repeat => {}
-            Key::Named(NamedKey::F5) => {
-                if let Some(outcome) = self.lab.reload_shaders(&self.gl) {
-                    self.marks.reload(&outcome);
-                }
-            }
-            Key::Named(NamedKey::F12) => self.act(Action::Screenshot),
-            Key::Named(NamedKey::Space) => self.toggle_light_animation(),
-            Key::Character("r" | "R") => self.lab.settings.camera = self.start_camera.clone(),
-            _ => {}
-        }
-        false
-    }
-
-    /// Stops the light's animation, keeping its speeds, or starts it again with them.
-    /// A light that never moved starts turning around the model.
-    fn toggle_light_animation(&mut self) {
-        const FIRST_YAW_SPEED: f32 = 30.0;
-        let light = &mut self.lab.settings.light;
-        let speeds = (light.yaw_speed, light.pitch_speed);
-        if speeds != (0.0, 0.0) {
-            self.paused_light = Some(speeds);
-            (light.yaw_speed, light.pitch_speed) = (0.0, 0.0);
-        } else {
-            (light.yaw_speed, light.pitch_speed) =
-                self.paused_light.take().unwrap_or((FIRST_YAW_SPEED, 0.0));
-        }
     }
 
     /// Carries out what the panel asked for; a failure is shown and the old state kept.

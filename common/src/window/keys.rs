@@ -1,0 +1,53 @@
+//! The window's keys and mouse wheel (listed in `cli::CONTROLS`); the window's event
+//! handler calls these only for input the panel does not want.
+
+use winit::event::{KeyEvent, MouseScrollDelta};
+use winit::keyboard::{Key, NamedKey};
+
+use super::Running;
+use crate::ui::Action;
+
+impl Running {
+    /// A key pressed while no text field has the focus (see `cli::CONTROLS`); true to quit.
+    pub(super) fn key(&mut self, event: &KeyEvent) -> bool {
+        match event.logical_key.as_ref() {
+            Key::Named(NamedKey::Escape) => return true,
+            _ if event.repeat => {}
+            Key::Named(NamedKey::F5) => {
+                if let Some(outcome) = self.lab.reload_shaders(&self.gl) {
+                    self.marks.reload(&outcome);
+                }
+            }
+            Key::Named(NamedKey::F12) => self.act(Action::Screenshot),
+            Key::Named(NamedKey::Space) => self.toggle_light_animation(),
+            Key::Character("r" | "R") => self.lab.settings.camera = self.start_camera.clone(),
+            _ => {}
+        }
+        false
+    }
+
+    /// Stops the light's animation, keeping its speeds, or starts it again with them.
+    /// A light that never moved starts turning around the model.
+    fn toggle_light_animation(&mut self) {
+        const FIRST_YAW_SPEED: f32 = 30.0;
+        let light = &mut self.lab.settings.light;
+        let speeds = (light.yaw_speed, light.pitch_speed);
+        if speeds != (0.0, 0.0) {
+            self.paused_light = Some(speeds);
+            (light.yaw_speed, light.pitch_speed) = (0.0, 0.0);
+        } else {
+            (light.yaw_speed, light.pitch_speed) =
+                self.paused_light.take().unwrap_or((FIRST_YAW_SPEED, 0.0));
+        }
+    }
+
+    /// The wheel over the 3D view: one notch as 20 px of right-drag; wheel up (away from
+    /// the user) moves nearer.
+    pub(super) fn wheel(&mut self, delta: MouseScrollDelta) {
+        let notches = match delta {
+            MouseScrollDelta::LineDelta(_, y) => y,
+            MouseScrollDelta::PixelDelta(pixels) => pixels.y as f32 / 20.0,
+        };
+        self.lab.settings.camera.zoom(-20.0 * notches);
+    }
+}
