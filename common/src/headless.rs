@@ -247,7 +247,7 @@ pub fn render_srgb(
 }
 
 /// `--screenshot` and `--stats`: renders the step headless at the settings' size.
-pub fn run(step: Step, options: &Options) -> Result<()> {
+pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     let mut lab = Lab::new(gl, step, options)?;
