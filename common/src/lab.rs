@@ -50,7 +50,7 @@ pub fn bundled_environments() -> Vec<String> {
 /// A bundled cube map by name, or any folder of six faces.
 pub fn environment_folder(name_or_dir: &str) -> PathBuf {
     let bundled = assets_dir().join("envmaps").join(name_or_dir);
-    if bundled.is_dir() {
+    if !name_or_dir.is_empty() && bundled.is_dir() {
         bundled
     } else {
         PathBuf::from(name_or_dir)
@@ -92,7 +92,9 @@ impl Lab {
             .as_deref()
             .map(settings_file::read)
             .transpose()?;
-        let model_path = (options.model.clone())
+        // As the settings are applied: `--set model=` over `--model` over the file.
+        let model_path = settings_file::model_of_sets(&options.set)
+            .or_else(|| options.model.clone())
             .or_else(|| file.as_ref().and_then(settings_file::model_of))
             .unwrap_or_else(default_model_path);
         let model = Model::load(gl, &model_path)?;
@@ -153,7 +155,9 @@ impl Lab {
         }
         let centre = self.model.centre();
         let world_to_view = self.settings.camera.world_to_view(centre);
-        let view_to_clip = settings::view_to_clip(width as f32 / height as f32);
+        let to_centre = (self.settings.camera.position() - centre).length();
+        let planes = settings::near_far(self.model.radius(), to_centre);
+        let view_to_clip = settings::view_to_clip_between(width as f32 / height as f32, planes);
         let light_position = self.settings.light.position(centre);
         unsafe {
             // egui switches sRGB encoding off while it paints: the 3D pass wants it on.

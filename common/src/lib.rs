@@ -10,6 +10,7 @@ pub use {glam, glow};
 // The lab itself: the scene, its settings, and what it is loaded from.
 pub mod cli;
 pub mod figures;
+pub mod files;
 pub mod lab;
 pub mod light_sphere;
 pub mod model;

@@ -1,13 +1,21 @@
 //! OBJ/MTL loading on the CPU (no GL): one chunk per material, polygons triangulated,
 //! smooth normals where the file has none, the defaults of the lab's ObjModel.
 
+mod check;
 mod fast;
+mod mtl;
+mod with_tobj;
+
+use mtl::Materials;
+use with_tobj::parse_with_tobj;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Context as _, Result};
+use anyhow::{bail, Result};
 use glam::{Vec2, Vec3};
+
+use crate::files;
 
 /// One vertex as uploaded: position, normal, texture coordinate.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -142,13 +150,13 @@ pub(crate) fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
 }
 
 fn check_exists(path: &Path) -> Result<()> {
-    if !path.is_file() {
+    if !path.exists() {
         bail!(
             "model not found: {} (give an .obj file with --model)",
             path.display()
         );
     }
-    Ok(())
+    files::open(path, files::Kind::Model).map(|_| ())
 }
 
 /// A parsed file, as tobj splits it: meshes (a new one at each `o`, `g` or change of
@@ -157,7 +165,9 @@ struct Parsed {
     /// Every mesh's vertices, one mesh after the other.
     vertices: Vec<Vertex>,
     meshes: Vec<Mesh>,
-    materials: Result<Vec<tobj::Material>, tobj::LoadError>,
+    materials: Vec<tobj::Material>,
+    /// What the readers found wrong but could read past, for the user.
+    warnings: Vec<String>,
 }
 
 struct Mesh {
@@ -169,73 +179,42 @@ struct Mesh {
     has_normals: bool,
 }
 
-fn parse_with_tobj(path: &Path) -> Result<Parsed> {
-    let options = tobj::LoadOptions {
-        single_index: true,
-        triangulate: true,
-        ignore_points: true,
-        ignore_lines: true,
-    };
-    let (models, materials) = tobj::load_obj(path, &options)
-        .with_context(|| format!("cannot parse OBJ {}", path.display()))?;
-    let mut vertices = Vec::new();
-    let mut meshes = Vec::new();
-    for model in models {
-        let mesh = model.mesh;
-        let first_vertex = vertices.len();
-        vertices.extend(mesh_vertices(&mesh));
-        meshes.push(Mesh {
-            first_vertex,
-            vertex_count: vertices.len() - first_vertex,
-            indices: mesh.indices,
-            material_id: mesh.material_id,
-            has_normals: !mesh.normals.is_empty(),
-        });
-    }
-    Ok(Parsed {
-        vertices,
-        meshes,
-        materials,
-    })
-}
-
 /// Smooth normals where a mesh has none, a chunk per material, the bounding box.
 fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     let Parsed {
         mut vertices,
         mut meshes,
         materials,
+        warnings,
     } = parsed;
     let folder = path.parent().unwrap_or(Path::new("."));
-    let mut warnings = Vec::new();
-    let mut materials: Vec<Material> = match materials {
-        Ok(materials) => materials
-            .iter()
-            .map(|m| convert_material(m, folder))
-            .collect(),
-        Err(e) => {
-            warnings.push(format!(
-                "warning: {}: cannot load its material library ({e}); using the default material",
-                path.display()
-            ));
-            Vec::new()
-        }
-    };
+    let mut materials: Vec<Material> = materials
+        .iter()
+        .map(|m| convert_material(m, folder))
+        .collect();
     // Triangles with no (or an unknown) material get the defaults, as the lab's loader.
     let default_material = materials.len();
     materials.push(Material::with_defaults("default"));
 
+    for vertex in &mut vertices {
+        if !vertex.tex_coord.is_finite() {
+            vertex.tex_coord = Vec2::ZERO; // the reader warned, naming the line
+        }
+    }
     for mesh in &mut meshes {
         let range = mesh.first_vertex..mesh.first_vertex + mesh.vertex_count;
+        drop_non_finite_triangles(&vertices[range.clone()], &mut mesh.indices);
         if !mesh.has_normals {
             smooth_normals(&mut vertices[range], &mesh.indices);
+        } else {
+            fill_missing_normals(&mut vertices[range], &mesh.indices);
         }
         mesh.material_id = match mesh.material_id {
             Some(id) if id < default_material => Some(id),
             _ => Some(default_material),
         };
     }
-    if vertices.is_empty() {
+    if meshes.iter().all(|m| m.indices.is_empty()) {
         bail!("model {} has no triangles", path.display());
     }
 
@@ -273,10 +252,19 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     if !chunks.iter().any(|c| c.material == default_material) {
         materials.pop(); // every triangle has a material of its own: no "default" to edit
     }
-    let (aabb_min, aabb_max) = vertices.iter().fold(
+    // The box of what is drawn: a vertex no triangle uses (or a non-finite one) is not.
+    let (aabb_min, aabb_max) = vertices.iter().filter(|v| v.position.is_finite()).fold(
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
     );
+    let span = (aabb_max - aabb_min).length();
+    if !span.is_finite() || span > crate::settings::LARGEST_VALUE {
+        bail!(
+            "model {} is too large to draw: it spans {span:e} units (at most {:e}); scale it down",
+            path.display(),
+            crate::settings::LARGEST_VALUE
+        );
+    }
     Ok(ObjData {
         path: path.to_path_buf(),
         vertices,
@@ -289,21 +277,36 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     })
 }
 
-fn mesh_vertices(mesh: &tobj::Mesh) -> Vec<Vertex> {
-    let count = mesh.positions.len() / 3;
-    (0..count)
-        .map(|i| Vertex {
-            position: Vec3::from_slice(&mesh.positions[3 * i..3 * i + 3]),
-            normal: match mesh.normals.get(3 * i..3 * i + 3) {
-                Some(n) => Vec3::from_slice(n),
-                None => Vec3::ZERO,
-            },
-            tex_coord: match mesh.texcoords.get(2 * i..2 * i + 2) {
-                Some(t) => Vec2::from_slice(t),
-                None => Vec2::ZERO,
-            },
-        })
-        .collect()
+/// Leaves out the triangles with a corner that is not a finite position (the readers
+/// warn, naming the line): one such corner would make the whole frame NaN.
+fn drop_non_finite_triangles(vertices: &[Vertex], indices: &mut Vec<u32>) {
+    let finite = |i: &u32| vertices[*i as usize].position.is_finite();
+    if indices.iter().all(finite) {
+        return;
+    }
+    let kept: Vec<u32> = indices
+        .chunks_exact(3)
+        .filter(|t| t.iter().all(finite))
+        .flatten()
+        .copied()
+        .collect();
+    *indices = kept;
+}
+
+/// Smooth normals for the vertices of a mesh with normals that have none: corners
+/// without `vn` (read as 0) or with a zero or non-finite one would draw black or NaN.
+fn fill_missing_normals(vertices: &mut [Vertex], indices: &[u32]) {
+    let missing = |v: &Vertex| !v.normal.is_finite() || v.normal == Vec3::ZERO;
+    if !vertices.iter().any(missing) {
+        return;
+    }
+    let mut smooth = vertices.to_vec();
+    smooth_normals(&mut smooth, indices);
+    for (vertex, smooth) in vertices.iter_mut().zip(smooth) {
+        if missing(vertex) {
+            vertex.normal = smooth.normal;
+        }
+    }
 }
 
 /// Angle-weighted vertex normals, shared by all vertices at the same position, so that

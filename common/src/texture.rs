@@ -4,15 +4,21 @@
 //! are decoded on worker threads straight into RGBA buffers, their mipmaps made there
 //! too ([`mipmap`]), and each texture's storage is allocated once.
 
+mod decode;
+mod limits;
 mod mipmap;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-use anyhow::{anyhow, bail, Context as _, Result};
+use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
+use decode::read_rgba_within;
+pub use decode::{read_rgba, MAX_IMAGE_SIDE};
+pub use limits::gl_limit;
+use limits::{check_cube_map_fits, check_texture_fits, check_upload, clear_gl_errors};
 pub use mipmap::with_mip_levels;
 
 /// How the texels are to be read: colours are stored sRGB-encoded, data is not.
@@ -25,58 +31,25 @@ pub enum ColourSpace {
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
 pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
 
-/// Decodes an image file to RGBA8; the error names the file.
-pub fn read_rgba(path: &Path) -> Result<image::RgbaImage> {
-    decode_rgba(path)
-        .with_context(|| format!("cannot load image {}: is it a PNG or JPEG?", path.display()))
-}
-
-fn decode_rgba(path: &Path) -> image::ImageResult<image::RgbaImage> {
-    use image::ImageDecoder;
-    let decoder = image::ImageReader::open(path)?.into_decoder()?;
-    let (width, height) = decoder.dimensions();
-    let texels = width as usize * height as usize;
-    // 8-bit RGB (any colour JPEG) and RGBA are decoded straight into the RGBA buffer:
-    // for a big cube map, each extra copy of the faces costs more than the decoding.
-    let mut rgba = vec![0u8; texels * 4];
-    match decoder.color_type() {
-        image::ColorType::Rgb8 => {
-            decoder.read_image(&mut rgba[..texels * 3])?;
-            spread_rgb_to_rgba(&mut rgba, texels);
-        }
-        image::ColorType::Rgba8 => decoder.read_image(&mut rgba)?,
-        _ => return Ok(image::DynamicImage::from_decoder(decoder)?.to_rgba8()),
-    }
-    Ok(image::RgbaImage::from_raw(width, height, rgba).expect("decoded size"))
-}
-
-/// Turns the `texels` RGB triples at the start of `buffer` into RGBA with alpha 255, in
-/// place. It works from the end in blocks that do not overlap their own source.
-fn spread_rgb_to_rgba(buffer: &mut [u8], texels: usize) {
-    let mut end = texels;
-    while end >= 4 {
-        // Texels start..end move from byte 3·start to 4·start: apart when 4·start ≥ 3·end.
-        let start = (3 * end).div_ceil(4);
-        let (head, tail) = buffer.split_at_mut(4 * start);
-        let rgb = head[3 * start..3 * end].chunks_exact(3);
-        for (out, rgb) in tail[..4 * (end - start)].chunks_exact_mut(4).zip(rgb) {
-            out.copy_from_slice(&[rgb[0], rgb[1], rgb[2], 255]);
-        }
-        end = start;
-    }
-    for i in (0..end).rev() {
-        let [r, g, b] = [buffer[3 * i], buffer[3 * i + 1], buffer[3 * i + 2]];
-        buffer[4 * i..4 * i + 4].copy_from_slice(&[r, g, b, 255]);
-    }
-}
-
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
 pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
-    let mut image = read_rgba(path)?;
+    let max_side = gl_limit(gl, glow::MAX_TEXTURE_SIZE);
+    check_texture_fits(gl, path, max_side)?;
+    let mut image = read_rgba_within(path, max_side)?;
     // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
     image::imageops::flip_vertical_in_place(&mut image);
+    let (width, height) = image.dimensions();
     let levels = with_mip_levels(image, space);
-    Ok(upload_2d(gl, &levels, space))
+    clear_gl_errors(gl);
+    let texture = upload_2d(gl, &levels, space);
+    if let Err(e) = check_upload(gl) {
+        unsafe { gl.delete_texture(texture) };
+        bail!(
+            "texture {} ({width}×{height}) could not be uploaded: {e}",
+            path.display()
+        );
+    }
+    Ok(texture)
 }
 
 /// A 1×1 texture of one colour, for maps a material does not have.
@@ -208,7 +181,7 @@ pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
 /// Reads the six faces of a cube-map folder, checking they are square and of one size.
 pub(crate) fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
     let mut faces = Vec::new();
-    read_cube_levels(folder, false, |_, levels| {
+    read_cube_levels(folder, false, MAX_IMAGE_SIDE, |_, levels| {
         faces.extend(levels);
         Ok(())
     })?;
@@ -218,9 +191,12 @@ pub(crate) fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
 /// Uploads a cube map from a folder of six sRGB faces, mipmapped. Faces are used as
 /// stored (top row first): that is the orientation GL's cube-map convention expects.
 pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
+    let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
+    check_cube_map_fits(gl, folder, max_side)?;
+    clear_gl_errors(gl);
     let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
     let mut storage = false;
-    let uploaded = read_cube_levels(folder, true, |face, levels| {
+    let uploaded = read_cube_levels(folder, true, max_side, |face, levels| {
         unsafe {
             gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
             if face == 0 {
@@ -231,7 +207,14 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
                 upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
             }
         }
-        Ok(())
+        let size = levels[0].width();
+        check_upload(gl).map_err(|e| {
+            anyhow!(
+                "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
+                 try smaller faces (this driver allows at most {max_side}×{max_side}, memory permitting)",
+                folder.display()
+            )
+        })
     });
     unsafe {
         if let Err(e) = uploaded {
@@ -264,10 +247,15 @@ type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;
 fn read_cube_levels(
     folder: &Path,
     mips: bool,
+    max_side: u32,
     mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
 ) -> Result<()> {
     if !folder.is_dir() {
-        bail!("cube map folder not found: {}", folder.display());
+        bail!(
+            "cube map folder not found: `{}` (give a bundled cube map's name or a folder with {})",
+            folder.display(),
+            CUBE_FACES.join(" ")
+        );
     }
     let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
     let next_face = AtomicUsize::new(0);
@@ -282,7 +270,7 @@ fn read_cube_levels(
                     break;
                 }
                 let result = cube_face_path(folder, CUBE_FACES[face]).and_then(|path| {
-                    let image = read_rgba(&path)?;
+                    let image = read_rgba_within(&path, max_side)?;
                     let levels = match mips {
                         true => with_mip_levels(image, ColourSpace::Srgb),
                         false => vec![image],
