@@ -1,11 +1,11 @@
 //! The lab in a window: winit + glutin, OpenGL 3.3 core, an sRGB-capable framebuffer.
 
 use std::num::NonZeroU32;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
-use anyhow::{bail, Context as _, Result};
+use anyhow::{bail, Result};
 use egui_glow::EguiGlow;
 use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
@@ -18,15 +18,15 @@ use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
 use crate::files;
-use crate::headless::{read_rgb8, render_srgb};
+use crate::headless::read_rgb8;
 use crate::lab::Lab;
 use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
-use crate::settings_file;
 use crate::step::Step;
 use crate::tools::FrameMarks;
-use crate::ui::{self, Action, UiState, PANEL_WIDTH};
+use crate::ui::{self, UiState, PANEL_WIDTH};
 
+mod actions;
 mod gl_setup;
 mod keys;
 mod redraw;
@@ -307,76 +307,6 @@ impl Running {
         }
         self.marks.frame_done();
         Ok(())
-    }
-
-    /// Carries out what the panel asked for; a failure is shown and the old state kept.
-    fn act(&mut self, action: Action) {
-        let gl = &*self.gl;
-        // What was written, and where, is worth a line in the terminal too.
-        let writes = matches!(action, Action::SaveSettings(_) | Action::Screenshot);
-        let result = match action {
-            Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
-                register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
-                self.ui.selected_material = ui::first_material(&self.lab);
-                format!("loaded {}", path.display())
-            }),
-            Action::LoadFragmentShader(path) => {
-                self.lab.set_fragment_shader(gl, &path);
-                Ok(format!("fragment shader {}", path.display()))
-            }
-            Action::LoadEnvironment(name) => self
-                .lab
-                .set_environment(gl, &name)
-                .map(|()| format!("environment {name}")),
-            Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
-                .map(|()| format!("saved {}", path.display())),
-            Action::Screenshot => self.screenshot(),
-            Action::ShowFigure(figure) => {
-                let name = figure.as_ref().map(|f| f.name.clone());
-                self.lab.set_figure(gl, figure.as_ref()).map(|()| {
-                    let shader = self.lab.fragment_shader().to_path_buf();
-                    if !self.ui.fragment_shaders.contains(&shader) {
-                        self.ui.fragment_shaders.push(shader);
-                    }
-                    name.map_or("the step's default view".into(), |n| format!("figure {n}"))
-                })
-            }
-        };
-        self.ui.status = match result {
-            Ok(done) => {
-                if writes {
-                    println!("{done}");
-                }
-                done
-            }
-            Err(error) => {
-                eprintln!("error: {error:#}");
-                format!("error: {error:#}")
-            }
-        };
-    }
-
-    /// Renders the 3D view offscreen, as `--screenshot` does, and writes the PNG with the
-    /// settings beside it, so `--screenshot --settings` remakes it exactly.
-    fn screenshot(&mut self) -> Result<String> {
-        let gl = &*self.gl;
-        let folder = PathBuf::from("screenshots");
-        std::fs::create_dir_all(&folder)
-            .with_context(|| format!("cannot create {}", folder.display()))?;
-        let seconds = SystemTime::now()
-            .duration_since(UNIX_EPOCH)
-            .map(|d| d.as_secs())
-            .unwrap_or(0);
-        let png = folder.join(format!("{}-{seconds}.png", self.lab.step.name));
-        let [width, height] = self.lab.settings.size;
-        let image = render_srgb(gl, &mut self.lab, width, height)?;
-        files::save_image(&image, &png)?;
-        settings_file::save(&self.lab.settings, &png.with_extension("toml"))?;
-        let scale = self.window.scale_factor();
-        Ok(format!(
-            "wrote {} ({width}x{height} pixels, the 3D view at scale factor {scale}) and its .toml",
-            png.display()
-        ))
     }
 }
 
