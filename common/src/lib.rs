@@ -2,11 +2,16 @@
 //! `magic`. A step crate names its fragment shader and its section's setup in a
 //! [`Step`] and calls [`run`]; tests and tools use [`Lab`] and [`headless`] directly.
 
+// What a step uses: its description and the frame it sets uniforms on.
+pub mod step;
+pub use step::{Frame, Step};
+pub use {glam, glow};
+
+// The lab itself: the scene, its settings, and what it is loaded from.
 pub mod cli;
 pub mod exercise;
 pub mod figures;
 pub mod files;
-pub mod headless;
 pub mod lab;
 pub mod light_sphere;
 pub mod model;
@@ -15,23 +20,25 @@ pub mod reload;
 pub mod settings;
 pub mod settings_file;
 pub mod shader;
-pub mod step;
 pub mod texture;
-pub mod ui;
-pub mod window;
-
 pub use cli::Options;
 pub use lab::Lab;
-pub use step::{Frame, Step};
-pub use {glam, glow};
+
+// Where it is drawn: a window with the panel, or headless into an image.
+pub mod headless;
+mod ui;
+mod window;
+
+/// Not the lab: hooks for the workspace's tests and tools.
+pub mod tools;
 
 use clap::Parser;
 use std::process::ExitCode;
 
-/// A step binary's `main`: parses the command line, then opens a window or, with
-/// `--screenshot`, renders one frame headless.
+/// A step binary's `main`: parses the command line, then runs the step.
 pub fn run(step: Step) -> ExitCode {
-    let mut options = Options::parse();
+    let options = Options::parse();
+    // The check's render child and `--check` answer with their own exit status.
     if let [shader, dir] = options.check_render.as_slice() {
         return ExitCode::from(exercise::child::serve(step, shader, dir) as u8);
     }
@@ -45,23 +52,30 @@ pub fn run(step: Step) -> ExitCode {
             }
         };
     }
-    let result = if options.exercise {
-        exercise::start(&step).and_then(|path| {
-            options.fragment_shader = Some(path);
-            window::run(step, options)
-        })
+    match run_with(step, options) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Opens a window or, with `--screenshot` or `--stats`, renders one frame headless;
+/// `--list-figures` lists the step's figures. With `--exercise` the window opens on the
+/// exercise file (`fragment_shader` if given, else `exercises/STEP.glsl`), made first.
+pub fn run_with(step: Step, mut options: Options) -> anyhow::Result<()> {
+    if options.exercise {
+        let path =
+            (options.fragment_shader.clone()).unwrap_or_else(|| exercise::exercise_path(&step));
+        exercise::start_at(&step, &path)?;
+        options.fragment_shader = Some(path);
+        window::run(step, options)
     } else if options.list_figures {
         figures::describe(&step).map(|text| print!("{text}"))
     } else if options.screenshot.is_some() || options.stats {
         headless::run(step, &options)
     } else {
         window::run(step, options)
-    };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(error) => {
-            eprintln!("error: {error:#}");
-            ExitCode::FAILURE
-        }
     }
 }

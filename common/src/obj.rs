@@ -63,7 +63,12 @@ impl Material {
 
     /// Drawn after the opaque chunks, with blending.
     pub fn is_transparent(&self) -> bool {
-        self.alpha < 1.0 || self.opacity_texture.is_some()
+        self.is_transparent_at(self.alpha)
+    }
+
+    /// The same with `alpha` as edited in the panel: below 1, or an opacity map.
+    pub fn is_transparent_at(&self, alpha: f32) -> bool {
+        alpha < 1.0 || self.opacity_texture.is_some()
     }
 }
 
@@ -95,9 +100,20 @@ impl ObjData {
         (self.aabb_min + self.aabb_max) * 0.5
     }
 
+    /// The model's size, see [`bounding_radius`].
+    pub fn radius(&self) -> f32 {
+        bounding_radius(self.aabb_min, self.aabb_max)
+    }
+
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
+}
+
+/// Half the bounding box's diagonal: the model's size, for the camera's and light's
+/// default distances and the light sphere's radius.
+pub fn bounding_radius(aabb_min: Vec3, aabb_max: Vec3) -> f32 {
+    (aabb_max - aabb_min).length() * 0.5
 }
 
 /// Loads an OBJ file and its materials. A missing model is an error naming the path;
@@ -105,7 +121,7 @@ impl ObjData {
 ///
 /// Files in the common subset of OBJ (`v x y z`, `vt`, `vn`, `f` with one corner
 /// shape per mesh, `o`, `g`, `usemtl`, `mtllib`) are read by [`fast`], which gives what
-/// tobj gives for them at 10× the speed and a third of the memory; any other file is
+/// tobj gives for them, faster and in less memory (docs/performance.md); any other file is
 /// read by tobj ([`load_obj_with_tobj`]).
 pub fn load_obj(path: &Path) -> Result<ObjData> {
     check_exists(path)?;
@@ -119,7 +135,7 @@ pub fn load_obj(path: &Path) -> Result<ObjData> {
 
 /// [`load_obj`] with the fast reader alone: `Ok(None)` when the file is outside its
 /// subset. For tests, which check it against [`load_obj_with_tobj`].
-pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
+pub(crate) fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
     check_exists(path)?;
     match fast::parse(path)? {
         Some(parsed) => assemble(path, parsed).map(Some),
@@ -128,7 +144,7 @@ pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
 }
 
 /// [`load_obj`] with tobj alone: the reference the fast reader is tested against.
-pub fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
+pub(crate) fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
     check_exists(path)?;
     assemble(path, parse_with_tobj(path)?)
 }

@@ -8,7 +8,7 @@ use anyhow::{anyhow, bail, Context as _, Result};
 use toml::{Table, Value};
 
 use crate::files;
-use crate::settings::{orbit_offset, Settings};
+use crate::settings::{check_size, orbit_offset, Settings};
 
 /// The settings files' version. Version 1 (files with no `version`) was written before
 /// the camera and light followed the lab's rotation conventions: its yaws show the
@@ -134,10 +134,7 @@ pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Set
     let text = toml::to_string(&merged).context("settings to TOML")?;
     let merged: Settings =
         toml::from_str(&text).map_err(|e: toml::de::Error| anyhow!("{source}: {}", e.message()))?;
-    let [width, height] = merged.size;
-    if !(1..=16384).contains(&width) || !(1..=16384).contains(&height) {
-        bail!("{source}: size {width}x{height} is out of range: each side of `size` must be 1 to 16384");
-    }
+    check_size(merged.size).map_err(|message| anyhow!("{source}: {message} (the `size` key)"))?;
     merged.check().map_err(|e| anyhow!("{source}: {e}"))?;
     Ok(merged)
 }

@@ -1,43 +1,38 @@
 //! The lab in a window: winit + glutin, OpenGL 3.3 core, an sRGB-capable framebuffer.
 
 use std::num::NonZeroU32;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
-use anyhow::{anyhow, bail, Context as _, Result};
+use anyhow::{bail, Result};
 use egui_glow::EguiGlow;
-use glow::HasContext;
-use glutin::config::ConfigTemplateBuilder;
-use glutin::context::{
-    ContextApi, ContextAttributesBuilder, GlProfile, PossiblyCurrentContext, Version,
-};
-use glutin::display::GetGlDisplay;
+use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
-use glutin::surface::{Surface, SwapInterval, WindowSurface};
-use glutin_winit::{ApiPreference, DisplayBuilder, GlWindow};
-use raw_window_handle::HasWindowHandle;
+use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
-use winit::dpi::{PhysicalPosition, PhysicalSize};
+use winit::dpi::{LogicalSize, PhysicalPosition, PhysicalSize};
 use winit::event::{ElementState, MouseButton, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::cli::Options;
 use crate::exercise::live::LiveCheck;
 use crate::files;
-use crate::headless::{read_rgb8, render_frame, TargetFormat};
+use crate::headless::read_rgb8;
 use crate::lab::Lab;
 use crate::reload::{Reload, POLL_INTERVAL};
-use crate::settings_file;
+use crate::settings::CameraSettings;
 use crate::step::Step;
-use crate::ui::{self, Action, UiState, PANEL_WIDTH};
+use crate::tools::FrameMarks;
+use crate::ui::{self, UiState, PANEL_WIDTH};
 
+mod actions;
 mod gl_setup;
+mod keys;
 mod redraw;
 pub use gl_setup::QUICK_SHADER_COMPILES;
-use gl_setup::{pick_config, prefer_quick_shader_compiles};
+use gl_setup::{create_window, prefer_quick_shader_compiles, GlWindowParts};
 use redraw::Redraw;
 
 /// Opens the window and runs the step until it is closed.
@@ -118,8 +113,11 @@ struct Running {
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
     dragging: Option<MouseButton>,
-    /// A reloaded shader not yet drawn (for the benchmark's mark).
-    reloaded: bool,
+    /// The camera the window opened with, for the reset key.
+    start_camera: CameraSettings,
+    /// The light's animation speeds (yaw, pitch) while it is stopped by its key.
+    paused_light: Option<(f32, f32)>,
+    marks: FrameMarks,
     /// `--exercise`: the check of each good save.
     exercise: Option<LiveCheck>,
     /// The last settings that passed `Settings::check`.
@@ -150,21 +148,14 @@ impl ApplicationHandler for App {
         }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
+            // The window's keys (F12 is the panel's Screenshot button); no key a student
+            // types into the panel's text fields.
             WindowEvent::KeyboardInput { event, .. }
                 if event.state == ElementState::Pressed
-                    && event.logical_key == Key::Named(NamedKey::Escape)
-                    && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
+                    && !running.egui.egui_ctx.egui_wants_keyboard_input()
+                    && running.key(&event) =>
             {
                 event_loop.exit()
-            }
-            // F12 is the panel's Screenshot button; no key a student types into the panel.
-            WindowEvent::KeyboardInput { event, .. }
-                if event.state == ElementState::Pressed
-                    && !event.repeat
-                    && event.logical_key == Key::Named(NamedKey::F12)
-                    && !running.egui.egui_ctx.egui_wants_keyboard_input() =>
-            {
-                running.act(Action::Screenshot)
             }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.
@@ -199,6 +190,11 @@ impl ApplicationHandler for App {
                     _ => {}
                 }
             }
+            WindowEvent::MouseWheel { delta, .. }
+                if running.cursor.x as f32 >= running.panel_pixels() && !response.consumed =>
+            {
+                running.wheel(delta)
+            }
             WindowEvent::RedrawRequested => {
                 self.frames += 1;
                 let last = self.options.frames.is_some_and(|n| self.frames >= n);
@@ -225,7 +221,7 @@ impl ApplicationHandler for App {
         };
         // A saved shader is built here, so that it is drawn at once.
         if let Some(outcome) = running.lab.check_shaders(&running.gl) {
-            running.reloaded |= matches!(outcome, Reload::Loaded(_));
+            running.marks.reload(&outcome);
             if let (Reload::Loaded(_), Some(live)) = (&outcome, &mut running.exercise) {
                 live.recheck(&running.gl, &mut running.lab);
             }
@@ -321,81 +317,8 @@ impl Running {
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
         }
-        crate::headless::mark_first_frame();
-        crate::headless::mark_frame();
-        if std::mem::take(&mut self.reloaded) {
-            crate::headless::mark_reloaded_frame();
-        }
+        self.marks.frame_done();
         Ok(())
-    }
-
-    /// Carries out what the panel asked for; a failure is shown and the old state kept.
-    fn act(&mut self, action: Action) {
-        let gl = &*self.gl;
-        // What was written, and where, is worth a line in the terminal too.
-        let writes = matches!(action, Action::SaveSettings(_) | Action::Screenshot);
-        let result = match action {
-            Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
-                register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
-                self.ui.selected_material = ui::first_material(&self.lab);
-                format!("loaded {}", path.display())
-            }),
-            Action::LoadFragmentShader(path) => {
-                self.lab.set_fragment_shader(gl, &path);
-                Ok(format!("fragment shader {}", path.display()))
-            }
-            Action::LoadEnvironment(name) => self
-                .lab
-                .set_environment(gl, &name)
-                .map(|()| format!("environment {name}")),
-            Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
-                .map(|()| format!("saved {}", path.display())),
-            Action::Screenshot => self.screenshot(),
-            Action::ShowFigure(figure) => {
-                let name = figure.as_ref().map(|f| f.name.clone());
-                self.lab.set_figure(gl, figure.as_ref()).map(|()| {
-                    let shader = self.lab.fragment_shader().to_path_buf();
-                    if !self.ui.fragment_shaders.contains(&shader) {
-                        self.ui.fragment_shaders.push(shader);
-                    }
-                    name.map_or("the step's default view".into(), |n| format!("figure {n}"))
-                })
-            }
-        };
-        self.ui.status = match result {
-            Ok(done) => {
-                if writes {
-                    println!("{done}");
-                }
-                done
-            }
-            Err(error) => {
-                eprintln!("error: {error:#}");
-                format!("error: {error:#}")
-            }
-        };
-    }
-
-    /// Renders the 3D view offscreen, as `--screenshot` does, and writes the PNG with the
-    /// settings beside it, so `--screenshot --settings` remakes it exactly.
-    fn screenshot(&mut self) -> Result<String> {
-        let gl = &*self.gl;
-        let folder = PathBuf::from("screenshots");
-        std::fs::create_dir_all(&folder)
-            .with_context(|| format!("cannot create {}", folder.display()))?;
-        let seconds = SystemTime::now()
-            .duration_since(UNIX_EPOCH)
-            .map(|d| d.as_secs())
-            .unwrap_or(0);
-        let png = folder.join(format!("{}-{seconds}.png", self.lab.step.name));
-        let [width, height] = self.lab.settings.size;
-        let target = render_frame(gl, &mut self.lab, width, height, TargetFormat::Srgb8)?;
-        let image = target.read_rgb8(gl);
-        target.delete(gl);
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
-        files::save_image(&image, &png)?;
-        settings_file::save(&self.lab.settings, &png.with_extension("toml"))?;
-        Ok(format!("wrote {} and its .toml", png.display()))
     }
 }
 
@@ -416,78 +339,60 @@ fn open(
     options: &Options,
     redraw: &Redraw,
 ) -> Result<Running> {
-    // --size is the window's; a settings file's size is the 3D view's, beside the panel.
+    // --size is the window's, in logical pixels, so the panel keeps its share at any
+    // scale factor; a settings file's size is the 3D view's in pixels, beside the panel.
     let size = options.size.unwrap_or_default();
     let attributes = Window::default_attributes()
         .with_title(format!("Shading Lab — {}", step.title))
-        .with_inner_size(PhysicalSize::new(size.width, size.height))
+        .with_inner_size(LogicalSize::new(size.width, size.height))
         .with_resizable(true);
-    let template = ConfigTemplateBuilder::new().with_depth_size(24);
-    // EGL before GLX: with Mesa, GLX's config search loads the driver a second way, and
-    // EGL is what the headless path uses too.
-    let (window, config) = DisplayBuilder::new()
-        .with_preference(ApiPreference::PreferEgl)
-        .with_window_attributes(Some(attributes))
-        .build(event_loop, template, pick_config)
-        .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
-    let window = window.ok_or_else(|| anyhow!("no window was created"))?;
-    let display = config.display();
-    let context_attributes = ContextAttributesBuilder::new()
-        .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
-        .with_profile(GlProfile::Core)
-        .build(window.window_handle().ok().map(|h| h.as_raw()));
-    let surface_attributes = window.build_surface_attributes(
-        glutin::surface::SurfaceAttributesBuilder::<WindowSurface>::new().with_srgb(Some(true)),
-    )?;
-    unsafe {
-        let context = display.create_context(&config, &context_attributes)?;
-        let surface = display.create_window_surface(&config, &surface_attributes)?;
-        let context = context.make_current(&surface)?;
-        let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
-        let gl = Arc::new(glow::Context::from_loader_function_cstr(|name| {
-            display.get_proc_address(name)
-        }));
-        let mut lab = match options.exercise {
-            true => crate::exercise::open_lab(&gl, step, options)?,
-            false => Lab::new(&gl, step, options)?,
-        };
-        let on_save = redraw.clone();
-        (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
-        let mut egui = EguiGlow::new(
-            event_loop,
-            gl.clone(),
-            None,
-            Some(window.scale_factor() as f32),
-            true,
-        );
-        let on_repaint = redraw.clone();
-        (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
-        if options.settings.is_some() && options.size.is_none() {
-            let [width, height] = lab.settings.size;
-            let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
-            let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
-        }
-        let exercise = match options.exercise {
-            true => Some(LiveCheck::new(&gl, &mut lab)?),
-            false => None,
-        };
-        let mut ui = UiState::new(&lab);
-        let lab_settings = lab.settings.clone();
-        register_thumbnails(&mut egui, &mut ui, &lab);
-        Ok(Running {
-            egui,
-            ui,
-            lab,
-            gl,
-            surface,
-            context,
-            window,
-            last_frame: Instant::now(),
-            cursor: PhysicalPosition::new(0.0, 0.0),
-            dragging: None,
-            reloaded: false,
-            exercise,
-            good_settings: lab_settings,
-        })
+    let GlWindowParts {
+        gl,
+        surface,
+        context,
+        window,
+    } = create_window(event_loop, attributes)?;
+    let mut lab = match options.exercise {
+        true => crate::exercise::open_lab(&gl, step, options)?,
+        false => Lab::new(&gl, step, options)?,
+    };
+    let on_save = redraw.clone();
+    (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
+    let mut egui = EguiGlow::new(
+        event_loop,
+        gl.clone(),
+        None,
+        Some(window.scale_factor() as f32),
+        true,
+    );
+    let on_repaint = redraw.clone();
+    (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
+    if options.settings.is_some() && options.size.is_none() {
+        let [width, height] = lab.settings.size;
+        let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
+        let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
     }
+    let exercise = match options.exercise {
+        true => Some(LiveCheck::new(&gl, &mut lab)?),
+        false => None,
+    };
+    let mut ui = UiState::new(&lab);
+    register_thumbnails(&mut egui, &mut ui, &lab);
+    Ok(Running {
+        start_camera: lab.settings.camera.clone(),
+        paused_light: None,
+        good_settings: lab.settings.clone(),
+        egui,
+        ui,
+        lab,
+        gl,
+        surface,
+        context,
+        window,
+        last_frame: Instant::now(),
+        cursor: PhysicalPosition::new(0.0, 0.0),
+        dragging: None,
+        marks: FrameMarks::default(),
+        exercise,
+    })
 }

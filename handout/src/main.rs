@@ -5,8 +5,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use anstream::ColorChoice;
 use anyhow::Result;
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
 use common::cli::{parse_size, Size};
 
 #[derive(Parser)]
@@ -46,6 +47,9 @@ enum Command {
         from: String,
         /// A step number (1 to 9) or name.
         to: String,
+        /// When to colour: auto (on a terminal, unless NO_COLOR is set), always or never.
+        #[arg(long, value_name = "WHEN", default_value = "auto")]
+        color: Colour,
     },
     /// Check a class's exercise files: DIR holds one folder per student with files
     /// named by step (e.g. alice/step05_specular.glsl). Writes grade.html, students ×
@@ -66,6 +70,23 @@ enum Command {
     },
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum Colour {
+    Auto,
+    Always,
+    Never,
+}
+
+impl Colour {
+    fn choice(self) -> ColorChoice {
+        match self {
+            Colour::Auto => ColorChoice::Auto,
+            Colour::Always => ColorChoice::Always,
+            Colour::Never => ColorChoice::Never,
+        }
+    }
+}
+
 fn main() -> ExitCode {
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
@@ -77,7 +98,7 @@ fn main() -> ExitCode {
 }
 
 fn run(cli: Cli) -> Result<()> {
-    let steps = tests::all_steps();
+    let steps = all_steps::all_steps();
     if let Some(Command::CheckRender { step, file, dir }) = &cli.command {
         let step = (steps.get(step.wrapping_sub(1)).cloned())
             .ok_or_else(|| anyhow::anyhow!("no step {step}: the steps are 1 to 9"))?;
@@ -114,10 +135,10 @@ fn run(cli: Cli) -> Result<()> {
         );
         return Ok(());
     }
-    if let Some(Command::Diff { from, to }) = &cli.command {
+    if let Some(Command::Diff { from, to, color }) = &cli.command {
         let from = handout::find_step(&steps, from)?;
         let to = handout::find_step(&steps, to)?;
-        return handout::terminal::print_diff(&from, &to);
+        return handout::terminal::print_diff(&from, &to, color.choice());
     }
     let started = Instant::now();
     let config = handout::Config {

@@ -6,6 +6,16 @@ use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
+/// A fresh, empty folder under the target directory for a test's files.
+fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../target/test-scratch")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create scratch folder");
+    dir
+}
+
 fn copy(from: &Path, to: &Path) {
     std::fs::create_dir_all(to.parent().unwrap()).unwrap();
     std::fs::copy(from, to)
@@ -14,7 +24,7 @@ fn copy(from: &Path, to: &Path) {
 
 #[test]
 fn grading_a_class_names_each_files_outcome_in_its_cell() {
-    let dir = tests::scratch_dir("grade");
+    let dir = scratch_dir("grade");
     let workspace = handout::workspace_dir();
     let fixtures = workspace.join("tests/shaders/exercise");
     let class = dir.join("class");

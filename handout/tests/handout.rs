@@ -2,6 +2,7 @@
 //! at run time, and an index.html that Chromium opens and draws without errors.
 
 use std::collections::HashSet;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
@@ -20,7 +21,7 @@ const HEIGHT: u32 = 160;
 fn full_handout() -> &'static (PathBuf, Handout) {
     static HANDOUT: OnceLock<(PathBuf, Handout)> = OnceLock::new();
     HANDOUT.get_or_init(|| {
-        let dir = tests::scratch_dir("handout-full");
+        let dir = scratch_dir("handout-full");
         let config = Config {
             out_dir: dir.clone(),
             size: Size {
@@ -30,9 +31,19 @@ fn full_handout() -> &'static (PathBuf, Handout) {
             closeup: Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("closeup.toml")),
             markdown: true,
         };
-        let handout = handout::generate(&tests::all_steps(), &config).expect("generate");
+        let handout = handout::generate(&all_steps::all_steps(), &config).expect("generate");
         (dir, handout)
     })
+}
+
+/// A fresh, empty folder under the target directory for a test's files.
+fn scratch_dir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../target/test-scratch")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create scratch folder");
+    dir
 }
 
 fn read(path: &Path) -> String {
@@ -55,7 +66,7 @@ fn image_links(html: &str) -> Vec<String> {
 fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     let (dir, handout) = full_handout();
     let html = read(&dir.join("index.html"));
-    let steps = tests::all_steps();
+    let steps = all_steps::all_steps();
     assert_eq!(handout.pages.len(), 9);
     for (index, step) in steps.iter().enumerate() {
         let page = &handout.pages[index];
@@ -184,9 +195,9 @@ fn edit(path: &Path, edit: impl FnOnce(&str) -> String) {
 
 #[test]
 fn an_edited_shader_shows_in_the_diff_and_the_handout() {
-    let dir = tests::scratch_dir("handout-edit");
-    let old = copy_step(&tests::step(4), &dir);
-    let new = copy_step(&tests::step(5), &dir);
+    let dir = scratch_dir("handout-edit");
+    let old = copy_step(&all_steps::step(4), &dir);
+    let new = copy_step(&all_steps::step(5), &dir);
     let read_both = || {
         (
             StepSource::read(4, &old).unwrap(),
@@ -232,11 +243,17 @@ fn an_edited_shader_shows_in_the_diff_and_the_handout() {
     assert!(document.contains("+++ step05_specular/src/lib.rs"));
 }
 
-/// Debian's `chromium`, or one on PATH.
+/// Debian's `chromium`, or a Chromium or Chrome on PATH.
 fn find_chromium() -> Option<PathBuf> {
+    const NAMES: [&str; 4] = [
+        "chromium",
+        "chromium-browser",
+        "google-chrome",
+        "google-chrome-stable",
+    ];
     let on_path = std::env::var_os("PATH").into_iter().flat_map(|path| {
         std::env::split_paths(&path)
-            .flat_map(|dir| ["chromium", "chromium-browser"].map(|name| dir.join(name)))
+            .flat_map(|dir| NAMES.map(|name| dir.join(name)))
             .collect::<Vec<_>>()
     });
     std::iter::once(PathBuf::from("/usr/bin/chromium"))
@@ -294,15 +311,24 @@ fn chromium(chromium: &Path, page: &Path, scratch: &Path, action: &str) -> Strin
 #[test]
 fn chromium_opens_the_handout_without_errors_and_draws_it() {
     let Some(chromium_path) = find_chromium() else {
-        if std::env::var_os("CI").is_some() {
-            panic!("chromium is missing: .ci/run installs it (apt-get install chromium)");
+        // The project's CI (CI=true) must run it; elsewhere, e.g. a course's CI, a browser
+        // is optional. Written past the test harness's capture, so the skip is seen.
+        let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
+        if ci {
+            panic!(
+                "no Chromium found under CI=true: .ci/run installs it (apt-get install chromium)"
+            );
         }
-        eprintln!("note: chromium not found, skipping (apt-get install chromium to run this)");
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped chromium_opens_the_handout_without_errors_and_draws_it: no Chromium or \
+             Chrome found (apt-get install chromium to run it)"
+        );
         return;
     };
     let (dir, _) = full_handout();
     let page = dir.canonicalize().unwrap().join("index.html");
-    let scratch = tests::scratch_dir("handout-chromium");
+    let scratch = scratch_dir("handout-chromium");
     let screenshot = scratch.join("screenshot.png");
     let log = chromium(
         &chromium_path,
@@ -364,4 +390,63 @@ fn media_boxes(pdf: &[u8]) -> Vec<[f64; 2]> {
             }
         })
         .collect()
+}
+
+/// `handout diff` with this environment and these flags; its stdout. With `on_terminal`,
+/// under `script`, which gives it a pseudo-terminal (`None` without `script`).
+fn diff_output(env: &[(&str, &str)], flags: &[&str], on_terminal: bool) -> Option<String> {
+    let binary = env!("CARGO_BIN_EXE_handout");
+    let mut command = if on_terminal {
+        let mut script = Command::new("script");
+        let line = std::iter::once(binary)
+            .chain(["diff", "4", "5"])
+            .chain(flags.iter().copied())
+            .collect::<Vec<_>>()
+            .join(" ");
+        script.args(["-qec", &line, "/dev/null"]);
+        script
+    } else {
+        let mut direct = Command::new(binary);
+        direct.args(["diff", "4", "5"]).args(flags);
+        direct
+    };
+    for name in ["NO_COLOR", "CLICOLOR", "CLICOLOR_FORCE", "TERM"] {
+        command.env_remove(name);
+    }
+    command.env("TERM", "xterm").envs(env.iter().copied());
+    let output = command.stdin(Stdio::null()).output().ok()?;
+    assert!(output.status.success(), "handout diff {flags:?} failed");
+    Some(String::from_utf8_lossy(&output.stdout).into_owned())
+}
+
+#[test]
+fn handout_diff_colours_follow_the_flag_no_color_and_the_terminal() {
+    let has_colour = |text: &str| text.contains("\x1b[32m+");
+    let piped = diff_output(&[], &[], false).unwrap();
+    assert!(piped.contains("diff -u"), "{piped:.200}");
+    assert!(!piped.contains('\x1b'), "piped output is plain");
+    assert!(has_colour(
+        &diff_output(&[], &["--color", "always"], false).unwrap()
+    ));
+    let never = diff_output(&[("CLICOLOR_FORCE", "1")], &["--color", "never"], false).unwrap();
+    assert!(!never.contains('\x1b'), "--color never is plain");
+
+    let Some(terminal) = diff_output(&[], &[], true) else {
+        let _ = writeln!(
+            std::io::stderr(),
+            "note: no `script`, terminal cases skipped"
+        );
+        return;
+    };
+    assert!(
+        has_colour(&terminal),
+        "a terminal gets colour: {terminal:.200}"
+    );
+    let no_color = diff_output(&[("NO_COLOR", "1")], &[], true).unwrap();
+    assert!(
+        !no_color.contains('\x1b'),
+        "NO_COLOR on a terminal is plain"
+    );
+    let forced = diff_output(&[("NO_COLOR", "1")], &["--color", "always"], true).unwrap();
+    assert!(has_colour(&forced), "--color always wins over NO_COLOR");
 }

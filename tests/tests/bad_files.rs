@@ -263,7 +263,7 @@ fn writes_are_whole_or_nothing_and_failures_are_reported() {
         };
         let error = format!(
             "{:#}",
-            common::headless::run(step(1), &options).unwrap_err()
+            common::run_with(step(1), options.clone()).unwrap_err()
         );
         assert!(error.contains(expected), "{error}");
     }
@@ -274,7 +274,7 @@ fn writes_are_whole_or_nothing_and_failures_are_reported() {
         screenshot: Some(good.clone()),
         ..Options::with_size(32, 24)
     };
-    common::headless::run(step(1), &options).unwrap();
+    common::run_with(step(1), options.clone()).unwrap();
     assert_eq!(image::open(&good).unwrap().width(), 32);
     assert_eq!(leftovers(&dir), Vec::<String>::new());
     // Save settings goes the same way.

@@ -265,7 +265,7 @@ fn messages_name_the_file_line_or_key() {
 #[test]
 fn a_display_that_does_not_open_is_named_with_a_hint() {
     if std::env::var_os("SHADING_LAB_DISPLAY_CHILD").is_some() {
-        let error = common::window::run(step(1), Options::default()).unwrap_err();
+        let error = common::run_with(step(1), Options::default()).unwrap_err();
         println!("error: {error:#}");
         return;
     }
@@ -296,7 +296,7 @@ fn hot_reload_reports_bad_saves_and_waits_for_new_files() {
     let good = fs::read_to_string(step(1).fragment_shader).unwrap();
     fs::write(&fragment, &good).unwrap();
     let vertex = lab::vertex_shader_path();
-    let mut program = common::shader::load_program(&context.gl, &vertex, &fragment).unwrap();
+    let mut program = common::tools::load_program(&context.gl, &vertex, &fragment).unwrap();
     let mut reloader = ShaderReloader::new(&vertex, &fragment, None);
     assert!(matches!(
         reloader.reload_if_changed(&context.gl, &mut program),

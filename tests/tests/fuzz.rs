@@ -8,9 +8,10 @@ use std::fs;
 use std::path::Path;
 
 use common::glam::Vec3;
-use common::obj::{load_obj, load_obj_with_tobj, ObjData};
+use common::obj::{load_obj, ObjData};
 use common::settings::Settings;
 use common::settings_file;
+use common::tools::load_obj_with_tobj;
 use proptest::prelude::*;
 use tests::scratch_dir;
 

@@ -43,7 +43,7 @@ fn the_window_shows_what_the_screenshot_shows() {
         window_capture: Some(capture.clone()),
         ..Options::default()
     };
-    let result = common::window::run(step(8), options);
+    let result = common::run_with(step(8), options);
     // A window no wider than the panel has no 3D view to capture: an error, no file.
     // (A process has one event loop, so this window opens in a child.)
     let narrow = std::process::Command::new(std::env::current_exe().unwrap())
@@ -88,6 +88,6 @@ fn a_window_too_narrow_to_capture() {
         window_capture: Some(capture.into()),
         ..Options::default()
     };
-    let error = common::window::run(step(1), options).unwrap_err();
+    let error = common::run_with(step(1), options).unwrap_err();
     println!("error: {error:#}");
 }

@@ -66,7 +66,7 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
             }),
             ..Options::default()
         };
-        common::window::run(step(5), options).expect("the window runs");
+        common::run_with(step(5), options).expect("the window runs");
         return;
     }
     if Command::new("xdotool").arg("version").output().is_err() {

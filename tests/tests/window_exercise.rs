@@ -4,7 +4,6 @@
 //! The window runs in a child process (this test binary again) under an X display.
 
 use std::fs;
-use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
@@ -19,7 +18,6 @@ const CHILD: &str = "SHADING_LAB_TEST_WINDOW_EXERCISE";
 fn the_exercise_window_checks_each_good_save_and_names_the_mistake() {
     if let Some(path) = std::env::var_os(CHILD) {
         // The child: what `--exercise` does, with the file in a scratch folder.
-        common::exercise::start_at(&step(5), Path::new(&path)).expect("the exercise starts");
         let options = Options {
             fragment_shader: Some(path.into()),
             exercise: true,
@@ -29,7 +27,7 @@ fn the_exercise_window_checks_each_good_save_and_names_the_mistake() {
             }),
             ..Options::default()
         };
-        common::window::run(step(5), options).expect("the window runs");
+        common::run_with(step(5), options).expect("the window runs");
         return;
     }
     let Some(display) = Display::find() else {
