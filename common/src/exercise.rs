@@ -10,7 +10,7 @@
 pub mod check;
 pub mod child;
 pub mod heatmap;
-pub mod live;
+pub(crate) mod live;
 pub mod mistakes;
 pub mod views;
 
