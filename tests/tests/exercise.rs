@@ -287,11 +287,20 @@ fn the_views_are_fixed_and_include_a_grazing_light_and_a_high_exponent() {
         let first = views::list(&lab.step, &defaults).unwrap();
         assert_eq!(first, views::list(&lab.step, &defaults).unwrap());
         let names: Vec<&str> = first.iter().map(|v| v.name.as_str()).collect();
-        let figures = common::figures::list(&lab.step).unwrap().len();
-        assert_eq!(first.len(), 1 + figures + views::SEEDED_VIEWS, "{names:?}");
+        // The default view, the figures' settings once each (a figure that changes only
+        // the shader, or repeats another's settings, adds no view), the seeded views.
+        let figure_views = match n {
+            8 => 3, // from above, low grey, specular zero
+            _ => 0, // step 1 has no figures; step 5's change only the shader
+        };
+        assert_eq!(
+            first.len(),
+            1 + figure_views + views::SEEDED_VIEWS,
+            "{names:?}"
+        );
         const { assert!(views::SEEDED_VIEWS >= 4) };
         assert_eq!(names[0], "default");
-        let seeded = &first[1 + figures..];
+        let seeded = &first[1 + figure_views..];
         let light_pitch = |v: &views::View| v.overrides["light"]["pitch_deg"].as_float().unwrap();
         assert!(
             light_pitch(&seeded[0]).abs() < 5.0,

@@ -34,6 +34,10 @@ pub fn list(step: &Step, defaults: &Settings) -> Result<Vec<View>> {
         // The shader under test replaces the figure's; the check chooses the size.
         overrides.remove("fragment_shader");
         overrides.remove("size");
+        // A figure that only changes the shader is the default view again.
+        if views.iter().any(|view| view.overrides == overrides) {
+            continue;
+        }
         views.push(View {
             name: format!("figure {}", figure.name),
             overrides,
