@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use egui::{ComboBox, DragValue, RichText, Slider, Ui};
 
+use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
 use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
@@ -112,9 +113,18 @@ fn figure_combo(ui: &mut Ui, figures: &[Figure], current: Option<&str>) -> Optio
 
 /// Draws the panel; returns what the window must do with GL. Thumbnails are drawn for
 /// the textures in `state.thumbnails` (the window registers them with egui).
-pub fn panel(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) -> Vec<Action> {
+/// In exercise mode, the check of the student's last good save comes under the title.
+pub fn panel(
+    ui: &mut Ui,
+    state: &mut UiState,
+    lab: &mut Lab,
+    exercise: Option<&mut LiveCheck>,
+) -> Vec<Action> {
     let mut actions = Vec::new();
     ui.heading(lab.step.title);
+    if let Some(live) = exercise {
+        live.panel(ui);
+    }
     if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref()) {
         actions.push(Action::ShowFigure(figure));
     }

@@ -271,10 +271,7 @@ impl Running {
                 .exact_size(PANEL_WIDTH)
                 .resizable(false)
                 .show(root, |panel_ui| {
-                    if let Some(live) = exercise.as_mut() {
-                        live.panel(panel_ui);
-                    }
-                    actions = ui::panel(panel_ui, ui, lab);
+                    actions = ui::panel(panel_ui, ui, lab, exercise.as_mut());
                 });
             if let Some(live) = exercise.as_mut() {
                 live.overlay(root);
