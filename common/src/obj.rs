@@ -17,14 +17,9 @@ use glam::{Vec2, Vec3};
 
 use crate::files;
 
+use kernels::obj::Mesh;
 /// One vertex as uploaded: position, normal, texture coordinate.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C)]
-pub struct Vertex {
-    pub position: Vec3,
-    pub normal: Vec3,
-    pub tex_coord: Vec2,
-}
+pub use kernels::obj::Vertex;
 
 /// A material as the lab's shaders see it (MTL `Kd Ks Ke Ka Ns d` and texture maps).
 #[derive(Clone, Debug, PartialEq)]
@@ -168,15 +163,6 @@ struct Parsed {
     materials: Vec<tobj::Material>,
     /// What the readers found wrong but could read past, for the user.
     warnings: Vec<String>,
-}
-
-struct Mesh {
-    first_vertex: usize,
-    vertex_count: usize,
-    /// Triangles, indexing the mesh's own vertices.
-    indices: Vec<u32>,
-    material_id: Option<usize>,
-    has_normals: bool,
 }
 
 /// Smooth normals where a mesh has none, a chunk per material, the bounding box.

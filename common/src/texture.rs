@@ -2,11 +2,11 @@
 //!
 //! Loading is tuned for big cube maps (six 2048² JPEGs is 100 MB of texels): the faces
 //! are decoded on worker threads straight into RGBA buffers, their mipmaps made there
-//! too ([`mipmap`]), and each texture's storage is allocated once.
+//! too (by the `kernels` crate, optimised even in debug builds), and each texture's
+//! storage is allocated once.
 
 mod decode;
 mod limits;
-mod mipmap;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -19,7 +19,12 @@ use decode::read_rgba_within;
 pub use decode::{read_rgba, MAX_IMAGE_SIDE};
 pub use limits::gl_limit;
 use limits::{check_cube_map_fits, check_texture_fits, check_upload, clear_gl_errors};
-pub use mipmap::with_mip_levels;
+/// `level0` followed by its mip levels down to 1×1, each texel the mean of a 2×2 block
+/// of the level above: in linear light for an sRGB texture's colour channels, as stored
+/// for alpha and data.
+pub fn with_mip_levels(level0: image::RgbaImage, space: ColourSpace) -> Vec<image::RgbaImage> {
+    kernels::mipmap::with_mip_levels(level0, space == ColourSpace::Srgb)
+}
 
 /// How the texels are to be read: colours are stored sRGB-encoded, data is not.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

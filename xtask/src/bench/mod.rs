@@ -4,7 +4,7 @@
 //! and cube-map loads, shader reload latency, and with `--build` the build times.
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
-//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, phases,
+//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug, phases,
 //! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs
 //! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
 //! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
@@ -111,17 +111,37 @@ fn cargo() -> PathBuf {
 
 /// The step binary beside this one, brought up to date by cargo (a no-op when it is).
 fn release_binary(name: &str) -> Result<PathBuf> {
+    step_binary(name, true)
+}
+
+/// The step binary as `cargo run -p NAME` builds it (the dev profile), in the same
+/// target folder.
+fn debug_binary(name: &str) -> Result<PathBuf> {
+    step_binary(name, false)
+}
+
+fn step_binary(name: &str, release: bool) -> Result<PathBuf> {
     let exe = std::env::current_exe()?;
     let (Some(bin_dir), Some(target_dir)) = (exe.parent(), exe.parent().and_then(Path::parent))
     else {
         bail!("cannot tell the target folder from {}", exe.display());
     };
+    let profile = if release {
+        "--release"
+    } else {
+        "--profile=dev"
+    };
     let status = Command::new(cargo())
-        .args(["build", "--quiet", "--release", "-p", name, "--target-dir"])
+        .args(["build", "--quiet", profile, "-p", name, "--target-dir"])
         .arg(target_dir)
         .current_dir(workspace_dir())
         .status();
-    let binary = bin_dir.join(name);
+    let folder = if release {
+        bin_dir.to_path_buf()
+    } else {
+        target_dir.join("debug")
+    };
+    let binary = folder.join(name);
     if !status.is_ok_and(|s| s.success()) || !binary.is_file() {
         bail!(
             "cannot build {}: run `cargo build --release --workspace` first",
@@ -166,6 +186,16 @@ fn run(flags: &Flags) -> Result<()> {
     if flags.wants("startup") {
         let binary = release_binary("step09_emissive")?;
         results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
+    }
+    if flags.wants("debug") {
+        eprintln!("start-up of the debug build, in turns with the release build …");
+        let (debug, release) = (
+            debug_binary("step09_emissive")?,
+            release_binary("step09_emissive")?,
+        );
+        results.debug_build = Some(startup::measure_debug_build(
+            &debug, &release, &inputs, flags.runs,
+        )?);
     }
     if flags.wants("cubemap") {
         eprintln!("cube map load …");

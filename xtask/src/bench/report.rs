@@ -23,6 +23,8 @@ pub struct Results {
     pub renderer: String,
     pub machine: String,
     pub startups: Vec<StartupResult>,
+    /// The debug build's start against the release build's, in turns.
+    pub debug_build: Option<[StartupResult; 2]>,
     pub phases: Vec<(String, f64)>,
     pub cube_map: Option<CubeMapResult>,
     pub frames: Vec<FrameResult>,
@@ -90,6 +92,19 @@ impl Results {
                 s.label,
                 spread_ms(&s.first_frame),
                 s.exit.median
+            );
+        }
+        if let Some([debug, release]) = &self.debug_build {
+            let ratio = debug.first_frame.median / release.first_frame.median;
+            let _ = writeln!(
+                w,
+                "| first frame: `--screenshot`, 2048² JPEG cube map and 500k-triangle OBJ, {} \
+                 against the {}, in turns | {} against {}: {ratio:.2}× | | ≤ 1.5× | {} |",
+                debug.label,
+                release.label,
+                spread_ms(&debug.first_frame),
+                spread_ms(&release.first_frame),
+                verdict(ratio <= 1.5)
             );
         }
         if let Some(c) = &self.cube_map {

@@ -142,3 +142,42 @@ pub fn measure(binary: &Path, launch: &Launch, runs: usize) -> Result<StartupRes
         exit: Summary::of(&exit),
     })
 }
+
+/// The README's `cargo run` (a debug build) against the release build, in turns: the
+/// first frame of `--screenshot` with the 2048² JPEG cube map and the 500k-triangle OBJ.
+pub fn measure_debug_build(
+    debug: &Path,
+    release: &Path,
+    inputs: &Inputs,
+    runs: usize,
+) -> Result<[StartupResult; 2]> {
+    let launch = Launch {
+        label: "",
+        args: vec![
+            "--screenshot".to_string(),
+            inputs.folder.join("first-frame.png").display().to_string(),
+            "--envmap".to_string(),
+            inputs.cube_map.display().to_string(),
+            "--model".to_string(),
+            inputs.sphere_obj.display().to_string(),
+        ],
+        env: vec![],
+    };
+    let (mut first, mut exit) = ([Vec::new(), Vec::new()], [Vec::new(), Vec::new()]);
+    for _ in 0..runs {
+        for (i, binary) in [debug, release].into_iter().enumerate() {
+            let one = measure(binary, &launch, 1)?;
+            first[i].push(one.first_frame.median);
+            exit[i].push(one.exit.median);
+        }
+    }
+    let result = |i: usize, label: &str| StartupResult {
+        label: label.to_string(),
+        first_frame: Summary::of(&first[i]),
+        exit: Summary::of(&exit[i]),
+    };
+    Ok([
+        result(0, "debug build (`cargo run`)"),
+        result(1, "release build"),
+    ])
+}

@@ -4,26 +4,24 @@
 //! on first use, which delays the first texture of a run. This is plain arithmetic on
 //! the threads that decode the faces (docs/performance.md has the start-up's phases).
 
-use super::ColourSpace;
-
 /// `level0` followed by its mip levels down to 1×1. Each texel is the mean of a 2×2
 /// block of the level above (the last row or column of an odd size is left out, a size
 /// of 1 stays 1), in linear light for sRGB colour channels, then rounded to the nearest
-/// 8-bit code; alpha and linear data are averaged as stored.
-pub fn with_mip_levels(level0: image::RgbaImage, space: ColourSpace) -> Vec<image::RgbaImage> {
+/// 8-bit code; alpha and linear data (`srgb` false) are averaged as stored.
+pub fn with_mip_levels(level0: image::RgbaImage, srgb: bool) -> Vec<image::RgbaImage> {
     let mut levels = vec![level0];
     while let Some(above) = levels.last().filter(|l| l.width() > 1 || l.height() > 1) {
-        let next = halve(above, space);
+        let next = halve(above, srgb);
         levels.push(next);
     }
     levels
 }
 
-fn halve(above: &image::RgbaImage, space: ColourSpace) -> image::RgbaImage {
+fn halve(above: &image::RgbaImage, srgb: bool) -> image::RgbaImage {
     let (w, h) = (above.width() as usize, above.height() as usize);
     let (width, height) = ((w / 2).max(1), (h / 2).max(1));
     let tables = SrgbTables::get();
-    let colour_channels = if space == ColourSpace::Srgb { 3 } else { 0 };
+    let colour_channels = if srgb { 3 } else { 0 };
     let mean = |c: usize, block: [u8; 4]| {
         if c < colour_channels {
             tables.mean(block)
