@@ -95,3 +95,58 @@ pub fn wait_for_line(
     }
     Err(other)
 }
+
+/// xdotool on `display`: the X server's own input (XTest), as a person's mouse and keys.
+/// Panics when it fails.
+pub fn xdotool(display: &str, args: &[&str]) {
+    let status = Command::new("xdotool")
+        .args(args)
+        .env("DISPLAY", display)
+        .status()
+        .expect("xdotool runs");
+    assert!(status.success(), "xdotool {args:?} failed");
+}
+
+/// Whether xdotool is installed; a window-input test without it is skipped, except
+/// under CI, which must have it (.ci/run installs it).
+pub fn has_xdotool() -> bool {
+    let found = Command::new("xdotool").arg("version").output().is_ok();
+    if !found {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have xdotool (see .ci/run)"
+        );
+        eprintln!("skipped: no xdotool for the mouse and keys (apt-get install xdotool)");
+    }
+    found
+}
+
+/// Gives the keyboard to the window of `child`: under a bare X server (no window
+/// manager) nothing else does.
+pub fn focus(display: &str, child: &Child) {
+    let window = Command::new("xdotool")
+        .args(["search", "--sync", "--pid", &child.id().to_string()])
+        .env("DISPLAY", display)
+        .output()
+        .expect("xdotool runs");
+    let window = String::from_utf8_lossy(&window.stdout);
+    let window = window
+        .lines()
+        .next()
+        .expect("the window is found by its process");
+    xdotool(display, &["windowfocus", "--sync", window]);
+}
+
+/// Whether `child` exits successfully within `limit` (it is killed otherwise).
+pub fn exits_within(child: &mut Child, limit: Duration) -> bool {
+    let end = Instant::now() + limit;
+    while Instant::now() < end {
+        if let Ok(Some(status)) = child.try_wait() {
+            return status.success();
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    false
+}

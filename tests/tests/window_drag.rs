@@ -12,7 +12,7 @@ use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::settings::{view_to_clip, CameraSettings};
 use common::{Lab, Options};
-use tests::display::{lines_of, wait_for_line, Display};
+use tests::display::{exits_within, focus, has_xdotool, lines_of, wait_for_line, xdotool, Display};
 use tests::{compare, render_srgb, scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_DRAG";
@@ -20,15 +20,6 @@ const CHILD: &str = "SHADING_LAB_TEST_WINDOW_DRAG";
 const VIEW: [u32; 2] = [320, 240];
 /// Camera degrees per dragged pixel (`CameraSettings::orbit`).
 const DEG_PER_PIXEL: f32 = 0.3;
-
-fn xdotool(display: &str, args: &[&str]) {
-    let status = Command::new("xdotool")
-        .args(args)
-        .env("DISPLAY", display)
-        .status()
-        .expect("xdotool runs");
-    assert!(status.success(), "xdotool {args:?} failed");
-}
 
 /// Drags with the left button from the 3D view's middle by (dx, dy) pixels, in steps.
 fn drag(display: &str, dx: i32, dy: i32) {
@@ -69,12 +60,8 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
         common::run_with(step(5), options).expect("the window runs");
         return;
     }
-    if Command::new("xdotool").arg("version").output().is_err() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI must have xdotool (see .ci/run)"
-        );
-        return eprintln!("skipped: no xdotool to move the mouse (apt-get install xdotool)");
+    if !has_xdotool() {
+        return;
     }
     let Some(display) = Display::find() else {
         return Display::skip_without();
@@ -99,18 +86,7 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
     });
     first.expect("the window draws its first frame");
 
-    // Under a bare X server nothing gives the window the keyboard: give it.
-    let window = Command::new("xdotool")
-        .args(["search", "--sync", "--pid", &child.id().to_string()])
-        .env("DISPLAY", &display.name)
-        .output()
-        .expect("xdotool runs");
-    let window = String::from_utf8_lossy(&window.stdout);
-    let window = window
-        .lines()
-        .next()
-        .expect("the window is found by its process");
-    xdotool(&display.name, &["windowfocus", "--sync", window]);
+    focus(&display.name, &child);
 
     let (dx, dy) = (60, 40);
     drag(&display.name, dx, dy);
@@ -119,7 +95,7 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
         l.starts_with("wrote ")
     });
     xdotool(&display.name, &["key", "Escape"]);
-    let closed = child.wait_timeout_or_kill(Duration::from_secs(30));
+    let closed = exits_within(&mut child, Duration::from_secs(30));
     wrote.expect("F12 writes a screenshot");
     assert!(closed, "Esc closes the window");
     drop(display);
@@ -188,24 +164,4 @@ fn dragging_right_moves_the_near_side_right_on_screen() {
         screen_x(&camera) > before + 0.01,
         "the near side moved left"
     );
-}
-
-trait WaitTimeout {
-    fn wait_timeout_or_kill(&mut self, limit: Duration) -> bool;
-}
-
-impl WaitTimeout for std::process::Child {
-    /// Whether the child exited by itself within `limit` (it is killed otherwise).
-    fn wait_timeout_or_kill(&mut self, limit: Duration) -> bool {
-        let end = std::time::Instant::now() + limit;
-        while std::time::Instant::now() < end {
-            if let Ok(Some(status)) = self.try_wait() {
-                return status.success();
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        let _ = self.kill();
-        let _ = self.wait();
-        false
-    }
 }

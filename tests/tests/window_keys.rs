@@ -3,28 +3,19 @@
 //! binary again). Each step is read back from the settings F12 saves beside its screenshot.
 
 use std::path::Path;
-use std::process::{Child, Command, Stdio};
+use std::process::{Command, Stdio};
 use std::sync::mpsc::Receiver;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
-use tests::display::{lines_of, wait_for_line, Display};
+use tests::display::{exits_within, focus, has_xdotool, lines_of, wait_for_line, xdotool, Display};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_KEYS";
 /// The 3D view's size; the window adds the 400 px panel to its left.
 const VIEW: [u32; 2] = [320, 240];
-
-fn xdotool(display: &str, args: &[&str]) {
-    let status = Command::new("xdotool")
-        .args(args)
-        .env("DISPLAY", display)
-        .status()
-        .expect("xdotool runs");
-    assert!(status.success(), "xdotool {args:?} failed");
-}
 
 /// The window's settings, as F12 saves them: presses it and reads the newest `.toml` in
 /// `screenshots/` (two in one second share a name, the later one overwriting).
@@ -59,12 +50,8 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
         common::run_with(step(5), options).expect("the window runs");
         return;
     }
-    if Command::new("xdotool").arg("version").output().is_err() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI must have xdotool (see .ci/run)"
-        );
-        return eprintln!("skipped: no xdotool to press keys (apt-get install xdotool)");
+    if !has_xdotool() {
+        return;
     }
     let Some(display) = Display::find() else {
         return Display::skip_without();
@@ -144,33 +131,4 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
         exits_within(&mut child, Duration::from_secs(30)),
         "Esc closes the window"
     );
-}
-
-/// Under a bare X server nothing gives the window the keyboard: give it.
-fn focus(display: &str, child: &Child) {
-    let window = Command::new("xdotool")
-        .args(["search", "--sync", "--pid", &child.id().to_string()])
-        .env("DISPLAY", display)
-        .output()
-        .expect("xdotool runs");
-    let window = String::from_utf8_lossy(&window.stdout);
-    let window = window
-        .lines()
-        .next()
-        .expect("the window is found by its process");
-    xdotool(display, &["windowfocus", "--sync", window]);
-}
-
-/// Whether the child exited successfully within `limit` (it is killed otherwise).
-fn exits_within(child: &mut Child, limit: Duration) -> bool {
-    let end = Instant::now() + limit;
-    while Instant::now() < end {
-        if let Ok(Some(status)) = child.try_wait() {
-            return status.success();
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let _ = child.kill();
-    let _ = child.wait();
-    false
 }
