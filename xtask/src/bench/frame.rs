@@ -89,6 +89,33 @@ pub fn measure_step(context: &HeadlessContext, n: usize, frames: usize) -> Resul
     })
 }
 
+/// The frame time of step `n` with these options (a scene of the user's), without the
+/// bare loop (which replays only simple draws); and the scene's triangle count.
+pub fn measure_lab(
+    context: &HeadlessContext,
+    n: usize,
+    options: &Options,
+    frames: usize,
+) -> Result<(Summary, usize)> {
+    let gl = &context.gl;
+    let mut lab = Lab::new(gl, tests::step(n), options)?;
+    lab.messages.clear();
+    let triangles = lab.model.data.indices.len() / 3;
+    let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
+    let viewport = target.viewport();
+    target.bind(gl);
+    let mut wall = Vec::new();
+    for frame in 0..WARM_UP + frames {
+        let (ms, _) = timed(gl, || lab.render(gl, viewport));
+        if frame >= WARM_UP {
+            wall.push(ms);
+        }
+    }
+    target.delete(gl);
+    lab.delete(gl);
+    Ok((Summary::of(&wall), triangles))
+}
+
 /// Wall ms of `draw` + `glFinish`, and this thread's CPU µs over the same span.
 fn timed(gl: &glow::Context, draw: impl FnOnce()) -> (f64, f64) {
     let cpu_before = thread_cpu_ns();

@@ -4,7 +4,7 @@
 //! and cube-map loads, shader reload latency, and with `--build` the build times.
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
-//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug, phases,
+//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug, scene, phases,
 //! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs
 //! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
 //! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
@@ -20,6 +20,7 @@ mod phases;
 mod previous;
 mod reload;
 mod report;
+mod scene;
 mod startup;
 mod stats;
 mod window_reload;
@@ -180,7 +181,7 @@ fn run(flags: &Flags) -> Result<()> {
     };
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
-    let display = (flags.wants("startup") || flags.wants("reload"))
+    let display = (flags.wants("startup") || flags.wants("reload") || flags.wants("scene"))
         .then(tests::display::Display::find)
         .flatten();
     if flags.wants("startup") {
@@ -196,6 +197,20 @@ fn run(flags: &Flags) -> Result<()> {
         results.debug_build = Some(startup::measure_debug_build(
             &debug, &release, &inputs, flags.runs,
         )?);
+    }
+    if flags.wants("scene") {
+        let (release, debug) = (
+            release_binary("step09_emissive")?,
+            debug_binary("step09_emissive")?,
+        );
+        results.scenes = scene::measure(
+            [&release, &debug],
+            &context,
+            &inputs,
+            flags.runs,
+            flags.frames,
+            display.as_ref(),
+        )?;
     }
     if flags.wants("cubemap") {
         eprintln!("cube map load …");

@@ -25,6 +25,8 @@ pub struct Results {
     pub startups: Vec<StartupResult>,
     /// The debug build's start against the release build's, in turns.
     pub debug_build: Option<[StartupResult; 2]>,
+    /// The lab-like houses.
+    pub scenes: Vec<super::scene::SceneResult>,
     pub phases: Vec<(String, f64)>,
     pub cube_map: Option<CubeMapResult>,
     pub frames: Vec<FrameResult>,
@@ -105,6 +107,33 @@ impl Results {
                 spread_ms(&debug.first_frame),
                 spread_ms(&release.first_frame),
                 verdict(ratio <= 1.5)
+            );
+        }
+        for scene in &self.scenes {
+            let [release, debug] = &scene.headless;
+            let what = format!(
+                "{} ({} triangles, 6 materials, one transparent, a 2048² texture; 2048² JPEG cube map)",
+                scene.name, scene.triangles
+            );
+            let ratio = debug.first_frame.median / release.first_frame.median;
+            let _ = writeln!(
+                w,
+                "| first frame: headless `--screenshot`, {what}, release against debug in turns | {} against {}: {ratio:.2}× | | ≤ 1.5× | {} |",
+                spread_ms(&release.first_frame),
+                spread_ms(&debug.first_frame),
+                verdict(ratio <= 1.5)
+            );
+            if let Some(window) = &scene.window {
+                let _ = writeln!(
+                    w,
+                    "| first frame: window `--frames 1`, {what} | {} | | | |",
+                    spread_ms(&window.first_frame)
+                );
+            }
+            let _ = writeln!(
+                w,
+                "| frame at 960×640, step 9, headless, {what} | median {:.2} ms, p95 {:.2} ms | | | |",
+                scene.frame.median, scene.frame.p95
             );
         }
         if let Some(c) = &self.cube_map {
