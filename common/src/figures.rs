@@ -19,6 +19,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context as _, Result};
 use toml::{Table, Value};
 
+use crate::settings::Settings;
 use crate::settings_file;
 use crate::step::Step;
 
@@ -37,6 +38,13 @@ pub struct Figure {
     pub path: PathBuf,
     /// The settings it lays over the step's defaults (without `[figure]`).
     pub settings: Table,
+}
+
+impl Figure {
+    /// `settings` with the figure's laid over them.
+    pub fn apply(&self, settings: &Settings) -> Result<Settings> {
+        settings_file::merge(settings, &self.settings, &self.path.display().to_string())
+    }
 }
 
 /// The step's `figures/` folder, beside its `shaders/`.

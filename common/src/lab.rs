@@ -98,15 +98,12 @@ impl Lab {
             .or_else(|| file.as_ref().and_then(settings_file::model_of))
             .unwrap_or_else(default_model_path);
         let model = Model::load(gl, &model_path)?;
-        let data = &model.data;
-        let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
-        (step.adjust_defaults)(&mut settings);
+        let mut settings = step_defaults(&step, &model.data);
         let figure = (options.figure.as_deref())
             .map(|name| figures::find(&step, name))
             .transpose()?;
         if let Some(figure) = &figure {
-            let source = figure.path.display().to_string();
-            settings = settings_file::merge(&settings, &figure.settings, &source)?;
+            settings = figure.apply(&settings)?;
         }
         let mut messages = model.data.warnings.clone();
         if let (Some(mut file), Some(path)) = (file, &options.settings) {
@@ -252,17 +249,21 @@ impl Lab {
         outcome
     }
 
+    /// The step's default settings for the model in use (which they keep).
+    pub fn defaults(&self) -> Settings {
+        let mut settings = step_defaults(&self.step, &self.model.data);
+        settings.model = self.settings.model.clone();
+        settings
+    }
+
     /// Shows a lab figure, or with `None` the step's default view: the step's defaults
     /// with the figure's settings and shader. The model and the view's size stay; on
     /// failure everything stays as it was.
     pub fn set_figure(&mut self, gl: &glow::Context, figure: Option<&Figure>) -> Result<()> {
-        let data = &self.model.data;
-        let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
-        (self.step.adjust_defaults)(&mut settings);
-        (settings.model, settings.size) = (self.settings.model.clone(), self.settings.size);
+        let mut settings = self.defaults();
+        settings.size = self.settings.size;
         if let Some(figure) = figure {
-            let source = figure.path.display().to_string();
-            settings = settings_file::merge(&settings, &figure.settings, &source)?;
+            settings = figure.apply(&settings)?;
         }
         if settings.environment != self.settings.environment {
             self.set_environment(gl, &settings.environment)?;
@@ -318,4 +319,11 @@ impl Lab {
         self.light_sphere.delete(gl);
         unsafe { gl.delete_texture(self.environment_map) };
     }
+}
+
+/// The original program's defaults for a model, with the step's own change to them.
+fn step_defaults(step: &Step, data: &crate::obj::ObjData) -> Settings {
+    let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
+    (step.adjust_defaults)(&mut settings);
+    settings
 }

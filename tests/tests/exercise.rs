@@ -283,7 +283,7 @@ fn the_views_are_fixed_and_include_a_grazing_light_and_a_high_exponent() {
     let options = Options::with_size(64, 64);
     for n in [1, 5, 8] {
         let lab = Lab::new(&context.gl, tests::step(n), &options).unwrap();
-        let defaults = exercise::check::defaults(&lab);
+        let defaults = lab.defaults();
         let first = views::list(&lab.step, &defaults).unwrap();
         assert_eq!(first, views::list(&lab.step, &defaults).unwrap());
         let names: Vec<&str> = first.iter().map(|v| v.name.as_str()).collect();

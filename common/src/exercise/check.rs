@@ -9,7 +9,6 @@ use super::mistakes::{self, Mistake};
 use super::views::{self, View};
 use crate::headless::{render_frame, TargetFormat};
 use crate::lab::{vertex_shader_path, Lab};
-use crate::settings::Settings;
 use crate::settings_file;
 use crate::shader::{build_program, read_source, Program};
 use crate::step::Step;
@@ -124,15 +123,6 @@ pub fn previous_step_shader(step: &Step) -> Option<PathBuf> {
     Some(previous.join("shaders/fragment.glsl"))
 }
 
-/// The step's default settings for the lab's model, at the check size.
-pub fn defaults(lab: &Lab) -> Settings {
-    let data = &lab.model.data;
-    let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
-    (lab.step.adjust_defaults)(&mut settings);
-    settings.model = lab.settings.model.clone();
-    settings
-}
-
 /// Renders every view with each program (`None`: the lab's own), as `[program][view]`.
 /// The lab's settings and cube map are put back afterwards.
 pub fn render(
@@ -142,7 +132,7 @@ pub fn render(
     programs: &mut [Option<Program>],
 ) -> Result<Vec<Vec<image::RgbImage>>> {
     let saved = lab.settings.clone();
-    let base = defaults(lab);
+    let base = lab.defaults();
     let mut frames = vec![Vec::new(); programs.len()];
     let result = (|| {
         for view in views {
@@ -190,7 +180,7 @@ impl References {
     /// Renders the step's shader and its candidates with `lab` (whose step it is).
     pub fn new(gl: &glow::Context, lab: &mut Lab) -> Result<References> {
         let step = lab.step.clone();
-        let views = views::list(&step, &defaults(lab))?;
+        let views = views::list(&step, &lab.defaults())?;
         let vertex = (vertex_shader_path(), read_source(&vertex_shader_path())?);
         let own = read_source(&step.fragment_shader)?;
         let build = |path: &Path, source: &str| {

@@ -178,7 +178,7 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
         }
     };
     let result = (|| -> Result<()> {
-        let views = views::list(&step, &check::defaults(&lab))?;
+        let views = views::list(&step, &lab.defaults())?;
         for (i, view) in views.iter().enumerate() {
             let frame = check::render(gl, &mut lab, std::slice::from_ref(view), &mut [None])?
                 .remove(0)
