@@ -266,20 +266,11 @@ pub fn measure(
             args: [vec!["--screenshot".to_string(), screenshot], scene.clone()].concat(),
             env: vec![],
         };
-        let mut first: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
-        let mut exit: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
-        for _ in 0..runs {
-            for (i, binary) in binaries.into_iter().enumerate() {
-                let one = startup::measure(binary, &headless, 1)?;
-                first[i].push(one.first_frame.median);
-                exit[i].push(one.exit.median);
-            }
-        }
-        let built = |i: usize, label: &str| StartupResult {
-            label: label.to_string(),
-            first_frame: Summary::of(&first[i]),
-            exit: Summary::of(&exit[i]),
-        };
+        let headless = startup::in_turns(
+            [(binaries[0], "release"), (binaries[1], "debug")],
+            &headless,
+            runs,
+        )?;
         let window = match display {
             Some(display) => {
                 let launch = Launch {
@@ -300,7 +291,7 @@ pub fn measure(
         results.push(SceneResult {
             name: name.to_string(),
             triangles,
-            headless: [built(0, "release"), built(1, "debug")],
+            headless,
             window,
             frame,
         });

@@ -163,21 +163,34 @@ pub fn measure_debug_build(
         ],
         env: vec![],
     };
+    in_turns(
+        [
+            (debug, "debug build (`cargo run`)"),
+            (release, "release build"),
+        ],
+        &launch,
+        runs,
+    )
+}
+
+/// The same launch of each binary, taking turns run by run, so that the machine's
+/// changing speed moves them alike.
+pub fn in_turns(
+    binaries: [(&Path, &str); 2],
+    launch: &Launch,
+    runs: usize,
+) -> Result<[StartupResult; 2]> {
     let (mut first, mut exit) = ([Vec::new(), Vec::new()], [Vec::new(), Vec::new()]);
     for _ in 0..runs {
-        for (i, binary) in [debug, release].into_iter().enumerate() {
-            let one = measure(binary, &launch, 1)?;
+        for (i, (binary, _)) in binaries.iter().enumerate() {
+            let one = measure(binary, launch, 1)?;
             first[i].push(one.first_frame.median);
             exit[i].push(one.exit.median);
         }
     }
-    let result = |i: usize, label: &str| StartupResult {
-        label: label.to_string(),
+    Ok([0, 1].map(|i| StartupResult {
+        label: binaries[i].1.to_string(),
         first_frame: Summary::of(&first[i]),
         exit: Summary::of(&exit[i]),
-    };
-    Ok([
-        result(0, "debug build (`cargo run`)"),
-        result(1, "release build"),
-    ])
+    }))
 }
