@@ -59,6 +59,16 @@ impl HeadlessContext {
         })
     }
 
+    /// A second handle on this context's GL functions, shared, for code that takes one
+    /// (egui's painter).
+    #[cfg(test)]
+    pub(crate) fn shared_gl(&self) -> std::sync::Arc<glow::Context> {
+        let gl = unsafe {
+            glow::Context::from_loader_function_cstr(|name| self._display.get_proc_address(name))
+        };
+        std::sync::Arc::new(gl)
+    }
+
     /// E.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     pub fn renderer(&self) -> String {
         unsafe { self.gl.get_parameter_string(glow::RENDERER) }

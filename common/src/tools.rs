@@ -10,9 +10,19 @@ use crate::obj::ObjData;
 use crate::reload::{Reload, ShaderReloader};
 use crate::shader::{build_program, read_source, Program};
 
-/// The environment variables the window sets for llvmpipe's quicker shader compiles
-/// (unless already set), and their values.
-pub use crate::window::QUICK_SHADER_COMPILES;
+/// llvmpipe's quicker, less optimised shader compiles (LLVM -O0, 128-bit vectors): a
+/// saved shader shows sooner and every frame costs more. The window keeps the driver's
+/// defaults; a student may set these (README), and the bench and a test use them. Other
+/// drivers ignore both; llvmpipe reads them once, when it loads.
+pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
+    [("GALLIVM_PERF", "nopt"), ("LP_NATIVE_VECTOR_WIDTH", "128")];
+
+/// The panel's width in logical pixels, left of the 3D view.
+pub use crate::ui::PANEL_WIDTH;
+/// The window's GL setup (the same config, context and swap interval), for the bench's
+/// bare window loop; `glutin_winit::ApiPreference::PreferEgl` asks for EGL even on X11.
+pub use crate::window::{create_window, GlWindowParts};
+pub use {glutin, glutin_winit, winit};
 
 /// [`crate::obj::load_obj`] with the fast reader alone: `Ok(None)` when the file is
 /// outside its subset. The tests check it against [`load_obj_with_tobj`].

@@ -6,7 +6,6 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
-use egui_glow::EguiGlow;
 use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
 use glutin::surface::{Surface, WindowSurface};
@@ -30,9 +29,12 @@ use crate::ui::{self, UiState, PANEL_WIDTH};
 mod actions;
 mod gl_setup;
 mod keys;
+mod panel;
+mod panel_cache;
 mod redraw;
-pub use gl_setup::QUICK_SHADER_COMPILES;
-use gl_setup::{create_window, prefer_quick_shader_compiles, GlWindowParts};
+pub use gl_setup::{create_window, GlWindowParts};
+use glutin_winit::ApiPreference;
+use panel::Egui;
 use redraw::Redraw;
 
 /// Opens the window and runs the step until it is closed.
@@ -46,7 +48,6 @@ pub fn run(step: Step, options: Options) -> Result<()> {
     if let Some(path) = &options.window_capture {
         files::image_format(path)?; // before any work, and before any file is made
     }
-    prefer_quick_shader_compiles();
     let mut builder = EventLoop::builder();
     // Tests open a window from a test thread; X11 and Wayland allow that.
     #[cfg(all(unix, not(target_os = "macos")))]
@@ -101,7 +102,7 @@ struct App {
 }
 
 struct Running {
-    egui: EguiGlow,
+    egui: Egui,
     ui: UiState,
     lab: Lab,
     gl: Arc<glow::Context>,
@@ -264,6 +265,15 @@ impl Running {
         self.lab.advance(elapsed.as_secs_f32());
         self.last_frame = now;
 
+        let t0 = Instant::now();
+        let fin = |gl: &glow::Context| {
+            if std::env::var_os("SL_FINISH").is_some() {
+                unsafe {
+                    use glow::HasContext;
+                    gl.finish();
+                }
+            }
+        };
         let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
@@ -290,6 +300,7 @@ impl Running {
         }
 
         let gl = &*self.gl;
+        let t1 = Instant::now();
         let PhysicalSize { width, height } = self.window.inner_size();
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
@@ -309,10 +320,24 @@ impl Running {
                 height.max(240)
             );
         }
-        self.egui.paint(&self.window);
+        fin(gl);
+        let t2 = Instant::now();
+        self.egui.paint([width, height], panel.min(width));
+        fin(gl);
+        let t3 = Instant::now();
         self.lab.print_messages();
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
+        }
+        let t4 = Instant::now();
+        if std::env::var_os("SL_FINISH").is_some() {
+            eprintln!(
+                "parts {:.3} {:.3} {:.3} {:.3}",
+                (t1 - t0).as_secs_f64() * 1e3,
+                (t2 - t1).as_secs_f64() * 1e3,
+                (t3 - t2).as_secs_f64() * 1e3,
+                (t4 - t3).as_secs_f64() * 1e3
+            );
         }
         self.marks.frame_done();
         Ok(())
@@ -320,7 +345,7 @@ impl Running {
 }
 
 /// Makes the current model's textures drawable as thumbnails.
-fn register_thumbnails(egui: &mut EguiGlow, ui: &mut UiState, lab: &Lab) {
+fn register_thumbnails(egui: &mut Egui, ui: &mut UiState, lab: &Lab) {
     for index in 0..lab.model.materials().len() {
         for (_, texture) in lab.model.textures_of(index) {
             ui.thumbnails
@@ -343,25 +368,22 @@ fn open(
         .with_title(format!("Shading Lab — {}", step.title))
         .with_inner_size(LogicalSize::new(size.width, size.height))
         .with_resizable(true);
+    // GLX first where there is one (X11), EGL otherwise: with Mesa without a GPU, EGL's
+    // X11 path sends each frame through the X server's socket, GLX through shared memory,
+    // which makes the buffer swap several times cheaper.
     let GlWindowParts {
         gl,
         surface,
         context,
         window,
-    } = create_window(event_loop, attributes)?;
+    } = create_window(event_loop, attributes, ApiPreference::FallbackEgl)?;
     let mut lab = match options.exercise {
         true => crate::exercise::open_lab(&gl, step, options)?,
         false => Lab::new(&gl, step, options)?,
     };
     let on_save = redraw.clone();
     (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
-    let mut egui = EguiGlow::new(
-        event_loop,
-        gl.clone(),
-        None,
-        Some(window.scale_factor() as f32),
-        true,
-    );
+    let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
     let on_repaint = redraw.clone();
     (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
     if options.settings.is_some() && options.size.is_none() {

@@ -26,16 +26,16 @@ pub struct GlWindowParts {
     pub window: Window,
 }
 
-/// Opens the window and makes its GL context current on this thread.
+/// Opens the window through `api` (EGL, or the platform's own GL first) and makes its
+/// GL context current on this thread.
 pub fn create_window(
     event_loop: &ActiveEventLoop,
     attributes: WindowAttributes,
+    api: ApiPreference,
 ) -> Result<GlWindowParts> {
     let template = ConfigTemplateBuilder::new().with_depth_size(24);
-    // EGL before GLX: with Mesa, GLX's config search loads the driver a second way, and
-    // EGL is what the headless path uses too.
     let (window, config) = DisplayBuilder::new()
-        .with_preference(ApiPreference::PreferEgl)
+        .with_preference(api)
         .with_window_attributes(Some(attributes))
         .build(event_loop, template, pick_config)
         .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
@@ -62,25 +62,6 @@ pub fn create_window(
         context,
         window,
     })
-}
-
-/// The environment variables [`prefer_quick_shader_compiles`] sets, and their values
-/// (also `common::tools::QUICK_SHADER_COMPILES`, for the tests and the bench).
-pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
-    [("GALLIVM_PERF", "nopt"), ("LP_NATIVE_VECTOR_WIDTH", "128")];
-
-/// On Mesa's llvmpipe (no GPU), a saved shader waits for one LLVM compile of it. The
-/// window is where shaders are edited, so it asks for the quicker compile (-O0, 128-bit
-/// vectors): an edit shows sooner and a frame costs a little more; what each costs and
-/// buys is measured in docs/performance.md.
-/// Other drivers ignore both variables; one already set, even to "", is left as it is.
-/// Runs before the driver is loaded, which reads them once.
-pub fn prefer_quick_shader_compiles() {
-    for (name, value) in QUICK_SHADER_COMPILES {
-        if std::env::var_os(name).is_none() {
-            std::env::set_var(name, value);
-        }
-    }
 }
 
 /// An sRGB-capable config, so `FRAMEBUFFER_SRGB` encodes exactly once.

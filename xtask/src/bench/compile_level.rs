@@ -24,12 +24,12 @@ pub struct Side {
     pub frame: Summary,
 }
 
-/// The driver settings compared, each with what it sets: the default, the window's
+/// The driver settings compared, each with what it sets: the default (the window's), the quick
 /// (`tools::QUICK_SHADER_COMPILES`), and -O0 alone.
 pub const SETTINGS: [(&str, &[(&str, &str)]); 3] = [
     ("the driver's default compile (-O2, the CPU's widest vectors)", &[]),
     (
-        "the window's quick compiles (`GALLIVM_PERF=nopt LP_NATIVE_VECTOR_WIDTH=128`: -O0, 128-bit vectors)",
+        "the quick compiles (`GALLIVM_PERF=nopt LP_NATIVE_VECTOR_WIDTH=128`: -O0, 128-bit vectors)",
         &common::tools::QUICK_SHADER_COMPILES,
     ),
     ("`GALLIVM_PERF=nopt` alone (-O0)", &[("GALLIVM_PERF", "nopt")]),

@@ -23,6 +23,7 @@ mod report;
 mod scene;
 mod startup;
 mod stats;
+mod window_frame;
 mod window_reload;
 
 use std::path::{Path, PathBuf};
@@ -82,6 +83,8 @@ pub fn main(args: Vec<String>) -> Result<()> {
     } else if args.peek().map(String::as_str) == Some("--compile-level-child") {
         let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
         compile_level::child(&folder)
+    } else if args.peek().map(String::as_str) == Some("--window-frame-child") {
+        window_frame::child(args.skip(1))
     } else if let Some(loader) = child {
         let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
         loads::child_load_obj(&path, loader)
@@ -181,7 +184,8 @@ fn run(flags: &Flags) -> Result<()> {
     };
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
-    let display = (flags.wants("startup") || flags.wants("reload") || flags.wants("scene"))
+    let display = (["startup", "reload", "scene", "window-frame"].iter())
+        .any(|section| flags.wants(section))
         .then(tests::display::Display::find)
         .flatten();
     if flags.wants("startup") {
@@ -211,6 +215,12 @@ fn run(flags: &Flags) -> Result<()> {
             flags.frames,
             display.as_ref(),
         )?;
+    }
+    if flags.wants("window-frame") {
+        match &display {
+            Some(display) => results.window_frames = window_frames(display, &inputs, flags)?,
+            None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
+        }
     }
     if flags.wants("cubemap") {
         eprintln!("cube map load …");
@@ -258,12 +268,18 @@ fn run(flags: &Flags) -> Result<()> {
             Some(display) => {
                 eprintln!("shader reload in a window on display {} …", display.name);
                 let binary = release_binary("step09_emissive")?;
-                results.window_reload = Some(window_reload::measure(
-                    &binary,
-                    display,
-                    &inputs.folder,
-                    24,
-                )?);
+                let scenes = scene::prepare(&inputs.folder)?;
+                let heavy = [
+                    "--model".to_string(),
+                    scenes.large.display().to_string(),
+                    "--envmap".to_string(),
+                    inputs.cube_map.display().to_string(),
+                ];
+                for view in [("shader ball", &[][..]), ("heavy house", &heavy[..])] {
+                    let result =
+                        window_reload::measure(&binary, display, &inputs.folder, view, 24)?;
+                    results.window_reload.push(result);
+                }
             }
             None => eprintln!("no display and no Xvfb: the window's reload is skipped"),
         }
@@ -287,6 +303,63 @@ fn run(flags: &Flags) -> Result<()> {
         eprintln!("wrote {}", doc.display());
     }
     Ok(())
+}
+
+/// The window's frame interval for each step on the shader ball and for step 9 on the
+/// houses, next to the bare window loop and headless; on step 9, also with the panel
+/// changing, the bare loop through EGL, and the window with the other compile setting.
+fn window_frames(
+    display: &tests::display::Display,
+    inputs: &inputs::Inputs,
+    flags: &Flags,
+) -> Result<Vec<window_frame::WindowFrames>> {
+    use window_frame::Kind;
+    let frames = (flags.frames / 2).max(20);
+    let rounds = (flags.runs / 2).max(2);
+    let mut results = Vec::new();
+    let scenes = scene::prepare(&inputs.folder)?;
+    let envmap = [
+        "--envmap".to_string(),
+        inputs.cube_map.display().to_string(),
+    ];
+    let model = |obj: &Path| ["--model".to_string(), obj.display().to_string()];
+    let mut cases: Vec<(String, usize, Vec<String>)> = (1..=9)
+        .map(|n| (format!("{}, shader ball", tests::step(n).name), n, vec![]))
+        .collect();
+    cases.push((
+        "step 9, house".into(),
+        9,
+        [model(&scenes.small), envmap.clone()].concat(),
+    ));
+    cases.push((
+        "step 9, heavy house".into(),
+        9,
+        [model(&scenes.large), envmap].concat(),
+    ));
+    for (label, step, args) in cases {
+        let binary = release_binary(tests::step(step).name)?;
+        let mut kinds = vec![Kind::Window, Kind::Bare, Kind::Headless];
+        if step == 9 {
+            kinds.extend([
+                Kind::WindowPanelChanging,
+                Kind::BareEgl,
+                Kind::WindowOtherCompiles,
+            ]);
+        }
+        eprintln!("window frame interval: {label} …");
+        let result = window_frame::measure(
+            &binary,
+            display,
+            &label,
+            step,
+            &args,
+            &kinds,
+            (rounds, frames),
+        )?;
+        eprintln!("  {}", result.describe());
+        results.push(result);
+    }
+    Ok(results)
 }
 
 /// CPU model, core count and load, so a reader can judge the numbers.

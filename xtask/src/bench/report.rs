@@ -34,8 +34,10 @@ pub struct Results {
     /// The same files with the previous loader (tobj alone).
     pub previous_objs: Vec<ObjResult>,
     pub reload: Option<ReloadResult>,
-    /// Save → new shader on screen in the real window, ms.
-    pub window_reload: Option<WindowReload>,
+    /// Save → new shader on screen in the real window, ms, on the ball and a scene.
+    pub window_reload: Vec<WindowReload>,
+    /// The window's frame interval against the bare window loop and headless.
+    pub window_frames: Vec<super::window_frame::WindowFrames>,
     pub compile_level: Option<CompileLevel>,
     pub build: Option<BuildResult>,
 }
@@ -200,16 +202,17 @@ impl Results {
                 verdict(o.triangles_per_second() > 3e6 && o.peak_ratio() < 4.0)
             );
         }
-        if let Some(r) = &self.window_reload {
+        for r in &self.window_reload {
             let _ = writeln!(
                 w,
-                "| shader edit → new shader on screen, in the window (step 9, its quick shader compiles) | median {:.0} ms, p95 {:.0} ms (n={}); with the driver's defaults, in turns: median {:.0} ms, p95 {:.0} ms | median 0.47 s | < 50 ms | {} |",
-                r.quick.median,
-                r.quick.p95,
-                r.quick.count,
+                "| shader edit → new shader on screen, in the window (step 9, {}, the driver's default compiles) | median {:.0} ms, p95 {:.0} ms (n={}); with the quick compiles, in turns: median {:.0} ms, p95 {:.0} ms | median 0.47 s | < 50 ms | {} |",
+                r.label,
                 r.default.median,
                 r.default.p95,
-                verdict(r.quick.median < 50.0)
+                r.default.count,
+                r.quick.median,
+                r.quick.p95,
+                verdict(r.default.median < 50.0)
             );
         }
         if let Some(r) = &self.reload {
@@ -273,6 +276,9 @@ impl Results {
                     if f.same_picture { "yes" } else { "**no**" }
                 );
             }
+        }
+        if !self.window_frames.is_empty() {
+            let _ = write!(w, "{}", super::window_frame::markdown(&self.window_frames));
         }
         if !self.phases.is_empty() {
             let _ = writeln!(w, "\nWhere start-up goes (step 9, 2048² JPEG cube map), timed piece by piece in one process:\n");

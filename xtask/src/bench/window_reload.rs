@@ -2,9 +2,9 @@
 //! copy of its fragment shader, edited and saved again and again. Each edit is timed
 //! from just before the file is written to the window's `reloaded frame done` line
 //! (printed with `SHADING_LAB_MARK_FIRST_FRAME`, after the buffer swap of the first
-//! frame drawn with the new shader). The window runs with its own driver settings (its
-//! quick shader compiles), the file watching and the panel, as a student runs it; and,
-//! in turns with that, with the driver's defaults (the variables set to nothing).
+//! frame drawn with the new shader). The window runs as a student runs it (the driver's
+//! default compiles, the file watching, the panel); and, in turns with that, with
+//! llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`).
 
 use std::fs;
 use std::path::Path;
@@ -19,35 +19,39 @@ use super::stats::Summary;
 use tests::display::{lines_of, wait_for_line, Display};
 
 pub struct WindowReload {
-    /// Save → new shader on screen, ms: with the window's quick compiles, and with the
-    /// driver's defaults.
-    pub quick: Summary,
+    /// What was edited: the shader ball or a scene.
+    pub label: String,
+    /// Save → new shader on screen, ms: the window as shipped (the driver's default
+    /// compiles), and with the quick compiles.
     pub default: Summary,
+    pub quick: Summary,
 }
 
+/// `edits` edits of each kind on the view `args` gives (a model, a cube map).
 pub fn measure(
     binary: &Path,
     display: &Display,
     folder: &Path,
+    (label, args): (&str, &[String]),
     edits: usize,
 ) -> Result<WindowReload> {
-    let (mut quick, mut default) = (Vec::new(), Vec::new());
-    let keep_defaults = common::tools::QUICK_SHADER_COMPILES.map(|(name, _)| (name, ""));
+    let (mut default, mut quick) = (Vec::new(), Vec::new());
+    let quick_env = common::tools::QUICK_SHADER_COMPILES;
     // Two windows of each, in turns, `edits` in all for each; every edit is new code.
     let per_window = edits.div_ceil(2);
     let mut next = first_step();
     for _ in 0..2 {
-        quick.extend(measure_one(binary, display, folder, next, per_window, &[])?);
-        next += per_window;
-        let keep = &keep_defaults;
-        default.extend(measure_one(
-            binary, display, folder, next, per_window, keep,
-        )?);
-        next += per_window;
+        let one = |first, env: &[(&str, &str)]| {
+            measure_one(binary, display, folder, args, (first, per_window), env)
+        };
+        default.extend(one(next, &[])?);
+        quick.extend(one(next + per_window, &quick_env)?);
+        next += 2 * per_window;
     }
     Ok(WindowReload {
-        quick: Summary::of(&quick),
+        label: label.to_string(),
         default: Summary::of(&default),
+        quick: Summary::of(&quick),
     })
 }
 
@@ -56,8 +60,8 @@ fn measure_one(
     binary: &Path,
     display: &Display,
     folder: &Path,
-    first: usize,
-    edits: usize,
+    args: &[String],
+    (first, edits): (usize, usize),
     env: &[(&str, &str)],
 ) -> Result<Vec<f64>> {
     let original = fs::read_to_string(&tests::step(9).fragment_shader)?;
@@ -66,13 +70,14 @@ fn measure_one(
     let shader = dir.join("fragment.glsl");
     fs::write(&shader, &original)?;
     let mut command = Command::new(binary);
-    // The window sets its own settings where these are unset; `env` may set them.
+    // The driver's defaults, unless `env` sets these.
     for (name, _) in common::tools::QUICK_SHADER_COMPILES {
         command.env_remove(name);
     }
     let mut child = command
         .arg("--fragment-shader")
         .arg(&shader)
+        .args(args)
         .env("DISPLAY", &display.name)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
         .envs(env.iter().copied())

@@ -1,0 +1,350 @@
+//! The frame interval in the real window, against the same view headless and against a
+//! bare GL loop in the same kind of window. Each runs in its own process with the same
+//! driver settings, and prints `frame done` after each frame (the step binary does so with
+//! `SHADING_LAB_MARK_FRAMES`); the interval is timed here, between those lines, so all
+//! three are timed alike. They take turns, run by run.
+//!
+//! - window: the release step binary, `--frames N`, its 3D view 960×640 beside the
+//!   panel; the panel still, or with the light turning (a value in it changes each frame);
+//! - bare window: a window made with the window's own GL setup (`tools::create_window`),
+//!   the same size, drawing [`BareFrame`] (the lab's draw calls and nothing else) into
+//!   the same viewport, then the same buffer swap; no panel, no UI;
+//! - headless: `Lab::render` into a 960×640 sRGB framebuffer object, then `glFinish`.
+
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use common::glow::HasContext;
+use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use common::tools::glutin::prelude::*;
+use common::tools::glutin_winit::ApiPreference;
+use common::tools::winit::application::ApplicationHandler;
+use common::tools::winit::dpi::PhysicalSize;
+use common::tools::winit::event::WindowEvent;
+use common::tools::winit::event_loop::{ActiveEventLoop, EventLoop};
+use common::tools::winit::window::{Window, WindowId};
+use common::tools::{create_window, GlWindowParts, PANEL_WIDTH};
+use common::{Lab, Options};
+
+use super::bare::BareFrame;
+use super::frame::{HEIGHT, WIDTH};
+use super::stats::Summary;
+use tests::display::Display;
+
+const WARM_UP: usize = 20;
+
+/// One way of drawing frames, and the arguments of the step binary or of the child.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Kind {
+    Window,
+    /// The window with the light turning, so that the panel changes every frame.
+    WindowPanelChanging,
+    Bare,
+    /// The bare loop in a window made through EGL (on X11 the window takes GLX).
+    BareEgl,
+    Headless,
+    /// The window with llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`).
+    WindowOtherCompiles,
+}
+
+/// The llvmpipe settings the window runs with (the driver's defaults), which every kind
+/// gets, and the other setting (the quick compiles a student may choose).
+pub fn compile_settings() -> [Vec<(&'static str, &'static str)>; 2] {
+    let quick = common::tools::QUICK_SHADER_COMPILES;
+    [vec![], quick.to_vec()]
+}
+
+impl Kind {
+    pub fn label(self) -> &'static str {
+        match self {
+            Kind::Window => "window, panel still",
+            Kind::WindowPanelChanging => "window, panel changing",
+            Kind::Bare => "bare window loop",
+            Kind::BareEgl => "bare window loop, EGL",
+            Kind::Headless => "headless",
+            Kind::WindowOtherCompiles => "window, quick compiles",
+        }
+    }
+
+    fn child_name(self) -> &'static str {
+        match self {
+            Kind::Bare => "bare",
+            Kind::BareEgl => "bare-egl",
+            _ => "headless",
+        }
+    }
+}
+
+/// Frame intervals of one view, ms, for each kind measured.
+pub struct WindowFrames {
+    pub label: String,
+    pub kinds: Vec<(Kind, Summary)>,
+}
+
+impl WindowFrames {
+    pub fn median(&self, kind: Kind) -> Option<f64> {
+        let found = self.kinds.iter().find(|(k, _)| *k == kind);
+        found.map(|(_, summary)| summary.median)
+    }
+
+    /// One line: each kind's median, and the window's ratios to headless and to the bare loop.
+    pub fn describe(&self) -> String {
+        let mut parts: Vec<String> = (self.kinds.iter())
+            .map(|(kind, s)| format!("{} {:.1} ms", kind.label(), s.median))
+            .collect();
+        if let (Some(w), Some(h), Some(b)) = (
+            self.median(Kind::Window),
+            self.median(Kind::Headless),
+            self.median(Kind::Bare),
+        ) {
+            parts.push(format!(
+                "window/headless {:.2}×, window/bare {:.2}×",
+                w / h,
+                w / b
+            ));
+        }
+        parts.join("; ")
+    }
+}
+
+/// Step `step`'s view with `args` (a model, a cube map), each of `kinds` in turns,
+/// `runs` rounds of `frames` frames; `env` is every process's driver settings.
+pub fn measure(
+    binary: &Path,
+    display: &Display,
+    label: &str,
+    step: usize,
+    args: &[String],
+    kinds: &[Kind],
+    (runs, frames): (usize, usize),
+) -> Result<WindowFrames> {
+    let [own, other] = compile_settings();
+    let mut samples = vec![Vec::new(); kinds.len()];
+    for _ in 0..runs {
+        for (kind, samples) in kinds.iter().zip(&mut samples) {
+            let mut command = match kind {
+                Kind::Window | Kind::WindowPanelChanging | Kind::WindowOtherCompiles => {
+                    let mut command = Command::new(binary);
+                    let width = PANEL_WIDTH as u32 + WIDTH;
+                    command.args(["--size", &format!("{width}x{HEIGHT}")]);
+                    command.args(["--frames", &(WARM_UP + frames).to_string()]);
+                    if *kind == Kind::WindowPanelChanging {
+                        command.args(["--set", "light.yaw_speed=40"]);
+                    }
+                    command.env("SHADING_LAB_MARK_FRAMES", "1");
+                    command
+                }
+                _ => {
+                    let mut command = super::child_process()?;
+                    command.arg("--window-frame-child").arg(kind.child_name());
+                    command.args([step.to_string(), (WARM_UP + frames).to_string()]);
+                    command
+                }
+            };
+            for (name, _) in common::tools::QUICK_SHADER_COMPILES {
+                command.env_remove(name);
+            }
+            let env = match kind {
+                Kind::WindowOtherCompiles => &other,
+                _ => &own,
+            };
+            command
+                .args(args)
+                .env("DISPLAY", &display.name)
+                .envs(env.iter().copied());
+            samples.extend(intervals(command)?);
+        }
+    }
+    Ok(WindowFrames {
+        label: label.to_string(),
+        kinds: kinds
+            .iter()
+            .zip(&samples)
+            .map(|(k, s)| (*k, Summary::of(s)))
+            .collect(),
+    })
+}
+
+/// The intervals between a process's `frame done` lines after the warm-up, ms.
+fn intervals(mut command: Command) -> Result<Vec<f64>> {
+    command.stdout(Stdio::null()).stderr(Stdio::piped());
+    let mut child = command
+        .spawn()
+        .context("cannot start a frame-interval run")?;
+    let stderr = child.stderr.take().expect("piped stderr");
+    let (mut done, mut other) = (Vec::new(), Vec::new());
+    for line in BufReader::new(stderr).lines() {
+        let line = line?;
+        match line.as_str() {
+            "frame done" => done.push(Instant::now()),
+            _ => other.push(line),
+        }
+    }
+    let status = child.wait()?;
+    if !status.success() || done.len() <= WARM_UP + 1 {
+        bail!("{command:?} failed ({status}): {}", other.join("\n"));
+    }
+    let times = &done[WARM_UP..];
+    Ok(times
+        .windows(2)
+        .map(|w| (w[1] - w[0]).as_secs_f64() * 1000.0)
+        .collect())
+}
+
+/// `xtask bench --window-frame-child KIND STEP FRAMES [STEP OPTIONS]`.
+pub fn child(mut args: impl Iterator<Item = String>) -> Result<()> {
+    let kind = args.next().unwrap_or_default();
+    let step: usize = args.next().context("a step number")?.parse()?;
+    let frames: usize = args.next().context("a frame count")?.parse()?;
+    let mut options = Options::with_size(WIDTH, HEIGHT);
+    while let Some(flag) = args.next() {
+        let value = args
+            .next()
+            .with_context(|| format!("{flag} needs a value"))?;
+        match flag.as_str() {
+            "--model" => options.model = Some(value.into()),
+            "--envmap" => options.envmap = Some(value),
+            _ => bail!("the child takes --model and --envmap, not {flag}"),
+        }
+    }
+    match kind.as_str() {
+        "headless" => headless(step, frames, &options),
+        "bare" | "bare-egl" => {
+            let api = match kind.as_str() {
+                "bare" => ApiPreference::FallbackEgl, // what the window asks for
+                _ => ApiPreference::PreferEgl,
+            };
+            let mut app = BareApp {
+                step,
+                frames,
+                options,
+                api,
+                running: None,
+                error: None,
+            };
+            EventLoop::new()?.run_app(&mut app)?;
+            app.error.map_or(Ok(()), Err)
+        }
+        _ => bail!("unknown kind {kind}"),
+    }
+}
+
+fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {
+    let context = HeadlessContext::new()?;
+    let gl = &context.gl;
+    let mut lab = Lab::new(gl, tests::step(step), options)?;
+    let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
+    target.bind(gl);
+    for _ in 0..frames {
+        lab.render(gl, target.viewport());
+        unsafe { gl.finish() };
+        eprintln!("frame done");
+    }
+    Ok(())
+}
+
+struct BareApp {
+    step: usize,
+    frames: usize,
+    options: Options,
+    api: ApiPreference,
+    running: Option<(GlWindowParts, Lab, BareFrame)>,
+    error: Option<anyhow::Error>,
+}
+
+impl BareApp {
+    fn open(&self, event_loop: &ActiveEventLoop) -> Result<(GlWindowParts, Lab, BareFrame)> {
+        let panel = PANEL_WIDTH as u32;
+        let size = PhysicalSize::new(panel + WIDTH, HEIGHT);
+        let attributes = Window::default_attributes().with_inner_size(size);
+        let parts = create_window(event_loop, attributes, self.api)?;
+        let mut lab = Lab::new(&parts.gl, tests::step(self.step), &self.options)?;
+        let viewport = [panel as i32, 0, WIDTH as i32, HEIGHT as i32];
+        lab.render(&parts.gl, viewport); // sets the uniforms the bare frame reads back
+        let bare = BareFrame::new(&parts.gl, &lab, viewport)?;
+        Ok((parts, lab, bare))
+    }
+}
+
+impl ApplicationHandler for BareApp {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.running.is_none() {
+            match self.open(event_loop) {
+                Ok(running) => {
+                    running.0.window.request_redraw();
+                    self.running = Some(running);
+                }
+                Err(error) => {
+                    self.error = Some(error);
+                    event_loop.exit();
+                }
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let Some((parts, _, bare)) = &self.running else {
+            return;
+        };
+        if let WindowEvent::RedrawRequested = event {
+            bare.draw(&parts.gl);
+            if let Err(e) = parts.surface.swap_buffers(&parts.context) {
+                self.error = Some(e.into());
+            }
+            eprintln!("frame done");
+            self.frames = self.frames.saturating_sub(1);
+            if self.frames == 0 || self.error.is_some() {
+                event_loop.exit();
+            } else {
+                parts.window.request_redraw();
+            }
+        }
+    }
+
+    fn exiting(&mut self, _: &ActiveEventLoop) {
+        if let Some((parts, lab, bare)) = self.running.take() {
+            bare.delete(&parts.gl);
+            lab.delete(&parts.gl);
+        }
+    }
+}
+
+/// The table: one row per view, the window's ratios to headless and to the bare loop with
+/// their goals, and the extra kinds measured on step 9.
+pub fn markdown(results: &[WindowFrames]) -> String {
+    let mut out = String::from(
+        "\nFrame interval in the window at 960×640 (its 3D view; the window is the panel wider), \
+         against the same view headless (`glFinish` each frame) and a bare GL loop in the same \
+         kind of window (same GL setup, size and swap; no panel), in turns, medians:\n\n\
+         | view | window | bare window | headless | window / headless (goal ≤ 1.1) | \
+         window / bare (goal ≤ 1.05) | also measured |\n|---|---|---|---|---|---|---|\n",
+    );
+    let verdict = |ratio: f64, goal: f64| match ratio <= goal {
+        true => format!("{ratio:.2}×, met"),
+        false => format!("{ratio:.2}×, **missed**"),
+    };
+    for r in results {
+        let (Some(window), Some(bare), Some(headless)) = (
+            r.median(Kind::Window),
+            r.median(Kind::Bare),
+            r.median(Kind::Headless),
+        ) else {
+            continue;
+        };
+        let extra: Vec<String> = (r.kinds.iter())
+            .filter(|(k, _)| ![Kind::Window, Kind::Bare, Kind::Headless].contains(k))
+            .map(|(k, s)| format!("{} {:.1} ms", k.label(), s.median))
+            .collect();
+        out += &format!(
+            "| {} | {window:.1} ms | {bare:.1} ms | {headless:.1} ms | {} | {} | {} |\n",
+            r.label,
+            verdict(window / headless, 1.1),
+            verdict(window / bare, 1.05),
+            extra.join("; ")
+        );
+    }
+    out
+}
