@@ -27,12 +27,18 @@ pub struct Side {
 /// The driver settings compared, each with what it sets: the default (the window's), the quick
 /// (`tools::QUICK_SHADER_COMPILES`), and -O0 alone.
 pub const SETTINGS: [(&str, &[(&str, &str)]); 3] = [
-    ("the driver's default compile (-O2, the CPU's widest vectors)", &[]),
+    (
+        "the driver's default compile (-O2, the CPU's widest vectors)",
+        &[],
+    ),
     (
         "the quick compiles (`GALLIVM_PERF=nopt LP_NATIVE_VECTOR_WIDTH=128`: -O0, 128-bit vectors)",
         &common::tools::QUICK_SHADER_COMPILES,
     ),
-    ("`GALLIVM_PERF=nopt` alone (-O0)", &[("GALLIVM_PERF", "nopt")]),
+    (
+        "`GALLIVM_PERF=nopt` alone (-O0)",
+        &[("GALLIVM_PERF", "nopt")],
+    ),
 ];
 
 /// One [`Side`] per entry of [`SETTINGS`], in its order.

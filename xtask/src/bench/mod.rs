@@ -1,11 +1,13 @@
 //! `cargo xtask bench`: measures the lab's performance on this
 //! machine and prints a table (and writes it into `docs/performance.md`): time to first
-//! frame, frame time per step next to a bare-loop limit, the app's CPU per frame, OBJ
-//! and cube-map loads, shader reload latency, and with `--build` the build times.
+//! frame, frame time per step next to a bare-loop limit, the app's CPU per frame, the
+//! window's frame interval, OBJ and cube-map loads, shader reload latency, and with
+//! `--build` the build times.
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
-//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug, scene, phases,
-//! cubemap, frame, obj, reload, compile-level), `--no-write` (print only). Large inputs
+//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug,
+//! scene, phases, cubemap, frame, window-frame, obj, reload, compile-level), `--no-write`
+//! (print only). Large inputs
 //! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
 //! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
 

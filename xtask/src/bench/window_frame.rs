@@ -46,6 +46,8 @@ pub enum Kind {
     /// The bare loop in a window made through EGL (on X11 the window takes GLX).
     BareEgl,
     Headless,
+    /// The window 10 px wider than its panel: the panel's cost alone, nearly.
+    PanelAlone,
     /// The window with llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`).
     WindowOtherCompiles,
 }
@@ -66,6 +68,7 @@ impl Kind {
             Kind::BareEgl => "bare window loop, EGL",
             Kind::Headless => "headless",
             Kind::WindowOtherCompiles => "window, quick compiles",
+            Kind::PanelAlone => "window 10 px wider than the panel",
         }
     }
 
@@ -126,9 +129,13 @@ pub fn measure(
     for _ in 0..runs {
         for (kind, samples) in kinds.iter().zip(&mut samples) {
             let mut command = match kind {
-                Kind::Window | Kind::WindowPanelChanging | Kind::WindowOtherCompiles => {
+                Kind::Window
+                | Kind::WindowPanelChanging
+                | Kind::WindowOtherCompiles
+                | Kind::PanelAlone => {
                     let mut command = Command::new(binary);
-                    let width = PANEL_WIDTH as u32 + WIDTH;
+                    let view = if *kind == Kind::PanelAlone { 10 } else { WIDTH };
+                    let width = PANEL_WIDTH as u32 + view;
                     command.args(["--size", &format!("{width}x{HEIGHT}")]);
                     command.args(["--frames", &(WARM_UP + frames).to_string()]);
                     if *kind == Kind::WindowPanelChanging {
