@@ -125,11 +125,14 @@ impl Results {
                 spread_ms(&debug.first_frame),
                 verdict(ratio <= 1.5)
             );
-            if let Some(window) = &scene.window {
+            if let Some([release, debug]) = &scene.window {
+                let ratio = debug.first_frame.median / release.first_frame.median;
                 let _ = writeln!(
                     w,
-                    "| first frame: window `--frames 1`, {what} | {} | | | |",
-                    spread_ms(&window.first_frame)
+                    "| first frame: window `--frames 1`, {what}, release against debug (`cargo run`) in turns | {} against {}: {ratio:.2}× | | ≤ 1.5× | {} |",
+                    spread_ms(&release.first_frame),
+                    spread_ms(&debug.first_frame),
+                    verdict(ratio <= 1.5)
                 );
             }
             let _ = writeln!(

@@ -234,8 +234,9 @@ pub struct SceneResult {
     pub triangles: usize,
     /// Headless `--screenshot`: the release build, then the debug build, in turns.
     pub headless: [StartupResult; 2],
-    /// The window's first frame (`--frames 1`), release build; none without a display.
-    pub window: Option<StartupResult>,
+    /// The window's first frame (`--frames 1`), the release build, then the debug build
+    /// (what `cargo run` opens), in turns; none without a display.
+    pub window: Option<[StartupResult; 2]>,
     /// The step 9 frame at 960×640, headless, release: `Lab::render` + `glFinish`, ms.
     pub frame: Summary,
 }
@@ -278,7 +279,8 @@ pub fn measure(
                     args: [vec!["--frames".to_string(), "1".to_string()], scene.clone()].concat(),
                     env: vec![("DISPLAY", display.name.clone())],
                 };
-                Some(startup::measure(binaries[0], &launch, runs)?)
+                let builds = [(binaries[0], "release"), (binaries[1], "debug")];
+                Some(startup::in_turns(builds, &launch, runs)?)
             }
             None => None,
         };
