@@ -33,7 +33,10 @@ pub fn create_window(
     attributes: WindowAttributes,
     api: ApiPreference,
 ) -> Result<GlWindowParts> {
-    let template = ConfigTemplateBuilder::new().with_depth_size(24);
+    // No alpha channel: the window is opaque, and llvmpipe writes such a buffer faster.
+    let template = ConfigTemplateBuilder::new()
+        .with_depth_size(24)
+        .with_alpha_size(0);
     let (window, config) = DisplayBuilder::new()
         .with_preference(api)
         .with_window_attributes(Some(attributes))
@@ -70,7 +73,7 @@ pub fn pick_config(configs: Box<dyn Iterator<Item = Config> + '_>) -> Config {
     let srgb = configs
         .iter()
         .filter(|c| c.srgb_capable())
-        .min_by_key(|c| c.num_samples()); // no MSAA: the lab has none
+        .min_by_key(|c| (c.num_samples(), c.alpha_size())); // no MSAA (the lab has none), no alpha
     match srgb {
         Some(config) => config.clone(),
         None => {
