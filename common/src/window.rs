@@ -346,6 +346,8 @@ impl Running {
 
 /// Makes the current model's textures drawable as thumbnails.
 fn register_thumbnails(egui: &mut Egui, ui: &mut UiState, lab: &Lab) {
+    // GL may give a new texture a deleted one's name: paint the whole panel again.
+    egui.painter.forget_panel();
     for index in 0..lab.model.materials().len() {
         for (_, texture) in lab.model.textures_of(index) {
             ui.thumbnails

@@ -198,6 +198,11 @@ impl PanelPainter {
         }
     }
 
+    /// Paints the whole panel at the next frame, e.g. when textures it shows changed.
+    pub fn forget_panel(&mut self) {
+        self.drop_cache();
+    }
+
     /// Makes a GL texture drawable in the panel.
     pub fn register_native_texture(&mut self, texture: glow::Texture) -> egui::TextureId {
         self.egui.register_native_texture(texture)
