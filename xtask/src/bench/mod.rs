@@ -347,6 +347,9 @@ fn window_frames(
                 Kind::BareEgl,
                 Kind::WindowOtherCompiles,
             ]);
+            if args.is_empty() {
+                kinds.push(Kind::PanelAlone); // on the shader ball
+            }
         }
         eprintln!("window frame interval: {label} …");
         let result = window_frame::measure(
