@@ -265,15 +265,6 @@ impl Running {
         self.lab.advance(elapsed.as_secs_f32());
         self.last_frame = now;
 
-        let t0 = Instant::now();
-        let fin = |gl: &glow::Context| {
-            if std::env::var_os("SL_FINISH").is_some() {
-                unsafe {
-                    use glow::HasContext;
-                    gl.finish();
-                }
-            }
-        };
         let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
@@ -300,7 +291,6 @@ impl Running {
         }
 
         let gl = &*self.gl;
-        let t1 = Instant::now();
         let PhysicalSize { width, height } = self.window.inner_size();
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
@@ -320,24 +310,10 @@ impl Running {
                 height.max(240)
             );
         }
-        fin(gl);
-        let t2 = Instant::now();
         self.egui.paint([width, height], panel.min(width));
-        fin(gl);
-        let t3 = Instant::now();
         self.lab.print_messages();
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
-        }
-        let t4 = Instant::now();
-        if std::env::var_os("SL_FINISH").is_some() {
-            eprintln!(
-                "parts {:.3} {:.3} {:.3} {:.3}",
-                (t1 - t0).as_secs_f64() * 1e3,
-                (t2 - t1).as_secs_f64() * 1e3,
-                (t3 - t2).as_secs_f64() * 1e3,
-                (t4 - t3).as_secs_f64() * 1e3
-            );
         }
         self.marks.frame_done();
         Ok(())

@@ -114,13 +114,19 @@ pub struct Frame {
 pub struct PanelPainter {
     pub egui: egui_glow::Painter,
     cache: Option<PanelCache>,
+    /// Frames painted; the first is painted directly (see `paint`).
+    frames: u64,
 }
 
 impl PanelPainter {
     pub fn new(gl: Arc<glow::Context>) -> anyhow::Result<PanelPainter> {
         let egui = egui_glow::Painter::new(gl, "", None, true)
             .map_err(|e| anyhow::anyhow!("cannot start the panel's painter: {e}"))?;
-        Ok(PanelPainter { egui, cache: None })
+        Ok(PanelPainter {
+            egui,
+            cache: None,
+            frames: 0,
+        })
     }
 
     /// Paints `frame` into `target` (`None`: the window's framebuffer). Returns the part
@@ -154,8 +160,14 @@ impl PanelPainter {
             .unwrap_or(frame.shapes.len());
         let direct = frame.shapes.split_off(inside);
 
+        // The first frame is painted directly: the texture's first use makes llvmpipe
+        // build more shader variants, which would delay the window's first picture (to
+        // the second frame instead).
+        self.frames += 1;
         let pixels = [frame.panel_pixels, size[1]];
-        if (self.cache.as_ref()).is_none_or(|c| c.pixels != pixels || c.ppp != ppp) {
+        if self.frames == 1 {
+            self.drop_cache();
+        } else if (self.cache.as_ref()).is_none_or(|c| c.pixels != pixels || c.ppp != ppp) {
             self.drop_cache();
             self.cache = PanelCache::new(self.egui.gl(), pixels, ppp);
         }

@@ -208,12 +208,9 @@ mod tests {
         }
     }
 
-    fn pixels(gl: &glow::Context, target: &RenderTarget) -> image::RgbImage {
-        target.read_rgb8(gl)
-    }
-
     /// After a change of one value, the panel painted again only where it changed is the
-    /// panel painted whole: the same pixels, and fewer of them painted.
+    /// panel painted whole: the same pixels, and fewer of them painted. And the panel
+    /// copied from its texture is the panel painted directly.
     #[test]
     fn a_panel_painted_again_in_part_is_the_panel_painted_whole() {
         let context = HeadlessContext::new().unwrap();
@@ -223,9 +220,14 @@ mod tests {
         let mut painter = PanelPainter::new(gl.clone()).unwrap();
         target.bind(&gl);
         let first = painter.paint(&ctx, frame(&ctx, 10.0), Some(target.framebuffer));
+        assert_eq!(first, None, "the first frame is painted directly");
+        let second = painter.paint(&ctx, frame(&ctx, 10.0), Some(target.framebuffer));
         let panel = Rect::from_min_size(Pos2::ZERO, [PANEL as f32, 300.0].into());
-        assert_eq!(first, Some(panel), "the first frame paints the whole panel");
-        painter.paint(&ctx, frame(&ctx, 10.0), Some(target.framebuffer));
+        assert_eq!(
+            second,
+            Some(panel),
+            "the second paints the whole panel into its texture"
+        );
         // Warm up the atlas with the second value's glyphs, then change the value.
         painter.paint(&ctx, frame(&ctx, 55.0), Some(target.framebuffer));
         assert_eq!(
@@ -240,16 +242,22 @@ mod tests {
             damage.area() < panel.area() / 4.0,
             "only the slider's row is painted again, not {damage:?}"
         );
-        let partly = pixels(&gl, &target);
+        let partly = target.read_rgb8(&gl);
 
         // The same frame painted whole, by a new egui and painter.
         let (ctx, mut fresh) = (Context::default(), PanelPainter::new(gl.clone()).unwrap());
         let whole_target = RenderTarget::new(&gl, SIZE[0], SIZE[1], TargetFormat::Srgb8).unwrap();
-        fresh.paint(&ctx, frame(&ctx, 55.0), Some(whole_target.framebuffer));
-        let whole = pixels(&gl, &whole_target);
+        fresh.paint(&ctx, frame(&ctx, 55.0), Some(whole_target.framebuffer)); // directly
+        let whole = whole_target.read_rgb8(&gl);
+        fresh.paint(&ctx, frame(&ctx, 55.0), Some(whole_target.framebuffer)); // its texture
+        let whole_again = whole_target.read_rgb8(&gl);
         let crop = |image: &image::RgbImage| {
             image::imageops::crop_imm(image, 0, 0, PANEL, SIZE[1]).to_image()
         };
+        assert!(
+            crop(&whole) == crop(&whole_again),
+            "its texture differs from painting"
+        );
         assert!(
             crop(&partly) == crop(&whole),
             "the part painted again differs"
