@@ -339,13 +339,15 @@ fn window_frames(
         [model(&scenes.large), envmap].concat(),
     ));
     for (label, step, args) in cases {
-        let binary = release_binary(tests::step(step).name)?;
+        let name = tests::step(step).name;
+        let binaries = [release_binary(name)?, debug_binary(name)?];
         let mut kinds = vec![Kind::Window, Kind::Bare, Kind::Headless];
         if step == 9 {
             kinds.extend([
                 Kind::WindowPanelChanging,
                 Kind::BareEgl,
                 Kind::WindowOtherCompiles,
+                Kind::WindowDebug,
             ]);
             if args.is_empty() {
                 kinds.push(Kind::PanelAlone); // on the shader ball
@@ -353,7 +355,7 @@ fn window_frames(
         }
         eprintln!("window frame interval: {label} …");
         let result = window_frame::measure(
-            &binary,
+            [&binaries[0], &binaries[1]],
             display,
             &label,
             step,

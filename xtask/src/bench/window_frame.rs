@@ -48,6 +48,8 @@ pub enum Kind {
     Headless,
     /// The window 10 px wider than its panel: the panel's cost alone, nearly.
     PanelAlone,
+    /// The window in the debug build, as `cargo run` gives it.
+    WindowDebug,
     /// The window with llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`).
     WindowOtherCompiles,
 }
@@ -69,6 +71,7 @@ impl Kind {
             Kind::Headless => "headless",
             Kind::WindowOtherCompiles => "window, quick compiles",
             Kind::PanelAlone => "window 10 px wider than the panel",
+            Kind::WindowDebug => "window, debug build (`cargo run`)",
         }
     }
 
@@ -113,10 +116,11 @@ impl WindowFrames {
     }
 }
 
-/// Step `step`'s view with `args` (a model, a cube map), each of `kinds` in turns,
+/// Step `step`'s view with `args` (a model, a cube map), each of `kinds` in turns (the
+/// windows from the release binary, or the debug one for `WindowDebug`),
 /// `runs` rounds of `frames` frames; `env` is every process's driver settings.
 pub fn measure(
-    binary: &Path,
+    [binary, debug_binary]: [&Path; 2],
     display: &Display,
     label: &str,
     step: usize,
@@ -132,7 +136,13 @@ pub fn measure(
                 Kind::Window
                 | Kind::WindowPanelChanging
                 | Kind::WindowOtherCompiles
-                | Kind::PanelAlone => {
+                | Kind::PanelAlone
+                | Kind::WindowDebug => {
+                    let binary = if *kind == Kind::WindowDebug {
+                        debug_binary
+                    } else {
+                        binary
+                    };
                     let mut command = Command::new(binary);
                     let view = if *kind == Kind::PanelAlone { 10 } else { WIDTH };
                     let width = PANEL_WIDTH as u32 + view;
