@@ -42,8 +42,8 @@ pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Resu
     check_texture_fits(gl, path, max_side)?;
     let mut image = read_rgba_within(path, max_side)?;
     // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
-    image::imageops::flip_vertical_in_place(&mut image);
     let (width, height) = image.dimensions();
+    kernels::texels::flip_rows(&mut image, width as usize * 4);
     let levels = with_mip_levels(image, space);
     clear_gl_errors(gl);
     let texture = upload_2d(gl, &levels, space);
