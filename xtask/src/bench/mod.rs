@@ -26,6 +26,7 @@ mod scene;
 mod startup;
 mod stats;
 mod window_frame;
+mod window_frame_child;
 mod window_reload;
 
 use std::path::{Path, PathBuf};
@@ -86,7 +87,7 @@ pub fn main(args: Vec<String>) -> Result<()> {
         let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
         compile_level::child(&folder)
     } else if args.peek().map(String::as_str) == Some("--window-frame-child") {
-        window_frame::child(args.skip(1))
+        window_frame_child::child(args.skip(1))
     } else if let Some(loader) = child {
         let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
         loads::child_load_obj(&path, loader)
@@ -220,7 +221,10 @@ fn run(flags: &Flags) -> Result<()> {
     }
     if flags.wants("window-frame") {
         match &display {
-            Some(display) => results.window_frames = window_frames(display, &inputs, flags)?,
+            Some(display) => {
+                let repeats = ((flags.runs / 2).max(2), (flags.frames / 2).max(20));
+                results.window_frames = window_frame::measure_all(display, &inputs, repeats)?
+            }
             None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
         }
     }
@@ -305,68 +309,6 @@ fn run(flags: &Flags) -> Result<()> {
         eprintln!("wrote {}", doc.display());
     }
     Ok(())
-}
-
-/// The window's frame interval for each step on the shader ball and for step 9 on the
-/// houses, next to the bare window loop and headless; on step 9, also with the panel
-/// changing, the bare loop through EGL, and the window with the other compile setting.
-fn window_frames(
-    display: &tests::display::Display,
-    inputs: &inputs::Inputs,
-    flags: &Flags,
-) -> Result<Vec<window_frame::WindowFrames>> {
-    use window_frame::Kind;
-    let frames = (flags.frames / 2).max(20);
-    let rounds = (flags.runs / 2).max(2);
-    let mut results = Vec::new();
-    let scenes = scene::prepare(&inputs.folder)?;
-    let envmap = [
-        "--envmap".to_string(),
-        inputs.cube_map.display().to_string(),
-    ];
-    let model = |obj: &Path| ["--model".to_string(), obj.display().to_string()];
-    let mut cases: Vec<(String, usize, Vec<String>)> = (1..=9)
-        .map(|n| (format!("{}, shader ball", tests::step(n).name), n, vec![]))
-        .collect();
-    cases.push((
-        "step 9, house".into(),
-        9,
-        [model(&scenes.small), envmap.clone()].concat(),
-    ));
-    cases.push((
-        "step 9, heavy house".into(),
-        9,
-        [model(&scenes.large), envmap].concat(),
-    ));
-    for (label, step, args) in cases {
-        let name = tests::step(step).name;
-        let binaries = [release_binary(name)?, debug_binary(name)?];
-        let mut kinds = vec![Kind::Window, Kind::Bare, Kind::Headless];
-        if step == 9 {
-            kinds.extend([
-                Kind::WindowPanelChanging,
-                Kind::BareEgl,
-                Kind::WindowOtherCompiles,
-                Kind::WindowDebug,
-            ]);
-            if args.is_empty() {
-                kinds.push(Kind::PanelAlone); // on the shader ball
-            }
-        }
-        eprintln!("window frame interval: {label} …");
-        let result = window_frame::measure(
-            [&binaries[0], &binaries[1]],
-            display,
-            &label,
-            step,
-            &args,
-            &kinds,
-            (rounds, frames),
-        )?;
-        eprintln!("  {}", result.describe());
-        results.push(result);
-    }
-    Ok(results)
 }
 
 /// CPU model, core count and load, so a reader can judge the numbers.

@@ -17,21 +17,12 @@ use std::process::{Command, Stdio};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use common::glow::HasContext;
-use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
-use common::tools::glutin::prelude::*;
-use common::tools::glutin_winit::ApiPreference;
-use common::tools::winit::application::ApplicationHandler;
-use common::tools::winit::dpi::PhysicalSize;
-use common::tools::winit::event::WindowEvent;
-use common::tools::winit::event_loop::{ActiveEventLoop, EventLoop};
-use common::tools::winit::window::{Window, WindowId};
-use common::tools::{create_window, GlWindowParts, PANEL_WIDTH};
-use common::{Lab, Options};
+use common::tools::PANEL_WIDTH;
 
-use super::bare::BareFrame;
 use super::frame::{HEIGHT, WIDTH};
+use super::inputs::Inputs;
 use super::stats::Summary;
+use super::{debug_binary, release_binary, scene};
 use tests::display::Display;
 
 const WARM_UP: usize = 20;
@@ -211,124 +202,6 @@ fn intervals(mut command: Command) -> Result<Vec<f64>> {
         .collect())
 }
 
-/// `xtask bench --window-frame-child KIND STEP FRAMES [STEP OPTIONS]`.
-pub fn child(mut args: impl Iterator<Item = String>) -> Result<()> {
-    let kind = args.next().unwrap_or_default();
-    let step: usize = args.next().context("a step number")?.parse()?;
-    let frames: usize = args.next().context("a frame count")?.parse()?;
-    let mut options = Options::with_size(WIDTH, HEIGHT);
-    while let Some(flag) = args.next() {
-        let value = args
-            .next()
-            .with_context(|| format!("{flag} needs a value"))?;
-        match flag.as_str() {
-            "--model" => options.model = Some(value.into()),
-            "--envmap" => options.envmap = Some(value),
-            _ => bail!("the child takes --model and --envmap, not {flag}"),
-        }
-    }
-    match kind.as_str() {
-        "headless" => headless(step, frames, &options),
-        "bare" | "bare-egl" => {
-            let api = match kind.as_str() {
-                "bare" => ApiPreference::FallbackEgl, // what the window asks for
-                _ => ApiPreference::PreferEgl,
-            };
-            let mut app = BareApp {
-                step,
-                frames,
-                options,
-                api,
-                running: None,
-                error: None,
-            };
-            EventLoop::new()?.run_app(&mut app)?;
-            app.error.map_or(Ok(()), Err)
-        }
-        _ => bail!("unknown kind {kind}"),
-    }
-}
-
-fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {
-    let context = HeadlessContext::new()?;
-    let gl = &context.gl;
-    let mut lab = Lab::new(gl, tests::step(step), options)?;
-    let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
-    target.bind(gl);
-    for _ in 0..frames {
-        lab.render(gl, target.viewport());
-        unsafe { gl.finish() };
-        eprintln!("frame done");
-    }
-    Ok(())
-}
-
-struct BareApp {
-    step: usize,
-    frames: usize,
-    options: Options,
-    api: ApiPreference,
-    running: Option<(GlWindowParts, Lab, BareFrame)>,
-    error: Option<anyhow::Error>,
-}
-
-impl BareApp {
-    fn open(&self, event_loop: &ActiveEventLoop) -> Result<(GlWindowParts, Lab, BareFrame)> {
-        let panel = PANEL_WIDTH as u32;
-        let size = PhysicalSize::new(panel + WIDTH, HEIGHT);
-        let attributes = Window::default_attributes().with_inner_size(size);
-        let parts = create_window(event_loop, attributes, self.api)?;
-        let mut lab = Lab::new(&parts.gl, tests::step(self.step), &self.options)?;
-        let viewport = [panel as i32, 0, WIDTH as i32, HEIGHT as i32];
-        lab.render(&parts.gl, viewport); // sets the uniforms the bare frame reads back
-        let bare = BareFrame::new(&parts.gl, &lab, viewport)?;
-        Ok((parts, lab, bare))
-    }
-}
-
-impl ApplicationHandler for BareApp {
-    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
-        if self.running.is_none() {
-            match self.open(event_loop) {
-                Ok(running) => {
-                    running.0.window.request_redraw();
-                    self.running = Some(running);
-                }
-                Err(error) => {
-                    self.error = Some(error);
-                    event_loop.exit();
-                }
-            }
-        }
-    }
-
-    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
-        let Some((parts, _, bare)) = &self.running else {
-            return;
-        };
-        if let WindowEvent::RedrawRequested = event {
-            bare.draw(&parts.gl);
-            if let Err(e) = parts.surface.swap_buffers(&parts.context) {
-                self.error = Some(e.into());
-            }
-            eprintln!("frame done");
-            self.frames = self.frames.saturating_sub(1);
-            if self.frames == 0 || self.error.is_some() {
-                event_loop.exit();
-            } else {
-                parts.window.request_redraw();
-            }
-        }
-    }
-
-    fn exiting(&mut self, _: &ActiveEventLoop) {
-        if let Some((parts, lab, bare)) = self.running.take() {
-            bare.delete(&parts.gl);
-            lab.delete(&parts.gl);
-        }
-    }
-}
-
 /// The table: one row per view, the window's ratios to headless and to the bare loop with
 /// their goals, and the extra kinds measured on step 9.
 pub fn markdown(results: &[WindowFrames]) -> String {
@@ -364,4 +237,63 @@ pub fn markdown(results: &[WindowFrames]) -> String {
         );
     }
     out
+}
+
+/// The window's frame interval for each step on the shader ball and for step 9 on the
+/// houses, next to the bare window loop and headless; on step 9, also with the panel
+/// changing, the bare loop through EGL, and the window with the other compile setting.
+pub fn measure_all(
+    display: &Display,
+    inputs: &Inputs,
+    (rounds, frames): (usize, usize),
+) -> Result<Vec<WindowFrames>> {
+    let mut results = Vec::new();
+    let scenes = scene::prepare(&inputs.folder)?;
+    let envmap = [
+        "--envmap".to_string(),
+        inputs.cube_map.display().to_string(),
+    ];
+    let model = |obj: &Path| ["--model".to_string(), obj.display().to_string()];
+    let mut cases: Vec<(String, usize, Vec<String>)> = (1..=9)
+        .map(|n| (format!("{}, shader ball", tests::step(n).name), n, vec![]))
+        .collect();
+    cases.push((
+        "step 9, house".into(),
+        9,
+        [model(&scenes.small), envmap.clone()].concat(),
+    ));
+    cases.push((
+        "step 9, heavy house".into(),
+        9,
+        [model(&scenes.large), envmap].concat(),
+    ));
+    for (label, step, args) in cases {
+        let name = tests::step(step).name;
+        let binaries = [release_binary(name)?, debug_binary(name)?];
+        let mut kinds = vec![Kind::Window, Kind::Bare, Kind::Headless];
+        if step == 9 {
+            kinds.extend([
+                Kind::WindowPanelChanging,
+                Kind::BareEgl,
+                Kind::WindowOtherCompiles,
+                Kind::WindowDebug,
+            ]);
+            if args.is_empty() {
+                kinds.push(Kind::PanelAlone); // on the shader ball
+            }
+        }
+        eprintln!("window frame interval: {label} …");
+        let result = measure(
+            [&binaries[0], &binaries[1]],
+            display,
+            &label,
+            step,
+            &args,
+            &kinds,
+            (rounds, frames),
+        )?;
+        eprintln!("  {}", result.describe());
+        results.push(result);
+    }
+    Ok(results)
 }

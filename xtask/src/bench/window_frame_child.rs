@@ -1,0 +1,137 @@
+//! The child processes of the window-frame section: the same view headless, or drawn by
+//! the bare loop in a window made with the window's own GL setup. Each prints `frame
+//! done` after each frame, as the step binary does.
+
+use anyhow::{bail, Context, Result};
+use common::glow::HasContext;
+use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use common::tools::glutin::prelude::*;
+use common::tools::glutin_winit::ApiPreference;
+use common::tools::winit::application::ApplicationHandler;
+use common::tools::winit::dpi::PhysicalSize;
+use common::tools::winit::event::WindowEvent;
+use common::tools::winit::event_loop::{ActiveEventLoop, EventLoop};
+use common::tools::winit::window::{Window, WindowId};
+use common::tools::{create_window, GlWindowParts, PANEL_WIDTH};
+use common::{Lab, Options};
+
+use super::bare::BareFrame;
+use super::frame::{HEIGHT, WIDTH};
+
+/// `xtask bench --window-frame-child KIND STEP FRAMES [STEP OPTIONS]`.
+pub fn child(mut args: impl Iterator<Item = String>) -> Result<()> {
+    let kind = args.next().unwrap_or_default();
+    let step: usize = args.next().context("a step number")?.parse()?;
+    let frames: usize = args.next().context("a frame count")?.parse()?;
+    let mut options = Options::with_size(WIDTH, HEIGHT);
+    while let Some(flag) = args.next() {
+        let value = args
+            .next()
+            .with_context(|| format!("{flag} needs a value"))?;
+        match flag.as_str() {
+            "--model" => options.model = Some(value.into()),
+            "--envmap" => options.envmap = Some(value),
+            _ => bail!("the child takes --model and --envmap, not {flag}"),
+        }
+    }
+    match kind.as_str() {
+        "headless" => headless(step, frames, &options),
+        "bare" | "bare-egl" => {
+            let api = match kind.as_str() {
+                "bare" => ApiPreference::FallbackEgl, // what the window asks for
+                _ => ApiPreference::PreferEgl,
+            };
+            let mut app = BareApp {
+                step,
+                frames,
+                options,
+                api,
+                running: None,
+                error: None,
+            };
+            EventLoop::new()?.run_app(&mut app)?;
+            app.error.map_or(Ok(()), Err)
+        }
+        _ => bail!("unknown kind {kind}"),
+    }
+}
+
+fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {
+    let context = HeadlessContext::new()?;
+    let gl = &context.gl;
+    let mut lab = Lab::new(gl, tests::step(step), options)?;
+    let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
+    target.bind(gl);
+    for _ in 0..frames {
+        lab.render(gl, target.viewport());
+        unsafe { gl.finish() };
+        eprintln!("frame done");
+    }
+    Ok(())
+}
+
+struct BareApp {
+    step: usize,
+    frames: usize,
+    options: Options,
+    api: ApiPreference,
+    running: Option<(GlWindowParts, Lab, BareFrame)>,
+    error: Option<anyhow::Error>,
+}
+
+impl BareApp {
+    fn open(&self, event_loop: &ActiveEventLoop) -> Result<(GlWindowParts, Lab, BareFrame)> {
+        let panel = PANEL_WIDTH as u32;
+        let size = PhysicalSize::new(panel + WIDTH, HEIGHT);
+        let attributes = Window::default_attributes().with_inner_size(size);
+        let parts = create_window(event_loop, attributes, self.api)?;
+        let mut lab = Lab::new(&parts.gl, tests::step(self.step), &self.options)?;
+        let viewport = [panel as i32, 0, WIDTH as i32, HEIGHT as i32];
+        lab.render(&parts.gl, viewport); // sets the uniforms the bare frame reads back
+        let bare = BareFrame::new(&parts.gl, &lab, viewport)?;
+        Ok((parts, lab, bare))
+    }
+}
+
+impl ApplicationHandler for BareApp {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.running.is_none() {
+            match self.open(event_loop) {
+                Ok(running) => {
+                    running.0.window.request_redraw();
+                    self.running = Some(running);
+                }
+                Err(error) => {
+                    self.error = Some(error);
+                    event_loop.exit();
+                }
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let Some((parts, _, bare)) = &self.running else {
+            return;
+        };
+        if let WindowEvent::RedrawRequested = event {
+            bare.draw(&parts.gl);
+            if let Err(e) = parts.surface.swap_buffers(&parts.context) {
+                self.error = Some(e.into());
+            }
+            eprintln!("frame done");
+            self.frames = self.frames.saturating_sub(1);
+            if self.frames == 0 || self.error.is_some() {
+                event_loop.exit();
+            } else {
+                parts.window.request_redraw();
+            }
+        }
+    }
+
+    fn exiting(&mut self, _: &ActiveEventLoop) {
+        if let Some((parts, lab, bare)) = self.running.take() {
+            bare.delete(&parts.gl);
+            lab.delete(&parts.gl);
+        }
+    }
+}
