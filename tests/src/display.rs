@@ -1,6 +1,7 @@
 //! An X display for the window tests and the bench: the current one, or an Xvfb started
 //! for them; and a child process's output, line by line.
 
+use std::ffi::OsStr;
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver};
@@ -62,6 +63,17 @@ impl Drop for Display {
             let _ = xvfb.wait();
         }
     }
+}
+
+/// This test binary again, running only the test `test`, as the child that opens the
+/// window: it sees `var` set to `value` (the child's branch of the test) and `display`.
+pub fn window_child(test: &str, (var, value): (&str, &OsStr), display: &Display) -> Command {
+    let mut command = Command::new(std::env::current_exe().expect("the test binary"));
+    command
+        .args(["--exact", "--nocapture", test])
+        .env(var, value)
+        .env("DISPLAY", &display.name);
+    command
 }
 
 /// A child's output (its piped stderr, say), line by line on a channel, so that waiting

@@ -6,7 +6,7 @@ use std::fs;
 use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
-use tests::display::Display;
+use tests::display::{window_child, Display};
 use tests::{compare, render_srgb, scratch_dir, step};
 
 #[test]
@@ -46,10 +46,9 @@ fn the_window_shows_what_the_screenshot_shows() {
     let result = common::run_with(step(8), options);
     // A window no wider than the panel has no 3D view to capture: an error, no file.
     // (A process has one event loop, so this window opens in a child.)
-    let narrow = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "a_window_too_narrow_to_capture", "--nocapture"])
-        .env("SHADING_LAB_NARROW_CHILD", dir.join("narrow.png"))
-        .env("DISPLAY", &display.name)
+    let narrow_capture = dir.join("narrow.png");
+    let child = ("SHADING_LAB_NARROW_CHILD", narrow_capture.as_os_str());
+    let narrow = window_child("a_window_too_narrow_to_capture", child, &display)
         .output()
         .unwrap();
     drop(display);
@@ -58,7 +57,7 @@ fn the_window_shows_what_the_screenshot_shows() {
         narrow.contains("narrow.png") && narrow.contains("panel"),
         "{narrow}"
     );
-    assert!(!dir.join("narrow.png").exists());
+    assert!(!narrow_capture.exists());
     result.expect("the window runs and closes cleanly");
 
     let window = image::open(&capture)

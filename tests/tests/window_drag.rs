@@ -5,14 +5,17 @@
 //! what it shows with its settings, which a headless render must reproduce.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::time::Duration;
 
 use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::settings::{view_to_clip, CameraSettings};
+use common::tools::PANEL_WIDTH;
 use common::{Lab, Options};
-use tests::display::{exits_within, focus, has_xdotool, lines_of, wait_for_line, xdotool, Display};
+use tests::display::{
+    exits_within, focus, has_xdotool, lines_of, wait_for_line, window_child, xdotool, Display,
+};
 use tests::{compare, render_srgb, scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_DRAG";
@@ -23,7 +26,7 @@ const DEG_PER_PIXEL: f32 = 0.3;
 
 /// Drags with the left button from the 3D view's middle by (dx, dy) pixels, in steps.
 fn drag(display: &str, dx: i32, dy: i32) {
-    let (x0, y0) = (400 + VIEW[0] as i32 / 2, VIEW[1] as i32 / 2);
+    let (x0, y0) = (PANEL_WIDTH as i32 + VIEW[0] as i32 / 2, VIEW[1] as i32 / 2);
     let at =
         |x: i32, y: i32| ["mousemove", "--sync", &x.to_string(), &y.to_string()].map(String::from);
     let run = |args: [String; 4]| xdotool(display, &args.each_ref().map(String::as_str));
@@ -52,7 +55,7 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
         let options = Options {
             settings: Some(settings.into()),
             size: Some(Size {
-                width: 400 + VIEW[0],
+                width: PANEL_WIDTH as u32 + VIEW[0],
                 height: VIEW[1],
             }),
             ..Options::default()
@@ -68,13 +71,10 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
     };
     let dir = scratch_dir("window_drag");
     let settings = start_settings(&dir);
-    let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "--nocapture"])
-        .arg("dragging_right_and_down_turns_the_scene_as_the_original_does")
+    let test = "dragging_right_and_down_turns_the_scene_as_the_original_does";
+    let mut child = window_child(test, (CHILD, settings.as_os_str()), &display)
         .current_dir(&dir)
-        .env(CHILD, &settings)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
-        .env("DISPLAY", &display.name)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

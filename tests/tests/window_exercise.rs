@@ -4,12 +4,12 @@
 //! The window runs in a child process (this test binary again) under an X display.
 
 use std::fs;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::time::Duration;
 
 use common::cli::Size;
 use common::Options;
-use tests::display::{lines_of, Display};
+use tests::display::{lines_of, window_child, Display};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_EXERCISE";
@@ -35,11 +35,8 @@ fn the_exercise_window_checks_each_good_save_and_names_the_mistake() {
     };
     let dir = scratch_dir("window_exercise");
     let exercise = dir.join("exercises/step05_specular.glsl");
-    let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "--nocapture"])
-        .arg("the_exercise_window_checks_each_good_save_and_names_the_mistake")
-        .env(CHILD, &exercise)
-        .env("DISPLAY", &display.name)
+    let test = "the_exercise_window_checks_each_good_save_and_names_the_mistake";
+    let mut child = window_child(test, (CHILD, exercise.as_os_str()), &display)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()

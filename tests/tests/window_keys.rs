@@ -3,14 +3,17 @@
 //! binary again). Each step is read back from the settings F12 saves beside its screenshot.
 
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
 use common::cli::Size;
 use common::headless::HeadlessContext;
+use common::tools::PANEL_WIDTH;
 use common::{Lab, Options};
-use tests::display::{exits_within, focus, has_xdotool, lines_of, wait_for_line, xdotool, Display};
+use tests::display::{
+    exits_within, focus, has_xdotool, lines_of, wait_for_line, window_child, xdotool, Display,
+};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_KEYS";
@@ -42,7 +45,7 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
         let options = Options {
             settings: Some(settings.into()),
             size: Some(Size {
-                width: 400 + VIEW[0],
+                width: PANEL_WIDTH as u32 + VIEW[0],
                 height: VIEW[1],
             }),
             ..Options::default()
@@ -70,13 +73,10 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
         lab.settings.camera.distance
     };
 
-    let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "--nocapture"])
-        .arg("wheel_zooms_r_resets_space_animates_f5_reloads")
+    let test = "wheel_zooms_r_resets_space_animates_f5_reloads";
+    let mut child = window_child(test, (CHILD, settings.as_os_str()), &display)
         .current_dir(&dir)
-        .env(CHILD, &settings)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
-        .env("DISPLAY", &display.name)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -93,7 +93,7 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
     // Three notches of the wheel up over the 3D view: 10 % nearer each. winit 0.30 hears
     // a wheel that sends button presses (as XTest does) twice, as the button and as the
     // X server's emulated smooth scroll, so three clicks are three or six notches.
-    let middle = [400 + VIEW[0] / 2, VIEW[1] / 2].map(|v| v.to_string());
+    let middle = [PANEL_WIDTH as u32 + VIEW[0] / 2, VIEW[1] / 2].map(|v| v.to_string());
     xdotool(name, &["mousemove", "--sync", &middle[0], &middle[1]]);
     for _ in 0..3 {
         xdotool(name, &["click", "4"]);

@@ -5,13 +5,13 @@
 //! so that it can run until the test ends it.
 
 use std::fs;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
 use common::cli::Size;
 use common::Options;
-use tests::display::{lines_of, wait_for_line, Display};
+use tests::display::{lines_of, wait_for_line, window_child, Display};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SHADER";
@@ -38,13 +38,10 @@ fn an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one(
     let shader = dir.join("fragment.glsl");
     let original = fs::read_to_string(&step(9).fragment_shader).unwrap();
     fs::write(&shader, &original).unwrap();
-    let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "--nocapture"])
-        .arg("an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one")
-        .env(CHILD, &shader)
+    let test = "an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one";
+    let mut child = window_child(test, (CHILD, shader.as_os_str()), &display)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
         .env("SHADING_LAB_MARK_FRAMES", "1")
-        .env("DISPLAY", &display.name)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()

@@ -3,11 +3,10 @@
 //! pixels. The window runs under Xvfb with `WINIT_X11_SCALE_FACTOR`, in a child process
 //! (this test binary again: a process has one event loop).
 
-use std::process::Command;
-
 use common::cli::Size;
+use common::tools::PANEL_WIDTH;
 use common::Options;
-use tests::display::Display;
+use tests::display::{window_child, Display};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SCALE";
@@ -35,11 +34,8 @@ fn at_scale_factor_2_the_view_keeps_its_share_and_the_capture_is_physical() {
     let dir = scratch_dir("window_scale");
     for scale in [1, 2] {
         let capture = dir.join(format!("capture-{scale}.png"));
-        let output = Command::new(std::env::current_exe().unwrap())
-            .args(["--exact", "--nocapture"])
-            .arg("at_scale_factor_2_the_view_keeps_its_share_and_the_capture_is_physical")
-            .env(CHILD, &capture)
-            .env("DISPLAY", &display.name)
+        let test = "at_scale_factor_2_the_view_keeps_its_share_and_the_capture_is_physical";
+        let output = window_child(test, (CHILD, capture.as_os_str()), &display)
             .env("WINIT_X11_SCALE_FACTOR", scale.to_string())
             .output()
             .unwrap();
@@ -49,7 +45,7 @@ fn at_scale_factor_2_the_view_keeps_its_share_and_the_capture_is_physical() {
             String::from_utf8_lossy(&output.stderr)
         );
         let image = image::open(&capture).unwrap();
-        let view = [(WINDOW[0] - 400) * scale, WINDOW[1] * scale];
+        let view = [(WINDOW[0] - PANEL_WIDTH as u32) * scale, WINDOW[1] * scale];
         assert_eq!(
             [image.width(), image.height()],
             view,
