@@ -13,6 +13,7 @@ use common::Step;
 use handout::diff::diff_steps;
 use handout::source::StepSource;
 use handout::{Config, Handout};
+use tests::scratch_dir;
 
 const WIDTH: u32 = 240;
 const HEIGHT: u32 = 160;
@@ -34,16 +35,6 @@ fn full_handout() -> &'static (PathBuf, Handout) {
         let handout = handout::generate(&all_steps::all_steps(), &config).expect("generate");
         (dir, handout)
     })
-}
-
-/// A fresh, empty folder under the target directory for a test's files.
-fn scratch_dir(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../target/test-scratch")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create scratch folder");
-    dir
 }
 
 fn read(path: &Path) -> String {
