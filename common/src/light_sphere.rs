@@ -8,13 +8,13 @@ use crate::model::upload_mesh;
 use crate::obj::Vertex;
 use crate::shader::{build_program, Program};
 
-const VERTEX_SHADER: &str = "#version 330
+pub(crate) const VERTEX_SHADER: &str = "#version 330
 in vec3 positionAttribute;
 uniform mat4 modelToClipTransform;
 void main() { gl_Position = modelToClipTransform * vec4(positionAttribute, 1.0); }
 ";
 
-const FRAGMENT_SHADER: &str = "#version 330
+pub(crate) const FRAGMENT_SHADER: &str = "#version 330
 uniform vec4 colour;
 out vec4 fragmentColor;
 void main() { fragmentColor = colour; }

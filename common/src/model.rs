@@ -235,7 +235,7 @@ pub fn upload_mesh(
 }
 
 /// Attribute 0 position, 1 normal, 2 texture coordinate, interleaved as `Vertex`.
-pub fn set_vertex_layout(gl: &glow::Context) {
+fn set_vertex_layout(gl: &glow::Context) {
     let stride = std::mem::size_of::<Vertex>() as i32;
     unsafe {
         for (location, size, offset) in [(0, 3, 0), (1, 3, 12), (2, 2, 24)] {
@@ -246,6 +246,6 @@ pub fn set_vertex_layout(gl: &glow::Context) {
 }
 
 /// The vertices as bytes for upload; `Vertex` is `repr(C)` of f32s.
-pub fn vertex_bytes(vertices: &[Vertex]) -> &[u8] {
+fn vertex_bytes(vertices: &[Vertex]) -> &[u8] {
     unsafe { std::slice::from_raw_parts(vertices.as_ptr().cast(), std::mem::size_of_val(vertices)) }
 }

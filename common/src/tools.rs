@@ -17,6 +17,12 @@ use crate::shader::{build_program, read_source, Program};
 pub const QUICK_SHADER_COMPILES: [(&str, &str); 2] =
     [("GALLIVM_PERF", "nopt"), ("LP_NATIVE_VECTOR_WIDTH", "128")];
 
+/// The light sphere's vertex and fragment shader sources, for the bench's bare loop.
+pub const LIGHT_SPHERE_SHADERS: [&str; 2] = [
+    crate::light_sphere::VERTEX_SHADER,
+    crate::light_sphere::FRAGMENT_SHADER,
+];
+
 /// The panel's width in logical pixels, left of the 3D view.
 pub use crate::ui::PANEL_WIDTH;
 /// The window's GL setup (the same config, context and swap interval), for the bench's

@@ -7,9 +7,10 @@ use anyhow::{anyhow, Result};
 use common::glam::{Mat4, Vec3};
 use common::glow::{self, HasContext};
 use common::light_sphere::unit_sphere;
-use common::model::{set_vertex_layout, vertex_bytes};
+use common::model::upload_mesh;
 use common::settings::{self, MaterialSettings, CLEAR_COLOUR};
 use common::shader::build_program;
+use common::tools::LIGHT_SPHERE_SHADERS;
 use common::Lab;
 
 /// A uniform's location and value, read back from the program after a real frame.
@@ -126,8 +127,8 @@ impl BareFrame {
         // The light sphere, as LightSphere::draw places it.
         let light = build_program(
             gl,
-            ("light_sphere.vert".as_ref(), LIGHT_VERTEX_SHADER),
-            ("light_sphere.frag".as_ref(), LIGHT_FRAGMENT_SHADER),
+            ("light_sphere.vert".as_ref(), LIGHT_SPHERE_SHADERS[0]),
+            ("light_sphere.frag".as_ref(), LIGHT_SPHERE_SHADERS[1]),
         )?;
         let light_program = light.program;
         let (vertices, indices) = unit_sphere(16, 8);
@@ -153,21 +154,7 @@ impl BareFrame {
                 location: location("colour")?,
                 value: Value::Floats(glow::FLOAT_VEC4, vec![1.0, 1.0, 0.0, 1.0]),
             };
-            let light_vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
-            gl.bind_vertex_array(Some(light_vertex_array));
-            let vertex_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
-            gl.buffer_data_u8_slice(
-                glow::ARRAY_BUFFER,
-                vertex_bytes(&vertices),
-                glow::STATIC_DRAW,
-            );
-            let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
-            gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
-            let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
-            gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
-            set_vertex_layout(gl);
-            gl.bind_vertex_array(None);
+            let (light_vertex_array, light_buffers) = upload_mesh(gl, &vertices, &indices)?;
             Ok(BareFrame {
                 viewport,
                 program,
@@ -177,7 +164,7 @@ impl BareFrame {
                 draws,
                 light_program,
                 light_vertex_array,
-                light_buffers: [vertex_buffer, index_buffer],
+                light_buffers,
                 light_index_count: indices.len() as i32,
                 light_matrix,
                 light_colour,
@@ -263,19 +250,6 @@ impl BareFrame {
         }
     }
 }
-
-/// The light sphere's shaders, as in `common/src/light_sphere.rs`.
-const LIGHT_VERTEX_SHADER: &str = "#version 330
-in vec3 positionAttribute;
-uniform mat4 modelToClipTransform;
-void main() { gl_Position = modelToClipTransform * vec4(positionAttribute, 1.0); }
-";
-
-const LIGHT_FRAGMENT_SHADER: &str = "#version 330
-uniform vec4 colour;
-out vec4 fragmentColor;
-void main() { fragmentColor = colour; }
-";
 
 unsafe fn read_uniform(
     gl: &glow::Context,
