@@ -7,9 +7,11 @@
 //! - window: the release step binary, `--frames N`, its 3D view 960×640 beside the
 //!   panel; the panel still, or with the light turning (a value in it changes each frame);
 //! - bare window: a window made with the window's own GL setup (`tools::create_window`),
-//!   the same size, drawing [`BareFrame`] (the lab's draw calls and nothing else) into
+//!   the same size, drawing `bare::BareFrame` (the lab's draw calls and nothing else) into
 //!   the same viewport, then the same buffer swap; no panel, no UI;
 //! - headless: `Lab::render` into a 960×640 sRGB framebuffer object, then `glFinish`.
+//!
+//! The last two are this program's own children (`window_frame_child.rs`).
 
 use std::io::{BufRead, BufReader};
 use std::path::Path;
@@ -41,15 +43,9 @@ pub enum Kind {
     PanelAlone,
     /// The window in the debug build, as `cargo run` gives it.
     WindowDebug,
-    /// The window with llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`).
+    /// The window with llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`); every
+    /// other kind runs with the driver's defaults, as the window does.
     WindowOtherCompiles,
-}
-
-/// The llvmpipe settings the window runs with (the driver's defaults), which every kind
-/// gets, and the other setting (the quick compiles a student may choose).
-pub fn compile_settings() -> [Vec<(&'static str, &'static str)>; 2] {
-    let quick = common::tools::QUICK_SHADER_COMPILES;
-    [vec![], quick.to_vec()]
 }
 
 impl Kind {
@@ -119,7 +115,6 @@ pub fn measure(
     kinds: &[Kind],
     (runs, frames): (usize, usize),
 ) -> Result<WindowFrames> {
-    let [own, other] = compile_settings();
     let mut samples = vec![Vec::new(); kinds.len()];
     for _ in 0..runs {
         for (kind, samples) in kinds.iter().zip(&mut samples) {
@@ -155,9 +150,9 @@ pub fn measure(
             for (name, _) in common::tools::QUICK_SHADER_COMPILES {
                 command.env_remove(name);
             }
-            let env = match kind {
-                Kind::WindowOtherCompiles => &other,
-                _ => &own,
+            let env: &[_] = match kind {
+                Kind::WindowOtherCompiles => &common::tools::QUICK_SHADER_COMPILES,
+                _ => &[],
             };
             command
                 .args(args)
