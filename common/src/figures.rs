@@ -57,12 +57,8 @@ pub fn list(step: &Step) -> Result<Vec<Figure>> {
     let Some(folder) = folder(step).filter(|f| f.is_dir()) else {
         return Ok(Vec::new());
     };
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder)
-        .with_context(|| format!("cannot list the figures in {}", folder.display()))?
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    paths.sort();
+    let paths = crate::files::with_extension(&folder, "toml")
+        .with_context(|| format!("cannot list the figures in {}", folder.display()))?;
     paths.iter().map(|path| read(path)).collect()
 }
 

@@ -46,6 +46,17 @@ impl Kind {
     }
 }
 
+/// The files in `folder` whose extension is `extension`, sorted by name (the lab names
+/// its figures and mistakes `NN-…` so that this is their order).
+pub fn with_extension(folder: &Path, extension: &str) -> std::io::Result<Vec<PathBuf>> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(folder)?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| path.extension().is_some_and(|e| e == extension))
+        .collect();
+    paths.sort();
+    Ok(paths)
+}
+
 /// Opens a file to read, checking that it is a regular file within the cap. The file is
 /// opened without waiting for a writer, so a FIFO is refused rather than blocking.
 pub fn open(path: &Path, kind: Kind) -> Result<(File, u64)> {

@@ -367,29 +367,14 @@ fn short_name(path: &Path) -> String {
 }
 
 fn files_in(folder: &Path, extension: &str) -> Vec<PathBuf> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(folder)
-        .map(|entries| entries.filter_map(|e| e.ok()).map(|e| e.path()).collect())
-        .unwrap_or_default();
-    files.retain(|p| p.extension().is_some_and(|e| e == extension));
-    files.sort();
-    files
+    crate::files::with_extension(folder, extension).unwrap_or_default()
 }
 
 /// Every step's fragment shader, found beside `common` in the workspace.
 fn step_shaders() -> Vec<PathBuf> {
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut steps: Vec<PathBuf> = std::fs::read_dir(&workspace)
-        .map(|entries| entries.filter_map(|e| e.ok()).map(|e| e.path()).collect())
-        .unwrap_or_default();
-    steps.retain(|p| {
-        p.file_name()
-            .is_some_and(|n| n.to_string_lossy().starts_with("step"))
-    });
-    steps.sort();
-    steps
-        .into_iter()
-        .map(|p| p.join("shaders/fragment.glsl"))
-        .filter(|p| p.is_file())
+    (crate::exercise::mistakes::step_folders(&workspace).into_iter())
+        .map(|folder| folder.join("shaders/fragment.glsl"))
         .map(|p| p.canonicalize().unwrap_or(p))
         .collect()
 }

@@ -68,12 +68,8 @@ pub fn own(step_folder: &Path) -> Result<Vec<Mistake>> {
     if !folder.is_dir() {
         return Ok(Vec::new());
     }
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder)
-        .with_context(|| format!("cannot list the mistakes in {}", folder.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "glsl"))
-        .collect();
-    paths.sort();
+    let paths = crate::files::with_extension(&folder, "glsl")
+        .with_context(|| format!("cannot list the mistakes in {}", folder.display()))?;
     paths.iter().map(|p| read(p)).collect()
 }
 
