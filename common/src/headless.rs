@@ -218,8 +218,8 @@ pub fn read_rgb8(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> image::
             data,
         );
     }
-    let flipped: Vec<u8> = pixels.chunks_exact(row).rev().flatten().copied().collect();
-    image::RgbImage::from_raw(width, height, flipped).expect("buffer size")
+    kernels::texels::flip_rows(&mut pixels, row);
+    image::RgbImage::from_raw(width, height, pixels).expect("buffer size")
 }
 
 /// Reads a rectangle (x, y, width, height) of the bound framebuffer as linear RGBA
