@@ -277,9 +277,18 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     if let Some(path) = &options.screenshot {
         files::image_format(path)?; // before any work, and before any file is made
     }
+    // The model, settings and cube map are read while the GL context is made.
+    let prepared = {
+        let options = options.clone();
+        std::thread::spawn(move || Lab::prepare(step, &options))
+    };
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let mut lab = Lab::new(gl, step, options)?;
+    let prepared = match prepared.join() {
+        Ok(prepared) => prepared?,
+        Err(_) => anyhow::bail!("loading the scene failed unexpectedly"),
+    };
+    let mut lab = Lab::from_prepared(gl, prepared)?;
     let [width, height] = lab.settings.size;
     if let Some(path) = &options.screenshot {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;

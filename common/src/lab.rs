@@ -7,6 +7,8 @@ use anyhow::Result;
 use glam::Vec4Swizzles;
 use glow::HasContext;
 
+mod environment;
+
 use crate::cli::Options;
 use crate::figures::{self, Figure};
 use crate::light_sphere::LightSphere;
@@ -16,7 +18,8 @@ use crate::settings::{self, Settings, CLEAR_COLOUR};
 use crate::settings_file;
 use crate::shader::{build_program, read_source, Program};
 use crate::step::{Frame, Step};
-use crate::texture;
+use crate::texture::{self, CubeMapDecode};
+pub use environment::Environment;
 
 /// The bundled models, shaders and cube maps.
 pub fn assets_dir() -> PathBuf {
@@ -76,17 +79,39 @@ pub struct Lab {
     pub program: Program,
     /// Watches the shader files and rebuilds `program` when they change.
     pub reloader: ShaderReloader,
-    pub environment_map: glow::Texture,
+    /// The environment cube map, loaded when a shader samples it.
+    pub environment: Environment,
     light_sphere: LightSphere,
     /// Warnings to show the user (printed by the window or the screenshot).
     pub messages: Vec<String>,
     /// The lab figure shown (`--figure`, the panel's Figure combo), if any.
     pub figure: Option<String>,
+    /// A material's texture was loaded since [`Lab::take_textures_changed`] was last asked.
+    textures_changed: bool,
+}
+
+/// What a lab reads before there is a GL context: the settings, the model's data, the
+/// shader sources, and, when the shader declares a cube map, its faces being decoded.
+/// All of it can be made on another thread while the window and its context are made.
+pub struct Prepared {
+    step: Step,
+    settings: Settings,
+    data: crate::obj::ObjData,
+    messages: Vec<String>,
+    figure: Option<String>,
+    fragment_shader: PathBuf,
+    sources: (String, String),
+    early_cube_map: Option<CubeMapDecode>,
 }
 
 impl Lab {
     /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
     pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+        Lab::from_prepared(gl, Lab::prepare(step, options)?)
+    }
+
+    /// The part of [`Lab::new`] that needs no GL context.
+    pub fn prepare(step: Step, options: &Options) -> Result<Prepared> {
         let file = options
             .settings
             .as_deref()
@@ -97,18 +122,18 @@ impl Lab {
             .or_else(|| options.model.clone())
             .or_else(|| file.as_ref().and_then(settings_file::model_of))
             .unwrap_or_else(default_model_path);
-        let model = Model::load(gl, &model_path)?;
-        let mut settings = step_defaults(&step, &model.data);
+        let data = crate::obj::load_obj(&model_path)?;
+        let mut settings = step_defaults(&step, &data);
         let figure = (options.figure.as_deref())
             .map(|name| figures::find(&step, name))
             .transpose()?;
         if let Some(figure) = &figure {
             settings = figure.apply(&settings)?;
         }
-        let mut messages = model.data.warnings.clone();
+        let mut messages = data.warnings.clone();
         if let (Some(mut file), Some(path)) = (file, &options.settings) {
             let source = path.display().to_string();
-            messages.extend(settings_file::upgrade(&mut file, model.centre(), &source));
+            messages.extend(settings_file::upgrade(&mut file, data.centre(), &source));
             settings = settings_file::merge(&settings, &file, &source)?;
         }
         let settings = options.apply(settings)?;
@@ -119,14 +144,47 @@ impl Lab {
             read_source(&vertex_shader_path())?,
             read_source(&fragment_shader)?,
         );
+        let folder = environment_folder(&settings.environment);
+        texture::check_cube_map_folder(&folder)?;
+        // Only a guess from the text: whether the program samples it is known once linked.
+        let early_cube_map = (sources.1.contains("samplerCube"))
+            .then(|| CubeMapDecode::start_early(&folder))
+            .flatten();
+        Ok(Prepared {
+            step,
+            settings,
+            data,
+            messages,
+            figure: figure.map(|f| f.name),
+            fragment_shader,
+            sources,
+            early_cube_map,
+        })
+    }
+
+    /// The part of [`Lab::new`] that needs the GL context: uploads and builds, and loads
+    /// the textures the program samples.
+    pub fn from_prepared(gl: &glow::Context, prepared: Prepared) -> Result<Lab> {
+        let Prepared {
+            step,
+            settings,
+            data,
+            mut messages,
+            figure,
+            fragment_shader,
+            sources,
+            early_cube_map,
+        } = prepared;
+        let mut model = Model::upload_without_maps(gl, data)?;
         let program = build_program(
             gl,
             (&vertex_shader_path(), &sources.0),
             (&fragment_shader, &sources.1),
         )?;
         let reloader = ShaderReloader::new(&vertex_shader_path(), &fragment_shader, Some(sources));
-        let environment_map =
-            texture::load_cube_map(gl, &environment_folder(&settings.environment))?;
+        let mut environment = Environment::new(gl, &settings.environment, early_cube_map)?;
+        environment.load_for(gl, &program)?;
+        messages.extend(model.load_maps(gl, |sampler| program.is_active(sampler)).1);
         let light_sphere = LightSphere::new(gl)?;
         unsafe {
             gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
@@ -137,10 +195,11 @@ impl Lab {
             model,
             program,
             reloader,
-            environment_map,
+            environment,
             light_sphere,
             messages,
-            figure: figure.map(|f| f.name),
+            figure,
+            textures_changed: false,
         })
     }
 
@@ -188,7 +247,7 @@ impl Lab {
             gl,
             program: &mut self.program,
             world_to_view,
-            environment_map: self.environment_map,
+            environment_map: self.environment.texture(),
         };
         (self.step.set_uniforms)(&mut frame);
         self.model.draw(
@@ -219,7 +278,10 @@ impl Lab {
     /// Rebuilds the program if a shader file changed; a failure keeps the old program.
     /// The outcome is also added to `messages`.
     pub fn check_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
-        let outcome = self.reloader.check(gl, &mut self.program)?;
+        let environment = &mut self.environment;
+        let accept = |program: &Program| environment.load_for(gl, program);
+        let outcome = self.reloader.check_with(gl, &mut self.program, accept)?;
+        self.after_build(gl, &outcome);
         self.messages.push(reload_message(&outcome));
         Some(outcome)
     }
@@ -228,7 +290,10 @@ impl Lab {
     /// with the same rules and messages; `None` if a file cannot be read just now.
     pub fn reload_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
         self.reloader.forget_sources();
-        let outcome = self.reloader.reload_if_changed(gl, &mut self.program)?;
+        let environment = &mut self.environment;
+        let accept = |program: &Program| environment.load_for(gl, program);
+        let outcome = (self.reloader).reload_if_changed_with(gl, &mut self.program, accept)?;
+        self.after_build(gl, &outcome);
         self.messages.push(reload_message(&outcome));
         Some(outcome)
     }
@@ -242,11 +307,32 @@ impl Lab {
         }
         let own = path == self.step.fragment_shader;
         self.settings.fragment_shader = (!own).then(|| path.to_path_buf());
-        let outcome = self.reloader.reload_if_changed(gl, &mut self.program);
+        let environment = &mut self.environment;
+        let accept = |program: &Program| environment.load_for(gl, program);
+        let outcome = (self.reloader).reload_if_changed_with(gl, &mut self.program, accept);
+        if let Some(outcome) = &outcome {
+            self.after_build(gl, outcome);
+        }
         if let Some(Reload::Failed(message)) = &outcome {
             self.messages.push(kept_last_good(message));
         }
         outcome
+    }
+
+    /// After a new program: the material textures it samples that are not loaded yet.
+    fn after_build(&mut self, gl: &glow::Context, outcome: &Reload) {
+        if let Reload::Loaded(_) = outcome {
+            let program = &self.program;
+            let (changed, warnings) = self.model.load_maps(gl, |s| program.is_active(s));
+            self.textures_changed |= changed;
+            self.messages.extend(warnings);
+        }
+    }
+
+    /// Whether a material texture was loaded since this was last asked (the window's
+    /// thumbnails then need it).
+    pub fn take_textures_changed(&mut self) -> bool {
+        std::mem::take(&mut self.textures_changed)
     }
 
     /// The step's default settings for the model in use (which they keep).
@@ -265,7 +351,7 @@ impl Lab {
         if let Some(figure) = figure {
             settings = figure.apply(&settings)?;
         }
-        if settings.environment != self.settings.environment {
+        if settings.environment != self.environment.name {
             self.set_environment(gl, &settings.environment)?;
         }
         let shader =
@@ -277,9 +363,15 @@ impl Lab {
     }
 
     /// Loads another model; the camera and light distances and the materials are reset
-    /// to its defaults. On failure the current model stays.
+    /// to its defaults. On failure the current model stays. Texture files the two
+    /// models share are not loaded again.
     pub fn set_model(&mut self, gl: &glow::Context, path: &Path) -> Result<()> {
-        let model = Model::load(gl, path)?;
+        let mut model = Model::upload_without_maps(gl, crate::obj::load_obj(path)?)?;
+        model.take_textures_from(&mut self.model);
+        let program = &self.program;
+        let (_, warnings) = model.load_maps(gl, |sampler| program.is_active(sampler));
+        model.forget_unused_textures(gl);
+        model.data.warnings.extend(warnings);
         let data = &model.data;
         let defaults = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
         self.settings.camera.distance = defaults.camera.distance;
@@ -289,14 +381,14 @@ impl Lab {
         self.messages.extend(model.data.warnings.iter().cloned());
         self.model.delete(gl);
         self.model = model;
+        self.textures_changed = true;
         Ok(())
     }
 
-    /// Switches the environment cube map; on failure the current one stays.
+    /// Switches the environment cube map, loading it now if the shader samples it; on
+    /// failure the current one stays.
     pub fn set_environment(&mut self, gl: &glow::Context, name_or_dir: &str) -> Result<()> {
-        let texture = texture::load_cube_map(gl, &environment_folder(name_or_dir))?;
-        unsafe { gl.delete_texture(self.environment_map) };
-        self.environment_map = texture;
+        self.environment.set(gl, name_or_dir, &self.program)?;
         self.settings.environment = name_or_dir.to_string();
         Ok(())
     }
@@ -317,7 +409,7 @@ impl Lab {
         self.model.delete(gl);
         self.program.delete(gl);
         self.light_sphere.delete(gl);
-        unsafe { gl.delete_texture(self.environment_map) };
+        self.environment.delete(gl);
     }
 }
 

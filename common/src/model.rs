@@ -1,7 +1,8 @@
 //! A loaded OBJ on the GPU: one vertex buffer, one index buffer, a chunk per material,
-//! and each material's textures (or the defaults, with a warning, when one fails).
+//! and each material's textures (or the defaults, with a warning, when one fails). A
+//! texture is loaded only when a shader samples it and a face uses its material.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, Result};
 use glam::{Mat3, Mat4, Vec3};
@@ -10,7 +11,7 @@ use glow::HasContext;
 use crate::obj::{self, Material, ObjData, Vertex};
 use crate::settings::MaterialSettings;
 use crate::shader::Program;
-use crate::texture::{self, ColourSpace};
+use crate::texture::{self, ColourSpace, TextureCache};
 
 /// Texture units, as in the lab.
 pub const TU_DIFFUSE: u32 = 0;
@@ -19,76 +20,154 @@ pub const TU_SPECULAR: u32 = 2;
 pub const TU_NORMAL: u32 = 3;
 pub const TU_ENV_MAP: u32 = 4;
 
-struct MaterialTextures {
-    diffuse: glow::Texture,
-    opacity: glow::Texture,
-    specular: glow::Texture,
-    normal: glow::Texture,
+/// The sampler each of a material's maps is bound to, in the order of [`Model::textures_of`].
+const MAPS: [(&str, &str, u32, ColourSpace); 4] = [
+    ("diffuse", "diffuse_texture", TU_DIFFUSE, ColourSpace::Srgb),
+    ("specular", "specular_texture", TU_SPECULAR, ColourSpace::Srgb),
+    ("opacity", "opacity_texture", TU_OPACITY, ColourSpace::Linear),
+    ("normal", "normal_texture", TU_NORMAL, ColourSpace::Linear),
+];
+
+/// One of a material's maps: the default texture until the file is needed and loaded.
+struct Map {
+    file: Option<PathBuf>,
+    texture: glow::Texture,
+    /// The file was loaded, or tried and found bad (then a warning was given).
+    tried: bool,
 }
 
 pub struct Model {
     pub data: ObjData,
     pub(crate) vertex_array: glow::VertexArray,
     buffers: [glow::Buffer; 2],
-    textures: Vec<MaterialTextures>,
-    owned_textures: Vec<glow::Texture>,
+    /// Per material, its maps in the order of [`MAPS`].
+    maps: Vec<[Map; 4]>,
+    /// Whether a face uses the material: the maps of one no face uses are never loaded.
+    used: Vec<bool>,
+    /// The 1×1 stand-ins for maps a material does not have.
+    defaults: [glow::Texture; 2],
+    cache: TextureCache,
 }
 
 impl Model {
-    /// Loads an OBJ and uploads it. Texture failures become warnings in `data.warnings`.
+    /// Loads an OBJ and uploads it with every map its faces' materials name. Texture
+    /// failures become warnings in `data.warnings`.
     pub fn load(gl: &glow::Context, path: &Path) -> Result<Model> {
         let data = obj::load_obj(path)?;
         Model::upload(gl, data)
     }
 
-    pub fn upload(gl: &glow::Context, mut data: ObjData) -> Result<Model> {
+    pub fn upload(gl: &glow::Context, data: ObjData) -> Result<Model> {
+        let mut model = Model::upload_without_maps(gl, data)?;
+        let warnings = model.load_maps(gl, |_| true).1;
+        model.data.warnings.extend(warnings);
+        Ok(model)
+    }
+
+    /// Uploads the mesh only; [`Self::load_maps`] loads the maps a shader samples.
+    pub fn upload_without_maps(gl: &glow::Context, data: ObjData) -> Result<Model> {
         let white = texture::white_colour_map(gl);
         let flat_normal = texture::solid_texture(gl, [128, 128, 128, 255], ColourSpace::Linear);
-        let mut owned_textures = vec![white, flat_normal];
-        let mut textures = Vec::new();
-        for material in &data.materials {
-            let mut load = |path: &Option<std::path::PathBuf>, space, default| match path {
-                None => default,
-                Some(path) => match texture::load_texture(gl, path, space) {
-                    Ok(texture) => {
-                        owned_textures.push(texture);
-                        texture
-                    }
-                    Err(e) => {
-                        data.warnings.push(format!(
-                            "warning: material `{}`: {e:#}; using the default texture",
-                            material.name
-                        ));
-                        default
-                    }
-                },
-            };
-            textures.push(MaterialTextures {
-                diffuse: load(&material.diffuse_texture, ColourSpace::Srgb, white),
-                specular: load(&material.specular_texture, ColourSpace::Srgb, white),
-                opacity: load(&material.opacity_texture, ColourSpace::Linear, white),
-                normal: load(&material.normal_texture, ColourSpace::Linear, flat_normal),
-            });
+        let maps = (data.materials.iter())
+            .map(|material| {
+                let files = [
+                    &material.diffuse_texture,
+                    &material.specular_texture,
+                    &material.opacity_texture,
+                    &material.normal_texture,
+                ];
+                [0, 1, 2, 3].map(|i| Map {
+                    file: files[i].clone(),
+                    texture: if i == 3 { flat_normal } else { white },
+                    tried: false,
+                })
+            })
+            .collect();
+        let mut used = vec![false; data.materials.len()];
+        for chunk in &data.chunks {
+            used[chunk.material] = true;
         }
         let (vertex_array, buffers) = upload_mesh(gl, &data.vertices, &data.indices)?;
         Ok(Model {
             data,
             vertex_array,
             buffers,
-            textures,
-            owned_textures,
+            maps,
+            used,
+            defaults: [white, flat_normal],
+            cache: TextureCache::default(),
         })
     }
 
-    /// A material's texture maps (the defaults where it has none), for thumbnails.
+    /// Loads the maps of the materials that faces use, for each sampler that `samples`
+    /// says a shader reads, each file once. Returns whether any texture changed, and a
+    /// warning for each file that could not be loaded (its materials keep the default).
+    pub fn load_maps(
+        &mut self,
+        gl: &glow::Context,
+        samples: impl Fn(&str) -> bool,
+    ) -> (bool, Vec<String>) {
+        let mut changed = false;
+        // A bad file is named once, with every material that names it.
+        let mut failures: Vec<(PathBuf, String, Vec<String>)> = Vec::new();
+        for (index, maps) in self.maps.iter_mut().enumerate() {
+            if !self.used[index] {
+                continue;
+            }
+            for (map, (_, sampler, _, space)) in maps.iter_mut().zip(MAPS) {
+                let Some(file) = map.file.as_ref().filter(|_| !map.tried && samples(sampler))
+                else {
+                    continue;
+                };
+                map.tried = true;
+                match self.cache.get(gl, file, space) {
+                    Ok(texture) => {
+                        map.texture = texture;
+                        changed = true;
+                    }
+                    Err(e) => {
+                        let name = self.data.materials[index].name.clone();
+                        match failures.iter_mut().find(|(f, _, _)| f == file) {
+                            Some((_, _, names)) => names.push(name),
+                            None => failures.push((file.clone(), format!("{e:#}"), vec![name])),
+                        }
+                    }
+                }
+            }
+        }
+        let warnings = failures.into_iter().map(|(_, error, names)| {
+            let named = match names.as_slice() {
+                [one] => format!("material `{one}`"),
+                [first, rest @ ..] => format!("material `{first}` and {} more", rest.len()),
+                [] => unreachable!("a failure has a material"),
+            };
+            format!("warning: {named}: {error}; using the default texture")
+        });
+        (changed, warnings.collect())
+    }
+
+    /// Takes over the texture files `old` loaded, before its maps load, so that what
+    /// the two models share is not loaded again; `old` is to be deleted next.
+    pub fn take_textures_from(&mut self, old: &mut Model) {
+        self.cache = std::mem::take(&mut old.cache);
+        self.cache.start_use();
+    }
+
+    /// Deletes the taken-over textures that this model did not ask for.
+    pub fn forget_unused_textures(&mut self, gl: &glow::Context) {
+        self.cache.drop_unused(gl);
+    }
+
+    /// How many texture files were loaded (or tried) for this model.
+    pub fn loaded_files(&self) -> usize {
+        self.cache.len()
+    }
+
+    /// A material's texture maps (the defaults where it has none, or where no shader
+    /// sampled them yet), for thumbnails.
     pub fn textures_of(&self, material: usize) -> [(&'static str, glow::Texture); 4] {
-        let t = &self.textures[material];
-        [
-            ("diffuse", t.diffuse),
-            ("specular", t.specular),
-            ("opacity", t.opacity),
-            ("normal", t.normal),
-        ]
+        let maps = &self.maps[material];
+        [0, 1, 2, 3].map(|i| (MAPS[i].0, maps[i].texture))
     }
 
     pub fn materials(&self) -> &[Material] {
@@ -110,14 +189,8 @@ impl Model {
         program.set_uniform(gl, "modelToClipTransform", view_to_clip * model_to_view);
         program.set_uniform(gl, "modelToViewTransform", model_to_view);
         program.set_uniform(gl, "modelToViewNormalTransform", normal_transform);
-        let samplers = [
-            ("diffuse_texture", TU_DIFFUSE),
-            ("opacity_texture", TU_OPACITY),
-            ("specular_texture", TU_SPECULAR),
-            ("normal_texture", TU_NORMAL),
-        ];
-        for (name, unit) in samplers {
-            program.set_uniform(gl, name, unit as i32);
+        for (_, sampler, unit, _) in MAPS {
+            program.set_uniform(gl, sampler, unit as i32);
         }
         let current = |index: usize| {
             let material = &self.data.materials[index];
@@ -165,25 +238,19 @@ impl Model {
         program.set_uniform(gl, "material_emissive_color", m.emissive);
         program.set_uniform(gl, "material_specular_exponent", m.specular_exponent);
         program.set_uniform(gl, "material_alpha", m.alpha);
-        let textures = &self.textures[index];
-        let units = [
-            (TU_DIFFUSE, textures.diffuse),
-            (TU_OPACITY, textures.opacity),
-            (TU_SPECULAR, textures.specular),
-            (TU_NORMAL, textures.normal),
-        ];
-        for (unit, texture) in units {
-            bind_texture(gl, unit, glow::TEXTURE_2D, texture);
+        for (map, (_, _, unit, _)) in self.maps[index].iter().zip(MAPS) {
+            bind_texture(gl, unit, glow::TEXTURE_2D, map.texture);
         }
     }
 
     pub fn delete(&self, gl: &glow::Context) {
+        self.cache.delete(gl);
         unsafe {
             gl.delete_vertex_array(self.vertex_array);
             for buffer in self.buffers {
                 gl.delete_buffer(buffer);
             }
-            for &texture in &self.owned_textures {
+            for texture in self.defaults {
                 gl.delete_texture(texture);
             }
         }

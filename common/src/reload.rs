@@ -135,10 +135,21 @@ impl ShaderReloader {
     /// Builds a new program if the files' text changed since the last attempt.
     /// On success `program` is replaced (and the old one deleted); on failure it stays.
     pub fn check(&mut self, gl: &glow::Context, program: &mut Program) -> Option<Reload> {
+        self.check_with(gl, program, |_| Ok(()))
+    }
+
+    /// [`Self::check`], where a new program must also pass `accept` (which loads what
+    /// it reads) before it replaces the old one; a refusal is a failed reload.
+    pub fn check_with(
+        &mut self,
+        gl: &glow::Context,
+        program: &mut Program,
+        accept: impl FnOnce(&Program) -> anyhow::Result<()>,
+    ) -> Option<Reload> {
         if !self.may_have_changed() {
             return None;
         }
-        self.reload_if_changed(gl, program)
+        self.reload_if_changed_with(gl, program, accept)
     }
 
     /// Forgets the sources of the last attempt, so the next look builds them again.
@@ -151,6 +162,16 @@ impl ShaderReloader {
         &mut self,
         gl: &glow::Context,
         program: &mut Program,
+    ) -> Option<Reload> {
+        self.reload_if_changed_with(gl, program, |_| Ok(()))
+    }
+
+    /// [`Self::reload_if_changed`], with [`Self::check_with`]'s `accept`.
+    pub fn reload_if_changed_with(
+        &mut self,
+        gl: &glow::Context,
+        program: &mut Program,
+        accept: impl FnOnce(&Program) -> anyhow::Result<()>,
     ) -> Option<Reload> {
         let vertex = self.read(&self.vertex.clone());
         let fragment = self.read(&self.fragment.clone());
@@ -167,7 +188,14 @@ impl ShaderReloader {
             return None;
         }
         self.attempts += 1;
-        let result = build_program(gl, (&self.vertex, &sources.0), (&self.fragment, &sources.1));
+        let result = build_program(gl, (&self.vertex, &sources.0), (&self.fragment, &sources.1))
+            .and_then(|new_program| match accept(&new_program) {
+                Ok(()) => Ok(new_program),
+                Err(e) => {
+                    new_program.delete(gl);
+                    Err(e)
+                }
+            });
         self.last_sources = Some(sources);
         match result {
             Ok(new_program) => {

@@ -24,6 +24,9 @@ pub struct Program {
     pub sources: Vec<PathBuf>,
     /// Every uniform the linker kept (the shader reads it), with its location.
     active: HashMap<String, glow::UniformLocation>,
+    /// Whether an active uniform is a cube-map sampler: the program samples the
+    /// environment, which is loaded only then.
+    samples_cube_map: bool,
     /// Names set since `begin_frame`, active or not: the names the program knows.
     set_this_frame: BTreeSet<String>,
     /// Active uniforms already reported as never set, so each is reported once.
@@ -194,6 +197,7 @@ uniform_value!(Mat4, |gl, loc, v| gl.uniform_matrix_4_f32_slice(
 impl Program {
     fn new(gl: &glow::Context, program: glow::Program, sources: Vec<PathBuf>) -> Program {
         let mut active = HashMap::new();
+        let mut samples_cube_map = false;
         unsafe {
             for index in 0..gl.get_active_uniforms(program) {
                 let Some(uniform) = gl.get_active_uniform(program, index) else {
@@ -201,6 +205,7 @@ impl Program {
                 };
                 // Arrays are reported as "name[0]"; the lab uses none, keep the base name.
                 let name = uniform.name.trim_end_matches("[0]").to_string();
+                samples_cube_map |= uniform.utype == glow::SAMPLER_CUBE;
                 if let Some(location) = gl.get_uniform_location(program, &name) {
                     active.insert(name, location);
                 }
@@ -210,6 +215,7 @@ impl Program {
             program,
             sources,
             active,
+            samples_cube_map,
             set_this_frame: BTreeSet::new(),
             reported: BTreeSet::new(),
         }
@@ -222,6 +228,11 @@ impl Program {
 
     pub fn is_active(&self, name: &str) -> bool {
         self.active.contains_key(name)
+    }
+
+    /// Whether the shaders read a cube map (a `samplerCube` the linker kept).
+    pub fn samples_cube_map(&self) -> bool {
+        self.samples_cube_map
     }
 
     /// Sets a uniform on the program in use. A name the shader does not read is fine

@@ -5,20 +5,25 @@
 //! too (by the `kernels` crate, optimised even in debug builds), and each texture's
 //! storage is allocated once.
 
+mod cache;
+mod cube;
 mod decode;
 mod limits;
 
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc;
+use std::path::Path;
 
-use anyhow::{anyhow, bail, Result};
+use anyhow::{bail, Result};
 use glow::HasContext;
 
 use decode::read_rgba_within;
+pub use cache::TextureCache;
+pub(crate) use cube::read_cube_faces;
+pub use cube::{
+    check_cube_map_folder, cube_face_path, load_cube_map, CubeMapDecode, CUBE_FACES,
+};
 pub use decode::{read_rgba, MAX_IMAGE_SIDE};
 pub use limits::gl_limit;
-use limits::{check_cube_map_fits, check_texture_fits, check_upload, clear_gl_errors};
+use limits::{check_texture_fits, check_upload, clear_gl_errors};
 /// `level0` followed by its mip levels down to 1×1, each texel the mean of a 2×2 block
 /// of the level above: in linear light for an sRGB texture's colour channels, as stored
 /// for alpha and data.
@@ -27,14 +32,11 @@ pub fn with_mip_levels(level0: image::RgbaImage, space: ColourSpace) -> Vec<imag
 }
 
 /// How the texels are to be read: colours are stored sRGB-encoded, data is not.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ColourSpace {
     Srgb,
     Linear,
 }
-
-/// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
-pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
 
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
 pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
@@ -168,163 +170,3 @@ fn internal_format(space: ColourSpace) -> u32 {
     }
 }
 
-/// The file of one face in a cube-map folder: `posx.png` or `posx.jpg` (or `.jpeg`).
-pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
-    for extension in ["png", "jpg", "jpeg"] {
-        let path = folder.join(format!("{face}.{extension}"));
-        if path.is_file() {
-            return Ok(path);
-        }
-    }
-    bail!(
-        "cube map face missing: {} (expected a .png or .jpg; a cube map folder needs all of {})",
-        folder.join(format!("{face}.jpg")).display(),
-        CUBE_FACES.join(" ")
-    )
-}
-
-/// Reads the six faces of a cube-map folder, checking they are square and of one size.
-pub(crate) fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
-    let mut faces = Vec::new();
-    read_cube_levels(folder, false, MAX_IMAGE_SIDE, |_, levels| {
-        faces.extend(levels);
-        Ok(())
-    })?;
-    Ok(faces)
-}
-
-/// Uploads a cube map from a folder of six sRGB faces, mipmapped. Faces are used as
-/// stored (top row first): that is the orientation GL's cube-map convention expects.
-pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
-    let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
-    check_cube_map_fits(gl, folder, max_side)?;
-    clear_gl_errors(gl);
-    let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
-    let mut storage = false;
-    let uploaded = read_cube_levels(folder, true, max_side, |face, levels| {
-        unsafe {
-            gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
-            if face == 0 {
-                storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
-            }
-            let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
-            for (level, image) in levels.iter().enumerate() {
-                upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
-            }
-        }
-        let size = levels[0].width();
-        check_upload(gl).map_err(|e| {
-            anyhow!(
-                "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
-                 try smaller faces (this driver allows at most {max_side}×{max_side}, memory permitting)",
-                folder.display()
-            )
-        })
-    });
-    unsafe {
-        if let Err(e) = uploaded {
-            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-            gl.delete_texture(texture);
-            return Err(e);
-        }
-        let parameters = [
-            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
-            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
-        ];
-        for (name, value) in parameters {
-            gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
-        }
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-    }
-    Ok(texture)
-}
-
-type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;
-
-/// Decodes the six faces (and, with `mips`, makes their mip levels) on one worker
-/// thread per core, taking faces in order, and hands each face's levels to `use_face`
-/// on this thread (the GL one) in face order, as soon as it and those before it are
-/// ready. The checks and errors are those of reading the faces one by one: the first
-/// face in order that is missing, undecodable, not square or not the size of the first.
-fn read_cube_levels(
-    folder: &Path,
-    mips: bool,
-    max_side: u32,
-    mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
-) -> Result<()> {
-    if !folder.is_dir() {
-        bail!(
-            "cube map folder not found: `{}` (give a bundled cube map's name or a folder with {})",
-            folder.display(),
-            CUBE_FACES.join(" ")
-        );
-    }
-    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
-    let next_face = AtomicUsize::new(0);
-    let failed = AtomicBool::new(false);
-    let (sender, decoded) = mpsc::channel::<(usize, DecodedFace)>();
-    std::thread::scope(|scope| {
-        for _ in 0..cores.min(CUBE_FACES.len()) {
-            let (sender, next_face, failed) = (sender.clone(), &next_face, &failed);
-            scope.spawn(move || loop {
-                let face = next_face.fetch_add(1, Ordering::Relaxed);
-                if face >= CUBE_FACES.len() || failed.load(Ordering::Relaxed) {
-                    break;
-                }
-                let result = cube_face_path(folder, CUBE_FACES[face]).and_then(|path| {
-                    let image = read_rgba_within(&path, max_side)?;
-                    let levels = match mips {
-                        true => with_mip_levels(image, ColourSpace::Srgb),
-                        false => vec![image],
-                    };
-                    Ok((path, levels))
-                });
-                if sender.send((face, result)).is_err() {
-                    break;
-                }
-            });
-        }
-        drop(sender);
-        let result = use_in_order(decoded, &mut use_face);
-        // Stop the workers early on an error (they finish the face in hand).
-        failed.store(result.is_err(), Ordering::Relaxed);
-        result
-    })
-}
-
-fn use_in_order(
-    decoded: mpsc::Receiver<(usize, DecodedFace)>,
-    use_face: &mut impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
-) -> Result<()> {
-    let mut waiting: Vec<Option<DecodedFace>> = CUBE_FACES.iter().map(|_| None).collect();
-    let mut next = 0;
-    let mut first_size = None;
-    for (face, result) in decoded {
-        waiting[face] = Some(result);
-        while let Some(result) = waiting.get_mut(next).and_then(Option::take) {
-            let (path, levels) = result?;
-            let (width, height) = levels[0].dimensions();
-            if width != height {
-                bail!(
-                    "cube map face {} is {width}×{height}: faces must be square",
-                    path.display()
-                );
-            }
-            let first = *first_size.get_or_insert(width);
-            if width != first {
-                bail!(
-                    "cube map face {} is {width}×{height} but {} is {first}×{first}: all faces must be the same size",
-                    path.display(),
-                    CUBE_FACES[0],
-                );
-            }
-            use_face(next, levels)?;
-            next += 1;
-        }
-    }
-    // Fewer faces only when a worker panicked; the scope passes that panic on.
-    Ok(())
-}

@@ -60,8 +60,14 @@ pub fn run(step: Step, options: Options) -> Result<()> {
         Err(_) => bail!("{}", cannot_open_display("the window library failed")),
     };
     let redraw = Redraw::new(event_loop.create_proxy());
+    // The model, settings and cube map are read while the window and its context are made.
+    let prepared = (!options.exercise).then(|| {
+        let (step, options) = (step.clone(), options.clone());
+        std::thread::spawn(move || Lab::prepare(step, &options))
+    });
     let mut app = App {
         step,
+        prepared,
         options,
         running: None,
         error: None,
@@ -94,6 +100,8 @@ fn cannot_open_display(cause: &str) -> String {
 
 struct App {
     step: Step,
+    /// [`Lab::prepare`], running since before the event loop started.
+    prepared: Option<std::thread::JoinHandle<Result<crate::lab::Prepared>>>,
     options: Options,
     running: Option<Running>,
     error: Option<anyhow::Error>,
@@ -130,7 +138,8 @@ impl ApplicationHandler for App {
         if self.running.is_some() {
             return;
         }
-        match open(event_loop, self.step.clone(), &self.options, &self.redraw) {
+        let prepared = self.prepared.take();
+        match open(event_loop, self.step.clone(), prepared, &self.options, &self.redraw) {
             Ok(running) => self.running = Some(running),
             Err(error) => {
                 self.error = Some(error);
@@ -265,6 +274,9 @@ impl Running {
         self.lab.advance(elapsed.as_secs_f32());
         self.last_frame = now;
 
+        if self.lab.take_textures_changed() {
+            register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
+        }
         let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
@@ -336,6 +348,7 @@ fn register_thumbnails(egui: &mut Egui, ui: &mut UiState, lab: &Lab) {
 fn open(
     event_loop: &ActiveEventLoop,
     step: Step,
+    prepared: Option<std::thread::JoinHandle<Result<crate::lab::Prepared>>>,
     options: &Options,
     redraw: &Redraw,
 ) -> Result<Running> {
@@ -355,9 +368,13 @@ fn open(
         context,
         window,
     } = create_window(event_loop, attributes, ApiPreference::FallbackEgl)?;
-    let mut lab = match options.exercise {
-        true => crate::exercise::open_lab(&gl, step, options)?,
-        false => Lab::new(&gl, step, options)?,
+    let mut lab = match prepared {
+        Some(prepared) => match prepared.join() {
+            Ok(prepared) => Lab::from_prepared(&gl, prepared?)?,
+            Err(_) => bail!("loading the scene failed unexpectedly"),
+        },
+        None if options.exercise => crate::exercise::open_lab(&gl, step, options)?,
+        None => Lab::new(&gl, step, options)?,
     };
     let on_save = redraw.clone();
     (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));

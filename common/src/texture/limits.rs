@@ -74,7 +74,7 @@ pub(super) fn check_texture_fits(gl: &glow::Context, path: &Path, max_side: u32)
 }
 
 /// The size a regular image file's header declares, if it can be read.
-fn declared_size(path: &Path) -> Option<(u32, u32)> {
+pub(super) fn declared_size(path: &Path) -> Option<(u32, u32)> {
     let (file, _) = files::open(path, Kind::Image).ok()?;
     let reader = image::ImageReader::new(std::io::BufReader::new(file));
     let size = reader.with_guessed_format().ok()?.into_dimensions().ok()?;

@@ -77,7 +77,7 @@ impl BareFrame {
         let environment_map = lab
             .program
             .is_active("environmentCubeTexture")
-            .then_some(lab.environment_map);
+            .then_some(lab.environment.texture());
 
         let data = &lab.model.data;
         let mut draws = Vec::new();

@@ -1,0 +1,92 @@
+//! Texture files loaded once: a file that many materials name (a texture atlas) is
+//! decoded and uploaded once per colour space, and a model loaded after another reuses
+//! what they share.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::time::SystemTime;
+
+use anyhow::{anyhow, Result};
+use glow::HasContext;
+
+use super::{load_texture, ColourSpace};
+
+/// A file as it is now: its canonical path and, so that an edited file is read again,
+/// its modification time and length.
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct Key {
+    path: PathBuf,
+    space: ColourSpace,
+    stamp: Option<(SystemTime, u64)>,
+}
+
+impl Key {
+    fn of(path: &Path, space: ColourSpace) -> Key {
+        let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        let stamp = std::fs::metadata(&path)
+            .ok()
+            .and_then(|m| Some((m.modified().ok()?, m.len())));
+        Key { path, space, stamp }
+    }
+}
+
+struct Entry {
+    /// The texture, or why it could not be loaded (kept, so a bad file is read once).
+    loaded: Result<glow::Texture, String>,
+    /// Asked for since the last [`TextureCache::start_use`].
+    in_use: bool,
+}
+
+#[derive(Default)]
+pub struct TextureCache {
+    entries: HashMap<Key, Entry>,
+}
+
+impl TextureCache {
+    /// The texture of a file, loaded the first time it is asked for.
+    pub fn get(&mut self, gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
+        let entry = self.entries.entry(Key::of(path, space)).or_insert_with(|| Entry {
+            loaded: load_texture(gl, path, space).map_err(|e| format!("{e:#}")),
+            in_use: false,
+        });
+        entry.in_use = true;
+        entry.loaded.clone().map_err(|e| anyhow!(e))
+    }
+
+    /// How many files were decoded (failures included).
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// Marks every texture unused, before a new model asks for its own.
+    pub fn start_use(&mut self) {
+        for entry in self.entries.values_mut() {
+            entry.in_use = false;
+        }
+    }
+
+    /// Deletes the textures nobody asked for since [`Self::start_use`].
+    pub fn drop_unused(&mut self, gl: &glow::Context) {
+        self.entries.retain(|_, entry| {
+            if !entry.in_use {
+                if let Ok(texture) = entry.loaded {
+                    unsafe { gl.delete_texture(texture) };
+                }
+            }
+            entry.in_use
+        });
+    }
+
+    /// Deletes every texture; the cache is not to be used after.
+    pub fn delete(&self, gl: &glow::Context) {
+        for entry in self.entries.values() {
+            if let Ok(texture) = entry.loaded {
+                unsafe { gl.delete_texture(texture) };
+            }
+        }
+    }
+}

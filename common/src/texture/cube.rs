@@ -1,0 +1,279 @@
+//! Cube maps: a folder of six faces, decoded on worker threads (which may start before
+//! there is a GL context) and uploaded face by face on the GL thread, each face's texels
+//! freed as soon as the driver has its copy.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc;
+
+use anyhow::{anyhow, bail, Result};
+use glow::HasContext;
+
+use super::limits::{check_cube_map_fits, check_upload, clear_gl_errors, declared_size};
+use super::{allocate, gl_limit, read_rgba_within, upload_level, with_mip_levels, ColourSpace};
+use super::MAX_IMAGE_SIDE;
+
+/// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
+pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
+
+/// Faces up to this side are decoded before the GL context exists; a bigger one waits
+/// for the driver's own size checks, so that a face it refuses is never decoded.
+const EARLY_DECODE_SIDE: u32 = 4096;
+
+/// The file of one face in a cube-map folder: `posx.png` or `posx.jpg` (or `.jpeg`).
+pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
+    for extension in ["png", "jpg", "jpeg"] {
+        let path = folder.join(format!("{face}.{extension}"));
+        if path.is_file() {
+            return Ok(path);
+        }
+    }
+    bail!(
+        "cube map face missing: {} (expected a .png or .jpg; a cube map folder needs all of {})",
+        folder.join(format!("{face}.jpg")).display(),
+        CUBE_FACES.join(" ")
+    )
+}
+
+/// Whether a folder looks like a cube map (it is a folder and has all six face files)
+/// without decoding anything: what choosing a cube map costs when no shader samples it.
+pub fn check_cube_map_folder(folder: &Path) -> Result<()> {
+    if !folder.is_dir() {
+        return Err(folder_not_found(folder));
+    }
+    for face in CUBE_FACES {
+        cube_face_path(folder, face)?;
+    }
+    Ok(())
+}
+
+fn folder_not_found(folder: &Path) -> anyhow::Error {
+    anyhow!(
+        "cube map folder not found: `{}` (give a bundled cube map's name or a folder with {})",
+        folder.display(),
+        CUBE_FACES.join(" ")
+    )
+}
+
+/// Reads the six faces of a cube-map folder, checking they are square and of one size.
+pub(crate) fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
+    let mut faces = Vec::new();
+    read_cube_levels(folder, false, MAX_IMAGE_SIDE, |_, levels| {
+        faces.extend(levels);
+        Ok(())
+    })?;
+    Ok(faces)
+}
+
+/// Uploads a cube map from a folder of six sRGB faces, mipmapped. Faces are used as
+/// stored (top row first): that is the orientation GL's cube-map convention expects.
+pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
+    let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
+    check_cube_map_fits(gl, folder, max_side)?;
+    CubeMapDecode::start(folder, max_side).upload(gl)
+}
+
+enum Decoded {
+    Face(usize, Vec<image::RgbaImage>),
+    Done(Result<()>),
+}
+
+/// A cube map's faces and mip levels being decoded on worker threads.
+pub struct CubeMapDecode {
+    folder: PathBuf,
+    decoded: mpsc::Receiver<Decoded>,
+}
+
+impl CubeMapDecode {
+    /// Starts decoding the folder's faces now; [`Self::upload`] takes them.
+    pub fn start(folder: &Path, max_side: u32) -> CubeMapDecode {
+        let (sender, decoded) = mpsc::channel();
+        let thread_folder = folder.to_path_buf();
+        let spawned = std::thread::Builder::new()
+            .name("cube map decode".into())
+            .spawn(move || {
+                let result = read_cube_levels(&thread_folder, true, max_side, |face, levels| {
+                    // The receiver gone means the cube map is no longer wanted.
+                    (sender.send(Decoded::Face(face, levels)))
+                        .map_err(|_| anyhow!("the cube map is no longer wanted"))
+                });
+                let _ = sender.send(Decoded::Done(result));
+            });
+        if let Err(e) = spawned {
+            let (sender, failed) = mpsc::channel();
+            let _ = sender.send(Decoded::Done(Err(anyhow!("cannot start decoding: {e}"))));
+            return CubeMapDecode {
+                folder: folder.to_path_buf(),
+                decoded: failed,
+            };
+        }
+        CubeMapDecode {
+            folder: folder.to_path_buf(),
+            decoded,
+        }
+    }
+
+    /// Starts decoding before there is a GL context, if the faces are of a size every
+    /// driver takes; `None` otherwise (load it with [`load_cube_map`] once there is one).
+    pub fn start_early(folder: &Path) -> Option<CubeMapDecode> {
+        check_cube_map_folder(folder).ok()?;
+        let (width, height) = declared_size(&cube_face_path(folder, CUBE_FACES[0]).ok()?)?;
+        (width == height && width <= EARLY_DECODE_SIDE)
+            .then(|| CubeMapDecode::start(folder, EARLY_DECODE_SIDE))
+    }
+
+    pub fn folder(&self) -> &Path {
+        &self.folder
+    }
+
+    /// Uploads the faces as they are decoded, in face order, and makes the texture.
+    pub fn upload(self, gl: &glow::Context) -> Result<glow::Texture> {
+        let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
+        check_cube_map_fits(gl, &self.folder, max_side)?;
+        clear_gl_errors(gl);
+        let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
+        let uploaded = self.upload_faces(gl, texture, max_side);
+        unsafe {
+            if let Err(e) = uploaded {
+                gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+                gl.delete_texture(texture);
+                return Err(e);
+            }
+            let parameters = [
+                (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+                (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+                (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+                (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+                (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
+            ];
+            for (name, value) in parameters {
+                gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
+            }
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+        }
+        Ok(texture)
+    }
+
+    fn upload_faces(&self, gl: &glow::Context, texture: glow::Texture, max: u32) -> Result<()> {
+        let mut storage = false;
+        for decoded in self.decoded.iter() {
+            let (face, levels) = match decoded {
+                Decoded::Face(face, levels) => (face, levels),
+                Decoded::Done(result) => return result,
+            };
+            let size = levels[0].width();
+            if size > max {
+                bail!(
+                    "cube map {}: its {size}×{size} faces are larger than this driver allows \
+                     ({max}×{max}); try smaller faces",
+                    self.folder.display()
+                );
+            }
+            unsafe {
+                gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
+                if face == 0 {
+                    storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
+                }
+                let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
+                for (level, image) in levels.iter().enumerate() {
+                    upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
+                }
+            }
+            // `levels` is dropped here: the driver holds the face now.
+            check_upload(gl).map_err(|e| {
+                anyhow!(
+                    "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
+                     try smaller faces (this driver allows at most {max}×{max}, memory permitting)",
+                    self.folder.display()
+                )
+            })?;
+        }
+        bail!(
+            "cube map {}: its decoding stopped before all six faces were read",
+            self.folder.display()
+        )
+    }
+}
+
+type DecodedFace = Result<(PathBuf, Vec<image::RgbaImage>)>;
+
+/// Decodes the six faces (and, with `mips`, makes their mip levels) on one worker
+/// thread per core, taking faces in order, and hands each face's levels to `use_face`
+/// on this thread in face order, as soon as it and those before it are ready. The checks
+/// and errors are those of reading the faces one by one: the first face in order that
+/// is missing, undecodable, not square or not the size of the first.
+fn read_cube_levels(
+    folder: &Path,
+    mips: bool,
+    max_side: u32,
+    mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
+) -> Result<()> {
+    if !folder.is_dir() {
+        return Err(folder_not_found(folder));
+    }
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let next_face = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let (sender, decoded) = mpsc::channel::<(usize, DecodedFace)>();
+    std::thread::scope(|scope| {
+        for _ in 0..cores.min(CUBE_FACES.len()) {
+            let (sender, next_face, failed) = (sender.clone(), &next_face, &failed);
+            scope.spawn(move || loop {
+                let face = next_face.fetch_add(1, Ordering::Relaxed);
+                if face >= CUBE_FACES.len() || failed.load(Ordering::Relaxed) {
+                    break;
+                }
+                let result = cube_face_path(folder, CUBE_FACES[face]).and_then(|path| {
+                    let image = read_rgba_within(&path, max_side)?;
+                    let levels = match mips {
+                        true => with_mip_levels(image, ColourSpace::Srgb),
+                        false => vec![image],
+                    };
+                    Ok((path, levels))
+                });
+                if sender.send((face, result)).is_err() {
+                    break;
+                }
+            });
+        }
+        drop(sender);
+        let result = use_in_order(decoded, &mut use_face);
+        // Stop the workers early on an error (they finish the face in hand).
+        failed.store(result.is_err(), Ordering::Relaxed);
+        result
+    })
+}
+
+fn use_in_order(
+    decoded: mpsc::Receiver<(usize, DecodedFace)>,
+    use_face: &mut impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
+) -> Result<()> {
+    let mut waiting: Vec<Option<DecodedFace>> = CUBE_FACES.iter().map(|_| None).collect();
+    let mut next = 0;
+    let mut first_size = None;
+    for (face, result) in decoded {
+        waiting[face] = Some(result);
+        while let Some(result) = waiting.get_mut(next).and_then(Option::take) {
+            let (path, levels) = result?;
+            let (width, height) = levels[0].dimensions();
+            if width != height {
+                bail!(
+                    "cube map face {} is {width}×{height}: faces must be square",
+                    path.display()
+                );
+            }
+            let first = *first_size.get_or_insert(width);
+            if width != first {
+                bail!(
+                    "cube map face {} is {width}×{height} but {} is {first}×{first}: all faces must be the same size",
+                    path.display(),
+                    CUBE_FACES[0],
+                );
+            }
+            use_face(next, levels)?;
+            next += 1;
+        }
+    }
+    // Fewer faces only when a worker panicked; the scope passes that panic on.
+    Ok(())
+}
