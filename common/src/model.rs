@@ -23,8 +23,18 @@ pub const TU_ENV_MAP: u32 = 4;
 /// The sampler each of a material's maps is bound to, in the order of [`Model::textures_of`].
 const MAPS: [(&str, &str, u32, ColourSpace); 4] = [
     ("diffuse", "diffuse_texture", TU_DIFFUSE, ColourSpace::Srgb),
-    ("specular", "specular_texture", TU_SPECULAR, ColourSpace::Srgb),
-    ("opacity", "opacity_texture", TU_OPACITY, ColourSpace::Linear),
+    (
+        "specular",
+        "specular_texture",
+        TU_SPECULAR,
+        ColourSpace::Srgb,
+    ),
+    (
+        "opacity",
+        "opacity_texture",
+        TU_OPACITY,
+        ColourSpace::Linear,
+    ),
     ("normal", "normal_texture", TU_NORMAL, ColourSpace::Linear),
 ];
 

@@ -15,12 +15,10 @@ use std::path::Path;
 use anyhow::{bail, Result};
 use glow::HasContext;
 
-use decode::read_rgba_within;
 pub use cache::TextureCache;
 pub(crate) use cube::read_cube_faces;
-pub use cube::{
-    check_cube_map_folder, cube_face_path, load_cube_map, CubeMapDecode, CUBE_FACES,
-};
+pub use cube::{check_cube_map_folder, cube_face_path, load_cube_map, CubeMapDecode, CUBE_FACES};
+use decode::read_rgba_within;
 pub use decode::{read_rgba, MAX_IMAGE_SIDE};
 pub use limits::gl_limit;
 use limits::{check_texture_fits, check_upload, clear_gl_errors};
@@ -169,4 +167,3 @@ fn internal_format(space: ColourSpace) -> u32 {
         ColourSpace::Linear => glow::RGBA8,
     }
 }
-

@@ -133,7 +133,8 @@ pub fn panel(
         files(ui, state, lab, &mut actions);
         section(ui, "Light", |ui| light(ui, &mut lab.settings.light));
         section(ui, "Environment", |ui| {
-            environment(ui, state, &mut lab.settings, &mut actions)
+            let sampled = lab.program.samples_cube_map();
+            environment(ui, state, &mut lab.settings, sampled, &mut actions)
         });
         section(ui, "Camera", |ui| camera(ui, &mut lab.settings.camera));
         section(ui, "Materials", |ui| materials(ui, state, lab));
@@ -198,8 +199,14 @@ fn light(ui: &mut Ui, light: &mut LightSettings) {
     colour(ui, "Colour and intensity", &mut light.colour_and_intensity);
 }
 
-/// The ambient light and the cube map.
-fn environment(ui: &mut Ui, state: &UiState, settings: &mut Settings, actions: &mut Vec<Action>) {
+/// The ambient light and the cube map (`sampled`: whether the shader reads it).
+fn environment(
+    ui: &mut Ui,
+    state: &UiState,
+    settings: &mut Settings,
+    sampled: bool,
+    actions: &mut Vec<Action>,
+) {
     colour(
         ui,
         "Ambient light",
@@ -215,6 +222,9 @@ fn environment(ui: &mut Ui, state: &UiState, settings: &mut Settings, actions: &
                 }
             }
         });
+    if !sampled {
+        ui.weak("This shader does not sample the cube map: it is loaded when one does.");
+    }
 }
 
 fn camera(ui: &mut Ui, camera: &mut CameraSettings) {

@@ -139,7 +139,13 @@ impl ApplicationHandler for App {
             return;
         }
         let prepared = self.prepared.take();
-        match open(event_loop, self.step.clone(), prepared, &self.options, &self.redraw) {
+        match open(
+            event_loop,
+            self.step.clone(),
+            prepared,
+            &self.options,
+            &self.redraw,
+        ) {
             Ok(running) => self.running = Some(running),
             Err(error) => {
                 self.error = Some(error);

@@ -106,7 +106,10 @@ fn a_cube_map_that_fails_to_load_keeps_the_last_good_shader() {
         panic!("switching to a shader that samples a broken cube map did not fail");
     };
     assert!(message.contains("posx.jpg"), "{message}");
-    assert_eq!(lab.program.program, before, "the last good program is not kept");
+    assert_eq!(
+        lab.program.program, before,
+        "the last good program is not kept"
+    );
     assert!(!lab.program.samples_cube_map());
     assert!(lab.messages.iter().any(|m| m.contains("last good")));
     lab.delete(gl);
@@ -119,7 +122,8 @@ fn choosing_a_cube_map_while_the_shader_does_not_sample_it_loads_nothing() {
     let dir = scratch_dir("lazy_envmap_choose");
     let mut lab = Lab::new(gl, step(5), &Options::with_size(32, 32)).unwrap();
     let broken = undecodable_cube_map(&dir);
-    lab.set_environment(gl, &broken.display().to_string()).unwrap();
+    lab.set_environment(gl, &broken.display().to_string())
+        .unwrap();
     assert!(!lab.environment.is_loaded());
     assert_eq!(lab.settings.environment, broken.display().to_string());
     // A folder that is not a cube map is refused at once, and the choice stays.
@@ -142,7 +146,8 @@ fn atlas_model(dir: &Path, materials: usize, used: usize) -> PathBuf {
     // A material no face uses, with a texture that does not exist: never read.
     mtl += "newmtl unused\nmap_Kd missing.png\n";
     fs::write(dir.join("atlas.mtl"), mtl).unwrap();
-    let mut obj = String::from("mtllib atlas.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n");
+    let mut obj =
+        String::from("mtllib atlas.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n");
     for index in 0..used {
         obj += &format!("usemtl m{index}\nf 1/1 2/2 3/3\n");
     }
@@ -161,8 +166,16 @@ fn a_texture_shared_by_many_materials_is_loaded_once() {
     assert_eq!(model.loaded_files(), 1);
     let first = model.textures_of(0)[0].1;
     for material in 0..3 {
-        assert_eq!(model.textures_of(material)[0].1, first, "material {material}");
-        assert_eq!(model.textures_of(material)[1].1, first, "material {material}");
+        assert_eq!(
+            model.textures_of(material)[0].1,
+            first,
+            "material {material}"
+        );
+        assert_eq!(
+            model.textures_of(material)[1].1,
+            first,
+            "material {material}"
+        );
     }
     // The 297 materials no face uses keep the default, and stay listed.
     assert_ne!(model.textures_of(3)[0].1, first);
@@ -198,7 +211,11 @@ fn material_maps_load_when_a_shader_samples_them() {
     assert!(lab.program.is_active("specular_texture"));
     assert!(warned(&lab), "{:?}", lab.messages);
     // One warning for the file, naming both materials' share of it.
-    let warnings: Vec<_> = lab.messages.iter().filter(|m| m.contains("shiny.png")).collect();
+    let warnings: Vec<_> = lab
+        .messages
+        .iter()
+        .filter(|m| m.contains("shiny.png"))
+        .collect();
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     assert!(warnings[0].contains("1 more"), "{}", warnings[0]);
     assert!(lab.model.loaded_files() >= loaded);

@@ -57,7 +57,10 @@ impl Environment {
             None => texture::load_cube_map(gl, &self.folder),
         };
         self.loaded = Some(texture.with_context(|| {
-            format!("the shader samples the environment cube map `{}`", self.name)
+            format!(
+                "the shader samples the environment cube map `{}`",
+                self.name
+            )
         })?);
         Ok(())
     }

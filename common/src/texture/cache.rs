@@ -44,11 +44,19 @@ pub struct TextureCache {
 
 impl TextureCache {
     /// The texture of a file, loaded the first time it is asked for.
-    pub fn get(&mut self, gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
-        let entry = self.entries.entry(Key::of(path, space)).or_insert_with(|| Entry {
-            loaded: load_texture(gl, path, space).map_err(|e| format!("{e:#}")),
-            in_use: false,
-        });
+    pub fn get(
+        &mut self,
+        gl: &glow::Context,
+        path: &Path,
+        space: ColourSpace,
+    ) -> Result<glow::Texture> {
+        let entry = self
+            .entries
+            .entry(Key::of(path, space))
+            .or_insert_with(|| Entry {
+                loaded: load_texture(gl, path, space).map_err(|e| format!("{e:#}")),
+                in_use: false,
+            });
         entry.in_use = true;
         entry.loaded.clone().map_err(|e| anyhow!(e))
     }

@@ -10,8 +10,8 @@ use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
 use super::limits::{check_cube_map_fits, check_upload, clear_gl_errors, declared_size};
-use super::{allocate, gl_limit, read_rgba_within, upload_level, with_mip_levels, ColourSpace};
 use super::MAX_IMAGE_SIDE;
+use super::{allocate, gl_limit, read_rgba_within, upload_level, with_mip_levels, ColourSpace};
 
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
 pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];

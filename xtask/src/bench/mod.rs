@@ -6,8 +6,9 @@
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
 //! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug,
-//! scene, phases, cubemap, frame, window-frame, obj, reload, compile-level), `--no-write`
-//! (print only). Large inputs
+//! scene, phases, required, cubemap, frame, window-frame, obj, reload, compile-level),
+//! `--no-write` (print only), `--before DIR` (release step binaries of an earlier build,
+//! run in turns with the current ones in the `required` rows). Large inputs
 //! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
 //! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
 
@@ -22,6 +23,7 @@ mod phases;
 mod previous;
 mod reload;
 mod report;
+mod required;
 mod scene;
 mod startup;
 mod stats;
@@ -41,6 +43,8 @@ struct Flags {
     runs: usize,
     only: Option<Vec<String>>,
     write: bool,
+    /// Release step binaries of an earlier build, for the `required` rows' before/after.
+    before: Option<PathBuf>,
 }
 
 impl Flags {
@@ -51,6 +55,7 @@ impl Flags {
             runs: 5,
             only: None,
             write: true,
+            before: None,
         };
         while let Some(arg) = args.next() {
             let mut value = || args.next().with_context(|| format!("{arg} needs a value"));
@@ -60,6 +65,7 @@ impl Flags {
                 "--runs" => flags.runs = value()?.parse()?,
                 "--only" => flags.only = Some(value()?.split(',').map(str::to_string).collect()),
                 "--no-write" => flags.write = false,
+                "--before" => flags.before = Some(PathBuf::from(value()?)),
                 _ => bail!("unknown flag {arg} (see the top of xtask/src/bench/mod.rs)"),
             }
         }
@@ -187,7 +193,7 @@ fn run(flags: &Flags) -> Result<()> {
     };
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
-    let display = (["startup", "reload", "scene", "window-frame"].iter())
+    let display = (["startup", "reload", "scene", "window-frame", "required"].iter())
         .any(|section| flags.wants(section))
         .then(tests::display::Display::find)
         .flatten();
@@ -227,6 +233,15 @@ fn run(flags: &Flags) -> Result<()> {
             }
             None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
         }
+    }
+    if flags.wants("required") {
+        results.required = required::measure(
+            release_binary,
+            flags.before.as_deref(),
+            &inputs,
+            flags.runs,
+            display.as_ref(),
+        )?;
     }
     if flags.wants("cubemap") {
         eprintln!("cube map load …");

@@ -40,6 +40,8 @@ pub struct Results {
     pub window_frames: Vec<super::window_frame::WindowFrames>,
     pub compile_level: Option<CompileLevel>,
     pub build: Option<BuildResult>,
+    /// Only what the scene requires: start-ups with their peak memory.
+    pub required: Vec<super::required::Row>,
 }
 
 fn spread_ms(s: &Summary) -> String {
@@ -57,6 +59,32 @@ fn obj_numbers(o: &ObjResult) -> String {
         o.peak_bytes.saturating_sub(o.before_bytes) as f64 / 1e6,
         o.peak_ratio(),
         o.data_bytes as f64 / 1e6
+    )
+}
+
+/// A `required` row: first frame and peak memory, and the earlier build's in turns.
+fn required_row(row: &super::required::Row) -> String {
+    let numbers = |s: &super::required::Sample| {
+        format!(
+            "{}, peak {:.0} MB ({:.0}–{:.0})",
+            spread_ms(&s.first_frame),
+            s.peak_mb.median,
+            s.peak_mb.min,
+            s.peak_mb.max
+        )
+    };
+    let before = row.before.as_ref().map_or(String::new(), |before| {
+        format!(
+            "; the earlier build in turns: {}, so {:.2}× sooner and {:.2}× the memory",
+            numbers(before),
+            before.first_frame.median / row.current.first_frame.median,
+            row.current.peak_mb.median / before.peak_mb.median
+        )
+    });
+    format!(
+        "| first frame: {} | {}{before} | | | |",
+        row.label,
+        numbers(&row.current)
     )
 }
 
@@ -97,6 +125,9 @@ impl Results {
                 spread_ms(&s.first_frame),
                 s.exit.median
             );
+        }
+        for row in &self.required {
+            let _ = writeln!(w, "{}", required_row(row));
         }
         if let Some([debug, release]) = &self.debug_build {
             let ratio = debug.first_frame.median / release.first_frame.median;
