@@ -27,7 +27,7 @@ use crate::tools::FrameMarks;
 use crate::ui::{self, UiState, PANEL_WIDTH};
 
 mod actions;
-mod gl_setup;
+pub(crate) mod gl_setup;
 mod keys;
 mod panel;
 mod panel_cache;

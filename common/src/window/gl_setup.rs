@@ -14,7 +14,7 @@ use glutin::prelude::*;
 use glutin::surface::{Surface, SurfaceAttributesBuilder, SwapInterval, WindowSurface};
 use glutin_winit::{ApiPreference, DisplayBuilder, GlWindow};
 use raw_window_handle::HasWindowHandle;
-use winit::event_loop::ActiveEventLoop;
+use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::window::{Window, WindowAttributes};
 
 /// The window with a GL 3.3 core context current on its sRGB surface.
@@ -33,15 +33,37 @@ pub fn create_window(
     attributes: WindowAttributes,
     api: ApiPreference,
 ) -> Result<GlWindowParts> {
-    // No alpha channel: the window is opaque, and llvmpipe writes such a buffer faster.
-    let template = ConfigTemplateBuilder::new()
-        .with_depth_size(24)
-        .with_alpha_size(0);
-    let (window, config) = DisplayBuilder::new()
+    let built = display_builder(attributes, api).build(event_loop, template(), pick_config);
+    with_context(built)
+}
+
+/// The same on an event loop that is not running yet (headless's hidden window).
+pub fn create_window_before_running(
+    event_loop: &EventLoop<()>,
+    attributes: WindowAttributes,
+    api: ApiPreference,
+) -> Result<GlWindowParts> {
+    let built = display_builder(attributes, api).build(event_loop, template(), pick_config);
+    with_context(built)
+}
+
+fn display_builder(attributes: WindowAttributes, api: ApiPreference) -> DisplayBuilder {
+    DisplayBuilder::new()
         .with_preference(api)
         .with_window_attributes(Some(attributes))
-        .build(event_loop, template, pick_config)
-        .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
+}
+
+fn template() -> ConfigTemplateBuilder {
+    // No alpha channel: the window is opaque, and llvmpipe writes such a buffer faster.
+    ConfigTemplateBuilder::new()
+        .with_depth_size(24)
+        .with_alpha_size(0)
+}
+
+fn with_context(
+    built: Result<(Option<Window>, Config), Box<dyn std::error::Error>>,
+) -> Result<GlWindowParts> {
+    let (window, config) = built.map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
     let window = window.ok_or_else(|| anyhow!("no window was created"))?;
     let display = config.display();
     let context_attributes = ContextAttributesBuilder::new()
