@@ -6,9 +6,12 @@
 //! pixels are off by more than 8 codes (silhouette and rounding differences between
 //! drivers). Regenerate on purpose with `UPDATE_GOLDENS=1 cargo test -p tests --test steps`.
 
+use std::ffi::OsStr;
+
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
 use glam::Vec3;
+use tests::display::Display;
 use tests::{all_steps, compare, goldens_dir, render_float, render_srgb, step, FloatImage};
 
 const WIDTH: u32 = 240;
@@ -63,6 +66,7 @@ fn every_step_renders_finite_values() {
 fn every_step_matches_its_golden_image() {
     let context = HeadlessContext::new().unwrap();
     println!("renderer: {}", context.renderer());
+    println!("headless context: {:?}", context.way());
     let update = std::env::var_os("UPDATE_GOLDENS").is_some();
     let mut failures = Vec::new();
     for step in all_steps() {
@@ -97,6 +101,26 @@ fn every_step_matches_its_golden_image() {
     );
 }
 
+/// The golden test again in a child process with `envs`: its output, once it passed.
+fn goldens_in_a_child(envs: &[(&str, &OsStr)]) -> String {
+    let output = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "every_step_matches_its_golden_image",
+            "--nocapture",
+        ])
+        .envs(envs.iter().copied())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "with {envs:?}:\n{stdout}{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    stdout.into_owned()
+}
+
 /// The window asks llvmpipe for quicker, less optimised shader compiles (`window.rs`):
 /// they must draw the same goldens. The driver reads its settings once, when it loads,
 /// so the golden test runs again in a child process that has them.
@@ -105,22 +129,8 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
     if std::env::var_os("UPDATE_GOLDENS").is_some() {
         return; // the goldens are being rewritten beside it: nothing to compare with yet
     }
-    let output = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "every_step_matches_its_golden_image",
-            "--nocapture",
-        ])
-        .envs(common::tools::QUICK_SHADER_COMPILES)
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(
-        output.status.success(),
-        "with {:?}:\n{stdout}{}",
-        common::tools::QUICK_SHADER_COMPILES,
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let envs = common::tools::QUICK_SHADER_COMPILES.map(|(k, v)| (k, OsStr::new(v)));
+    let stdout = goldens_in_a_child(&envs);
     let renderer = stdout.lines().find_map(|l| l.strip_prefix("renderer: "));
     let renderer = renderer.expect("the golden test names its renderer");
     // On llvmpipe the settings show in its name; other drivers ignore them.
@@ -130,7 +140,40 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
     );
 }
 
-/// Pixels that are not the clear colour.
+/// Where EGL lists no devices (NVIDIA's driver, remote machines), headless rendering
+/// falls back to surfaceless EGL: the goldens again, with the device path skipped.
+#[test]
+fn without_an_egl_device_surfaceless_egl_draws_the_goldens() {
+    if std::env::var_os("UPDATE_GOLDENS").is_some() {
+        return;
+    }
+    let stdout = goldens_in_a_child(&[("SHADING_LAB_NO_EGL_DEVICE", OsStr::new("1"))]);
+    assert!(
+        stdout.contains("headless context: Surfaceless"),
+        "the child did not use surfaceless EGL:\n{stdout}"
+    );
+}
+
+/// The last fallback, a hidden window on the display (Xvfb here), draws them too.
+#[test]
+fn without_any_egl_a_hidden_window_draws_the_goldens() {
+    if std::env::var_os("UPDATE_GOLDENS").is_some() {
+        return;
+    }
+    let Some(display) = Display::find() else {
+        return Display::skip_without();
+    };
+    let stdout = goldens_in_a_child(&[
+        ("SHADING_LAB_NO_EGL_DEVICE", OsStr::new("1")),
+        ("SHADING_LAB_NO_SURFACELESS", OsStr::new("1")),
+        ("DISPLAY", OsStr::new(&display.name)),
+    ]);
+    assert!(
+        stdout.contains("headless context: HiddenWindow"),
+        "the child did not use a hidden window:\n{stdout}"
+    );
+}
+
 fn model_pixels(image: &FloatImage) -> impl Iterator<Item = usize> + '_ {
     let clear = common::settings::CLEAR_COLOUR;
     image.pixels.iter().enumerate().filter_map(move |(i, p)| {
