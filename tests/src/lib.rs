@@ -1,5 +1,6 @@
 //! Helpers for the workspace tests (and the tools in `xtask`): every step, headless
-//! renders, image checks, the f64 reference renderer, an X display for window tests.
+//! renders, image checks, the f64 reference renderer, an X display and a Wayland
+//! compositor for window tests.
 
 use std::path::{Path, PathBuf};
 
@@ -10,6 +11,7 @@ use common::Lab;
 pub mod display;
 pub mod probe;
 pub mod reference;
+pub mod weston;
 
 pub use all_steps::{all_steps, step};
 

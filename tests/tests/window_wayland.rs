@@ -1,0 +1,78 @@
+//! A real window under a real Wayland compositor, Weston's headless backend, with no X
+//! display to fall back to: its 3D view, read back from its framebuffer, shows what
+//! `--screenshot` shows with the same settings. (The mouse and keys are tested under
+//! X11 only: Weston's headless backend has no seat to send them from; see
+//! `tests::weston`.)
+
+use std::fs;
+use std::path::Path;
+
+use common::cli::Size;
+use common::headless::HeadlessContext;
+use common::{Lab, Options};
+use tests::weston::Weston;
+use tests::{compare, render_srgb, scratch_dir, step};
+
+const CHILD: &str = "SHADING_LAB_TEST_WAYLAND_WINDOW";
+const TEST: &str = "under_wayland_the_window_shows_what_the_screenshot_shows";
+
+fn settings(dir: &Path) -> Options {
+    Options {
+        settings: Some(dir.join("view.toml")),
+        ..Options::default()
+    }
+}
+
+#[test]
+fn under_wayland_the_window_shows_what_the_screenshot_shows() {
+    if let Some(dir) = std::env::var_os(CHILD) {
+        // The child, a Wayland client: the window is the 3D view plus the 400 px panel.
+        let dir = Path::new(&dir);
+        let options = Options {
+            size: Some(Size {
+                width: 600,
+                height: 150,
+            }),
+            frames: Some(10),
+            window_capture: Some(dir.join("window.png")),
+            ..settings(dir)
+        };
+        common::run_with(step(8), options).expect("the window runs and closes cleanly");
+        return;
+    }
+    let Some(weston) = Weston::start() else {
+        return;
+    };
+    let dir = scratch_dir("window_wayland");
+    fs::write(dir.join("view.toml"), "size = [200, 150]\n[camera]\nyaw_deg = 20\n[materials.main_sphere]\ndiffuse = [0.1, 0.3, 0.6]\n").unwrap();
+
+    let context = HeadlessContext::new().unwrap();
+    let mut lab = Lab::new(&context.gl, step(8), &settings(&dir)).unwrap();
+    let screenshot = render_srgb(&context, &mut lab, 200, 150).unwrap();
+    lab.delete(&context.gl);
+    drop(context);
+
+    let output = weston
+        .client(std::env::current_exe().unwrap())
+        .args(["--exact", "--nocapture", TEST])
+        .env(CHILD, &dir)
+        .output()
+        .unwrap();
+    drop(weston);
+    assert!(
+        output.status.success(),
+        "the window under Weston:\n{}{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let window = image::open(dir.join("window.png"))
+        .expect("the window's frame was captured")
+        .to_rgb8();
+    assert_eq!(window.dimensions(), screenshot.dimensions());
+    let difference = compare(&window, &screenshot);
+    println!("Wayland window vs screenshot: {difference:?}");
+    assert!(
+        difference.mean < 0.5 && difference.outlier_share < 0.005,
+        "{difference:?}"
+    );
+}
