@@ -64,5 +64,10 @@ fn event_loop() -> Result<EventLoop<()>> {
         use winit::platform::windows::EventLoopBuilderExtWindows;
         builder.with_any_thread(true);
     }
-    builder.build().map_err(|e| anyhow!("{e}"))
+    // winit panics where it cannot run here (macOS off the main thread): an error too.
+    let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| builder.build()));
+    match built {
+        Ok(event_loop) => event_loop.map_err(|e| anyhow!("{e}")),
+        Err(_) => bail!("winit cannot open a window on this thread"),
+    }
 }
