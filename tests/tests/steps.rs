@@ -103,12 +103,15 @@ fn every_step_matches_its_golden_image() {
 
 /// The golden test again in a child process with `envs`: its output, once it passed.
 fn goldens_in_a_child(envs: &[(&str, &OsStr)]) -> String {
+    tests_in_a_child(&["--exact", "every_step_matches_its_golden_image"], envs)
+}
+
+/// The tests that `filter` picks, in a child process with `envs`; its output once they
+/// passed.
+fn tests_in_a_child(filter: &[&str], envs: &[(&str, &OsStr)]) -> String {
     let output = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "every_step_matches_its_golden_image",
-            "--nocapture",
-        ])
+        .args(filter)
+        .arg("--nocapture")
         .envs(envs.iter().copied())
         .output()
         .unwrap();
@@ -141,17 +144,20 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
 }
 
 /// Where EGL lists no devices (NVIDIA's driver, remote machines), headless rendering
-/// falls back to surfaceless EGL: the goldens again, with the device path skipped.
+/// falls back to surfaceless EGL: the `every_step` tests again (the goldens, finite
+/// values, every uniform set), with the device path skipped.
 #[test]
 fn without_an_egl_device_surfaceless_egl_draws_the_goldens() {
     if std::env::var_os("UPDATE_GOLDENS").is_some() {
         return;
     }
-    let stdout = goldens_in_a_child(&[("SHADING_LAB_NO_EGL_DEVICE", OsStr::new("1"))]);
+    let envs = [("SHADING_LAB_NO_EGL_DEVICE", OsStr::new("1"))];
+    let stdout = tests_in_a_child(&["every_step"], &envs);
     expect_way(&stdout, "Surfaceless");
 }
 
-/// The last fallback, a hidden window on the display (Xvfb here), draws them too.
+/// The last fallback, a hidden window on the display (Xvfb here), draws them too: three
+/// tests at once, each with its own context on its own thread.
 #[test]
 fn without_any_egl_a_hidden_window_draws_the_goldens() {
     if std::env::var_os("UPDATE_GOLDENS").is_some() {
@@ -160,11 +166,13 @@ fn without_any_egl_a_hidden_window_draws_the_goldens() {
     let Some(display) = Display::find() else {
         return Display::skip_without();
     };
-    let stdout = goldens_in_a_child(&[
+    let envs = [
         ("SHADING_LAB_NO_EGL_DEVICE", OsStr::new("1")),
         ("SHADING_LAB_NO_SURFACELESS", OsStr::new("1")),
         ("DISPLAY", OsStr::new(&display.name)),
-    ]);
+    ];
+    let stdout = tests_in_a_child(&["every_step"], &envs);
+    assert!(stdout.contains("test result: ok. 3 passed"), "{stdout}");
     expect_way(&stdout, "HiddenWindow");
 }
 

@@ -37,15 +37,17 @@ pub fn create_window(
     with_context(built)
 }
 
-/// The same on an event loop that is not running yet (headless's hidden window).
-pub fn create_window_before_running(
+/// The window and its GL config, on an event loop that is not running (headless's
+/// hidden window); `with_context` makes its context.
+pub(crate) fn build_window(
     event_loop: &EventLoop<()>,
     attributes: WindowAttributes,
     api: ApiPreference,
-) -> Result<GlWindowParts> {
-    let built = display_builder(attributes, api).build(event_loop, template(), pick_config);
-    with_context(built)
+) -> Built {
+    display_builder(attributes, api).build(event_loop, template(), pick_config)
 }
+
+pub(crate) type Built = Result<(Option<Window>, Config), Box<dyn std::error::Error>>;
 
 fn display_builder(attributes: WindowAttributes, api: ApiPreference) -> DisplayBuilder {
     DisplayBuilder::new()
@@ -60,9 +62,8 @@ fn template() -> ConfigTemplateBuilder {
         .with_alpha_size(0)
 }
 
-fn with_context(
-    built: Result<(Option<Window>, Config), Box<dyn std::error::Error>>,
-) -> Result<GlWindowParts> {
+/// Makes the window's GL context and surface, current on this thread.
+pub(crate) fn with_context(built: Built) -> Result<GlWindowParts> {
     let (window, config) = built.map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
     let window = window.ok_or_else(|| anyhow!("no window was created"))?;
     let display = config.display();
