@@ -6,10 +6,13 @@
 
 use std::fs;
 use std::path::Path;
+use std::process::Stdio;
+use std::time::Duration;
 
 use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
+use tests::display::{exits_within, lines_of};
 use tests::weston::Weston;
 use tests::{compare, render_srgb, scratch_dir, step};
 
@@ -52,18 +55,24 @@ fn under_wayland_the_window_shows_what_the_screenshot_shows() {
     lab.delete(&context.gl);
     drop(context);
 
-    let output = weston
+    let mut child = weston
         .client(std::env::current_exe().unwrap())
         .args(["--exact", "--nocapture", TEST])
         .env(CHILD, &dir)
-        .output()
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
         .unwrap();
+    let output = lines_of(child.stdout.take().unwrap());
+    let errors = lines_of(child.stderr.take().unwrap());
+    let closed = exits_within(&mut child, Duration::from_secs(120));
     drop(weston);
+    // The child has ended (or was killed), so its pipes close and these end.
+    let said: Vec<String> = output.iter().chain(errors.iter()).collect();
     assert!(
-        output.status.success(),
-        "the window under Weston:\n{}{}",
-        String::from_utf8_lossy(&output.stdout),
-        String::from_utf8_lossy(&output.stderr)
+        closed,
+        "the window under Weston did not close cleanly:\n{}",
+        said.join("\n")
     );
     let window = image::open(dir.join("window.png"))
         .expect("the window's frame was captured")
