@@ -1,6 +1,6 @@
 //! `--screenshot` by each way to a headless context (an EGL device, surfaceless EGL, a
-//! hidden window), forced by the variables that skip the earlier ones: the same picture
-//! each time, and the way named. With none left, the error names each way it tried.
+//! hidden window under X11 and under Wayland), forced by the variables that skip the
+//! earlier ones: the same picture each time, and the way named. With none left, the error names each way it tried.
 //! Each run is a child process (this test binary again), which reads the variables.
 
 use std::ffi::OsStr;
@@ -11,6 +11,7 @@ use common::cli::Size;
 use common::headless::HeadlessWay;
 use common::Options;
 use tests::display::Display;
+use tests::weston::Weston;
 use tests::{compare, scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_HEADLESS_WAY";
@@ -38,7 +39,21 @@ fn screenshot_child() {
 }
 
 fn screenshot(path: &Path, envs: &[(&str, &OsStr)], remove: &[&str]) -> Output {
-    let mut command = Command::new(std::env::current_exe().unwrap());
+    screenshot_by(
+        Command::new(std::env::current_exe().unwrap()),
+        path,
+        envs,
+        remove,
+    )
+}
+
+/// The screenshot child, run by `command` (this test binary, as some display's client).
+fn screenshot_by(
+    mut command: Command,
+    path: &Path,
+    envs: &[(&str, &OsStr)],
+    remove: &[&str],
+) -> Output {
     command
         .args(["--exact", "--nocapture", "screenshot_child"])
         .env(CHILD, path)
@@ -138,4 +153,39 @@ fn with_no_way_left_the_error_names_each_and_writes_nothing() {
         assert!(error.contains(variable), "{variable} not named:\n{error}");
     }
     assert!(!path.exists(), "a file was written");
+}
+
+/// The hidden window on a Wayland desktop (Weston's headless backend, no X display):
+/// the same picture as an EGL device's.
+#[test]
+fn under_wayland_a_hidden_window_gives_the_same_screenshot() {
+    let Some(weston) = Weston::start() else {
+        return;
+    };
+    let dir = scratch_dir("headless_wayland");
+    let device = dir.join("device.png");
+    assert!(screenshot(&device, &[], &[]).status.success());
+    let window = dir.join("window.png");
+    let one = OsStr::new("1");
+    let client = weston.client(std::env::current_exe().unwrap());
+    let output = screenshot_by(
+        client,
+        &window,
+        &[(NO_DEVICE, one), (NO_SURFACELESS, one)],
+        &[],
+    );
+    drop(weston);
+    let text = stdout(&output);
+    assert!(output.status.success(), "{text}");
+    assert!(
+        text.contains(&format!("through {}", HeadlessWay::HiddenWindow)),
+        "{text}"
+    );
+    let [device, window] = [device, window].map(|p| image::open(p).unwrap().to_rgb8());
+    let difference = compare(&window, &device);
+    println!("a hidden window under Wayland vs an EGL device: {difference:?}");
+    assert!(
+        difference.mean < 0.5 && difference.outlier_share < 0.005,
+        "{difference:?}"
+    );
 }
