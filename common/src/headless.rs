@@ -1,87 +1,22 @@
-//! Rendering without a display: an EGL device context (Mesa's llvmpipe works) drawing
-//! into a framebuffer object, read back to an image.
+//! Rendering without a window: a GL context drawing into a framebuffer object, read
+//! back to an image. The context comes from the first of three ways that works here.
 
-use anyhow::{anyhow, bail, Context as _, Result};
+use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
-use glutin::api::egl::{context::PossiblyCurrentContext, device::Device, display::Display};
-use glutin::config::{ConfigSurfaceTypes, ConfigTemplateBuilder};
-use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, Version};
-use glutin::prelude::*;
 
 use crate::cli::Options;
 use crate::files;
 use crate::lab::Lab;
 use crate::step::Step;
 
-/// A GL 3.3 core context current on this thread, with no window and no surface.
-pub struct HeadlessContext {
-    pub gl: glow::Context,
-    _context: PossiblyCurrentContext,
-    _display: Display,
-}
+mod context;
+#[cfg(not(target_vendor = "apple"))]
+mod egl_device;
+mod hidden_window;
+#[cfg(all(unix, not(target_vendor = "apple")))]
+mod surfaceless;
 
-impl HeadlessContext {
-    pub fn new() -> Result<HeadlessContext> {
-        let devices: Vec<Device> = Device::query_devices()
-            .context("no EGL devices: install Mesa's EGL (libegl1-mesa, libegl-mesa0)")?
-            .collect();
-        let mut last_error = anyhow!("no EGL device found");
-        for device in &devices {
-            match unsafe { Self::on_device(device) } {
-                Ok(context) => return Ok(context),
-                Err(e) => last_error = e,
-            }
-        }
-        Err(last_error.context("cannot create a headless OpenGL 3.3 context"))
-    }
-
-    unsafe fn on_device(device: &Device) -> Result<HeadlessContext> {
-        let display = Display::with_device(device, None)?;
-        let template = ConfigTemplateBuilder::default()
-            .with_surface_type(ConfigSurfaceTypes::empty())
-            .build();
-        let config = display
-            .find_configs(template)?
-            .next()
-            .ok_or_else(|| anyhow!("no EGL config"))?;
-        let attributes = ContextAttributesBuilder::new()
-            .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
-            .with_profile(GlProfile::Core)
-            .build(None);
-        let context = display
-            .create_context(&config, &attributes)?
-            .make_current_surfaceless()?;
-        let gl = glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name));
-        Ok(HeadlessContext {
-            gl,
-            _context: context,
-            _display: display,
-        })
-    }
-
-    /// A second handle on this context's GL functions, shared, for code that takes one
-    /// (egui's painter).
-    #[cfg(test)]
-    pub(crate) fn shared_gl(&self) -> std::sync::Arc<glow::Context> {
-        let gl = unsafe {
-            glow::Context::from_loader_function_cstr(|name| self._display.get_proc_address(name))
-        };
-        std::sync::Arc::new(gl)
-    }
-
-    /// E.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
-    pub fn renderer(&self) -> String {
-        unsafe { self.gl.get_parameter_string(glow::RENDERER) }
-    }
-}
-
-impl Drop for HeadlessContext {
-    /// Releases the thread's current context, so a window (or another context) can be
-    /// made current on this thread afterwards.
-    fn drop(&mut self) {
-        let _ = self._context.make_not_current_in_place();
-    }
-}
+pub use context::{HeadlessContext, HeadlessWay};
 
 /// What the colour buffer stores: sRGB-encoded bytes (a PNG) or exact linear floats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -295,8 +230,12 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         crate::tools::mark_first_frame();
         let image = target.read_rgb8(gl);
         files::save_image(&image, path)?;
+        let way = match context.way() {
+            HeadlessWay::EglDevice => String::new(),
+            way => format!(", through {way}"),
+        };
         println!(
-            "wrote {} ({width}x{height}, {})",
+            "wrote {} ({width}x{height}, {}{way})",
             path.display(),
             context.renderer()
         );

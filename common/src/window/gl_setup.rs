@@ -14,7 +14,7 @@ use glutin::prelude::*;
 use glutin::surface::{Surface, SurfaceAttributesBuilder, SwapInterval, WindowSurface};
 use glutin_winit::{ApiPreference, DisplayBuilder, GlWindow};
 use raw_window_handle::HasWindowHandle;
-use winit::event_loop::ActiveEventLoop;
+use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::window::{Window, WindowAttributes};
 
 /// The window with a GL 3.3 core context current on its sRGB surface.
@@ -33,15 +33,38 @@ pub fn create_window(
     attributes: WindowAttributes,
     api: ApiPreference,
 ) -> Result<GlWindowParts> {
-    // No alpha channel: the window is opaque, and llvmpipe writes such a buffer faster.
-    let template = ConfigTemplateBuilder::new()
-        .with_depth_size(24)
-        .with_alpha_size(0);
-    let (window, config) = DisplayBuilder::new()
+    let built = display_builder(attributes, api).build(event_loop, template(), pick_config);
+    with_context(built)
+}
+
+/// The window and its GL config, on an event loop that is not running (headless's
+/// hidden window); `with_context` makes its context.
+pub(crate) fn build_window(
+    event_loop: &EventLoop<()>,
+    attributes: WindowAttributes,
+    api: ApiPreference,
+) -> Built {
+    display_builder(attributes, api).build(event_loop, template(), pick_config)
+}
+
+pub(crate) type Built = Result<(Option<Window>, Config), Box<dyn std::error::Error>>;
+
+fn display_builder(attributes: WindowAttributes, api: ApiPreference) -> DisplayBuilder {
+    DisplayBuilder::new()
         .with_preference(api)
         .with_window_attributes(Some(attributes))
-        .build(event_loop, template, pick_config)
-        .map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
+}
+
+fn template() -> ConfigTemplateBuilder {
+    // No alpha channel: the window is opaque, and llvmpipe writes such a buffer faster.
+    ConfigTemplateBuilder::new()
+        .with_depth_size(24)
+        .with_alpha_size(0)
+}
+
+/// Makes the window's GL context and surface, current on this thread.
+pub(crate) fn with_context(built: Built) -> Result<GlWindowParts> {
+    let (window, config) = built.map_err(|e| anyhow!("cannot create an OpenGL window: {e}"))?;
     let window = window.ok_or_else(|| anyhow!("no window was created"))?;
     let display = config.display();
     let context_attributes = ContextAttributesBuilder::new()
