@@ -374,6 +374,10 @@ fn open(
         context,
         window,
     } = create_window(event_loop, attributes, ApiPreference::FallbackEgl)?;
+    // The panel first: meanwhile the cube map's faces go on decoding on their threads.
+    let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
+    let on_repaint = redraw.clone();
+    (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
     let mut lab = match prepared {
         Some(prepared) => match prepared.join() {
             Ok(prepared) => Lab::from_prepared(&gl, prepared?)?,
@@ -384,9 +388,6 @@ fn open(
     };
     let on_save = redraw.clone();
     (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
-    let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
-    let on_repaint = redraw.clone();
-    (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
     if options.settings.is_some() && options.size.is_none() {
         let [width, height] = lab.settings.size;
         let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;

@@ -63,7 +63,7 @@ fn obj_numbers(o: &ObjResult) -> String {
 }
 
 /// A `required` row: first frame and peak memory, and the earlier build's in turns.
-fn required_row(row: &super::required::Row) -> String {
+pub fn required_row(row: &super::required::Row) -> String {
     let numbers = |s: &super::required::Sample| {
         format!(
             "{}, peak {:.0} MB ({:.0}–{:.0})",

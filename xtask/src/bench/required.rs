@@ -111,11 +111,14 @@ pub fn measure(
                 theirs.push(run_once(earlier, launch)?);
             }
         }
-        rows.push(Row {
+        let row = Row {
             label: launch.label.clone(),
             current: sample(&ours),
             before: earlier.map(|_| sample(&theirs)),
-        });
+        };
+        // Each row as it is measured, so a later failure does not lose it.
+        eprintln!("{}", super::report::required_row(&row));
+        rows.push(row);
     }
     Ok(rows)
 }
