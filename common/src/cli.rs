@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Parser;
 
-use crate::settings::{check_size, Settings, DEFAULT_SIZE, LARGEST_VALUE};
+use crate::settings::{check_size, Settings, DEFAULT_SIZE, MAX_SIDE};
 use crate::settings_file;
 
 /// What the mouse and the keys do in the window, for `--help` and the panel.
@@ -93,11 +93,11 @@ pub struct Options {
     #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_yaw: Option<f32>,
 
-    /// Camera orbit pitch, clamped to ±89 [default: -35].
+    /// Camera orbit pitch, clamped (with a warning) to ±89 [default: -35].
     #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_pitch: Option<f32>,
 
-    /// Camera distance from the world origin, at least 1 [default: 3.1 × |centre − bounding-box min|].
+    /// Camera distance from the world origin, at least 1 (or the model's size, if less) [default: 3.1 × |centre − bounding-box min|].
     #[arg(long, value_name = "D", value_parser = parse_finite)]
     pub camera_distance: Option<f32>,
 
@@ -160,13 +160,22 @@ impl Default for Size {
 pub fn parse_size(text: &str) -> Result<Size, String> {
     let error = || format!("`{text}` is not a size: write WIDTHxHEIGHT, e.g. 960x640");
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(error)?;
-    let width: u32 = w.trim().parse().map_err(|_| error())?;
-    let height: u32 = h.trim().parse().map_err(|_| error())?;
+    // As u64 first, so that a side too large for a u32 is named as too large.
+    let side = |s: &str| -> Result<u32, String> {
+        let side: u64 = s.trim().parse().map_err(|_| error())?;
+        u32::try_from(side).map_err(|_| {
+            format!(
+                "`{text}`: a side of {side} pixels is too large: each side must be 1 to {MAX_SIDE}"
+            )
+        })
+    };
+    let (width, height) = (side(w)?, side(h)?);
     check_size([width, height])?;
     Ok(Size { width, height })
 }
 
-/// A number that is finite: `nan` or `inf` would draw an empty or all-NaN frame.
+/// A number that is finite: `nan` or `inf` would draw an empty or all-NaN frame. One
+/// outside its setting's range is clamped, with a warning, by [`Options::apply`].
 fn parse_finite(text: &str) -> Result<f32, String> {
     let value: f32 = text
         .trim()
@@ -174,11 +183,6 @@ fn parse_finite(text: &str) -> Result<f32, String> {
         .map_err(|_| format!("`{text}` is not a number"))?;
     if !value.is_finite() {
         return Err(format!("`{text}` is not a finite number"));
-    }
-    if value.abs() > LARGEST_VALUE {
-        return Err(format!(
-            "`{text}` is too large: at most {LARGEST_VALUE:e} in size"
-        ));
     }
     Ok(value)
 }
@@ -193,25 +197,45 @@ impl Options {
     }
 
     /// Applies the flags to the scene: placement and environment, then each `--set`.
-    pub fn apply(&self, mut settings: Settings) -> Result<Settings> {
-        let set = |target: &mut f32, value: Option<f32>| {
-            if let Some(value) = value {
-                *target = value;
+    /// A value outside its setting's range is clamped to it; [`Options::apply_noting`]
+    /// says so.
+    pub fn apply(&self, settings: Settings) -> Result<Settings> {
+        self.apply_noting(settings, &mut Vec::new())
+    }
+
+    /// [`Options::apply`], with a warning in `warnings` for each value clamped to its
+    /// range, naming the flag or the `--set`.
+    pub fn apply_noting(
+        &self,
+        mut settings: Settings,
+        warnings: &mut Vec<String>,
+    ) -> Result<Settings> {
+        let flags = [
+            ("--camera-yaw", "camera.yaw_deg", self.camera_yaw),
+            ("--camera-pitch", "camera.pitch_deg", self.camera_pitch),
+            ("--camera-distance", "camera.distance", self.camera_distance),
+            ("--light-yaw", "light.yaw_deg", self.light_yaw),
+            ("--light-pitch", "light.pitch_deg", self.light_pitch),
+            ("--light-distance", "light.distance", self.light_distance),
+        ];
+        for (flag, key, value) in flags {
+            let Some(value) = value else { continue };
+            let clamped = settings.clamp(key, value);
+            let c = &mut settings.camera;
+            let l = &mut settings.light;
+            let target = match key {
+                "camera.yaw_deg" => &mut c.yaw_deg,
+                "camera.pitch_deg" => &mut c.pitch_deg,
+                "camera.distance" => &mut c.distance,
+                "light.yaw_deg" => &mut l.yaw_deg,
+                "light.pitch_deg" => &mut l.pitch_deg,
+                _ => &mut l.distance,
+            };
+            *target = clamped.value;
+            if let Some(warning) = clamped.warning {
+                warnings.push(format!("warning: {flag} {value}: {warning}"));
             }
-        };
-        set(&mut settings.camera.yaw_deg, self.camera_yaw);
-        set(
-            &mut settings.camera.pitch_deg,
-            self.camera_pitch.map(|p| p.clamp(-89.0, 89.0)),
-        );
-        // As with right-drag, the camera stays at least 1 from the centre.
-        set(
-            &mut settings.camera.distance,
-            self.camera_distance.map(|d| d.max(1.0)),
-        );
-        set(&mut settings.light.yaw_deg, self.light_yaw);
-        set(&mut settings.light.pitch_deg, self.light_pitch);
-        set(&mut settings.light.distance, self.light_distance);
+        }
         if let Some(envmap) = &self.envmap {
             settings.environment = envmap.clone();
         }
@@ -225,11 +249,12 @@ impl Options {
             settings.fragment_shader = Some(path.clone());
         }
         for assignment in &self.set {
-            settings = settings_file::set(&settings, assignment)?;
+            settings = settings_file::set_noting(&settings, assignment, warnings)?;
         }
+        // Every value came in through a rule above; what is left is the model's.
         settings
             .check()
-            .map_err(|e| anyhow::anyhow!("the command line: {e}"))?;
+            .map_err(|e| anyhow::anyhow!("the settings: {e}"))?;
         Ok(settings)
     }
 }

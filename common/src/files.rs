@@ -152,7 +152,7 @@ pub fn read_text(path: &Path, kind: Kind) -> Result<String> {
 pub fn text_of(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<String> {
     let mut text = String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();
-        let line = 1 + e.as_bytes()[..good].iter().filter(|&&b| b == b'\n').count();
+        let line = line_of(e.as_bytes(), good);
         anyhow!(
             "{}:{line}: not UTF-8 text (byte {good}): is it really a {}?",
             path.display(),
@@ -163,6 +163,59 @@ pub fn text_of(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<String> {
         text.drain(..'\u{feff}'.len_utf8());
     }
     Ok(text)
+}
+
+/// The whole file as text, as [`text_lossy`] reads it.
+pub fn read_text_lossy(path: &Path, kind: Kind) -> Result<(String, Option<String>)> {
+    let bytes = read(path, kind)?;
+    text_lossy(path, kind, bytes)
+}
+
+/// `bytes` as text without a byte-order mark, for files whose comments and names an
+/// old editor or exporter may have written in Latin-1 (`caf\xe9`): UTF-8 where it is,
+/// each other byte read as the Latin-1 character it is, with a warning naming the first
+/// line with one. Only what cannot be text is refused, naming the file and line: a NUL
+/// byte (a binary file) or a UTF-16 byte-order mark.
+pub fn text_lossy(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<(String, Option<String>)> {
+    let noun = kind.noun();
+    if bytes.starts_with(&[0xff, 0xfe]) || bytes.starts_with(&[0xfe, 0xff]) {
+        bail!(
+            "{}:1: UTF-16 text, not UTF-8: save the {noun} as UTF-8",
+            path.display()
+        );
+    }
+    if let Some(nul) = bytes.iter().position(|&b| b == 0) {
+        bail!(
+            "{}:{}: a NUL byte (byte {nul}): not UTF-8 text; is it really a {noun}?",
+            path.display(),
+            line_of(&bytes, nul)
+        );
+    }
+    let bytes = match String::from_utf8(bytes) {
+        Ok(text) => return text_of(path, kind, text.into_bytes()).map(|t| (t, None)),
+        Err(e) => e.into_bytes(),
+    };
+    let mut text = String::with_capacity(bytes.len() + bytes.len() / 8);
+    let mut first = None;
+    for chunk in bytes.utf8_chunks() {
+        text.push_str(chunk.valid());
+        if !chunk.invalid().is_empty() {
+            first.get_or_insert(text.len());
+            text.extend(chunk.invalid().iter().map(|&b| b as char));
+        }
+    }
+    let line = first.map_or(1, |at| line_of(text.as_bytes(), at));
+    let warning = format!(
+        "warning: {}:{line}: this {noun} is not all UTF-8; its other bytes are read as Latin-1 \
+         (save it as UTF-8 to be sure of its names)",
+        path.display()
+    );
+    Ok((text_of(path, kind, text.into_bytes())?, Some(warning)))
+}
+
+/// The line (from 1) that byte `at` is on.
+fn line_of(bytes: &[u8], at: usize) -> usize {
+    1 + bytes[..at].iter().filter(|&&b| b == b'\n').count()
 }
 
 /// The image formats the program can write, by extension; anything else is refused

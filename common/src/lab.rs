@@ -109,9 +109,9 @@ impl Lab {
         if let (Some(mut file), Some(path)) = (file, &options.settings) {
             let source = path.display().to_string();
             messages.extend(settings_file::upgrade(&mut file, model.centre(), &source));
-            settings = settings_file::merge(&settings, &file, &source)?;
+            settings = settings_file::merge_noting(&settings, &file, &source, &mut messages)?;
         }
-        let settings = options.apply(settings)?;
+        let settings = options.apply_noting(settings, &mut messages)?;
 
         let fragment_shader =
             (settings.fragment_shader.clone()).unwrap_or_else(|| step.fragment_shader.clone());
@@ -285,6 +285,7 @@ impl Lab {
         self.settings.camera.distance = defaults.camera.distance;
         self.settings.light.distance = defaults.light.distance;
         self.settings.materials = defaults.materials;
+        self.settings.model_radius = defaults.model_radius;
         self.settings.model = (path != default_model_path()).then(|| path.to_path_buf());
         self.messages.extend(model.data.warnings.iter().cloned());
         self.model.delete(gl);

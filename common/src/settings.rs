@@ -6,8 +6,12 @@ use std::path::PathBuf;
 
 use glam::{Mat3, Mat4, Vec3};
 use serde::{Deserialize, Serialize};
+use toml::Value;
 
 use crate::obj::Material;
+
+mod ranges;
+pub use ranges::{clamp, range_of, Clamped, MAX_SPECULAR_EXPONENT, NEAREST_CAMERA};
 
 pub const CLEAR_COLOUR: Vec3 = Vec3::new(0.05, 0.1, 0.05);
 pub const FIELD_OF_VIEW_DEG: f32 = 45.0;
@@ -92,6 +96,20 @@ pub struct Settings {
     pub environment: String,
     /// By material name.
     pub materials: BTreeMap<String, MaterialSettings>,
+    /// The model's size ([`crate::obj::bounding_radius`]), which the camera's nearest
+    /// distance follows; not a setting, so not saved.
+    #[serde(skip)]
+    pub model_radius: f32,
+}
+
+/// A key as TOML writes it: bare when it can be, else quoted (`"Material.001"`).
+pub fn quoted_key(name: &str) -> String {
+    let bare = |c: char| c.is_ascii_alphanumeric() || c == '_' || c == '-';
+    if !name.is_empty() && name.chars().all(bare) {
+        name.to_string()
+    } else {
+        Value::String(name.to_string()).to_string()
+    }
 }
 
 impl Settings {
@@ -122,6 +140,7 @@ impl Settings {
                 .iter()
                 .map(|m| (m.name.clone(), MaterialSettings::from(m)))
                 .collect(),
+            model_radius: half_diagonal,
         }
     }
 
@@ -216,9 +235,37 @@ impl Settings {
     /// The first setting that cannot be drawn, by its key: a number that is not finite
     /// or is beyond [`LARGEST_VALUE`], or a camera distance that is not above 0.
     pub fn check(&self) -> Result<(), String> {
+        self.check_finite()?;
+        for (key, value) in self.numbers() {
+            if value.abs() > LARGEST_VALUE {
+                return Err(format!(
+                    "`{key}` = {value} is too large: at most {LARGEST_VALUE:e} in size"
+                ));
+            }
+        }
+        if self.camera.distance <= 0.0 {
+            return Err(format!(
+                "`camera.distance` must be above 0, not {}: the camera cannot be at the centre",
+                self.camera.distance
+            ));
+        }
+        Ok(())
+    }
+
+    /// The first setting that is not a finite number, by its key (no range can be
+    /// clamped to for those).
+    pub fn check_finite(&self) -> Result<(), String> {
+        match self.numbers().into_iter().find(|(_, v)| !v.is_finite()) {
+            Some((key, value)) => Err(format!("`{key}` must be a finite number, not {value}")),
+            None => Ok(()),
+        }
+    }
+
+    /// Every number setting with its key, a colour's components each with the colour's.
+    fn numbers(&self) -> Vec<(String, f32)> {
         let c = &self.camera;
         let l = &self.light;
-        let mut numbers = vec![
+        let numbers = vec![
             ("camera.yaw_deg", c.yaw_deg),
             ("camera.pitch_deg", c.pitch_deg),
             ("camera.distance", c.distance),
@@ -241,6 +288,7 @@ impl Settings {
         ];
         let mut vectors: Vec<(String, Vec3)> = colours.to_vec();
         for (name, m) in &self.materials {
+            let name = quoted_key(name);
             vectors.push((format!("materials.{name}.diffuse"), m.diffuse));
             vectors.push((format!("materials.{name}.specular"), m.specular));
             vectors.push((format!("materials.{name}.emissive"), m.emissive));
@@ -253,24 +301,12 @@ impl Settings {
         for (key, v) in &vectors {
             keys.extend([v.x, v.y, v.z].map(|c| (key.clone(), c)));
         }
-        numbers.extend(keys.iter().map(|(k, v)| (k.as_str(), *v)));
-        for (key, value) in numbers {
-            if !value.is_finite() {
-                return Err(format!("`{key}` must be a finite number, not {value}"));
-            }
-            if value.abs() > LARGEST_VALUE {
-                return Err(format!(
-                    "`{key}` = {value} is too large: at most {LARGEST_VALUE:e} in size"
-                ));
-            }
-        }
-        if c.distance <= 0.0 {
-            return Err(format!(
-                "`camera.distance` must be above 0, not {}: the camera cannot be at the centre",
-                c.distance
-            ));
-        }
-        Ok(())
+        let mut numbers: Vec<(String, f32)> = numbers
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect();
+        numbers.extend(keys);
+        numbers
     }
 }
 

@@ -44,6 +44,14 @@ pub fn read(path: &Path) -> Result<Table> {
             *file = folder.join(&*file).display().to_string();
         }
     }
+    // A cube map is a path from the file's folder too; a bundled name (`Sky`) only
+    // when the folder has no such path (see `lab::environment_folder`).
+    if let Some(Value::String(environment)) = table.get_mut("environment") {
+        let beside = folder.join(&*environment);
+        if !environment.is_empty() && beside.exists() {
+            *environment = beside.display().to_string();
+        }
+    }
     Ok(table)
 }
 
@@ -124,7 +132,20 @@ pub(crate) fn model_of_sets(assignments: &[String]) -> Option<PathBuf> {
 }
 
 /// Lays `overrides` over `settings`. `source` names where they came from, for errors.
+/// A value outside its range is clamped to it ([`Settings::clamp_all`]) silently: for
+/// the lab's own files; [`merge_noting`] says so.
 pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Settings> {
+    merge_noting(settings, overrides, source, &mut Vec::new())
+}
+
+/// [`merge`], with a warning in `warnings` for each value clamped to its range, naming
+/// the key and `source`.
+pub fn merge_noting(
+    settings: &Settings,
+    overrides: &Table,
+    source: &str,
+    warnings: &mut Vec<String>,
+) -> Result<Settings> {
     let mut merged = Table::try_from(settings).context("settings to TOML")?;
     check_keys(&merged, overrides, "", source)?;
     let about_the_file = |key: &str| key == "version" || key == "figure";
@@ -132,9 +153,15 @@ pub fn merge(settings: &Settings, overrides: &Table, source: &str) -> Result<Set
         merge_value(&mut merged, key, value.clone());
     }
     let text = toml::to_string(&merged).context("settings to TOML")?;
-    let merged: Settings =
+    let mut merged: Settings =
         toml::from_str(&text).map_err(|e: toml::de::Error| anyhow!("{source}: {}", e.message()))?;
+    merged.model_radius = settings.model_radius;
     check_size(merged.size).map_err(|message| anyhow!("{source}: {message} (the `size` key)"))?;
+    merged
+        .check_finite()
+        .map_err(|e| anyhow!("{source}: {e}"))?;
+    let clamped = merged.clamp_all();
+    warnings.extend(clamped.iter().map(|w| format!("warning: {source}: {w}")));
     merged.check().map_err(|e| anyhow!("{source}: {e}"))?;
     Ok(merged)
 }
@@ -147,8 +174,16 @@ fn check_keys(defaults: &Table, overrides: &Table, prefix: &str, source: &str) -
         let Some(default) = defaults.get(key) else {
             let known: Vec<&str> = defaults.keys().map(String::as_str).collect();
             if prefix == "materials." {
+                // `Material.001` split at its dot by an unquoted key: say how to quote it.
+                let hint = match known.iter().find(|k| k.starts_with(&format!("{key}."))) {
+                    Some(name) => format!(
+                        "; a name with a dot is quoted: materials.{}",
+                        crate::settings::quoted_key(name)
+                    ),
+                    None => String::new(),
+                };
                 bail!(
-                    "{source}: the model has no material `{key}` (it has: {})",
+                    "{source}: the model has no material `{key}` (it has: {}){hint}",
                     known.join(", ")
                 );
             }
@@ -216,25 +251,37 @@ fn describe(value: &Value) -> String {
 }
 
 /// Applies one `--set KEY=VALUE`, e.g. `material.main_sphere.specular_exponent=0`
-/// or `light.distance=0`. The value is TOML (`0`, `[1, 0, 0]`, `"Sky"`); a bare word is
-/// taken as a string.
+/// or `light.distance=0`. The key is a TOML key, so a name with a dot is quoted:
+/// `materials."Material.001".alpha=0.5`. The value is TOML (`0`, `[1, 0, 0]`, `"Sky"`);
+/// a bare word is taken as a string.
 pub fn set(settings: &Settings, assignment: &str) -> Result<Settings> {
+    set_noting(settings, assignment, &mut Vec::new())
+}
+
+/// [`set`], with a warning in `warnings` for a value clamped to its range.
+pub fn set_noting(
+    settings: &Settings,
+    assignment: &str,
+    warnings: &mut Vec<String>,
+) -> Result<Settings> {
     let source = format!("--set {assignment}");
-    let (key, value) = assignment
-        .split_once('=')
-        .ok_or_else(|| anyhow!("{source}: write KEY=VALUE, e.g. light.distance=0"))?;
+    let (path, value) = key_path(assignment).map_err(|e| anyhow!("{source}: {e}"))?;
     let value = parse_value(value.trim());
-    let mut path: Vec<&str> = key.trim().split('.').collect();
+    let mut path: Vec<&str> = path.iter().map(String::as_str).collect();
     // Singular `material.` reads better on the command line; the file says `materials`.
     if path.first() == Some(&"material") {
         path[0] = "materials";
     }
+    match path[..] {
+        ["version"] => {
+            bail!("{source}: `version` is a settings file's, not a setting: --set cannot change it")
+        }
+        ["figure", ..] => bail!("{source}: a figure is shown with --figure NAME, not --set"),
+        _ => {}
+    }
     let mut table = Table::new();
     let mut current = &mut table;
     for (i, part) in path.iter().enumerate() {
-        if part.is_empty() {
-            bail!("{source}: empty name in key `{key}`");
-        }
         if i + 1 == path.len() {
             current.insert(part.to_string(), value.clone());
         } else {
@@ -245,7 +292,45 @@ pub fn set(settings: &Settings, assignment: &str) -> Result<Settings> {
                 .expect("just made a table");
         }
     }
-    merge(settings, &table, &source)
+    merge_noting(settings, &table, &source, warnings)
+}
+
+/// The parts of `KEY` in `KEY=VALUE`, read as a TOML key (`a.b`, `a."b.c"`, `'a b'`),
+/// and the `VALUE`. The `=` is found after the key, so a quoted part may hold one.
+fn key_path(assignment: &str) -> Result<(Vec<String>, &str), String> {
+    let example = "write KEY=VALUE, e.g. light.distance=0";
+    let mut parts = Vec::new();
+    let mut rest = assignment.trim_start();
+    loop {
+        let part;
+        (part, rest) = match rest.chars().next() {
+            Some(quote @ ('"' | '\'')) => {
+                let end = rest[1..]
+                    .find(quote)
+                    .ok_or_else(|| format!("the key has an unclosed {quote}: {example}"))?;
+                let quoted = &rest[..end + 2];
+                // TOML reads the quoted part, escapes and all.
+                let key: Table = toml::from_str(&format!("{quoted} = 0"))
+                    .map_err(|_| format!("`{quoted}` is not a TOML key: {example}"))?;
+                let name = key.keys().next().cloned().unwrap_or_default();
+                (name, &rest[end + 2..])
+            }
+            _ => {
+                let end = rest.find(['.', '=']).unwrap_or(rest.len());
+                (rest[..end].trim().to_string(), &rest[end..])
+            }
+        };
+        if part.is_empty() {
+            return Err(format!("empty name in the key: {example}"));
+        }
+        parts.push(part);
+        rest = rest.trim_start();
+        match rest.chars().next() {
+            Some('.') => rest = rest[1..].trim_start(),
+            Some('=') => return Ok((parts, &rest[1..])),
+            _ => return Err(example.to_string()),
+        }
+    }
 }
 
 /// Writes the settings as TOML.

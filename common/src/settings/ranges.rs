@@ -1,0 +1,189 @@
+//! The one rule for a setting's value, whichever way it arrives (the panel, a flag,
+//! `--set`, a settings file, an MTL file): the range the panel offers. A value outside
+//! it is brought to the nearest end, and the warning says so, naming the key.
+
+use std::ops::RangeInclusive;
+
+use super::{Settings, LARGEST_VALUE};
+
+/// The highest specular exponent, as the panel's slider.
+pub const MAX_SPECULAR_EXPONENT: f32 = 2000.0;
+/// The camera's nearest distance to the origin, as right-drag keeps it (for a model
+/// smaller than that, its own size: see [`Settings::range`]).
+pub const NEAREST_CAMERA: f32 = 1.0;
+/// The fastest the light's animation turns, degrees per second, as the panel's sliders.
+pub const FASTEST_LIGHT: f32 = 360.0;
+
+/// The range of a setting by its key (`camera.pitch_deg`, `materials.NAME.alpha`,
+/// `light.colour_and_intensity` for each of its components). A key that is not a
+/// number setting gets the widest range a frame can draw.
+pub fn range_of(key: &str) -> RangeInclusive<f32> {
+    let any = -LARGEST_VALUE..=LARGEST_VALUE;
+    let positive = 0.0..=LARGEST_VALUE;
+    if let Some(material) = key.strip_prefix("materials.") {
+        // A material's name may hold dots: the field is what follows the last one.
+        return match material.rsplit('.').next() {
+            Some("alpha") => 0.0..=1.0,
+            Some("specular_exponent") => 0.0..=MAX_SPECULAR_EXPONENT,
+            Some("diffuse" | "specular" | "emissive" | "ambient") => positive,
+            _ => any,
+        };
+    }
+    match key {
+        "camera.pitch_deg" => -89.0..=89.0,
+        "camera.distance" => NEAREST_CAMERA..=LARGEST_VALUE,
+        "light.yaw_speed" | "light.pitch_speed" => -FASTEST_LIGHT..=FASTEST_LIGHT,
+        "light.distance" | "light.colour_and_intensity" | "ambient_colour_and_intensity" => {
+            positive
+        }
+        _ => any,
+    }
+}
+
+/// A value brought into its setting's range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Clamped {
+    pub value: f32,
+    /// Set when the value was outside the range: what it was and what it became, with
+    /// the key, e.g. "`camera.pitch_deg` = 100 is outside -89 to 89: clamped to 89".
+    pub warning: Option<String>,
+}
+
+/// `value` within `range`, with a warning naming `key` when it was not. A value that
+/// is not a number (NaN) is left as it is: [`Settings::check`] refuses it.
+pub fn clamp_to(key: &str, value: f32, range: RangeInclusive<f32>) -> Clamped {
+    if value.is_nan() || range.contains(&value) {
+        return Clamped {
+            value,
+            warning: None,
+        };
+    }
+    let clamped = value.clamp(*range.start(), *range.end());
+    Clamped {
+        value: clamped,
+        warning: Some(format!(
+            "`{key}` = {value} is outside {} to {}: clamped to {clamped}",
+            range.start(),
+            range.end()
+        )),
+    }
+}
+
+/// [`clamp_to`] the range of the key ([`range_of`]).
+pub fn clamp(key: &str, value: f32) -> Clamped {
+    clamp_to(key, value, range_of(key))
+}
+
+impl Settings {
+    /// The range of a setting for this model: [`range_of`], but a camera may come as
+    /// near as the model's own size when that is less than [`NEAREST_CAMERA`], so that
+    /// a model in millimetres can still fill the view.
+    pub fn range(&self, key: &str) -> RangeInclusive<f32> {
+        match key {
+            "camera.distance" => self.nearest_camera()..=LARGEST_VALUE,
+            _ => range_of(key),
+        }
+    }
+
+    /// The camera's nearest distance to the origin for this model.
+    pub fn nearest_camera(&self) -> f32 {
+        match self.model_radius {
+            r if r > 0.0 && r < NEAREST_CAMERA => r,
+            _ => NEAREST_CAMERA,
+        }
+    }
+
+    /// `value` within the range of `key` for this model, for the panel and every other
+    /// way a value arrives.
+    pub fn clamp(&self, key: &str, value: f32) -> Clamped {
+        clamp_to(key, value, self.range(key))
+    }
+
+    /// Brings every value into its range. Returns a warning for each value that was not
+    /// in it, naming its key.
+    pub fn clamp_all(&mut self) -> Vec<String> {
+        let mut warnings = Vec::new();
+        let ranges = self.clone();
+        let mut fix = |key: &str, value: &mut f32| {
+            let clamped = ranges.clamp(key, *value);
+            *value = clamped.value;
+            warnings.extend(clamped.warning);
+        };
+        let c = &mut self.camera;
+        fix("camera.yaw_deg", &mut c.yaw_deg);
+        fix("camera.pitch_deg", &mut c.pitch_deg);
+        fix("camera.distance", &mut c.distance);
+        let l = &mut self.light;
+        fix("light.yaw_deg", &mut l.yaw_deg);
+        fix("light.yaw_speed", &mut l.yaw_speed);
+        fix("light.pitch_deg", &mut l.pitch_deg);
+        fix("light.pitch_speed", &mut l.pitch_speed);
+        fix("light.distance", &mut l.distance);
+        for value in l.colour_and_intensity.as_mut() {
+            fix("light.colour_and_intensity", value);
+        }
+        for value in self.ambient_colour_and_intensity.as_mut() {
+            fix("ambient_colour_and_intensity", value);
+        }
+        for (name, m) in &mut self.materials {
+            let key = |field: &str| format!("materials.{}.{field}", super::quoted_key(name));
+            for (field, colour) in [
+                ("diffuse", &mut m.diffuse),
+                ("specular", &mut m.specular),
+                ("emissive", &mut m.emissive),
+            ] {
+                for value in colour.as_mut() {
+                    fix(&key(field), value);
+                }
+            }
+            fix(&key("specular_exponent"), &mut m.specular_exponent);
+            fix(&key("alpha"), &mut m.alpha);
+        }
+        warnings
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::obj::Material;
+    use glam::Vec3;
+
+    #[test]
+    fn values_outside_the_panels_ranges_are_clamped_with_the_key_named() {
+        let material = Material::with_defaults("Material.001");
+        let mut settings = Settings::for_model(Vec3::ZERO, Vec3::ONE, &[material]);
+        settings.camera.pitch_deg = 1e15;
+        settings.light.colour_and_intensity.x = -5.0;
+        let m = settings.materials.get_mut("Material.001").unwrap();
+        m.specular_exponent = -3.0;
+        m.alpha = -1.0;
+        let warnings = settings.clamp_all();
+        assert_eq!(warnings.len(), 4, "{warnings:?}");
+        assert_eq!(settings.camera.pitch_deg, 89.0);
+        assert_eq!(settings.light.colour_and_intensity.x, 0.0);
+        let m = &settings.materials["Material.001"];
+        assert_eq!((m.specular_exponent, m.alpha), (0.0, 0.0));
+        assert!(
+            warnings[0].contains("`camera.pitch_deg`") && warnings[0].contains("clamped to 89"),
+            "{warnings:?}"
+        );
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.contains("materials.\"Material.001\".alpha")),
+            "{warnings:?}"
+        );
+        assert!(settings.clamp_all().is_empty(), "clamped values stay");
+    }
+
+    #[test]
+    fn a_small_model_lets_the_camera_come_nearer() {
+        let tiny = Settings::for_model(Vec3::ZERO, Vec3::splat(1e-3), &[]);
+        let clamped = tiny.clamp("camera.distance", 0.002);
+        assert_eq!((clamped.value, clamped.warning), (0.002, None));
+        let lab = Settings::for_model(Vec3::splat(-3.0), Vec3::splat(3.0), &[]);
+        assert_eq!(lab.clamp("camera.distance", 0.01).value, 1.0);
+        assert!(clamp("camera.distance", f32::NAN).value.is_nan());
+    }
+}
