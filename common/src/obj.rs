@@ -3,12 +3,14 @@
 
 mod check;
 mod fast;
+mod map_options;
 mod mtl;
 mod with_tobj;
 
 use mtl::Materials;
 use with_tobj::parse_with_tobj;
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -174,6 +176,7 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         warnings,
     } = parsed;
     let folder = path.parent().unwrap_or(Path::new("."));
+    let transforms: Vec<Option<[f32; 4]>> = materials.iter().map(tex_coord_transform).collect();
     let mut materials: Vec<Material> = materials
         .iter()
         .map(|m| convert_material(m, folder))
@@ -187,13 +190,26 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
             vertex.tex_coord = Vec2::ZERO; // the reader warned, naming the line
         }
     }
+    let mut warnings = warnings;
+    let mut rescaled = 0;
     for mesh in &mut meshes {
         let range = mesh.first_vertex..mesh.first_vertex + mesh.vertex_count;
         drop_non_finite_triangles(&vertices[range.clone()], &mut mesh.indices);
         if !mesh.has_normals {
-            smooth_normals(&mut vertices[range], &mesh.indices);
+            smooth_normals(&mut vertices[range.clone()], &mesh.indices);
         } else {
-            fill_missing_normals(&mut vertices[range], &mesh.indices);
+            rescaled += rescale_normals(&mut vertices[range.clone()]);
+            fill_missing_normals(&mut vertices[range.clone()], &mesh.indices);
+        }
+        // A map's `-s` and `-o`: the mesh's vertices are its own, so they can change.
+        if let Some(Some([su, sv, ou, ov])) = mesh
+            .material_id
+            .map(|id| transforms.get(id).copied().flatten())
+        {
+            for vertex in &mut vertices[range] {
+                let t = vertex.tex_coord;
+                vertex.tex_coord = Vec2::new(t.x * su + ou, t.y * sv + ov);
+            }
         }
         mesh.material_id = match mesh.material_id {
             Some(id) if id < default_material => Some(id),
@@ -202,6 +218,14 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     }
     if meshes.iter().all(|m| m.indices.is_empty()) {
         bail!("model {} has no triangles", path.display());
+    }
+    if rescaled > 0 {
+        warnings.push(format!(
+            "warning: {}: {rescaled} normal{} (`vn`) too short or too long to light \
+             were scaled to length 1",
+            path.display(),
+            if rescaled == 1 { "" } else { "s" }
+        ));
     }
 
     // A chunk per material in material order, each the material's meshes in file order.
@@ -243,14 +267,10 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
     );
-    let span = (aabb_max - aabb_min).length();
-    if !span.is_finite() || span > crate::settings::LARGEST_VALUE {
-        bail!(
-            "model {} is too large to draw: it spans {span:e} units (at most {:e}); scale it down",
-            path.display(),
-            crate::settings::LARGEST_VALUE
-        );
-    }
+    check_size(path, aabb_min, aabb_max)?;
+    warnings.extend(placement_warnings(
+        path, &vertices, &indices, aabb_min, aabb_max,
+    ));
     Ok(ObjData {
         path: path.to_path_buf(),
         vertices,
@@ -261,6 +281,136 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         aabb_max,
         warnings,
     })
+}
+
+/// The smallest a model may be across: below it, its triangles' arithmetic in `f32`
+/// (areas, normals, the camera's planes) underflows, and it is a point.
+pub const SMALLEST_MODEL: f32 = 1e-12;
+/// The largest a model may be across or away from the origin: beyond it the default
+/// camera distance (3.1 × half its size) would pass the settings' largest value.
+pub const LARGEST_MODEL: f32 = crate::settings::LARGEST_VALUE / 4.0;
+
+/// A model that cannot be viewed: a single point, or too large or far.
+fn check_size(path: &Path, aabb_min: Vec3, aabb_max: Vec3) -> Result<()> {
+    // In f64: the span of two points 1e-40 apart is not 0 there.
+    let (lo, hi) = (aabb_min.as_dvec3(), aabb_max.as_dvec3());
+    let span = (hi - lo).length();
+    let far = lo.abs().max(hi.abs()).max_element();
+    if span.is_finite() && span < SMALLEST_MODEL as f64 {
+        bail!(
+            "model {} is a single point: every vertex its faces use is at {} \
+             (to within {span:.1e}), so there is nothing to view",
+            path.display(),
+            aabb_min
+        );
+    }
+    if !span.is_finite() || span > LARGEST_MODEL as f64 || far > LARGEST_MODEL as f64 {
+        bail!(
+            "model {} is too large to view: it spans {span:.2e} units and reaches \
+             {far:.2e} from the origin (at most {LARGEST_MODEL:e}); scale it down",
+            path.display()
+        );
+    }
+    Ok(())
+}
+
+/// Warnings for a model that would draw as nothing or nearly: only zero-area
+/// triangles, or far from the origin that the lab's camera orbits.
+fn placement_warnings(
+    path: &Path,
+    vertices: &[Vertex],
+    indices: &[u32],
+    aabb_min: Vec3,
+    aabb_max: Vec3,
+) -> Vec<String> {
+    let mut warnings = Vec::new();
+    let area = |t: &[u32]| {
+        let p = |k: usize| vertices[t[k] as usize].position.as_dvec3();
+        (p(1) - p(0)).cross(p(2) - p(0)).length()
+    };
+    let flat = indices.chunks_exact(3).all(|t| area(t) == 0.0);
+    if flat {
+        warnings.push(format!(
+            "warning: {}: every triangle has zero area (its corners are on one line), \
+             so nothing is drawn",
+            path.display()
+        ));
+    }
+    let centre = (aabb_min + aabb_max) * 0.5;
+    let radius = bounding_radius(aabb_min, aabb_max);
+    if centre.length() > 10.0 * radius.max(f32::MIN_POSITIVE) {
+        warnings.push(format!(
+            "warning: {}: the model's centre is {:.3} from the origin, {:.0} times its \
+             size; the camera orbits the origin, as in the lab, so the model looks small. \
+             Move it to the origin in your modelling tool, or bring the camera nearer \
+             (e.g. --camera-distance {:.3})",
+            path.display(),
+            centre.length(),
+            centre.length() / radius.max(f32::MIN_POSITIVE),
+            centre.length() + 3.1 * radius
+        ));
+    }
+    warnings
+}
+
+/// Normals whose length squared is not a normal `f32` (shorter than about 1e-19 or
+/// longer than 1e19) cannot be normalised by the shader: scaled to length 1 here, in
+/// `f64`. Returns how many.
+fn rescale_normals(vertices: &mut [Vertex]) -> usize {
+    let mut count = 0;
+    for vertex in vertices {
+        let n = vertex.normal;
+        let length_squared = n.length_squared();
+        if n != Vec3::ZERO && n.is_finite() && !(1e-30..=1e30).contains(&length_squared) {
+            vertex.normal = n.as_dvec3().normalize_or_zero().as_vec3();
+            count += 1;
+        }
+    }
+    count
+}
+
+/// The text with its logical lines on lines of their own, for the line-based readers:
+/// old Mac files' CR-only line ends become "\n", and a line ending in a backslash (the
+/// OBJ and MTL formats' continuation) is joined to the next, with an empty line after
+/// it so that the lines after keep their numbers. A comment's backslash is its own.
+pub(crate) fn logical_lines(text: &str) -> Cow<'_, str> {
+    let bytes = text.as_bytes();
+    let lone_cr = (0..bytes.len()).any(|i| bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n'));
+    let continued = text
+        .lines()
+        .any(|l| l.trim_end().ends_with('\\') && !l.trim_start().starts_with('#'));
+    if !lone_cr && !continued {
+        return Cow::Borrowed(text);
+    }
+    let text = text.replace("\r\n", "\n").replace('\r', "\n");
+    let mut out = String::with_capacity(text.len() + 1);
+    let mut joined = 0;
+    for line in text.lines() {
+        match line.trim_end().strip_suffix('\\') {
+            Some(head) if !line.trim_start().starts_with('#') => {
+                out.push_str(head);
+                out.push(' ');
+                joined += 1;
+            }
+            _ => {
+                out.push_str(line);
+                out.push('\n');
+                out.extend(std::iter::repeat_n('\n', joined));
+                joined = 0;
+            }
+        }
+    }
+    Cow::Owned(out)
+}
+
+/// A material's `map_Kd -s` and `-o` (see `mtl::check`), as [su, sv, ou, ov].
+fn tex_coord_transform(material: &tobj::Material) -> Option<[f32; 4]> {
+    let text = material.unknown_param.get(mtl::TRANSFORM_KEY)?;
+    let numbers: Vec<f32> = text
+        .split_whitespace()
+        .filter_map(|n| n.parse().ok())
+        .collect();
+    numbers.try_into().ok()
 }
 
 /// Leaves out the triangles with a corner that is not a finite position (the readers

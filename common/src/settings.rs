@@ -11,7 +11,7 @@ use toml::Value;
 use crate::obj::Material;
 
 mod ranges;
-pub use ranges::{clamp, range_of, Clamped, MAX_SPECULAR_EXPONENT, NEAREST_CAMERA};
+pub use ranges::{clamp, clamp_to, range_of, Clamped, MAX_SPECULAR_EXPONENT, NEAREST_CAMERA};
 
 pub const CLEAR_COLOUR: Vec3 = Vec3::new(0.05, 0.1, 0.05);
 pub const FIELD_OF_VIEW_DEG: f32 = 45.0;

@@ -10,6 +10,8 @@ use glow::HasContext;
 
 use crate::files;
 
+mod macros;
+
 /// Where the lab's vertex attributes live; the lab's ObjModel binds these names.
 pub const ATTRIBUTES: [(u32, &str); 3] = [
     (0, "positionAttribute"),
@@ -30,9 +32,17 @@ pub struct Program {
     reported: BTreeSet<String>,
 }
 
-/// Reads a shader file (a regular UTF-8 file of at most 1 MiB); the error names the path.
+/// Reads a shader file (a regular text file of at most 1 MiB); the error names the path.
+/// Bytes that are not UTF-8 (a comment saved in Latin-1) are read as Latin-1, with a
+/// warning on stderr; a file whose macros would expand past what a compiler can hold
+/// is refused here, before the driver runs out of memory on it.
 pub fn read_source(path: &Path) -> Result<String> {
-    files::read_text(path, files::Kind::Shader)
+    let (text, not_utf8) = files::read_text_lossy(path, files::Kind::Shader)?;
+    if let Some(warning) = not_utf8 {
+        eprintln!("{warning}");
+    }
+    macros::check(path, &text)?;
+    Ok(text)
 }
 
 /// Builds a program from sources; the paths are used in messages only.
@@ -92,7 +102,33 @@ unsafe fn compile(
     }
     let log = gl.get_shader_info_log(shader);
     gl.delete_shader(shader);
-    Err(anyhow!("{}", with_file_names(path, &log)))
+    Err(anyhow!("{}", with_file_lines(path, &log, source)))
+}
+
+/// [`with_file_names`], with each line number that a `#line` directive in `source`
+/// moved mapped back to the file's own line, so that `file:line` is a line of the file.
+pub fn with_file_lines(path: &Path, log: &str, source: &str) -> String {
+    let directives = macros::line_directives(source);
+    let total = source.lines().count() as u32;
+    let named = with_file_names(path, log);
+    if directives.is_empty() {
+        return named;
+    }
+    let prefix = format!("{}:", path.display());
+    let mut lines = Vec::new();
+    for line in named.lines() {
+        let mapped = line.strip_prefix(&prefix).and_then(|rest| {
+            let digits = rest.chars().take_while(char::is_ascii_digit).count();
+            let reported: u32 = rest[..digits].parse().ok()?;
+            let physical = macros::physical_line(&directives, reported, total)?;
+            Some(format!(
+                "{prefix}{physical}{} (reported as line {reported}, after `#line`)",
+                &rest[digits..]
+            ))
+        });
+        lines.push(mapped.unwrap_or_else(|| line.to_string()));
+    }
+    lines.join("\n")
 }
 
 /// Rewrites a driver's compile log so each message starts with `file:line:`.

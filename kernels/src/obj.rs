@@ -1,9 +1,13 @@
 //! The geometry of the common subset of OBJ, line by line, giving exactly what tobj
-//! gives for it: `v`, `vt`, `vn`, and `f` fanned into triangles, each mesh's vertices the
+//! gives for it: `v`, `vt`, `vn`, and `f` cut into triangles ([`triangulate`]: the fan
+//! tobj makes, for a convex polygon), each mesh's vertices the
 //! distinct corners in order of first use. The caller reads the file, handles the other
 //! lines (materials, groups) and says where a mesh ends; `common::obj` does that.
 
 use glam::{Vec2, Vec3};
+
+mod triangulate;
+pub use triangulate::{triangulate, MOST_CLIPPED_CORNERS};
 
 /// One vertex as uploaded: position, normal, texture coordinate.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -57,7 +61,10 @@ pub fn read_lines(
         if number == 1 {
             text = text.strip_prefix("\u{feff}".as_bytes()).unwrap_or(text);
         }
-        if !text.is_ascii() || each(number, text).is_none() {
+        // A CR inside (an old Mac file's line ends) or a backslash continuation: the
+        // caller's other reader joins the lines.
+        let continued = text.trim_ascii_end().ends_with(b"\\");
+        if !text.is_ascii() || text.contains(&b'\r') || continued || each(number, text).is_none() {
             return Ok(None);
         }
     }
@@ -93,6 +100,10 @@ pub struct Geometry {
     // normal with the vertex made before it from the same position.
     last_vertex_at: Vec<u32>,
     made_from: Vec<(u32, u32, u32)>,
+    // A polygon's scratch space, kept between faces.
+    polygon_vertices: Vec<u32>,
+    polygon_positions: Vec<Vec3>,
+    triangles: Vec<[u32; 3]>,
 }
 
 impl Geometry {
@@ -181,13 +192,27 @@ impl Geometry {
         if self.corners.len() < 3 {
             return Some(()); // a point or a line: ignored, as the loader asks tobj to
         }
-        // A fan, as tobj triangulates: (0, 1, 2), (0, 2, 3), …
-        for k in 1..self.corners.len() - 1 {
-            for corner in [self.corners[0], self.corners[k], self.corners[k + 1]] {
-                let index = self.vertex(corner);
-                self.indices.push(index);
-            }
+        // The corners' vertices in order of first use, then the triangles over them.
+        let corners = std::mem::take(&mut self.corners);
+        let mut vertices = std::mem::take(&mut self.polygon_vertices);
+        vertices.clear();
+        vertices.extend(corners.iter().map(|&corner| self.vertex(corner)));
+        if corners.len() == 3 {
+            self.indices.extend_from_slice(&vertices);
+        } else {
+            let mut positions = std::mem::take(&mut self.polygon_positions);
+            positions.clear();
+            positions.extend(corners.iter().map(|c| self.positions[c.0 as usize]));
+            let mut triangles = std::mem::take(&mut self.triangles);
+            triangles.clear();
+            triangulate(&positions, &mut triangles);
+            let at = |k: u32| vertices[k as usize];
+            (self.indices).extend(triangles.iter().flat_map(|t| t.map(at)));
+            self.polygon_positions = positions;
+            self.triangles = triangles;
         }
+        self.corners = corners;
+        self.polygon_vertices = vertices;
         Some(())
     }
 

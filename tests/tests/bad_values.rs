@@ -84,7 +84,7 @@ fn numbers_that_are_not_finite_are_refused_or_left_out() {
         &["--camera-yaw", "inf"],
         &["--camera-distance", "inf"],
         &["--light-distance", "inf"],
-        &["--light-yaw", "1e30"],
+        &["--light-yaw", "1e39"],
     ];
     for flags in cases {
         let error = Options::try_parse_from(["step"].iter().chain(flags)).unwrap_err();
@@ -96,9 +96,9 @@ fn numbers_that_are_not_finite_are_refused_or_left_out() {
     }
     let context = HeadlessContext::new().unwrap();
     for set in [
-        "camera.distance=0",
-        "light.distance=1e30",
         "camera.yaw_deg=nan",
+        "light.distance=inf",
+        "camera.yaw_deg=-inf",
     ] {
         let options = Options {
             set: vec![set.to_string()],
@@ -203,9 +203,9 @@ fn messages_name_the_file_line_or_key() {
             assert!(error.contains(w), "`{w}` not in: {error}");
         }
     };
-    let obj = dir.join("latin1.obj");
-    fs::write(&obj, b"v 0 0 0\nv 1 0 0\no caf\xe9\nv 0 1 0\nf 1 2 3\n").unwrap();
-    check(load_obj(&obj).unwrap_err(), &["latin1.obj:3:", "UTF-8"]);
+    let obj = dir.join("binary.obj");
+    fs::write(&obj, b"v 0 0 0\nv 1 0 0\no caf\x00\nv 0 1 0\nf 1 2 3\n").unwrap();
+    check(load_obj(&obj).unwrap_err(), &["binary.obj:3:", "UTF-8"]);
     let obj = dir.join("index.obj");
     fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nf 1 2 9\n").unwrap();
     check(

@@ -20,7 +20,7 @@ use std::path::Path;
 use anyhow::Result;
 use kernels::obj::{Geometry, Line};
 
-use super::{check, mtl, Materials, Parsed};
+use super::{check, Materials, Parsed};
 use crate::files::{self, Kind};
 
 /// `None`: the file is outside the subset (tobj reads it).
@@ -64,12 +64,7 @@ impl State {
             Line::Done => {}
             Line::Group => self.geometry.group(),
             Line::MaterialLibrary(name) => {
-                // tobj's own reading of where the library is.
-                let library = match path.parent() {
-                    Some(folder) => folder.join(name),
-                    None => name.into(),
-                };
-                self.materials.merge(path, mtl::load(&library));
+                self.materials.load_line(path, name);
             }
             Line::UseMaterial(name) => {
                 let material = self.materials.ids.get(name).copied();

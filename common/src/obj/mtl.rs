@@ -10,6 +10,7 @@ use std::path::Path;
 use anyhow::{anyhow, Result};
 
 use crate::files::{self, Kind};
+use crate::settings;
 
 /// What a library gave: its materials by name, and the warnings for its lines.
 pub(super) struct Library {
@@ -20,8 +21,10 @@ pub(super) struct Library {
 
 /// Reads and checks one `.mtl` file. An error (missing, unreadable) names the file.
 pub(super) fn load(path: &Path) -> Result<Library> {
-    let text = files::read_text(path, Kind::Materials)?;
-    let (checked, warnings) = check(path, &text);
+    let (text, not_utf8) = files::read_text_lossy(path, Kind::Materials)?;
+    let text = super::logical_lines(&text);
+    let (checked, mut warnings) = check(path, &text);
+    warnings.splice(0..0, not_utf8);
     let parsed = std::panic::catch_unwind(AssertUnwindSafe(|| {
         tobj::load_mtl_buf(&mut checked.as_bytes())
     }));
@@ -44,11 +47,32 @@ const COLOURS: [&str; 6] = ["Ka", "Kd", "Ks", "Ke", "Kt", "Tf"];
 /// Keys with one number.
 const NUMBERS: [&str; 4] = ["Ns", "Ni", "d", "Tr"];
 
+/// The setting an MTL key's value becomes, for its range (`settings::range_of`).
+fn setting_of(key: &str) -> Option<&'static str> {
+    Some(match key {
+        "Kd" => "diffuse",
+        "Ks" => "specular",
+        "Ke" => "emissive",
+        "Ka" => "ambient",
+        "Ns" => "specular_exponent",
+        "d" | "Tr" => "alpha",
+        _ => return None,
+    })
+}
+
+/// The name of the unknown key a texture transform is handed to `convert_material`
+/// under (tobj keeps keys it does not know in `unknown_param`).
+pub(super) const TRANSFORM_KEY: &str = "shading_lab_tex_coord_transform";
+
 /// The text with each line tobj could not take rewritten or left out, and a warning
 /// for each line changed.
 pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
     let mut out = String::with_capacity(text.len());
     let mut warnings = Vec::new();
+    // Material names with their line, and whether the material being read has `d`.
+    let mut defined: HashMap<String, usize> = HashMap::new();
+    let mut has_d = false;
+    let mut material = String::new();
     for (index, line) in text.lines().enumerate() {
         let line = line.trim_start(); // tobj finds a map's file name by its offset
         let mut warn = |what: String| {
@@ -58,35 +82,85 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
         let key = words.next().unwrap_or("");
         let values: Vec<&str> = words.collect();
         let numbers: Option<Vec<f32>> = values.iter().map(|v| v.parse().ok()).collect();
+        // A value outside its setting's range, clamped as a value from anywhere else.
+        let clamp = |value: f32, warn: &mut dyn FnMut(String)| match setting_of(key) {
+            Some(setting) => {
+                let range = settings::range_of(&format!("materials.{material}.{setting}"));
+                let clamped = settings::clamp_to(setting, value, range.clone());
+                if clamped.warning.is_some() {
+                    warn(format!(
+                        "`{}`: the {} must be {} to {}; clamped to {}",
+                        line.trim(),
+                        setting.replace('_', " "),
+                        range.start(),
+                        range.end(),
+                        clamped.value
+                    ));
+                }
+                clamped.value
+            }
+            None => value,
+        };
         if COLOURS.contains(&key) {
-            match numbers.as_deref() {
+            let rgb = match numbers.as_deref() {
                 _ if matches!(values.first(), Some(&"spectral" | &"xyz")) => {
                     warn(format!(
                         "`{}` colours are not supported; the default is used",
                         values[0]
                     ));
+                    None
                 }
-                Some([r]) if r.is_finite() => out.push_str(&format!("{key} {r} {r} {r}")),
+                Some([r]) if r.is_finite() => Some([*r; 3]),
                 Some([r, g]) if r.is_finite() && g.is_finite() => {
                     warn(format!(
                         "`{key}` takes 1 or 3 numbers, not 2; reading it as {r} {g} {g}"
                     ));
-                    out.push_str(&format!("{key} {r} {g} {g}"));
+                    Some([*r, *g, *g])
                 }
                 Some([r, g, b, ..]) if [r, g, b].iter().all(|c| c.is_finite()) => {
-                    out.push_str(&format!("{key} {r} {g} {b}"))
+                    Some([*r, *g, *b])
                 }
-                _ => warn(format!(
-                    "`{line}`: `{key}` takes 1 or 3 finite numbers; the default is used",
-                    line = line.trim()
-                )),
+                _ => {
+                    warn(format!(
+                        "`{line}`: `{key}` takes 1 or 3 finite numbers; the default is used",
+                        line = line.trim()
+                    ));
+                    None
+                }
+            };
+            if let Some(rgb) = rgb {
+                // One warning for the line, however many of its numbers are out of range.
+                let mut first = None;
+                let rgb = rgb.map(|c| {
+                    clamp(c, &mut |w| {
+                        first.get_or_insert(w);
+                    })
+                });
+                warn_all(&mut warn, first);
+                out.push_str(&format!("{key} {} {} {}", rgb[0], rgb[1], rgb[2]));
             }
         } else if NUMBERS.contains(&key) || key == "illum" {
             match numbers.as_deref() {
                 Some([n, ..])
                     if n.is_finite() && (key != "illum" || values[0].parse::<u8>().is_ok()) =>
                 {
-                    out.push_str(line)
+                    match key {
+                        // `Tr` is the other spelling of `d`, as 1 − d; `d` wins if both.
+                        "Tr" if has_d => warn(format!(
+                            "`{}`: the material has `d` already, which is used",
+                            line.trim()
+                        )),
+                        "Tr" => {
+                            let alpha = clamp(1.0 - n, &mut warn);
+                            out.push_str(&format!("d {alpha}"));
+                        }
+                        "d" | "Ns" => {
+                            has_d |= key == "d";
+                            let value = clamp(*n, &mut warn);
+                            out.push_str(&format!("{key} {value}"));
+                        }
+                        _ => out.push_str(line),
+                    }
                 }
                 _ => warn(format!(
                     "`{}`: `{key}` takes a finite number; the default is used",
@@ -94,20 +168,53 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
                 )),
             }
         } else if key.starts_with("map_") || key == "bump" || key == "disp" || key == "decal" {
-            if values.is_empty() {
-                warn(format!("`{key}` names no file; it is left out"));
-            } else {
-                out.push_str(line);
+            match super::map_options::parse(line) {
+                Ok(map) => {
+                    warn_all(&mut warn, map.warning.clone());
+                    if map.transform.is_some() && key != "map_Kd" {
+                        warn(format!(
+                            "`{key}`: -s and -o are applied from `map_Kd` alone (one set of \
+                             texture coordinates for all the maps); these are ignored"
+                        ));
+                    }
+                    out.push_str(&format!("{key} {}", map.file));
+                    if let Some(transform) = map.transform.filter(|_| key == "map_Kd") {
+                        out.push_str(&format!("\n{TRANSFORM_KEY} {transform}"));
+                    }
+                }
+                Err(e) => warn(format!("`{}`: {e}; it is left out", line.trim())),
             }
-        } else if key == "newmtl" && values.is_empty() {
-            warn("`newmtl` needs a name; the material is named `unnamed`".to_string());
-            out.push_str("newmtl unnamed");
+        } else if key == "newmtl" {
+            let name = line["newmtl".len()..].trim();
+            let name = if name.is_empty() {
+                warn("`newmtl` needs a name; the material is named `unnamed`".to_string());
+                "unnamed"
+            } else {
+                name
+            };
+            if let Some(first) = defined.insert(name.to_string(), index + 1) {
+                warn(format!(
+                    "material `{name}` is defined again (first at line {first}); \
+                     this later one is used"
+                ));
+            }
+            material = crate::settings::quoted_key(name);
+            has_d = false;
+            out.push_str(&format!("newmtl {name}"));
+        } else if key == TRANSFORM_KEY {
+            // Ours only: never taken from a file.
         } else {
             out.push_str(line);
         }
         out.push('\n');
     }
     (out, warnings)
+}
+
+fn warn_all(warn: &mut impl FnMut(String), warning: Option<String>) {
+    if let Some(warning) = warning {
+        warn(warning);
+    }
 }
 
 /// Material libraries merged as tobj merges them, with the warnings of their lines and
@@ -123,29 +230,62 @@ pub(super) struct Materials {
     pub names: Vec<Vec<String>>,
 }
 
+/// The libraries an `mtllib` line names, from the OBJ file's folder: the rest of the
+/// line when a file of that name exists (a name may hold spaces), else each word (the
+/// format allows several files on one line).
+pub(super) fn library_paths(obj: &Path, rest: &str) -> Vec<std::path::PathBuf> {
+    let folder = obj.parent().unwrap_or(Path::new(""));
+    let whole = folder.join(rest);
+    if whole.is_file() || !rest.contains(char::is_whitespace) {
+        return vec![whole];
+    }
+    rest.split_whitespace()
+        .map(|name| folder.join(name))
+        .collect()
+}
+
 impl Materials {
-    pub fn merge(&mut self, obj: &Path, loaded: Result<Library>) {
-        match loaded {
-            Ok(library) => {
-                (self.names).push(library.materials.iter().map(|m| m.name.clone()).collect());
-                let offset = self.list.len();
-                self.list.extend(library.materials);
-                (self.ids).extend(
-                    library
-                        .ids
-                        .into_iter()
-                        .map(|(name, id)| (name, id + offset)),
-                );
-                self.warnings.extend(library.warnings);
-            }
-            Err(e) => {
-                self.failed = true;
-                self.names.push(Vec::new());
-                self.warnings.push(format!(
-                    "warning: {e:#} (a material library of {}); using the default material",
-                    obj.display()
-                ))
+    /// Loads the libraries of one `mtllib` line. Returns their materials with their ids
+    /// among them (as tobj's loader takes them); `None` when none could be read.
+    pub fn load_line(
+        &mut self,
+        obj: &Path,
+        rest: &str,
+    ) -> Option<(Vec<tobj::Material>, HashMap<String, usize>)> {
+        let (mut list, mut ids, mut names) = (Vec::new(), HashMap::new(), Vec::new());
+        let mut any = false;
+        for path in library_paths(obj, rest) {
+            match load(&path) {
+                Ok(library) => {
+                    any = true;
+                    names.extend(library.materials.iter().map(|m| m.name.clone()));
+                    let offset = list.len();
+                    ids.extend(library.ids.iter().map(|(n, id)| (n.clone(), id + offset)));
+                    list.extend(library.materials.iter().cloned());
+                    self.merge_library(library);
+                }
+                Err(e) => {
+                    self.failed = true;
+                    self.warnings.push(format!(
+                        "warning: {e:#} (a material library of {}); using the default material",
+                        obj.display()
+                    ))
+                }
             }
         }
+        self.names.push(names);
+        any.then_some((list, ids))
+    }
+
+    fn merge_library(&mut self, library: Library) {
+        let offset = self.list.len();
+        self.list.extend(library.materials);
+        (self.ids).extend(
+            library
+                .ids
+                .into_iter()
+                .map(|(name, id)| (name, id + offset)),
+        );
+        self.warnings.extend(library.warnings);
     }
 }

@@ -2,40 +2,34 @@
 //! with our material libraries, a panic caught, the line of an error found, and the
 //! warnings tobj does not give.
 
+use std::borrow::Cow;
 use std::panic::AssertUnwindSafe;
 use std::path::Path;
 
 use anyhow::{bail, Result};
 use glam::{Vec2, Vec3};
 
-use super::{check, mtl, Materials, Mesh, Parsed, Vertex};
+use super::{check, Materials, Mesh, Parsed, Vertex};
 use crate::files;
 
 pub(super) fn parse_with_tobj(path: &Path) -> Result<Parsed> {
-    let text = files::read_text(path, files::Kind::Model)?;
+    let (text, not_utf8) = files::read_text_lossy(path, files::Kind::Model)?;
+    let text = super::logical_lines(&text);
+    let (text, polylines) = without_polylines(&text);
+    // Triangulated here, as the fast reader does: tobj fans every polygon.
     let options = tobj::LoadOptions {
         single_index: true,
-        triangulate: true,
+        triangulate: false,
         ignore_points: true,
         ignore_lines: true,
     };
     let libraries = std::cell::RefCell::new(Materials::default());
-    let folder = path.parent().unwrap_or(Path::new(""));
     let loaded = std::panic::catch_unwind(AssertUnwindSafe(|| {
         tobj::load_obj_buf(&mut text.as_bytes(), &options, |name| {
-            let library = folder.join(name);
-            let mut libraries = libraries.borrow_mut();
-            match mtl::load(&library) {
-                Ok(loaded) => {
-                    let ids = loaded.ids.iter().map(|(k, v)| (k.clone(), *v)).collect();
-                    let result = Ok((loaded.materials.clone(), ids));
-                    libraries.merge(path, Ok(loaded));
-                    result
-                }
-                Err(e) => {
-                    libraries.merge(path, Err(e));
-                    Err(tobj::LoadError::OpenFileFailed)
-                }
+            let rest = name.to_string_lossy();
+            match libraries.borrow_mut().load_line(path, &rest) {
+                Some((materials, ids)) => Ok((materials, ids.into_iter().collect())),
+                None => Err(tobj::LoadError::OpenFileFailed),
             }
         })
     }));
@@ -54,17 +48,29 @@ pub(super) fn parse_with_tobj(path: &Path) -> Result<Parsed> {
         names,
         ..
     } = libraries.into_inner();
+    warnings.splice(0..0, not_utf8);
     warnings.extend(check::warnings(path, &text, (!failed).then_some(&names)));
+    if let Some(first) = polylines.first() {
+        let more = match polylines.len() {
+            1 => String::new(),
+            n => format!(" (and {} more)", n - 1),
+        };
+        warnings.push(format!(
+            "warning: {}:{first}: `l` is a polyline{more}: lines are not drawn, only faces (`f`)",
+            path.display()
+        ));
+    }
     let mut vertices = Vec::new();
     let mut meshes = Vec::new();
     for model in models {
         let mesh = model.mesh;
         let first_vertex = vertices.len();
         vertices.extend(mesh_vertices(&mesh));
+        let indices = triangles(&mesh, &vertices[first_vertex..]);
         meshes.push(Mesh {
             first_vertex,
             vertex_count: vertices.len() - first_vertex,
-            indices: mesh.indices,
+            indices,
             material_id: mesh.material_id,
             has_normals: !mesh.normals.is_empty(),
         });
@@ -75,6 +81,50 @@ pub(super) fn parse_with_tobj(path: &Path) -> Result<Parsed> {
         materials: list,
         warnings,
     })
+}
+
+/// The text with each `l` line blanked (tobj reads a polyline of 3 or more points as a
+/// face), and those lines' numbers.
+fn without_polylines(text: &str) -> (Cow<'_, str>, Vec<usize>) {
+    let is_polyline = |line: &str| line.split_whitespace().next() == Some("l");
+    let numbers: Vec<usize> = (text.lines().enumerate())
+        .filter(|(_, line)| is_polyline(line))
+        .map(|(i, _)| i + 1)
+        .collect();
+    if numbers.is_empty() {
+        return (Cow::Borrowed(text), numbers);
+    }
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        if !is_polyline(line) {
+            out.push_str(line);
+        }
+        out.push('\n');
+    }
+    (Cow::Owned(out), numbers)
+}
+
+/// A mesh's polygons (`face_arities`, empty when all are triangles) as triangles.
+fn triangles(mesh: &tobj::Mesh, vertices: &[Vertex]) -> Vec<u32> {
+    if mesh.face_arities.is_empty() {
+        return mesh.indices.clone();
+    }
+    let mut indices = Vec::with_capacity(mesh.indices.len() * 3 / 2);
+    let (mut positions, mut triangles, mut start) = (Vec::new(), Vec::new(), 0);
+    for &arity in &mesh.face_arities {
+        let polygon = &mesh.indices[start..start + arity as usize];
+        start += arity as usize;
+        positions.clear();
+        positions.extend(polygon.iter().map(|&i| vertices[i as usize].position));
+        triangles.clear();
+        kernels::obj::triangulate(&positions, &mut triangles);
+        indices.extend(
+            triangles
+                .iter()
+                .flat_map(|t| t.map(|k| polygon[k as usize])),
+        );
+    }
+    indices
 }
 
 fn mesh_vertices(mesh: &tobj::Mesh) -> Vec<Vertex> {
