@@ -45,7 +45,8 @@ pub enum Line<'a> {
 
 /// Calls `each` with every line of `reader` and its number (from 1), without its "\n"
 /// or "\r\n" (as `BufRead::lines`) and, on the first line, without a UTF-8 byte-order
-/// mark. `Ok(None)` as soon as a line is not ASCII or `each` returns `None`.
+/// mark. `Ok(None)` as soon as a line is not ASCII, holds a CR or a NUL, ends in a
+/// backslash, or `each` returns `None`.
 pub fn read_lines(
     reader: &mut dyn std::io::BufRead,
     each: &mut dyn FnMut(usize, &[u8]) -> Option<()>,
@@ -61,10 +62,11 @@ pub fn read_lines(
         if number == 1 {
             text = text.strip_prefix("\u{feff}".as_bytes()).unwrap_or(text);
         }
-        // A CR inside (an old Mac file's line ends) or a backslash continuation: the
-        // caller's other reader joins the lines.
+        // A CR inside (an old Mac file's line ends), a backslash continuation or a NUL
+        // (a binary file): for the caller's other reader, which joins or refuses.
         let continued = text.trim_ascii_end().ends_with(b"\\");
-        if !text.is_ascii() || text.contains(&b'\r') || continued || each(number, text).is_none() {
+        let odd = text.iter().any(|&b| b == b'\r' || b == 0);
+        if !text.is_ascii() || odd || continued || each(number, text).is_none() {
             return Ok(None);
         }
     }
