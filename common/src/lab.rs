@@ -47,13 +47,22 @@ pub fn bundled_environments() -> Vec<String> {
     names
 }
 
-/// A bundled cube map by name, or any folder of six faces.
+/// A cube map's folder. A path is a path, from where it was written: the working
+/// directory for `--envmap`, the file's folder for a settings file (which
+/// `settings_file::read` has joined). Only a bare name (`Sky`, no `/` or `.`) for which
+/// no such file or folder exists is a bundled cube map's name.
 pub fn environment_folder(name_or_dir: &str) -> PathBuf {
+    let path = PathBuf::from(name_or_dir);
+    let mut parts = path.components();
+    let bare = matches!(
+        (parts.next(), parts.next()),
+        (Some(std::path::Component::Normal(_)), None)
+    );
     let bundled = assets_dir().join("envmaps").join(name_or_dir);
-    if !name_or_dir.is_empty() && bundled.is_dir() {
+    if bare && !path.exists() && bundled.is_dir() {
         bundled
     } else {
-        PathBuf::from(name_or_dir)
+        path
     }
 }
 

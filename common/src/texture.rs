@@ -168,18 +168,62 @@ fn internal_format(space: ColourSpace) -> u32 {
     }
 }
 
-/// The file of one face in a cube-map folder: `posx.png` or `posx.jpg` (or `.jpeg`).
+/// The file of one face in a cube-map folder: `posx.png` or `posx.jpg` (or `.jpeg`), in
+/// any case (`POSX.PNG`, as some tools write). The error says what is there instead:
+/// no folder (with the bundled cube maps' names), a folder or a broken link where the
+/// face should be, or a face in a format that is not read.
 pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
-    for extension in ["png", "jpg", "jpeg"] {
-        let path = folder.join(format!("{face}.{extension}"));
-        if path.is_file() {
-            return Ok(path);
-        }
+    let expected = format!("a cube map folder needs all of {}", CUBE_FACES.join(" "));
+    let entries = match std::fs::read_dir(folder) {
+        Ok(entries) => entries,
+        Err(_) => return Err(folder_not_found(folder)),
+    };
+    let mut candidates: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.file_stem().is_some_and(|s| s.eq_ignore_ascii_case(face)))
+        .collect();
+    candidates.sort();
+    let readable = |p: &Path| {
+        let extension = p
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase());
+        matches!(extension.as_deref(), Some("png" | "jpg" | "jpeg"))
+    };
+    if let Some(path) = candidates.iter().find(|p| readable(p) && p.is_file()) {
+        return Ok(path.clone());
     }
-    bail!(
-        "cube map face missing: {} (expected a .png or .jpg; a cube map folder needs all of {})",
-        folder.join(format!("{face}.jpg")).display(),
-        CUBE_FACES.join(" ")
+    match candidates.first() {
+        Some(path) if readable(path) && path.is_dir() => bail!(
+            "cube map face {} is a folder, not an image ({expected})",
+            path.display()
+        ),
+        Some(path) if readable(path) => bail!(
+            "cube map face {} is a link that loops or whose target is missing ({expected})",
+            path.display()
+        ),
+        Some(path) => bail!(
+            "cube map face {}: this format is not read; convert it to .png or .jpg ({expected})",
+            path.display()
+        ),
+        None => bail!(
+            "cube map face missing: {} (expected {face}.png or {face}.jpg; {expected})",
+            folder.join(format!("{face}.png")).display(),
+        ),
+    }
+}
+
+/// A cube map folder that is not there, with the bundled cube maps' names.
+fn folder_not_found(folder: &Path) -> anyhow::Error {
+    let names = crate::lab::bundled_environments();
+    let meant = (names.iter())
+        .find(|n| n.eq_ignore_ascii_case(&folder.to_string_lossy()))
+        .map_or(String::new(), |n| format!("; did you mean `{n}`?"));
+    anyhow!(
+        "cube map folder not found: `{}`: give a folder with {} (.png or .jpg), or a \
+         bundled cube map: {}{meant}",
+        folder.display(),
+        CUBE_FACES.join(" "),
+        names.join(", ")
     )
 }
 
@@ -256,11 +300,7 @@ fn read_cube_levels(
     mut use_face: impl FnMut(usize, Vec<image::RgbaImage>) -> Result<()>,
 ) -> Result<()> {
     if !folder.is_dir() {
-        bail!(
-            "cube map folder not found: `{}` (give a bundled cube map's name or a folder with {})",
-            folder.display(),
-            CUBE_FACES.join(" ")
-        );
+        return Err(folder_not_found(folder));
     }
     let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
     let next_face = AtomicUsize::new(0);
