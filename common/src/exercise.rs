@@ -218,7 +218,12 @@ pub fn write_report(
     frames: &[image::RgbImage],
     text: &str,
 ) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    files::make_folder(dir, "the report (--report)")?;
+    // A folder used again: the last run's heat maps go, if the folder is a report's.
+    let heat_map = |name: &str| {
+        name.ends_with("-heat.png") && name.as_bytes()[..2].iter().all(u8::is_ascii_digit)
+    };
+    files::clear_own_files(dir, "report.txt", heat_map)?;
     let mut listing = String::new();
     for (i, (view, frame)) in references.views.iter().zip(frames).enumerate() {
         let name = format!("{i:02}-{}-heat.png", slug(&view.name));

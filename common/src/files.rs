@@ -283,20 +283,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let name = target
         .file_name()
         .ok_or_else(|| anyhow!("cannot write {}: it names no file", path.display()))?;
-    // Unique to this process and moment, so a stale one from a crash is never in the way.
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.subsec_nanos());
-    let temporary = folder.join(format!(
-        ".{}.{}-{nanos}.partial",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
+    let temporary = folder.join(temporary_name(&name.to_string_lossy()));
+    // The target's permissions, so that a file kept private (0600) stays so.
+    let permissions = std::fs::metadata(&target).ok().map(|m| m.permissions());
     let written = (|| -> std::io::Result<()> {
         let mut file = OpenOptions::new()
             .write(true)
             .create_new(true)
             .open(&temporary)?;
+        if let Some(permissions) = permissions {
+            file.set_permissions(permissions)?;
+        }
         file.write_all(bytes)?;
         file.flush()?;
         file.sync_all()?;
@@ -307,6 +304,74 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         return Err(anyhow!(e).context(format!("cannot write {}", path.display())));
     }
     Ok(())
+}
+
+/// The longest file name most file systems take, in bytes.
+const NAME_MAX: usize = 255;
+
+/// `.NAME.PID-NANOS.partial`, unique to this process and moment (so a stale one from a
+/// crash is never in the way), with NAME cut short enough (at a character boundary)
+/// that the whole is a name the file system takes even when NAME alone is near the
+/// limit.
+fn temporary_name(name: &str) -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    let suffix = format!(".{}-{nanos}.partial", std::process::id());
+    let room = NAME_MAX - 1 - suffix.len();
+    let mut end = name.len().min(room);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!(".{}{suffix}", &name[..end])
+}
+
+/// Makes the folder `dir` (and those above it) for `what` (`--report`, say) to write
+/// into. A file in its place is an error that says so, rather than "File exists".
+pub fn make_folder(dir: &Path, what: &str) -> Result<()> {
+    if let Ok(metadata) = std::fs::metadata(dir) {
+        if !metadata.is_dir() {
+            bail!(
+                "cannot write {what} into {}: it is a file, not a folder; give a folder \
+                 name, or move the file away",
+                dir.display()
+            );
+        }
+        return Ok(());
+    }
+    std::fs::create_dir_all(dir).with_context(|| {
+        let blocked = dir
+            .ancestors()
+            .skip(1)
+            .find(|a| a.is_file())
+            .map_or(String::new(), |a| {
+                format!(": {} is a file, not a folder", a.display())
+            });
+        format!(
+            "cannot make the folder {} for {what}{blocked}",
+            dir.display()
+        )
+    })
+}
+
+/// Removes from `dir` the files whose names `ours` accepts, when `dir` is one this
+/// program wrote (it holds `marker`, a file it writes last): a folder used again then
+/// holds only the new run's files, and a folder of the user's is left alone. Returns
+/// whether it was ours.
+pub fn clear_own_files(dir: &Path, marker: &str, ours: impl Fn(&str) -> bool) -> Result<bool> {
+    if !dir.join(marker).is_file() {
+        return Ok(false);
+    }
+    let entries =
+        std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
+    for entry in entries.filter_map(|e| e.ok()) {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if ours(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
+            std::fs::remove_file(entry.path())
+                .with_context(|| format!("cannot remove the old {}", entry.path().display()))?;
+        }
+    }
+    Ok(true)
 }
 
 /// The file a path finally names, links followed (a missing target is fine: it is made).

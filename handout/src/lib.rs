@@ -145,8 +145,7 @@ pub fn read_pages(steps: &[Step]) -> Result<Vec<StepPage>> {
 /// Renders every step and writes the handout into `config.out_dir`.
 pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
     let mut pages = read_pages(steps)?;
-    std::fs::create_dir_all(&config.out_dir)
-        .with_context(|| format!("cannot create {}", config.out_dir.display()))?;
+    common::files::make_folder(&config.out_dir, "the handout (--out)")?;
     let renderer = Renderer::new()?;
     let Size { width, height } = config.size;
     let mut previous_uniforms = BTreeSet::new();

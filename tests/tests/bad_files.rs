@@ -288,3 +288,53 @@ fn writes_are_whole_or_nothing_and_failures_are_reported() {
     assert!(common::settings_file::save(&settings, &full).is_err());
     assert!(fs::read_to_string(&saved).unwrap().contains("[camera]"));
 }
+
+#[test]
+fn saving_keeps_long_names_and_modes_and_says_what_is_in_the_way() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch_dir("saving");
+    // A valid name near the limit: the temporary file's name must fit too.
+    let long = dir.join(format!("{}.png", "a".repeat(240)));
+    common::files::write_atomic(&long, b"first").unwrap();
+    common::files::write_atomic(&long, b"second").unwrap();
+    assert_eq!(fs::read(&long).unwrap(), b"second");
+    let private = dir.join("private.toml");
+    fs::write(&private, "old").unwrap();
+    fs::set_permissions(&private, fs::Permissions::from_mode(0o600)).unwrap();
+    common::files::write_atomic(&private, b"new").unwrap();
+    let mode = fs::metadata(&private).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o600, "the target's mode is kept");
+    let leftovers: Vec<_> = fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".partial"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+
+    // A file where a folder is wanted (`--report FILE`, `handout --out FILE`).
+    let error = common::files::make_folder(&private, "the report (--report)").unwrap_err();
+    let error = format!("{error:#}");
+    assert!(
+        error.contains("private.toml") && error.contains("is a file"),
+        "{error}"
+    );
+    let error = common::files::make_folder(&private.join("below"), "x").unwrap_err();
+    assert!(
+        format!("{error:#}").contains("is a file, not a folder"),
+        "{error:#}"
+    );
+
+    // A report folder used again loses the old heat maps; a folder of the user's
+    // (no report.txt) keeps everything.
+    let heat = |name: &str| name.ends_with("-heat.png");
+    let report = dir.join("report");
+    fs::create_dir_all(&report).unwrap();
+    fs::write(report.join("07-old-view-heat.png"), "old").unwrap();
+    fs::write(report.join("notes.txt"), "mine").unwrap();
+    assert!(!common::files::clear_own_files(&report, "report.txt", heat).unwrap());
+    assert!(report.join("07-old-view-heat.png").exists());
+    fs::write(report.join("report.txt"), "a report").unwrap();
+    assert!(common::files::clear_own_files(&report, "report.txt", heat).unwrap());
+    assert!(!report.join("07-old-view-heat.png").exists());
+    assert!(report.join("notes.txt").exists());
+}
