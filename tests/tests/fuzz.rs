@@ -58,8 +58,12 @@ fn obj_line() -> impl Strategy<Value = String> {
         6 => prop::collection::vec(corner(), 0..6).prop_map(|c| format!("f {}", c.join(" "))),
         1 => prop::sample::select(vec!["usemtl red", "usemtl blue", "usemtl nosuch", "usemtl"])
             .prop_map(String::from),
-        1 => prop::sample::select(vec!["mtllib lib.mtl", "mtllib missing.mtl", "mtllib /dev/zero"])
-            .prop_map(String::from),
+        1 => prop::sample::select(vec![
+            "mtllib lib.mtl", "mtllib missing.mtl", "mtllib /dev/zero", "mtllib lib.mtl lib2.mtl",
+            "mtllib missing.mtl lib2.mtl",
+        ])
+        .prop_map(String::from),
+        1 => prop::collection::vec(corner(), 0..5).prop_map(|c| format!("l {}", c.join(" "))),
         1 => prop::sample::select(vec!["o a", "g", "s 1", "l 1 2", "# comment", "", "\u{feff}v 0 0 0"])
             .prop_map(String::from),
         1 => "\\PC{0,12}",
@@ -70,11 +74,28 @@ fn mtl_line() -> impl Strategy<Value = String> {
     let colour = prop::sample::select(vec!["Kd", "Ks", "Ke", "Ka", "Tf"]);
     let single = prop::sample::select(vec!["Ns", "d", "Ni", "Tr", "illum"]);
     let map = prop::sample::select(vec!["map_Kd", "map_Ks", "map_d", "map_Bump", "bump"]);
+    let option = prop::sample::select(vec![
+        "",
+        "-s",
+        "-o",
+        "-t",
+        "-clamp",
+        "-clamp on",
+        "-bm",
+        "-blendu off",
+        "-mm 0",
+        "-imfchan",
+        "-texres 512",
+        "-cc on",
+        "-boost",
+    ]);
     prop_oneof![
         4 => (colour, numbers(0..5)).prop_map(|(k, n)| format!("{k} {n}")),
         3 => (single, numbers(0..3)).prop_map(|(k, n)| format!("{k} {n}")),
-        1 => (map, prop::sample::select(vec!["", "missing.png", "/dev/zero"]))
+        1 => (map.clone(), prop::sample::select(vec!["", "missing.png", "/dev/zero"]))
             .prop_map(|(k, f)| format!("{k} {f}")),
+        2 => (map, option, numbers(0..4), prop::sample::select(vec!["", "t.png", "my t.png"]))
+            .prop_map(|(k, o, n, f)| format!("{k} {o} {n} {f}")),
         2 => prop::sample::select(vec!["newmtl red", "newmtl blue", "newmtl", "# c", ""])
             .prop_map(String::from),
         1 => "\\PC{0,12}",
@@ -173,6 +194,35 @@ proptest! {
         assert!(data.materials.iter().any(|m| m.name == "red"), "{:?}", data.warnings);
     }
 
+    /// What other tools and old editors add to a file: Latin-1 bytes, CR-only line
+    /// ends, backslash continuations, stray NULs, anywhere.
+    #[test]
+    fn obj_and_mtl_bytes_from_other_tools_are_read_or_refused_by_name(
+        obj in lines(parseable_obj_line(), 20),
+        mtl in lines(mtl_line(), 12),
+        inserts in prop::collection::vec((any::<prop::sample::Index>(), odd_bytes()), 0..6),
+    ) {
+        let dir = scratch_dir("fuzz_odd_bytes");
+        let obj = format!("mtllib lib.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n{obj}\nf 1 2 3\n");
+        let mut obj = obj.into_bytes();
+        let mut mtl = format!("newmtl red\n{mtl}").into_bytes();
+        for (k, (at, bytes)) in inserts.iter().enumerate() {
+            let target = if k % 2 == 0 { &mut obj } else { &mut mtl };
+            let at = at.index(target.len() + 1);
+            target.splice(at..at, bytes.iter().copied());
+        }
+        fs::write(dir.join("lib.mtl"), &mtl).unwrap();
+        fs::write(dir.join("lib2.mtl"), "newmtl blue\nKd 0 0 1\n").unwrap();
+        let path = dir.join("odd.obj");
+        fs::write(&path, &obj).unwrap();
+        for result in [load_obj(&path), load_obj_with_tobj(&path)] {
+            match result {
+                Ok(data) => check_model(&data, &path),
+                Err(e) => assert!(format!("{e:#}").contains("odd.obj"), "{e:#}"),
+            }
+        }
+    }
+
     #[test]
     fn any_bytes_as_an_obj_are_read_or_refused(bytes in prop::collection::vec(any::<u8>(), 0..200)) {
         let dir = scratch_dir("fuzz_bytes");
@@ -194,16 +244,26 @@ proptest! {
         let dir = scratch_dir("fuzz_settings");
         let path = dir.join("random.toml");
         fs::write(&path, &text).unwrap();
-        let defaults = Settings::for_model(Vec3::splat(-1.0), Vec3::ONE, &[]);
+        let materials = ["default", "Material.001"].map(common::obj::Material::with_defaults);
+        let defaults = Settings::for_model(Vec3::splat(-1.0), Vec3::ONE, &materials);
+        // Accepted settings are drawable and within every range (clamped, with a
+        // warning naming the source for each value that was not).
+        let accepted = |mut settings: Settings, warnings: &[String], source: &str| {
+            assert!(settings.check().is_ok());
+            assert!(settings.clamp_all().is_empty(), "left out of range");
+            assert!(warnings.iter().all(|w| w.contains(source)), "{warnings:?}");
+        };
+        let mut warnings = Vec::new();
         match settings_file::read(&path) {
-            Ok(table) => match settings_file::merge(&defaults, &table, "random.toml") {
-                Ok(settings) => assert!(settings.check().is_ok()),
+            Ok(table) => match settings_file::merge_noting(&defaults, &table, "random.toml", &mut warnings) {
+                Ok(settings) => accepted(settings, &warnings, "random.toml"),
                 Err(e) => assert!(format!("{e:#}").contains("random.toml"), "{e:#}"),
             },
             Err(e) => assert!(format!("{e:#}").contains("random.toml"), "{e:#}"),
         }
-        match settings_file::set(&defaults, &assignment) {
-            Ok(settings) => assert!(settings.check().is_ok()),
+        let mut warnings = Vec::new();
+        match settings_file::set_noting(&defaults, &assignment, &mut warnings) {
+            Ok(settings) => accepted(settings, &warnings, "--set"),
             Err(e) => assert!(format!("{e:#}").contains("--set"), "{e:#}"),
         }
     }
@@ -231,13 +291,33 @@ fn parseable_obj_line() -> impl Strategy<Value = String> {
         3 => numbers_parseable(3).prop_map(|n| format!("v {n}")),
         1 => numbers_parseable(2).prop_map(|n| format!("vt {n}")),
         1 => numbers_parseable(3).prop_map(|n| format!("vn {n}")),
-        4 => prop::collection::vec(corner, 3..5).prop_map(|c| format!("f {}", c.join(" "))),
+        4 => prop::collection::vec(corner, 3..8).prop_map(|c| format!("f {}", c.join(" "))),
         1 => Just("o next".to_string()),
     ]
 }
 
+/// Bytes that other tools and editors put in text files.
+fn odd_bytes() -> impl Strategy<Value = Vec<u8>> {
+    prop::sample::select(vec![
+        b"\xe9".to_vec(),
+        b"# caf\xe9\n".to_vec(),
+        b"\r".to_vec(),
+        b" \\\n".to_vec(),
+        b"\\".to_vec(),
+        b"\x00".to_vec(),
+        b"\xff\xfe".to_vec(),
+        b"\xef\xbb\xbf".to_vec(),
+    ])
+}
+
 fn settings_line() -> impl Strategy<Value = String> {
     let key = prop::sample::select(vec![
+        "materials.\"Material.001\".alpha",
+        "material.'default'.specular_exponent",
+        "\"camera\".pitch_deg",
+        "materials.\"unclosed.alpha",
+        "camera.pitch_deg",
+        "light.yaw_speed",
         "size",
         "environment",
         "camera.distance",
@@ -257,6 +337,8 @@ fn settings_line() -> impl Strategy<Value = String> {
     ]);
     let value = prop_oneof![
         number(),
+        prop::sample::select(vec!["-1e15", "1e15", "-3", "1e9", "-0.5", "500"])
+            .prop_map(String::from),
         prop::collection::vec(number(), 0..4).prop_map(|n| format!("[{}]", n.join(", "))),
         Just("\"Sky\"".to_string()),
         Just("{ distance = 2 }".to_string()),
