@@ -68,6 +68,7 @@ pub struct Options {
 
     /// Override one setting, e.g. --set material.main_sphere.specular_exponent=0 or
     /// --set light.distance=0 (repeatable; applied after --settings and the other flags).
+    /// The key is TOML's: quote a name with a dot, materials."Material.001".alpha=0.5.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
 
@@ -80,8 +81,8 @@ pub struct Options {
     #[arg(long, value_name = "PATH")]
     pub model: Option<PathBuf>,
 
-    /// Environment cube map: a bundled one (Sky, Debug, None) or a folder with
-    /// posx negx posy negy posz negz (.png or .jpg).
+    /// Environment cube map: a folder with posx negx posy negy posz negz (.png or .jpg),
+    /// or a bundled one's bare name (Sky, Debug, None) when no such folder exists.
     #[arg(long, value_name = "NAME|DIR")]
     pub envmap: Option<String>,
 

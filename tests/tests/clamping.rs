@@ -27,6 +27,9 @@ fn lit(image: &FloatImage) -> usize {
         .count()
 }
 
+/// The value a case reads back from the settings.
+type Value = fn(&Settings) -> f32;
+
 fn joined(lab: &Lab) -> String {
     lab.messages.join("\n")
 }
@@ -35,7 +38,7 @@ fn joined(lab: &Lab) -> String {
 fn values_the_panel_never_allows_are_clamped_with_a_warning_naming_the_source() {
     let context = HeadlessContext::new().unwrap();
     // What a student types, and what the panel's range makes of it.
-    let cases: [(&str, fn(&Settings) -> f32, f32); 8] = [
+    let cases: [(&str, Value, f32); 8] = [
         (
             "material.main_sphere.specular_exponent=-1e15",
             |s| s.materials["main_sphere"].specular_exponent,
