@@ -5,12 +5,12 @@ mod check;
 mod fast;
 mod map_options;
 mod mtl;
+mod viewable;
 mod with_tobj;
 
 use mtl::Materials;
 use with_tobj::parse_with_tobj;
 
-use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -19,9 +19,12 @@ use glam::{Vec2, Vec3};
 
 use crate::files;
 
+pub(crate) use check::logical_lines;
 use kernels::obj::Mesh;
 /// One vertex as uploaded: position, normal, texture coordinate.
 pub use kernels::obj::Vertex;
+use viewable::{check_size, placement_warnings, rescale_normals};
+pub use viewable::{LARGEST_MODEL, SMALLEST_MODEL};
 
 /// A material as the lab's shaders see it (MTL `Kd Ks Ke Ka Ns d` and texture maps).
 #[derive(Clone, Debug, PartialEq)]
@@ -281,126 +284,6 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         aabb_max,
         warnings,
     })
-}
-
-/// The smallest a model may be across: below it, its triangles' arithmetic in `f32`
-/// (areas, normals, the camera's planes) underflows, and it is a point.
-pub const SMALLEST_MODEL: f32 = 1e-12;
-/// The largest a model may be across or away from the origin: beyond it the default
-/// camera distance (3.1 × half its size) would pass the settings' largest value.
-pub const LARGEST_MODEL: f32 = crate::settings::LARGEST_VALUE / 4.0;
-
-/// A model that cannot be viewed: a single point, or too large or far.
-fn check_size(path: &Path, aabb_min: Vec3, aabb_max: Vec3) -> Result<()> {
-    // In f64: the span of two points 1e-40 apart is not 0 there.
-    let (lo, hi) = (aabb_min.as_dvec3(), aabb_max.as_dvec3());
-    let span = (hi - lo).length();
-    let far = lo.abs().max(hi.abs()).max_element();
-    if span.is_finite() && span < SMALLEST_MODEL as f64 {
-        bail!(
-            "model {} is a single point: every vertex its faces use is at {} \
-             (to within {span:.1e}), so there is nothing to view",
-            path.display(),
-            aabb_min
-        );
-    }
-    if !span.is_finite() || span > LARGEST_MODEL as f64 || far > LARGEST_MODEL as f64 {
-        bail!(
-            "model {} is too large to view: it spans {span:.2e} units and reaches \
-             {far:.2e} from the origin (at most {LARGEST_MODEL:e}); scale it down",
-            path.display()
-        );
-    }
-    Ok(())
-}
-
-/// Warnings for a model that would draw as nothing or nearly: only zero-area
-/// triangles, or far from the origin that the lab's camera orbits.
-fn placement_warnings(
-    path: &Path,
-    vertices: &[Vertex],
-    indices: &[u32],
-    aabb_min: Vec3,
-    aabb_max: Vec3,
-) -> Vec<String> {
-    let mut warnings = Vec::new();
-    let area = |t: &[u32]| {
-        let p = |k: usize| vertices[t[k] as usize].position.as_dvec3();
-        (p(1) - p(0)).cross(p(2) - p(0)).length()
-    };
-    let flat = indices.chunks_exact(3).all(|t| area(t) == 0.0);
-    if flat {
-        warnings.push(format!(
-            "warning: {}: every triangle has zero area (its corners are on one line), \
-             so nothing is drawn",
-            path.display()
-        ));
-    }
-    let centre = (aabb_min + aabb_max) * 0.5;
-    let radius = bounding_radius(aabb_min, aabb_max);
-    if centre.length() > 10.0 * radius.max(f32::MIN_POSITIVE) {
-        warnings.push(format!(
-            "warning: {}: the model's centre is {:.3} from the origin, {:.0} times its \
-             size; the camera orbits the origin, as in the lab, so the model looks small. \
-             Move it to the origin in your modelling tool, or bring the camera nearer \
-             (e.g. --camera-distance {:.3})",
-            path.display(),
-            centre.length(),
-            centre.length() / radius.max(f32::MIN_POSITIVE),
-            centre.length() + 3.1 * radius
-        ));
-    }
-    warnings
-}
-
-/// Normals whose length squared is not a normal `f32` (shorter than about 1e-19 or
-/// longer than 1e19) cannot be normalised by the shader: scaled to length 1 here, in
-/// `f64`. Returns how many.
-fn rescale_normals(vertices: &mut [Vertex]) -> usize {
-    let mut count = 0;
-    for vertex in vertices {
-        let n = vertex.normal;
-        let length_squared = n.length_squared();
-        if n != Vec3::ZERO && n.is_finite() && !(1e-30..=1e30).contains(&length_squared) {
-            vertex.normal = n.as_dvec3().normalize_or_zero().as_vec3();
-            count += 1;
-        }
-    }
-    count
-}
-
-/// The text with its logical lines on lines of their own, for the line-based readers:
-/// old Mac files' CR-only line ends become "\n", and a line ending in a backslash (the
-/// OBJ and MTL formats' continuation) is joined to the next, with an empty line after
-/// it so that the lines after keep their numbers. A comment's backslash is its own.
-pub(crate) fn logical_lines(text: &str) -> Cow<'_, str> {
-    let bytes = text.as_bytes();
-    let lone_cr = (0..bytes.len()).any(|i| bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n'));
-    let continued = text
-        .lines()
-        .any(|l| l.trim_end().ends_with('\\') && !l.trim_start().starts_with('#'));
-    if !lone_cr && !continued {
-        return Cow::Borrowed(text);
-    }
-    let text = text.replace("\r\n", "\n").replace('\r', "\n");
-    let mut out = String::with_capacity(text.len() + 1);
-    let mut joined = 0;
-    for line in text.lines() {
-        match line.trim_end().strip_suffix('\\') {
-            Some(head) if !line.trim_start().starts_with('#') => {
-                out.push_str(head);
-                out.push(' ');
-                joined += 1;
-            }
-            _ => {
-                out.push_str(line);
-                out.push('\n');
-                out.extend(std::iter::repeat_n('\n', joined));
-                joined = 0;
-            }
-        }
-    }
-    Cow::Owned(out)
 }
 
 /// A material's `map_Kd -s` and `-o` (see `mtl::check`), as [su, sv, ou, ov].

@@ -230,6 +230,17 @@ fn models_that_would_draw_nothing_or_nearly_say_so() {
         "{}",
         warnings(&data)
     );
+    // Many triangles drawn over each other: each frame shades them all, slowly.
+    let stacked = format!("v -1 -1 0\nv 1 -1 0\nv 0 1 0\n{}", "f 1 2 3\n".repeat(500));
+    let data = load(&write(&dir, "stacked.obj", stacked));
+    assert!(
+        warnings(&data).contains("500 triangles cover"),
+        "{}",
+        warnings(&data)
+    );
+    let quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    let quad = load(&write(&dir, "quad.obj", quad));
+    assert!(quad.warnings.is_empty(), "{:?}", quad.warnings);
 }
 
 #[test]

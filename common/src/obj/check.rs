@@ -2,6 +2,7 @@
 //! `usemtl` naming no material, corners that mix normals and none. Only files the fast
 //! reader hands to tobj are scanned, so the common files pay nothing.
 
+use std::borrow::Cow;
 use std::collections::HashSet;
 use std::path::Path;
 
@@ -192,4 +193,38 @@ pub(super) fn unknown_material(
         "warning: {}:{line}: `usemtl {name}`: no material of that name{hint}; using the default material",
         path.display()
     )
+}
+
+/// The text with its logical lines on lines of their own, for the line-based readers:
+/// old Mac files' CR-only line ends become "\n", and a line ending in a backslash (the
+/// OBJ and MTL formats' continuation) is joined to the next, with an empty line after
+/// it so that the lines after keep their numbers. A comment's backslash is its own.
+pub(crate) fn logical_lines(text: &str) -> Cow<'_, str> {
+    let bytes = text.as_bytes();
+    let lone_cr = (0..bytes.len()).any(|i| bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n'));
+    let continued = text
+        .lines()
+        .any(|l| l.trim_end().ends_with('\\') && !l.trim_start().starts_with('#'));
+    if !lone_cr && !continued {
+        return Cow::Borrowed(text);
+    }
+    let text = text.replace("\r\n", "\n").replace('\r', "\n");
+    let mut out = String::with_capacity(text.len() + 1);
+    let mut joined = 0;
+    for line in text.lines() {
+        match line.trim_end().strip_suffix('\\') {
+            Some(head) if !line.trim_start().starts_with('#') => {
+                out.push_str(head);
+                out.push(' ');
+                joined += 1;
+            }
+            _ => {
+                out.push_str(line);
+                out.push('\n');
+                out.extend(std::iter::repeat_n('\n', joined));
+                joined = 0;
+            }
+        }
+    }
+    Cow::Owned(out)
 }
