@@ -334,8 +334,21 @@ fn key_path(assignment: &str) -> Result<(Vec<String>, &str), String> {
 }
 
 /// Writes the settings as TOML.
+/// Paths given relative to the working directory are written whole, since the file's
+/// own are read from its folder ([`read`]); a bundled cube map stays a name.
 pub fn save(settings: &Settings, path: &Path) -> Result<()> {
-    let text = toml::to_string_pretty(settings).context("settings to TOML")?;
+    let whole = |p: &Path| match p.is_relative() {
+        true => std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()),
+        false => p.to_path_buf(),
+    };
+    let mut settings = settings.clone();
+    settings.model = settings.model.as_deref().map(whole);
+    settings.fragment_shader = settings.fragment_shader.as_deref().map(whole);
+    let environment = Path::new(&settings.environment);
+    if environment.exists() && environment.is_relative() {
+        settings.environment = whole(environment).display().to_string();
+    }
+    let text = toml::to_string_pretty(&settings).context("settings to TOML")?;
     let header = format!(
         "# Shading Lab settings: load with --settings FILE (any key may be left out).\n\
          version = {VERSION}\n"

@@ -86,3 +86,33 @@ fn a_face_that_is_not_there_says_what_is_there_instead() {
         "{said}"
     );
 }
+
+#[test]
+fn a_saved_file_holds_whole_paths_that_load_back_from_anywhere() {
+    let dir = scratch_dir("envmap_saved");
+    let sky = dir.join("mysky");
+    faces(&sky, "png");
+    let relative = sky
+        .strip_prefix(std::env::current_dir().unwrap())
+        .map(Path::to_path_buf)
+        .unwrap_or(sky.clone());
+    let mut settings = common::settings::Settings::for_model(
+        common::glam::Vec3::ZERO,
+        common::glam::Vec3::ONE,
+        &[],
+    );
+    settings.environment = relative.display().to_string();
+    let saved = dir.join("saved").join("view.toml");
+    fs::create_dir_all(saved.parent().unwrap()).unwrap();
+    common::settings_file::save(&settings, &saved).unwrap();
+    let table = common::settings_file::read(&saved).unwrap();
+    let environment = table["environment"].as_str().unwrap();
+    assert_eq!(
+        Path::new(environment).canonicalize().unwrap(),
+        sky.canonicalize().unwrap()
+    );
+    settings.environment = "Sky".into();
+    common::settings_file::save(&settings, &saved).unwrap();
+    let table = common::settings_file::read(&saved).unwrap();
+    assert_eq!(table["environment"].as_str(), Some("Sky"));
+}
