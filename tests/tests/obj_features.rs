@@ -7,12 +7,14 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use clap::Parser as _;
 use common::glam::{Vec2, Vec3};
 use common::headless::HeadlessContext;
 use common::obj::{load_obj, ObjData};
+use common::settings::CLEAR_COLOUR;
 use common::tools::{load_obj_with_tobj, load_program};
-use common::{lab, shader};
-use tests::scratch_dir;
+use common::{lab, shader, Lab, Options};
+use tests::{render_float, scratch_dir};
 
 const TRIANGLE: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 0.5 0\nvt 0 0.25\n";
 
@@ -213,13 +215,35 @@ fn models_that_would_draw_nothing_or_nearly_say_so() {
         "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n",
     ));
     assert!(warnings(&flat).contains("zero area"), "{}", warnings(&flat));
-    let far = "v 100 0 0\nv 101 0 0\nv 100 1 0\nf 1 2 3\n";
+    let far = "v 100 0 0\nv 100 1 0\nv 100 0 1\nf 1 2 3\nf 1 3 2\n";
     let far = load(&write(&dir, "far.obj", far));
     let said = warnings(&far);
     assert!(
         said.contains("far.obj") && said.contains("orbits the origin"),
         "{said}"
     );
+    // The flags it offers frame the model: it fills the view when they are used.
+    let flags = said
+        .split("frame it with ")
+        .nth(1)
+        .unwrap()
+        .split_whitespace();
+    let model = dir.join("far.obj").display().to_string();
+    let arguments = ["step01_basic", "--model", &model, "--size", "64x48"];
+    let arguments = arguments.into_iter().chain(flags);
+    let options = Options::try_parse_from(arguments).unwrap();
+    let context = HeadlessContext::new().unwrap();
+    let mut lab = Lab::new(&context.gl, tests::step(1), &options).unwrap();
+    let image = render_float(&context, &mut lab, 64, 48).unwrap();
+    let drawn = (0..64 * 48)
+        .filter(|i| {
+            (image.rgb(i % 64, i / 64) - CLEAR_COLOUR)
+                .abs()
+                .max_element()
+                > 1e-3
+        })
+        .count();
+    assert!(drawn > 300, "{drawn} of 3072 pixels");
     let normals = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1e-20\nvn 0 0 1e20\nf 1//1 2//2 3//1\n";
     let data = load(&write(&dir, "normals.obj", normals));
     for v in &data.vertices {

@@ -81,16 +81,24 @@ pub(super) fn placement_warnings(
     }
     let centre = (aabb_min + aabb_max) * 0.5;
     let radius = bounding_radius(aabb_min, aabb_max);
-    if centre.length() > 10.0 * radius.max(f32::MIN_POSITIVE) {
+    let far = centre.length();
+    if far > 10.0 * radius.max(f32::MIN_POSITIVE) {
+        // The camera beyond the model on the line from the origin, looking back at it:
+        // the lab's orbit (settings::orbit_offset) with these angles points there.
+        let yaw = (-centre.x).atan2(centre.z).to_degrees();
+        let pitch = (-centre.y / far)
+            .clamp(-1.0, 1.0)
+            .asin()
+            .to_degrees()
+            .clamp(-89.0, 89.0);
         warnings.push(format!(
-            "warning: {}: the model's centre is {:.3} from the origin, {:.0} times its \
+            "warning: {}: the model's centre is {far:.3} from the origin, {:.0} times its \
              size; the camera orbits the origin, as in the lab, so the model looks small. \
-             Move it to the origin in your modelling tool, or bring the camera nearer \
-             (e.g. --camera-distance {:.3})",
+             Move it to the origin in your modelling tool, or frame it with \
+             --camera-yaw {yaw:.1} --camera-pitch {pitch:.1} --camera-distance {:.3}",
             path.display(),
-            centre.length(),
-            centre.length() / radius.max(f32::MIN_POSITIVE),
-            centre.length() + 3.1 * radius
+            far / radius.max(f32::MIN_POSITIVE),
+            far + 3.1 * radius
         ));
     }
     warnings
