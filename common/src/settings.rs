@@ -190,7 +190,8 @@ impl CameraSettings {
         self.pitch_deg = (self.pitch_deg + dy_pixels * DEG_PER_PIXEL).clamp(-89.0, 89.0);
     }
 
-    /// Right-drag: dragging down moves away; never closer than 1.
+    /// Right-drag: dragging down moves away; never closer than 1 (see
+    /// [`Settings::zoom_camera`] for a model smaller than that).
     pub fn zoom(&mut self, dy_pixels: f32) {
         self.distance = (self.distance * (1.0 + dy_pixels * 0.005)).max(1.0);
     }

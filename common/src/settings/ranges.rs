@@ -93,6 +93,15 @@ impl Settings {
         }
     }
 
+    /// Right-drag or the wheel ([`super::CameraSettings::zoom`]), never nearer than
+    /// this model's [`Settings::nearest_camera`], which for a model smaller than 1 is
+    /// nearer than 1.
+    pub fn zoom_camera(&mut self, dy_pixels: f32) {
+        let nearest = self.nearest_camera();
+        let camera = &mut self.camera;
+        camera.distance = (camera.distance * (1.0 + dy_pixels * 0.005)).max(nearest);
+    }
+
     /// `value` within the range of `key` for this model, for the panel and every other
     /// way a value arrives.
     pub fn clamp(&self, key: &str, value: f32) -> Clamped {
@@ -182,8 +191,14 @@ mod tests {
         let tiny = Settings::for_model(Vec3::ZERO, Vec3::splat(1e-3), &[]);
         let clamped = tiny.clamp("camera.distance", 0.002);
         assert_eq!((clamped.value, clamped.warning), (0.002, None));
-        let lab = Settings::for_model(Vec3::splat(-3.0), Vec3::splat(3.0), &[]);
+        let mut lab = Settings::for_model(Vec3::splat(-3.0), Vec3::splat(3.0), &[]);
         assert_eq!(lab.clamp("camera.distance", 0.01).value, 1.0);
+        lab.zoom_camera(-1e6);
+        assert_eq!(lab.camera.distance, 1.0);
+        let mut tiny = tiny;
+        tiny.camera.distance = 0.002;
+        tiny.zoom_camera(-100.0);
+        assert!(tiny.camera.distance < 0.002 && tiny.camera.distance >= tiny.nearest_camera());
         assert!(clamp("camera.distance", f32::NAN).value.is_nan());
     }
 }
