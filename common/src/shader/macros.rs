@@ -12,10 +12,27 @@ use anyhow::{bail, Result};
 /// shader, far below what takes a compiler's memory.
 pub const MOST_EXPANDED: f64 = 64.0 * 1024.0 * 1024.0;
 
+/// A macro: its parameters (none for an object-like one), its body, its line.
+struct Macro<'a> {
+    parameters: Vec<&'a str>,
+    function: bool,
+    body: &'a str,
+    line: usize,
+}
+
+/// An expansion's size as `constant + per_argument × (the largest argument's size)`,
+/// in bytes: enough to bound how a macro grows when its uses nest (`F(F(F(x)))`) or
+/// its body uses another macro more than once (`#define A2 A1 A1`).
+#[derive(Clone, Copy, Default)]
+struct Size {
+    constant: f64,
+    per_argument: f64,
+}
+
 /// Refuses a shader whose macros expand past [`MOST_EXPANDED`], naming the line of the
 /// first use that does.
 pub fn check(path: &Path, source: &str) -> Result<()> {
-    let mut bodies: HashMap<&str, (&str, usize)> = HashMap::new();
+    let mut macros: HashMap<&str, Macro> = HashMap::new();
     for (index, line) in source.lines().enumerate() {
         let Some(rest) = directive(line, "define") else {
             continue;
@@ -24,71 +41,153 @@ pub fn check(path: &Path, source: &str) -> Result<()> {
             .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
             .unwrap_or(rest.len());
         let (name, mut body) = rest.split_at(name_end);
-        if body.starts_with('(') {
-            body = body.split_once(')').map_or("", |(_, b)| b); // the parameters
+        let mut parameters = Vec::new();
+        let function = body.starts_with('(');
+        if function {
+            let (list, rest) = body[1..].split_once(')').unwrap_or(("", ""));
+            parameters = list.split(',').map(str::trim).collect();
+            body = rest;
         }
-        bodies.insert(name, (without_comment(body), index + 1));
+        let (body, line) = (without_comment(body), index + 1);
+        macros.insert(
+            name,
+            Macro {
+                parameters,
+                function,
+                body,
+                line,
+            },
+        );
     }
-    if bodies.is_empty() {
+    if macros.is_empty() {
         return Ok(());
     }
-    let mut sizes: HashMap<&str, f64> = HashMap::new();
+    let mut sizes = HashMap::new();
     let mut total = 0.0;
     for (index, line) in source.lines().enumerate() {
         if line.trim_start().starts_with('#') {
             continue;
         }
-        for word in identifiers(without_comment(line)) {
-            let size = expanded(word, &bodies, &mut sizes, &mut Vec::new());
-            total += size;
-            if total > MOST_EXPANDED {
-                let defined = bodies
-                    .get(word)
-                    .map_or(String::new(), |(_, at)| format!(" (defined at line {at})"));
-                bail!(
-                    "{}:{}: `{word}`{defined} expands to about {size:.1e} bytes: the shader \
-                     compiler would run out of memory or time on it (at most {} MiB of \
-                     expanded text); check the `#define`s it is built from",
-                    path.display(),
-                    index + 1,
-                    MOST_EXPANDED / (1024.0 * 1024.0)
-                );
-            }
+        let tokens = tokens(without_comment(line));
+        let size = measure(&tokens, &[], &macros, &mut sizes, &mut Vec::new()).constant;
+        total += size;
+        if total > MOST_EXPANDED {
+            let used = (tokens.iter())
+                .find(|t| macros.contains_key(*t))
+                .copied()
+                .unwrap_or("");
+            let defined = macros
+                .get(used)
+                .map_or(String::new(), |m| format!(" (defined at line {})", m.line));
+            let size = match size.is_finite() {
+                true => format!("about {size:.1e}"),
+                false => "more than 1e308".to_string(),
+            };
+            bail!(
+                "{}:{}: `{used}`{defined} expands to {size} bytes: the shader \
+                 compiler would run out of memory or time on it (at most {} MiB of \
+                 expanded text); check the `#define`s it is built from",
+                path.display(),
+                index + 1,
+                MOST_EXPANDED / (1024.0 * 1024.0)
+            );
         }
     }
     Ok(())
 }
 
-/// The bytes `word` expands to, with the sizes found so far; a macro met again inside
-/// its own expansion stays as it is, as the preprocessor leaves it.
-fn expanded<'a>(
-    word: &'a str,
-    bodies: &HashMap<&'a str, (&'a str, usize)>,
-    sizes: &mut HashMap<&'a str, f64>,
+/// The size of `tokens` expanded, inside a macro with these `parameters`.
+fn measure<'a>(
+    tokens: &[&'a str],
+    parameters: &[&str],
+    macros: &HashMap<&'a str, Macro<'a>>,
+    sizes: &mut HashMap<&'a str, Size>,
     open: &mut Vec<&'a str>,
-) -> f64 {
-    if let Some(&size) = sizes.get(word) {
-        return size;
+) -> Size {
+    let mut size = Size::default();
+    let mut i = 0;
+    while i < tokens.len() {
+        let token = tokens[i];
+        i += 1;
+        if parameters.contains(&token) {
+            size.per_argument += 1.0;
+            continue;
+        }
+        let Some(m) = macros.get(token).filter(|_| !open.contains(&token)) else {
+            size.constant += token.len() as f64;
+            continue;
+        };
+        let own = match sizes.get(token) {
+            Some(&own) => own,
+            None => {
+                open.push(token);
+                let own = measure(&self::tokens(m.body), &m.parameters, macros, sizes, open);
+                open.pop();
+                sizes.insert(token, own);
+                own
+            }
+        };
+        if !m.function || tokens.get(i) != Some(&"(") {
+            size.constant += own.constant;
+            continue;
+        }
+        // The arguments, to the matching `)`: the largest of them stands for all.
+        let mut depth = 0;
+        let mut arguments = vec![Vec::new()];
+        for &t in &tokens[i + 1..] {
+            i += 1;
+            match t {
+                "(" => depth += 1,
+                ")" if depth == 0 => break,
+                ")" => depth -= 1,
+                "," if depth == 0 => {
+                    arguments.push(Vec::new());
+                    continue;
+                }
+                _ => {}
+            }
+            arguments.last_mut().expect("one at least").push(t);
+        }
+        i += 1;
+        let mut largest = Size::default();
+        for argument in &arguments {
+            let s = measure(argument, parameters, macros, sizes, open);
+            largest.constant = largest.constant.max(s.constant);
+            largest.per_argument = largest.per_argument.max(s.per_argument);
+        }
+        size.constant += own.constant + times(own.per_argument, largest.constant);
+        size.per_argument += times(own.per_argument, largest.per_argument);
     }
-    let Some(&(body, _)) = bodies.get(word) else {
-        return word.len() as f64 + 1.0;
-    };
-    if open.contains(&word) {
-        return word.len() as f64 + 1.0;
-    }
-    open.push(word);
-    let mut size = (body.len() as f64).max(1.0);
-    for inner in identifiers(body) {
-        size += expanded(inner, bodies, sizes, open) - inner.len() as f64;
-    }
-    open.pop();
-    sizes.insert(word, size);
     size
 }
 
-fn identifiers(text: &str) -> impl Iterator<Item = &str> {
-    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-        .filter(|w| w.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_'))
+/// `a × b`, with no argument (0) making nothing even of an unbounded size.
+fn times(a: f64, b: f64) -> f64 {
+    if a == 0.0 || b == 0.0 {
+        0.0
+    } else {
+        a * b
+    }
+}
+
+/// Identifiers, `(`, `)`, `,`, and runs of anything else, as the preprocessor sees them.
+fn tokens(text: &str) -> Vec<&str> {
+    let mut tokens = Vec::new();
+    let mut rest = text.trim();
+    while let Some(first) = rest.chars().next() {
+        let end = if first.is_ascii_alphanumeric() || first == '_' {
+            rest.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        } else if matches!(first, '(' | ')' | ',') {
+            Some(1)
+        } else {
+            rest.find(|c: char| c.is_ascii_alphanumeric() || matches!(c, '_' | '(' | ')' | ','))
+        }
+        .unwrap_or(rest.len());
+        tokens.push(rest[..end].trim());
+        rest = &rest[end..];
+    }
+    tokens.retain(|t| !t.is_empty());
+    tokens
 }
 
 fn without_comment(text: &str) -> &str {
@@ -145,6 +244,36 @@ mod tests {
         let fine = "#define PI 3.14159\n#define TWO_PI (2.0 * PI)\n#define SQ(x) ((x) * (x))\n\
                     #define SELF SELF + 1\nfloat a = TWO_PI + SQ(PI) + SELF;\n";
         check(Path::new("fine.glsl"), fine).unwrap();
+    }
+
+    #[test]
+    fn nested_and_chained_function_macros_are_refused() {
+        let nested = format!(
+            "#define F(x) x x\nfloat a = {}1.0{};\n",
+            "F(".repeat(40),
+            ")".repeat(40)
+        );
+        let error = check(Path::new("n.glsl"), &nested).unwrap_err().to_string();
+        assert!(
+            error.starts_with("n.glsl:2: `F` (defined at line 1)"),
+            "{error}"
+        );
+        let mut chained = String::from("#define F0(x) x x\n");
+        for n in 0..30 {
+            chained += &format!("#define F{}(x) F{n}(F{n}(x))\n", n + 1);
+        }
+        chained += "float a = F30(1.0);\n";
+        let error = check(Path::new("c.glsl"), &chained)
+            .unwrap_err()
+            .to_string();
+        assert!(error.starts_with("c.glsl:32: `F30`"), "{error}");
+        let fine = format!(
+            "#define SQ(x) ((x) * (x))\n#define MIX(a, b) mix(a, b, 0.5)\nfloat a = {}1.0{};\n\
+             float b = MIX(SQ(2.0), SQ(SQ(3.0)));\n",
+            "SQ(".repeat(8),
+            ")".repeat(8)
+        );
+        check(Path::new("fine.glsl"), &fine).unwrap();
     }
 
     #[test]
