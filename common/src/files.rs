@@ -152,7 +152,7 @@ pub fn read_text(path: &Path, kind: Kind) -> Result<String> {
 pub fn text_of(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<String> {
     let mut text = String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();
-        let line = 1 + e.as_bytes()[..good].iter().filter(|&&b| b == b'\n').count();
+        let line = line_of(e.as_bytes(), good);
         anyhow!(
             "{}:{line}: not UTF-8 text (byte {good}): is it really a {}?",
             path.display(),
@@ -163,6 +163,59 @@ pub fn text_of(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<String> {
         text.drain(..'\u{feff}'.len_utf8());
     }
     Ok(text)
+}
+
+/// The whole file as text, as [`text_lossy`] reads it.
+pub fn read_text_lossy(path: &Path, kind: Kind) -> Result<(String, Option<String>)> {
+    let bytes = read(path, kind)?;
+    text_lossy(path, kind, bytes)
+}
+
+/// `bytes` as text without a byte-order mark, for files whose comments and names an
+/// old editor or exporter may have written in Latin-1 (`caf\xe9`): UTF-8 where it is,
+/// each other byte read as the Latin-1 character it is, with a warning naming the first
+/// line with one. Only what cannot be text is refused, naming the file and line: a NUL
+/// byte (a binary file) or a UTF-16 byte-order mark.
+pub fn text_lossy(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<(String, Option<String>)> {
+    let noun = kind.noun();
+    if bytes.starts_with(&[0xff, 0xfe]) || bytes.starts_with(&[0xfe, 0xff]) {
+        bail!(
+            "{}:1: UTF-16 text, not UTF-8: save the {noun} as UTF-8",
+            path.display()
+        );
+    }
+    if let Some(nul) = bytes.iter().position(|&b| b == 0) {
+        bail!(
+            "{}:{}: a NUL byte (byte {nul}): not UTF-8 text; is it really a {noun}?",
+            path.display(),
+            line_of(&bytes, nul)
+        );
+    }
+    let bytes = match String::from_utf8(bytes) {
+        Ok(text) => return text_of(path, kind, text.into_bytes()).map(|t| (t, None)),
+        Err(e) => e.into_bytes(),
+    };
+    let mut text = String::with_capacity(bytes.len() + bytes.len() / 8);
+    let mut first = None;
+    for chunk in bytes.utf8_chunks() {
+        text.push_str(chunk.valid());
+        if !chunk.invalid().is_empty() {
+            first.get_or_insert(text.len());
+            text.extend(chunk.invalid().iter().map(|&b| b as char));
+        }
+    }
+    let line = first.map_or(1, |at| line_of(text.as_bytes(), at));
+    let warning = format!(
+        "warning: {}:{line}: this {noun} is not all UTF-8; its other bytes are read as Latin-1 \
+         (save it as UTF-8 to be sure of its names)",
+        path.display()
+    );
+    Ok((text_of(path, kind, text.into_bytes())?, Some(warning)))
+}
+
+/// The line (from 1) that byte `at` is on.
+fn line_of(bytes: &[u8], at: usize) -> usize {
+    1 + bytes[..at].iter().filter(|&&b| b == b'\n').count()
 }
 
 /// The image formats the program can write, by extension; anything else is refused
@@ -230,20 +283,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let name = target
         .file_name()
         .ok_or_else(|| anyhow!("cannot write {}: it names no file", path.display()))?;
-    // Unique to this process and moment, so a stale one from a crash is never in the way.
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.subsec_nanos());
-    let temporary = folder.join(format!(
-        ".{}.{}-{nanos}.partial",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
+    let temporary = folder.join(temporary_name(&name.to_string_lossy()));
+    // The target's permissions, so that a file kept private (0600) stays so.
+    let permissions = std::fs::metadata(&target).ok().map(|m| m.permissions());
     let written = (|| -> std::io::Result<()> {
         let mut file = OpenOptions::new()
             .write(true)
             .create_new(true)
             .open(&temporary)?;
+        if let Some(permissions) = permissions {
+            file.set_permissions(permissions)?;
+        }
         file.write_all(bytes)?;
         file.flush()?;
         file.sync_all()?;
@@ -254,6 +304,74 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         return Err(anyhow!(e).context(format!("cannot write {}", path.display())));
     }
     Ok(())
+}
+
+/// The longest file name most file systems take, in bytes.
+const NAME_MAX: usize = 255;
+
+/// `.NAME.PID-NANOS.partial`, unique to this process and moment (so a stale one from a
+/// crash is never in the way), with NAME cut short enough (at a character boundary)
+/// that the whole is a name the file system takes even when NAME alone is near the
+/// limit.
+fn temporary_name(name: &str) -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    let suffix = format!(".{}-{nanos}.partial", std::process::id());
+    let room = NAME_MAX - 1 - suffix.len();
+    let mut end = name.len().min(room);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!(".{}{suffix}", &name[..end])
+}
+
+/// Makes the folder `dir` (and those above it) for `what` (`--report`, say) to write
+/// into. A file in its place is an error that says so, rather than "File exists".
+pub fn make_folder(dir: &Path, what: &str) -> Result<()> {
+    if let Ok(metadata) = std::fs::metadata(dir) {
+        if !metadata.is_dir() {
+            bail!(
+                "cannot write {what} into {}: it is a file, not a folder; give a folder \
+                 name, or move the file away",
+                dir.display()
+            );
+        }
+        return Ok(());
+    }
+    std::fs::create_dir_all(dir).with_context(|| {
+        let blocked = dir
+            .ancestors()
+            .skip(1)
+            .find(|a| a.is_file())
+            .map_or(String::new(), |a| {
+                format!(": {} is a file, not a folder", a.display())
+            });
+        format!(
+            "cannot make the folder {} for {what}{blocked}",
+            dir.display()
+        )
+    })
+}
+
+/// Removes from `dir` the files whose names `ours` accepts, when `dir` is one this
+/// program wrote (it holds `marker`, a file it writes last): a folder used again then
+/// holds only the new run's files, and a folder of the user's is left alone. Returns
+/// whether it was ours.
+pub fn clear_own_files(dir: &Path, marker: &str, ours: impl Fn(&str) -> bool) -> Result<bool> {
+    if !dir.join(marker).is_file() {
+        return Ok(false);
+    }
+    let entries =
+        std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
+    for entry in entries.filter_map(|e| e.ok()) {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if ours(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
+            std::fs::remove_file(entry.path())
+                .with_context(|| format!("cannot remove the old {}", entry.path().display()))?;
+        }
+    }
+    Ok(true)
 }
 
 /// The file a path finally names, links followed (a missing target is fine: it is made).

@@ -50,13 +50,22 @@ pub fn bundled_environments() -> Vec<String> {
     names
 }
 
-/// A bundled cube map by name, or any folder of six faces.
+/// A cube map's folder. A path is a path, from where it was written: the working
+/// directory for `--envmap`, the file's folder for a settings file (which
+/// `settings_file::read` has joined). Only a bare name (`Sky`, no `/` or `.`) for which
+/// no such file or folder exists is a bundled cube map's name.
 pub fn environment_folder(name_or_dir: &str) -> PathBuf {
+    let path = PathBuf::from(name_or_dir);
+    let mut parts = path.components();
+    let bare = matches!(
+        (parts.next(), parts.next()),
+        (Some(std::path::Component::Normal(_)), None)
+    );
     let bundled = assets_dir().join("envmaps").join(name_or_dir);
-    if !name_or_dir.is_empty() && bundled.is_dir() {
+    if bare && !path.exists() && bundled.is_dir() {
         bundled
     } else {
-        PathBuf::from(name_or_dir)
+        path
     }
 }
 
@@ -134,9 +143,9 @@ impl Lab {
         if let (Some(mut file), Some(path)) = (file, &options.settings) {
             let source = path.display().to_string();
             messages.extend(settings_file::upgrade(&mut file, data.centre(), &source));
-            settings = settings_file::merge(&settings, &file, &source)?;
+            settings = settings_file::merge_noting(&settings, &file, &source, &mut messages)?;
         }
-        let settings = options.apply(settings)?;
+        let settings = options.apply_noting(settings, &mut messages)?;
 
         let fragment_shader =
             (settings.fragment_shader.clone()).unwrap_or_else(|| step.fragment_shader.clone());
@@ -377,6 +386,7 @@ impl Lab {
         self.settings.camera.distance = defaults.camera.distance;
         self.settings.light.distance = defaults.light.distance;
         self.settings.materials = defaults.materials;
+        self.settings.model_radius = defaults.model_radius;
         self.settings.model = (path != default_model_path()).then(|| path.to_path_buf());
         self.messages.extend(model.data.warnings.iter().cloned());
         self.model.delete(gl);

@@ -3,7 +3,9 @@
 
 mod check;
 mod fast;
+mod map_options;
 mod mtl;
+mod viewable;
 mod with_tobj;
 
 use mtl::Materials;
@@ -17,9 +19,12 @@ use glam::{Vec2, Vec3};
 
 use crate::files;
 
+pub(crate) use check::logical_lines;
 use kernels::obj::Mesh;
 /// One vertex as uploaded: position, normal, texture coordinate.
 pub use kernels::obj::Vertex;
+use viewable::{check_size, placement_warnings, rescale_normals};
+pub use viewable::{LARGEST_MODEL, SMALLEST_MODEL};
 
 /// A material as the lab's shaders see it (MTL `Kd Ks Ke Ka Ns d` and texture maps).
 #[derive(Clone, Debug, PartialEq)]
@@ -174,6 +179,7 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         warnings,
     } = parsed;
     let folder = path.parent().unwrap_or(Path::new("."));
+    let transforms: Vec<Option<[f32; 4]>> = materials.iter().map(tex_coord_transform).collect();
     let mut materials: Vec<Material> = materials
         .iter()
         .map(|m| convert_material(m, folder))
@@ -187,13 +193,26 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
             vertex.tex_coord = Vec2::ZERO; // the reader warned, naming the line
         }
     }
+    let mut warnings = warnings;
+    let mut rescaled = 0;
     for mesh in &mut meshes {
         let range = mesh.first_vertex..mesh.first_vertex + mesh.vertex_count;
         drop_non_finite_triangles(&vertices[range.clone()], &mut mesh.indices);
         if !mesh.has_normals {
-            smooth_normals(&mut vertices[range], &mesh.indices);
+            smooth_normals(&mut vertices[range.clone()], &mesh.indices);
         } else {
-            fill_missing_normals(&mut vertices[range], &mesh.indices);
+            rescaled += rescale_normals(&mut vertices[range.clone()]);
+            fill_missing_normals(&mut vertices[range.clone()], &mesh.indices);
+        }
+        // A map's `-s` and `-o`: the mesh's vertices are its own, so they can change.
+        if let Some(Some([su, sv, ou, ov])) = mesh
+            .material_id
+            .map(|id| transforms.get(id).copied().flatten())
+        {
+            for vertex in &mut vertices[range] {
+                let t = vertex.tex_coord;
+                vertex.tex_coord = Vec2::new(t.x * su + ou, t.y * sv + ov);
+            }
         }
         mesh.material_id = match mesh.material_id {
             Some(id) if id < default_material => Some(id),
@@ -202,6 +221,14 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
     }
     if meshes.iter().all(|m| m.indices.is_empty()) {
         bail!("model {} has no triangles", path.display());
+    }
+    if rescaled > 0 {
+        warnings.push(format!(
+            "warning: {}: {rescaled} normal{} (`vn`) too short or too long to light \
+             were scaled to length 1",
+            path.display(),
+            if rescaled == 1 { "" } else { "s" }
+        ));
     }
 
     // A chunk per material in material order, each the material's meshes in file order.
@@ -243,14 +270,10 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
         |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
     );
-    let span = (aabb_max - aabb_min).length();
-    if !span.is_finite() || span > crate::settings::LARGEST_VALUE {
-        bail!(
-            "model {} is too large to draw: it spans {span:e} units (at most {:e}); scale it down",
-            path.display(),
-            crate::settings::LARGEST_VALUE
-        );
-    }
+    check_size(path, aabb_min, aabb_max)?;
+    warnings.extend(placement_warnings(
+        path, &vertices, &indices, aabb_min, aabb_max,
+    ));
     Ok(ObjData {
         path: path.to_path_buf(),
         vertices,
@@ -261,6 +284,16 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         aabb_max,
         warnings,
     })
+}
+
+/// A material's `map_Kd -s` and `-o` (see `mtl::check`), as [su, sv, ou, ov].
+fn tex_coord_transform(material: &tobj::Material) -> Option<[f32; 4]> {
+    let text = material.unknown_param.get(mtl::TRANSFORM_KEY)?;
+    let numbers: Vec<f32> = text
+        .split_whitespace()
+        .filter_map(|n| n.parse().ok())
+        .collect();
+    numbers.try_into().ok()
 }
 
 /// Leaves out the triangles with a corner that is not a finite position (the readers
