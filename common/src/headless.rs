@@ -224,6 +224,8 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         Err(_) => anyhow::bail!("loading the scene failed unexpectedly"),
     };
     let mut lab = Lab::from_prepared(gl, prepared)?;
+    // What loading found, before a render that may take long.
+    lab.print_messages();
     let [width, height] = lab.settings.size;
     if let Some(path) = &options.screenshot {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
@@ -239,6 +241,15 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
             path.display(),
             context.renderer()
         );
+        // NaN and infinite pixels are black in the PNG: say so, as `--stats` would.
+        if !options.stats {
+            let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
+            let pixels = target.read_rgba32f(gl);
+            target.delete(gl);
+            if let Some(warning) = FrameStats::of(&pixels).non_finite_warning(pixels.len()) {
+                eprintln!("{warning}");
+            }
+        }
     }
     if options.stats {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
@@ -259,6 +270,19 @@ pub struct FrameStats {
 }
 
 impl FrameStats {
+    /// A warning when some of `total` pixels are NaN or infinite, which an 8-bit image
+    /// shows black.
+    pub fn non_finite_warning(&self, total: usize) -> Option<String> {
+        (self.non_finite_pixels > 0).then(|| {
+            format!(
+                "warning: {} of {total} pixels are NaN or infinite (a division by zero, or \
+                 a pow, sqrt or log of a negative number, in the shader?); they are black in \
+                 the image",
+                self.non_finite_pixels
+            )
+        })
+    }
+
     pub fn of(pixels: &[[f32; 4]]) -> FrameStats {
         let mut stats = FrameStats {
             min: [f32::INFINITY; 3],
