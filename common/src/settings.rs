@@ -318,7 +318,7 @@ mod tests {
     use super::*;
     use glam::Vec4;
 
-    // The numbers the original program computes for the lab's house (DESIGN.md).
+    // The numbers the original program computes for the lab's house (docs/conventions.md).
     const CENTRE: Vec3 = Vec3::new(0.0, 5.18284, 0.3108755);
 
     fn assert_near(got: Vec3, want: Vec3) {

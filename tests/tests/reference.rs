@@ -394,7 +394,7 @@ fn the_vertex_shader_turns_normals_by_the_inverse_transpose() {
 }
 
 /// The reference's own camera and light code gives the original program's numbers
-/// (DESIGN.md), independently of `common`'s.
+/// (docs/conventions.md), independently of `common`'s.
 #[test]
 fn reference_camera_and_light_are_the_original_programs() {
     use reference::raster::{look_at, orbit_offset};

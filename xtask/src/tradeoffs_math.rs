@@ -14,8 +14,8 @@ pub struct ComplexIor {
 /// blue channels: P. B. Johnson and R. W. Christy, "Optical constants of the noble
 /// metals", Phys. Rev. B 6, 4370 (1972), as tabulated on refractiveindex.info
 /// ("Au (Gold), Johnson and Christy 1972"), at the table's entries nearest 650, 550
-/// and 450 nm (1.88, 2.26 and 2.75 eV). Written from memory (no network here): check
-/// them against the table before quoting them elsewhere.
+/// and 450 nm (1.88, 2.26 and 2.75 eV). They have not been checked against the
+/// table: check them before quoting them elsewhere.
 pub const GOLD_IOR: [ComplexIor; 3] = [
     ComplexIor { n: 0.14, k: 3.697 },
     ComplexIor { n: 0.43, k: 2.455 },

@@ -6,7 +6,7 @@
 
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4};
 
-/// `RotY(yaw)·RotX(pitch)·(0, 0, distance)` with the lab's own rotations (DESIGN.md):
+/// `RotY(yaw)·RotX(pitch)·(0, 0, distance)` with the lab's own rotations (docs/conventions.md):
 /// RotY has rows [cos, 0, −sin], [0, 1, 0], [sin, 0, cos]; RotX rows [1, 0, 0],
 /// [0, cos, −sin], [0, sin, cos]. The camera sits at this offset from the world origin,
 /// the light at this offset from the model's centre.

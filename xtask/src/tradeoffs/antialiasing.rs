@@ -143,7 +143,7 @@ pub fn measure(
          is step {STEP} rendered at {big_width}×{big_height} ({samples_per_pixel} samples per \
          pixel, each shaded) and averaged over {SUPERSAMPLING}×{SUPERSAMPLING} blocks in \
          linear light. Errors over all pixels, over the edge pixels (near a silhouette, \
-         crease or depth step: the pixels the accuracy issue's mask leaves out) and over \
+         crease or depth step: the pixels the reference comparison's interior mask leaves out) and over \
          the interior ones. MSAA frames are rendered to RGBA32F and resolved there for the \
          errors, and to SRGB8 (with the resolve) for the times. A software renderer such as \
          llvmpipe rasterizes, depth-tests, stores and resolves every sample on the CPU; a \

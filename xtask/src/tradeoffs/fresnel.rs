@@ -111,7 +111,7 @@ pub fn measure(
          surface of complex index of refraction n + ik \
          (`xtask/shaders/tradeoffs/fresnel_exact_step07.glsl`, `…_step09.glsl`). Gold: \
          Johnson and Christy (1972) as tabulated on refractiveindex.info, at the entries \
-         nearest 650, 550 and 450 nm, from memory (no network here; check before quoting). \
+         nearest 650, 550 and 450 nm, not checked against the table here (check before quoting). \
          The dielectric is n = 1.5. Image errors are over the gold sphere's interior pixels \
          (the exact variant gives every material the same index, so only the gold's \
          pixels are compared), against the frame with the Fresnel equations.",

@@ -1,5 +1,5 @@
 //! Row 4, precision: the GPU's f32 shading against the f64 reference, step by step, on
-//! the interior pixels (the accuracy issue's comparison), and what each costs.
+//! the interior pixels (the reference comparison's mask), and what each costs.
 
 use anyhow::Result;
 use common::glow;
@@ -50,8 +50,8 @@ pub fn measure(
         "The GPU shades in 32-bit floats; the reference renders the same scene on the CPU \
          in f64 with its own rasterizer and texture filtering (`tests/src/reference`), with \
          the lab's formulas. Each step's exact (RGBA32F) frame is compared on the interior \
-         pixels, where the value does not depend on how an edge is resolved (the accuracy \
-         issue's mask, background included); *px > 1 code* counts pixels that would show a \
+         pixels, where the value does not depend on how an edge is resolved (the reference \
+         comparison's interior mask, background included); *px > 1 code* counts pixels that would show a \
          different 8-bit code by more than one. The f64 cost is one CPU thread, not an \
          optimized renderer: it says what exactness costs here, not what it must cost.",
     );

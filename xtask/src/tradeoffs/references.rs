@@ -1,4 +1,4 @@
-//! The f64 reference frames (tests/src/reference, the accuracy issue's renderer) of
+//! The f64 reference frames (the renderer in tests/src/reference) of
 //! every step at the lab's size, rendered once and shared by the rows that need them.
 
 use std::time::Instant;
@@ -18,8 +18,8 @@ pub const TIMED_RUNS: usize = 3;
 pub struct References {
     /// Reference codes of steps 1 to 9 (index 0 is step 1), unrounded.
     pub codes: Vec<CodeImage>,
-    /// Pixels whose value does not depend on how an edge is resolved (the accuracy
-    /// issue's mask: all 8 neighbours show the same surface, or all show background).
+    /// Pixels whose value does not depend on how an edge is resolved (the interior
+    /// mask: all 8 neighbours show the same surface, or all show background).
     pub interior: Vec<bool>,
     /// Pixels whose centre shows the model (or the light marker), not the background.
     pub covered: Vec<bool>,
