@@ -297,13 +297,12 @@ pub fn upload_mesh(
         gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
         gl.buffer_data_u8_slice(
             glow::ARRAY_BUFFER,
-            vertex_bytes(vertices),
+            bytemuck::cast_slice(vertices),
             glow::STATIC_DRAW,
         );
         let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
         gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
-        let index_bytes: &[u8] =
-            std::slice::from_raw_parts(indices.as_ptr().cast(), std::mem::size_of_val(indices));
+        let index_bytes: &[u8] = bytemuck::cast_slice(indices);
         gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, index_bytes, glow::STATIC_DRAW);
         set_vertex_layout(gl);
         gl.bind_vertex_array(None);
@@ -315,14 +314,14 @@ pub fn upload_mesh(
 fn set_vertex_layout(gl: &glow::Context) {
     let stride = std::mem::size_of::<Vertex>() as i32;
     unsafe {
-        for (location, size, offset) in [(0, 3, 0), (1, 3, 12), (2, 2, 24)] {
+        let attributes = [
+            (0, 3, std::mem::offset_of!(Vertex, position)),
+            (1, 3, std::mem::offset_of!(Vertex, normal)),
+            (2, 2, std::mem::offset_of!(Vertex, tex_coord)),
+        ];
+        for (location, size, offset) in attributes {
             gl.enable_vertex_attrib_array(location);
-            gl.vertex_attrib_pointer_f32(location, size, glow::FLOAT, false, stride, offset);
+            gl.vertex_attrib_pointer_f32(location, size, glow::FLOAT, false, stride, offset as i32);
         }
     }
-}
-
-/// The vertices as bytes for upload; `Vertex` is `repr(C)` of f32s.
-fn vertex_bytes(vertices: &[Vertex]) -> &[u8] {
-    unsafe { std::slice::from_raw_parts(vertices.as_ptr().cast(), std::mem::size_of_val(vertices)) }
 }

@@ -10,7 +10,7 @@ mod triangulate;
 pub use triangulate::{triangulate, MOST_CLIPPED_CORNERS};
 
 /// One vertex as uploaded: position, normal, texture coordinate.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
 pub struct Vertex {
     pub position: Vec3,
