@@ -113,19 +113,30 @@ pub fn scratch_dir(name: &str) -> PathBuf {
     dir
 }
 
-/// Lines in one text and not the other, by the longest common subsequence of lines: how
-/// far a variant or figure shader is from the step shader it copies.
+/// Lines in one text and not the other (a minimal line diff's insertions and
+/// deletions): how far a variant or figure shader is from the step shader it copies.
 pub fn changed_lines(a: &str, b: &str) -> usize {
     let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
-    let mut lcs = vec![vec![0usize; b.len() + 1]; a.len() + 1];
-    for i in (0..a.len()).rev() {
-        for j in (0..b.len()).rev() {
-            lcs[i][j] = if a[i] == b[j] {
-                lcs[i + 1][j + 1] + 1
-            } else {
-                lcs[i + 1][j].max(lcs[i][j + 1])
-            };
-        }
+    similar::capture_diff_slices(similar::Algorithm::Myers, &a, &b)
+        .iter()
+        .map(|op| match op.as_tag_tuple() {
+            (similar::DiffTag::Equal, _, _) => 0,
+            (_, old, new) => old.len() + new.len(),
+        })
+        .sum()
+}
+
+#[cfg(test)]
+mod changed_lines_tests {
+    use super::changed_lines;
+
+    #[test]
+    fn counts_the_lines_removed_and_added() {
+        assert_eq!(changed_lines("a\nb\nc\n", "a\nb\nc"), 0);
+        assert_eq!(changed_lines("a\nb\nc", "a\nx\nc"), 2);
+        assert_eq!(changed_lines("a\nb", "a\nb\nc\nd"), 2);
+        assert_eq!(changed_lines("", "a\nb"), 2);
+        // A moved line is one removal and one addition.
+        assert_eq!(changed_lines("a\nb\nc", "b\nc\na"), 2);
     }
-    a.len() + b.len() - 2 * lcs[0][0]
 }
