@@ -8,12 +8,14 @@ pub use step::{Frame, Step};
 pub use {glam, glow};
 
 // The lab itself: the scene, its settings, and what it is loaded from.
+pub mod camera;
 pub mod cli;
 pub mod exercise;
 pub mod figures;
 pub mod files;
 pub mod lab;
 pub mod light_sphere;
+pub mod limits;
 pub mod model;
 pub mod obj;
 pub mod reload;

@@ -10,7 +10,7 @@ use std::path::Path;
 use anyhow::{anyhow, Result};
 
 use crate::files::{self, Kind};
-use crate::settings;
+use crate::limits;
 
 /// What a library gave: its materials by name, and the warnings for its lines.
 pub(super) struct Library {
@@ -47,7 +47,7 @@ const COLOURS: [&str; 6] = ["Ka", "Kd", "Ks", "Ke", "Kt", "Tf"];
 /// Keys with one number.
 const NUMBERS: [&str; 4] = ["Ns", "Ni", "d", "Tr"];
 
-/// The setting an MTL key's value becomes, for its range (`settings::range_of`).
+/// The setting an MTL key's value becomes, for its range (`limits::range_of`).
 fn setting_of(key: &str) -> Option<&'static str> {
     Some(match key {
         "Kd" => "diffuse",
@@ -85,8 +85,8 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
         // A value outside its setting's range, clamped as a value from anywhere else.
         let clamp = |value: f32, warn: &mut dyn FnMut(String)| match setting_of(key) {
             Some(setting) => {
-                let range = settings::range_of(&format!("materials.{material}.{setting}"));
-                let clamped = settings::clamp_to(setting, value, range.clone());
+                let range = limits::range_of(&format!("materials.{material}.{setting}"));
+                let clamped = limits::clamp_to(setting, value, range.clone());
                 if clamped.warning.is_some() {
                     warn(format!(
                         "`{}`: the {} must be {} to {}; clamped to {}",
@@ -198,7 +198,7 @@ pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
                      this later one is used"
                 ));
             }
-            material = crate::settings::quoted_key(name);
+            material = crate::limits::quoted_key(name);
             has_d = false;
             out.push_str(&format!("newmtl {name}"));
         } else if key == TRANSFORM_KEY {

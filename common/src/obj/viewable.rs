@@ -13,7 +13,7 @@ use super::{bounding_radius, Vertex};
 pub const SMALLEST_MODEL: f32 = 1e-12;
 /// The largest a model may be across or away from the origin: beyond it the default
 /// camera distance (3.1 × half its size) would pass the settings' largest value.
-pub const LARGEST_MODEL: f32 = crate::settings::LARGEST_VALUE / 4.0;
+pub const LARGEST_MODEL: f32 = crate::limits::LARGEST_VALUE / 4.0;
 
 /// How many times over a model's triangles may cover its bounding box's surface before
 /// the load warns that drawing it will be slow (a closed mesh covers it about once).
