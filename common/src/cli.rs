@@ -19,8 +19,9 @@ macro_rules! controls {
   Space         stop or restart the light's animation (the panel's speeds)
   F5            reload the shaders from disk, even unchanged
   F12           screenshot, as the panel's button
-  Esc           quit
-While a text field in the panel has the focus, keys go to it (Ctrl+V pastes)."
+  Ctrl+Z        undo a panel edit (Ctrl+Shift+Z redoes it)
+  Esc           close a pop-up; else quit (asking first if panel edits are unsaved)
+While a text field in the panel has the focus, keys go to it (Ctrl+V pastes, Esc leaves it)."
     };
 }
 

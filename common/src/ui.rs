@@ -5,12 +5,25 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use egui::{ComboBox, DragValue, RichText, Slider, Ui};
+use egui::{ComboBox, RichText, Ui};
 
 use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
-use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
+
+mod clock;
+mod history;
+mod shader_status;
+mod widgets;
+pub use clock::LocalTime;
+pub use history::History;
+pub use shader_status::ShaderStatus;
+mod editors;
+mod edits;
+use editors::{camera, environment, light, materials};
+pub use edits::quit_dialog;
+use edits::{reset, undo_keys, Part};
+use widgets::Reads;
 
 /// Width of the panel in logical pixels (egui's points), as in the original program.
 pub const PANEL_WIDTH: f32 = 400.0;
@@ -21,9 +34,17 @@ pub enum Action {
     LoadEnvironment(String),
     SaveSettings(PathBuf),
     Screenshot,
-    /// A lab figure, or `None` for the step's default view.
+    /// A lab figure, or `None` for the student's own settings.
     ShowFigure(Option<Figure>),
+    /// Close the window, after saving the settings to the path if one is given.
+    Quit {
+        save: Option<PathBuf>,
+    },
 }
+
+/// Where Save settings and Screenshot write, under the current folder; the repository
+/// ignores it, so a student's files stay out of `git status`.
+pub const SAVED_FOLDER: &str = "saved";
 
 /// What the panel remembers between frames.
 pub struct UiState {
@@ -38,6 +59,12 @@ pub struct UiState {
     pub status: String,
     /// Thumbnails: GL texture to the id egui draws it with.
     pub thumbnails: HashMap<glow::Texture, egui::TextureId>,
+    /// The panel's edits, for undo and redo.
+    pub history: History,
+    /// The shader's last build, shown under its combo.
+    pub shader_status: ShaderStatus,
+    /// The student asked to quit with edits not saved: the window asks what to do.
+    pub asking_to_quit: bool,
 }
 
 impl UiState {
@@ -63,9 +90,12 @@ impl UiState {
             environments,
             figures,
             selected_material,
-            settings_path: format!("{}.toml", lab.step.name),
+            settings_path: format!("{}/{}.toml", SAVED_FOLDER, lab.step.name),
             status,
             thumbnails: HashMap::new(),
+            history: History::default(),
+            shader_status: ShaderStatus::default(),
+            asking_to_quit: false,
         }
     }
 }
@@ -90,10 +120,10 @@ fn figure_combo(ui: &mut Ui, figures: &[Figure], current: Option<&str>) -> Optio
     let mut choice = None;
     ComboBox::from_label("Figure")
         .width(260.0)
-        .selected_text(shown.map_or("none: the step's default", |f| f.title.as_str()))
+        .selected_text(shown.map_or("none: your own settings", |f| f.title.as_str()))
         .show_ui(ui, |ui| {
             if ui
-                .selectable_label(current.is_none(), "none: the step's default")
+                .selectable_label(current.is_none(), "none: your own settings")
                 .clicked()
             {
                 choice = Some(None);
@@ -121,6 +151,8 @@ pub fn panel(
     exercise: Option<&mut LiveCheck>,
 ) -> Vec<Action> {
     let mut actions = Vec::new();
+    undo_keys(ui, state, lab);
+    let before = lab.settings.clone();
     ui.heading(lab.step.title);
     if let Some(live) = exercise {
         live.panel(ui);
@@ -128,19 +160,67 @@ pub fn panel(
     if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref()) {
         actions.push(Action::ShowFigure(figure));
     }
-    shader_error(ui, lab);
+    let mut undo = None;
+    ui.horizontal(|ui| {
+        let (can_undo, can_redo) = (state.history.can_undo(), state.history.can_redo());
+        if (ui.add_enabled(can_undo, egui::Button::new("Undo")))
+            .on_hover_text("Undo the last panel edit (Ctrl+Z)")
+            .clicked()
+        {
+            undo = Some(true);
+        }
+        if (ui.add_enabled(can_redo, egui::Button::new("Redo")))
+            .on_hover_text("Redo it (Ctrl+Shift+Z)")
+            .clicked()
+        {
+            undo = Some(false);
+        }
+        if ui
+            .button("Reset all")
+            .on_hover_text(
+                "Every value back to the step's (or the figure's) own; Undo brings yours back",
+            )
+            .clicked()
+        {
+            reset(state, lab, Part::All, &mut actions);
+        }
+    });
     egui::ScrollArea::vertical().show(ui, |ui| {
         files(ui, state, lab, &mut actions);
-        section(ui, "Light", |ui| light(ui, &mut lab.settings.light));
+        let reads = Reads {
+            program: &lab.program,
+            shader: &short_name(&lab.reloader.fragment),
+        };
+        let mut reset_light = false;
+        section(ui, "Light", |ui| {
+            light(ui, &reads, &mut lab.settings.light);
+            reset_light = ui.button("Reset light").clicked();
+        });
         section(ui, "Environment", |ui| {
-            environment(ui, state, &mut lab.settings, &mut actions)
+            environment(ui, &reads, state, &mut lab.settings, &mut actions)
         });
         section(ui, "Camera", |ui| camera(ui, &mut lab.settings.camera));
-        section(ui, "Materials", |ui| materials(ui, state, lab));
+        let mut reset_material = false;
+        section(ui, "Materials", |ui| {
+            reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
+        });
         ui.separator();
         save_and_screenshot(ui, state, &mut actions);
         section(ui, "Mouse and keys", keys);
+        if reset_light {
+            reset(state, lab, Part::Light, &mut actions);
+        }
+        if reset_material {
+            reset(state, lab, Part::Material, &mut actions);
+        }
     });
+    let still_editing = ui.input(|i| i.pointer.any_down()) || ui.ctx().egui_wants_keyboard_input();
+    state.history.track(&before, &lab.settings, still_editing);
+    match undo {
+        Some(true) => state.history.undo(&mut lab.settings),
+        Some(false) => state.history.redo(&mut lab.settings),
+        None => false,
+    };
     actions
 }
 
@@ -151,24 +231,8 @@ fn section(ui: &mut Ui, title: &str, add_contents: impl FnOnce(&mut Ui)) {
         .show(ui, add_contents);
 }
 
-/// The last reload's error, in red, while the last good shader draws.
-fn shader_error(ui: &mut Ui, lab: &Lab) {
-    let Some(error) = &lab.reloader.error else {
-        return;
-    };
-    ui.label(
-        RichText::new("Shader error (the last good shader is drawing):").color(egui::Color32::RED),
-    );
-    ui.label(
-        RichText::new(error)
-            .monospace()
-            .small()
-            .color(egui::Color32::LIGHT_RED),
-    );
-}
-
 /// The Model and Fragment Shader combos.
-fn files(ui: &mut Ui, state: &UiState, lab: &Lab, actions: &mut Vec<Action>) {
+fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>) {
     let current_model = lab.model.data.path.clone();
     if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
         actions.push(Action::LoadModel(path));
@@ -182,81 +246,8 @@ fn files(ui: &mut Ui, state: &UiState, lab: &Lab, actions: &mut Vec<Action>) {
     ) {
         actions.push(Action::LoadFragmentShader(path));
     }
-}
-
-fn light(ui: &mut Ui, light: &mut LightSettings) {
-    angle(ui, "Yaw", &mut light.yaw_deg);
-    ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
-    angle(ui, "Pitch", &mut light.pitch_deg);
-    ui.add(Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"));
-    ui.add(
-        DragValue::new(&mut light.distance)
-            .speed(0.01)
-            .range(0.0..=f32::MAX)
-            .prefix("Distance "),
-    );
-    colour(ui, "Colour and intensity", &mut light.colour_and_intensity);
-}
-
-/// The ambient light and the cube map.
-fn environment(ui: &mut Ui, state: &UiState, settings: &mut Settings, actions: &mut Vec<Action>) {
-    colour(
-        ui,
-        "Ambient light",
-        &mut settings.ambient_colour_and_intensity,
-    );
-    let current = settings.environment.clone();
-    ComboBox::from_label("Environment map")
-        .selected_text(current.clone())
-        .show_ui(ui, |ui| {
-            for name in &state.environments {
-                if ui.selectable_label(*name == current, name).clicked() && *name != current {
-                    actions.push(Action::LoadEnvironment(name.clone()));
-                }
-            }
-        });
-}
-
-fn camera(ui: &mut Ui, camera: &mut CameraSettings) {
-    angle(ui, "Yaw", &mut camera.yaw_deg);
-    ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
-    ui.add(
-        DragValue::new(&mut camera.distance)
-            .speed(0.01)
-            .range(1.0..=f32::MAX)
-            .prefix("Distance "),
-    );
-}
-
-/// Pick a material, edit it, and see its texture maps.
-fn materials(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) {
-    let materials = &mut lab.settings.materials;
-    ComboBox::from_label("Material")
-        .selected_text(state.selected_material.clone())
-        .show_ui(ui, |ui| {
-            for name in materials.keys() {
-                ui.selectable_value(&mut state.selected_material, name.clone(), name);
-            }
-        });
-    if let Some(material) = materials.get_mut(&state.selected_material) {
-        material_editor(ui, material);
-    }
-    let model = &lab.model;
-    let Some(index) = (model.materials().iter()).position(|m| m.name == state.selected_material)
-    else {
-        return;
-    };
-    ui.horizontal_wrapped(|ui| {
-        for (label, texture) in model.textures_of(index) {
-            let Some(&id) = state.thumbnails.get(&texture) else {
-                continue;
-            };
-            ui.vertical(|ui| {
-                ui.image((id, egui::vec2(64.0, 64.0)));
-                ui.small(label);
-            });
-        }
-    });
+    let error = lab.reloader.error.as_deref();
+    (state.shader_status).show(ui, error, lab.fragment_shader());
 }
 
 fn save_and_screenshot(ui: &mut Ui, state: &mut UiState, actions: &mut Vec<Action>) {
@@ -293,48 +284,6 @@ fn keys(ui: &mut Ui) {
     for note in notes.into_iter().skip(1) {
         ui.small(note);
     }
-}
-
-fn material_editor(ui: &mut Ui, material: &mut MaterialSettings) {
-    colour(ui, "Diffuse", &mut material.diffuse);
-    colour(ui, "Specular", &mut material.specular);
-    colour(ui, "Emissive", &mut material.emissive);
-    ui.add(Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"));
-    ui.add(
-        Slider::new(&mut material.specular_exponent, 1.0..=2000.0)
-            .logarithmic(true)
-            .text("Specular exponent"),
-    );
-}
-
-/// A linear RGB colour: a picker, and the numbers (which may go above 1 for intensity).
-fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3) {
-    ui.horizontal(|ui| {
-        let mut rgb = value.to_array();
-        let mut clamped = rgb.map(|c| c.clamp(0.0, 1.0));
-        if ui.color_edit_button_rgb(&mut clamped).changed() {
-            rgb = clamped;
-        }
-        for c in &mut rgb {
-            ui.add(
-                DragValue::new(c)
-                    .speed(0.005)
-                    .range(0.0..=f32::MAX)
-                    .max_decimals(3),
-            );
-        }
-        ui.label(label);
-        *value = glam::Vec3::from_array(rgb);
-    });
-}
-
-fn angle(ui: &mut Ui, label: &str, degrees: &mut f32) {
-    ui.add(
-        DragValue::new(degrees)
-            .speed(0.5)
-            .suffix("°")
-            .prefix(format!("{label} ")),
-    );
 }
 
 /// A combo of files shown by name; returns the one picked if it differs.

@@ -123,6 +123,12 @@ struct Running {
     exercise: Option<LiveCheck>,
     /// The last settings that passed `Settings::check`.
     good_settings: crate::settings::Settings,
+    /// While a figure is shown: the student's own settings and edits, for "none".
+    own: Option<actions::Own>,
+    /// Set by the quit dialog: close after this frame.
+    quit: bool,
+    /// The fragment shader the window opened with (in exercise mode, the exercise file).
+    start_shader: std::path::PathBuf,
 }
 
 impl ApplicationHandler for App {
@@ -148,7 +154,7 @@ impl ApplicationHandler for App {
             self.redraw.request(Duration::ZERO);
         }
         match event {
-            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::CloseRequested => running.quit_asked(event_loop),
             // The window's keys (F12 is the panel's Screenshot button); no key a student
             // types into the panel's text fields.
             WindowEvent::KeyboardInput { event, .. }
@@ -156,7 +162,7 @@ impl ApplicationHandler for App {
                     && !running.egui.egui_ctx.egui_wants_keyboard_input()
                     && running.key(&event) =>
             {
-                event_loop.exit()
+                running.quit_asked(event_loop)
             }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.
@@ -208,7 +214,7 @@ impl ApplicationHandler for App {
                     self.error = Some(error);
                     event_loop.exit();
                 }
-                if last {
+                if last || running.quit {
                     event_loop.exit();
                 }
             }
@@ -222,10 +228,7 @@ impl ApplicationHandler for App {
         };
         // A saved shader is built here, so that it is drawn at once.
         if let Some(outcome) = running.lab.check_shaders(&running.gl) {
-            running.marks.reload(&outcome);
-            if let (Reload::Loaded(_), Some(live)) = (&outcome, &mut running.exercise) {
-                live.recheck(&running.gl, &mut running.lab);
-            }
+            running.reloaded(&outcome);
             self.redraw.request(Duration::ZERO);
         }
         let light = &running.lab.settings.light;
@@ -253,6 +256,38 @@ impl ApplicationHandler for App {
 }
 
 impl Running {
+    /// Esc or the window's close button: quits, or with panel edits not saved asks first.
+    fn quit_asked(&mut self, event_loop: &ActiveEventLoop) {
+        if self.ui.history.unsaved() {
+            self.ui.asking_to_quit = true;
+        } else {
+            event_loop.exit();
+        }
+    }
+
+    /// A shader built or failed: the panel's status under the shader's name, and the
+    /// exercise check, which judges a good build and is out of date after a bad one.
+    fn reloaded(&mut self, outcome: &Reload) {
+        self.marks.reload(outcome);
+        match outcome {
+            Reload::Loaded(_) => {
+                self.ui.shader_status.loaded();
+                if let Some(live) = &mut self.exercise {
+                    live.recheck(&self.gl, &mut self.lab);
+                }
+            }
+            Reload::Failed(_) => {
+                self.ui.shader_status.failed();
+                if let Some(live) = &mut self.exercise {
+                    live.out_of_date(format!(
+                        "the last save of {} does not build",
+                        self.lab.fragment_shader().display()
+                    ));
+                }
+            }
+        }
+    }
+
     fn panel_pixels(&self) -> f32 {
         (PANEL_WIDTH * self.egui.egui_ctx.pixels_per_point()).round()
     }
@@ -277,6 +312,7 @@ impl Running {
             if let Some(live) = exercise.as_mut() {
                 live.overlay(root);
             }
+            actions.extend(ui::quit_dialog(root.ctx(), ui));
         });
         for action in actions {
             self.act(action);
@@ -362,6 +398,11 @@ fn open(
     let on_save = redraw.clone();
     (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
     let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
+    // The colour picker's numbers as linear fractions, the values the fields beside it
+    // show × 255 (its default is sRGB-encoded bytes, which the lab's "33" is not).
+    (egui.egui_ctx).all_styles_mut(|style| {
+        style.visuals.numeric_color_space = egui::style::NumericColorSpace::Linear
+    });
     let on_repaint = redraw.clone();
     (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
     if options.settings.is_some() && options.size.is_none() {
@@ -375,6 +416,7 @@ fn open(
     };
     let mut ui = UiState::new(&lab);
     register_thumbnails(&mut egui, &mut ui, &lab);
+    let start_shader = lab.fragment_shader().to_path_buf();
     Ok(Running {
         start_camera: lab.settings.camera.clone(),
         paused_light: None,
@@ -391,5 +433,8 @@ fn open(
         dragging: None,
         marks: FrameMarks::default(),
         exercise,
+        own: None,
+        quit: false,
+        start_shader,
     })
 }

@@ -100,7 +100,7 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
     assert!(closed, "Esc closes the window");
     drop(display);
 
-    let shots: Vec<PathBuf> = std::fs::read_dir(dir.join("screenshots"))
+    let shots: Vec<PathBuf> = std::fs::read_dir(dir.join("saved"))
         .unwrap()
         .map(|e| e.unwrap().path())
         .collect();

@@ -21,12 +21,12 @@ const CHILD: &str = "SHADING_LAB_TEST_WINDOW_KEYS";
 const VIEW: [u32; 2] = [320, 240];
 
 /// The window's settings, as F12 saves them: presses it and reads the newest `.toml` in
-/// `screenshots/` (two in one second share a name, the later one overwriting).
+/// `saved/`.
 fn saved_settings(display: &str, output: &Receiver<String>, dir: &Path) -> toml::Table {
     xdotool(display, &["key", "F12"]);
     wait_for_line(output, Duration::from_secs(30), |l| l.starts_with("wrote "))
         .expect("F12 writes a screenshot");
-    let newest = std::fs::read_dir(dir.join("screenshots"))
+    let newest = std::fs::read_dir(dir.join("saved"))
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension() == Some("toml".as_ref()))

@@ -19,6 +19,10 @@ pub struct LiveCheck {
     error: Option<String>,
     show_heat_map: bool,
     heat_map: Option<egui::TextureHandle>,
+    /// What the verdict is of: the file, and when it was checked.
+    checked: Option<String>,
+    /// Why the verdict no longer holds (a broken save, another shader drawn), if it does not.
+    out_of_date: Option<String>,
 }
 
 impl LiveCheck {
@@ -33,6 +37,8 @@ impl LiveCheck {
             error: None,
             show_heat_map: false,
             heat_map: None,
+            checked: None,
+            out_of_date: None,
         };
         live.recheck(gl, lab);
         Ok(live)
@@ -53,8 +59,21 @@ impl LiveCheck {
                 lab.messages.push(format!("check: {words}"));
                 self.verdict = Some(verdict);
                 self.error = None;
+                let file = lab.fragment_shader().file_name().unwrap_or_default();
+                let at = crate::ui::LocalTime::now().time_of_day();
+                self.checked = Some(format!("{} as saved at {at}", file.to_string_lossy()));
+                self.out_of_date = None;
             }
             Err(error) => self.error = Some(format!("{error:#}")),
+        }
+    }
+
+    /// The verdict no longer holds, and why: it stays shown, marked out of date, until
+    /// the next check.
+    pub fn out_of_date(&mut self, why: String) {
+        if self.verdict.is_some() {
+            lab_message(&why);
+            self.out_of_date = Some(why);
         }
     }
 
@@ -72,6 +91,20 @@ impl LiveCheck {
         let Some(verdict) = &self.verdict else {
             return;
         };
+        if let Some(checked) = &self.checked {
+            ui.small(format!("checked: {checked}"));
+        }
+        if let Some(why) = &self.out_of_date {
+            ui.colored_label(
+                Color32::YELLOW,
+                format!("OUT OF DATE: {why}. The verdict below was for the last good save."),
+            );
+        }
+        // An out-of-date verdict is shown dimmed, not in the colours of a current one.
+        let stale = self.out_of_date.is_some();
+        if stale {
+            ui.multiply_opacity(0.5);
+        }
         let worst = verdict.worst();
         egui::Grid::new("exercise views")
             .striped(true)
@@ -106,13 +139,17 @@ impl LiveCheck {
         };
         ui.label(RichText::new(summary(verdict).trim_end()).color(colour));
         ui.small(format!("codes of 255; {}", super::tolerance()));
-        ui.checkbox(&mut self.show_heat_map, "Show the worst view's heat map")
-            .on_hover_text(heatmap::scale());
+        if !verdict.pass && !stale {
+            ui.checkbox(&mut self.show_heat_map, "Show the worst view's heat map")
+                .on_hover_text(heatmap::scale());
+        }
     }
 
     /// Over the 3D view when the toggle is on: the worst view's heat map.
+    /// Not over a pass (all black: it would show nothing) or an out-of-date verdict.
     pub fn overlay(&mut self, root: &mut Ui) {
-        if !self.show_heat_map {
+        let differs = self.verdict.as_ref().is_some_and(|v| !v.pass);
+        if !self.show_heat_map || !differs || self.out_of_date.is_some() {
             return;
         }
         let Some(worst) = self.verdict.as_ref().and_then(Verdict::worst) else {
@@ -137,7 +174,42 @@ impl LiveCheck {
             ui.vertical_centered(|ui| {
                 ui.label(RichText::new(format!("heat map: {name}")).color(Color32::WHITE));
                 ui.image((texture.id(), fitted));
+                legend(ui);
             });
         });
     }
+}
+
+/// The heat map's colour scale: black (no change) → red → yellow → white, with codes.
+fn legend(ui: &mut Ui) {
+    let (width, height) = (240.0, 12.0);
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(width, height), egui::Sense::hover());
+    let full = heatmap::FULL_SCALE_CODES as f32;
+    let steps = 48;
+    for i in 0..steps {
+        let codes = full * (i as f32 + 0.5) / steps as f32;
+        let t = ((codes * heatmap::GAIN as f32).min(255.0) * 3.0) as u32;
+        let ramp = |start: u32| t.saturating_sub(start).min(255) as u8;
+        let x0 = rect.left() + width * i as f32 / steps as f32;
+        let cell = egui::Rect::from_min_max(
+            egui::pos2(x0, rect.top()),
+            egui::pos2(x0 + width / steps as f32 + 0.5, rect.bottom()),
+        );
+        let colour = Color32::from_rgb(ramp(0), ramp(255), ramp(510));
+        ui.painter().rect_filled(cell, 0.0, colour);
+    }
+    ui.label(
+        RichText::new(format!(
+            "0 (same)   {:.0}   {:.0}   {} or more codes of 255",
+            full / 3.0,
+            full * 2.0 / 3.0,
+            heatmap::FULL_SCALE_CODES
+        ))
+        .color(Color32::WHITE)
+        .small(),
+    );
+}
+
+fn lab_message(why: &str) {
+    eprintln!("check: out of date: {why}");
 }

@@ -1,49 +1,56 @@
 //! What the panel asks the window to do with GL (a model, a shader, a cube map, a
 //! figure, a file to write), and the screenshot the panel's button and F12 take.
 
-use std::path::PathBuf;
-use std::time::{SystemTime, UNIX_EPOCH};
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result};
 
 use super::{register_thumbnails, Running};
 use crate::files;
 use crate::headless::render_srgb;
+use crate::reload::Reload;
+use crate::settings::Settings;
 use crate::settings_file;
-use crate::ui::{self, Action};
+use crate::ui::{self, Action, History, LocalTime, SAVED_FOLDER};
+
+/// The student's own settings, kept while a figure is shown, and their edits' history.
+pub(super) struct Own {
+    settings: Settings,
+    shader: PathBuf,
+    history: History,
+}
 
 impl Running {
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     pub(super) fn act(&mut self, action: Action) {
         let gl = &*self.gl;
         // What was written, and where, is worth a line in the terminal too.
-        let writes = matches!(action, Action::SaveSettings(_) | Action::Screenshot);
+        let writes = matches!(
+            action,
+            Action::SaveSettings(_) | Action::Screenshot | Action::Quit { save: Some(_) }
+        );
         let result = match action {
             Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
                 self.ui.selected_material = ui::first_material(&self.lab);
+                self.ui.history = History::default();
                 format!("loaded {}", path.display())
             }),
-            Action::LoadFragmentShader(path) => {
-                self.lab.set_fragment_shader(gl, &path);
-                Ok(format!("fragment shader {}", path.display()))
-            }
+            Action::LoadFragmentShader(path) => Ok(self.switch_shader(&path)),
             Action::LoadEnvironment(name) => self
                 .lab
                 .set_environment(gl, &name)
                 .map(|()| format!("environment {name}")),
-            Action::SaveSettings(path) => settings_file::save(&self.lab.settings, &path)
-                .map(|()| format!("saved {}", path.display())),
+            Action::SaveSettings(path) => self.save_settings(&path),
             Action::Screenshot => self.screenshot(),
-            Action::ShowFigure(figure) => {
-                let name = figure.as_ref().map(|f| f.name.clone());
-                self.lab.set_figure(gl, figure.as_ref()).map(|()| {
-                    let shader = self.lab.fragment_shader().to_path_buf();
-                    if !self.ui.fragment_shaders.contains(&shader) {
-                        self.ui.fragment_shaders.push(shader);
-                    }
-                    name.map_or("the step's default view".into(), |n| format!("figure {n}"))
-                })
+            Action::ShowFigure(figure) => self.show_figure(figure),
+            Action::Quit { save } => {
+                let saved = save.map(|path| self.save_settings(&path)).transpose();
+                if saved.is_ok() {
+                    self.quit = true;
+                }
+                self.ui.asking_to_quit = false;
+                saved.map(Option::unwrap_or_default)
             }
         };
         self.ui.status = match result {
@@ -60,18 +67,107 @@ impl Running {
         };
     }
 
+    /// The Fragment Shader combo. The exercise check belongs to the file it checked: it
+    /// is out of date while another file draws, and checked again on coming back.
+    fn switch_shader(&mut self, path: &Path) -> String {
+        let outcome = self.lab.set_fragment_shader(&self.gl, path);
+        match &outcome {
+            Some(Reload::Failed(_)) => self.ui.shader_status.failed(),
+            Some(Reload::Loaded(_)) => self.ui.shader_status.loaded(),
+            None => {}
+        }
+        self.check_exercise_file(matches!(outcome, Some(Reload::Loaded(_))));
+        format!("fragment shader {}", path.display())
+    }
+
+    /// After the window's shader changed: the exercise check belongs to the exercise
+    /// file, so it is checked again when that file is back (and `built`), and is out of
+    /// date while another file draws.
+    fn check_exercise_file(&mut self, built: bool) {
+        let Some(live) = &mut self.exercise else {
+            return;
+        };
+        let same = |a: &Path, b: &Path| a.canonicalize().ok() == b.canonicalize().ok();
+        let drawn = self.lab.fragment_shader().to_path_buf();
+        if same(&drawn, &self.start_shader) {
+            if built {
+                live.recheck(&self.gl, &mut self.lab);
+            }
+        } else {
+            live.out_of_date(format!(
+                "the window now draws {}, not the exercise file; pick {} again to check it",
+                drawn.display(),
+                self.start_shader.display()
+            ));
+        }
+    }
+
+    /// A figure over the step's defaults; `None` puts back the student's own settings, as
+    /// they were when the first figure was picked.
+    fn show_figure(&mut self, figure: Option<crate::figures::Figure>) -> Result<String> {
+        let gl = &*self.gl;
+        let name = figure.as_ref().map(|f| f.name.clone());
+        let own = self.own.is_none().then(|| Own {
+            settings: self.lab.settings.clone(),
+            shader: self.lab.fragment_shader().to_path_buf(),
+            history: self.ui.history.clone(),
+        });
+        self.lab.set_figure(gl, figure.as_ref())?;
+        if figure.is_some() {
+            self.own = self.own.take().or(own);
+            self.ui.history = History::default();
+        } else if let Some(own) = self.own.take() {
+            let size = self.lab.settings.size;
+            if own.settings.environment != self.lab.settings.environment {
+                self.lab.set_environment(gl, &own.settings.environment)?;
+            }
+            if own.shader != self.lab.fragment_shader() {
+                self.lab.set_fragment_shader(gl, &own.shader);
+            }
+            self.lab.settings = Settings {
+                size,
+                ..own.settings
+            };
+            self.ui.history = own.history;
+        }
+        let shader = self.lab.fragment_shader().to_path_buf();
+        if !self.ui.fragment_shaders.contains(&shader) {
+            self.ui.fragment_shaders.push(shader);
+        }
+        self.check_exercise_file(self.lab.reloader.error.is_none());
+        Ok(name.map_or("your own settings".into(), |n| format!("figure {n}")))
+    }
+
+    fn save_settings(&mut self, path: &Path) -> Result<String> {
+        if let Some(folder) = path.parent().filter(|f| !f.as_os_str().is_empty()) {
+            std::fs::create_dir_all(folder)
+                .with_context(|| format!("cannot create {}", folder.display()))?;
+        }
+        settings_file::save(&self.lab.settings, path)?;
+        self.ui.history.saved();
+        Ok(format!("saved {}", full_path(path).display()))
+    }
+
     /// Renders the 3D view offscreen, as `--screenshot` does, and writes the PNG with the
     /// settings beside it, so `--screenshot --settings` remakes it exactly.
     fn screenshot(&mut self) -> Result<String> {
         let gl = &*self.gl;
-        let folder = PathBuf::from("screenshots");
+        let folder = PathBuf::from(SAVED_FOLDER);
         std::fs::create_dir_all(&folder)
-            .with_context(|| format!("cannot create {}", folder.display()))?;
-        let seconds = SystemTime::now()
-            .duration_since(UNIX_EPOCH)
-            .map(|d| d.as_secs())
-            .unwrap_or(0);
-        let png = folder.join(format!("{}-{seconds}.png", self.lab.step.name));
+            .with_context(|| format!("cannot create {}", full_path(&folder).display()))?;
+        let stem = format!(
+            "{}-{}",
+            self.lab.step.name,
+            LocalTime::now().for_file_name()
+        );
+        // Two in one second get -2, -3: a screenshot never replaces another.
+        let png = (1..)
+            .map(|n| match n {
+                1 => folder.join(format!("{stem}.png")),
+                n => folder.join(format!("{stem}-{n}.png")),
+            })
+            .find(|p| !p.exists() && !p.with_extension("toml").exists())
+            .unwrap_or_default();
         let [width, height] = self.lab.settings.size;
         let image = render_srgb(gl, &mut self.lab, width, height)?;
         files::save_image(&image, &png)?;
@@ -79,7 +175,12 @@ impl Running {
         let scale = self.window.scale_factor();
         Ok(format!(
             "wrote {} ({width}x{height} pixels, the 3D view at scale factor {scale}) and its .toml",
-            png.display()
+            full_path(&png).display()
         ))
     }
+}
+
+/// `path` from the root, for messages that say where a file went.
+fn full_path(path: &Path) -> PathBuf {
+    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
 }

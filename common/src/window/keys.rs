@@ -9,13 +9,18 @@ use crate::ui::Action;
 
 impl Running {
     /// A key pressed while no text field has the focus (see `cli::CONTROLS`); true to quit.
+    /// Esc closes an open pop-up (a colour picker, a combo's list) first: egui sees the
+    /// same key, and the window quits only on an Esc with nothing open.
     pub(super) fn key(&mut self, event: &KeyEvent) -> bool {
         match event.logical_key.as_ref() {
-            Key::Named(NamedKey::Escape) => return true,
+            Key::Named(NamedKey::Escape) => {
+                let open = egui::Popup::is_any_open(&self.egui.egui_ctx) || self.ui.asking_to_quit;
+                return !open && !event.repeat;
+            }
             _ if event.repeat => {}
             Key::Named(NamedKey::F5) => {
                 if let Some(outcome) = self.lab.reload_shaders(&self.gl) {
-                    self.marks.reload(&outcome);
+                    self.reloaded(&outcome);
                 }
             }
             Key::Named(NamedKey::F12) => self.act(Action::Screenshot),

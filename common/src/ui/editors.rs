@@ -1,0 +1,127 @@
+//! The panel's sections of values: the light, the environment, the camera, the materials.
+
+use egui::{ComboBox, DragValue, Slider, Ui};
+
+use super::widgets::{angle, colour, Reads};
+use super::{Action, UiState};
+use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
+
+pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
+    reads.control(ui, &["viewSpaceLightPosition"], |ui| {
+        ui.vertical(|ui| {
+            angle(ui, "Yaw", &mut light.yaw_deg);
+            ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
+            angle(ui, "Pitch", &mut light.pitch_deg);
+            ui.add(Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"));
+            ui.add(
+                DragValue::new(&mut light.distance)
+                    .speed(0.01)
+                    .range(0.0..=f32::MAX)
+                    .prefix("Distance "),
+            );
+        });
+    });
+    reads.control(ui, &["lightColourAndIntensity"], |ui| {
+        colour(ui, "Colour and intensity", &mut light.colour_and_intensity)
+    });
+}
+
+/// The ambient light and the cube map.
+pub(super) fn environment(
+    ui: &mut Ui,
+    reads: &Reads,
+    state: &UiState,
+    settings: &mut Settings,
+    actions: &mut Vec<Action>,
+) {
+    reads.control(ui, &["ambientLightColourAndIntensity"], |ui| {
+        colour(
+            ui,
+            "Ambient light",
+            &mut settings.ambient_colour_and_intensity,
+        )
+    });
+    let current = settings.environment.clone();
+    reads.control(ui, &["environmentCubeTexture"], |ui| {
+        ComboBox::from_label("Environment map")
+            .selected_text(current.clone())
+            .show_ui(ui, |ui| {
+                for name in &state.environments {
+                    if ui.selectable_label(*name == current, name).clicked() && *name != current {
+                        actions.push(Action::LoadEnvironment(name.clone()));
+                    }
+                }
+            });
+    });
+}
+
+pub(super) fn camera(ui: &mut Ui, camera: &mut CameraSettings) {
+    angle(ui, "Yaw", &mut camera.yaw_deg);
+    ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
+    ui.add(
+        DragValue::new(&mut camera.distance)
+            .speed(0.01)
+            .range(1.0..=f32::MAX)
+            .prefix("Distance "),
+    );
+}
+
+/// Pick a material, edit it, and see its texture maps; true when its reset is clicked.
+pub(super) fn materials(
+    ui: &mut Ui,
+    reads: &Reads,
+    state: &mut UiState,
+    settings: &mut Settings,
+    model: &crate::model::Model,
+) -> bool {
+    let materials = &mut settings.materials;
+    ComboBox::from_label("Material")
+        .selected_text(state.selected_material.clone())
+        .show_ui(ui, |ui| {
+            for name in materials.keys() {
+                ui.selectable_value(&mut state.selected_material, name.clone(), name);
+            }
+        });
+    if let Some(material) = materials.get_mut(&state.selected_material) {
+        material_editor(ui, reads, material);
+    }
+    let reset = ui.button("Reset material").clicked();
+    let Some(index) = (model.materials().iter()).position(|m| m.name == state.selected_material)
+    else {
+        return reset;
+    };
+    ui.horizontal_wrapped(|ui| {
+        for (label, texture) in model.textures_of(index) {
+            let Some(&id) = state.thumbnails.get(&texture) else {
+                continue;
+            };
+            ui.vertical(|ui| {
+                ui.image((id, egui::vec2(64.0, 64.0)));
+                ui.small(label);
+            });
+        }
+    });
+    reset
+}
+
+fn material_editor(ui: &mut Ui, reads: &Reads, material: &mut MaterialSettings) {
+    reads.control(ui, &["material_diffuse_color"], |ui| {
+        colour(ui, "Diffuse", &mut material.diffuse)
+    });
+    reads.control(ui, &["material_specular_color"], |ui| {
+        colour(ui, "Specular", &mut material.specular)
+    });
+    reads.control(ui, &["material_emissive_color"], |ui| {
+        colour(ui, "Emissive", &mut material.emissive)
+    });
+    reads.control(ui, &["material_alpha"], |ui| {
+        ui.add(Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"));
+    });
+    reads.control(ui, &["material_specular_exponent"], |ui| {
+        ui.add(
+            Slider::new(&mut material.specular_exponent, 1.0..=2000.0)
+                .logarithmic(true)
+                .text("Specular exponent"),
+        );
+    });
+}

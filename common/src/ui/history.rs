@@ -1,0 +1,196 @@
+//! Undo and redo of the panel's edits (Ctrl+Z, Ctrl+Shift+Z). An edit is what the panel
+//! changed in one gesture: a drag, a typed value, a click. Undoing it puts back only the
+//! values it changed, so the camera a student orbited since, or a light that turns, stay
+//! where they are. The model, shader and cube-map combos are one choice each, and stay.
+
+use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
+
+/// How many edits are kept.
+const DEPTH: usize = 200;
+
+#[derive(Clone, Default)]
+pub struct History {
+    undo: Vec<Edit>,
+    redo: Vec<Edit>,
+    /// A drag or a text field still in use: its changes join the last edit.
+    in_gesture: bool,
+    /// Edits made since the settings were last saved (or since the start).
+    unsaved: bool,
+}
+
+#[derive(Clone)]
+struct Edit {
+    before: Settings,
+    after: Settings,
+}
+
+impl History {
+    /// Notes what the panel changed this frame; `still_editing` when the pointer is down
+    /// or a text field has the keyboard, so that the next frame's change is the same edit.
+    pub fn track(&mut self, before: &Settings, after: &Settings, still_editing: bool) {
+        if before == after {
+            self.in_gesture &= still_editing;
+            return;
+        }
+        match self.undo.last_mut() {
+            Some(last) if self.in_gesture => last.after = after.clone(),
+            _ => {
+                self.undo.push(Edit {
+                    before: before.clone(),
+                    after: after.clone(),
+                });
+                if self.undo.len() > DEPTH {
+                    self.undo.remove(0);
+                }
+            }
+        }
+        self.redo.clear();
+        self.in_gesture = still_editing;
+        self.unsaved = true;
+    }
+
+    /// Undoes the last edit in `settings`; false when there is none.
+    pub fn undo(&mut self, settings: &mut Settings) -> bool {
+        let Some(edit) = self.undo.pop() else {
+            return false;
+        };
+        carry_settings(settings, &edit.after, &edit.before);
+        self.redo.push(edit);
+        self.in_gesture = false;
+        self.unsaved = true;
+        true
+    }
+
+    /// Makes the last undone edit again; false when there is none.
+    pub fn redo(&mut self, settings: &mut Settings) -> bool {
+        let Some(edit) = self.redo.pop() else {
+            return false;
+        };
+        carry_settings(settings, &edit.before, &edit.after);
+        self.undo.push(edit);
+        self.in_gesture = false;
+        self.unsaved = true;
+        true
+    }
+
+    pub fn can_undo(&self) -> bool {
+        !self.undo.is_empty()
+    }
+
+    pub fn can_redo(&self) -> bool {
+        !self.redo.is_empty()
+    }
+
+    /// Whether the panel changed something since the last save.
+    pub fn unsaved(&self) -> bool {
+        self.unsaved
+    }
+
+    pub fn saved(&mut self) {
+        self.unsaved = false;
+    }
+}
+
+/// Sets in `current` each value that differs between `from` and `to` to `to`'s.
+fn carry<T: PartialEq + Clone>(current: &mut T, from: &T, to: &T) {
+    if from != to {
+        *current = to.clone();
+    }
+}
+
+fn carry_settings(current: &mut Settings, from: &Settings, to: &Settings) {
+    carry_camera(&mut current.camera, &from.camera, &to.camera);
+    carry_light(&mut current.light, &from.light, &to.light);
+    carry(
+        &mut current.ambient_colour_and_intensity,
+        &from.ambient_colour_and_intensity,
+        &to.ambient_colour_and_intensity,
+    );
+    for (name, material) in &mut current.materials {
+        if let (Some(from), Some(to)) = (from.materials.get(name), to.materials.get(name)) {
+            carry_material(material, from, to);
+        }
+    }
+}
+
+fn carry_camera(current: &mut CameraSettings, from: &CameraSettings, to: &CameraSettings) {
+    carry(&mut current.yaw_deg, &from.yaw_deg, &to.yaw_deg);
+    carry(&mut current.pitch_deg, &from.pitch_deg, &to.pitch_deg);
+    carry(&mut current.distance, &from.distance, &to.distance);
+}
+
+fn carry_light(current: &mut LightSettings, from: &LightSettings, to: &LightSettings) {
+    carry(&mut current.yaw_deg, &from.yaw_deg, &to.yaw_deg);
+    carry(&mut current.yaw_speed, &from.yaw_speed, &to.yaw_speed);
+    carry(&mut current.pitch_deg, &from.pitch_deg, &to.pitch_deg);
+    carry(&mut current.pitch_speed, &from.pitch_speed, &to.pitch_speed);
+    carry(&mut current.distance, &from.distance, &to.distance);
+    carry(
+        &mut current.colour_and_intensity,
+        &from.colour_and_intensity,
+        &to.colour_and_intensity,
+    );
+}
+
+fn carry_material(current: &mut MaterialSettings, from: &MaterialSettings, to: &MaterialSettings) {
+    carry(&mut current.diffuse, &from.diffuse, &to.diffuse);
+    carry(&mut current.specular, &from.specular, &to.specular);
+    carry(&mut current.emissive, &from.emissive, &to.emissive);
+    carry(
+        &mut current.specular_exponent,
+        &from.specular_exponent,
+        &to.specular_exponent,
+    );
+    carry(&mut current.alpha, &from.alpha, &to.alpha);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    fn settings() -> Settings {
+        let material = crate::obj::Material::with_defaults("main_sphere");
+        Settings::for_model(Vec3::splat(-1.0), Vec3::splat(1.0), &[material])
+    }
+
+    #[test]
+    fn undo_puts_back_what_the_edit_changed_and_keeps_the_rest() {
+        let mut history = History::default();
+        let start = settings();
+        let mut edited = start.clone();
+        edited
+            .materials
+            .get_mut("main_sphere")
+            .unwrap()
+            .specular_exponent = 10.0;
+        history.track(&start, &edited, false);
+        assert!(history.unsaved());
+        // The camera is orbited after the edit; undo keeps the orbit.
+        let mut now = edited.clone();
+        now.camera.yaw_deg = 80.0;
+        assert!(history.undo(&mut now));
+        assert_eq!(now.materials["main_sphere"].specular_exponent, 22.0);
+        assert_eq!(now.camera.yaw_deg, 80.0);
+        assert!(history.redo(&mut now));
+        assert_eq!(now.materials["main_sphere"].specular_exponent, 10.0);
+        assert!(!history.redo(&mut now), "nothing more to redo");
+    }
+
+    #[test]
+    fn a_drag_over_several_frames_is_one_edit() {
+        let mut history = History::default();
+        let mut previous = settings();
+        for step in 1..=5 {
+            let mut next = previous.clone();
+            next.light.distance = step as f32;
+            history.track(&previous, &next, true);
+            previous = next;
+        }
+        history.track(&previous, &previous, false); // released
+        let mut now = previous.clone();
+        assert!(history.undo(&mut now));
+        assert_eq!(now.light.distance, settings().light.distance);
+        assert!(!history.can_undo());
+    }
+}
