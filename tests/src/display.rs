@@ -162,3 +162,128 @@ pub fn exits_within(child: &mut Child, limit: Duration) -> bool {
     let _ = child.wait();
     false
 }
+
+/// The X screen of `display` as an image (the whole window: panel, pop-ups and 3D view),
+/// read from the server as a person's screenshot would be; `None` if it cannot be read.
+pub fn capture_screen(display: &str) -> Option<image::RgbImage> {
+    use x11rb::connection::Connection;
+    use x11rb::protocol::xproto::{ConnectionExt, ImageFormat};
+    let (connection, screen) = x11rb::connect(Some(display)).ok()?;
+    let root = &connection.setup().roots[screen];
+    let (width, height) = (root.width_in_pixels, root.height_in_pixels);
+    let reply = connection
+        .get_image(ImageFormat::Z_PIXMAP, root.root, 0, 0, width, height, !0)
+        .ok()?
+        .reply()
+        .ok()?;
+    // A 24-bit screen (Xvfb's here) sends 32 bits a pixel, blue first.
+    if reply.depth != 24 || reply.data.len() != width as usize * height as usize * 4 {
+        return None;
+    }
+    let pixels = reply.data.chunks_exact(4).flat_map(|p| [p[2], p[1], p[0]]);
+    image::RgbImage::from_raw(width.into(), height.into(), pixels.collect())
+}
+
+/// A window child under a display, driven as a student drives it: xdotool's keys and
+/// mouse, its stdout and stderr read line by line, screenshots of the whole screen.
+pub struct Session {
+    pub child: Child,
+    pub display: String,
+    pub output: Receiver<String>,
+    pub errors: Receiver<String>,
+    /// Where `shot` writes its PNGs.
+    pub dir: std::path::PathBuf,
+}
+
+impl Session {
+    /// Starts `command` (a `window_child`, with `SHADING_LAB_MARK_FIRST_FRAME` set) and
+    /// waits for its first frame; gives it the keyboard.
+    pub fn start(mut command: Command, display: &Display, dir: &std::path::Path) -> Session {
+        let mut child = command
+            .current_dir(dir)
+            .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("the window's process starts");
+        let errors = lines_of(child.stderr.take().unwrap());
+        let output = lines_of(child.stdout.take().unwrap());
+        if let Err(lines) = wait_for_line(&errors, Duration::from_secs(90), |l| {
+            l == "first frame done"
+        }) {
+            let _ = child.kill();
+            panic!("the window drew no first frame: {lines:?}");
+        }
+        focus(&display.name, &child);
+        Session {
+            child,
+            display: display.name.clone(),
+            output,
+            errors,
+            dir: dir.to_path_buf(),
+        }
+    }
+
+    pub fn xdotool(&self, args: &[&str]) {
+        xdotool(&self.display, args);
+    }
+
+    /// Moves the mouse there and clicks, as a person does: a move, a pause, a click.
+    pub fn click(&self, x: i32, y: i32) {
+        self.xdotool(&["mousemove", "--sync", &x.to_string(), &y.to_string()]);
+        self.settle();
+        self.xdotool(&["click", "1"]);
+        self.settle();
+    }
+
+    pub fn key(&self, key: &str) {
+        self.xdotool(&["key", key]);
+        self.settle();
+    }
+
+    pub fn type_text(&self, text: &str) {
+        self.xdotool(&["type", "--delay", "60", text]);
+        self.settle();
+    }
+
+    /// Time for the window to handle the input and draw it.
+    pub fn settle(&self) {
+        std::thread::sleep(Duration::from_millis(400));
+    }
+
+    /// The screen now, also written as `NAME.png` in the folder (to look at).
+    pub fn shot(&self, name: &str) -> image::RgbImage {
+        self.settle();
+        let image = capture_screen(&self.display).expect("the screen can be read");
+        image
+            .save(self.dir.join(format!("{name}.png")))
+            .expect("the screenshot is written");
+        image
+    }
+
+    /// Waits for a stdout line that `matches`; the line.
+    pub fn output_line(&self, matches: impl Fn(&str) -> bool) -> String {
+        let end = Instant::now() + Duration::from_secs(60);
+        while let Ok(line) = self
+            .output
+            .recv_timeout(end.saturating_duration_since(Instant::now()))
+        {
+            if matches(&line) {
+                return line;
+            }
+        }
+        panic!("no such line on the window's stdout within a minute");
+    }
+
+    /// Whether it exits (successfully) within `limit`; killed otherwise.
+    pub fn exits_within(&mut self, limit: Duration) -> bool {
+        exits_within(&mut self.child, limit)
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
