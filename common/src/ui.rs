@@ -286,7 +286,8 @@ fn keys(ui: &mut Ui) {
     }
 }
 
-/// A combo of files shown by name; returns the one picked if it differs.
+/// A combo of files shown by name; returns the one picked if it differs. A long name is
+/// cut short with "…" (the label keeps its room), the full path on hover.
 fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> Option<PathBuf> {
     let current = current.canonicalize().unwrap_or(current.to_path_buf());
     let current = current.as_path();
@@ -294,17 +295,21 @@ fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> 
     ComboBox::from_label(label)
         .selected_text(short_name(current))
         .width(260.0)
+        .truncate()
         .show_ui(ui, |ui| {
             for path in choices {
                 if ui
                     .selectable_label(path == current, short_name(path))
+                    .on_hover_text(path.display().to_string())
                     .clicked()
                     && path != current
                 {
                     picked = Some(path.clone());
                 }
             }
-        });
+        })
+        .response
+        .on_hover_text(current.display().to_string());
     picked
 }
 

@@ -279,9 +279,10 @@ impl Running {
             Reload::Failed(_) => {
                 self.ui.shader_status.failed();
                 if let Some(live) = &mut self.exercise {
+                    let file = self.lab.fragment_shader().file_name().unwrap_or_default();
                     live.out_of_date(format!(
                         "the last save of {} does not build",
-                        self.lab.fragment_shader().display()
+                        file.to_string_lossy()
                     ));
                 }
             }

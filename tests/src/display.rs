@@ -191,6 +191,8 @@ pub struct Session {
     pub display: String,
     pub output: Receiver<String>,
     pub errors: Receiver<String>,
+    /// What it wrote on stderr before its first frame was done.
+    pub before_first_frame: Vec<String>,
     /// Where `shot` writes its PNGs.
     pub dir: std::path::PathBuf,
 }
@@ -208,18 +210,22 @@ impl Session {
             .expect("the window's process starts");
         let errors = lines_of(child.stderr.take().unwrap());
         let output = lines_of(child.stdout.take().unwrap());
-        if let Err(lines) = wait_for_line(&errors, Duration::from_secs(90), |l| {
+        let before_first_frame = match wait_for_line(&errors, Duration::from_secs(90), |l| {
             l == "first frame done"
         }) {
-            let _ = child.kill();
-            panic!("the window drew no first frame: {lines:?}");
-        }
+            Ok(lines) => lines,
+            Err(lines) => {
+                let _ = child.kill();
+                panic!("the window drew no first frame: {lines:?}");
+            }
+        };
         focus(&display.name, &child);
         Session {
             child,
             display: display.name.clone(),
             output,
             errors,
+            before_first_frame,
             dir: dir.to_path_buf(),
         }
     }
@@ -263,22 +269,32 @@ impl Session {
 
     /// Waits for a stdout line that `matches`; the line.
     pub fn output_line(&self, matches: impl Fn(&str) -> bool) -> String {
-        let end = Instant::now() + Duration::from_secs(60);
-        while let Ok(line) = self
-            .output
-            .recv_timeout(end.saturating_duration_since(Instant::now()))
-        {
-            if matches(&line) {
-                return line;
-            }
-        }
-        panic!("no such line on the window's stdout within a minute");
+        next_line(&self.output, "stdout", matches)
+    }
+
+    /// Waits for a stderr line that `matches`; the line.
+    pub fn error_line(&self, matches: impl Fn(&str) -> bool) -> String {
+        next_line(&self.errors, "stderr", matches)
     }
 
     /// Whether it exits (successfully) within `limit`; killed otherwise.
     pub fn exits_within(&mut self, limit: Duration) -> bool {
         exits_within(&mut self.child, limit)
     }
+}
+
+/// The next line that `matches` within a minute (a liveness limit); panics with the
+/// lines seen on the way when none comes.
+fn next_line(lines: &Receiver<String>, name: &str, matches: impl Fn(&str) -> bool) -> String {
+    let end = Instant::now() + Duration::from_secs(60);
+    let mut seen = Vec::new();
+    while let Ok(line) = lines.recv_timeout(end.saturating_duration_since(Instant::now())) {
+        if matches(&line) {
+            return line;
+        }
+        seen.push(line);
+    }
+    panic!("no such line on the window's {name} within a minute: {seen:?}");
 }
 
 impl Drop for Session {

@@ -2,7 +2,7 @@
 //! Xvfb): an edit kept through a figure and back, undo and redo, Esc closing a pop-up
 //! before the window, the quit question, the lab's "33" typed, controls the shader does
 //! not read, and where a save goes. Each step is also a screenshot of the whole screen,
-//! in target/test-scratch/<test>/, to look at. The clicks are at the panel's widgets in
+//! in target/test-scratch/<test>-step<N>/, to look at. The clicks are at the panel's widgets in
 //! a 760×760 window at scale factor 1 (egui's layout there does not vary).
 
 use std::path::{Path, PathBuf};
@@ -48,7 +48,7 @@ fn start(test: &str, step_number: &str) -> Option<(Display, Session)> {
         Display::skip_without();
         return None;
     };
-    let dir = scratch_dir(test);
+    let dir = scratch_dir(&format!("{test}-step{step_number}"));
     let command = window_child(test, (CHILD, step_number.as_ref()), &display);
     let session = Session::start(command, &display, &dir);
     Some((display, session))
@@ -204,5 +204,33 @@ fn saves_go_to_the_ignored_folder_and_say_where() {
     assert!(
         s.exits_within(Duration::from_secs(30)),
         "nothing unsaved: Esc quits"
+    );
+}
+
+/// §2's shader reads no diffuse colour, ambient light or cube map: their controls are
+/// dimmed and marked "not read" (step 5 reads the diffuse colour: the same field there
+/// is drawn as usual).
+#[test]
+fn a_control_the_shader_does_not_read_is_dimmed() {
+    if let Some(n) = std::env::var_os(CHILD) {
+        return child_window(&n.to_string_lossy());
+    }
+    let test = "a_control_the_shader_does_not_read_is_dimmed";
+    let field = |step_number: &str| {
+        let Some((_display, s)) = start(test, step_number) else {
+            return None;
+        };
+        let screen = s.shot("panel");
+        // The diffuse colour's first number field, just inside its left edge.
+        let (x, y) = DIFFUSE_FIELDS[0];
+        Some(screen.get_pixel(x as u32 - 20, y as u32).0)
+    };
+    let Some(read) = field("5") else {
+        return;
+    };
+    let not_read = field("2").unwrap();
+    assert!(
+        not_read[0] + 8 < read[0],
+        "the field is dimmed in step 2 ({not_read:?}) against step 5 ({read:?})"
     );
 }

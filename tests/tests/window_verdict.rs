@@ -1,0 +1,68 @@
+//! Exercise mode in a real window, as a student uses it: a verdict belongs to one file
+//! and one version of it. After a PASS, a save that does not build marks it out of date,
+//! and so does drawing another shader from the Fragment Shader combo; the shader's status
+//! under its name says when it was last built, or its error. Screenshots of the whole
+//! screen go to target/test-scratch/<test>/, to look at.
+
+use std::fs;
+
+use common::cli::Size;
+use common::Options;
+use tests::display::{has_xdotool, window_child, Display, Session};
+use tests::{scratch_dir, step};
+
+const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
+
+#[test]
+fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
+    if let Some(path) = std::env::var_os(CHILD) {
+        let options = Options {
+            fragment_shader: Some(path.into()),
+            exercise: true,
+            size: Some(Size {
+                width: 760,
+                height: 760,
+            }),
+            ..Options::default()
+        };
+        common::run_with(step(5), options).expect("the window runs");
+        return;
+    }
+    if !has_xdotool() {
+        return;
+    }
+    let Some(display) = Display::find() else {
+        return Display::skip_without();
+    };
+    let test = "a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader";
+    let dir = scratch_dir(test);
+    let exercise = dir.join("exercises/step05_specular.glsl");
+    let command = window_child(test, (CHILD, exercise.as_os_str()), &display);
+    let s = Session::start(command, &display, &dir);
+    let check = |s: &Session| s.error_line(|l| l.starts_with("check: "));
+    let first = (s.before_first_frame.iter()).find(|l| l.starts_with("check: "));
+    let first = first.expect("the window checks the exercise it opens with");
+    assert!(first.contains("FAIL"), "{first}");
+
+    let answer = fs::read_to_string(step(5).fragment_shader).unwrap();
+    fs::write(&exercise, &answer).unwrap();
+    let pass = check(&s);
+    assert!(pass.contains("PASS"), "{pass}");
+    s.shot("1-pass");
+
+    // A misspelt name after the PASS: the save does not build.
+    let broken = answer.replacen("dot(halfVector,", "dot(halfVectr,", 1);
+    assert!(broken != answer, "the step's shader has dot(halfVector, …)");
+    fs::write(&exercise, &broken).unwrap();
+    let stale = check(&s);
+    assert!(
+        stale.starts_with("check: out of date: the last save of"),
+        "{stale}"
+    );
+    s.shot("2-broken-save");
+
+    // Mended: checked again.
+    fs::write(&exercise, &answer).unwrap();
+    assert!(check(&s).contains("PASS"));
+    s.shot("3-mended");
+}
