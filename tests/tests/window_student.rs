@@ -217,9 +217,7 @@ fn a_control_the_shader_does_not_read_is_dimmed() {
     }
     let test = "a_control_the_shader_does_not_read_is_dimmed";
     let field = |step_number: &str| {
-        let Some((_display, s)) = start(test, step_number) else {
-            return None;
-        };
+        let (_display, s) = start(test, step_number)?;
         let screen = s.shot("panel");
         // The diffuse colour's first number field, just inside its left edge.
         let (x, y) = DIFFUSE_FIELDS[0];
@@ -233,4 +231,39 @@ fn a_control_the_shader_does_not_read_is_dimmed() {
         not_read[0] + 8 < read[0],
         "the field is dimmed in step 2 ({not_read:?}) against step 5 ({read:?})"
     );
+}
+
+/// Yellow text (the panel's notes) in the panel's rows from `top` to `bottom`.
+fn yellow_pixels(screen: &image::RgbImage, top: u32, bottom: u32) -> usize {
+    (top..bottom)
+        .flat_map(|y| (0..400).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, g, b] = screen.get_pixel(x, y).0;
+            r > 180 && g > 180 && b < 90
+        })
+        .count()
+}
+
+/// An exponent of 0 or "abc" does not become 1.00 without a word: the panel says what
+/// it did with it under the field.
+#[test]
+fn a_clamped_value_is_said() {
+    if let Some(n) = std::env::var_os(CHILD) {
+        return child_window(&n.to_string_lossy());
+    }
+    let Some((_display, s)) = start("a_clamped_value_is_said", "6") else {
+        return;
+    };
+    let below = (EXPONENT_FIELD.1 + 10) as u32;
+    assert_eq!(yellow_pixels(&s.shot("1-start"), below, below + 16), 0);
+    type_into(&s, EXPONENT_FIELD, "0");
+    let clamped = s.shot("2-typed-0");
+    assert_eq!(exponent(&f12(&s).1), 1.0, "0 is clamped to 1");
+    assert!(
+        yellow_pixels(&clamped, below, below + 16) > 50,
+        "a note under the exponent says it was clamped"
+    );
+    type_into(&s, EXPONENT_FIELD, "abc");
+    s.shot("3-typed-abc");
+    assert_eq!(exponent(&f12(&s).1), 1.0, "abc leaves it as it was");
 }

@@ -2,7 +2,7 @@
 
 use egui::{ComboBox, DragValue, Slider, Ui};
 
-use super::widgets::{angle, colour, Reads};
+use super::widgets::{angle, colour, number, slider, Reads};
 use super::{Action, UiState};
 use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
 
@@ -10,15 +10,13 @@ pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
     reads.control(ui, &["viewSpaceLightPosition"], |ui| {
         ui.vertical(|ui| {
             angle(ui, "Yaw", &mut light.yaw_deg);
-            ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
+            let speed = Slider::new(&mut light.yaw_speed, -360.0..=360.0);
+            slider(ui, speed.text("Yaw speed (°/s)"), -360.0..=360.0);
             angle(ui, "Pitch", &mut light.pitch_deg);
-            ui.add(Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"));
-            ui.add(
-                DragValue::new(&mut light.distance)
-                    .speed(0.01)
-                    .range(0.0..=f32::MAX)
-                    .prefix("Distance "),
-            );
+            let speed = Slider::new(&mut light.pitch_speed, -360.0..=360.0);
+            slider(ui, speed.text("Pitch speed (°/s)"), -360.0..=360.0);
+            let distance = DragValue::new(&mut light.distance).speed(0.01);
+            number(ui, distance.prefix("Distance "), 0.0..=f64::from(f32::MAX));
         });
     });
     reads.control(ui, &["lightColourAndIntensity"], |ui| {
@@ -57,13 +55,10 @@ pub(super) fn environment(
 
 pub(super) fn camera(ui: &mut Ui, camera: &mut CameraSettings) {
     angle(ui, "Yaw", &mut camera.yaw_deg);
-    ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
-    ui.add(
-        DragValue::new(&mut camera.distance)
-            .speed(0.01)
-            .range(1.0..=f32::MAX)
-            .prefix("Distance "),
-    );
+    let pitch = Slider::new(&mut camera.pitch_deg, -89.0..=89.0);
+    slider(ui, pitch.text("Pitch"), -89.0..=89.0);
+    let distance = DragValue::new(&mut camera.distance).speed(0.01);
+    number(ui, distance.prefix("Distance "), 1.0..=f64::from(f32::MAX));
 }
 
 /// Pick a material, edit it, and see its texture maps; true when its reset is clicked.
@@ -115,13 +110,15 @@ fn material_editor(ui: &mut Ui, reads: &Reads, material: &mut MaterialSettings) 
         colour(ui, "Emissive", &mut material.emissive)
     });
     reads.control(ui, &["material_alpha"], |ui| {
-        ui.add(Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"));
+        slider(
+            ui,
+            Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"),
+            0.0..=1.0,
+        );
     });
     reads.control(ui, &["material_specular_exponent"], |ui| {
-        ui.add(
-            Slider::new(&mut material.specular_exponent, 1.0..=2000.0)
-                .logarithmic(true)
-                .text("Specular exponent"),
-        );
+        let exponent = Slider::new(&mut material.specular_exponent, 1.0..=2000.0);
+        let exponent = exponent.logarithmic(true).text("Specular exponent");
+        slider(ui, exponent, 1.0..=2000.0);
     });
 }

@@ -1,7 +1,10 @@
 //! The panel's value widgets: colours as the original program shows them, angles, and
 //! the mark on a control that the shader being drawn does not read.
 
-use egui::{DragValue, RichText, Ui};
+use std::cell::RefCell;
+use std::ops::RangeInclusive;
+
+use egui::{Color32, DragValue, Id, Response, RichText, Slider, Ui};
 
 /// Whether the shader reads the uniform a control sets, and what to say if it does not.
 pub struct Reads<'a> {
@@ -45,23 +48,104 @@ pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3) {
         if ui.color_edit_button_rgb(&mut clamped).changed() {
             rgb = clamped;
         }
+        let mut notes = Vec::new();
         for c in &mut rgb {
             let mut byte = *c * 255.0;
+            let id = ui.next_auto_id().with("clamp note");
             let response = ui
                 .add(
                     DragValue::new(&mut byte)
                         .speed(1.0)
                         .range(0.0..=f32::MAX)
-                        .custom_formatter(|n, _| byte_text(n)),
+                        .custom_formatter(|n, _| byte_text(n))
+                        .custom_parser(parse_typed),
                 )
                 .on_hover_text(format!("{:.4} (linear: the 0–255 value ÷ 255)", *c));
             if response.changed() {
                 *c = byte / 255.0;
             }
+            notes.extend(clamp_note(ui, id, &response, 0.0..=f64::MAX));
         }
         ui.label(label);
         *value = glam::Vec3::from_array(rgb);
-    });
+        notes
+    })
+    .inner
+    .into_iter()
+    .for_each(|note| show_note(ui, &note));
+}
+
+/// A number field with a range: a value typed outside it is clamped by egui, and said.
+pub fn number(ui: &mut Ui, drag: DragValue, range: RangeInclusive<f64>) {
+    let id = ui.next_auto_id().with("clamp note");
+    let response = ui.add(drag.range(range.clone()).custom_parser(parse_typed));
+    if let Some(note) = clamp_note(ui, id, &response, range) {
+        show_note(ui, &note);
+    }
+}
+
+/// A slider, with a value typed into its box outside its range said as [`number`] does.
+pub fn slider(ui: &mut Ui, slider: Slider, range: RangeInclusive<f64>) {
+    let id = ui.next_auto_id().with("clamp note");
+    let response = ui.add(slider.custom_parser(parse_typed));
+    if let Some(note) = clamp_note(ui, id, &response, range) {
+        show_note(ui, &note);
+    }
+}
+
+thread_local! {
+    /// The text last typed into a number field, and its value if it is a number.
+    static TYPED: RefCell<Option<(String, Option<f64>)>> = const { RefCell::new(None) };
+}
+
+/// egui's parser (a plain number), remembering what was typed for [`clamp_note`].
+fn parse_typed(text: &str) -> Option<f64> {
+    let text = text.trim();
+    let value = text.parse::<f64>().ok().filter(|v| v.is_finite());
+    TYPED.with(|typed| *typed.borrow_mut() = Some((text.to_string(), value)));
+    value
+}
+
+/// What to say about the value typed into the field of `response`: kept under the field
+/// (in egui's memory) until it is edited again.
+/// `id` is the field's place in the panel (a slider's response is sometimes its box's).
+fn clamp_note(ui: &Ui, id: Id, response: &Response, range: RangeInclusive<f64>) -> Option<String> {
+    // egui says "lost focus" for a frame or two after it; the text is taken once.
+    let typed = (response.lost_focus()).then(|| TYPED.with(|typed| typed.borrow_mut().take()));
+    if let Some(Some((text, value))) = typed {
+        ui.data_mut(|data| match note(&text, value, &range) {
+            Some(note) => {
+                data.insert_temp(id, note);
+            }
+            None => data.remove::<String>(id),
+        });
+    } else if response.dragged() {
+        ui.data_mut(|data| data.remove::<String>(id));
+    }
+    ui.data(|data| data.get_temp::<String>(id))
+}
+
+fn note(text: &str, value: Option<f64>, range: &RangeInclusive<f64>) -> Option<String> {
+    let shown = |v: f64| format!("{}", v as f32);
+    match value {
+        None if text.is_empty() => None,
+        None => Some(format!(
+            "\"{text}\" is not a number: the value is unchanged"
+        )),
+        Some(v) if v < *range.start() => Some(format!(
+            "{text} is below the lowest value, so it was clamped to {}",
+            shown(*range.start())
+        )),
+        Some(v) if v > *range.end() => Some(format!(
+            "{text} is above the highest value, so it was clamped to {}",
+            shown(*range.end())
+        )),
+        Some(_) => None,
+    }
+}
+
+fn show_note(ui: &mut Ui, note: &str) {
+    ui.label(RichText::new(note).small().color(Color32::YELLOW));
 }
 
 /// `33` for a whole number, `229.5` otherwise.
@@ -84,6 +168,28 @@ pub fn angle(ui: &mut Ui, label: &str, degrees: &mut f32) {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_value_out_of_range_or_not_a_number_is_said() {
+        let range = 1.0..=2000.0;
+        assert_eq!(
+            super::note("0", Some(0.0), &range).as_deref(),
+            Some("0 is below the lowest value, so it was clamped to 1")
+        );
+        assert_eq!(
+            super::note("-5", Some(-5.0), &range).as_deref(),
+            Some("-5 is below the lowest value, so it was clamped to 1")
+        );
+        assert_eq!(
+            super::note("abc", None, &range).as_deref(),
+            Some("\"abc\" is not a number: the value is unchanged")
+        );
+        assert_eq!(
+            super::note("5000", Some(5000.0), &range).unwrap(),
+            "5000 is above the highest value, so it was clamped to 2000"
+        );
+        assert_eq!(super::note("10", Some(10.0), &range), None);
+    }
+
     #[test]
     fn a_byte_is_shown_whole_when_it_is_whole() {
         assert_eq!(super::byte_text(33.0), "33");
