@@ -185,7 +185,12 @@ pub fn panel(
             reset(state, lab, Part::All, &mut actions);
         }
     });
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    // Save and Screenshot stay in sight at the bottom, however tall the rest is.
+    egui::Panel::bottom("save and screenshot")
+        .show(ui, |ui| save_and_screenshot(ui, state, &mut actions));
+    let scroll = egui::ScrollArea::vertical()
+        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible);
+    scroll.show(ui, |ui| {
         files(ui, state, lab, &mut actions);
         let reads = Reads {
             program: &lab.program,
@@ -204,8 +209,6 @@ pub fn panel(
         section(ui, "Materials", |ui| {
             reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
         });
-        ui.separator();
-        save_and_screenshot(ui, state, &mut actions);
         section(ui, "Mouse and keys", keys);
         if reset_light {
             reset(state, lab, Part::Light, &mut actions);
@@ -250,22 +253,27 @@ fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>)
     (state.shader_status).show(ui, error, lab.fragment_shader());
 }
 
+/// The last thing done, then the buttons: the panel at the bottom grows upwards, so the
+/// buttons stay where they are whatever the message's length.
 fn save_and_screenshot(ui: &mut Ui, state: &mut UiState, actions: &mut Vec<Action>) {
+    if !state.status.is_empty() {
+        ui.small(&state.status);
+    }
     ui.horizontal(|ui| {
-        ui.text_edit_singleline(&mut state.settings_path);
+        ui.text_edit_singleline(&mut state.settings_path)
+            .on_hover_text("relative to the folder the lab was started in");
         if ui.button("Save settings").clicked() {
             actions.push(Action::SaveSettings(PathBuf::from(&state.settings_path)));
         }
     });
     if ui
         .button("Screenshot")
-        .on_hover_text("Writes the 3D view as a PNG (F12) and its settings beside it")
+        .on_hover_text(format!(
+            "Writes the 3D view as a PNG (F12) and its settings beside it, in {SAVED_FOLDER}/"
+        ))
         .clicked()
     {
         actions.push(Action::Screenshot);
-    }
-    if !state.status.is_empty() {
-        ui.small(&state.status);
     }
 }
 
@@ -293,9 +301,8 @@ fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> 
     let current = current.as_path();
     let mut picked = None;
     ComboBox::from_label(label)
-        .selected_text(short_name(current))
-        .width(260.0)
-        .truncate()
+        .selected_text(cut_short(&short_name(current), 30))
+        .width(240.0)
         .show_ui(ui, |ui| {
             for path in choices {
                 if ui
@@ -318,6 +325,17 @@ fn short_name(path: &Path) -> String {
     let parts: Vec<_> = path.components().rev().take(3).collect();
     let tail: PathBuf = parts.into_iter().rev().collect();
     tail.display().to_string()
+}
+
+/// At most `chars` characters of `text`, its end kept: a long name gives its start a
+/// "…" so that the combo's label keeps its room.
+fn cut_short(text: &str, chars: usize) -> String {
+    let count = text.chars().count();
+    if count <= chars {
+        return text.to_string();
+    }
+    let tail: String = text.chars().skip(count + 1 - chars).collect();
+    format!("…{tail}")
 }
 
 fn files_in(folder: &Path, extension: &str) -> Vec<PathBuf> {

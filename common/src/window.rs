@@ -401,8 +401,10 @@ fn open(
     let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
     // The colour picker's numbers as linear fractions, the values the fields beside it
     // show × 255 (its default is sRGB-encoded bytes, which the lab's "33" is not).
+    // A scroll bar a student sees and can grab, not egui's hairline that floats.
     (egui.egui_ctx).all_styles_mut(|style| {
-        style.visuals.numeric_color_space = egui::style::NumericColorSpace::Linear
+        style.visuals.numeric_color_space = egui::style::NumericColorSpace::Linear;
+        style.spacing.scroll = egui::style::ScrollStyle::solid();
     });
     let on_repaint = redraw.clone();
     (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));

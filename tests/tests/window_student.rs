@@ -24,7 +24,7 @@ const FIGURE_EXPONENT_1: (i32, i32) = (110, 86);
 const EXPONENT_FIELD: (i32, i32) = (153, 611);
 const DIFFUSE_BUTTON: (i32, i32) = (45, 519);
 const DIFFUSE_FIELDS: [(i32, i32); 3] = [(98, 519), (150, 519), (198, 519)];
-const SAVE_SETTINGS: (i32, i32) = (341, 746);
+const SAVE_SETTINGS: (i32, i32) = (349, 723);
 /// The quit question's first button, in the middle of the window.
 const SAVE_AND_QUIT: (i32, i32) = (172, 409);
 
@@ -195,7 +195,9 @@ fn saves_go_to_the_ignored_folder_and_say_where() {
         time.len() == 19 && time.as_bytes()[10] == b'_' && time.as_bytes()[4] == b'-',
         "a date and time in the name, not {time}"
     );
+    s.shot("1-before-save");
     s.click(SAVE_SETTINGS.0, SAVE_SETTINGS.1);
+    s.shot("2-saved");
     let line = s.output_line(|l| l.starts_with("saved "));
     let saved = folder.join("step05_specular.toml");
     assert_eq!(Path::new(&line["saved ".len()..]), saved, "{line}");
