@@ -5,11 +5,12 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use egui::{ComboBox, RichText, Ui};
+use egui::{ComboBox, Ui};
 
 use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
+use crate::settings::Settings;
 
 mod clock;
 mod history;
@@ -20,9 +21,12 @@ pub use history::History;
 pub use shader_status::ShaderStatus;
 mod editors;
 mod edits;
-use editors::{camera, environment, light, materials};
+mod figure_combo;
+use editors::{camera, light, materials};
 pub use edits::quit_dialog;
 use edits::{reset, undo_keys, Part};
+use figure_combo::figure_combo;
+use widgets::colour;
 use widgets::Reads;
 
 /// Width of the panel in logical pixels (egui's points), as in the original program.
@@ -65,6 +69,10 @@ pub struct UiState {
     pub shader_status: ShaderStatus,
     /// The student asked to quit with edits not saved: the window asks what to do.
     pub asking_to_quit: bool,
+    /// The figure whose A/B button showed the one shown now.
+    pub compared_from: Option<String>,
+    /// The path typed after Model's "Open…", while its field is open.
+    pub model_to_open: Option<String>,
 }
 
 impl UiState {
@@ -96,6 +104,8 @@ impl UiState {
             history: History::default(),
             shader_status: ShaderStatus::default(),
             asking_to_quit: false,
+            compared_from: None,
+            model_to_open: None,
         }
     }
 }
@@ -108,37 +118,6 @@ pub fn first_material(lab: &Lab) -> String {
         .find(|n| *n == "main_sphere")
         .or(materials.keys().next());
     name.cloned().unwrap_or_default()
-}
-
-/// The Figure combo: the lab's figures for this step, or none (the step's default), with
-/// the chosen figure's caption under it. Returns a new choice.
-fn figure_combo(ui: &mut Ui, figures: &[Figure], current: Option<&str>) -> Option<Option<Figure>> {
-    if figures.is_empty() {
-        return None;
-    }
-    let shown = figures.iter().find(|f| Some(f.name.as_str()) == current);
-    let mut choice = None;
-    ComboBox::from_label("Figure")
-        .width(260.0)
-        .selected_text(shown.map_or("none: your own settings", |f| f.title.as_str()))
-        .show_ui(ui, |ui| {
-            if ui
-                .selectable_label(current.is_none(), "none: your own settings")
-                .clicked()
-            {
-                choice = Some(None);
-            }
-            for figure in figures {
-                let selected = current == Some(figure.name.as_str());
-                if ui.selectable_label(selected, &figure.title).clicked() {
-                    choice = Some(Some(figure.clone()));
-                }
-            }
-        });
-    if let Some(figure) = shown {
-        ui.label(RichText::new(&figure.caption).small());
-    }
-    choice.filter(|new| new.as_ref().map(|f| f.name.as_str()) != current)
 }
 
 /// Draws the panel; returns what the window must do with GL. Thumbnails are drawn for
@@ -157,7 +136,8 @@ pub fn panel(
     if let Some(live) = exercise {
         live.panel(ui);
     }
-    if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref()) {
+    let came_from = &mut state.compared_from;
+    if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref(), came_from) {
         actions.push(Action::ShowFigure(figure));
     }
     let mut undo = None;
@@ -237,8 +217,29 @@ fn section(ui: &mut Ui, title: &str, add_contents: impl FnOnce(&mut Ui)) {
 /// The Model and Fragment Shader combos.
 fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>) {
     let current_model = lab.model.data.path.clone();
-    if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
-        actions.push(Action::LoadModel(path));
+    ui.horizontal(|ui| {
+        if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
+            actions.push(Action::LoadModel(path));
+        }
+        if ui
+            .button("Open…")
+            .on_hover_text("Load another .obj file by its path")
+            .clicked()
+        {
+            state.model_to_open.get_or_insert_with(String::new);
+        }
+    });
+    if let Some(path) = &mut state.model_to_open {
+        ui.horizontal(|ui| {
+            let field = ui.add(
+                egui::TextEdit::singleline(path)
+                    .hint_text("path/to/model.obj (Blender: File > Export > Wavefront)"),
+            );
+            let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if (ui.button("Open").clicked() || entered) && !path.trim().is_empty() {
+                actions.push(Action::LoadModel(PathBuf::from(path.trim())));
+            }
+        });
     }
     let current_shader = lab.fragment_shader().to_path_buf();
     if let Some(path) = path_combo(
@@ -251,6 +252,34 @@ fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>)
     }
     let error = lab.reloader.error.as_deref();
     (state.shader_status).show(ui, error, lab.fragment_shader());
+}
+
+/// The ambient light and the cube map.
+fn environment(
+    ui: &mut Ui,
+    reads: &Reads,
+    state: &UiState,
+    settings: &mut Settings,
+    actions: &mut Vec<Action>,
+) {
+    reads.control(ui, &["ambientLightColourAndIntensity"], |ui| {
+        colour(
+            ui,
+            "Ambient light",
+            &mut settings.ambient_colour_and_intensity,
+        )
+    });
+    let current = settings.environment.clone();
+    ComboBox::from_label("Environment map")
+        .selected_text(current.clone())
+        .show_ui(ui, |ui| {
+            for name in &state.environments {
+                if ui.selectable_label(*name == current, name).clicked() && *name != current {
+                    actions.push(Action::LoadEnvironment(name.clone()));
+                }
+            }
+        });
+    reads.note(ui, &["environmentCubeTexture"]);
 }
 
 /// The last thing done, then the buttons: the panel at the bottom grows upwards, so the

@@ -21,9 +21,12 @@ const WINDOW: [u32; 2] = [760, 760];
 const FIGURE_COMBO: (i32, i32) = (135, 36);
 const FIGURE_NONE: (i32, i32) = (92, 63);
 const FIGURE_EXPONENT_1: (i32, i32) = (110, 86);
-const EXPONENT_FIELD: (i32, i32) = (153, 611);
-const DIFFUSE_BUTTON: (i32, i32) = (45, 519);
-const DIFFUSE_FIELDS: [(i32, i32); 3] = [(98, 519), (150, 519), (198, 519)];
+/// The A/B button under a figure's caption of one line, and of two.
+const AB_BUTTON: (i32, i32) = (120, 72);
+const AB_BUTTON_UNDER_TWO_LINES: (i32, i32) = (120, 84);
+const EXPONENT_FIELD: (i32, i32) = (153, 624);
+const DIFFUSE_BUTTON: (i32, i32) = (45, 532);
+const DIFFUSE_FIELDS: [(i32, i32); 3] = [(98, 532), (150, 532), (198, 532)];
 const SAVE_SETTINGS: (i32, i32) = (349, 723);
 /// The quit question's first button, in the middle of the window.
 const SAVE_AND_QUIT: (i32, i32) = (172, 409);
@@ -101,6 +104,13 @@ fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
     s.click(FIGURE_EXPONENT_1.0, FIGURE_EXPONENT_1.1);
     s.shot("2-figure-exponent-1");
     assert_eq!(exponent(&f12(&s).1), 1.0, "the figure's exponent");
+    // A/B: the figure the lab compares it with, and back.
+    s.click(AB_BUTTON.0, AB_BUTTON.1);
+    s.shot("2b-a-b-exponent-55");
+    assert_eq!(exponent(&f12(&s).1), 55.0, "A/B shows exponent 55");
+    s.click(AB_BUTTON_UNDER_TWO_LINES.0, AB_BUTTON_UNDER_TWO_LINES.1);
+    s.shot("2c-a-b-back");
+    assert_eq!(exponent(&f12(&s).1), 1.0, "A/B again comes back");
     s.click(FIGURE_COMBO.0, FIGURE_COMBO.1);
     s.click(FIGURE_NONE.0, FIGURE_NONE.1);
     s.shot("3-back-to-none");

@@ -3,7 +3,7 @@
 use egui::{ComboBox, DragValue, Slider, Ui};
 
 use super::widgets::{angle, colour, number, slider, Reads};
-use super::{Action, UiState};
+use super::UiState;
 use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
 
 pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
@@ -21,35 +21,6 @@ pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
     });
     reads.control(ui, &["lightColourAndIntensity"], |ui| {
         colour(ui, "Colour and intensity", &mut light.colour_and_intensity)
-    });
-}
-
-/// The ambient light and the cube map.
-pub(super) fn environment(
-    ui: &mut Ui,
-    reads: &Reads,
-    state: &UiState,
-    settings: &mut Settings,
-    actions: &mut Vec<Action>,
-) {
-    reads.control(ui, &["ambientLightColourAndIntensity"], |ui| {
-        colour(
-            ui,
-            "Ambient light",
-            &mut settings.ambient_colour_and_intensity,
-        )
-    });
-    let current = settings.environment.clone();
-    reads.control(ui, &["environmentCubeTexture"], |ui| {
-        ComboBox::from_label("Environment map")
-            .selected_text(current.clone())
-            .show_ui(ui, |ui| {
-                for name in &state.environments {
-                    if ui.selectable_label(*name == current, name).clicked() && *name != current {
-                        actions.push(Action::LoadEnvironment(name.clone()));
-                    }
-                }
-            });
     });
 }
 

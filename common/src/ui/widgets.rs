@@ -17,14 +17,9 @@ impl Reads<'_> {
     /// Draws `add` dimmed with a "not read" note when the shader reads none of `uniforms`:
     /// its value then changes no pixel. It stays editable, for the shader still to come.
     pub fn control(&self, ui: &mut Ui, uniforms: &[&str], add: impl FnOnce(&mut Ui)) {
-        if uniforms.iter().any(|u| self.program.is_active(u)) {
+        let Some(why) = self.unread(uniforms) else {
             return add(ui);
-        }
-        let why = format!(
-            "{} does not read `{}`, so this changes no pixel now",
-            self.shader,
-            uniforms.join("` or `")
-        );
+        };
         ui.horizontal(|ui| {
             ui.scope(|ui| {
                 ui.multiply_opacity(0.45);
@@ -35,6 +30,26 @@ impl Reads<'_> {
             ui.label(RichText::new("not read").small().weak())
                 .on_hover_text(&why);
         });
+    }
+
+    /// Only the "not read" line, under a control drawn as it is.
+    pub fn note(&self, ui: &mut Ui, uniforms: &[&str]) {
+        if let Some(why) = self.unread(uniforms) {
+            ui.label(RichText::new("not read by this shader").small().weak())
+                .on_hover_text(why);
+        }
+    }
+
+    /// Why a control that sets `uniforms` changes nothing, if the shader reads none.
+    fn unread(&self, uniforms: &[&str]) -> Option<String> {
+        if uniforms.iter().any(|u| self.program.is_active(u)) {
+            return None;
+        }
+        Some(format!(
+            "{} does not read `{}`, so this changes no pixel now",
+            self.shader,
+            uniforms.join("` or `")
+        ))
     }
 }
 

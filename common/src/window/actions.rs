@@ -34,6 +34,11 @@ impl Running {
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
                 self.ui.selected_material = ui::first_material(&self.lab);
                 self.ui.history = History::default();
+                self.ui.model_to_open = None;
+                let path = path.canonicalize().unwrap_or(path);
+                if !self.ui.models.contains(&path) {
+                    self.ui.models.push(path.clone());
+                }
                 format!("loaded {}", path.display())
             }),
             Action::LoadFragmentShader(path) => Ok(self.switch_shader(&path)),
