@@ -350,7 +350,7 @@ fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> 
 }
 
 /// `step05_specular/shaders/fragment.glsl` rather than a long absolute path.
-fn short_name(path: &Path) -> String {
+pub fn short_name(path: &Path) -> String {
     let parts: Vec<_> = path.components().rev().take(3).collect();
     let tail: PathBuf = parts.into_iter().rev().collect();
     tail.display().to_string()

@@ -12,6 +12,12 @@ use tests::display::{has_xdotool, window_child, Display, Session};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
+/// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
+const HEAT_MAP_BOX: (i32, i32) = (33, 311);
+/// The Fragment Shader combo under a PASS.
+const SHADER_COMBO: (i32, i32) = (125, 320);
+/// step05_specular/shaders/fragment.glsl in its list.
+const STEP05_IN_COMBO: (i32, i32) = (136, 439);
 
 #[test]
 fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
@@ -43,12 +49,27 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     let first = (s.before_first_frame.iter()).find(|l| l.starts_with("check: "));
     let first = first.expect("the window checks the exercise it opens with");
     assert!(first.contains("FAIL"), "{first}");
+    // The heat map over a FAIL: the 3D view's corner, the clear colour before, is the
+    // map's black (no difference there) with it on.
+    let corner = |screen: &image::RgbImage| screen.get_pixel(420, 40).0;
+    let clear = corner(&s.shot("0-fail"));
+    assert!(
+        clear[1] > clear[0] + 10,
+        "the clear colour is green: {clear:?}"
+    );
+    s.click(HEAT_MAP_BOX.0, HEAT_MAP_BOX.1);
+    let map = corner(&s.shot("0b-heat-map"));
+    assert!(map.iter().all(|&c| c < 12), "the heat map's black: {map:?}");
 
     let answer = fs::read_to_string(step(5).fragment_shader).unwrap();
     fs::write(&exercise, &answer).unwrap();
     let pass = check(&s);
     assert!(pass.contains("PASS"), "{pass}");
-    s.shot("1-pass");
+    let after_pass = corner(&s.shot("1-pass"));
+    assert_eq!(
+        after_pass, clear,
+        "no heat map over a PASS: it would show nothing"
+    );
 
     // A misspelt name after the PASS: the save does not build.
     let broken = answer.replacen("dot(halfVector,", "dot(halfVectr,", 1);
@@ -65,4 +86,15 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     fs::write(&exercise, &answer).unwrap();
     assert!(check(&s).contains("PASS"));
     s.shot("3-mended");
+    // The step's own shader picked in the combo: the PASS was the exercise file's.
+    s.click(SHADER_COMBO.0, SHADER_COMBO.1);
+    s.shot("4-combo");
+    s.click(STEP05_IN_COMBO.0, STEP05_IN_COMBO.1);
+    let other = check(&s);
+    assert!(
+        other.starts_with("check: out of date: the window now draws")
+            && other.contains("step05_specular/shaders/fragment.glsl"),
+        "{other}"
+    );
+    s.shot("5-other-shader");
 }

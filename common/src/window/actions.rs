@@ -100,9 +100,10 @@ impl Running {
             }
         } else {
             live.out_of_date(format!(
-                "the window now draws {}, not the exercise file; pick {} again to check it",
-                drawn.display(),
-                self.start_shader.display()
+                "the window now draws {}, not your {}; pick it again in Fragment Shader to \
+                 check it",
+                ui::short_name(&drawn),
+                ui::short_name(&self.start_shader)
             ));
         }
     }
