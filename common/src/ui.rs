@@ -170,8 +170,10 @@ pub fn panel(
         .show(ui, |ui| save_and_screenshot(ui, state, &mut actions));
     let scroll = egui::ScrollArea::vertical()
         .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible);
+    // The files stay in sight: a shader's error shows under its name however far the
+    // panel is scrolled.
+    files(ui, state, lab, &mut actions);
     scroll.show(ui, |ui| {
-        files(ui, state, lab, &mut actions);
         let reads = Reads {
             program: &lab.program,
             shader: &short_name(&lab.reloader.fragment),

@@ -193,17 +193,20 @@ pub struct Session {
     pub errors: Receiver<String>,
     /// What it wrote on stderr before its first frame was done.
     pub before_first_frame: Vec<String>,
+    /// Stderr lines read while waiting for frames, not yet asked for.
+    kept: std::cell::RefCell<std::collections::VecDeque<String>>,
     /// Where `shot` writes its PNGs.
     pub dir: std::path::PathBuf,
 }
 
 impl Session {
-    /// Starts `command` (a `window_child`, with `SHADING_LAB_MARK_FIRST_FRAME` set) and
-    /// waits for its first frame; gives it the keyboard.
+    /// Starts `command` (a `window_child`, its frames marked on stderr) and waits for its
+    /// first frame; gives it the keyboard.
     pub fn start(mut command: Command, display: &Display, dir: &std::path::Path) -> Session {
         let mut child = command
             .current_dir(dir)
             .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+            .env("SHADING_LAB_MARK_FRAMES", "1")
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
@@ -226,6 +229,7 @@ impl Session {
             output,
             errors,
             before_first_frame,
+            kept: Default::default(),
             dir: dir.to_path_buf(),
         }
     }
@@ -234,10 +238,9 @@ impl Session {
         xdotool(&self.display, args);
     }
 
-    /// Moves the mouse there and clicks, as a person does: a move, a pause, a click.
+    /// Moves the mouse there and clicks.
     pub fn click(&self, x: i32, y: i32) {
         self.xdotool(&["mousemove", "--sync", &x.to_string(), &y.to_string()]);
-        self.settle();
         self.xdotool(&["click", "1"]);
         self.settle();
     }
@@ -252,14 +255,39 @@ impl Session {
         self.settle();
     }
 
-    /// Time for the window to handle the input and draw it.
+    /// Waits for the window to draw what the input did: its frames (each marked on
+    /// stderr), until it has been idle a while, as a window left alone is. Other stderr
+    /// lines are kept for [`Session::error_line`].
     pub fn settle(&self) {
-        std::thread::sleep(Duration::from_millis(400));
+        self.frames_until_idle(false);
+    }
+
+    /// `drew`: a frame is not waited for (nothing was asked of the window), only quiet.
+    fn frames_until_idle(&self, mut drew: bool) {
+        // Input that changes nothing (a move to where the pointer is) draws no frame.
+        let first = Instant::now() + Duration::from_secs(5);
+        let end = Instant::now() + Duration::from_secs(30);
+        loop {
+            let now = Instant::now();
+            let wait = match drew {
+                true => end
+                    .saturating_duration_since(now)
+                    .min(Duration::from_millis(250)),
+                false => first.saturating_duration_since(now),
+            };
+            match self.errors.recv_timeout(wait) {
+                Ok(line) if line == "frame done" => drew = true,
+                Ok(line) => self.kept.borrow_mut().push_back(line),
+                Err(_) => break,
+            }
+        }
+        // The frame is swapped; give the X server a moment to show it.
+        std::thread::sleep(Duration::from_millis(50));
     }
 
     /// The screen now, also written as `NAME.png` in the folder (to look at).
     pub fn shot(&self, name: &str) -> image::RgbImage {
-        self.settle();
+        self.frames_until_idle(true);
         let image = capture_screen(&self.display).expect("the screen can be read");
         image
             .save(self.dir.join(format!("{name}.png")))
@@ -272,9 +300,16 @@ impl Session {
         next_line(&self.output, "stdout", matches)
     }
 
-    /// Waits for a stderr line that `matches`; the line.
+    /// Waits for a stderr line that `matches` (frame marks aside); the line.
     pub fn error_line(&self, matches: impl Fn(&str) -> bool) -> String {
-        next_line(&self.errors, "stderr", matches)
+        let mut kept = self.kept.borrow_mut();
+        if let Some(at) = kept.iter().position(|l| matches(l)) {
+            let line = kept.remove(at).unwrap_or_default();
+            kept.drain(..at);
+            return line;
+        }
+        kept.clear();
+        next_line(&self.errors, "stderr", |l| l != "frame done" && matches(l))
     }
 
     /// Whether it exits (successfully) within `limit`; killed otherwise.

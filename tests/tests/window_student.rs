@@ -27,6 +27,7 @@ const AB_BUTTON_UNDER_TWO_LINES: (i32, i32) = (120, 84);
 const EXPONENT_FIELD: (i32, i32) = (153, 624);
 const DIFFUSE_BUTTON: (i32, i32) = (45, 532);
 const DIFFUSE_FIELDS: [(i32, i32); 3] = [(98, 532), (150, 532), (198, 532)];
+const RESET_MATERIAL: (i32, i32) = (76, 647);
 const SAVE_SETTINGS: (i32, i32) = (349, 723);
 /// The quit question's first button, in the middle of the window.
 const SAVE_AND_QUIT: (i32, i32) = (172, 409);
@@ -127,6 +128,13 @@ fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
     assert_eq!(exponent(&f12(&s).1), 55.0, "Ctrl+Z undoes the edit");
     s.key("ctrl+shift+z");
     assert_eq!(exponent(&f12(&s).1), 10.0, "Ctrl+Shift+Z redoes it");
+    // Reset material puts the step's back; Undo brings the student's back again.
+    s.click(RESET_MATERIAL.0, RESET_MATERIAL.1);
+    s.shot("4b-reset-material");
+    assert_eq!(exponent(&f12(&s).1), 55.0, "Reset material");
+    s.click(700, 700);
+    s.key("ctrl+z");
+    assert_eq!(exponent(&f12(&s).1), 10.0, "Ctrl+Z undoes the reset");
 
     // Esc with the colour picker open closes the picker, not the window.
     s.click(DIFFUSE_BUTTON.0, DIFFUSE_BUTTON.1);
