@@ -89,6 +89,22 @@ impl History {
     pub fn saved(&mut self) {
         self.unsaved = false;
     }
+
+    /// Forgets the edits (their settings are gone: another model, a figure), but not
+    /// that some were not saved.
+    pub fn forget_edits(&mut self) {
+        *self = History {
+            unsaved: self.unsaved,
+            ..History::default()
+        };
+    }
+
+    /// Takes `other`'s edits back (the student's own, after a figure), unsaved if
+    /// either's were.
+    pub fn restore(&mut self, other: History) {
+        let unsaved = self.unsaved || other.unsaved;
+        *self = History { unsaved, ..other };
+    }
 }
 
 /// Sets in `current` each value that differs between `from` and `to` to `to`'s.
@@ -175,6 +191,22 @@ mod tests {
         assert!(history.redo(&mut now));
         assert_eq!(now.materials["main_sphere"].specular_exponent, 10.0);
         assert!(!history.redo(&mut now), "nothing more to redo");
+    }
+
+    #[test]
+    fn edits_forgotten_for_a_figure_are_still_unsaved() {
+        let mut history = History::default();
+        let start = settings();
+        let mut edited = start.clone();
+        edited.light.distance = 9.0;
+        history.track(&start, &edited, false);
+        let own = history.clone();
+        history.forget_edits();
+        assert!(history.unsaved() && !history.can_undo());
+        history.restore(own);
+        assert!(history.unsaved() && history.can_undo());
+        history.saved();
+        assert!(!history.unsaved());
     }
 
     #[test]

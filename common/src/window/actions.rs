@@ -33,7 +33,7 @@ impl Running {
             Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
                 self.ui.selected_material = ui::first_material(&self.lab);
-                self.ui.history = History::default();
+                self.ui.history.forget_edits();
                 self.ui.model_to_open = None;
                 let path = path.canonicalize().unwrap_or(path);
                 if !self.ui.models.contains(&path) {
@@ -121,7 +121,7 @@ impl Running {
         self.lab.set_figure(gl, figure.as_ref())?;
         if figure.is_some() {
             self.own = self.own.take().or(own);
-            self.ui.history = History::default();
+            self.ui.history.forget_edits();
         } else if let Some(own) = self.own.take() {
             let size = self.lab.settings.size;
             if own.settings.environment != self.lab.settings.environment {
@@ -134,7 +134,7 @@ impl Running {
                 size,
                 ..own.settings
             };
-            self.ui.history = own.history;
+            self.ui.history.restore(own.history);
         }
         let shader = self.lab.fragment_shader().to_path_buf();
         if !self.ui.fragment_shaders.contains(&shader) {
