@@ -14,8 +14,9 @@ use tests::{scratch_dir, step};
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
 /// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
 const HEAT_MAP_BOX: (i32, i32) = (33, 311);
-/// The Fragment Shader combo under a PASS.
+/// The Fragment Shader combo under a PASS, and under the first check's FAIL.
 const SHADER_COMBO: (i32, i32) = (125, 320);
+const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 403);
 /// step05_specular/shaders/fragment.glsl in its list.
 const STEP05_IN_COMBO: (i32, i32) = (136, 439);
 
@@ -52,7 +53,13 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     // The heat map over a FAIL: the 3D view's corner, the clear colour before, is the
     // map's black (no difference there) with it on.
     let corner = |screen: &image::RgbImage| screen.get_pixel(420, 40).0;
-    let clear = corner(&s.shot("0-fail"));
+    let failed = s.shot("0-fail");
+    let clear = corner(&failed);
+    assert_eq!(
+        status_pixels(&failed, SHADER_COMBO_UNDER_FAIL.1),
+        0,
+        "no reload yet"
+    );
     assert!(
         clear[1] > clear[0] + 10,
         "the clear colour is green: {clear:?}"
@@ -65,7 +72,13 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     fs::write(&exercise, &answer).unwrap();
     let pass = check(&s);
     assert!(pass.contains("PASS"), "{pass}");
-    let after_pass = corner(&s.shot("1-pass"));
+    let passed = s.shot("1-pass");
+    let after_pass = corner(&passed);
+    // "reloaded HH:MM:SS" under the shader's name.
+    assert!(
+        status_pixels(&passed, SHADER_COMBO.1) > 20,
+        "the save's reload is said under the shader's name"
+    );
     assert_eq!(
         after_pass, clear,
         "no heat map over a PASS: it would show nothing"
@@ -80,12 +93,18 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
         stale.starts_with("check: out of date: the last save of"),
         "{stale}"
     );
-    s.shot("2-broken-save");
+    let broken_shot = s.shot("2-broken-save");
+    assert!(red_pixels(&broken_shot) > 100, "the error is shown in red");
 
     // Mended: checked again.
     fs::write(&exercise, &answer).unwrap();
     assert!(check(&s).contains("PASS"));
-    s.shot("3-mended");
+    let mended = s.shot("3-mended");
+    assert_eq!(red_pixels(&mended), 0, "no error left once mended");
+    assert!(
+        status_pixels(&mended, SHADER_COMBO.1) > 20,
+        "reloaded again"
+    );
     // The step's own shader picked in the combo: the PASS was the exercise file's.
     s.click(SHADER_COMBO.0, SHADER_COMBO.1);
     s.shot("4-combo");
@@ -97,4 +116,24 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
         "{other}"
     );
     s.shot("5-other-shader");
+}
+
+/// Text pixels in the line under the Fragment Shader combo at `combo_y`, where the time
+/// of "reloaded HH:MM:SS" is (right of the next section's "Light", were the line empty).
+fn status_pixels(screen: &image::RgbImage, combo_y: i32) -> usize {
+    let rows = (combo_y + 11) as u32..(combo_y + 24) as u32;
+    rows.flat_map(|y| (60..100).map(move |x| (x, y)))
+        .filter(|&(x, y)| screen.get_pixel(x, y).0.iter().all(|&c| c > 120))
+        .count()
+}
+
+/// The panel's pure red: its shader-error heading.
+fn red_pixels(screen: &image::RgbImage) -> usize {
+    (0..screen.height())
+        .flat_map(|y| (0..400).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, g, b] = screen.get_pixel(x, y).0;
+            r > 200 && g < 60 && b < 60
+        })
+        .count()
 }
