@@ -20,7 +20,7 @@ use crate::exercise::live::LiveCheck;
 use crate::files;
 use crate::headless::read_rgb8;
 use crate::lab::Lab;
-use crate::reload::{Reload, POLL_INTERVAL};
+use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
 use crate::step::Step;
 use crate::tools::FrameMarks;
@@ -256,39 +256,6 @@ impl ApplicationHandler for App {
 }
 
 impl Running {
-    /// Esc or the window's close button: quits, or with panel edits not saved asks first.
-    fn quit_asked(&mut self, event_loop: &ActiveEventLoop) {
-        if self.ui.history.unsaved() {
-            self.ui.asking_to_quit = true;
-        } else {
-            event_loop.exit();
-        }
-    }
-
-    /// A shader built or failed: the panel's status under the shader's name, and the
-    /// exercise check, which judges a good build and is out of date after a bad one.
-    fn reloaded(&mut self, outcome: &Reload) {
-        self.marks.reload(outcome);
-        match outcome {
-            Reload::Loaded(_) => {
-                self.ui.shader_status.loaded();
-                if let Some(live) = &mut self.exercise {
-                    live.recheck(&self.gl, &mut self.lab);
-                }
-            }
-            Reload::Failed(_) => {
-                self.ui.shader_status.failed();
-                if let Some(live) = &mut self.exercise {
-                    let file = self.lab.fragment_shader().file_name().unwrap_or_default();
-                    live.out_of_date(format!(
-                        "the last save of {} does not build",
-                        file.to_string_lossy()
-                    ));
-                }
-            }
-        }
-    }
-
     fn panel_pixels(&self) -> f32 {
         (PANEL_WIDTH * self.egui.egui_ctx.pixels_per_point()).round()
     }

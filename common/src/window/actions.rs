@@ -1,5 +1,6 @@
 //! What the panel asks the window to do with GL (a model, a shader, a cube map, a
-//! figure, a file to write), and the screenshot the panel's button and F12 take.
+//! figure, a file to write), the screenshot the panel's button and F12 take, a rebuilt
+//! shader, and quitting.
 
 use std::path::{Path, PathBuf};
 
@@ -12,6 +13,7 @@ use crate::reload::Reload;
 use crate::settings::Settings;
 use crate::settings_file;
 use crate::ui::{self, Action, History, LocalTime, SAVED_FOLDER};
+use winit::event_loop::ActiveEventLoop;
 
 /// The student's own settings, kept while a figure is shown, and their edits' history.
 pub(super) struct Own {
@@ -21,6 +23,39 @@ pub(super) struct Own {
 }
 
 impl Running {
+    /// Esc or the window's close button: quits, or with panel edits not saved asks first.
+    pub(super) fn quit_asked(&mut self, event_loop: &ActiveEventLoop) {
+        if self.ui.history.unsaved() {
+            self.ui.asking_to_quit = true;
+        } else {
+            event_loop.exit();
+        }
+    }
+
+    /// A shader built or failed: the panel's status under the shader's name, and the
+    /// exercise check, which judges a good build and is out of date after a bad one.
+    pub(super) fn reloaded(&mut self, outcome: &Reload) {
+        self.marks.reload(outcome);
+        match outcome {
+            Reload::Loaded(_) => {
+                self.ui.shader_status.loaded();
+                if let Some(live) = &mut self.exercise {
+                    live.recheck(&self.gl, &mut self.lab);
+                }
+            }
+            Reload::Failed(_) => {
+                self.ui.shader_status.failed();
+                if let Some(live) = &mut self.exercise {
+                    let file = self.lab.fragment_shader().file_name().unwrap_or_default();
+                    live.out_of_date(format!(
+                        "the last save of {} does not build",
+                        file.to_string_lossy()
+                    ));
+                }
+            }
+        }
+    }
+
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     pub(super) fn act(&mut self, action: Action) {
         let gl = &*self.gl;
