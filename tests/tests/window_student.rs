@@ -175,7 +175,7 @@ fn typing_the_labs_33_gives_the_labs_grey() {
     if let Some(n) = std::env::var_os(CHILD) {
         return child_window(&n.to_string_lossy());
     }
-    let Some((_display, s)) = start("typing_the_labs_33_gives_the_labs_grey", "6") else {
+    let Some((_display, mut s)) = start("typing_the_labs_33_gives_the_labs_grey", "6") else {
         return;
     };
     for field in DIFFUSE_FIELDS {
@@ -188,6 +188,15 @@ fn typing_the_labs_33_gives_the_labs_grey() {
         let c = c.as_float().unwrap();
         assert!((c - 33.0 / 255.0).abs() < 1e-6, "33 gives {c}, not 0.129");
     }
+    // Esc while typing leaves the field (egui applies what was typed as it is typed), not
+    // the window.
+    s.click(EXPONENT_FIELD.0, EXPONENT_FIELD.1);
+    s.key("ctrl+a");
+    s.type_text("77");
+    s.key("Escape");
+    s.shot("esc-in-a-field");
+    assert!(s.child.try_wait().unwrap().is_none(), "Esc in a field quit");
+    assert_eq!(exponent(&f12(&s).1), 77.0, "the value typed before Esc");
 }
 
 /// Save settings and F12 write under saved/ with a readable time, and say the full path.
