@@ -20,6 +20,13 @@ impl Display {
             let name = name.to_string_lossy().into_owned();
             return Some(Display { name, xvfb: None });
         }
+        Display::xvfb()
+    }
+
+    /// A new Xvfb of its own, even where there is a `$DISPLAY`: for tests that click
+    /// around a screen and read it back, which must not be a person's desktop or another
+    /// test's. `None` without Xvfb.
+    pub fn xvfb() -> Option<Display> {
         // -displayfd: Xvfb picks a free display itself (clearing stale locks) and writes
         // its number to stdout once it is ready for clients.
         let mut xvfb = Command::new("Xvfb")

@@ -1,5 +1,5 @@
-//! The window as a student uses it, by the X server's own mouse and keys (xdotool under
-//! Xvfb): an edit kept through a figure and back, undo and redo, Esc closing a pop-up
+//! The window as a student uses it, by the X server's own mouse and keys (xdotool, on an
+//! Xvfb of each test's own, never the user's display): an edit kept through a figure and back, undo and redo, Esc closing a pop-up
 //! before the window, the quit question, the lab's "33" typed, controls the shader does
 //! not read, and where a save goes. Each step is also a screenshot of the whole screen,
 //! in target/test-scratch/<test>-step<N>/, to look at. The clicks are at the panel's widgets in
@@ -48,7 +48,7 @@ fn start(test: &str, step_number: &str) -> Option<(Display, Session)> {
     if !has_xdotool() {
         return None;
     }
-    let Some(display) = Display::find() else {
+    let Some(display) = Display::xvfb() else {
         Display::skip_without();
         return None;
     };

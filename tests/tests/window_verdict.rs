@@ -38,7 +38,7 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     if !has_xdotool() {
         return;
     }
-    let Some(display) = Display::find() else {
+    let Some(display) = Display::xvfb() else {
         return Display::skip_without();
     };
     let test = "a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader";
