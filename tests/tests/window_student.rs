@@ -1,9 +1,11 @@
 //! The window as a student uses it, by the X server's own mouse and keys (xdotool, on an
-//! Xvfb of each test's own, never the user's display): an edit kept through a figure and back, undo and redo, Esc closing a pop-up
-//! before the window, the quit question, the lab's "33" typed, controls the shader does
-//! not read, and where a save goes. Each step is also a screenshot of the whole screen,
-//! in target/test-scratch/<test>-step<N>/, to look at. The clicks are at the panel's widgets in
-//! a 760×760 window at scale factor 1 (egui's layout there does not vary).
+//! Xvfb of each test's own, never the user's display): an edit kept through a figure and
+//! back, A/B, undo and redo, the resets, Esc closing a pop-up or leaving a field before
+//! the window, the quit question, the lab's "33" typed, a clamped value said, controls
+//! the shader does not read, and where a save goes. Each step is also a screenshot of
+//! the whole screen, in target/test-scratch/<test>-step<N>/, to look at. The clicks are
+//! at the panel's widgets in a 760×760 window at scale factor 1 (egui's layout there
+//! does not vary).
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
