@@ -20,14 +20,16 @@ impl Reads<'_> {
         let Some(why) = self.unread(uniforms) else {
             return add(ui);
         };
-        ui.horizontal(|ui| {
+        // Wrapped: the note goes under a row too long to take it.
+        ui.horizontal_wrapped(|ui| {
             ui.scope(|ui| {
                 ui.multiply_opacity(0.45);
                 add(ui);
             })
             .response
             .on_hover_text(&why);
-            ui.label(RichText::new("not read").small().weak())
+            let note = egui::Label::new(RichText::new("not read").small().weak());
+            ui.add(note.wrap_mode(egui::TextWrapMode::Extend))
                 .on_hover_text(&why);
         });
     }
