@@ -5,12 +5,29 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use egui::{ComboBox, DragValue, RichText, Slider, Ui};
+use egui::{ComboBox, Ui};
 
 use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
-use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
+use crate::settings::Settings;
+
+mod clock;
+mod history;
+mod shader_status;
+mod widgets;
+pub use clock::LocalTime;
+pub use history::History;
+pub use shader_status::ShaderStatus;
+mod editors;
+mod edits;
+mod figure_combo;
+use editors::{camera, light, materials};
+pub use edits::quit_dialog;
+use edits::{reset, undo_keys, Part};
+use figure_combo::figure_combo;
+use widgets::colour;
+use widgets::Reads;
 
 /// Width of the panel in logical pixels (egui's points), as in the original program.
 pub const PANEL_WIDTH: f32 = 400.0;
@@ -21,9 +38,17 @@ pub enum Action {
     LoadEnvironment(String),
     SaveSettings(PathBuf),
     Screenshot,
-    /// A lab figure, or `None` for the step's default view.
+    /// A lab figure, or `None` for the student's own settings.
     ShowFigure(Option<Figure>),
+    /// Close the window, after saving the settings to the path if one is given.
+    Quit {
+        save: Option<PathBuf>,
+    },
 }
+
+/// Where Save settings and Screenshot write, under the current folder; the repository
+/// ignores it, so a student's files stay out of `git status`.
+pub const SAVED_FOLDER: &str = "saved";
 
 /// What the panel remembers between frames.
 pub struct UiState {
@@ -38,6 +63,16 @@ pub struct UiState {
     pub status: String,
     /// Thumbnails: GL texture to the id egui draws it with.
     pub thumbnails: HashMap<glow::Texture, egui::TextureId>,
+    /// The panel's edits, for undo and redo.
+    pub history: History,
+    /// The shader's last build, shown under its combo.
+    pub shader_status: ShaderStatus,
+    /// The student asked to quit with edits not saved: the window asks what to do.
+    pub asking_to_quit: bool,
+    /// The figure whose A/B button showed the one shown now.
+    pub compared_from: Option<String>,
+    /// The path typed after Model's "Open…", while its field is open.
+    pub model_to_open: Option<String>,
 }
 
 impl UiState {
@@ -63,9 +98,14 @@ impl UiState {
             environments,
             figures,
             selected_material,
-            settings_path: format!("{}.toml", lab.step.name),
+            settings_path: format!("{}/{}.toml", SAVED_FOLDER, lab.step.name),
             status,
             thumbnails: HashMap::new(),
+            history: History::default(),
+            shader_status: ShaderStatus::default(),
+            asking_to_quit: false,
+            compared_from: None,
+            model_to_open: None,
         }
     }
 }
@@ -80,37 +120,6 @@ pub fn first_material(lab: &Lab) -> String {
     name.cloned().unwrap_or_default()
 }
 
-/// The Figure combo: the lab's figures for this step, or none (the step's default), with
-/// the chosen figure's caption under it. Returns a new choice.
-fn figure_combo(ui: &mut Ui, figures: &[Figure], current: Option<&str>) -> Option<Option<Figure>> {
-    if figures.is_empty() {
-        return None;
-    }
-    let shown = figures.iter().find(|f| Some(f.name.as_str()) == current);
-    let mut choice = None;
-    ComboBox::from_label("Figure")
-        .width(260.0)
-        .selected_text(shown.map_or("none: the step's default", |f| f.title.as_str()))
-        .show_ui(ui, |ui| {
-            if ui
-                .selectable_label(current.is_none(), "none: the step's default")
-                .clicked()
-            {
-                choice = Some(None);
-            }
-            for figure in figures {
-                let selected = current == Some(figure.name.as_str());
-                if ui.selectable_label(selected, &figure.title).clicked() {
-                    choice = Some(Some(figure.clone()));
-                }
-            }
-        });
-    if let Some(figure) = shown {
-        ui.label(RichText::new(&figure.caption).small());
-    }
-    choice.filter(|new| new.as_ref().map(|f| f.name.as_str()) != current)
-}
-
 /// Draws the panel; returns what the window must do with GL. Thumbnails are drawn for
 /// the textures in `state.thumbnails` (the window registers them with egui).
 /// In exercise mode, the check of the student's last good save comes under the title.
@@ -121,27 +130,83 @@ pub fn panel(
     exercise: Option<&mut LiveCheck>,
 ) -> Vec<Action> {
     let mut actions = Vec::new();
+    undo_keys(ui, state, lab);
+    let before = lab.settings.clone();
     ui.heading(lab.step.title);
     if let Some(live) = exercise {
         live.panel(ui);
     }
-    if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref()) {
+    let came_from = &mut state.compared_from;
+    if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref(), came_from) {
         actions.push(Action::ShowFigure(figure));
     }
-    shader_error(ui, lab);
-    egui::ScrollArea::vertical().show(ui, |ui| {
-        files(ui, state, lab, &mut actions);
-        section(ui, "Light", |ui| light(ui, &mut lab.settings.light));
+    let mut undo = None;
+    ui.horizontal(|ui| {
+        let (can_undo, can_redo) = (state.history.can_undo(), state.history.can_redo());
+        if (ui.add_enabled(can_undo, egui::Button::new("Undo")))
+            .on_hover_text("Undo the last panel edit (Ctrl+Z)")
+            .clicked()
+        {
+            undo = Some(true);
+        }
+        if (ui.add_enabled(can_redo, egui::Button::new("Redo")))
+            .on_hover_text("Redo it (Ctrl+Shift+Z)")
+            .clicked()
+        {
+            undo = Some(false);
+        }
+        if ui
+            .button("Reset all")
+            .on_hover_text(
+                "Every value back to the step's (or the figure's) own; Undo brings yours back",
+            )
+            .clicked()
+        {
+            reset(state, lab, Part::All, &mut actions);
+        }
+    });
+    // Save and Screenshot stay in sight at the bottom, however tall the rest is.
+    egui::Panel::bottom("save and screenshot")
+        .show(ui, |ui| save_and_screenshot(ui, state, &mut actions));
+    let scroll = egui::ScrollArea::vertical()
+        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible);
+    // The files stay in sight: a shader's error shows under its name however far the
+    // panel is scrolled.
+    files(ui, state, lab, &mut actions);
+    scroll.show(ui, |ui| {
+        let reads = Reads {
+            program: &lab.program,
+            shader: &short_name(&lab.reloader.fragment),
+        };
+        let mut reset_light = false;
+        section(ui, "Light", |ui| {
+            light(ui, &reads, &mut lab.settings.light);
+            reset_light = ui.button("Reset light").clicked();
+        });
         section(ui, "Environment", |ui| {
             let sampled = lab.program.samples_cube_map();
-            environment(ui, state, &mut lab.settings, sampled, &mut actions)
+            environment(ui, &reads, state, &mut lab.settings, sampled, &mut actions)
         });
         section(ui, "Camera", |ui| camera(ui, &mut lab.settings.camera));
-        section(ui, "Materials", |ui| materials(ui, state, lab));
-        ui.separator();
-        save_and_screenshot(ui, state, &mut actions);
+        let mut reset_material = false;
+        section(ui, "Materials", |ui| {
+            reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
+        });
         section(ui, "Mouse and keys", keys);
+        if reset_light {
+            reset(state, lab, Part::Light, &mut actions);
+        }
+        if reset_material {
+            reset(state, lab, Part::Material, &mut actions);
+        }
     });
+    let still_editing = ui.input(|i| i.pointer.any_down()) || ui.ctx().egui_wants_keyboard_input();
+    state.history.track(&before, &lab.settings, still_editing);
+    match undo {
+        Some(true) => state.history.undo(&mut lab.settings),
+        Some(false) => state.history.redo(&mut lab.settings),
+        None => false,
+    };
     actions
 }
 
@@ -152,27 +217,32 @@ fn section(ui: &mut Ui, title: &str, add_contents: impl FnOnce(&mut Ui)) {
         .show(ui, add_contents);
 }
 
-/// The last reload's error, in red, while the last good shader draws.
-fn shader_error(ui: &mut Ui, lab: &Lab) {
-    let Some(error) = &lab.reloader.error else {
-        return;
-    };
-    ui.label(
-        RichText::new("Shader error (the last good shader is drawing):").color(egui::Color32::RED),
-    );
-    ui.label(
-        RichText::new(error)
-            .monospace()
-            .small()
-            .color(egui::Color32::LIGHT_RED),
-    );
-}
-
 /// The Model and Fragment Shader combos.
-fn files(ui: &mut Ui, state: &UiState, lab: &Lab, actions: &mut Vec<Action>) {
+fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>) {
     let current_model = lab.model.data.path.clone();
-    if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
-        actions.push(Action::LoadModel(path));
+    ui.horizontal(|ui| {
+        if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
+            actions.push(Action::LoadModel(path));
+        }
+        if ui
+            .button("Open…")
+            .on_hover_text("Load another .obj file by its path")
+            .clicked()
+        {
+            state.model_to_open.get_or_insert_with(String::new);
+        }
+    });
+    if let Some(path) = &mut state.model_to_open {
+        ui.horizontal(|ui| {
+            let field = ui.add(
+                egui::TextEdit::singleline(path)
+                    .hint_text("path/to/model.obj (Blender: File > Export > Wavefront)"),
+            );
+            let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if (ui.button("Open").clicked() || entered) && !path.trim().is_empty() {
+                actions.push(Action::LoadModel(PathBuf::from(path.trim())));
+            }
+        });
     }
     let current_shader = lab.fragment_shader().to_path_buf();
     if let Some(path) = path_combo(
@@ -183,35 +253,26 @@ fn files(ui: &mut Ui, state: &UiState, lab: &Lab, actions: &mut Vec<Action>) {
     ) {
         actions.push(Action::LoadFragmentShader(path));
     }
+    let error = lab.reloader.error.as_deref();
+    (state.shader_status).show(ui, error, lab.fragment_shader());
 }
 
-fn light(ui: &mut Ui, light: &mut LightSettings) {
-    angle(ui, "Yaw", &mut light.yaw_deg);
-    ui.add(Slider::new(&mut light.yaw_speed, -360.0..=360.0).text("Yaw speed (°/s)"));
-    angle(ui, "Pitch", &mut light.pitch_deg);
-    ui.add(Slider::new(&mut light.pitch_speed, -360.0..=360.0).text("Pitch speed (°/s)"));
-    ui.add(
-        DragValue::new(&mut light.distance)
-            .speed(0.01)
-            .range(0.0..=f32::MAX)
-            .prefix("Distance "),
-    );
-    colour(ui, "Colour and intensity", &mut light.colour_and_intensity);
-}
-
-/// The ambient light and the cube map (`sampled`: whether the shader reads it).
+/// The ambient light and the cube map (`sampled`: whether the shader samples one).
 fn environment(
     ui: &mut Ui,
+    reads: &Reads,
     state: &UiState,
     settings: &mut Settings,
     sampled: bool,
     actions: &mut Vec<Action>,
 ) {
-    colour(
-        ui,
-        "Ambient light",
-        &mut settings.ambient_colour_and_intensity,
-    );
+    reads.control(ui, &["ambientLightColourAndIntensity"], |ui| {
+        colour(
+            ui,
+            "Ambient light",
+            &mut settings.ambient_colour_and_intensity,
+        )
+    });
     let current = settings.environment.clone();
     ComboBox::from_label("Environment map")
         .selected_text(current.clone())
@@ -222,69 +283,33 @@ fn environment(
                 }
             }
         });
+    reads.note(ui, &["environmentCubeTexture"]);
     if !sampled {
-        ui.weak("This shader does not sample the cube map: it is loaded when one does.");
+        ui.weak("The cube map is loaded when a shader samples it.");
     }
 }
 
-fn camera(ui: &mut Ui, camera: &mut CameraSettings) {
-    angle(ui, "Yaw", &mut camera.yaw_deg);
-    ui.add(Slider::new(&mut camera.pitch_deg, -89.0..=89.0).text("Pitch"));
-    ui.add(
-        DragValue::new(&mut camera.distance)
-            .speed(0.01)
-            .range(1.0..=f32::MAX)
-            .prefix("Distance "),
-    );
-}
-
-/// Pick a material, edit it, and see its texture maps.
-fn materials(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) {
-    let materials = &mut lab.settings.materials;
-    ComboBox::from_label("Material")
-        .selected_text(state.selected_material.clone())
-        .show_ui(ui, |ui| {
-            for name in materials.keys() {
-                ui.selectable_value(&mut state.selected_material, name.clone(), name);
-            }
-        });
-    if let Some(material) = materials.get_mut(&state.selected_material) {
-        material_editor(ui, material);
-    }
-    let model = &lab.model;
-    let Some(index) = (model.materials().iter()).position(|m| m.name == state.selected_material)
-    else {
-        return;
-    };
-    ui.horizontal_wrapped(|ui| {
-        for (label, texture) in model.textures_of(index) {
-            let Some(&id) = state.thumbnails.get(&texture) else {
-                continue;
-            };
-            ui.vertical(|ui| {
-                ui.image((id, egui::vec2(64.0, 64.0)));
-                ui.small(label);
-            });
-        }
-    });
-}
-
+/// The last thing done, then the buttons: the panel at the bottom grows upwards, so the
+/// buttons stay where they are whatever the message's length.
 fn save_and_screenshot(ui: &mut Ui, state: &mut UiState, actions: &mut Vec<Action>) {
+    if !state.status.is_empty() {
+        ui.small(&state.status);
+    }
     ui.horizontal(|ui| {
-        ui.text_edit_singleline(&mut state.settings_path);
+        ui.text_edit_singleline(&mut state.settings_path)
+            .on_hover_text("relative to the folder the lab was started in");
         if ui.button("Save settings").clicked() {
             actions.push(Action::SaveSettings(PathBuf::from(&state.settings_path)));
         }
     });
     if ui
         .button("Screenshot")
-        .on_hover_text("Writes the 3D view as a PNG (F12) and its settings beside it")
+        .on_hover_text(format!(
+            "Writes the 3D view as a PNG (F12) and its settings beside it, in {SAVED_FOLDER}/"
+        ))
         .clicked()
     {
         actions.push(Action::Screenshot);
-    }
-    if !state.status.is_empty() {
-        ui.small(&state.status);
     }
 }
 
@@ -305,75 +330,48 @@ fn keys(ui: &mut Ui) {
     }
 }
 
-fn material_editor(ui: &mut Ui, material: &mut MaterialSettings) {
-    colour(ui, "Diffuse", &mut material.diffuse);
-    colour(ui, "Specular", &mut material.specular);
-    colour(ui, "Emissive", &mut material.emissive);
-    ui.add(Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"));
-    ui.add(
-        Slider::new(&mut material.specular_exponent, 1.0..=2000.0)
-            .logarithmic(true)
-            .text("Specular exponent"),
-    );
-}
-
-/// A linear RGB colour: a picker, and the numbers (which may go above 1 for intensity).
-fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3) {
-    ui.horizontal(|ui| {
-        let mut rgb = value.to_array();
-        let mut clamped = rgb.map(|c| c.clamp(0.0, 1.0));
-        if ui.color_edit_button_rgb(&mut clamped).changed() {
-            rgb = clamped;
-        }
-        for c in &mut rgb {
-            ui.add(
-                DragValue::new(c)
-                    .speed(0.005)
-                    .range(0.0..=f32::MAX)
-                    .max_decimals(3),
-            );
-        }
-        ui.label(label);
-        *value = glam::Vec3::from_array(rgb);
-    });
-}
-
-fn angle(ui: &mut Ui, label: &str, degrees: &mut f32) {
-    ui.add(
-        DragValue::new(degrees)
-            .speed(0.5)
-            .suffix("°")
-            .prefix(format!("{label} ")),
-    );
-}
-
-/// A combo of files shown by name; returns the one picked if it differs.
+/// A combo of files shown by name; returns the one picked if it differs. A long name is
+/// cut short with "…" (the label keeps its room), the full path on hover.
 fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> Option<PathBuf> {
     let current = current.canonicalize().unwrap_or(current.to_path_buf());
     let current = current.as_path();
     let mut picked = None;
     ComboBox::from_label(label)
-        .selected_text(short_name(current))
-        .width(260.0)
+        .selected_text(cut_short(&short_name(current), 30))
+        .width(240.0)
         .show_ui(ui, |ui| {
             for path in choices {
                 if ui
                     .selectable_label(path == current, short_name(path))
+                    .on_hover_text(path.display().to_string())
                     .clicked()
                     && path != current
                 {
                     picked = Some(path.clone());
                 }
             }
-        });
+        })
+        .response
+        .on_hover_text(current.display().to_string());
     picked
 }
 
 /// `step05_specular/shaders/fragment.glsl` rather than a long absolute path.
-fn short_name(path: &Path) -> String {
+pub fn short_name(path: &Path) -> String {
     let parts: Vec<_> = path.components().rev().take(3).collect();
     let tail: PathBuf = parts.into_iter().rev().collect();
     tail.display().to_string()
+}
+
+/// At most `chars` characters of `text`, its end kept: a long name gives its start a
+/// "…" so that the combo's label keeps its room.
+fn cut_short(text: &str, chars: usize) -> String {
+    let count = text.chars().count();
+    if count <= chars {
+        return text.to_string();
+    }
+    let tail: String = text.chars().skip(count + 1 - chars).collect();
+    format!("…{tail}")
 }
 
 fn files_in(folder: &Path, extension: &str) -> Vec<PathBuf> {

@@ -20,7 +20,7 @@ use crate::exercise::live::LiveCheck;
 use crate::files;
 use crate::headless::read_rgb8;
 use crate::lab::Lab;
-use crate::reload::{Reload, POLL_INTERVAL};
+use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
 use crate::step::Step;
 use crate::tools::FrameMarks;
@@ -131,6 +131,12 @@ struct Running {
     exercise: Option<LiveCheck>,
     /// The last settings that passed `Settings::check`.
     good_settings: crate::settings::Settings,
+    /// While a figure is shown: the student's own settings and edits, for "none".
+    own: Option<actions::Own>,
+    /// Set by the quit dialog: close after this frame.
+    quit: bool,
+    /// The fragment shader the window opened with (in exercise mode, the exercise file).
+    start_shader: std::path::PathBuf,
 }
 
 impl ApplicationHandler for App {
@@ -163,7 +169,7 @@ impl ApplicationHandler for App {
             self.redraw.request(Duration::ZERO);
         }
         match event {
-            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::CloseRequested => running.quit_asked(event_loop),
             // The window's keys (F12 is the panel's Screenshot button); no key a student
             // types into the panel's text fields.
             WindowEvent::KeyboardInput { event, .. }
@@ -171,7 +177,7 @@ impl ApplicationHandler for App {
                     && !running.egui.egui_ctx.egui_wants_keyboard_input()
                     && running.key(&event) =>
             {
-                event_loop.exit()
+                running.quit_asked(event_loop)
             }
             WindowEvent::Resized(size) => {
                 // A minimised window is 0×0: keep the old surface and draw nothing.
@@ -223,7 +229,7 @@ impl ApplicationHandler for App {
                     self.error = Some(error);
                     event_loop.exit();
                 }
-                if last {
+                if last || running.quit {
                     event_loop.exit();
                 }
             }
@@ -237,10 +243,7 @@ impl ApplicationHandler for App {
         };
         // A saved shader is built here, so that it is drawn at once.
         if let Some(outcome) = running.lab.check_shaders(&running.gl) {
-            running.marks.reload(&outcome);
-            if let (Reload::Loaded(_), Some(live)) = (&outcome, &mut running.exercise) {
-                live.recheck(&running.gl, &mut running.lab);
-            }
+            running.reloaded(&outcome);
             self.redraw.request(Duration::ZERO);
         }
         let light = &running.lab.settings.light;
@@ -295,6 +298,7 @@ impl Running {
             if let Some(live) = exercise.as_mut() {
                 live.overlay(root);
             }
+            actions.extend(ui::quit_dialog(root.ctx(), ui));
         });
         for action in actions {
             self.act(action);
@@ -376,6 +380,13 @@ fn open(
     } = create_window(event_loop, attributes, ApiPreference::FallbackEgl)?;
     // The panel first: meanwhile the cube map's faces go on decoding on their threads.
     let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
+    // The colour picker's numbers as linear fractions, the values the fields beside it
+    // show × 255 (its default is sRGB-encoded bytes, which the lab's "33" is not).
+    // A scroll bar a student sees and can grab, not egui's hairline that floats.
+    (egui.egui_ctx).all_styles_mut(|style| {
+        style.visuals.numeric_color_space = egui::style::NumericColorSpace::Linear;
+        style.spacing.scroll = egui::style::ScrollStyle::solid();
+    });
     let on_repaint = redraw.clone();
     (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
     let mut lab = match prepared {
@@ -399,6 +410,7 @@ fn open(
     };
     let mut ui = UiState::new(&lab);
     register_thumbnails(&mut egui, &mut ui, &lab);
+    let start_shader = lab.fragment_shader().to_path_buf();
     Ok(Running {
         start_camera: lab.settings.camera.clone(),
         paused_light: None,
@@ -415,5 +427,8 @@ fn open(
         dragging: None,
         marks: FrameMarks::default(),
         exercise,
+        own: None,
+        quit: false,
+        start_shader,
     })
 }

@@ -1,0 +1,139 @@
+//! Exercise mode in a real window, as a student uses it: a verdict belongs to one file
+//! and one version of it. After a PASS, a save that does not build marks it out of date,
+//! and so does drawing another shader from the Fragment Shader combo; the shader's status
+//! under its name says when it was last built, or its error. Screenshots of the whole
+//! screen go to target/test-scratch/<test>/, to look at.
+
+use std::fs;
+
+use common::cli::Size;
+use common::Options;
+use tests::display::{has_xdotool, window_child, Display, Session};
+use tests::{scratch_dir, step};
+
+const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
+/// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
+const HEAT_MAP_BOX: (i32, i32) = (33, 311);
+/// The Fragment Shader combo under a PASS, and under the first check's FAIL.
+const SHADER_COMBO: (i32, i32) = (125, 320);
+const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 403);
+/// step05_specular/shaders/fragment.glsl in its list.
+const STEP05_IN_COMBO: (i32, i32) = (136, 439);
+
+#[test]
+fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
+    if let Some(path) = std::env::var_os(CHILD) {
+        let options = Options {
+            fragment_shader: Some(path.into()),
+            exercise: true,
+            size: Some(Size {
+                width: 760,
+                height: 760,
+            }),
+            ..Options::default()
+        };
+        common::run_with(step(5), options).expect("the window runs");
+        return;
+    }
+    if !has_xdotool() {
+        return;
+    }
+    let Some(display) = Display::xvfb() else {
+        return Display::skip_without();
+    };
+    let test = "a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader";
+    let dir = scratch_dir(test);
+    let exercise = dir.join("exercises/step05_specular.glsl");
+    let command = window_child(test, (CHILD, exercise.as_os_str()), &display);
+    let s = Session::start(command, &display, &dir);
+    let check = |s: &Session| s.error_line(|l| l.starts_with("check: "));
+    let first = (s.before_first_frame.iter()).find(|l| l.starts_with("check: "));
+    let first = first.expect("the window checks the exercise it opens with");
+    assert!(first.contains("FAIL"), "{first}");
+    // The heat map over a FAIL: the 3D view's corner, the clear colour before, is the
+    // map's black (no difference there) with it on.
+    let corner = |screen: &image::RgbImage| screen.get_pixel(420, 40).0;
+    let failed = s.shot("0-fail");
+    let clear = corner(&failed);
+    assert_eq!(
+        status_pixels(&failed, SHADER_COMBO_UNDER_FAIL.1),
+        0,
+        "no reload yet"
+    );
+    assert!(
+        clear[1] > clear[0] + 10,
+        "the clear colour is green: {clear:?}"
+    );
+    s.click(HEAT_MAP_BOX.0, HEAT_MAP_BOX.1);
+    let map = corner(&s.shot("0b-heat-map"));
+    assert!(map.iter().all(|&c| c < 12), "the heat map's black: {map:?}");
+
+    let answer = fs::read_to_string(step(5).fragment_shader).unwrap();
+    fs::write(&exercise, &answer).unwrap();
+    let pass = check(&s);
+    assert!(pass.contains("PASS"), "{pass}");
+    let passed = s.shot("1-pass");
+    let after_pass = corner(&passed);
+    // "reloaded HH:MM:SS" under the shader's name.
+    assert!(
+        status_pixels(&passed, SHADER_COMBO.1) > 20,
+        "the save's reload is said under the shader's name"
+    );
+    assert_eq!(
+        after_pass, clear,
+        "no heat map over a PASS: it would show nothing"
+    );
+
+    // A misspelt name after the PASS: the save does not build.
+    let broken = answer.replacen("dot(halfVector,", "dot(halfVectr,", 1);
+    assert!(broken != answer, "the step's shader has dot(halfVector, …)");
+    fs::write(&exercise, &broken).unwrap();
+    let stale = check(&s);
+    assert!(
+        stale.starts_with("check: out of date: the last save of"),
+        "{stale}"
+    );
+    let broken_shot = s.shot("2-broken-save");
+    assert!(red_pixels(&broken_shot) > 100, "the error is shown in red");
+
+    // Mended: checked again.
+    fs::write(&exercise, &answer).unwrap();
+    assert!(check(&s).contains("PASS"));
+    let mended = s.shot("3-mended");
+    assert_eq!(red_pixels(&mended), 0, "no error left once mended");
+    assert!(
+        status_pixels(&mended, SHADER_COMBO.1) > 20,
+        "reloaded again"
+    );
+    // The step's own shader picked in the combo: the PASS was the exercise file's.
+    s.click(SHADER_COMBO.0, SHADER_COMBO.1);
+    s.shot("4-combo");
+    s.click(STEP05_IN_COMBO.0, STEP05_IN_COMBO.1);
+    let other = check(&s);
+    assert!(
+        other.starts_with("check: out of date: the window now draws")
+            && other.contains("step05_specular/shaders/fragment.glsl"),
+        "{other}"
+    );
+    s.shot("5-other-shader");
+}
+
+/// Text pixels in the line under the Fragment Shader combo at `combo_y`, where the time
+/// of "reloaded HH:MM:SS" is (right of the next section's "Light", were the line empty).
+fn status_pixels(screen: &image::RgbImage, combo_y: i32) -> usize {
+    let rows = (combo_y + 11) as u32..(combo_y + 24) as u32;
+    rows.flat_map(|y| (60..100).map(move |x| (x, y)))
+        .filter(|&(x, y)| screen.get_pixel(x, y).0.iter().all(|&c| c > 120))
+        .count()
+}
+
+/// The panel's pure red: its shader-error heading.
+fn red_pixels(screen: &image::RgbImage) -> usize {
+    (0..screen.height())
+        .flat_map(|y| (0..400).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, g, b] = screen.get_pixel(x, y).0;
+            r > 200 && g < 60 && b < 60
+        })
+        .count()
+}
