@@ -12,6 +12,7 @@ pub mod child;
 pub mod heatmap;
 pub(crate) mod live;
 pub mod mistakes;
+pub mod verdict;
 pub mod views;
 
 use std::fmt::Write as _;
@@ -27,6 +28,7 @@ use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
 use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
+pub use verdict::summary;
 
 /// Where a step's exercise file is: `exercises/STEP.glsl` in the workspace (git-ignored).
 pub fn exercise_path(step: &Step) -> PathBuf {
@@ -118,17 +120,28 @@ pub enum Outcome {
     Failed(child::Failure),
 }
 
-/// Checks `shader` against `references`, its frames rendered by a child from `start`,
-/// each render capped at `cap`.
+/// Checks `shader` against `references`, its frames rendered by a child from `start`;
+/// the child may take up to `cap` to start, and each view up to its cap
+/// ([`References::caps`], at most `cap`).
 pub fn check_file(
     references: &References,
     start: child::Starter,
     shader: &Path,
     cap: Duration,
 ) -> Outcome {
-    let names: Vec<String> = references.views.iter().map(|v| v.name.clone()).collect();
-    match child::render(start, shader, &names, cap) {
-        Ok(frames) => Outcome::Checked(references.judge(&frames), frames),
+    let waits: Vec<child::Wait> = (references.views.iter().zip(references.caps(cap)))
+        .zip(&references.seconds)
+        .map(|((view, cap), &seconds)| child::Wait {
+            name: view.name.clone(),
+            cap,
+            answer: Duration::from_secs_f64(seconds),
+        })
+        .collect();
+    match child::render(start, shader, &waits, cap) {
+        Ok(rendered) => Outcome::Checked(
+            references.judge_counted(&rendered.frames, &rendered.non_finite),
+            rendered.frames,
+        ),
         Err(failure) => Outcome::Failed(failure),
     }
 }
@@ -136,8 +149,8 @@ pub fn check_file(
 /// The rule in words, for reports.
 pub fn tolerance() -> String {
     format!(
-        "a view passes when no channel differs by more than {MAX_CODES} codes of 255 and 99 % \
-         of the pixels by at most {P99_CODES} (rendered at {}x{})",
+        "a view passes when no channel differs by more than {MAX_CODES} codes of 255, 99 % \
+         of the pixels by at most {P99_CODES}, and no pixel is NaN or infinite (rendered at {}x{})",
         CHECK_SIZE[0], CHECK_SIZE[1]
     )
 }
@@ -156,38 +169,34 @@ pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> Strin
         shader.display(),
         references.step.title
     );
-    let _ = writeln!(text, "  {:width$}  result  mean    p99  max", "view");
+    let _ = writeln!(
+        text,
+        "  {:width$}  result  mean    p99  max  NaN/inf",
+        "view"
+    );
     for view in &verdict.views {
         let d = &view.difference;
-        let result = if d.passes() { "pass" } else { "FAIL" };
+        let result = if view.passes() { "pass" } else { "FAIL" };
         let _ = writeln!(
             text,
-            "  {:width$}  {result}    {:6.3}  {:3}  {:3}",
-            view.name, d.mean, d.p99, d.max
+            "  {:width$}  {result}    {:6.3}  {:3}  {:3}  {}",
+            view.name, d.mean, d.p99, d.max, view.non_finite
         );
     }
     let _ = writeln!(text, "({})", tolerance());
     text += &summary(verdict);
-    text
-}
-
-/// One line or two: pass, or fail and what it looks like.
-pub fn summary(verdict: &Verdict) -> String {
-    if verdict.pass {
-        return "PASS: every view matches the step's own shader.\n".to_string();
-    }
-    let failed = verdict
-        .views
-        .iter()
-        .filter(|v| !v.difference.passes())
-        .count();
-    let mut text = format!("FAIL: {failed} of {} views differ.\n", verdict.views.len());
-    if let Some(looks) = &verdict.looks_like {
-        let _ = writeln!(
-            text,
-            "It looks like {} (mean {:.2} codes from that, {:.2} from the step's): see the lab's section {}.",
-            looks.candidate.title, looks.distance, looks.distance_to_step, looks.candidate.section
-        );
+    if let (None, Some(nearest)) = (&verdict.looks_like, &verdict.nearest) {
+        if !verdict.pass {
+            let _ = writeln!(
+                text,
+                "(The nearest known mistake, {}, is {:.2} codes away against {:.2} from the step's: \
+                 a name is given at {:.0} % or less.)",
+                nearest.candidate.title,
+                nearest.distance,
+                nearest.distance_to_step,
+                verdict::NAME_RATIO * 100.0
+            );
+        }
     }
     text
 }

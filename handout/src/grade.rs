@@ -126,11 +126,7 @@ pub fn grade(
                             looks_like: verdict
                                 .looks_like
                                 .map(|l| (l.candidate.title, l.candidate.section)),
-                            failed_views: verdict
-                                .views
-                                .iter()
-                                .filter(|v| !v.difference.passes())
-                                .count(),
+                            failed_views: verdict.views.iter().filter(|v| !v.passes()).count(),
                             views: verdict.views.len(),
                         }
                     }
@@ -259,7 +255,7 @@ fn cell_html(file: &Path, cell: &Cell) -> String {
                 Failure::Compile(log) => {
                     format!("<b>fail</b>: does not compile<pre>{}</pre>", escape(log))
                 }
-                Failure::Timeout { view, cap } => format!(
+                Failure::Timeout { view, cap, .. } => format!(
                     "<b>timeout</b>: view {} took over {} s (an endless loop?)",
                     escape(view),
                     cap.as_secs()

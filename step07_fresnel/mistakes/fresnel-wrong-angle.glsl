@@ -1,5 +1,5 @@
 #version 330
-//! mistake: Fresnel is computed on the wrong angle (the normal's, not the half vector's)
+//! mistake: Fresnel is computed on the angle between the light and the normal, not the half vector
 //! section: 7. Fresnel reflection
 //! replace: max(0.0, dot(viewSpaceDirToLight, halfVector))
 //! with: max(0.0, dot(viewSpaceDirToLight, viewSpaceNormal))

@@ -128,9 +128,9 @@ fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {
             count += 1;
         }
     }
-    // The eight the lab text warns about.
-    assert_eq!(count, 8, "mistake files in {}", workspace.display());
-    assert_eq!(mistakes::up_to(&tests::step(9)).unwrap().len(), 8);
+    // The ones the lab text warns about, and others students make.
+    assert_eq!(count, 25, "mistake files in {}", workspace.display());
+    assert_eq!(mistakes::up_to(&tests::step(9)).unwrap().len(), 25);
 }
 
 #[test]
@@ -169,9 +169,17 @@ fn each_mistake_fails_and_is_named_at_its_own_step_and_at_the_last() {
                 .looks_like
                 .as_ref()
                 .map(|l| l.candidate.title.as_str());
+            let nearest = verdict.nearest.as_ref().unwrap();
             println!(
-                "{} {}: pass {}, named {named:?}",
-                step.name, mistake.name, verdict.pass
+                "{} {}: pass {}, named {named:?}, ratio {:.3} ({:.3}/{:.3}), matching {}/{}",
+                step.name,
+                mistake.name,
+                verdict.pass,
+                nearest.ratio(),
+                nearest.distance,
+                nearest.distance_to_step,
+                nearest.matching_views,
+                verdict.views.len()
             );
             if verdict.pass || named != Some(mistake.title.as_str()) {
                 failures.push(format!(
@@ -278,35 +286,56 @@ fn a_runaway_shader_times_out_instead_of_hanging() {
 }
 
 #[test]
-fn the_views_are_fixed_and_include_a_grazing_light_and_a_high_exponent() {
+fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
     let context = HeadlessContext::new().unwrap();
     let options = Options::with_size(64, 64);
-    for n in [1, 5, 8] {
+    for n in [1, 2, 5, 8, 9] {
         let lab = Lab::new(&context.gl, tests::step(n), &options).unwrap();
         let defaults = lab.defaults();
         let first = views::list(&lab.step, &defaults).unwrap();
         assert_eq!(first, views::list(&lab.step, &defaults).unwrap());
         let names: Vec<&str> = first.iter().map(|v| v.name.as_str()).collect();
-        // The default view, the figures' settings once each (a figure that changes only
-        // the shader, or repeats another's settings, adds no view), the seeded views.
-        let figure_views = match n {
-            8 => 3, // from above, low grey, specular zero
-            _ => 0, // step 1 has no figures; step 5's change only the shader
-        };
-        assert_eq!(
-            first.len(),
-            1 + figure_views + views::SEEDED_VIEWS,
-            "{names:?}"
-        );
-        const { assert!(views::SEEDED_VIEWS >= 4) };
         assert_eq!(names[0], "default");
-        let seeded = &first[1 + figure_views..];
-        let light_pitch = |v: &views::View| v.overrides["light"]["pitch_deg"].as_float().unwrap();
+        // The views a step's section makes tell something, from that step on.
+        let wanted: &[(&str, usize)] = &[
+            ("alpha 0.5", 1),
+            ("coarse mesh", 2),
+            (views::LIGHT_BEHIND_CAMERA, 2),
+            ("specular alone", 5),
+            ("mirror alone", 8),
+            ("mirror alone, Debug cube map", 8),
+            ("emissive varied", 9),
+            ("emissive alone", 9),
+        ];
+        for (name, from) in wanted {
+            assert_eq!(
+                names.contains(name),
+                n >= *from,
+                "step {n}: {name} in {names:?}"
+            );
+        }
+        let coarse = first.iter().find(|v| v.name == "coarse mesh");
+        assert!(coarse.is_none_or(|v| v.model.as_ref().unwrap().is_file()));
+        // Figures that change only the shader, or repeat another's settings, add none.
+        let figure_views = names.iter().filter(|n| n.starts_with("figure ")).count();
+        assert_eq!(figure_views, if n == 8 { 3 } else { 0 }, "{names:?}");
+        const { assert!(views::SEEDED_VIEWS >= 4) };
+        let seeded = &first[first.len() - views::SEEDED_VIEWS..];
+        let light = |v: &views::View, key: &str| v.overrides["light"][key].as_float().unwrap();
         assert!(
-            light_pitch(&seeded[0]).abs() < 5.0,
+            light(&seeded[0], "pitch_deg").abs() < 5.0,
             "grazing: {:?}",
             seeded[0]
         );
+        for view in seeded {
+            // Each lights the model: above its horizon, on the side the camera sees.
+            let camera_yaw = view.overrides["camera"]["yaw_deg"].as_float().unwrap();
+            assert!(light(view, "pitch_deg") < 0.0, "{view:?}");
+            assert!(
+                (light(view, "yaw_deg") - camera_yaw).abs() <= 70.0,
+                "{view:?}"
+            );
+        }
         let exponents = seeded[1].overrides["materials"].as_table().unwrap();
         assert!(exponents
             .values()

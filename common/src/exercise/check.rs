@@ -1,69 +1,30 @@
-//! Rendering a shader on the check views beside the step's own shader and the mistakes,
-//! and judging it: pass or fail per view, and which mistake it looks like.
+//! Rendering a shader on the check views beside the step's own shader and the mistakes;
+//! [`super::verdict`] judges the frames.
 
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 use anyhow::{Context as _, Result};
 
 use super::mistakes::{self, Mistake};
 use super::views::{self, View};
-use crate::headless::{render_frame, TargetFormat};
+use crate::headless::{render_frame, FrameStats, TargetFormat};
 use crate::lab::{vertex_shader_path, Lab};
+use crate::model::Model;
 use crate::settings_file;
 use crate::shader::{build_program, read_source, Program};
 use crate::step::Step;
 
+pub use super::verdict::{Difference, LooksLike, Verdict, ViewResult, MAX_CODES, P99_CODES};
+
 /// The size the views are rendered at: big enough that a highlight covers many pixels.
 pub const CHECK_SIZE: [u32; 2] = [384, 256];
 
-/// A view passes when no pixel's channel differs by more than `MAX_CODES` codes of 255
-/// from the step's own shader, and at most 1 % differ by more than `P99_CODES`: loose
-/// enough for rounding when a formula is computed in another order (docs/exercises.md
-/// has the measured numbers), tight enough for every mistake the lab names.
-pub const MAX_CODES: u8 = 3;
-pub const P99_CODES: u8 = 1;
-
-/// How far one frame is from another, in 8-bit sRGB codes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Difference {
-    /// Mean over all channels of all pixels.
-    pub mean: f64,
-    /// 99 % of the pixels have their largest channel difference at or under this.
-    pub p99: u8,
-    pub max: u8,
-}
-
-impl Difference {
-    pub fn of(a: &image::RgbImage, b: &image::RgbImage) -> Difference {
-        let mut histogram = [0usize; 256];
-        let mut sum = 0u64;
-        for (p, q) in a.pixels().zip(b.pixels()) {
-            let d = [0, 1, 2].map(|c| p[c].abs_diff(q[c]));
-            sum += d.iter().map(|&v| v as u64).sum::<u64>();
-            histogram[*d.iter().max().unwrap_or(&0) as usize] += 1;
-        }
-        let pixels: usize = histogram.iter().sum();
-        let mut below = 0;
-        let mut p99 = 0;
-        for (codes, count) in histogram.iter().enumerate() {
-            below += count;
-            if below * 100 >= pixels * 99 {
-                p99 = codes as u8;
-                break;
-            }
-        }
-        let max = histogram.iter().rposition(|&n| n > 0).unwrap_or(0) as u8;
-        Difference {
-            mean: sum as f64 / (pixels.max(1) * 3) as f64,
-            p99,
-            max,
-        }
-    }
-
-    pub fn passes(&self) -> bool {
-        self.max <= MAX_CODES && self.p99 <= P99_CODES
-    }
-}
+/// A student's render may take this many times the step's own shader's time on a view
+/// before it is stopped as a runaway, and never less than `RENDER_FLOOR`: far above the
+/// spread of timings on a loaded machine, far below an endless loop.
+pub const RENDER_MULTIPLE: u32 = 25;
+pub const RENDER_FLOOR: Duration = Duration::from_secs(2);
 
 /// A frame the student's may look like instead of the step's: a mistake, or the
 /// previous step's shader (the section's change not made).
@@ -76,6 +37,8 @@ pub struct Candidate {
     /// The file it comes from (a mistake file, or the previous step's shader).
     pub path: PathBuf,
     pub source: String,
+    /// The previous step's shader rather than a mistake.
+    pub previous_step: bool,
 }
 
 /// The candidates for a step: every mistake made in its shader, then the previous step.
@@ -101,6 +64,7 @@ pub fn candidates(step: &Step) -> Result<Vec<Candidate>> {
             section: step.title.to_string(),
             path: previous,
             source,
+            previous_step: true,
         });
     }
     Ok(list)
@@ -112,6 +76,7 @@ fn candidate_of(mistake: &Mistake, source: String) -> Candidate {
         section: mistake.section.clone(),
         path: mistake.path.clone(),
         source,
+        previous_step: false,
     }
 }
 
@@ -123,47 +88,136 @@ pub fn previous_step_shader(step: &Step) -> Option<PathBuf> {
     Some(previous.join("shaders/fragment.glsl"))
 }
 
+/// What [`render_all`] gives, each as `[program][view]`.
+pub struct Rendered {
+    pub frames: Vec<Vec<image::RgbImage>>,
+    /// NaN or infinite pixels, when counted (else zeros).
+    pub non_finite: Vec<Vec<usize>>,
+    /// Seconds each frame took to draw and read back.
+    pub seconds: Vec<Vec<f64>>,
+}
+
 /// Renders every view with each program (`None`: the lab's own), as `[program][view]`.
-/// The lab's settings and cube map are put back afterwards.
+/// The lab's settings, model and cube map are put back afterwards.
 pub fn render(
     gl: &glow::Context,
     lab: &mut Lab,
     views: &[View],
     programs: &mut [Option<Program>],
 ) -> Result<Vec<Vec<image::RgbImage>>> {
+    render_all(gl, lab, views, programs, false).map(|r| r.frames)
+}
+
+/// [`render`], with the NaN and infinite pixels counted in a float render of each frame
+/// when `count_non_finite` (the 8-bit frames show them as black), and the times.
+pub fn render_all(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    views: &[View],
+    programs: &mut [Option<Program>],
+    count_non_finite: bool,
+) -> Result<Rendered> {
     let saved = lab.settings.clone();
-    let base = lab.defaults();
-    let mut frames = vec![Vec::new(); programs.len()];
-    let result = (|| {
-        for view in views {
-            let mut settings = settings_file::merge(&base, &view.overrides, &view.name)?;
-            settings.size = CHECK_SIZE;
-            settings.fragment_shader = saved.fragment_shader.clone();
-            if settings.environment != lab.settings.environment {
-                lab.set_environment(gl, &settings.environment)?;
-            }
-            lab.settings = settings;
-            for (p, program) in programs.iter_mut().enumerate() {
-                if let Some(program) = program {
-                    std::mem::swap(&mut lab.program, program);
+    let n = programs.len();
+    let mut rendered = Rendered {
+        frames: vec![Vec::new(); n],
+        non_finite: vec![Vec::new(); n],
+        seconds: vec![Vec::new(); n],
+    };
+    // A view's own model, loaded once and swapped with the lab's while it draws.
+    let mut other: Option<(PathBuf, Model)> = None;
+    let mut result = Ok(());
+    for view in views {
+        if let Some(path) = &view.model {
+            if other.as_ref().is_none_or(|(p, _)| p != path) {
+                if let Some((_, model)) = other.take() {
+                    model.delete(gl);
                 }
-                let target =
-                    render_frame(gl, lab, CHECK_SIZE[0], CHECK_SIZE[1], TargetFormat::Srgb8);
-                if let Some(program) = program {
-                    std::mem::swap(&mut lab.program, program);
+                match Model::load(gl, path) {
+                    Ok(model) => other = Some((path.clone(), model)),
+                    Err(e) => {
+                        result = Err(e);
+                        break;
+                    }
                 }
-                let target = target?;
-                frames[p].push(target.read_rgb8(gl));
-                target.delete(gl);
             }
         }
-        Ok(())
-    })();
+        let swap = |lab: &mut Lab, other: &mut Option<(PathBuf, Model)>| {
+            if let (Some(_), Some((_, model))) = (&view.model, other.as_mut()) {
+                std::mem::swap(&mut lab.model, model);
+            }
+        };
+        swap(lab, &mut other);
+        result = render_view(
+            gl,
+            lab,
+            view,
+            &saved,
+            programs,
+            count_non_finite,
+            &mut rendered,
+        );
+        swap(lab, &mut other);
+        if result.is_err() {
+            break;
+        }
+    }
+    if let Some((_, model)) = other {
+        model.delete(gl);
+    }
     if lab.settings.environment != saved.environment {
         lab.set_environment(gl, &saved.environment)?;
     }
     lab.settings = saved;
-    result.map(|()| frames)
+    result.map(|()| rendered)
+}
+
+fn render_view(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    view: &View,
+    saved: &crate::settings::Settings,
+    programs: &mut [Option<Program>],
+    count_non_finite: bool,
+    rendered: &mut Rendered,
+) -> Result<()> {
+    let mut settings = settings_file::merge(&lab.defaults(), &view.overrides, &view.name)?;
+    settings.size = CHECK_SIZE;
+    settings.fragment_shader = saved.fragment_shader.clone();
+    if settings.environment != lab.settings.environment {
+        lab.set_environment(gl, &settings.environment)?;
+    }
+    lab.settings = settings;
+    let [width, height] = CHECK_SIZE;
+    for (p, program) in programs.iter_mut().enumerate() {
+        if let Some(program) = program {
+            std::mem::swap(&mut lab.program, program);
+        }
+        let started = Instant::now();
+        let frame = render_frame(gl, lab, width, height, TargetFormat::Srgb8).map(|target| {
+            let image = target.read_rgb8(gl);
+            target.delete(gl);
+            image
+        });
+        let seconds = started.elapsed().as_secs_f64();
+        let non_finite = match (&frame, count_non_finite) {
+            (Ok(_), true) => {
+                render_frame(gl, lab, width, height, TargetFormat::Float32).map(|target| {
+                    let stats = FrameStats::of(&target.read_rgba32f(gl));
+                    target.delete(gl);
+                    stats.non_finite_pixels
+                })
+            }
+            _ => Ok(0),
+        };
+        if let Some(program) = program {
+            std::mem::swap(&mut lab.program, program);
+        }
+        rendered.frames[p].push(frame?);
+        rendered.non_finite[p].push(non_finite?);
+        rendered.seconds[p].push(seconds);
+    }
+    Ok(())
 }
 
 /// What a student's frames are compared with, rendered once per step.
@@ -172,6 +226,8 @@ pub struct References {
     pub views: Vec<View>,
     /// The step's own shader's frames, one per view.
     pub expected: Vec<image::RgbImage>,
+    /// Seconds the step's own shader took on each view.
+    pub seconds: Vec<f64>,
     /// Each candidate with its frames.
     pub candidates: Vec<(Candidate, Vec<image::RgbImage>)>,
 }
@@ -192,93 +248,47 @@ impl References {
         for candidate in &candidates {
             programs.push(Some(build(&candidate.path, &candidate.source)?));
         }
-        let frames = render(gl, lab, &views, &mut programs);
+        let rendered = render_all(gl, lab, &views, &mut programs, false);
         for program in programs.iter().flatten() {
             program.delete(gl);
         }
-        let mut frames = frames?.into_iter();
+        let rendered = rendered?;
+        let seconds = rendered.seconds.into_iter().next().unwrap_or_default();
+        let mut frames = rendered.frames.into_iter();
         let expected = frames.next().unwrap_or_default();
         Ok(References {
             step,
             views,
             expected,
+            seconds,
             candidates: candidates.into_iter().zip(frames).collect(),
         })
     }
 
-    /// Judges a student's frames, one per view.
+    /// Judges a student's frames, one per view (no NaN counts).
     pub fn judge(&self, frames: &[image::RgbImage]) -> Verdict {
-        let views: Vec<ViewResult> = (self.views.iter().zip(&self.expected).zip(frames))
-            .map(|((view, expected), frame)| ViewResult {
-                name: view.name.clone(),
-                difference: Difference::of(frame, expected),
+        super::verdict::judge(self, frames, &[])
+    }
+
+    /// Judges a student's frames with their NaN and infinite pixel counts.
+    pub fn judge_counted(&self, frames: &[image::RgbImage], non_finite: &[usize]) -> Verdict {
+        super::verdict::judge(self, frames, non_finite)
+    }
+
+    /// How long a student's render of each view may take: `RENDER_MULTIPLE` times the
+    /// step's own, at least `RENDER_FLOOR`, at most `ceiling`.
+    pub fn caps(&self, ceiling: Duration) -> Vec<Duration> {
+        (self.seconds.iter())
+            .map(|&s| {
+                Duration::from_secs_f64(s * RENDER_MULTIPLE as f64)
+                    .max(RENDER_FLOOR)
+                    .min(ceiling.max(Duration::from_millis(1)))
             })
-            .collect();
-        let pass = views.len() == self.views.len() && views.iter().all(|v| v.difference.passes());
-        let distance = |reference: &[image::RgbImage]| {
-            let sum: f64 = (reference.iter().zip(frames))
-                .map(|(r, f)| Difference::of(f, r).mean)
-                .sum();
-            sum / frames.len().max(1) as f64
-        };
-        let own = distance(&self.expected);
-        let looks_like = (!pass)
-            .then(|| {
-                self.candidates
-                    .iter()
-                    .map(|(candidate, reference)| (candidate, distance(reference)))
-                    .filter(|(_, d)| *d < own)
-                    .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .map(|(candidate, d)| LooksLike {
-                        candidate: candidate.clone(),
-                        distance: d,
-                        distance_to_step: own,
-                    })
-            })
-            .flatten();
-        Verdict {
-            views,
-            pass,
-            looks_like,
-        }
+            .collect()
     }
 
     /// The heat map of a student's frame against the step's, for view `index`.
     pub fn heat_map(&self, index: usize, frame: &image::RgbImage) -> image::RgbImage {
         super::heatmap::heat_map(frame, &self.expected[index])
-    }
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct ViewResult {
-    pub name: String,
-    pub difference: Difference,
-}
-
-/// A named mistake the frames are closer to than to the step's own shader's.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LooksLike {
-    pub candidate: Candidate,
-    /// Mean code difference over the views from the candidate's frames, and from the step's.
-    pub distance: f64,
-    pub distance_to_step: f64,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct Verdict {
-    pub views: Vec<ViewResult>,
-    pub pass: bool,
-    pub looks_like: Option<LooksLike>,
-}
-
-impl Verdict {
-    /// The view that differs most (by max, then mean).
-    pub fn worst(&self) -> Option<usize> {
-        (0..self.views.len()).max_by(|&a, &b| {
-            let (a, b) = (&self.views[a].difference, &self.views[b].difference);
-            (a.max, a.mean)
-                .partial_cmp(&(b.max, b.mean))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        })
     }
 }

@@ -2,8 +2,11 @@
 //! loop in a shader hangs the GL call itself (on llvmpipe, and on many drivers), so the
 //! only safe way to stop it is to kill the process. The child is the same program run
 //! again (a step binary with the hidden flag `--check-render FILE DIR`, `handout` with a
-//! hidden command), which calls [`serve`]: it writes one PNG per view into DIR and a
-//! line `view N` on stdout after each.
+//! hidden command), which calls [`serve`]: it says `ready` once the shader is built,
+//! then writes one PNG per view into DIR and a line `view N K` on stdout after each (K:
+//! the view's NaN and infinite pixels). Each view has its own cap, a multiple of the
+//! step's own shader's time there ([`super::check::References::caps`]): llvmpipe ends
+//! a loop after 65535 turns, so an endless loop finishes, slowly, and is stopped as one.
 
 use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
@@ -21,9 +24,12 @@ use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
 
-/// The longest one view may take to render (the first includes starting the process
-/// and loading the model) before the child is killed and the check says "timeout".
+/// The longest the child may take to start (the process, the model, the shader's build),
+/// and the most any one view may take, before it is killed.
 pub const RENDER_CAP: Duration = Duration::from_secs(20);
+
+/// The name a timeout gives while the child starts, before any view.
+pub const STARTING: &str = "start-up (building the shader and loading the model)";
 
 /// Why a student's shader has no frames.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,8 +38,12 @@ pub enum Failure {
     Missing(PathBuf),
     /// It does not compile or link: the driver's messages, each `file:line: …`.
     Compile(String),
-    /// A render took longer than the cap: the view it was on.
-    Timeout { view: String, cap: Duration },
+    /// A render took longer than its cap: the view it was on, and the step's own time.
+    Timeout {
+        view: String,
+        cap: Duration,
+        answer: Duration,
+    },
     /// The child failed in another way: what it said.
     Crashed(String),
 }
@@ -43,10 +53,11 @@ impl std::fmt::Display for Failure {
         match self {
             Failure::Missing(path) => write!(f, "{}: no such file", path.display()),
             Failure::Compile(log) => write!(f, "does not compile:\n{log}"),
-            Failure::Timeout { view, cap } => write!(
+            Failure::Timeout { view, cap, answer } => write!(
                 f,
-                "timeout: view `{view}` took over {} s to render (an endless loop?)",
-                cap.as_secs()
+                "too slow: a runaway loop? `{view}` took over {:.1} s (the step's own shader: {} ms), so it was stopped",
+                cap.as_secs_f64(),
+                answer.as_millis()
             ),
             Failure::Crashed(message) => write!(f, "the render failed: {message}"),
         }
@@ -59,19 +70,33 @@ const EXIT_COMPILE: i32 = 3;
 /// How to start a child that serves `(shader, dir)`.
 pub type Starter<'a> = &'a dyn Fn(&Path, &Path) -> Command;
 
-/// Renders `shader` on the step's check views in a child made by `start`; returns one
-/// frame per view.
+/// A view as the parent waits for it: its name, its cap and the step's own time there.
+#[derive(Clone, Debug)]
+pub struct Wait {
+    pub name: String,
+    pub cap: Duration,
+    pub answer: Duration,
+}
+
+/// What a child rendered: a frame per view and its NaN and infinite pixels.
+pub struct Frames {
+    pub frames: Vec<image::RgbImage>,
+    pub non_finite: Vec<usize>,
+}
+
+/// Renders `shader` on the step's check views in a child made by `start`, which may
+/// take up to `startup` to build the shader; returns one frame per view.
 pub fn render(
     start: Starter,
     shader: &Path,
-    view_names: &[String],
-    cap: Duration,
-) -> Result<Vec<image::RgbImage>, Failure> {
+    views: &[Wait],
+    startup: Duration,
+) -> Result<Frames, Failure> {
     if !shader.is_file() {
         return Err(Failure::Missing(shader.to_path_buf()));
     }
     let dir = scratch_folder().map_err(|e| Failure::Crashed(format!("{e:#}")))?;
-    let result = run_child(&mut start(shader, &dir), &dir, view_names, cap);
+    let result = run_child(&mut start(shader, &dir), &dir, views, startup);
     let _ = std::fs::remove_dir_all(&dir);
     result
 }
@@ -79,9 +104,9 @@ pub fn render(
 fn run_child(
     command: &mut Command,
     dir: &Path,
-    view_names: &[String],
-    cap: Duration,
-) -> Result<Vec<image::RgbImage>, Failure> {
+    views: &[Wait],
+    startup: Duration,
+) -> Result<Frames, Failure> {
     let crashed = |e: std::io::Error| Failure::Crashed(e.to_string());
     let mut child = command
         .stdin(Stdio::null())
@@ -95,7 +120,7 @@ fn run_child(
         for line in BufReader::new(stdout.expect("piped")).lines() {
             let Ok(line) = line else { break };
             // Only the child's progress lines: a test harness may print its own.
-            if line.starts_with("view ") && lines.send(line).is_err() {
+            if (line.starts_with("view ") || line == "ready") && lines.send(line).is_err() {
                 break;
             }
         }
@@ -109,15 +134,25 @@ fn run_child(
         let _ = std::io::copy(&mut pipe, &mut std::io::sink());
         String::from_utf8_lossy(&text).into_owned()
     });
-    for name in view_names {
-        match done.recv_timeout(cap) {
-            Ok(_) => {}
+    let starting = Wait {
+        name: STARTING.to_string(),
+        cap: startup,
+        answer: Duration::ZERO,
+    };
+    let mut non_finite = Vec::new();
+    for wait in std::iter::once(&starting).chain(views) {
+        match done.recv_timeout(wait.cap) {
+            Ok(line) => {
+                let count = line.split(' ').nth(2).and_then(|n| n.parse::<usize>().ok());
+                non_finite.extend(count);
+            }
             Err(mpsc::RecvTimeoutError::Timeout) => {
                 let _ = child.kill();
                 let _ = child.wait();
                 return Err(Failure::Timeout {
-                    view: name.clone(),
-                    cap,
+                    view: wait.name.clone(),
+                    cap: wait.cap,
+                    answer: wait.answer,
                 });
             }
             Err(mpsc::RecvTimeoutError::Disconnected) => break,
@@ -131,14 +166,16 @@ fn run_child(
     if !status.success() {
         return Err(Failure::Crashed(format!("{status}: {said}")));
     }
-    (0..view_names.len())
+    let frames = (0..views.len())
         .map(|i| {
             let path = dir.join(frame_name(i));
             image::open(&path)
                 .map(|i| i.to_rgb8())
                 .map_err(|e| Failure::Crashed(format!("{}: {e}", path.display())))
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    non_finite.resize(views.len(), 0);
+    Ok(Frames { frames, non_finite })
 }
 
 fn frame_name(index: usize) -> String {
@@ -177,14 +214,15 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
             return EXIT_COMPILE;
         }
     };
+    println!("ready");
     let result = (|| -> Result<()> {
         let views = views::list(&step, &lab.defaults())?;
         for (i, view) in views.iter().enumerate() {
-            let frame = check::render(gl, &mut lab, std::slice::from_ref(view), &mut [None])?
-                .remove(0)
-                .remove(0);
+            let mut rendered =
+                check::render_all(gl, &mut lab, std::slice::from_ref(view), &mut [None], true)?;
+            let frame = rendered.frames.remove(0).remove(0);
             files::save_image(&frame, &dir.join(frame_name(i)))?;
-            println!("view {i}");
+            println!("view {i} {}", rendered.non_finite[0][0]);
         }
         Ok(())
     })();

@@ -41,13 +41,14 @@ impl LiveCheck {
     /// Checks the program the lab draws with now (after a good save).
     pub fn recheck(&mut self, gl: &glow::Context, lab: &mut Lab) {
         let views = &self.references.views;
-        let result = check::render(gl, lab, views, &mut [None]);
+        let result = check::render_all(gl, lab, views, &mut [None], true);
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
         self.heat_map = None;
         match result {
-            Ok(mut frames) => {
-                self.frames = frames.remove(0);
-                let verdict = self.references.judge(&self.frames);
+            Ok(mut rendered) => {
+                self.frames = rendered.frames.remove(0);
+                let verdict =
+                    (self.references).judge_counted(&self.frames, &rendered.non_finite[0]);
                 // In the terminal too, a line per check.
                 let words = summary(&verdict).trim_end().replace('\n', " ");
                 lab.messages.push(format!("check: {words}"));
@@ -83,13 +84,13 @@ impl LiveCheck {
                 ui.end_row();
                 for (i, view) in verdict.views.iter().enumerate() {
                     let d = view.difference;
-                    let name = if Some(i) == worst && !d.passes() {
+                    let name = if Some(i) == worst && !view.passes() {
                         format!("{} (worst)", view.name)
                     } else {
                         view.name.clone()
                     };
                     ui.small(name);
-                    if d.passes() {
+                    if view.passes() {
                         ui.colored_label(Color32::LIGHT_GREEN, "match");
                     } else {
                         ui.colored_label(Color32::LIGHT_RED, "differs");

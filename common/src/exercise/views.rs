@@ -1,6 +1,9 @@
 //! The views a shader is checked on: the step's default view, the settings of its lab
-//! figures (with the shader under test, not the figure's), and varied cameras, lights
-//! and materials drawn from a fixed seed, among them a grazing light and a high exponent.
+//! figures (with the shader under test, not the figure's), views that each isolate one
+//! term or input of the step's shader, and varied cameras, lights and materials drawn
+//! from a fixed seed. A view is added at the step whose section makes it tell something.
+
+use std::path::PathBuf;
 
 use anyhow::Result;
 use toml::{Table, Value};
@@ -21,14 +24,45 @@ pub struct View {
     /// E.g. `default`, `figure half-vector`, `seeded 1: grazing light`.
     pub name: String,
     pub overrides: Table,
+    /// Another model than the lab's, drawn with its own defaults under the overrides.
+    pub model: Option<PathBuf>,
+    /// The one term of the step's shader this view shows alone (`the specular term`),
+    /// for saying what differs when it fails.
+    pub isolates: Option<&'static str>,
 }
+
+impl View {
+    fn new(name: impl Into<String>, overrides: Table) -> View {
+        View {
+            name: name.into(),
+            overrides,
+            model: None,
+            isolates: None,
+        }
+    }
+}
+
+/// The lab section a step is, from its crate name (`step05_specular` → 5).
+pub fn step_number(step: &Step) -> u32 {
+    let digits: String = (step.name.chars())
+        .skip_while(|c| !c.is_ascii_digit())
+        .take_while(char::is_ascii_digit)
+        .collect();
+    digits.parse().unwrap_or(0)
+}
+
+/// The coarse sphere of the `coarse mesh` view.
+pub fn coarse_model() -> PathBuf {
+    crate::lab::assets_dir().join("models/coarse_sphere.obj")
+}
+
+/// The name of the view that moves only the light behind the camera: with `default`,
+/// it tells whether a shader depends on the light at all.
+pub const LIGHT_BEHIND_CAMERA: &str = "light behind the camera";
 
 /// The check views of a step whose default settings are `defaults`.
 pub fn list(step: &Step, defaults: &Settings) -> Result<Vec<View>> {
-    let mut views = vec![View {
-        name: "default".to_string(),
-        overrides: Table::new(),
-    }];
+    let mut views = vec![View::new("default", Table::new())];
     for figure in figures::list(step)? {
         let mut overrides = figure.settings.clone();
         // The shader under test replaces the figure's; the check chooses the size.
@@ -38,13 +72,135 @@ pub fn list(step: &Step, defaults: &Settings) -> Result<Vec<View>> {
         if views.iter().any(|view| view.overrides == overrides) {
             continue;
         }
-        views.push(View {
-            name: format!("figure {}", figure.name),
-            overrides,
-        });
+        views.push(View::new(format!("figure {}", figure.name), overrides));
     }
+    views.extend(isolating(step_number(step), defaults));
     views.extend(seeded(defaults));
     Ok(views)
+}
+
+/// Every material of the defaults with `fields` set.
+fn all_materials(defaults: &Settings, fields: &[(&str, Value)]) -> Value {
+    let mut materials = Table::new();
+    for name in defaults.materials.keys() {
+        let material: Table = fields
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.clone()))
+            .collect();
+        materials.insert(name.clone(), Value::Table(material));
+    }
+    Value::Table(materials)
+}
+
+fn colour(rgb: [f64; 3]) -> Value {
+    Value::Array(rgb.into_iter().map(Value::Float).collect())
+}
+
+fn table(entries: Vec<(&str, Value)>) -> Table {
+    entries
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v))
+        .collect()
+}
+
+/// The views that see one mistake each the lab warns about, from the step that
+/// introduces what they test.
+fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
+    let mut views = Vec::new();
+    // §1: the fragment's alpha is the material's opacity; the shader ball is opaque.
+    views.push(View::new(
+        "alpha 0.5",
+        table(vec![(
+            "materials",
+            all_materials(defaults, &[("alpha", Value::Float(0.5))]),
+        )]),
+    ));
+    if step >= 2 {
+        // Large faces: an interpolated normal is up to a few % short between vertices.
+        views.push(View {
+            model: Some(coarse_model()),
+            ..View::new("coarse mesh", Table::new())
+        });
+        // The light where the eye is: the light and eye directions are one.
+        let camera = &defaults.camera;
+        let light = table(vec![
+            ("yaw_deg", Value::Float(camera.yaw_deg as f64)),
+            ("pitch_deg", Value::Float(camera.pitch_deg as f64)),
+            ("distance", Value::Float(camera.distance as f64 * 1.5)),
+        ]);
+        views.push(View::new(
+            LIGHT_BEHIND_CAMERA,
+            table(vec![("light", Value::Table(light))]),
+        ));
+    }
+    let black = || colour([0.0; 3]);
+    if step >= 5 {
+        views.push(View {
+            isolates: Some("the specular term"),
+            ..View::new(
+                "specular alone",
+                table(vec![
+                    ("ambient_colour_and_intensity", black()),
+                    (
+                        "materials",
+                        all_materials(defaults, &[("diffuse", black())]),
+                    ),
+                ]),
+            )
+        });
+    }
+    if step >= 8 {
+        for (name, environment) in [
+            ("mirror alone", "Sky"),
+            ("mirror alone, Debug cube map", "Debug"),
+        ] {
+            let light = table(vec![("colour_and_intensity", black())]);
+            views.push(View {
+                isolates: Some("the mirror (environment) term"),
+                ..View::new(
+                    name,
+                    table(vec![
+                        ("environment", Value::String(environment.into())),
+                        ("light", Value::Table(light)),
+                        ("ambient_colour_and_intensity", black()),
+                        (
+                            "materials",
+                            all_materials(defaults, &[("diffuse", black())]),
+                        ),
+                    ]),
+                )
+            });
+        }
+    }
+    if step >= 9 {
+        // Every material glows, in a colour unlike its diffuse one.
+        views.push(View::new(
+            "emissive varied",
+            table(vec![(
+                "materials",
+                all_materials(defaults, &[("emissive", colour([0.05, 0.3, 0.45]))]),
+            )]),
+        ));
+        views.push(View {
+            isolates: Some("the emissive term"),
+            ..View::new(
+                "emissive alone",
+                table(vec![
+                    ("environment", Value::String("None".into())),
+                    (
+                        "light",
+                        Value::Table(table(vec![("colour_and_intensity", black())])),
+                    ),
+                    ("ambient_colour_and_intensity", black()),
+                    (
+                        "materials",
+                        all_materials(defaults, &[("emissive", colour([0.6, 0.25, 0.1]))]),
+                    ),
+                ]),
+            )
+        });
+    }
+    views
 }
 
 /// A small, well-mixed generator (SplitMix64): the same numbers everywhere.
@@ -73,6 +229,8 @@ impl Random {
     }
 }
 
+/// Varied views, each with the light on the side of the model the camera sees and above
+/// its horizon (the lab's pitch is negative above the model), so that each is lit.
 fn seeded(defaults: &Settings) -> Vec<View> {
     let mut random = Random(SEED);
     let names = ["grazing light", "high exponent", "varied", "varied"];
@@ -80,7 +238,8 @@ fn seeded(defaults: &Settings) -> Vec<View> {
         .map(|i| {
             let r = &mut random;
             let mut camera = Table::new();
-            camera.insert("yaw_deg".into(), r.between(-180.0, 180.0).into());
+            let camera_yaw = r.between(-180.0, 180.0);
+            camera.insert("yaw_deg".into(), camera_yaw.into());
             camera.insert("pitch_deg".into(), r.between(-60.0, 10.0).into());
             let scale = r.between(0.8, 1.2);
             camera.insert(
@@ -88,12 +247,13 @@ fn seeded(defaults: &Settings) -> Vec<View> {
                 (defaults.camera.distance as f64 * scale).into(),
             );
             let mut light = Table::new();
-            light.insert("yaw_deg".into(), r.between(-180.0, 180.0).into());
-            // The lab's pitch is negative above the model; near 0 the light skims it.
+            let light_yaw = camera_yaw + r.between(-70.0, 70.0);
+            light.insert("yaw_deg".into(), light_yaw.into());
+            // Near 0 the light skims the model.
             let pitch = if i == 0 {
                 r.between(-4.0, -1.0)
             } else {
-                r.between(-85.0, 30.0)
+                r.between(-80.0, -15.0)
             };
             light.insert("pitch_deg".into(), pitch.into());
             light.insert("colour_and_intensity".into(), r.colour(0.4, 1.2));
@@ -115,10 +275,7 @@ fn seeded(defaults: &Settings) -> Vec<View> {
             overrides.insert("light".into(), Value::Table(light));
             overrides.insert("ambient_colour_and_intensity".into(), r.colour(0.0, 0.3));
             overrides.insert("materials".into(), Value::Table(materials));
-            View {
-                name: format!("seeded {}: {}", i + 1, names[i]),
-                overrides,
-            }
+            View::new(format!("seeded {}: {}", i + 1, names[i]), overrides)
         })
         .collect()
 }

@@ -1,11 +1,12 @@
 //! Generates every committed asset under `common/assets/`: the shader ball model and
-//! its texture, and the `None`, `Sky` and `Debug` cube maps.
+//! its texture, the coarse sphere of the exercise check, and the `None`, `Sky` and `Debug` cube maps.
 //!
 //! Run `cargo xtask gen-assets [OUTPUT_DIR]`. The output is
 //! deterministic (same bytes every run), so regenerating only shows up in `git diff`
 //! when this program changed. `common/assets/README.md` is written by hand.
 
 mod ball;
+mod coarse;
 mod cubemaps;
 mod font;
 mod indent;
@@ -41,6 +42,7 @@ pub fn main(args: Vec<String>) -> Result<()> {
         stats.bounds_max.to_array()
     );
     indent::write_indent_texture(&models.join("IndentC.png"))?;
+    coarse::write_coarse_sphere(&models)?;
 
     let envmaps = output.join("envmaps");
     for (name, write) in [

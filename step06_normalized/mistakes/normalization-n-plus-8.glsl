@@ -1,15 +1,12 @@
 #version 330
-//! mistake: the interpolated normal is not normalized
-//! section: 2. Incoming direct light
-//! replace: vec3 viewSpaceNormal = safeNormalize(v2f_viewSpaceNormal);
-//! with: vec3 viewSpaceNormal = v2f_viewSpaceNormal;
-//! The mistake can be made in §2, but on the bundled shader ball the interpolated normal
-//! is only about 0.2 % short: invisible in the diffuse steps, it only shows where a high
-//! specular exponent raises it to a large power (the check's high-exponent view), so it
-//! lives here, at the first step with a highlight.
+//! mistake: the normalization factor is (n + 8) / 8 instead of the lab's (n + 2) / 2
+//! section: 6. Normalizing the Blinn-Phong BRDF
+//! replace: float specularNormalizationFactor = (material_specular_exponent + 2.0) / 2.0;
+//! with: float specularNormalizationFactor = (material_specular_exponent + 8.0) / 8.0;
+//! (n + 8) / 8π is another normalization, for the Blinn-Phong lobe times the cosine; the lab uses (n + 2) / 2.
 //! This file is the step's shaders/fragment.glsl with that one replacement (tested);
 //! the check applies the same replacement to the later steps' shaders.
-// §5 Specular lighting, part 1: Blinn-Phong reflection from glossy surfaces.
+// §6 Normalizing the Blinn-Phong BRDF: the highlight keeps its energy as it tightens.
 
 // Interpolated input from the vertex shader
 in VertexData
@@ -53,7 +50,7 @@ void main()
     vec3 viewSpaceDirToLight = safeNormalize(viewSpaceLightPosition - v2f_viewSpacePosition);
     // Interpolation does not keep the normal unit length: normalize again.
     // A zero normal (a degenerate mesh) has no orientation: it then receives no direct light.
-    vec3 viewSpaceNormal = v2f_viewSpaceNormal;
+    vec3 viewSpaceNormal = safeNormalize(v2f_viewSpaceNormal);
     float incomingIntensity = max(0.0, dot(viewSpaceNormal, viewSpaceDirToLight));
     vec3 incomingLight = incomingIntensity * lightColourAndIntensity;
 
@@ -63,10 +60,12 @@ void main()
     vec3 viewSpaceDirToEye = normalize(-v2f_viewSpacePosition);
     // A light exactly opposite the eye direction leaves no half vector: then no highlight.
     vec3 halfVector = safeNormalize(viewSpaceDirToEye + viewSpaceDirToLight);
+    // §6: a tighter highlight must be brighter to reflect the same energy.
+    float specularNormalizationFactor = (material_specular_exponent + 8.0) / 8.0;
     float cosHalfNormal = max(0.0, dot(halfVector, viewSpaceNormal));
     // pow(0, y) is undefined for y <= 0: a facet facing away reflects nothing at any exponent.
-    float specularIntensity =
-        cosHalfNormal > 0.0 ? pow(cosHalfNormal, material_specular_exponent) : 0.0;
+    float specularIntensity = specularNormalizationFactor *
+        (cosHalfNormal > 0.0 ? pow(cosHalfNormal, material_specular_exponent) : 0.0);
     vec3 materialSpecular =
         texture(specular_texture, v2f_texCoord).xyz * material_specular_color;
 

@@ -1,9 +1,9 @@
 #version 330
-//! mistake: the colour is encoded twice: pow(c, 1/2.2) on top of the sRGB framebuffer
+//! mistake: the emissive colour is added twice
 //! section: 9. Emissive materials
-//! replace: fragmentColor = vec4(outgoingLight, material_alpha);
-//! with: fragmentColor = vec4(pow(outgoingLight, vec3(1.0 / 2.2)), material_alpha);
-//! The lab discusses sRGB at the end of §9; the framebuffer already encodes (GL_FRAMEBUFFER_SRGB).
+//! replace:         material_emissive_color;
+//! with:         material_emissive_color + material_emissive_color;
+//! Emitted light is added once, after the reflected light.
 //! This file is the step's shaders/fragment.glsl with that one replacement (tested);
 //! the check applies the same replacement to the later steps' shaders.
 // §9 Emissive materials: light the surface gives off itself.
@@ -98,6 +98,6 @@ void main()
         (incomingLight + ambientLightColourAndIntensity) * materialDiffuse +
         incomingLight * specularIntensity * fresnelSpecular +
         envSample * fresnelSpecularEye +
-        material_emissive_color;
-    fragmentColor = vec4(pow(outgoingLight, vec3(1.0 / 2.2)), material_alpha);
+        material_emissive_color + material_emissive_color;
+    fragmentColor = vec4(outgoingLight, material_alpha);
 }
