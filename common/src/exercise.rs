@@ -30,12 +30,19 @@ use crate::step::Step;
 use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
 pub use verdict::summary;
 
-/// Where a step's exercise file is: `exercises/STEP.glsl` in the workspace (git-ignored).
+/// The environment variable that moves the exercises folder (`--exercise` files).
+pub const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
+
+/// Where a step's exercise file is: `STEP.glsl` in the folder `SHADING_LAB_EXERCISES`
+/// names, else in the workspace's `exercises/` (git-ignored).
 pub fn exercise_path(step: &Step) -> PathBuf {
-    let workspace = mistakes::workspace_of(step).unwrap_or(Path::new("."));
-    workspace
-        .join("exercises")
-        .join(format!("{}.glsl", step.name))
+    let folder = match std::env::var_os(EXERCISES_VARIABLE).filter(|v| !v.is_empty()) {
+        Some(folder) => PathBuf::from(folder),
+        None => mistakes::workspace_of(step)
+            .unwrap_or(Path::new("."))
+            .join("exercises"),
+    };
+    folder.join(format!("{}.glsl", step.name))
 }
 
 /// The lab's template shader, where step 1's exercise starts.
@@ -214,10 +221,25 @@ pub fn slug(name: &str) -> String {
     slug.trim_matches('-').to_string()
 }
 
-/// The default report folder for a checked file: `NAME-check/` beside it.
+/// The default report folder for a checked file, `NAME-check/`, never in the source
+/// tree: beside the file when it is in an `exercises/` folder, else in the working
+/// directory when that is outside the workspace, else in the system's temporary folder.
 pub fn default_report_dir(shader: &Path) -> PathBuf {
     let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
-    shader.with_file_name(format!("{stem}-check"))
+    let name = format!("{stem}-check");
+    let folder = shader.parent().unwrap_or(Path::new("."));
+    if folder.file_name().is_some_and(|n| n == "exercises") {
+        return folder.join(name);
+    }
+    let workspace = crate::lab::assets_dir().join("../..");
+    let inside = |dir: &Path| match (dir.canonicalize(), workspace.canonicalize()) {
+        (Ok(dir), Ok(workspace)) => dir.starts_with(workspace),
+        _ => true,
+    };
+    match std::env::current_dir() {
+        Ok(cwd) if !inside(&cwd) => cwd.join(name),
+        _ => std::env::temp_dir().join("shading-lab-checks").join(name),
+    }
 }
 
 /// Writes the heat maps (`NN-view-heat.png`) and then `report.txt` into `dir`.

@@ -318,7 +318,12 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
         assert!(coarse.is_none_or(|v| v.model.as_ref().unwrap().is_file()));
         // Figures that change only the shader, or repeat another's settings, add none.
         let figure_views = names.iter().filter(|n| n.starts_with("figure ")).count();
-        assert_eq!(figure_views, if n == 8 { 3 } else { 0 }, "{names:?}");
+        let want = match n {
+            2 | 9 => 1,
+            8 => 3,
+            _ => 0,
+        };
+        assert_eq!(figure_views, want, "{names:?}");
         const { assert!(views::SEEDED_VIEWS >= 4) };
         let seeded = &first[first.len() - views::SEEDED_VIEWS..];
         let light = |v: &views::View, key: &str| v.overrides["light"][key].as_float().unwrap();
@@ -401,4 +406,45 @@ fn the_report_has_the_table_and_a_heat_map_per_view() {
         .unwrap()
         .to_rgb8();
     assert!(heat.pixels().any(|p| p.0 != [0, 0, 0]));
+}
+
+#[test]
+fn a_checks_report_never_lands_in_the_source_tree() {
+    // Beside a file in an exercises folder.
+    let dir = tests::scratch_dir("report-place");
+    let exercise = dir.join("exercises/step05_specular.glsl");
+    assert_eq!(
+        exercise::default_report_dir(&exercise),
+        dir.join("exercises/step05_specular-check")
+    );
+    // A step's own shader, checked from inside the workspace (the tests' working
+    // directory): the system's temporary folder, not beside the shader.
+    let own = tests::step(5).fragment_shader;
+    let report = exercise::default_report_dir(&own);
+    assert!(
+        report.starts_with(std::env::temp_dir()),
+        "{}",
+        report.display()
+    );
+    assert!(
+        !report.starts_with(own.parent().unwrap()),
+        "{}",
+        report.display()
+    );
+}
+
+#[test]
+fn the_exercises_folder_can_be_chosen() {
+    let step = tests::step(3);
+    let default = exercise::exercise_path(&step);
+    assert!(
+        default.ends_with("exercises/step03_lambert.glsl"),
+        "{}",
+        default.display()
+    );
+    let chosen = tests::scratch_dir("chosen-exercises");
+    std::env::set_var(exercise::EXERCISES_VARIABLE, &chosen);
+    let path = exercise::exercise_path(&step);
+    std::env::remove_var(exercise::EXERCISES_VARIABLE);
+    assert_eq!(path, chosen.join("step03_lambert.glsl"));
 }

@@ -17,7 +17,7 @@ pub const P99_CODES: u8 = 1;
 /// A candidate is named only when the student's frames are at most this fraction as far
 /// from its frames as from the step's (the mean code difference over the views): then it
 /// explains most of the difference. docs/exercises.md gives the measurements behind it.
-pub const NAME_RATIO: f64 = 0.25;
+pub const NAME_RATIO: f64 = 0.1;
 
 /// How far one frame is from another, in 8-bit sRGB codes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -181,14 +181,25 @@ fn what_differs(
         .map(|&i| verdict.views[i].name.as_str())
         .collect();
     phrases.push(format!("views that differ: {}", names.join(", ")));
+    // Per term, whether every view that shows it alone matches.
+    let mut terms: Vec<(&str, bool, Vec<&str>)> = Vec::new();
     for (i, view) in references.views.iter().enumerate() {
         let Some(term) = view.isolates else { continue };
-        let result = if verdict.views[i].passes() {
-            "matches"
-        } else {
-            "differs"
-        };
-        phrases.push(format!("{term} alone {result} (view `{}`)", view.name));
+        let passes = verdict.views[i].passes();
+        match terms.iter_mut().find(|(t, ..)| *t == term) {
+            Some((_, all, names)) => {
+                *all &= passes;
+                names.push(&view.name);
+            }
+            None => terms.push((term, passes, vec![&view.name])),
+        }
+    }
+    for (term, passes, names) in terms {
+        let result = if passes { "matches" } else { "differs" };
+        phrases.push(format!(
+            "{term} alone {result} (views: {})",
+            names.join(", ")
+        ));
     }
     let index = |name: &str| references.views.iter().position(|v| v.name == name);
     if let (Some(d), Some(l)) = (index("default"), index(LIGHT_BEHIND_CAMERA)) {

@@ -1,0 +1,30 @@
+#version 330
+// expect: pass
+// components written one by one
+
+in VertexData
+{
+    vec3 v2f_viewSpaceNormal;
+    vec3 v2f_viewSpacePosition;
+    vec2 v2f_texCoord;
+};
+
+uniform vec3 material_diffuse_color;
+uniform float material_alpha;
+uniform vec3 material_specular_color;
+uniform vec3 material_emissive_color;
+uniform float material_specular_exponent;
+uniform sampler2D diffuse_texture;
+uniform sampler2D specular_texture;
+uniform vec3 viewSpaceLightPosition;
+uniform vec3 lightColourAndIntensity;
+uniform vec3 ambientLightColourAndIntensity;
+
+out vec4 fragmentColor;
+
+void main()
+{
+    vec4 texel = texture(diffuse_texture, v2f_texCoord);
+    fragmentColor.rgb = material_diffuse_color * texel.rgb;
+    fragmentColor.a = material_alpha;
+}
