@@ -242,6 +242,11 @@ pub fn default_report_dir(shader: &Path) -> PathBuf {
     }
 }
 
+/// The file name of view `index`'s heat map in a report.
+pub fn heat_map_name(index: usize, view: &str) -> String {
+    format!("{index:02}-{}-heat.png", slug(view))
+}
+
 /// Writes the heat maps (`NN-view-heat.png`) and then `report.txt` into `dir`.
 pub fn write_report(
     dir: &Path,
@@ -252,7 +257,7 @@ pub fn write_report(
     std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
     let mut listing = String::new();
     for (i, (view, frame)) in references.views.iter().zip(frames).enumerate() {
-        let name = format!("{i:02}-{}-heat.png", slug(&view.name));
+        let name = heat_map_name(i, &view.name);
         files::save_image(&references.heat_map(i, frame), &dir.join(&name))?;
         let _ = writeln!(listing, "  {name}: {}", view.name);
     }

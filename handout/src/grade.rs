@@ -1,13 +1,16 @@
 //! `handout grade DIR`: the exercise check (`common::exercise`) on a class's files, one
-//! folder per student with files named by step (`alice/step05_specular.glsl`), as an
-//! HTML table, students × steps: pass or fail, the mistake each looks like, a thumbnail
-//! of its default view, and the file. A file that is missing, does not compile, or
-//! runs past the time cap gets that in its cell; the rest of the class is still graded.
+//! folder per student with files named by step (`alice/step05_specular.glsl`). It writes
+//! `grade.html` (students × steps: pass, fail and the mistake, missing with the file of
+//! a near name, or why a file has no picture; each cell linked to its report and heat
+//! maps; totals per student and step, mistakes by how many students made them) and
+//! `grade.csv` for a gradebook. The rest of the class is graded whatever one file does.
 
-use std::fmt::Write as _;
+mod page;
+
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context as _, Result};
 use common::exercise::check::{References, CHECK_SIZE};
@@ -16,9 +19,9 @@ use common::exercise::{self, Outcome};
 use common::headless::HeadlessContext;
 use common::{Lab, Options, Step};
 
-use crate::highlight::escape;
+pub use page::{csv, document, GRADE_CSV};
 
-/// The table's file, in the output folder, with `thumbnails/` beside it.
+/// The table's file, in the output folder, with `thumbnails/` and `reports/` beside it.
 pub const GRADE_HTML: &str = "grade.html";
 
 /// One student's result for one step.
@@ -28,23 +31,45 @@ pub enum Cell {
     },
     Fail {
         thumbnail: String,
+        /// The mistake's title and lab section, when one is named.
         looks_like: Option<(String, String)>,
+        /// When none is: what differs.
+        differs: Vec<String>,
         failed_views: usize,
         views: usize,
+        /// Mean and largest code difference over the views.
+        mean: f64,
+        max: u8,
     },
-    /// Missing, does not compile, timeout, or another failure: the words.
+    /// No file by the step's name; a file in the folder with a name near it, if any.
+    Missing { near: Option<PathBuf> },
+    /// Does not compile, too slow, not a file, or another failure: the words.
     Error(Failure),
+}
+
+/// A cell with the file it is about, how long its check took and its report folder
+/// (relative to the output folder).
+pub struct Graded {
+    pub file: PathBuf,
+    pub cell: Cell,
+    pub seconds: f64,
+    pub report: Option<String>,
 }
 
 pub struct Grades {
     pub students: Vec<String>,
     pub steps: Vec<Step>,
-    /// `[student][step]`, with the file each cell is about.
-    pub cells: Vec<Vec<(PathBuf, Cell)>>,
+    /// `[student][step]`.
+    pub cells: Vec<Vec<Graded>>,
     pub cap: Duration,
+    /// The GL renderer the class was rendered with.
+    pub renderer: String,
+    /// When the run started, UTC, `YYYY-MM-DD HH:MM`.
+    pub date: String,
 }
 
-/// The student folders in `dir`, sorted, and the steps any of them has a file for.
+/// The student folders in `dir`, sorted, and the steps any of them has a file for (or a
+/// file with a near name).
 pub fn class(dir: &Path, all_steps: &[Step]) -> Result<(Vec<PathBuf>, Vec<Step>)> {
     let entries = std::fs::read_dir(dir)
         .with_context(|| format!("cannot read the class folder {}", dir.display()))?;
@@ -63,12 +88,13 @@ pub fn class(dir: &Path, all_steps: &[Step]) -> Result<(Vec<PathBuf>, Vec<Step>)
     }
     let steps: Vec<Step> = all_steps
         .iter()
-        .filter(|step| {
-            students
-                .iter()
-                .any(|s| s.join(format!("{}.glsl", step.name)).is_file())
+        .enumerate()
+        .filter(|(n, step)| {
+            students.iter().any(|s| {
+                s.join(format!("{}.glsl", step.name)).exists() || near_name(s, step, n + 1).is_some()
+            })
         })
-        .cloned()
+        .map(|(_, step)| step.clone())
         .collect();
     if steps.is_empty() {
         bail!(
@@ -77,6 +103,53 @@ pub fn class(dir: &Path, all_steps: &[Step]) -> Result<(Vec<PathBuf>, Vec<Step>)
         );
     }
     Ok((students, steps))
+}
+
+/// A file in `folder` whose name is near step `number`'s file name but not it: another
+/// case (`Step07_fresnel.glsl`), the number alone (`step5.glsl`, `05.glsl`), or a few
+/// letters off (`step05_speculer.glsl`).
+pub fn near_name(folder: &Path, step: &Step, number: usize) -> Option<PathBuf> {
+    let exact = format!("{}.glsl", step.name);
+    let entries = std::fs::read_dir(folder).ok()?;
+    let mut best: Option<(f64, PathBuf)> = None;
+    for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
+        let name = path.file_name().unwrap_or_default().to_string_lossy().to_lowercase();
+        if name == exact && path.file_name() == Some(OsStr::new(&exact)) {
+            continue;
+        }
+        let stem = name.split('.').next().unwrap_or_default().to_string();
+        let digits: String = stem.chars().filter(char::is_ascii_digit).collect();
+        let letters: String = stem.chars().filter(char::is_ascii_alphabetic).collect();
+        let rest = letters.strip_prefix("step").unwrap_or(&letters);
+        let step_letters: String = step.name.chars().filter(char::is_ascii_alphabetic).collect();
+        let same_number = digits.parse::<usize>().ok() == Some(number) && step_letters.contains(rest);
+        let score = if name == exact {
+            1.0
+        } else if same_number {
+            0.95
+        } else {
+            strsim::jaro_winkler(&stem, step.name)
+        };
+        if score >= 0.9 && best.as_ref().is_none_or(|(b, _)| score > *b) {
+            best = Some((score, path));
+        }
+    }
+    best.map(|(_, path)| path)
+}
+
+/// A name for a student's files that is safe in a file name and a URL, and distinct for
+/// distinct folder names: letters, digits, `-` and `_` kept, any other byte as `~XX`.
+pub fn slot(student: &OsStr) -> String {
+    let bytes = student.as_encoded_bytes();
+    let mut slot = String::new();
+    for &b in bytes {
+        if b.is_ascii_alphanumeric() || b == b'-' || b == b'_' {
+            slot.push(b as char);
+        } else {
+            slot.push_str(&format!("~{b:02X}"));
+        }
+    }
+    slot
 }
 
 /// Grades the class in `dir` into `out`; `start` makes a render child for a step number.
@@ -93,7 +166,8 @@ pub fn grade(
         .with_context(|| format!("cannot make {}", thumbnails.display()))?;
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let mut cells: Vec<Vec<(PathBuf, Cell)>> = students.iter().map(|_| Vec::new()).collect();
+    let date = page::utc_now();
+    let mut cells: Vec<Vec<Graded>> = students.iter().map(|_| Vec::new()).collect();
     for step in &steps {
         let number = all_steps
             .iter()
@@ -107,51 +181,80 @@ pub fn grade(
         let starter = |shader: &Path, folder: &Path| start(number, shader, folder);
         for (s, student) in students.iter().enumerate() {
             let file = student.join(format!("{}.glsl", step.name));
-            let name = student.file_name().unwrap_or_default().to_string_lossy();
-            let cell = match exercise::check_file(&references, &starter, &file, cap) {
-                Outcome::Failed(failure) => Cell::Error(failure),
+            let name = student.file_name().unwrap_or_default();
+            let slot = format!("{}-{}", slot(name), step.name);
+            let started = Instant::now();
+            let outcome = exercise::check_file(&references, &starter, &file, cap);
+            let seconds = started.elapsed().as_secs_f64();
+            let report = format!("reports/{slot}");
+            let (cell, report) = match outcome {
+                Outcome::Failed(Failure::Missing(_)) => (
+                    Cell::Missing {
+                        near: near_name(student, step, number),
+                    },
+                    None,
+                ),
+                Outcome::Failed(failure) => {
+                    let text = format!("Check of {}: FAIL: {failure}\n", file.display());
+                    page::write_cell_report(&out.join(&report), &references, &[], &text)?;
+                    (Cell::Error(failure), Some(report))
+                }
                 Outcome::Checked(verdict, frames) => {
-                    let thumbnail = format!("thumbnails/{name}-{}.png", step.name);
+                    let thumbnail = format!("thumbnails/{slot}.png");
                     let small = image::imageops::thumbnail(
                         &frames[0],
                         CHECK_SIZE[0] / 2,
                         CHECK_SIZE[1] / 2,
                     );
                     common::files::save_image(&small, &out.join(&thumbnail))?;
-                    if verdict.pass {
+                    let text = exercise::table(&references, &file, &verdict);
+                    page::write_cell_report(&out.join(&report), &references, &frames, &text)?;
+                    let cell = if verdict.pass {
                         Cell::Pass { thumbnail }
                     } else {
+                        let differences = verdict.views.iter().map(|v| v.difference);
                         Cell::Fail {
                             thumbnail,
-                            looks_like: verdict
-                                .looks_like
-                                .map(|l| (l.candidate.title, l.candidate.section)),
+                            looks_like: (verdict.looks_like.as_ref())
+                                .map(|l| (l.candidate.title.clone(), l.candidate.section.clone())),
+                            differs: verdict.differs.clone(),
                             failed_views: verdict.views.iter().filter(|v| !v.passes()).count(),
                             views: verdict.views.len(),
+                            mean: differences.clone().map(|d| d.mean).sum::<f64>()
+                                / verdict.views.len().max(1) as f64,
+                            max: differences.map(|d| d.max).max().unwrap_or(0),
                         }
-                    }
+                    };
+                    (cell, Some(report))
                 }
             };
-            println!("{name} {}: {}", step.name, cell_words(&cell));
-            cells[s].push((file, cell));
+            println!(
+                "{} {}: {} ({seconds:.1} s)",
+                name.to_string_lossy(),
+                step.name,
+                cell_words(&cell)
+            );
+            cells[s].push(Graded {
+                file,
+                cell,
+                seconds,
+                report,
+            });
         }
     }
     let grades = Grades {
         students: students
             .iter()
-            .map(|s| {
-                s.file_name()
-                    .unwrap_or_default()
-                    .to_string_lossy()
-                    .into_owned()
-            })
+            .map(|s| s.file_name().unwrap_or_default().to_string_lossy().into_owned())
             .collect(),
         steps,
         cells,
         cap,
+        renderer: context.renderer(),
+        date,
     };
-    let html = document(&grades);
-    common::files::write_atomic(&out.join(GRADE_HTML), html.as_bytes())?;
+    common::files::write_atomic(&out.join(GRADE_HTML), document(&grades).as_bytes())?;
+    common::files::write_atomic(&out.join(GRADE_CSV), csv(&grades).as_bytes())?;
     Ok(grades)
 }
 
@@ -169,7 +272,12 @@ pub fn cell_words(cell: &Cell) -> String {
             failed_views,
             views,
             ..
-        } => format!("fail: {failed_views} of {views} views differ"),
+        } => format!("fail: {failed_views} of {views} views differ, no known mistake matches"),
+        Cell::Missing { near: Some(near) } => format!(
+            "missing: did you mean {}?",
+            near.file_name().unwrap_or_default().to_string_lossy()
+        ),
+        Cell::Missing { near: None } => "missing".to_string(),
         Cell::Error(failure) => match failure {
             Failure::Compile(log) => format!(
                 "fail: does not compile: {}",
@@ -177,95 +285,5 @@ pub fn cell_words(cell: &Cell) -> String {
             ),
             other => format!("fail: {other}"),
         },
-    }
-}
-
-/// The HTML table.
-pub fn document(grades: &Grades) -> String {
-    let mut html = String::from(
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
-         <title>Shading Lab: grades</title><style>\
-         body{font-family:sans-serif;margin:1em}table{border-collapse:collapse}\
-         td,th{border:1px solid #999;padding:4px;vertical-align:top;font-size:12px;max-width:220px}\
-         .pass{background:#dfd}.fail{background:#fdd}.file{color:#555;word-break:break-all}\
-         pre{white-space:pre-wrap;word-break:break-all;font-size:11px}</style></head><body>\n\
-         <h1>Shading Lab: grades</h1>\n",
-    );
-    let _ = writeln!(
-        html,
-        "<p>Each file is checked against its step's own shader: {}. Each render may take \
-         {} s at most.</p>",
-        escape(&exercise::tolerance()),
-        grades.cap.as_secs()
-    );
-    html += "<table>\n<tr><th>student</th>";
-    for step in &grades.steps {
-        let _ = write!(html, "<th>{}</th>", escape(step.title));
-    }
-    html += "</tr>\n";
-    for (student, row) in grades.students.iter().zip(&grades.cells) {
-        let _ = write!(html, "<tr><th>{}</th>", escape(student));
-        for (file, cell) in row {
-            html += &cell_html(file, cell);
-        }
-        html += "</tr>\n";
-    }
-    html += "</table>\n</body></html>\n";
-    html
-}
-
-fn cell_html(file: &Path, cell: &Cell) -> String {
-    let file = format!(
-        "<div class=\"file\">{}</div>",
-        escape(&file.display().to_string())
-    );
-    let image = |thumbnail: &str| {
-        format!(
-            "<img src=\"{}\" alt=\"the default view\"><br>",
-            escape(thumbnail)
-        )
-    };
-    match cell {
-        Cell::Pass { thumbnail } => format!(
-            "<td class=\"pass\">{}<b>pass</b>{file}</td>",
-            image(thumbnail)
-        ),
-        Cell::Fail {
-            thumbnail,
-            looks_like,
-            failed_views,
-            views,
-        } => {
-            let why = match looks_like {
-                Some((title, section)) => format!(
-                    "looks like {} (see the lab's section {})",
-                    escape(title),
-                    escape(section)
-                ),
-                None => format!("{failed_views} of {views} views differ"),
-            };
-            format!(
-                "<td class=\"fail\">{}<b>fail</b>: {why}{file}</td>",
-                image(thumbnail)
-            )
-        }
-        Cell::Error(failure) => {
-            let words = match failure {
-                Failure::Missing(_) => "<b>missing</b>".to_string(),
-                Failure::Compile(log) => {
-                    format!("<b>fail</b>: does not compile<pre>{}</pre>", escape(log))
-                }
-                Failure::Timeout { view, cap, .. } => format!(
-                    "<b>timeout</b>: view {} took over {} s (an endless loop?)",
-                    escape(view),
-                    cap.as_secs()
-                ),
-                Failure::Crashed(message) => format!(
-                    "<b>fail</b>: the render failed<pre>{}</pre>",
-                    escape(message)
-                ),
-            };
-            format!("<td class=\"fail\">{words}{file}</td>")
-        }
     }
 }

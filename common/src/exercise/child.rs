@@ -14,7 +14,7 @@ use std::process::{Command, Stdio};
 use std::sync::mpsc;
 use std::time::Duration;
 
-use anyhow::{Context as _, Result};
+use anyhow::Result;
 
 use super::check::{self, CHECK_SIZE};
 use super::views;
@@ -36,6 +36,8 @@ pub const STARTING: &str = "start-up (building the shader and loading the model)
 pub enum Failure {
     /// No such file.
     Missing(PathBuf),
+    /// Something is there but it is not a readable file (a folder, a link loop): why.
+    NotAFile(PathBuf, String),
     /// It does not compile or link: the driver's messages, each `file:line: …`.
     Compile(String),
     /// A render took longer than its cap: the view it was on, and the step's own time.
@@ -52,6 +54,7 @@ impl std::fmt::Display for Failure {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         match self {
             Failure::Missing(path) => write!(f, "{}: no such file", path.display()),
+            Failure::NotAFile(path, why) => write!(f, "{}: {why}", path.display()),
             Failure::Compile(log) => write!(f, "does not compile:\n{log}"),
             Failure::Timeout { view, cap, answer } => write!(
                 f,
@@ -92,9 +95,7 @@ pub fn render(
     views: &[Wait],
     startup: Duration,
 ) -> Result<Frames, Failure> {
-    if !shader.is_file() {
-        return Err(Failure::Missing(shader.to_path_buf()));
-    }
+    not_a_file(shader)?;
     let dir = scratch_folder().map_err(|e| Failure::Crashed(format!("{e:#}")))?;
     let result = run_child(&mut start(shader, &dir), &dir, views, startup);
     let _ = std::fs::remove_dir_all(&dir);
@@ -178,18 +179,49 @@ fn run_child(
     Ok(Frames { frames, non_finite })
 }
 
+/// Whether `path` is a file to read, and if not, why not in words.
+fn not_a_file(path: &Path) -> Result<(), Failure> {
+    let why = match std::fs::metadata(path) {
+        Ok(metadata) if metadata.is_file() => return Ok(()),
+        Ok(metadata) if metadata.is_dir() => "is a folder, not a shader file".to_string(),
+        Ok(_) => "is not a plain file".to_string(),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            let dangling = std::fs::symlink_metadata(path).is_ok();
+            if !dangling {
+                return Err(Failure::Missing(path.to_path_buf()));
+            }
+            "is a link to nothing".to_string()
+        }
+        Err(e) => format!("cannot be read: {e}"),
+    };
+    Err(Failure::NotAFile(path.to_path_buf(), why))
+}
+
 fn frame_name(index: usize) -> String {
     format!("{index:02}.png")
 }
 
+/// A fresh folder for a child's frames: in the system's temporary folder, or when that
+/// cannot be used (`TMPDIR` naming a file, say), in another.
 fn scratch_folder() -> Result<PathBuf> {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static COUNT: AtomicUsize = AtomicUsize::new(0);
     let n = COUNT.fetch_add(1, Ordering::Relaxed);
-    let dir = std::env::temp_dir().join(format!("shading-lab-check-{}-{n}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot make {}", dir.display()))?;
-    Ok(dir)
+    let name = format!("shading-lab-check-{}-{n}", std::process::id());
+    let mut tried = Vec::new();
+    let fallbacks = [PathBuf::from("/tmp"), PathBuf::from("/var/tmp")];
+    for base in std::iter::once(std::env::temp_dir()).chain(fallbacks) {
+        let dir = base.join(&name);
+        let _ = std::fs::remove_dir_all(&dir);
+        match std::fs::create_dir_all(&dir) {
+            Ok(()) => return Ok(dir),
+            Err(e) => tried.push(format!("{}: {e}", base.display())),
+        }
+    }
+    anyhow::bail!(
+        "cannot make a scratch folder for the frames (is TMPDIR a folder you can write?): {}",
+        tried.join("; ")
+    )
 }
 
 /// The child's side: renders `shader` with the step's setup on every view into `dir`.

@@ -1,0 +1,34 @@
+#version 330
+// expect: pass
+// clamp(x, 0, 1) as a saturate helper
+
+in VertexData
+{
+    vec3 v2f_viewSpaceNormal;
+    vec3 v2f_viewSpacePosition;
+    vec2 v2f_texCoord;
+};
+
+uniform vec3 material_diffuse_color;
+uniform float material_alpha;
+uniform vec3 material_specular_color;
+uniform vec3 material_emissive_color;
+uniform float material_specular_exponent;
+uniform sampler2D diffuse_texture;
+uniform sampler2D specular_texture;
+uniform vec3 viewSpaceLightPosition;
+uniform vec3 lightColourAndIntensity;
+uniform vec3 ambientLightColourAndIntensity;
+
+out vec4 fragmentColor;
+
+float saturate(float x) { return clamp(x, 0.0, 1.0); }
+
+void main()
+{
+    vec3 kd = texture(diffuse_texture, v2f_texCoord).rgb * material_diffuse_color;
+    vec3 n = normalize(v2f_viewSpaceNormal);
+    vec3 l = normalize(viewSpaceLightPosition - v2f_viewSpacePosition);
+    vec3 light = lightColourAndIntensity * saturate(dot(n, l)) + ambientLightColourAndIntensity;
+    fragmentColor = vec4(light * kd, material_alpha);
+}

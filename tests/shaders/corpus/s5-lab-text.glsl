@@ -1,0 +1,39 @@
+#version 330
+// expect: pass
+// the lab text: normalize, pow of max
+
+in VertexData
+{
+    vec3 v2f_viewSpaceNormal;
+    vec3 v2f_viewSpacePosition;
+    vec2 v2f_texCoord;
+};
+
+uniform vec3 material_diffuse_color;
+uniform float material_alpha;
+uniform vec3 material_specular_color;
+uniform vec3 material_emissive_color;
+uniform float material_specular_exponent;
+uniform sampler2D diffuse_texture;
+uniform sampler2D specular_texture;
+uniform vec3 viewSpaceLightPosition;
+uniform vec3 lightColourAndIntensity;
+uniform vec3 ambientLightColourAndIntensity;
+
+out vec4 fragmentColor;
+
+void main()
+{
+    vec3 materialDiffuse = texture(diffuse_texture, v2f_texCoord).xyz * material_diffuse_color;
+    vec3 viewSpaceDirToLight = normalize(viewSpaceLightPosition - v2f_viewSpacePosition);
+    vec3 viewSpaceNormal = normalize(v2f_viewSpaceNormal);
+    float incomingIntensity = max(0.0, dot(viewSpaceNormal, viewSpaceDirToLight));
+    vec3 incomingLight = incomingIntensity * lightColourAndIntensity;
+    vec3 viewSpaceDirToEye = normalize(-v2f_viewSpacePosition);
+    vec3 halfVector = normalize(viewSpaceDirToEye + viewSpaceDirToLight);
+    float specularIntensity = pow(max(0.0, dot(halfVector, viewSpaceNormal)), material_specular_exponent);
+    vec3 materialSpecular = texture(specular_texture, v2f_texCoord).xyz * material_specular_color;
+    vec3 outgoingLight = (incomingLight + ambientLightColourAndIntensity) * materialDiffuse
+        + incomingLight * specularIntensity * materialSpecular;
+    fragmentColor = vec4(outgoingLight, material_alpha);
+}
