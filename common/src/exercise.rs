@@ -123,7 +123,7 @@ pub fn step_child(shader: &Path, dir: &Path) -> Command {
 
 /// The outcome of checking one file.
 pub enum Outcome {
-    Checked(Verdict, Vec<image::RgbImage>),
+    Checked(Box<Verdict>, Vec<image::RgbImage>),
     Failed(child::Failure),
 }
 
@@ -146,7 +146,7 @@ pub fn check_file(
         .collect();
     match child::render(start, shader, &waits, cap) {
         Ok(rendered) => Outcome::Checked(
-            references.judge_counted(&rendered.frames, &rendered.non_finite),
+            Box::new(references.judge_counted(&rendered.frames, &rendered.non_finite)),
             rendered.frames,
         ),
         Err(failure) => Outcome::Failed(failure),

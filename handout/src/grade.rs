@@ -42,7 +42,9 @@ pub enum Cell {
         max: u8,
     },
     /// No file by the step's name; a file in the folder with a name near it, if any.
-    Missing { near: Option<PathBuf> },
+    Missing {
+        near: Option<PathBuf>,
+    },
     /// Does not compile, too slow, not a file, or another failure: the words.
     Error(Failure),
 }
@@ -91,7 +93,8 @@ pub fn class(dir: &Path, all_steps: &[Step]) -> Result<(Vec<PathBuf>, Vec<Step>)
         .enumerate()
         .filter(|(n, step)| {
             students.iter().any(|s| {
-                s.join(format!("{}.glsl", step.name)).exists() || near_name(s, step, n + 1).is_some()
+                s.join(format!("{}.glsl", step.name)).exists()
+                    || near_name(s, step, n + 1).is_some()
             })
         })
         .map(|(_, step)| step.clone())
@@ -107,13 +110,17 @@ pub fn class(dir: &Path, all_steps: &[Step]) -> Result<(Vec<PathBuf>, Vec<Step>)
 
 /// A file in `folder` whose name is near step `number`'s file name but not it: another
 /// case (`Step07_fresnel.glsl`), the number alone (`step5.glsl`, `05.glsl`), or a few
-/// letters off (`step05_speculer.glsl`).
+/// letters off (`step05_speculer.glsl`); never a file whose number is another step's.
 pub fn near_name(folder: &Path, step: &Step, number: usize) -> Option<PathBuf> {
     let exact = format!("{}.glsl", step.name);
     let entries = std::fs::read_dir(folder).ok()?;
     let mut best: Option<(f64, PathBuf)> = None;
     for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
-        let name = path.file_name().unwrap_or_default().to_string_lossy().to_lowercase();
+        let name = path
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_lowercase();
         if name == exact && path.file_name() == Some(OsStr::new(&exact)) {
             continue;
         }
@@ -121,14 +128,26 @@ pub fn near_name(folder: &Path, step: &Step, number: usize) -> Option<PathBuf> {
         let digits: String = stem.chars().filter(char::is_ascii_digit).collect();
         let letters: String = stem.chars().filter(char::is_ascii_alphabetic).collect();
         let rest = letters.strip_prefix("step").unwrap_or(&letters);
-        let step_letters: String = step.name.chars().filter(char::is_ascii_alphabetic).collect();
-        let same_number = digits.parse::<usize>().ok() == Some(number) && step_letters.contains(rest);
+        let step_letters: String = step
+            .name
+            .chars()
+            .filter(char::is_ascii_alphabetic)
+            .collect();
+        let same_number =
+            digits.parse::<usize>().ok() == Some(number) && step_letters.contains(rest);
+        // A number that is another step's rules the file out.
+        let number_of_file = digits.parse::<usize>().ok();
+        if number_of_file.is_some_and(|n| n != number) {
+            continue;
+        }
         let score = if name == exact {
             1.0
         } else if same_number {
             0.95
+        } else if strsim::levenshtein(&stem, step.name) <= 2 {
+            0.9
         } else {
-            strsim::jaro_winkler(&stem, step.name)
+            0.0
         };
         if score >= 0.9 && best.as_ref().is_none_or(|(b, _)| score > *b) {
             best = Some((score, path));
@@ -245,7 +264,12 @@ pub fn grade(
     let grades = Grades {
         students: students
             .iter()
-            .map(|s| s.file_name().unwrap_or_default().to_string_lossy().into_owned())
+            .map(|s| {
+                s.file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned()
+            })
             .collect(),
         steps,
         cells,

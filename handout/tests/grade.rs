@@ -40,6 +40,12 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         &fixtures.join("runaway.glsl"),
         &class.join("carol/step05_specular.glsl"),
     );
+    // A near name, and a file that is not a shader at all.
+    copy(
+        &workspace.join("step05_specular/shaders/fragment.glsl"),
+        &class.join("dave/step5.glsl"),
+    );
+    std::fs::write(class.join("dave/README.txt"), "my notes").unwrap();
     let out = dir.join("out");
     let started = Instant::now();
     let output = Command::new(env!("CARGO_BIN_EXE_handout"))
@@ -61,11 +67,17 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         started.elapsed()
     );
     let html = std::fs::read_to_string(out.join(handout::grade::GRADE_HTML)).unwrap();
-    let rows: Vec<&str> = html.split("<tr>").skip(2).collect();
-    assert_eq!(rows.len(), 3, "{html}");
+    let grid = &html[..html.find("</tbody>").unwrap()];
+    let rows: Vec<&str> = grid.split("<tr>").skip(2).collect();
+    assert_eq!(rows.len(), 4, "{html}");
     let cells =
         |row: &str| -> Vec<String> { row.split("<td").skip(1).map(str::to_string).collect() };
-    let (alice, bob, carol) = (cells(rows[0]), cells(rows[1]), cells(rows[2]));
+    let (alice, bob, carol, dave) = (
+        cells(rows[0]),
+        cells(rows[1]),
+        cells(rows[2]),
+        cells(rows[3]),
+    );
     // Columns: step 4, step 5 (the steps some student has a file for).
     assert!(
         alice[0].contains("looks like the ambient light is added after the diffuse reflectance"),
@@ -90,14 +102,55 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         bob[1]
     );
     assert!(
-        carol[0].contains("missing") && carol[0].contains("carol/step04_ambient.glsl"),
+        carol[0].contains("class=\"missing\"") && carol[0].contains("carol/step04_ambient.glsl"),
         "{}",
         carol[0]
     );
     assert!(
-        carol[1].contains("timeout") && carol[1].contains("carol/step05_specular.glsl"),
+        carol[1].contains("too slow") && carol[1].contains("carol/step05_specular.glsl"),
         "{}",
         carol[1]
+    );
+    assert!(
+        dave[1].contains("class=\"missing\"") && dave[1].contains("did you mean <b>step5.glsl</b>"),
+        "{}",
+        dave[1]
+    );
+    // Totals per student and per step, and the mistakes by how many made them.
+    assert!(alice[2].contains("1 of 2"), "{}", alice[2]);
+    assert!(html.contains("<td>1 of 4 (25 %)</td>"), "{html}");
+    assert!(
+        html.contains("Mistakes by how many students made them"),
+        "{html}"
+    );
+    // Each cell that was checked links to its report, which shows its heat maps.
+    let report = out.join("reports/bob-step05_specular/report.html");
+    let report_html = std::fs::read_to_string(&report).unwrap();
+    assert!(report_html.contains("00-default-heat.png"), "{report_html}");
+    assert!(out
+        .join("reports/bob-step05_specular/00-default-heat.png")
+        .is_file());
+    assert!(
+        bob[1].contains("reports/bob-step05_specular/report.html"),
+        "{}",
+        bob[1]
+    );
+    // The gradebook: a header and a line per student and step.
+    let csv = std::fs::read_to_string(out.join(handout::grade::GRADE_CSV)).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "student,step,result,mistake,mean,max,seconds");
+    assert_eq!(lines.len(), 1 + 4 * 2, "{csv}");
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("bob,step05_specular,fail,the half vector is not normalized,")),
+        "{csv}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("carol,step05_specular,too slow,")),
+        "{csv}"
     );
     // A thumbnail for each file that rendered, and no temporary files.
     let mut thumbnails: Vec<String> = std::fs::read_dir(out.join("thumbnails"))
@@ -119,4 +172,90 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
             "{thumbnail}"
         );
     }
+}
+
+/// Student folders whose names are not UTF-8 or not URL-safe get distinct thumbnails
+/// and links that work, and the page renders in a real browser at 1400 px.
+#[test]
+fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = scratch_dir("grade-names");
+    let workspace = handout::workspace_dir();
+    let class = dir.join("class");
+    let own = workspace.join("step04_ambient/shaders/fragment.glsl");
+    let names: [&[u8]; 3] = [b"caf\xe9", b"caf\xe8", b"a#b?c%d"];
+    for name in names {
+        let folder = class.join(std::ffi::OsStr::from_bytes(name));
+        copy(&own, &folder.join("step04_ambient.glsl"));
+    }
+    let out = dir.join("out");
+    let output = Command::new(env!("CARGO_BIN_EXE_handout"))
+        .arg("grade")
+        .arg(&class)
+        .args(["--cap", "10", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let mut thumbnails: Vec<String> = std::fs::read_dir(out.join("thumbnails"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    thumbnails.sort();
+    assert_eq!(
+        thumbnails,
+        [
+            "a~23b~3Fc~25d-step04_ambient.png",
+            "caf~E8-step04_ambient.png",
+            "caf~E9-step04_ambient.png"
+        ]
+    );
+    let html = std::fs::read_to_string(out.join(handout::grade::GRADE_HTML)).unwrap();
+    // `~` is URL-safe, so each src is the file's own name.
+    for thumbnail in &thumbnails {
+        assert!(
+            html.contains(&format!("src=\"thumbnails/{thumbnail}\"")),
+            "{thumbnail}"
+        );
+    }
+    // In headless Chromium at 1400 px: the page renders, with the passing cells' green.
+    let Some(chromium) = ["chromium", "chromium-browser"]
+        .into_iter()
+        .find(|c| Command::new(c).arg("--version").output().is_ok())
+    else {
+        if std::env::var_os("CI").is_some() {
+            panic!("no chromium on CI");
+        }
+        eprintln!("no chromium: the browser part is skipped");
+        return;
+    };
+    let shot = out.join("grade-1400.png");
+    let status = Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+        ])
+        .arg("--window-size=1400,900")
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(format!(
+            "file://{}",
+            out.join(handout::grade::GRADE_HTML).display()
+        ))
+        .output()
+        .unwrap();
+    assert!(
+        shot.is_file(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let image = image::open(&shot).unwrap().to_rgb8();
+    assert_eq!(image.width(), 1400);
+    let green = image.pixels().filter(|p| p.0 == [0xcc, 0xff, 0xcc]).count();
+    assert!(green > 1000, "{green} pixels of the pass colour");
 }

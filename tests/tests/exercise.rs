@@ -69,7 +69,7 @@ fn check(
     cap: Duration,
 ) -> Result<Verdict, Failure> {
     match exercise::check_file(references, &starter(step), shader, cap) {
-        Outcome::Checked(verdict, _) => Ok(verdict),
+        Outcome::Checked(verdict, _) => Ok(*verdict),
         Outcome::Failed(failure) => Err(failure),
     }
 }

@@ -10,7 +10,7 @@ use common::exercise::check::References;
 use common::exercise::child::Failure;
 use common::exercise::{self, heatmap};
 
-use super::{Cell, Grades, Graded};
+use super::{Cell, Graded, Grades};
 use crate::highlight::escape;
 
 /// The gradebook's file, beside `grade.html`.
@@ -60,7 +60,10 @@ pub fn document(grades: &Grades) -> String {
         for graded in row {
             html += &cell_html(graded);
         }
-        let passed = row.iter().filter(|g| matches!(g.cell, Cell::Pass { .. })).count();
+        let passed = row
+            .iter()
+            .filter(|g| matches!(g.cell, Cell::Pass { .. }))
+            .count();
         let _ = write!(html, "<td>{passed} of {}</td>", row.len());
         html += "</tr>\n";
     }
@@ -136,9 +139,20 @@ fn href(path: &str) -> String {
 }
 
 fn cell_html(graded: &Graded) -> String {
+    // The student's folder and the file name: the class folder is the same for all.
+    let short: std::path::PathBuf = graded
+        .file
+        .iter()
+        .rev()
+        .take(2)
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect();
     let file = format!(
-        "<div class=\"file\">{} · {:.1} s</div>",
+        "<div class=\"file\" title=\"{}\">{} · {:.1} s</div>",
         escape(&graded.file.display().to_string()),
+        escape(&short.display().to_string()),
         graded.seconds
     );
     let report = graded.report.as_ref().map_or(String::new(), |r| {
@@ -180,7 +194,13 @@ fn cell_html(graded: &Graded) -> String {
                 format!(
                     ": did you mean <b>{}</b>? Rename it to {}",
                     escape(&near.file_name().unwrap_or_default().to_string_lossy()),
-                    escape(&graded.file.file_name().unwrap_or_default().to_string_lossy())
+                    escape(
+                        &graded
+                            .file
+                            .file_name()
+                            .unwrap_or_default()
+                            .to_string_lossy()
+                    )
                 )
             });
             format!("<td class=\"missing\"><b>missing</b>{hint}{file}</td>")
