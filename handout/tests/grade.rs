@@ -1,6 +1,7 @@
 //! `handout grade DIR`: a class with a passing file, a mistake, a file that does not
-//! compile, a missing file and a runaway shader gets one cell each, and the runaway
-//! one is a timeout rather than a hang.
+//! compile, a missing file, a near name and a runaway shader gets one cell each (the
+//! runaway one "too slow" rather than a hang), totals, reports and `grade.csv`; odd
+//! folder names get their own files; the page renders in headless Chromium.
 
 use std::path::Path;
 use std::process::Command;
@@ -189,18 +190,24 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
         copy(&own, &folder.join("step04_ambient.glsl"));
     }
     let out = dir.join("out");
+    // TMPDIR naming a file: the frames go to another temporary folder.
+    let not_a_folder = dir.join("tmpdir-is-a-file");
+    std::fs::write(&not_a_folder, "").unwrap();
     let output = Command::new(env!("CARGO_BIN_EXE_handout"))
         .arg("grade")
         .arg(&class)
         .args(["--cap", "10", "--out"])
         .arg(&out)
+        .env("TMPDIR", &not_a_folder)
         .output()
         .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(
         output.status.success(),
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
+    assert_eq!(stdout.matches(": pass (").count(), 3, "{stdout}");
     let mut thumbnails: Vec<String> = std::fs::read_dir(out.join("thumbnails"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

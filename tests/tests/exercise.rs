@@ -265,6 +265,19 @@ fn a_shader_that_does_not_compile_is_reported_with_its_file_and_line() {
         check(&references, 1, &missing, Duration::from_secs(60)).unwrap_err(),
         Failure::Missing(missing)
     );
+    // A folder, or a link to nothing, given as the file: said so, not "no such file".
+    let folder = exercise_shader("");
+    match check(&references, 1, &folder, Duration::from_secs(60)) {
+        Err(Failure::NotAFile(_, why)) => assert!(why.contains("is a folder"), "{why}"),
+        other => panic!("{other:?}"),
+    }
+    let dir = tests::scratch_dir("exercise-dangling");
+    let link = dir.join("step01_basic.glsl");
+    std::os::unix::fs::symlink(dir.join("gone.glsl"), &link).unwrap();
+    match check(&references, 1, &link, Duration::from_secs(60)) {
+        Err(Failure::NotAFile(_, why)) => assert!(why.contains("link to nothing"), "{why}"),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

@@ -19,10 +19,10 @@ pub const GRADE_CSV: &str = "grade.csv";
 const STYLE: &str = "body{font-family:sans-serif;margin:1em}\
 .scroll{overflow:auto;max-height:85vh;max-width:100%}\
 table{border-collapse:collapse}\
-td,th{border:1px solid #999;padding:3px;vertical-align:top;font-size:12px;max-width:150px}\
+td,th{border:1px solid #999;padding:3px;vertical-align:top;font-size:12px;max-width:128px}\
 .grid thead th{position:sticky;top:0;background:#eee;z-index:1}\
 .grid tbody th{position:sticky;left:0;background:#eee}\
-.grid img{width:128px}\
+.grid img{width:120px}\
 .pass{background:#cfc}.fail{background:#fcc}.error{background:#fdb}\
 .missing{background:repeating-linear-gradient(45deg,#eee,#eee 6px,#ddd 6px,#ddd 12px);color:#555}\
 .file{color:#555;word-break:break-all;font-size:10px}\
