@@ -145,10 +145,11 @@ pub fn check_file(
         })
         .collect();
     match child::render(start, shader, &waits, cap) {
-        Ok(rendered) => Outcome::Checked(
-            Box::new(references.judge_counted(&rendered.frames, &rendered.non_finite)),
-            rendered.frames,
-        ),
+        Ok(rendered) => {
+            let mut verdict = references.judge_counted(&rendered.frames, &rendered.non_finite);
+            verdict.warnings = rendered.warnings;
+            Outcome::Checked(Box::new(verdict), rendered.frames)
+        }
         Err(failure) => Outcome::Failed(failure),
     }
 }

@@ -461,3 +461,26 @@ fn the_exercises_folder_can_be_chosen() {
     std::env::remove_var(exercise::EXERCISES_VARIABLE);
     assert_eq!(path, chosen.join("step03_lambert.glsl"));
 }
+
+#[test]
+fn the_compilers_warnings_are_shown() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 1);
+    let shader = exercise_shader("warns.glsl");
+    let verdict = check(&references, 1, &shader, Duration::from_secs(60)).unwrap();
+    assert!(verdict.pass, "{verdict:?}");
+    let path = shader.display().to_string();
+    assert!(
+        verdict
+            .warnings
+            .iter()
+            .any(|w| w.starts_with(&format!("{path}:2")) && w.contains("GL_ARB_no_such_extension")),
+        "{:?}",
+        verdict.warnings
+    );
+    assert!(
+        exercise::summary(&verdict).contains("compiler: "),
+        "{}",
+        exercise::summary(&verdict)
+    );
+}

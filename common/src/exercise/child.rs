@@ -81,10 +81,12 @@ pub struct Wait {
     pub answer: Duration,
 }
 
-/// What a child rendered: a frame per view and its NaN and infinite pixels.
+/// What a child rendered: a frame per view and its NaN and infinite pixels, and the
+/// compiler's warnings about the shader (`file:line: warning: …`).
 pub struct Frames {
     pub frames: Vec<image::RgbImage>,
     pub non_finite: Vec<usize>,
+    pub warnings: Vec<String>,
 }
 
 /// Renders `shader` on the step's check views in a child made by `start`, which may
@@ -109,7 +111,11 @@ fn run_child(
     startup: Duration,
 ) -> Result<Frames, Failure> {
     let crashed = |e: std::io::Error| Failure::Crashed(e.to_string());
+    // Mesa's disk cache would skip the compiler, and with it the warnings, for a source
+    // it has built before.
     let mut child = command
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .env("MESA_GLSL_CACHE_DISABLE", "true")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -121,7 +127,8 @@ fn run_child(
         for line in BufReader::new(stdout.expect("piped")).lines() {
             let Ok(line) = line else { break };
             // Only the child's progress lines: a test harness may print its own.
-            if (line.starts_with("view ") || line == "ready") && lines.send(line).is_err() {
+            let ours = line.starts_with("view ") || line.starts_with("warning ") || line == "ready";
+            if ours && lines.send(line).is_err() {
                 break;
             }
         }
@@ -141,22 +148,30 @@ fn run_child(
         answer: Duration::ZERO,
     };
     let mut non_finite = Vec::new();
-    for wait in std::iter::once(&starting).chain(views) {
-        match done.recv_timeout(wait.cap) {
-            Ok(line) => {
-                let count = line.split(' ').nth(2).and_then(|n| n.parse::<usize>().ok());
-                non_finite.extend(count);
+    let mut warnings = Vec::new();
+    'views: for wait in std::iter::once(&starting).chain(views) {
+        loop {
+            match done.recv_timeout(wait.cap) {
+                Ok(line) => {
+                    if let Some(warning) = line.strip_prefix("warning ") {
+                        warnings.push(warning.to_string());
+                        continue;
+                    }
+                    let count = line.split(' ').nth(2).and_then(|n| n.parse::<usize>().ok());
+                    non_finite.extend(count);
+                    break;
+                }
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    return Err(Failure::Timeout {
+                        view: wait.name.clone(),
+                        cap: wait.cap,
+                        answer: wait.answer,
+                    });
+                }
+                Err(mpsc::RecvTimeoutError::Disconnected) => break 'views,
             }
-            Err(mpsc::RecvTimeoutError::Timeout) => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(Failure::Timeout {
-                    view: wait.name.clone(),
-                    cap: wait.cap,
-                    answer: wait.answer,
-                });
-            }
-            Err(mpsc::RecvTimeoutError::Disconnected) => break,
         }
     }
     let status = child.wait().map_err(crashed)?;
@@ -176,7 +191,34 @@ fn run_child(
         })
         .collect::<Result<Vec<_>, _>>()?;
     non_finite.resize(views.len(), 0);
-    Ok(Frames { frames, non_finite })
+    Ok(Frames {
+        frames,
+        non_finite,
+        warnings,
+    })
+}
+
+/// The driver's warnings on compiling the fragment shader at `path` (the lab's build
+/// keeps only errors), each `file:line: …`.
+fn compiler_warnings(gl: &glow::Context, path: &Path) -> Vec<String> {
+    use glow::HasContext;
+    let Ok(source) = crate::shader::read_source(path) else {
+        return Vec::new();
+    };
+    let log = unsafe {
+        let Ok(shader) = gl.create_shader(glow::FRAGMENT_SHADER) else {
+            return Vec::new();
+        };
+        gl.shader_source(shader, &source);
+        gl.compile_shader(shader);
+        let log = gl.get_shader_info_log(shader);
+        gl.delete_shader(shader);
+        log
+    };
+    (crate::shader::with_file_names(path, &log).lines())
+        .filter(|line| line.contains("warning"))
+        .map(str::to_string)
+        .collect()
 }
 
 /// Whether `path` is a file to read, and if not, why not in words.
@@ -239,6 +281,11 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
         fragment_shader: Some(shader.to_path_buf()),
         ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
     };
+    // Before the lab builds it: a second build of the same source may come from the
+    // driver's cache, with no log.
+    for warning in compiler_warnings(gl, shader) {
+        println!("warning {warning}");
+    }
     let mut lab = match Lab::new(gl, step.clone(), &options) {
         Ok(lab) => lab,
         Err(e) => {

@@ -98,6 +98,8 @@ pub struct Verdict {
     pub nearest: Option<LooksLike>,
     /// When no mistake is named: what differs, a phrase each.
     pub differs: Vec<String>,
+    /// The compiler's warnings about the student's shader, when known.
+    pub warnings: Vec<String>,
 }
 
 impl Verdict {
@@ -159,6 +161,7 @@ pub fn judge(references: &References, frames: &[image::RgbImage], non_finite: &[
         looks_like,
         nearest,
         differs: Vec::new(),
+        warnings: Vec::new(),
     };
     if !pass && verdict.looks_like.is_none() {
         verdict.differs = what_differs(references, frames, &verdict);
@@ -272,8 +275,12 @@ fn what_differs(
 
 /// One line or a few: pass, or fail and what it looks like, or what differs.
 pub fn summary(verdict: &Verdict) -> String {
+    let mut warnings = String::new();
+    for warning in &verdict.warnings {
+        let _ = writeln!(warnings, "compiler: {warning}");
+    }
     if verdict.pass {
-        return "PASS: every view matches the step's own shader.\n".to_string();
+        return format!("PASS: every view matches the step's own shader.\n{warnings}");
     }
     let failed = verdict.views.iter().filter(|v| !v.passes()).count();
     let mut text = format!("FAIL: {failed} of {} views differ.\n", verdict.views.len());
@@ -289,5 +296,5 @@ pub fn summary(verdict: &Verdict) -> String {
             let _ = writeln!(text, "- {phrase}");
         }
     }
-    text
+    text + &warnings
 }
