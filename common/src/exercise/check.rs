@@ -276,12 +276,18 @@ impl References {
     }
 
     /// How long a student's render of each view may take: `RENDER_MULTIPLE` times the
-    /// step's own, at least `RENDER_FLOOR`, at most `ceiling`.
+    /// step's own, at least `RENDER_FLOOR` (twice that for the first view, whose draw
+    /// also compiles the shader for the driver), at most `ceiling`.
     pub fn caps(&self, ceiling: Duration) -> Vec<Duration> {
-        (self.seconds.iter())
-            .map(|&s| {
+        (self.seconds.iter().enumerate())
+            .map(|(i, &s)| {
+                let floor = if i == 0 {
+                    RENDER_FLOOR * 2
+                } else {
+                    RENDER_FLOOR
+                };
                 Duration::from_secs_f64(s * RENDER_MULTIPLE as f64)
-                    .max(RENDER_FLOOR)
+                    .max(floor)
                     .min(ceiling.max(Duration::from_millis(1)))
             })
             .collect()
