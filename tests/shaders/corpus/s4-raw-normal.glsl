@@ -1,0 +1,32 @@
+#version 330
+// expect: fail, named normal-not-normalized
+// the normal used as interpolated, at step 4
+
+in VertexData
+{
+    vec3 v2f_viewSpaceNormal;
+    vec3 v2f_viewSpacePosition;
+    vec2 v2f_texCoord;
+};
+
+uniform vec3 material_diffuse_color;
+uniform float material_alpha;
+uniform vec3 material_specular_color;
+uniform vec3 material_emissive_color;
+uniform float material_specular_exponent;
+uniform sampler2D diffuse_texture;
+uniform sampler2D specular_texture;
+uniform vec3 viewSpaceLightPosition;
+uniform vec3 lightColourAndIntensity;
+uniform vec3 ambientLightColourAndIntensity;
+
+out vec4 fragmentColor;
+
+void main()
+{
+    vec3 kd = texture(diffuse_texture, v2f_texCoord).rgb * material_diffuse_color;
+    vec3 n = v2f_viewSpaceNormal;
+    vec3 l = normalize(viewSpaceLightPosition - v2f_viewSpacePosition);
+    vec3 direct = lightColourAndIntensity * max(dot(n, l), 0.0);
+    fragmentColor = vec4(direct * kd + ambientLightColourAndIntensity * kd, material_alpha);
+}
