@@ -248,14 +248,34 @@ pub fn heat_map_name(index: usize, view: &str) -> String {
     format!("{index:02}-{}-heat.png", slug(view))
 }
 
-/// Writes the heat maps (`NN-view-heat.png`) and then `report.txt` into `dir`.
+/// Writes the heat maps (`NN-view-heat.png`, replacing any from an earlier run) and then
+/// `report.txt` into `dir`.
 pub fn write_report(
     dir: &Path,
     references: &References,
     frames: &[image::RgbImage],
     text: &str,
 ) -> Result<()> {
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!(
+            "{} is a file: a check's report is a folder (report.txt and the heat maps); \
+             give --report a folder",
+            dir.display()
+        );
+    }
     std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    // A folder used before keeps no heat map of the last run beside this run's.
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            let numbered = name
+                .get(..2)
+                .is_some_and(|n| n.bytes().all(|b| b.is_ascii_digit()));
+            if numbered && name.ends_with("-heat.png") {
+                let _ = std::fs::remove_file(entry.path());
+            }
+        }
+    }
     let mut listing = String::new();
     for (i, (view, frame)) in references.views.iter().zip(frames).enumerate() {
         let name = heat_map_name(i, &view.name);

@@ -345,6 +345,8 @@ fn the_report_has_the_table_and_a_heat_map_per_view() {
         "{text}"
     );
     let dir = tests::scratch_dir("exercise-report");
+    // A heat map of an earlier run, of a view this run does not have, goes.
+    std::fs::write(dir.join("99-an-old-view-heat.png"), "old").unwrap();
     exercise::write_report(&dir, &references, &frames, &text).unwrap();
     let mut names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
@@ -387,4 +389,15 @@ fn the_compilers_warnings_are_shown() {
         "{}",
         exercise::summary(&verdict)
     );
+}
+
+#[test]
+fn a_report_given_a_file_says_it_wants_a_folder() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 1);
+    let file = tests::scratch_dir("exercise-report-file").join("report.txt");
+    std::fs::write(&file, "mine").unwrap();
+    let error = exercise::write_report(&file, &references, &[], "text").unwrap_err();
+    assert!(format!("{error:#}").contains("is a file"), "{error:#}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
 }

@@ -7,6 +7,8 @@
 //! - `// expect: fail, named A|B`: fails, and names A or B (a mistake file's name, or
 //!   `previous-step`); `... or none` also allows no name.
 //!
+//! A `// differs: PHRASE` line asks that what the check says differs include PHRASE.
+//!
 //! Each step's files are rendered in one batch in this process (they are trusted: the
 //! child process and its caps are tested in `exercise.rs`).
 
@@ -23,6 +25,7 @@ struct Case {
     pass: bool,
     names: Vec<String>,
     or_none: bool,
+    differs: Vec<String>,
 }
 
 fn corpus() -> Vec<Case> {
@@ -59,6 +62,10 @@ fn corpus() -> Vec<Case> {
                     .map(str::to_string)
                     .collect(),
                 or_none,
+                differs: (text.lines())
+                    .filter_map(|l| l.strip_prefix("// differs: "))
+                    .map(str::to_string)
+                    .collect(),
             }
         })
         .collect()
@@ -164,6 +171,11 @@ fn every_corpus_shader_gets_its_expected_outcome() {
                     if case.or_none { " or none" } else { "" },
                     verdict.pass
                 ));
+            }
+            for phrase in &case.differs {
+                if !verdict.differs.iter().any(|d| d.contains(phrase.as_str())) {
+                    problems.push(format!("{file}: `{phrase}` not in {:?}", verdict.differs));
+                }
             }
             if name.is_none() && verdict.differs.is_empty() {
                 problems.push(format!(

@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: black where the answer is not
 // everything black
 
 in VertexData

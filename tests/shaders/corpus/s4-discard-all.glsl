@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: the background shows
 // every fragment discarded
 
 in VertexData

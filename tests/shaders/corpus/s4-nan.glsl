@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: NaN or infinite
 // log of a negative number: NaN everywhere
 
 in VertexData

@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: does not depend on the light
 // a debugging colour left in
 
 in VertexData

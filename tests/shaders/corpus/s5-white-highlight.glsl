@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: the specular term alone differs
 // the specular colour left out
 
 in VertexData

@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: the mirror (environment) term alone differs
 // the environment added at full strength
 
 in VertexData

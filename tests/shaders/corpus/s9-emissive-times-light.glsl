@@ -1,5 +1,6 @@
 #version 330
 // expect: fail
+// differs: made, but differs
 // emissive times the incoming light (made, but differs)
 
 in VertexData
