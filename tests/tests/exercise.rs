@@ -282,7 +282,7 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
             (views::LIGHT_BEHIND_CAMERA, 2),
             ("specular alone", 5),
             ("mirror alone", 8),
-            ("mirror alone, Debug cube map", 8),
+            ("mirror alone on the Debug cube map", 8),
             ("emissive varied", 9),
             ("emissive alone", 9),
         ];

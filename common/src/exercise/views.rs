@@ -134,17 +134,18 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
         ));
     }
     let black = || colour([0.0; 3]);
+    // No diffuse colour and no glow (step 9's default), so that one term shows.
+    let only_reflection =
+        || all_materials(defaults, &[("diffuse", black()), ("emissive", black())]);
     if step >= 5 {
         views.push(View {
             isolates: Some("the specular term"),
             ..View::new(
                 "specular alone",
                 table(vec![
+                    ("environment", Value::String("None".into())),
                     ("ambient_colour_and_intensity", black()),
-                    (
-                        "materials",
-                        all_materials(defaults, &[("diffuse", black())]),
-                    ),
+                    ("materials", only_reflection()),
                 ]),
             )
         });
@@ -152,7 +153,7 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
     if step >= 8 {
         for (name, environment) in [
             ("mirror alone", "Sky"),
-            ("mirror alone, Debug cube map", "Debug"),
+            ("mirror alone on the Debug cube map", "Debug"),
         ] {
             let light = table(vec![("colour_and_intensity", black())]);
             views.push(View {
@@ -163,10 +164,7 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
                         ("environment", Value::String(environment.into())),
                         ("light", Value::Table(light)),
                         ("ambient_colour_and_intensity", black()),
-                        (
-                            "materials",
-                            all_materials(defaults, &[("diffuse", black())]),
-                        ),
+                        ("materials", only_reflection()),
                     ]),
                 )
             });
