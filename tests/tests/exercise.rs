@@ -244,6 +244,13 @@ fn a_shader_that_does_not_compile_is_reported_with_its_file_and_line() {
         Err(Failure::NotAFile(_, why)) => assert!(why.contains("link to nothing"), "{why}"),
         other => panic!("{other:?}"),
     }
+    let (a, b) = (dir.join("a.glsl"), dir.join("b.glsl"));
+    std::os::unix::fs::symlink(&b, &a).unwrap();
+    std::os::unix::fs::symlink(&a, &b).unwrap();
+    match check(&references, 1, &a, Duration::from_secs(60)) {
+        Err(Failure::NotAFile(_, why)) => assert!(why.contains("cannot be read"), "{why}"),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

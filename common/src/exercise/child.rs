@@ -255,7 +255,8 @@ fn scratch_folder() -> Result<PathBuf> {
     for base in std::iter::once(std::env::temp_dir()).chain(fallbacks) {
         let dir = base.join(&name);
         let _ = std::fs::remove_dir_all(&dir);
-        match std::fs::create_dir_all(&dir) {
+        // Only inside a folder that exists: a TMPDIR that names none is not made.
+        match std::fs::create_dir(&dir) {
             Ok(()) => return Ok(dir),
             Err(e) => tried.push(format!("{}: {e}", base.display())),
         }
