@@ -12,6 +12,7 @@ pub mod child;
 pub mod heatmap;
 pub(crate) mod live;
 pub mod mistakes;
+pub mod verdict;
 pub mod views;
 
 use std::fmt::Write as _;
@@ -27,13 +28,21 @@ use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
 use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
+pub use verdict::summary;
 
-/// Where a step's exercise file is: `exercises/STEP.glsl` in the workspace (git-ignored).
+/// The environment variable that moves the exercises folder (`--exercise` files).
+pub const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
+
+/// Where a step's exercise file is: `STEP.glsl` in the folder `SHADING_LAB_EXERCISES`
+/// names, else in the workspace's `exercises/` (git-ignored).
 pub fn exercise_path(step: &Step) -> PathBuf {
-    let workspace = mistakes::workspace_of(step).unwrap_or(Path::new("."));
-    workspace
-        .join("exercises")
-        .join(format!("{}.glsl", step.name))
+    let folder = match std::env::var_os(EXERCISES_VARIABLE).filter(|v| !v.is_empty()) {
+        Some(folder) => PathBuf::from(folder),
+        None => mistakes::workspace_of(step)
+            .unwrap_or(Path::new("."))
+            .join("exercises"),
+    };
+    folder.join(format!("{}.glsl", step.name))
 }
 
 /// The lab's template shader, where step 1's exercise starts.
@@ -114,21 +123,33 @@ pub fn step_child(shader: &Path, dir: &Path) -> Command {
 
 /// The outcome of checking one file.
 pub enum Outcome {
-    Checked(Verdict, Vec<image::RgbImage>),
+    Checked(Box<Verdict>, Vec<image::RgbImage>),
     Failed(child::Failure),
 }
 
-/// Checks `shader` against `references`, its frames rendered by a child from `start`,
-/// each render capped at `cap`.
+/// Checks `shader` against `references`, its frames rendered by a child from `start`;
+/// the child may take up to `cap` to start, and each view up to its cap
+/// ([`References::caps`], at most `cap`).
 pub fn check_file(
     references: &References,
     start: child::Starter,
     shader: &Path,
     cap: Duration,
 ) -> Outcome {
-    let names: Vec<String> = references.views.iter().map(|v| v.name.clone()).collect();
-    match child::render(start, shader, &names, cap) {
-        Ok(frames) => Outcome::Checked(references.judge(&frames), frames),
+    let waits: Vec<child::Wait> = (references.views.iter().zip(references.caps(cap)))
+        .zip(&references.seconds)
+        .map(|((view, cap), &seconds)| child::Wait {
+            name: view.name.clone(),
+            cap,
+            answer: Duration::from_secs_f64(seconds),
+        })
+        .collect();
+    match child::render(start, shader, &waits, cap) {
+        Ok(rendered) => {
+            let mut verdict = references.judge_counted(&rendered.frames, &rendered.non_finite);
+            verdict.warnings = rendered.warnings;
+            Outcome::Checked(Box::new(verdict), rendered.frames)
+        }
         Err(failure) => Outcome::Failed(failure),
     }
 }
@@ -136,8 +157,8 @@ pub fn check_file(
 /// The rule in words, for reports.
 pub fn tolerance() -> String {
     format!(
-        "a view passes when no channel differs by more than {MAX_CODES} codes of 255 and 99 % \
-         of the pixels by at most {P99_CODES} (rendered at {}x{})",
+        "a view passes when no channel differs by more than {MAX_CODES} codes of 255, 99 % \
+         of the pixels by at most {P99_CODES}, and no pixel is NaN or infinite (rendered at {}x{})",
         CHECK_SIZE[0], CHECK_SIZE[1]
     )
 }
@@ -156,38 +177,34 @@ pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> Strin
         shader.display(),
         references.step.title
     );
-    let _ = writeln!(text, "  {:width$}  result  mean    p99  max", "view");
+    let _ = writeln!(
+        text,
+        "  {:width$}  result  mean    p99  max  NaN/inf",
+        "view"
+    );
     for view in &verdict.views {
         let d = &view.difference;
-        let result = if d.passes() { "pass" } else { "FAIL" };
+        let result = if view.passes() { "pass" } else { "FAIL" };
         let _ = writeln!(
             text,
-            "  {:width$}  {result}    {:6.3}  {:3}  {:3}",
-            view.name, d.mean, d.p99, d.max
+            "  {:width$}  {result}    {:6.3}  {:3}  {:3}  {}",
+            view.name, d.mean, d.p99, d.max, view.non_finite
         );
     }
     let _ = writeln!(text, "({})", tolerance());
     text += &summary(verdict);
-    text
-}
-
-/// One line or two: pass, or fail and what it looks like.
-pub fn summary(verdict: &Verdict) -> String {
-    if verdict.pass {
-        return "PASS: every view matches the step's own shader.\n".to_string();
-    }
-    let failed = verdict
-        .views
-        .iter()
-        .filter(|v| !v.difference.passes())
-        .count();
-    let mut text = format!("FAIL: {failed} of {} views differ.\n", verdict.views.len());
-    if let Some(looks) = &verdict.looks_like {
-        let _ = writeln!(
-            text,
-            "It looks like {} (mean {:.2} codes from that, {:.2} from the step's): see the lab's section {}.",
-            looks.candidate.title, looks.distance, looks.distance_to_step, looks.candidate.section
-        );
+    if let (None, Some(nearest)) = (&verdict.looks_like, &verdict.nearest) {
+        if !verdict.pass {
+            let _ = writeln!(
+                text,
+                "(The nearest known mistake, {}, is {:.2} codes away against {:.2} from the step's: \
+                 a name is given at {:.0} % or less.)",
+                nearest.candidate.title,
+                nearest.distance,
+                nearest.distance_to_step,
+                verdict::NAME_RATIO * 100.0
+            );
+        }
     }
     text
 }
@@ -205,13 +222,34 @@ pub fn slug(name: &str) -> String {
     slug.trim_matches('-').to_string()
 }
 
-/// The default report folder for a checked file: `NAME-check/` beside it.
+/// The default report folder for a checked file, `NAME-check/`, never in the source
+/// tree: beside the file when it is in an `exercises/` folder, else in the working
+/// directory when that is outside the workspace, else in the system's temporary folder.
 pub fn default_report_dir(shader: &Path) -> PathBuf {
     let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
-    shader.with_file_name(format!("{stem}-check"))
+    let name = format!("{stem}-check");
+    let folder = shader.parent().unwrap_or(Path::new("."));
+    if folder.file_name().is_some_and(|n| n == "exercises") {
+        return folder.join(name);
+    }
+    let workspace = crate::lab::assets_dir().join("../..");
+    let inside = |dir: &Path| match (dir.canonicalize(), workspace.canonicalize()) {
+        (Ok(dir), Ok(workspace)) => dir.starts_with(workspace),
+        _ => true,
+    };
+    match std::env::current_dir() {
+        Ok(cwd) if !inside(&cwd) => cwd.join(name),
+        _ => std::env::temp_dir().join("shading-lab-checks").join(name),
+    }
 }
 
-/// Writes the heat maps (`NN-view-heat.png`) and then `report.txt` into `dir`.
+/// The file name of view `index`'s heat map in a report.
+pub fn heat_map_name(index: usize, view: &str) -> String {
+    format!("{index:02}-{}-heat.png", slug(view))
+}
+
+/// Writes the heat maps (`NN-view-heat.png`, replacing any from an earlier run) and then
+/// `report.txt` into `dir`.
 pub fn write_report(
     dir: &Path,
     references: &References,
@@ -226,7 +264,7 @@ pub fn write_report(
     files::clear_own_files(dir, "report.txt", heat_map)?;
     let mut listing = String::new();
     for (i, (view, frame)) in references.views.iter().zip(frames).enumerate() {
-        let name = format!("{i:02}-{}-heat.png", slug(&view.name));
+        let name = heat_map_name(i, &view.name);
         files::save_image(&references.heat_map(i, frame), &dir.join(&name))?;
         let _ = writeln!(listing, "  {name}: {}", view.name);
     }

@@ -1,7 +1,10 @@
 //! Exercise mode's check (`common::exercise`): each step's own shader passes, the same
-//! maths in another order passes, each mistake the lab names fails and is named, a
-//! shader that does not compile is reported with its file and line, and a runaway shader
-//! times out instead of hanging.
+//! maths in another order passes, each mistake in the catalogue fails and is named, a
+//! shader that does not compile is reported with its file and line, a folder or a
+//! dangling link given as the file is said to be one, the compiler's warnings are shown,
+//! a runaway shader is stopped as too slow instead of hanging, and the views each see
+//! what their step adds. (`exercise_files.rs`: the files; `exercise_corpus.rs`: the
+//! student-style corpus.)
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -69,7 +72,7 @@ fn check(
     cap: Duration,
 ) -> Result<Verdict, Failure> {
     match exercise::check_file(references, &starter(step), shader, cap) {
-        Outcome::Checked(verdict, _) => Ok(verdict),
+        Outcome::Checked(verdict, _) => Ok(*verdict),
         Outcome::Failed(failure) => Err(failure),
     }
 }
@@ -94,43 +97,6 @@ fn judge_source(
     let frames = exercise::check::render(gl, lab, &references.views, &mut programs).unwrap();
     programs[0].take().unwrap().delete(gl);
     references.judge(&frames[0])
-}
-
-#[test]
-fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {
-    let workspace = mistakes::workspace_of(&tests::step(1))
-        .unwrap()
-        .to_path_buf();
-    let mut count = 0;
-    let titles: Vec<&str> = tests::all_steps().iter().map(|s| s.title).collect();
-    for folder in mistakes::step_folders(&workspace) {
-        let shader = std::fs::read_to_string(folder.join("shaders/fragment.glsl")).unwrap();
-        for mistake in mistakes::own(&folder).unwrap() {
-            let file = std::fs::read_to_string(&mistake.path).unwrap();
-            let made = mistake.apply(&shader);
-            assert_eq!(
-                made.as_deref(),
-                Some(mistakes::without_header(&file).as_str()),
-                "{}: not {}'s shader with `{}` replaced by `{}`",
-                mistake.path.display(),
-                folder.display(),
-                mistake.replace,
-                mistake.with
-            );
-            assert!(
-                titles
-                    .iter()
-                    .any(|t| t.eq_ignore_ascii_case(&mistake.section)),
-                "{}: section `{}` is not one of the lab's ({titles:?})",
-                mistake.path.display(),
-                mistake.section
-            );
-            count += 1;
-        }
-    }
-    // The eight the lab text warns about.
-    assert_eq!(count, 8, "mistake files in {}", workspace.display());
-    assert_eq!(mistakes::up_to(&tests::step(9)).unwrap().len(), 8);
 }
 
 #[test]
@@ -169,9 +135,17 @@ fn each_mistake_fails_and_is_named_at_its_own_step_and_at_the_last() {
                 .looks_like
                 .as_ref()
                 .map(|l| l.candidate.title.as_str());
+            let nearest = verdict.nearest.as_ref().unwrap();
             println!(
-                "{} {}: pass {}, named {named:?}",
-                step.name, mistake.name, verdict.pass
+                "{} {}: pass {}, named {named:?}, ratio {:.3} ({:.3}/{:.3}), matching {}/{}",
+                step.name,
+                mistake.name,
+                verdict.pass,
+                nearest.ratio(),
+                nearest.distance,
+                nearest.distance_to_step,
+                nearest.matching_views,
+                verdict.views.len()
             );
             if verdict.pass || named != Some(mistake.title.as_str()) {
                 failures.push(format!(
@@ -257,6 +231,26 @@ fn a_shader_that_does_not_compile_is_reported_with_its_file_and_line() {
         check(&references, 1, &missing, Duration::from_secs(60)).unwrap_err(),
         Failure::Missing(missing)
     );
+    // A folder, or a link to nothing, given as the file: said so, not "no such file".
+    let folder = exercise_shader("");
+    match check(&references, 1, &folder, Duration::from_secs(60)) {
+        Err(Failure::NotAFile(_, why)) => assert!(why.contains("is a folder"), "{why}"),
+        other => panic!("{other:?}"),
+    }
+    let dir = tests::scratch_dir("exercise-dangling");
+    let link = dir.join("step01_basic.glsl");
+    std::os::unix::fs::symlink(dir.join("gone.glsl"), &link).unwrap();
+    match check(&references, 1, &link, Duration::from_secs(60)) {
+        Err(Failure::NotAFile(_, why)) => assert!(why.contains("link to nothing"), "{why}"),
+        other => panic!("{other:?}"),
+    }
+    let (a, b) = (dir.join("a.glsl"), dir.join("b.glsl"));
+    std::os::unix::fs::symlink(&b, &a).unwrap();
+    std::os::unix::fs::symlink(&a, &b).unwrap();
+    match check(&references, 1, &a, Duration::from_secs(60)) {
+        Err(Failure::NotAFile(_, why)) => assert!(why.contains("cannot be read"), "{why}"),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]
@@ -278,61 +272,66 @@ fn a_runaway_shader_times_out_instead_of_hanging() {
 }
 
 #[test]
-fn the_views_are_fixed_and_include_a_grazing_light_and_a_high_exponent() {
+fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
     let context = HeadlessContext::new().unwrap();
     let options = Options::with_size(64, 64);
-    for n in [1, 5, 8] {
+    for n in [1, 2, 5, 8, 9] {
         let lab = Lab::new(&context.gl, tests::step(n), &options).unwrap();
         let defaults = lab.defaults();
         let first = views::list(&lab.step, &defaults).unwrap();
         assert_eq!(first, views::list(&lab.step, &defaults).unwrap());
         let names: Vec<&str> = first.iter().map(|v| v.name.as_str()).collect();
-        // The default view, the figures' settings once each (a figure that changes only
-        // the shader, or repeats another's settings, adds no view), the seeded views.
-        let figure_views = match n {
-            8 => 3, // from above, low grey, specular zero
-            _ => 0, // step 1 has no figures; step 5's change only the shader
-        };
-        assert_eq!(
-            first.len(),
-            1 + figure_views + views::SEEDED_VIEWS,
-            "{names:?}"
-        );
-        const { assert!(views::SEEDED_VIEWS >= 4) };
         assert_eq!(names[0], "default");
-        let seeded = &first[1 + figure_views..];
-        let light_pitch = |v: &views::View| v.overrides["light"]["pitch_deg"].as_float().unwrap();
+        // The views a step's section makes tell something, from that step on.
+        let wanted: &[(&str, usize)] = &[
+            ("alpha 0.5", 1),
+            ("coarse mesh", 2),
+            (views::LIGHT_BEHIND_CAMERA, 2),
+            ("specular alone", 5),
+            ("mirror alone", 8),
+            ("mirror alone on the Debug cube map", 8),
+            ("emissive varied", 9),
+            ("emissive alone", 9),
+        ];
+        for (name, from) in wanted {
+            assert_eq!(
+                names.contains(name),
+                n >= *from,
+                "step {n}: {name} in {names:?}"
+            );
+        }
+        let coarse = first.iter().find(|v| v.name == "coarse mesh");
+        assert!(coarse.is_none_or(|v| v.model.as_ref().unwrap().is_file()));
+        // Figures that change only the shader, or repeat another's settings, add none.
+        let figure_views = names.iter().filter(|n| n.starts_with("figure ")).count();
+        let want = match n {
+            2 | 9 => 1,
+            8 => 3,
+            _ => 0,
+        };
+        assert_eq!(figure_views, want, "{names:?}");
+        const { assert!(views::SEEDED_VIEWS >= 4) };
+        let seeded = &first[first.len() - views::SEEDED_VIEWS..];
+        let light = |v: &views::View, key: &str| v.overrides["light"][key].as_float().unwrap();
         assert!(
-            light_pitch(&seeded[0]).abs() < 5.0,
+            light(&seeded[0], "pitch_deg").abs() < 5.0,
             "grazing: {:?}",
             seeded[0]
         );
+        for view in seeded {
+            // Each lights the model: above its horizon, on the side the camera sees.
+            let camera_yaw = view.overrides["camera"]["yaw_deg"].as_float().unwrap();
+            assert!(light(view, "pitch_deg") < 0.0, "{view:?}");
+            assert!(
+                (light(view, "yaw_deg") - camera_yaw).abs() <= 70.0,
+                "{view:?}"
+            );
+        }
         let exponents = seeded[1].overrides["materials"].as_table().unwrap();
         assert!(exponents
             .values()
             .all(|m| m["specular_exponent"].as_float().unwrap() >= 500.0));
     }
-}
-
-#[test]
-fn starting_an_exercise_copies_the_previous_step_and_never_overwrites() {
-    let dir = tests::scratch_dir("exercise-start");
-    let path = dir.join("exercises/step05_specular.glsl");
-    exercise::start_at(&tests::step(5), &path).unwrap();
-    let previous = std::fs::read_to_string(tests::step(4).fragment_shader).unwrap();
-    assert_eq!(std::fs::read_to_string(&path).unwrap(), previous);
-    std::fs::write(&path, "// my work").unwrap();
-    exercise::start_at(&tests::step(5), &path).unwrap();
-    assert_eq!(std::fs::read_to_string(&path).unwrap(), "// my work");
-    let first = dir.join("exercises/step01_basic.glsl");
-    exercise::start_at(&tests::step(1), &first).unwrap();
-    let template = std::fs::read_to_string(exercise::template_path()).unwrap();
-    assert_eq!(std::fs::read_to_string(&first).unwrap(), template);
-    let names: Vec<_> = std::fs::read_dir(dir.join("exercises"))
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
-    assert_eq!(names.len(), 2, "no temporary files left: {names:?}");
 }
 
 #[test]
@@ -353,6 +352,8 @@ fn the_report_has_the_table_and_a_heat_map_per_view() {
         "{text}"
     );
     let dir = tests::scratch_dir("exercise-report");
+    // A heat map of an earlier run, of a view this run does not have, goes.
+    std::fs::write(dir.join("99-an-old-view-heat.png"), "old").unwrap();
     exercise::write_report(&dir, &references, &frames, &text).unwrap();
     let mut names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
@@ -372,4 +373,38 @@ fn the_report_has_the_table_and_a_heat_map_per_view() {
         .unwrap()
         .to_rgb8();
     assert!(heat.pixels().any(|p| p.0 != [0, 0, 0]));
+}
+
+#[test]
+fn the_compilers_warnings_are_shown() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 1);
+    let shader = exercise_shader("warns.glsl");
+    let verdict = check(&references, 1, &shader, Duration::from_secs(60)).unwrap();
+    assert!(verdict.pass, "{verdict:?}");
+    let path = shader.display().to_string();
+    assert!(
+        verdict
+            .warnings
+            .iter()
+            .any(|w| w.starts_with(&format!("{path}:2")) && w.contains("GL_ARB_no_such_extension")),
+        "{:?}",
+        verdict.warnings
+    );
+    assert!(
+        exercise::summary(&verdict).contains("compiler: "),
+        "{}",
+        exercise::summary(&verdict)
+    );
+}
+
+#[test]
+fn a_report_given_a_file_says_it_wants_a_folder() {
+    let context = HeadlessContext::new().unwrap();
+    let (_lab, references) = references(&context, 1);
+    let file = tests::scratch_dir("exercise-report-file").join("report.txt");
+    std::fs::write(&file, "mine").unwrap();
+    let error = exercise::write_report(&file, &references, &[], "text").unwrap_err();
+    assert!(format!("{error:#}").contains("is a file"), "{error:#}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
 }
