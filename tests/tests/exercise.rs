@@ -352,7 +352,13 @@ fn the_report_has_the_table_and_a_heat_map_per_view() {
         "{text}"
     );
     let dir = tests::scratch_dir("exercise-report");
-    // A heat map of an earlier run, of a view this run does not have, goes.
+    // A folder that is not a report's keeps its files, even one named like a heat map.
+    std::fs::write(dir.join("99-someone-elses-heat.png"), "theirs").unwrap();
+    exercise::write_report(&dir, &references, &frames, &text).unwrap();
+    assert!(dir.join("99-someone-elses-heat.png").is_file());
+    // In a report's folder, a heat map of an earlier run, of a view this run does not
+    // have, goes.
+    std::fs::remove_file(dir.join("99-someone-elses-heat.png")).unwrap();
     std::fs::write(dir.join("99-an-old-view-heat.png"), "old").unwrap();
     exercise::write_report(&dir, &references, &frames, &text).unwrap();
     let mut names: Vec<String> = std::fs::read_dir(&dir)

@@ -102,3 +102,44 @@ fn the_exercises_folder_can_be_chosen() {
     std::env::remove_var(exercise::EXERCISES_VARIABLE);
     assert_eq!(path, chosen.join("step03_lambert.glsl"));
 }
+
+/// The check's render child runs under a memory cap, and a child that dies of a signal
+/// (as a compiler out of memory does) is said to have run out of memory or crashed.
+#[cfg(unix)]
+#[test]
+fn the_render_child_has_a_memory_cap_and_a_signal_is_explained() {
+    use common::exercise::child::{self, Failure, MEMORY_CAP_BYTES};
+    use std::path::Path;
+    use std::process::Command;
+    use std::time::Duration;
+
+    let dir = tests::scratch_dir("child_memory_cap");
+    let shader = dir.join("any.glsl");
+    std::fs::write(&shader, "void main() {}\n").unwrap();
+    let shell = |script: &'static str| {
+        move |_: &Path, _: &Path| {
+            let mut command = Command::new("sh");
+            command.args(["-c", script]);
+            command
+        }
+    };
+    let limit = shell("echo \"data limit: $(ulimit -d)\" >&2; exit 1");
+    match child::render(&limit, &shader, &[], Duration::from_secs(20)) {
+        Err(Failure::Crashed(said)) => {
+            let kib = MEMORY_CAP_BYTES / 1024;
+            assert!(said.contains(&format!("data limit: {kib}")), "{said}");
+        }
+        _ => panic!("the shell child did not fail as it was told to"),
+    }
+    let killed = shell("kill -SEGV $$");
+    match child::render(&killed, &shader, &[], Duration::from_secs(20)) {
+        Err(failure @ Failure::Crashed(_)) => {
+            let message = failure.to_string();
+            assert!(
+                message.contains("ran out of its 3 GiB of memory"),
+                "{message}"
+            );
+        }
+        _ => panic!("a child killed by SIGSEGV was not reported as crashed"),
+    }
+}

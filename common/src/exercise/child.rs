@@ -28,6 +28,10 @@ use crate::step::Step;
 /// and the most any one view may take, before it is killed.
 pub const RENDER_CAP: Duration = Duration::from_secs(20);
 
+/// The most memory the child may allocate: far more than any check needs, and far less
+/// than a shader that makes the compiler grow without end would take from the machine.
+pub const MEMORY_CAP_BYTES: u64 = 3 << 30;
+
 /// The name a timeout gives while the child starts, before any view.
 pub const STARTING: &str = "start-up (building the shader and loading the model)";
 
@@ -111,6 +115,7 @@ fn run_child(
     startup: Duration,
 ) -> Result<Frames, Failure> {
     let crashed = |e: std::io::Error| Failure::Crashed(e.to_string());
+    cap_memory(command);
     // Mesa's disk cache would skip the compiler, and with it the warnings, for a source
     // it has built before.
     let mut child = command
@@ -178,6 +183,18 @@ fn run_child(
     let said = errors.join().unwrap_or_default().trim().to_string();
     if status.code() == Some(EXIT_COMPILE) {
         return Err(Failure::Compile(said));
+    }
+    if killed_by_signal(&status) {
+        return Err(Failure::Crashed(format!(
+            "{status}: the shader compiler or the renderer ran out of its {} GiB of memory, \
+             or crashed on this shader (a macro or loop that grows without end does that){}",
+            MEMORY_CAP_BYTES >> 30,
+            if said.is_empty() {
+                String::new()
+            } else {
+                format!("; it said: {said}")
+            }
+        )));
     }
     if !status.success() {
         return Err(Failure::Crashed(format!("{status}: {said}")));
@@ -313,4 +330,35 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
             1
         }
     }
+}
+
+/// Caps what the child may allocate (`RLIMIT_DATA`), so that a compiler that grows
+/// without end fails in the child instead of taking the machine's memory.
+#[cfg(unix)]
+fn cap_memory(command: &mut Command) {
+    use std::os::unix::process::CommandExt;
+    let limit = libc::rlimit {
+        rlim_cur: MEMORY_CAP_BYTES as libc::rlim_t,
+        rlim_max: MEMORY_CAP_BYTES as libc::rlim_t,
+    };
+    // SAFETY: setrlimit is async-signal-safe, and `limit` is a plain value moved in.
+    unsafe {
+        command.pre_exec(move || match libc::setrlimit(libc::RLIMIT_DATA, &limit) {
+            0 => Ok(()),
+            _ => Err(std::io::Error::last_os_error()),
+        });
+    }
+}
+
+#[cfg(not(unix))]
+fn cap_memory(_command: &mut Command) {}
+
+#[cfg(unix)]
+fn killed_by_signal(status: &std::process::ExitStatus) -> bool {
+    std::os::unix::process::ExitStatusExt::signal(status).is_some()
+}
+
+#[cfg(not(unix))]
+fn killed_by_signal(_status: &std::process::ExitStatus) -> bool {
+    false
 }
