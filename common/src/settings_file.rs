@@ -348,7 +348,8 @@ pub fn save(settings: &Settings, path: &Path) -> Result<()> {
     if environment.exists() && environment.is_relative() {
         settings.environment = whole(environment).display().to_string();
     }
-    let text = toml::to_string_pretty(&settings).context("settings to TOML")?;
+    // Not `to_string_pretty`: it puts each number of a colour on a line of its own.
+    let text = toml::to_string(&settings).context("settings to TOML")?;
     let header = format!(
         "# Shading Lab settings: load with --settings FILE (any key may be left out).\n\
          version = {VERSION}\n"

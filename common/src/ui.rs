@@ -10,7 +10,6 @@ use egui::{ComboBox, Ui};
 use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
-use crate::settings::Settings;
 
 mod clock;
 mod history;
@@ -21,12 +20,13 @@ pub use history::History;
 pub use shader_status::ShaderStatus;
 mod editors;
 mod edits;
+mod environment;
 mod figure_combo;
 use editors::{camera, light, materials};
 pub use edits::quit_dialog;
 use edits::{reset, undo_keys, Part};
+use environment::environment;
 use figure_combo::figure_combo;
-use widgets::colour;
 use widgets::Reads;
 
 /// Width of the panel in logical pixels (egui's points), as in the original program.
@@ -255,38 +255,6 @@ fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>)
     }
     let error = lab.reloader.error.as_deref();
     (state.shader_status).show(ui, error, lab.fragment_shader());
-}
-
-/// The ambient light and the cube map (`sampled`: whether the shader samples one).
-fn environment(
-    ui: &mut Ui,
-    reads: &Reads,
-    state: &UiState,
-    settings: &mut Settings,
-    sampled: bool,
-    actions: &mut Vec<Action>,
-) {
-    reads.control(ui, &["ambientLightColourAndIntensity"], |ui| {
-        colour(
-            ui,
-            "Ambient light",
-            &mut settings.ambient_colour_and_intensity,
-        )
-    });
-    let current = settings.environment.clone();
-    ComboBox::from_label("Environment map")
-        .selected_text(current.clone())
-        .show_ui(ui, |ui| {
-            for name in &state.environments {
-                if ui.selectable_label(*name == current, name).clicked() && *name != current {
-                    actions.push(Action::LoadEnvironment(name.clone()));
-                }
-            }
-        });
-    reads.note(ui, &["environmentCubeTexture"]);
-    if !sampled {
-        ui.weak("The cube map is loaded when a shader samples it.");
-    }
 }
 
 /// The last thing done, then the buttons: the panel at the bottom grows upwards, so the
