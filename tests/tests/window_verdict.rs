@@ -13,12 +13,12 @@ use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
 /// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
-const HEAT_MAP_BOX: (i32, i32) = (33, 311);
+const HEAT_MAP_BOX: (i32, i32) = (33, 403);
 /// The Fragment Shader combo under a PASS, and under the first check's FAIL.
-const SHADER_COMBO: (i32, i32) = (125, 320);
-const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 403);
+const SHADER_COMBO: (i32, i32) = (125, 412);
+const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 495);
 /// step05_specular/shaders/fragment.glsl in its list.
-const STEP05_IN_COMBO: (i32, i32) = (136, 439);
+const STEP05_IN_COMBO: (i32, i32) = (136, 531);
 
 #[test]
 fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
