@@ -207,6 +207,22 @@ pub fn render_srgb(
     Ok(image)
 }
 
+/// A warning when the lab's frame at this size has NaN or infinite pixels (which an
+/// 8-bit image or the screen shows black), from a float frame; the default framebuffer
+/// is bound after.
+pub fn non_finite_warning(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    width: u32,
+    height: u32,
+) -> Result<Option<String>> {
+    let target = render_frame(gl, lab, width, height, TargetFormat::Float32)?;
+    let pixels = target.read_rgba32f(gl);
+    target.delete(gl);
+    unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+    Ok(FrameStats::of(&pixels).non_finite_warning(pixels.len()))
+}
+
 /// `--screenshot` and `--stats`: renders the step headless at the settings' size.
 pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     if let Some(path) = &options.screenshot {
@@ -243,10 +259,7 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         );
         // NaN and infinite pixels are black in the PNG: say so, as `--stats` would.
         if !options.stats {
-            let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
-            let pixels = target.read_rgba32f(gl);
-            target.delete(gl);
-            if let Some(warning) = FrameStats::of(&pixels).non_finite_warning(pixels.len()) {
+            if let Some(warning) = non_finite_warning(gl, &mut lab, width, height)? {
                 eprintln!("{warning}");
             }
         }

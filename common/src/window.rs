@@ -18,7 +18,7 @@ use winit::window::{Window, WindowId};
 use crate::cli::Options;
 use crate::exercise::live::LiveCheck;
 use crate::files;
-use crate::headless::read_rgb8;
+use crate::headless::{non_finite_warning, read_rgb8};
 use crate::lab::Lab;
 use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
@@ -137,6 +137,8 @@ struct Running {
     quit: bool,
     /// The fragment shader the window opened with (in exercise mode, the exercise file).
     start_shader: std::path::PathBuf,
+    /// The program whose NaN and infinite pixels were last counted.
+    counted_program: Option<glow::Program>,
 }
 
 impl ApplicationHandler for App {
@@ -317,6 +319,19 @@ impl Running {
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
             self.lab.settings.size = [width - panel, height];
+            // Once per new program: its NaN and infinite pixels, which the screen shows
+            // black, are counted in a float frame and said.
+            if self.counted_program != Some(self.lab.program.program) {
+                self.counted_program = Some(self.lab.program.program);
+                match non_finite_warning(gl, &mut self.lab, width - panel, height) {
+                    Ok(Some(warning)) => {
+                        eprintln!("{warning}");
+                        self.ui.status = warning;
+                    }
+                    Ok(None) => {}
+                    Err(e) => eprintln!("warning: cannot count NaN pixels: {e:#}"),
+                }
+            }
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
             if let Some(path) = capture {
@@ -430,5 +445,6 @@ fn open(
         own: None,
         quit: false,
         start_shader,
+        counted_program: None,
     })
 }
