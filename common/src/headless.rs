@@ -245,7 +245,7 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     let [width, height] = lab.settings.size;
     if let Some(path) = &options.screenshot {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
-        crate::tools::mark_first_frame();
+        crate::marks::mark_first_frame();
         let image = target.read_rgb8(gl);
         files::save_image(&image, path)?;
         let way = match context.way() {
@@ -266,7 +266,7 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     }
     if options.stats {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
-        crate::tools::mark_first_frame();
+        crate::marks::mark_first_frame();
         println!("{}", FrameStats::of(&target.read_rgba32f(gl)));
     }
     lab.print_messages();

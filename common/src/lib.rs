@@ -31,8 +31,12 @@ pub mod headless;
 mod ui;
 mod window;
 
-/// Not the lab: hooks for the workspace's tests and tools.
+/// Not the lab: hooks for the workspace's tests and tools, behind the `tools` feature
+/// that only they turn on, so a step's binary has none of it.
+#[cfg(feature = "tools")]
 pub mod tools;
+
+mod marks;
 
 use clap::Parser;
 use std::process::ExitCode;

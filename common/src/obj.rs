@@ -135,6 +135,7 @@ pub fn load_obj(path: &Path) -> Result<ObjData> {
 
 /// [`load_obj`] with the fast reader alone: `Ok(None)` when the file is outside its
 /// subset. For tests, which check it against [`load_obj_with_tobj`].
+#[cfg(feature = "tools")]
 pub(crate) fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
     check_exists(path)?;
     match fast::parse(path)? {
@@ -144,6 +145,7 @@ pub(crate) fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
 }
 
 /// [`load_obj`] with tobj alone: the reference the fast reader is tested against.
+#[cfg(feature = "tools")]
 pub(crate) fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
     check_exists(path)?;
     assemble(path, parse_with_tobj(path)?)

@@ -16,6 +16,7 @@ use anyhow::{bail, Result};
 use glow::HasContext;
 
 pub use cache::TextureCache;
+#[cfg(feature = "tools")]
 pub(crate) use cube::read_cube_faces;
 pub use cube::{check_cube_map_folder, cube_face_path, load_cube_map, CubeMapDecode, CUBE_FACES};
 use decode::read_rgba_within;

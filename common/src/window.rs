@@ -20,10 +20,10 @@ use crate::exercise::live::LiveCheck;
 use crate::files;
 use crate::headless::{non_finite_warning, read_rgb8};
 use crate::lab::Lab;
+use crate::marks::FrameMarks;
 use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
 use crate::step::Step;
-use crate::tools::FrameMarks;
 use crate::ui::{self, UiState, PANEL_WIDTH};
 
 mod actions;

@@ -10,7 +10,6 @@ use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
 use super::limits::{check_cube_map_fits, check_upload, clear_gl_errors, declared_size};
-use super::MAX_IMAGE_SIDE;
 use super::{allocate, gl_limit, read_rgba_within, upload_level, with_mip_levels, ColourSpace};
 
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
@@ -92,9 +91,10 @@ fn folder_not_found(folder: &Path) -> anyhow::Error {
 }
 
 /// Reads the six faces of a cube-map folder, checking they are square and of one size.
+#[cfg(feature = "tools")]
 pub(crate) fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
     let mut faces = Vec::new();
-    read_cube_levels(folder, false, MAX_IMAGE_SIDE, |_, levels| {
+    read_cube_levels(folder, false, super::MAX_IMAGE_SIDE, |_, levels| {
         faces.extend(levels);
         Ok(())
     })?;
