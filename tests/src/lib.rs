@@ -1,6 +1,6 @@
 //! Helpers for the workspace tests (and the tools in `xtask`): every step, headless
-//! renders, image checks, the f64 reference renderer, an X display and a Wayland
-//! compositor for window tests.
+//! renders, image checks, an X display and a Wayland compositor for window tests. The
+//! f64 reference renderer is its own crate, re-exported here.
 
 use std::path::{Path, PathBuf};
 
@@ -10,31 +10,11 @@ use common::Lab;
 
 pub mod display;
 pub mod probe;
-pub mod reference;
 pub mod weston;
 
 pub use all_steps::{all_steps, step};
-
-/// A frame read back from a linear RGBA32F target: exact shader output.
-pub struct FloatImage {
-    pub width: u32,
-    pub height: u32,
-    pub pixels: Vec<[f32; 4]>,
-}
-
-impl FloatImage {
-    pub fn rgb(&self, x: u32, y: u32) -> glam::Vec3 {
-        let [r, g, b, _] = self.pixels[(y * self.width + x) as usize];
-        glam::Vec3::new(r, g, b)
-    }
-
-    pub fn non_finite_count(&self) -> usize {
-        self.pixels
-            .iter()
-            .filter(|p| p.iter().any(|c| !c.is_finite()))
-            .count()
-    }
-}
+/// The f64 reference renderer, a crate of its own (`reference/`).
+pub use reference::{self, FloatImage};
 
 /// One frame of a step as sRGB bytes (what a PNG holds).
 pub fn render_srgb(

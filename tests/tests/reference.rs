@@ -1,4 +1,4 @@
-//! Every step's GPU frame against the independent f64 reference (tests/src/reference).
+//! Every step's GPU frame against the independent f64 reference (reference/).
 //!
 //! The GPU renders at 240×160; the reference shades every pixel centre with the lab's
 //! formulas as written (`Formulas::Lab`: the step shaders' guards must be invisible
@@ -7,7 +7,7 @@
 //! mipmapped texture or the environment map is read, within `FILTERED` of the range of
 //! values that GL's freedom in texture filtering allows (any level of detail within
 //! half a mip level of GL's formula, filter arithmetic to 1/255, generated mip levels k
-//! sRGB codes off at level k: see tests/src/reference/sampling.rs). Interior coverage
+//! sRGB codes off at level k: see reference/src/sampling.rs). Interior coverage
 //! must agree exactly. Deliberately broken shaders and matrices must fail the same
 //! comparison. Per-step errors: `cargo test -p tests --test reference -- --nocapture`.
 

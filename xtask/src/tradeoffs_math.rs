@@ -233,7 +233,7 @@ pub fn blinn_phong_polar_integral(s: f64) -> f64 {
 
 /// The exact sRGB curves (IEC 61966-2-1), shared with the reference renderer: the
 /// encode clamps to [0, 1] as a UNORM target stores it, as `GL_FRAMEBUFFER_SRGB` does.
-pub use tests::reference::sampling::{linear_to_srgb, srgb_to_linear};
+pub use reference::sampling::{linear_to_srgb, srgb_to_linear};
 
 /// The lab's appendix `toSrgb`: `pow(c, 1/2.2)`, clamped as a UNORM target stores it.
 pub fn gamma22_encode(linear: f64) -> f64 {

@@ -182,7 +182,7 @@ fn document(
         *mean* is over all channels of the compared pixels (each section says which), *p99* \
         is the per-pixel largest channel error that 99% of those pixels stay within, *PSNR* \
         is 10·log10(255²/MSE) over them. \
-        The f64 reference is the independent CPU renderer in `tests/src/reference`.\n\n";
+        The f64 reference is the independent CPU renderer in `reference/`.\n\n";
     text += "## Summary\n\n";
     text += &report::summary_table(summary).markdown();
     text += "\n";

@@ -48,7 +48,7 @@ pub fn measure(
     let mut section = Section::new(
         "4. Precision: GPU f32 against the f64 reference",
         "The GPU shades in 32-bit floats; the reference renders the same scene on the CPU \
-         in f64 with its own rasterizer and texture filtering (`tests/src/reference`), with \
+         in f64 with its own rasterizer and texture filtering (`reference/`), with \
          the lab's formulas. Each step's exact (RGBA32F) frame is compared on the interior \
          pixels, where the value does not depend on how an edge is resolved (the reference \
          comparison's interior mask, background included); *px > 1 code* counts pixels that would show a \

@@ -1,12 +1,12 @@
-//! The f64 reference frames (the renderer in tests/src/reference) of
+//! The f64 reference frames (the renderer in reference/) of
 //! every step at the lab's size, rendered once and shared by the rows that need them.
 
 use std::time::Instant;
 
 use anyhow::Result;
 use common::glow;
-use tests::reference::scene::Surface;
-use tests::reference::{self, Formulas, Scene};
+use reference::scene::Surface;
+use reference::{Formulas, Scene};
 
 use super::frames::{self, HEIGHT, WIDTH};
 use super::images::CodeImage;

@@ -26,3 +26,24 @@ pub use compare::{compare, Comparison, SrgbFrame, Tolerance, Tolerances};
 pub use image::{interior_mask, render, ReferenceImage};
 pub use scene::Scene;
 pub use shading::Formulas;
+
+/// A frame read back from a linear RGBA32F target: exact shader output.
+pub struct FloatImage {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<[f32; 4]>,
+}
+
+impl FloatImage {
+    pub fn rgb(&self, x: u32, y: u32) -> glam::Vec3 {
+        let [r, g, b, _] = self.pixels[(y * self.width + x) as usize];
+        glam::Vec3::new(r, g, b)
+    }
+
+    pub fn non_finite_count(&self) -> usize {
+        self.pixels
+            .iter()
+            .filter(|p| p.iter().any(|c| !c.is_finite()))
+            .count()
+    }
+}

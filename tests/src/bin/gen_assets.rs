@@ -1,8 +1,0 @@
-//! Moved: `cargo xtask gen-assets`. This old command runs that.
-
-#[path = "../moved_tool.rs"]
-mod moved_tool;
-
-fn main() -> std::process::ExitCode {
-    moved_tool::forward("gen-assets")
-}
