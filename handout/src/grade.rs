@@ -68,6 +68,8 @@ pub struct Grades {
     pub renderer: String,
     /// When the run started, UTC, `YYYY-MM-DD HH:MM`.
     pub date: String,
+    /// Files in the student folders that no step names, even nearly (`carol/README.txt`).
+    pub not_graded: Vec<String>,
 }
 
 /// The student folders in `dir`, sorted, and the steps any of them has a file for (or a
@@ -154,6 +156,31 @@ pub fn near_name(folder: &Path, step: &Step, number: usize) -> Option<PathBuf> {
         }
     }
     best.map(|(_, path)| path)
+}
+
+/// The files of the student folders that are neither a step's file nor near a step's
+/// name, as `student/file`: said on the page, so that nothing is skipped without a word.
+pub fn not_graded(students: &[PathBuf], all_steps: &[Step]) -> Vec<String> {
+    let mut files = Vec::new();
+    for student in students {
+        let Ok(entries) = std::fs::read_dir(student) else {
+            continue;
+        };
+        let mut names: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+        names.sort();
+        for path in names.into_iter().filter(|p| p.is_file()) {
+            let named = all_steps.iter().enumerate().any(|(n, step)| {
+                path.file_name() == Some(OsStr::new(&format!("{}.glsl", step.name)))
+                    || near_name(student, step, n + 1).as_deref() == Some(path.as_path())
+            });
+            if !named {
+                let who = student.file_name().unwrap_or_default().to_string_lossy();
+                let what = path.file_name().unwrap_or_default().to_string_lossy();
+                files.push(format!("{who}/{what}"));
+            }
+        }
+    }
+    files
 }
 
 /// A name for a student's files that is safe in a file name and a URL, and distinct for
@@ -276,7 +303,11 @@ pub fn grade(
         cap,
         renderer: context.renderer(),
         date,
+        not_graded: not_graded(&students, all_steps),
     };
+    for file in &grades.not_graded {
+        eprintln!("not graded: {file} (no step's name, even nearly)");
+    }
     common::files::write_atomic(&out.join(GRADE_HTML), document(&grades).as_bytes())?;
     common::files::write_atomic(&out.join(GRADE_CSV), csv(&grades).as_bytes())?;
     Ok(grades)

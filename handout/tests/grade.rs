@@ -120,6 +120,15 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
     // Totals per student and per step, and the mistakes by how many made them.
     assert!(alice[2].contains("1 of 2"), "{}", alice[2]);
     assert!(html.contains("<td>1 of 4 (25 %)</td>"), "{html}");
+    // A file no step names is said, on the page and in the terminal, not skipped.
+    let not_graded = &html[html.find("Files not graded").expect("the list")..];
+    assert!(not_graded.contains("dave/README.txt"), "{not_graded}");
+    assert!(
+        !not_graded.contains("step5.glsl"),
+        "a near name is in its cell: {not_graded}"
+    );
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("not graded: dave/README.txt"), "{stderr}");
     assert!(
         html.contains("Mistakes by how many students made them"),
         "{html}"

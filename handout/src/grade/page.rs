@@ -81,6 +81,14 @@ pub fn document(grades: &Grades) -> String {
     }
     html += "<td></td></tr></tfoot>\n</table></div>\n";
     html += &mistakes_table(grades);
+    if !grades.not_graded.is_empty() {
+        html += "<h2>Files not graded</h2>\n<p>No step names these files, even nearly \
+                 (a step's file is named like <code>step05_specular.glsl</code>):</p>\n<ul>";
+        for file in &grades.not_graded {
+            let _ = write!(html, "<li><code>{}</code></li>", escape(file));
+        }
+        html += "</ul>\n";
+    }
     html += "</body></html>\n";
     html
 }
