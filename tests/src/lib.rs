@@ -44,7 +44,6 @@ pub fn render_float(
 }
 
 /// How far an image is from a golden one.
-#[derive(Debug)]
 pub struct ImageDifference {
     /// Mean absolute difference over all channels, in 8-bit codes.
     pub mean: f64,
@@ -52,30 +51,45 @@ pub struct ImageDifference {
     pub max: u8,
     /// Share of pixels with a channel off by more than `GOLDEN_PIXEL_TOLERANCE`.
     pub outlier_share: f64,
+    /// How many pixels have each largest channel difference.
+    pub histogram: [usize; 256],
+}
+
+/// The numbers, without the histogram's 256 counts.
+impl std::fmt::Debug for ImageDifference {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.debug_struct("ImageDifference")
+            .field("mean", &self.mean)
+            .field("max", &self.max)
+            .field("outlier_share", &self.outlier_share)
+            .finish()
+    }
+}
+
+impl ImageDifference {
+    /// The share of pixels with a channel more than `codes` apart.
+    pub fn share_over(&self, codes: u8) -> f64 {
+        let pixels: usize = self.histogram.iter().sum();
+        let over: usize = self.histogram[codes as usize + 1..].iter().sum();
+        over as f64 / pixels.max(1) as f64
+    }
 }
 
 /// A pixel may be off by this many codes in a channel without counting as an outlier.
 pub const GOLDEN_PIXEL_TOLERANCE: u8 = 8;
 
+/// The difference of two frames, through the comparison the exercise check uses
+/// (`kernels::compare`), so that the workspace has one.
 pub fn compare(a: &image::RgbImage, b: &image::RgbImage) -> ImageDifference {
     assert_eq!(a.dimensions(), b.dimensions(), "images differ in size");
-    let mut sum = 0u64;
-    let mut max = 0u8;
-    let mut outliers = 0usize;
-    for (pa, pb) in a.pixels().zip(b.pixels()) {
-        let d = [0, 1, 2].map(|c| pa[c].abs_diff(pb[c]));
-        sum += d.iter().map(|&v| v as u64).sum::<u64>();
-        let pixel_max = d.into_iter().max().unwrap();
-        max = max.max(pixel_max);
-        if pixel_max > GOLDEN_PIXEL_TOLERANCE {
-            outliers += 1;
-        }
-    }
-    let pixels = (a.width() * a.height()) as f64;
+    let (sum, histogram) = kernels::compare::difference_histogram(a.as_raw(), b.as_raw());
+    let pixels = (a.width() * a.height()).max(1) as f64;
+    let over = |codes: u8| histogram[codes as usize + 1..].iter().sum::<usize>() as f64 / pixels;
     ImageDifference {
         mean: sum as f64 / (pixels * 3.0),
-        max,
-        outlier_share: outliers as f64 / pixels,
+        max: (histogram.iter().rposition(|&n| n > 0).unwrap_or(0)) as u8,
+        outlier_share: over(GOLDEN_PIXEL_TOLERANCE),
+        histogram,
     }
 }
 
@@ -118,5 +132,24 @@ mod changed_lines_tests {
         assert_eq!(changed_lines("", "a\nb"), 2);
         // A moved line is one removal and one addition.
         assert_eq!(changed_lines("a\nb\nc", "b\nc\na"), 2);
+    }
+}
+
+#[cfg(test)]
+mod compare_tests {
+    use super::compare;
+
+    #[test]
+    fn mean_max_and_shares_come_from_the_largest_channel_difference() {
+        let a = image::RgbImage::from_raw(2, 2, vec![0; 12]).unwrap();
+        // Pixels off by 0, 2, 9 and 200 in their largest channel.
+        let b =
+            image::RgbImage::from_raw(2, 2, vec![0, 0, 0, 2, 1, 0, 0, 9, 0, 200, 0, 3]).unwrap();
+        let d = compare(&a, &b);
+        assert_eq!(d.max, 200);
+        assert!((d.mean - 215.0 / 12.0).abs() < 1e-9, "{d:?}");
+        assert_eq!(d.outlier_share, 0.5);
+        assert_eq!(d.share_over(1), 0.75);
+        assert_eq!(d.share_over(200), 0.0);
     }
 }

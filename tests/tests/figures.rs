@@ -111,7 +111,7 @@ fn every_figure_differs_from_its_steps_default_view_and_matches_its_golden() {
             let name = format!("{}-{}", &step.name[..6], figure.name);
             let mut lab = Lab::new(&context.gl, step.clone(), &figure_options(&figure)).unwrap();
             let image = render_srgb(&context, &mut lab, WIDTH, HEIGHT).unwrap();
-            let apart = share_apart(&image, &default_view, 2);
+            let apart = compare(&image, &default_view).share_over(2);
             if figure.like_default.is_none() && apart <= 0.005 {
                 failures.push(format!(
                     "{name}: only {:.2}% of pixels differ from the default view",
@@ -135,16 +135,6 @@ fn every_figure_differs_from_its_steps_default_view_and_matches_its_golden() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-}
-
-/// The share of pixels with a channel more than `codes` apart.
-fn share_apart(a: &image::RgbImage, b: &image::RgbImage, codes: u8) -> f64 {
-    let apart = a
-        .pixels()
-        .zip(b.pixels())
-        .filter(|(p, q)| (0..3).any(|c| p[c].abs_diff(q[c]) > codes))
-        .count();
-    apart as f64 / (a.width() * a.height()) as f64
 }
 
 #[test]
