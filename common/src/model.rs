@@ -290,24 +290,21 @@ pub fn upload_mesh(
     vertices: &[Vertex],
     indices: &[u32],
 ) -> Result<(glow::VertexArray, [glow::Buffer; 2])> {
+    let vertex_array = unsafe { gl.create_vertex_array() }.map_err(|e| anyhow!(e))?;
+    let vertex_buffer = unsafe { gl.create_buffer() }.map_err(|e| anyhow!(e))?;
+    let index_buffer = unsafe { gl.create_buffer() }.map_err(|e| anyhow!(e))?;
     unsafe {
-        let vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
         gl.bind_vertex_array(Some(vertex_array));
-        let vertex_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
         gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
-        gl.buffer_data_u8_slice(
-            glow::ARRAY_BUFFER,
-            bytemuck::cast_slice(vertices),
-            glow::STATIC_DRAW,
-        );
-        let index_buffer = gl.create_buffer().map_err(|e| anyhow!(e))?;
+        let vertex_bytes = bytemuck::cast_slice(vertices);
+        gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, vertex_bytes, glow::STATIC_DRAW);
         gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
-        let index_bytes: &[u8] = bytemuck::cast_slice(indices);
+        let index_bytes = bytemuck::cast_slice(indices);
         gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, index_bytes, glow::STATIC_DRAW);
-        set_vertex_layout(gl);
-        gl.bind_vertex_array(None);
-        Ok((vertex_array, [vertex_buffer, index_buffer]))
     }
+    set_vertex_layout(gl);
+    unsafe { gl.bind_vertex_array(None) };
+    Ok((vertex_array, [vertex_buffer, index_buffer]))
 }
 
 /// Attribute 0 position, 1 normal, 2 texture coordinate, interleaved as `Vertex`.

@@ -54,16 +54,16 @@ pub fn build_program(
     vertex: (&Path, &str),
     fragment: (&Path, &str),
 ) -> Result<Program> {
-    unsafe {
-        let vertex_shader = compile(gl, glow::VERTEX_SHADER, vertex.0, vertex.1)?;
-        let fragment_shader = match compile(gl, glow::FRAGMENT_SHADER, fragment.0, fragment.1) {
-            Ok(shader) => shader,
-            Err(e) => {
-                gl.delete_shader(vertex_shader);
-                return Err(e);
-            }
-        };
-        let program = gl.create_program().map_err(|e| anyhow!(e))?;
+    let vertex_shader = compile(gl, glow::VERTEX_SHADER, vertex.0, vertex.1)?;
+    let fragment_shader = match compile(gl, glow::FRAGMENT_SHADER, fragment.0, fragment.1) {
+        Ok(shader) => shader,
+        Err(e) => {
+            unsafe { gl.delete_shader(vertex_shader) };
+            return Err(e);
+        }
+    };
+    let program = unsafe { gl.create_program() }.map_err(|e| anyhow!(e))?;
+    let linked = unsafe {
         gl.attach_shader(program, vertex_shader);
         gl.attach_shader(program, fragment_shader);
         for (location, name) in ATTRIBUTES {
@@ -73,38 +73,37 @@ pub fn build_program(
         gl.link_program(program);
         gl.delete_shader(vertex_shader);
         gl.delete_shader(fragment_shader);
-        if !gl.get_program_link_status(program) {
-            let log = gl.get_program_info_log(program);
-            gl.delete_program(program);
-            return Err(anyhow!(
-                "cannot link {} with {}:\n{}",
-                vertex.0.display(),
-                fragment.0.display(),
-                log.trim_end()
-            ));
-        }
-        Ok(Program::new(
-            gl,
-            program,
-            vec![vertex.0.into(), fragment.0.into()],
-        ))
+        gl.get_program_link_status(program)
+    };
+    if !linked {
+        let log = unsafe { gl.get_program_info_log(program) };
+        unsafe { gl.delete_program(program) };
+        return Err(anyhow!(
+            "cannot link {} with {}:\n{}",
+            vertex.0.display(),
+            fragment.0.display(),
+            log.trim_end()
+        ));
     }
+    Ok(Program::new(
+        gl,
+        program,
+        vec![vertex.0.into(), fragment.0.into()],
+    ))
 }
 
-unsafe fn compile(
-    gl: &glow::Context,
-    kind: u32,
-    path: &Path,
-    source: &str,
-) -> Result<glow::Shader> {
-    let shader = gl.create_shader(kind).map_err(|e| anyhow!(e))?;
-    gl.shader_source(shader, source);
-    gl.compile_shader(shader);
-    if gl.get_shader_compile_status(shader) {
+fn compile(gl: &glow::Context, kind: u32, path: &Path, source: &str) -> Result<glow::Shader> {
+    let shader = unsafe { gl.create_shader(kind) }.map_err(|e| anyhow!(e))?;
+    let compiled = unsafe {
+        gl.shader_source(shader, source);
+        gl.compile_shader(shader);
+        gl.get_shader_compile_status(shader)
+    };
+    if compiled {
         return Ok(shader);
     }
-    let log = gl.get_shader_info_log(shader);
-    gl.delete_shader(shader);
+    let log = unsafe { gl.get_shader_info_log(shader) };
+    unsafe { gl.delete_shader(shader) };
     Err(anyhow!("{}", with_file_lines(path, &log, source)))
 }
 
