@@ -1,8 +1,8 @@
 //! Property tests over the OBJ, MTL and settings readers: random files made of the
 //! formats' pieces, bad numbers and indices, stray bytes. Whatever comes in, a reader
 //! returns (no panic), an error names its input, and what it accepts is drawable: every
-//! index in range, every used number finite, normals of unit length. The case counts
-//! keep `cargo test` quick.
+//! index in range, every used number finite, normals that the shader can normalize.
+//! The case counts keep `cargo test` quick.
 
 use std::fs;
 use std::path::Path;
@@ -117,8 +117,11 @@ fn check_model(data: &ObjData, path: &Path) {
     for &i in &data.indices {
         let v = data.vertices[i as usize];
         assert!(v.position.is_finite(), "drawn position {}", v.position);
+        // A file's `vn` is drawn as written (the shader normalizes, as the lab's): it
+        // must be one the shader can normalize; the loader's own normals are unit.
+        let length_squared = v.normal.length_squared();
         assert!(
-            (v.normal.length() - 1.0).abs() < 1e-3,
+            v.normal.is_finite() && (1e-30..=1e30).contains(&length_squared),
             "normal {}",
             v.normal
         );
