@@ -229,17 +229,10 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         files::image_format(path)?; // before any work, and before any file is made
     }
     // The model, settings and cube map are read while the GL context is made.
-    let prepared = {
-        let options = options.clone();
-        std::thread::spawn(move || Lab::prepare(step, &options))
-    };
+    let preparing = crate::lab::Preparing::start(step, options);
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let prepared = match prepared.join() {
-        Ok(prepared) => prepared?,
-        Err(_) => anyhow::bail!("loading the scene failed unexpectedly"),
-    };
-    let mut lab = Lab::from_prepared(gl, prepared)?;
+    let mut lab = preparing.finish(gl)?;
     // What loading found, before a render that may take long.
     lab.print_messages();
     let [width, height] = lab.settings.size;

@@ -113,6 +113,24 @@ pub struct Prepared {
     early_cube_map: Option<CubeMapDecode>,
 }
 
+/// [`Lab::prepare`] on a thread of its own, so that it overlaps the making of a window
+/// or a headless context; [`Preparing::finish`] then needs the context.
+pub struct Preparing(std::thread::JoinHandle<Result<Prepared>>);
+
+impl Preparing {
+    pub fn start(step: Step, options: &Options) -> Preparing {
+        let options = options.clone();
+        Preparing(std::thread::spawn(move || Lab::prepare(step, &options)))
+    }
+
+    pub fn finish(self, gl: &glow::Context) -> Result<Lab> {
+        match self.0.join() {
+            Ok(prepared) => Lab::from_prepared(gl, prepared?),
+            Err(_) => anyhow::bail!("loading the scene failed unexpectedly"),
+        }
+    }
+}
+
 impl Lab {
     /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
     pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {

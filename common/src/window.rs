@@ -19,7 +19,7 @@ use crate::cli::Options;
 use crate::exercise::live::LiveCheck;
 use crate::files;
 use crate::headless::{non_finite_warning, read_rgb8};
-use crate::lab::Lab;
+use crate::lab::{Lab, Preparing};
 use crate::marks::FrameMarks;
 use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
@@ -61,10 +61,7 @@ pub fn run(step: Step, options: Options) -> Result<()> {
     };
     let redraw = Redraw::new(event_loop.create_proxy());
     // The model, settings and cube map are read while the window and its context are made.
-    let prepared = (!options.exercise).then(|| {
-        let (step, options) = (step.clone(), options.clone());
-        std::thread::spawn(move || Lab::prepare(step, &options))
-    });
+    let prepared = (!options.exercise).then(|| Preparing::start(step.clone(), &options));
     let mut app = App {
         step,
         prepared,
@@ -101,7 +98,7 @@ fn cannot_open_display(cause: &str) -> String {
 struct App {
     step: Step,
     /// [`Lab::prepare`], running since before the event loop started.
-    prepared: Option<std::thread::JoinHandle<Result<crate::lab::Prepared>>>,
+    prepared: Option<Preparing>,
     options: Options,
     running: Option<Running>,
     error: Option<anyhow::Error>,
@@ -319,19 +316,6 @@ impl Running {
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
             self.lab.settings.size = [width - panel, height];
-            // Once per new program: its NaN and infinite pixels, which the screen shows
-            // black, are counted in a float frame and said.
-            if self.counted_program != Some(self.lab.program.program) {
-                self.counted_program = Some(self.lab.program.program);
-                match non_finite_warning(gl, &mut self.lab, width - panel, height) {
-                    Ok(Some(warning)) => {
-                        eprintln!("{warning}");
-                        self.ui.status = warning;
-                    }
-                    Ok(None) => {}
-                    Err(e) => eprintln!("warning: cannot count NaN pixels: {e:#}"),
-                }
-            }
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
             if let Some(path) = capture {
@@ -353,6 +337,21 @@ impl Running {
             eprintln!("warning: swap buffers failed: {e}");
         }
         self.marks.frame_done();
+        // Once per new program, after its first frame is shown (so as not to delay it):
+        // its NaN and infinite pixels, which the screen shows black, counted in a float
+        // frame and said.
+        if width > panel && height > 0 && self.counted_program != Some(self.lab.program.program) {
+            self.counted_program = Some(self.lab.program.program);
+            match non_finite_warning(gl, &mut self.lab, width - panel, height) {
+                Ok(Some(warning)) => {
+                    eprintln!("{warning}");
+                    self.ui.status = warning;
+                    self.window.request_redraw();
+                }
+                Ok(None) => {}
+                Err(e) => eprintln!("warning: cannot count NaN pixels: {e:#}"),
+            }
+        }
         Ok(())
     }
 }
@@ -373,7 +372,7 @@ fn register_thumbnails(egui: &mut Egui, ui: &mut UiState, lab: &Lab) {
 fn open(
     event_loop: &ActiveEventLoop,
     step: Step,
-    prepared: Option<std::thread::JoinHandle<Result<crate::lab::Prepared>>>,
+    prepared: Option<Preparing>,
     options: &Options,
     redraw: &Redraw,
 ) -> Result<Running> {
@@ -405,10 +404,7 @@ fn open(
     let on_repaint = redraw.clone();
     (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
     let mut lab = match prepared {
-        Some(prepared) => match prepared.join() {
-            Ok(prepared) => Lab::from_prepared(&gl, prepared?)?,
-            Err(_) => bail!("loading the scene failed unexpectedly"),
-        },
+        Some(preparing) => preparing.finish(&gl)?,
         None if options.exercise => crate::exercise::open_lab(&gl, step, options)?,
         None => Lab::new(&gl, step, options)?,
     };

@@ -21,14 +21,14 @@ pub struct Environment {
 }
 
 impl Environment {
-    /// The chosen cube map, not loaded yet. `early` is a decode already started.
+    /// The chosen cube map, not loaded yet; [`super::Lab::prepare`] checked its folder.
+    /// `early` is a decode already started.
     pub(super) fn new(
         gl: &glow::Context,
         name: &str,
         early: Option<CubeMapDecode>,
     ) -> Result<Environment> {
         let folder = super::environment_folder(name);
-        texture::check_cube_map_folder(&folder)?;
         Ok(Environment {
             name: name.to_string(),
             early: early.filter(|decode| decode.folder() == folder),

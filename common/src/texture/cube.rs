@@ -152,7 +152,6 @@ impl CubeMapDecode {
     /// Starts decoding before there is a GL context, if the faces are of a size every
     /// driver takes; `None` otherwise (load it with [`load_cube_map`] once there is one).
     pub fn start_early(folder: &Path) -> Option<CubeMapDecode> {
-        check_cube_map_folder(folder).ok()?;
         let (width, height) = declared_size(&cube_face_path(folder, CUBE_FACES[0]).ok()?)?;
         (width == height && width <= EARLY_DECODE_SIDE)
             .then(|| CubeMapDecode::start(folder, EARLY_DECODE_SIDE))

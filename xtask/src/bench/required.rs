@@ -4,15 +4,12 @@
 //! lab-like house in the window. With `--before DIR` (release step binaries of an
 //! earlier build), each launch also runs those, in turns with the current ones.
 
-use std::io::{BufRead, BufReader};
-use std::os::unix::process::ExitStatusExt;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitStatus, Stdio};
-use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::Result;
 
 use super::inputs::Inputs;
+use super::startup::start_once;
 use super::stats::Summary;
 use tests::display::Display;
 
@@ -132,52 +129,11 @@ fn sample(runs: &[(f64, f64)]) -> Sample {
     }
 }
 
-/// One start: spawn → `first frame done` in ms, and the child's peak resident memory
-/// in MB, from the kernel's own account of it (`wait4`'s `ru_maxrss`).
+/// One start: its first frame in ms and its peak memory in MB.
 fn run_once(binary: &Path, launch: &Launch) -> Result<(f64, f64)> {
-    let mut command = Command::new(binary);
-    command
-        .args(&launch.args)
-        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped());
-    if let Some(display) = &launch.display {
-        command.env("DISPLAY", display);
-    }
-    let start = Instant::now();
-    let mut child =
-        (command.spawn()).with_context(|| format!("cannot start {}", binary.display()))?;
-    let stderr = child.stderr.take().expect("piped stderr");
-    let (mut seen, mut other) = (None, Vec::new());
-    for line in BufReader::new(stderr).lines() {
-        let line = line?;
-        match line == "first frame done" && seen.is_none() {
-            true => seen = Some(start.elapsed()),
-            false => other.push(line),
-        }
-    }
-    let (status, peak_kb) = wait_with_peak(child.id())?;
-    match seen {
-        Some(at) if status.success() => Ok((at.as_secs_f64() * 1000.0, peak_kb as f64 / 1024.0)),
-        _ => bail!(
-            "{} {:?} failed ({status}): {}",
-            binary.display(),
-            launch.args,
-            other.join("\n")
-        ),
-    }
-}
-
-fn wait_with_peak(pid: u32) -> Result<(ExitStatus, i64)> {
-    let mut status = 0;
-    // SAFETY: an all-zero rusage is a valid value for wait4 to fill in.
-    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
-    // SAFETY: the pid is our own child, not yet waited for; both pointers are valid.
-    let waited = unsafe { libc::wait4(pid as i32, &mut status, 0, &mut usage) };
-    if waited != pid as i32 {
-        bail!("wait4 failed: {}", std::io::Error::last_os_error());
-    }
-    Ok((ExitStatus::from_raw(status), usage.ru_maxrss))
+    let display = launch.display.iter().map(|d| ("DISPLAY", d.clone()));
+    let started = start_once(binary, &launch.args, &display.collect::<Vec<_>>())?;
+    Ok((started.first_frame_ms, started.peak_mb))
 }
 
 /// The MTL of the bad-input report: 300 materials, each with `map_Kd atlas.jpg` (a

@@ -4,8 +4,9 @@
 //! `glFinish` headless, the buffer swap in a window). The exit is timed too.
 
 use std::io::{BufRead, BufReader};
+use std::os::unix::process::ExitStatusExt;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::{Command, ExitStatus, Stdio};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
@@ -98,49 +99,78 @@ pub fn measure(binary: &Path, launch: &Launch, runs: usize) -> Result<StartupRes
     let mut first = Vec::new();
     let mut exit = Vec::new();
     for _ in 0..runs {
-        let mut command = Command::new(binary);
-        command
-            .args(&launch.args)
-            .env("SHADING_LAB_MARK_FIRST_FRAME", "1");
-        for (key, value) in &launch.env {
-            command.env(key, value);
-        }
-        command.stdout(Stdio::null()).stderr(Stdio::piped());
-        let start = Instant::now();
-        let mut child = command
-            .spawn()
-            .with_context(|| format!("cannot start {}", binary.display()))?;
-        let stderr = child.stderr.take().expect("piped stderr");
-        let mut seen = None;
-        let mut other = Vec::new();
-        for line in BufReader::new(stderr).lines() {
-            let line = line?;
-            if line == "first frame done" && seen.is_none() {
-                seen = Some(start.elapsed());
-            } else {
-                other.push(line);
-            }
-        }
-        let status = child.wait()?;
-        let ended = start.elapsed();
-        match seen {
-            Some(at) if status.success() => {
-                first.push(at.as_secs_f64() * 1000.0);
-                exit.push(ended.as_secs_f64() * 1000.0);
-            }
-            _ => bail!(
-                "{} {:?} failed ({status}): {}",
-                binary.display(),
-                launch.args,
-                other.join("\n")
-            ),
-        }
+        let started = start_once(binary, &launch.args, &launch.env)?;
+        first.push(started.first_frame_ms);
+        exit.push(started.exit_ms);
     }
     Ok(StartupResult {
         label: launch.label.to_string(),
         first_frame: Summary::of(&first),
         exit: Summary::of(&exit),
     })
+}
+
+/// One start of a step binary, as a user starts it.
+pub struct Started {
+    /// Spawn → `first frame done`.
+    pub first_frame_ms: f64,
+    /// Spawn → exit.
+    pub exit_ms: f64,
+    /// The process's peak resident memory, from the kernel's own account of it
+    /// (`wait4`'s `ru_maxrss`).
+    pub peak_mb: f64,
+}
+
+pub fn start_once(binary: &Path, args: &[String], env: &[(&str, String)]) -> Result<Started> {
+    let mut command = Command::new(binary);
+    command
+        .args(args)
+        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .envs(env.iter().map(|(k, v)| (k, v)))
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped());
+    let start = Instant::now();
+    let mut child = command
+        .spawn()
+        .with_context(|| format!("cannot start {}", binary.display()))?;
+    let stderr = child.stderr.take().expect("piped stderr");
+    let mut seen = None;
+    let mut other = Vec::new();
+    for line in BufReader::new(stderr).lines() {
+        let line = line?;
+        if line == "first frame done" && seen.is_none() {
+            seen = Some(start.elapsed());
+        } else {
+            other.push(line);
+        }
+    }
+    let (status, peak_kb) = wait_with_peak(child.id())?;
+    let ended = start.elapsed();
+    match seen {
+        Some(at) if status.success() => Ok(Started {
+            first_frame_ms: at.as_secs_f64() * 1000.0,
+            exit_ms: ended.as_secs_f64() * 1000.0,
+            peak_mb: peak_kb as f64 / 1024.0,
+        }),
+        _ => bail!(
+            "{} {args:?} failed ({status}): {}",
+            binary.display(),
+            other.join("\n")
+        ),
+    }
+}
+
+/// Waits for the child and gives its status and peak resident memory in KiB.
+fn wait_with_peak(pid: u32) -> Result<(ExitStatus, i64)> {
+    let mut status = 0;
+    // SAFETY: an all-zero rusage is a valid value for wait4 to fill in.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: the pid is our own child, not yet waited for; both pointers are valid.
+    let waited = unsafe { libc::wait4(pid as i32, &mut status, 0, &mut usage) };
+    if waited != pid as i32 {
+        bail!("wait4 failed: {}", std::io::Error::last_os_error());
+    }
+    Ok((ExitStatus::from_raw(status), usage.ru_maxrss))
 }
 
 /// The README's `cargo run` (a debug build) against the release build, in turns: the
