@@ -73,6 +73,13 @@ pub struct Options {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
 
+    /// Print the step's quantities at pixel X,Y (origin top-left, of the image --screenshot
+    /// would write at --size), one `name = value` a line: the reference's terms of the
+    /// step's shader, then what the GPU drew there (`gpu`, linear) and on screen (`screen`,
+    /// 8-bit sRGB). Renders headless, with or without --screenshot.
+    #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+    pub probe: Option<[u32; 2]>,
+
     /// Render headless into a linear float target and print the frame's min / max / mean
     /// and its count of non-finite pixels (with or without --screenshot).
     #[arg(long)]
@@ -156,6 +163,22 @@ impl Default for Size {
     fn default() -> Self {
         let [width, height] = DEFAULT_SIZE;
         Size { width, height }
+    }
+}
+
+/// `X,Y`: a pixel's column and row.
+fn parse_pixel(text: &str) -> Result<[u32; 2], String> {
+    let parse = |part: &str| part.trim().parse::<u32>();
+    match text.split_once(',') {
+        Some((x, y)) => match (parse(x), parse(y)) {
+            (Ok(x), Ok(y)) => Ok([x, y]),
+            _ => Err(format!(
+                "'{text}' is not a pixel: write two whole numbers X,Y, e.g. --probe 480,320"
+            )),
+        },
+        None => Err(format!(
+            "'{text}' is not a pixel: write X,Y with a comma, e.g. --probe 480,320"
+        )),
     }
 }
 

@@ -262,6 +262,9 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         crate::marks::mark_first_frame();
         println!("{}", FrameStats::of(&target.read_rgba32f(gl)));
     }
+    if let Some(pixel) = options.probe {
+        print!("{}", crate::probe::probe(gl, &mut lab, pixel)?);
+    }
     lab.print_messages();
     Ok(())
 }

@@ -232,6 +232,16 @@ impl Lab {
 
     /// Draws one frame into the bound framebuffer's `viewport` (x, y, width, height).
     pub fn render(&mut self, gl: &glow::Context, viewport: [i32; 4]) {
+        self.render_inside(gl, viewport, viewport);
+    }
+
+    /// As [`Lab::render`], but only the pixel at `pixel` (GL's window coordinates) is
+    /// cleared and shaded: what the frame has there, at the cost of one pixel's shading.
+    pub fn render_pixel(&mut self, gl: &glow::Context, viewport: [i32; 4], pixel: [i32; 2]) {
+        self.render_inside(gl, viewport, [pixel[0], pixel[1], 1, 1]);
+    }
+
+    fn render_inside(&mut self, gl: &glow::Context, viewport: [i32; 4], scissor: [i32; 4]) {
         let [x, y, width, height] = viewport;
         if width <= 0 || height <= 0 {
             return; // a minimised window: nothing to draw
@@ -246,11 +256,12 @@ impl Lab {
             // egui switches sRGB encoding off while it paints: the 3D pass wants it on.
             gl.enable(glow::FRAMEBUFFER_SRGB);
             gl.viewport(x, y, width, height);
+            // Only the view's rectangle (or the one pixel) is cleared and drawn.
             gl.enable(glow::SCISSOR_TEST);
-            gl.scissor(x, y, width, height);
+            let [sx, sy, sw, sh] = scissor;
+            gl.scissor(sx, sy, sw, sh);
             gl.clear_color(CLEAR_COLOUR.x, CLEAR_COLOUR.y, CLEAR_COLOUR.z, 1.0);
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
-            gl.disable(glow::SCISSOR_TEST);
             gl.enable(glow::DEPTH_TEST);
             gl.depth_func(glow::LEQUAL);
             gl.enable(glow::CULL_FACE);
@@ -294,7 +305,10 @@ impl Lab {
             light_position,
             light_radius,
         );
-        unsafe { gl.use_program(None) };
+        unsafe {
+            gl.use_program(None);
+            gl.disable(glow::SCISSOR_TEST);
+        }
     }
 
     /// The fragment shader file in use.

@@ -18,6 +18,7 @@ pub mod light_sphere;
 pub mod limits;
 pub mod model;
 pub mod obj;
+pub mod probe;
 pub mod reload;
 pub mod settings;
 pub mod settings_file;
@@ -79,7 +80,7 @@ pub fn run_with(step: Step, mut options: Options) -> anyhow::Result<()> {
         window::run(step, options)
     } else if options.list_figures {
         figures::describe(&step).map(|text| print!("{text}"))
-    } else if options.screenshot.is_some() || options.stats {
+    } else if options.screenshot.is_some() || options.stats || options.probe.is_some() {
         headless::run(step, &options)
     } else {
         window::run(step, options)

@@ -136,7 +136,7 @@ impl GpuFrame for FloatImage {
 
     fn covered(&self, i: usize) -> bool {
         let [r, g, b, _] = self.pixels[i];
-        glam::Vec3::new(r, g, b) != common::settings::CLEAR_COLOUR
+        glam::Vec3::new(r, g, b) != super::input::CLEAR_COLOUR
     }
 
     fn channel_error(&self, gpu: f64, low: f64, high: f64, tolerance: &Tolerance) -> (f64, f64) {
@@ -167,7 +167,7 @@ impl GpuFrame for SrgbFrame<'_> {
 
     fn covered(&self, i: usize) -> bool {
         let p = &self.0.as_raw()[3 * i..3 * i + 3];
-        let clear = common::settings::CLEAR_COLOUR.as_dvec3();
+        let clear = super::input::CLEAR_COLOUR.as_dvec3();
         let codes = clear.to_array().map(super::sampling::srgb_code);
         p != codes
     }

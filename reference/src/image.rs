@@ -2,13 +2,13 @@
 //! step's reference formulas, textures filtered at the level of detail the GPU's 2×2
 //! pixel quads give, and a mask of the interior pixels that a comparison can trust.
 
-use common::settings::CLEAR_COLOUR;
 use glam::{DVec2, DVec3};
 
+use super::input::CLEAR_COLOUR;
 use super::raster::perspective_weights;
 use super::sampling::{lod_2d, CubeMap, MipTexture};
 use super::scene::{Scene, Surface};
-use super::shading::{self, Formulas, FragmentInput, Textures, Uniforms};
+use super::shading::{self, Formulas, FragmentInput, Textures, Uniforms, Value};
 
 /// One reference pixel covered by the model or the light marker.
 #[derive(Clone, Copy, Debug)]
@@ -130,8 +130,12 @@ pub fn render(scene: &Scene, step: usize, formulas: Formulas) -> ReferenceImage 
     let mut pixels = Vec::with_capacity((width * height) as usize);
     for y in 0..height {
         for x in 0..width {
-            let hit = scene.coverage.at(x as i64, y as i64);
-            pixels.push(hit.map(|hit| shade_pixel(scene, step, formulas, hit.triangle, x, y)));
+            let hit = scene.coverage().at(x as i64, y as i64);
+            pixels.push(
+                hit.map(|hit| {
+                    shade_pixel(scene, step, formulas, hit.triangle, x, y, &mut |_, _| {})
+                }),
+            );
         }
     }
     ReferenceImage {
@@ -141,13 +145,16 @@ pub fn render(scene: &Scene, step: usize, formulas: Formulas) -> ReferenceImage 
     }
 }
 
-fn shade_pixel(
+/// One pixel's value where it sees `triangle`, handing `record` the shader's terms with
+/// GL's exact level of detail (see [`shading::shade_recorded`]).
+pub fn shade_pixel(
     scene: &Scene,
     step: usize,
     formulas: Formulas,
     triangle: usize,
     x: u32,
     y: u32,
+    record: &mut impl FnMut(&'static str, Value),
 ) -> ReferencePixel {
     let (material, diffuse, specular) = match scene.surface_of(triangle) {
         Surface::Unlit { colour } => {
@@ -165,8 +172,8 @@ fn shade_pixel(
             ..
         } => (
             material,
-            &scene.textures[*diffuse_texture],
-            &scene.textures[*specular_texture],
+            scene.texture(diffuse_texture),
+            scene.texture(specular_texture),
         ),
     };
     let uniforms: Uniforms = scene.uniforms(material);
@@ -183,21 +190,20 @@ fn shade_pixel(
     } else {
         [DVec3::ZERO; 2]
     };
-    let shade = |lookup| {
-        let textures = FilteredTextures {
-            diffuse,
-            specular,
-            tex_coord_derivatives,
-            environment: &scene.environment,
-            reflection_derivatives,
-            lookup,
-        };
-        shading::shade(step, formulas, &input, &uniforms, &textures)
+    let textures = |lookup| FilteredTextures {
+        diffuse,
+        specular,
+        tex_coord_derivatives,
+        environment: scene.environment(),
+        reflection_derivatives,
+        lookup,
     };
+    let shade = |lookup| shading::shade(step, formulas, &input, &uniforms, &textures(lookup));
     let uses_texture = |t: &MipTexture| t.levels.len() > 1;
     let filtered =
         step >= 8 || (step != 2 && uses_texture(diffuse)) || (step >= 5 && uses_texture(specular));
-    let colour = shade(Lookup::Exact);
+    let exact = textures(Lookup::Exact);
+    let colour = shading::shade_recorded(step, formulas, &input, &uniforms, &exact, record);
     let range = if filtered {
         [shade(Lookup::Lowest), shade(Lookup::Highest)]
     } else {
@@ -218,7 +224,7 @@ fn shade_pixel(
 pub fn interior_mask(scene: &Scene) -> Vec<bool> {
     let (w, h) = (scene.width as i64, scene.height as i64);
     let centre_input = |x: i64, y: i64| {
-        scene.coverage.at(x, y).map(|hit| {
+        scene.coverage().at(x, y).map(|hit| {
             let p = DVec2::new(x as f64 + 0.5, y as f64 + 0.5);
             (hit.triangle, fragment_input(scene, hit.triangle, p))
         })

@@ -1,7 +1,10 @@
-//! An independent reference renderer in f64, sharing no GL code with `common`: the
-//! same OBJ, texture files and settings values, its own matrices, rasterizer, texture
-//! filtering and one shading function per step that mirrors the step's GLSL.
+//! An independent reference renderer in f64 that uses none of the lab's code: given the
+//! same vertices, texture files and settings values ([`input`]), it has its own matrices,
+//! rasterizer, texture filtering and one shading function per step that mirrors the
+//! step's GLSL. The lab uses it to show one pixel's terms ([`pixel`]); the tests and
+//! the trade-off report compare the GPU's frames with its frames.
 //!
+//! - [`input`]: what it is given, and the lab's fixed conventions;
 //! - [`scene`]: the settings turned into f64 camera, light, vertices and textures;
 //! - [`raster`]: GL's conventions (pixel centres, culling, LEQUAL, perspective-correct);
 //! - [`sampling`]: sRGB decode, mip chains, trilinear 2D and seamless cube lookups;
@@ -10,13 +13,16 @@
 //! - [`fragment`]: one probe fragment's reference value and tolerance;
 //! - [`image`]: a step's whole frame and the mask of pixels safe to compare;
 //! - [`compare`]: GPU frame against reference frame;
-//! - [`guards`]: the step shaders' guards as text, to rebuild the lab's formulas.
+//! - [`guards`]: the step shaders' guards as text, to rebuild the lab's formulas;
+//! - [`pixel`]: one pixel's terms, without rendering the frame.
 
 pub mod compare;
 pub mod extremes;
 pub mod fragment;
 pub mod guards;
 pub mod image;
+pub mod input;
+pub mod pixel;
 pub mod raster;
 pub mod sampling;
 pub mod scene;
@@ -24,7 +30,9 @@ pub mod shading;
 
 pub use compare::{compare, Comparison, SrgbFrame, Tolerance, Tolerances};
 pub use image::{interior_mask, render, ReferenceImage};
-pub use scene::Scene;
+pub use input::{MaterialInput, Model, Orbit, View};
+pub use pixel::{probe, PixelProbe};
+pub use scene::{Scene, TextureCache};
 pub use shading::Formulas;
 
 /// A frame read back from a linear RGBA32F target: exact shader output.

@@ -2,7 +2,8 @@
 //! perspective) built here from the settings' numbers, pixel centres at (x + ½, y + ½),
 //! back faces (clockwise on screen) culled, depth test LEQUAL, and perspective-correct
 //! interpolation. Edge pixels are not resolved by GL's fill rule: the comparison
-//! excludes them.
+//! excludes them. The reference does not clip: a triangle with a corner behind the eye
+//! is left out (GL would draw its part in front of the near plane).
 
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4};
 
@@ -57,15 +58,14 @@ pub struct ScreenVertex {
     pub depth: f64,
     /// 1 / clip w, for perspective-correct interpolation.
     pub inv_w: f64,
+    /// Clip w ≤ 0: the vertex is at or behind the eye's plane, and its window
+    /// position means nothing.
+    pub behind_eye: bool,
 }
 
 impl ScreenVertex {
     /// Projects a clip-space position into a `width`×`height` viewport.
     pub fn from_clip(clip: DVec4, width: u32, height: u32) -> ScreenVertex {
-        assert!(
-            clip.w > 0.0,
-            "the reference does not clip: a vertex is behind the eye"
-        );
         let ndc = clip.truncate() / clip.w;
         ScreenVertex {
             window: DVec2::new(
@@ -74,6 +74,7 @@ impl ScreenVertex {
             ),
             depth: ndc.z,
             inv_w: 1.0 / clip.w,
+            behind_eye: !(clip.w > 0.0),
         }
     }
 }
@@ -126,6 +127,47 @@ pub fn perspective_weights(v: [&ScreenVertex; 3], p: DVec2) -> DVec3 {
     w / (w.x + w.y + w.z)
 }
 
+/// Whether the reference draws a triangle: front-facing, not degenerate, in front of
+/// the eye.
+fn drawn(v: [&ScreenVertex; 3]) -> bool {
+    !v.iter().any(|v| v.behind_eye) && signed_area(v[0].window, v[1].window, v[2].window) > 0.0
+}
+
+/// The depth at which a drawn triangle covers pixel centre `centre`, if it does.
+fn depth_at(v: [&ScreenVertex; 3], centre: DVec2) -> Option<f64> {
+    let b = screen_barycentrics(v, centre);
+    if b.min_element() < 0.0 {
+        return None;
+    }
+    // Window depth is affine on screen: linear weights, not perspective ones.
+    let depth = b.x * v[0].depth + b.y * v[1].depth + b.z * v[2].depth;
+    // Outside the near and far planes: clipped.
+    (-1.0..=1.0).contains(&depth).then_some(depth)
+}
+
+/// The triangle a pixel centre sees among `triangles` drawn in order, LEQUAL: what
+/// [`rasterize`] gives at that pixel, without the rest of the frame.
+pub fn hit_at<'a>(
+    triangles: impl Iterator<Item = [&'a ScreenVertex; 3]>,
+    centre: DVec2,
+) -> Option<Hit> {
+    let mut hit: Option<Hit> = None;
+    for (index, v) in triangles.enumerate() {
+        if !drawn(v) {
+            continue;
+        }
+        if let Some(depth) = depth_at(v, centre) {
+            if hit.is_none_or(|hit| depth <= hit.depth) {
+                hit = Some(Hit {
+                    triangle: index,
+                    depth,
+                });
+            }
+        }
+    }
+    hit
+}
+
 /// Rasterizes front-facing triangles in order with a LEQUAL depth test.
 pub fn rasterize(
     vertices: &[ScreenVertex],
@@ -136,8 +178,8 @@ pub fn rasterize(
     let mut hits: Vec<Option<Hit>> = vec![None; (width * height) as usize];
     for (index, t) in triangles.iter().enumerate() {
         let v = [&vertices[t[0]], &vertices[t[1]], &vertices[t[2]]];
-        if signed_area(v[0].window, v[1].window, v[2].window) <= 0.0 {
-            continue; // back-facing or degenerate: culled
+        if !drawn(v) {
+            continue; // back-facing, degenerate or behind the eye
         }
         let lo = v[0].window.min(v[1].window).min(v[2].window);
         let hi = v[0].window.max(v[1].window).max(v[2].window);
@@ -148,15 +190,9 @@ pub fn rasterize(
         for y in y0 as i64..=y1 {
             for x in x0 as i64..=x1 {
                 let centre = DVec2::new(x as f64 + 0.5, y as f64 + 0.5);
-                let b = screen_barycentrics(v, centre);
-                if b.min_element() < 0.0 {
+                let Some(depth) = depth_at(v, centre) else {
                     continue;
-                }
-                // Window depth is affine on screen: linear weights, not perspective ones.
-                let depth = b.x * v[0].depth + b.y * v[1].depth + b.z * v[2].depth;
-                if !(-1.0..=1.0).contains(&depth) {
-                    continue; // outside the near and far planes
-                }
+                };
                 let slot = &mut hits[(y as u32 * width + x as u32) as usize];
                 if slot.is_none_or(|hit| depth <= hit.depth) {
                     *slot = Some(Hit {

@@ -304,23 +304,50 @@ pub struct CubeMap {
 }
 
 impl CubeMap {
+    /// The six face files of a folder, posx … negz, each the first of .png, .jpg and
+    /// .jpeg that exists (or the .png, if none does).
+    pub fn face_paths(folder: &Path) -> Vec<std::path::PathBuf> {
+        FACE_NAMES
+            .iter()
+            .map(|name| {
+                let path = |e: &str| folder.join(format!("{name}.{e}"));
+                ["png", "jpg", "jpeg"]
+                    .iter()
+                    .map(|e| path(e))
+                    .find(|p| p.is_file())
+                    .unwrap_or_else(|| path("png"))
+            })
+            .collect()
+    }
+
     /// A folder with posx … negz, .png or .jpg.
     pub fn load(folder: &Path) -> Result<CubeMap> {
         let mut faces = Vec::new();
-        for name in FACE_NAMES {
-            let path = ["png", "jpg", "jpeg"]
-                .iter()
-                .map(|e| folder.join(format!("{name}.{e}")))
-                .find(|p| p.is_file());
-            let Some(path) = path else {
+        for path in CubeMap::face_paths(folder) {
+            if !path.is_file() {
                 bail!(
-                    "reference: cube map face {name} missing in {}",
+                    "reference: cube map face {} missing in {}",
+                    path.file_stem().unwrap_or_default().to_string_lossy(),
                     folder.display()
                 );
-            };
+            }
             faces.push(MipTexture::from_srgb_rows(&read_image(&path)?));
         }
         Ok(CubeMap { faces })
+    }
+
+    /// A 1×1 black cube map, for a scene whose cube map is not loaded.
+    pub fn black() -> CubeMap {
+        let black = MipTexture {
+            levels: vec![Level {
+                width: 1,
+                height: 1,
+                texels: vec![DVec3::ZERO],
+            }],
+        };
+        CubeMap {
+            faces: vec![black; 6],
+        }
     }
 
     pub fn size(&self) -> f64 {

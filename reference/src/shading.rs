@@ -96,11 +96,10 @@ fn reflect(i: DVec3, n: DVec3) -> DVec3 {
     i - 2.0 * n.dot(i) * n
 }
 
-/// §5: the Blinn-Phong lobe `pow(max(0.0, dot(halfVector, n)), exponent)`. Guarded, a
-/// facet facing away (cosine 0) reflects nothing at any exponent, where `pow(0, y ≤ 0)`
-/// is undefined.
-fn blinn_phong_lobe(half_vector: DVec3, normal: DVec3, exponent: f64, formulas: Formulas) -> f64 {
-    let cos_half_normal = max0(half_vector.dot(normal));
+/// §5: the Blinn-Phong lobe `pow(cosHalfNormal, exponent)`, where `cosHalfNormal` is
+/// `max(0.0, dot(halfVector, n))`. Guarded, a facet facing away (cosine 0) reflects
+/// nothing at any exponent, where `pow(0, y ≤ 0)` is undefined.
+fn blinn_phong_lobe(cos_half_normal: f64, exponent: f64, formulas: Formulas) -> f64 {
     match formulas {
         Formulas::Lab => pow(cos_half_normal, exponent),
         Formulas::Guarded if cos_half_normal > 0.0 => pow(cos_half_normal, exponent),
@@ -157,6 +156,16 @@ pub fn world_space_reflection_dir(
     uniforms.view_to_world * reflect(-d.to_eye, d.normal)
 }
 
+/// A value one line of a step's shader computes, for [`shade_recorded`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Scalar(f64),
+    /// A direction or position.
+    Vector(DVec3),
+    /// Light or a material's colour: shown with a swatch.
+    Colour(DVec3),
+}
+
 /// The colour step `step` (1 to 9) writes for one fragment (its alpha is
 /// `material_alpha`).
 pub fn shade(
@@ -166,56 +175,90 @@ pub fn shade(
     uniforms: &Uniforms,
     textures: &dyn Textures,
 ) -> DVec3 {
+    shade_recorded(step, formulas, input, uniforms, textures, &mut |_, _| {})
+}
+
+/// As [`shade`], handing `record` each local variable of the step's shader as it is
+/// computed, by its GLSL name, in the shader's order: the lab's terms at one pixel.
+pub fn shade_recorded(
+    step: usize,
+    formulas: Formulas,
+    input: &FragmentInput,
+    uniforms: &Uniforms,
+    textures: &dyn Textures,
+    record: &mut impl FnMut(&'static str, Value),
+) -> DVec3 {
+    use Value::{Colour, Scalar, Vector};
     let material = &uniforms.material;
     let light = &uniforms.light;
     let material_diffuse = textures.diffuse(input.tex_coord) * material.diffuse;
+    record("materialDiffuse", Colour(material_diffuse));
     if step == 1 {
         return material_diffuse;
     }
     // §2
     let d = directions(input, light, formulas);
+    record("viewSpaceDirToLight", Vector(d.to_light));
+    record("viewSpaceNormal", Vector(d.normal));
     let incoming_intensity = max0(d.normal.dot(d.to_light));
+    record("incomingIntensity", Scalar(incoming_intensity));
     let incoming_light = incoming_intensity * light.colour_and_intensity;
+    record("incomingLight", Colour(incoming_light));
     let ambient = light.ambient_colour_and_intensity;
-    match step {
+    let lambert = match step {
         2 => return incoming_light,
-        3 => return incoming_light * material_diffuse,
-        4 => return (incoming_light + ambient) * material_diffuse,
-        _ => {}
+        3 => incoming_light * material_diffuse,
+        _ => (incoming_light + ambient) * material_diffuse,
+    };
+    if step <= 4 {
+        record("outgoingLight", Colour(lambert));
+        return lambert;
     }
     // §5, §6
+    record("viewSpaceDirToEye", Vector(d.to_eye));
+    record("halfVector", Vector(d.half_vector));
     let exponent = material.specular_exponent;
     let normalization = if step >= 6 {
-        (exponent + 2.0) / 2.0
+        let factor = (exponent + 2.0) / 2.0;
+        record("specularNormalizationFactor", Scalar(factor));
+        factor
     } else {
         1.0
     };
-    let specular_intensity =
-        normalization * blinn_phong_lobe(d.half_vector, d.normal, exponent, formulas);
+    let cos_half_normal = max0(d.half_vector.dot(d.normal));
+    record("cosHalfNormal", Scalar(cos_half_normal));
+    let specular_intensity = normalization * blinn_phong_lobe(cos_half_normal, exponent, formulas);
+    record("specularIntensity", Scalar(specular_intensity));
     let material_specular = textures.specular(input.tex_coord) * material.specular;
+    record("materialSpecular", Colour(material_specular));
     // §7
     let fresnel_specular = if step >= 7 {
-        fresnel_schlick(
+        let f = fresnel_schlick(
             material_specular,
             max0(d.to_light.dot(d.half_vector)),
             formulas,
-        )
+        );
+        record("fresnelSpecular", Colour(f));
+        f
     } else {
         material_specular
     };
-    let mut outgoing_light = (incoming_light + ambient) * material_diffuse
-        + incoming_light * specular_intensity * fresnel_specular;
+    let mut outgoing_light = lambert + incoming_light * specular_intensity * fresnel_specular;
     // §8
     if step >= 8 {
         let reflection = uniforms.view_to_world * reflect(-d.to_eye, d.normal);
+        record("worldSpaceReflectionDir", Vector(reflection));
         let env_sample = textures.environment(reflection);
+        record("envSample", Colour(env_sample));
         let fresnel_specular_eye =
             fresnel_schlick(material_specular, max0(d.to_eye.dot(d.normal)), formulas);
+        record("fresnelSpecularEye", Colour(fresnel_specular_eye));
         outgoing_light += env_sample * fresnel_specular_eye;
     }
     // §9
     if step >= 9 {
         outgoing_light += material.emissive;
     }
+    record("outgoingLight", Colour(outgoing_light));
     outgoing_light
 }

@@ -55,11 +55,10 @@ fn default_scene(lab: &Lab) -> &'static (Scene, Vec<bool>) {
 }
 
 fn scene_of(lab: &Lab, normal_transform: Option<DMat3>) -> (Scene, Vec<bool>) {
-    let scene = Scene::with_normal_transform(
+    let scene = common::probe::reference_frame_scene(
         &lab.model.data,
         &lab.settings,
-        WIDTH,
-        HEIGHT,
+        [WIDTH, HEIGHT],
         normal_transform,
     )
     .unwrap();

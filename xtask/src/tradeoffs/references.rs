@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::Result;
 use common::glow;
 use reference::scene::Surface;
-use reference::{Formulas, Scene};
+use reference::Formulas;
 
 use super::frames::{self, HEIGHT, WIDTH};
 use super::images::CodeImage;
@@ -34,17 +34,17 @@ impl References {
         // Steps 1 to 8 share the default scene; step 9 gives the inner sphere a glow.
         let default_lab = frames::lab(gl, tests::step(1), None)?;
         let glowing_lab = frames::lab(gl, tests::step(9), None)?;
-        let default_scene = Scene::new(
+        let default_scene = common::probe::reference_frame_scene(
             &default_lab.model.data,
             &default_lab.settings,
-            WIDTH,
-            HEIGHT,
+            [WIDTH, HEIGHT],
+            None,
         )?;
-        let glowing_scene = Scene::new(
+        let glowing_scene = common::probe::reference_frame_scene(
             &glowing_lab.model.data,
             &glowing_lab.settings,
-            WIDTH,
-            HEIGHT,
+            [WIDTH, HEIGHT],
+            None,
         )?;
         default_lab.delete(gl);
         glowing_lab.delete(gl);
@@ -53,7 +53,7 @@ impl References {
         let count = (WIDTH * HEIGHT) as usize;
         let hit = |i: usize| {
             let (x, y) = ((i as u32 % WIDTH) as i64, (i as u32 / WIDTH) as i64);
-            default_scene.coverage.at(x, y)
+            default_scene.coverage().at(x, y)
         };
         let covered = (0..count).map(|i| hit(i).is_some()).collect();
         let main_sphere = (0..count)
