@@ -74,7 +74,7 @@ impl ScreenVertex {
             ),
             depth: ndc.z,
             inv_w: 1.0 / clip.w,
-            behind_eye: !(clip.w > 0.0),
+            behind_eye: clip.w <= 0.0 || clip.w.is_nan(),
         }
     }
 }

@@ -33,24 +33,64 @@ pub fn srgb_code(value: f64) -> u8 {
     (linear_to_srgb(value) * 255.0).round() as u8
 }
 
-/// One mip level: linear RGB texels, row 0 first.
+/// The linear value of each 8-bit sRGB code.
+fn decoded() -> &'static [f64; 256] {
+    static TABLE: std::sync::OnceLock<[f64; 256]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| std::array::from_fn(|code| srgb_to_linear(code as u8)))
+}
+
+/// The linear values at which [`srgb_code`] steps from code c − 1 to c (index c).
+fn code_steps() -> &'static [f64; 256] {
+    static TABLE: std::sync::OnceLock<[f64; 256]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        std::array::from_fn(|code| {
+            let c = (code as f64 - 0.5) / 255.0;
+            if code == 0 {
+                f64::NEG_INFINITY
+            } else if c <= 0.04045 {
+                c / 12.92
+            } else {
+                ((c + 0.055) / 1.055).powf(2.4)
+            }
+        })
+    })
+}
+
+/// [`srgb_code`] by table: the same code, with the exact formula near a step.
+fn srgb_code_fast(value: f64) -> u8 {
+    let steps = code_steps();
+    let code = steps
+        .partition_point(|&step| step <= value)
+        .saturating_sub(1);
+    let near = |c: usize| steps.get(c).is_some_and(|s| (value - s).abs() < 1e-9);
+    if near(code) || near(code + 1) || !value.is_finite() {
+        srgb_code(value)
+    } else {
+        code as u8
+    }
+}
+
+/// One mip level: its texels as the sRGB8 codes the GPU stores, row 0 first.
 #[derive(Clone, Debug)]
 pub struct Level {
     pub width: usize,
     pub height: usize,
-    pub texels: Vec<DVec3>,
+    pub codes: Vec<[u8; 3]>,
 }
 
 impl Level {
+    /// A texel, linear.
     fn texel(&self, i: usize, j: usize) -> DVec3 {
-        self.texels[j * self.width + i]
+        let table = decoded();
+        let [r, g, b] = self.codes[j * self.width + i];
+        DVec3::new(table[r as usize], table[g as usize], table[b as usize])
     }
 
     /// The next smaller level: each texel the mean of a 2×2 block in linear space,
     /// then stored as sRGB8 again, as the GPU renders each level into an SRGB8 image.
     fn halved(&self) -> Level {
         let (width, height) = ((self.width / 2).max(1), (self.height / 2).max(1));
-        let mut texels = Vec::with_capacity(width * height);
+        let mut codes = Vec::with_capacity(width * height);
         for j in 0..height {
             for i in 0..width {
                 let (i0, j0) = (2 * i, 2 * j);
@@ -60,18 +100,27 @@ impl Level {
                     + self.texel(i0, j1)
                     + self.texel(i1, j1))
                     * 0.25;
-                texels.push(mean.to_array().map(|c| srgb_to_linear(srgb_code(c))).into());
+                codes.push(mean.to_array().map(srgb_code_fast));
             }
         }
         Level {
             width,
             height,
-            texels,
+            codes,
+        }
+    }
+
+    /// A level of one colour.
+    fn uniform(code: u8) -> Level {
+        Level {
+            width: 1,
+            height: 1,
+            codes: vec![[code; 3]],
         }
     }
 }
 
-/// A mipmapped sRGB texture, decoded to linear.
+/// A mipmapped sRGB texture.
 #[derive(Clone, Debug)]
 pub struct MipTexture {
     pub levels: Vec<Level>,
@@ -80,23 +129,14 @@ pub struct MipTexture {
 impl MipTexture {
     /// From sRGB RGB(A)8 rows in the order GL receives them (row 0 is t = 0).
     pub fn from_srgb_rows(image: &image::RgbaImage) -> MipTexture {
-        let texels = image
-            .pixels()
-            .map(|p| {
-                DVec3::new(
-                    srgb_to_linear(p[0]),
-                    srgb_to_linear(p[1]),
-                    srgb_to_linear(p[2]),
-                )
-            })
-            .collect();
+        let codes = image.pixels().map(|p| [p[0], p[1], p[2]]).collect();
         let mut levels = vec![Level {
             width: image.width() as usize,
             height: image.height() as usize,
-            texels,
+            codes,
         }];
-        while levels.last().is_some_and(|l| l.width > 1 || l.height > 1) {
-            let next = levels.last().unwrap().halved();
+        while let Some(last) = levels.last().filter(|l| l.width > 1 || l.height > 1) {
+            let next = last.halved();
             levels.push(next);
         }
         MipTexture { levels }
@@ -113,11 +153,7 @@ impl MipTexture {
     /// The lab's 1×1 white default texture.
     pub fn white() -> MipTexture {
         MipTexture {
-            levels: vec![Level {
-                width: 1,
-                height: 1,
-                texels: vec![DVec3::ONE],
-            }],
+            levels: vec![Level::uniform(255)],
         }
     }
 
@@ -339,11 +375,7 @@ impl CubeMap {
     /// A 1×1 black cube map, for a scene whose cube map is not loaded.
     pub fn black() -> CubeMap {
         let black = MipTexture {
-            levels: vec![Level {
-                width: 1,
-                height: 1,
-                texels: vec![DVec3::ZERO],
-            }],
+            levels: vec![Level::uniform(0)],
         };
         CubeMap {
             faces: vec![black; 6],
@@ -414,5 +446,29 @@ impl CubeMap {
         let dx = face_coordinates(face, r + ddx) - st;
         let dy = face_coordinates(face, r + ddy) - st;
         lod_2d(dx, dy, DVec2::splat(self.size()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_encode_is_the_formula() {
+        let steps = code_steps();
+        let mut values: Vec<f64> = (0..=1_000_000).map(|k| k as f64 / 1e6).collect();
+        for &step in &steps[1..] {
+            values.extend([
+                step,
+                step.next_up(),
+                step.next_down(),
+                step + 1e-9,
+                step - 1e-9,
+            ]);
+        }
+        values.extend([-1.0, 2.0, f64::NAN, f64::INFINITY]);
+        for v in values {
+            assert_eq!(srgb_code_fast(v), srgb_code(v), "{v}");
+        }
     }
 }

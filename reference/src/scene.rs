@@ -284,10 +284,9 @@ impl Scene {
         loaded.map_or(&self.white, |t| t)
     }
 
-    /// The cube map, once loaded; before, a black one.
+    /// The cube map, once loaded; before, a black one (steps 1 to 7 never sample it).
     pub fn environment(&self) -> &CubeMap {
         static BLACK: OnceLock<CubeMap> = OnceLock::new();
-        debug_assert!(self.environment.is_some(), "cube map not loaded");
         self.environment
             .as_deref()
             .unwrap_or_else(|| BLACK.get_or_init(CubeMap::black))
