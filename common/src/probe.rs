@@ -228,6 +228,9 @@ impl fmt::Display for Probe {
             Seen::LightMarker => writeln!(out, "material = light marker")?,
             Seen::Surface(s) => {
                 writeln!(out, "material = {}", s.material)?;
+                for note in &s.notes {
+                    writeln!(out, "note = {note}")?;
+                }
                 let n = s.input.view_space_normal;
                 writeln!(out, "v2f_viewSpaceNormal = {}", vector(n))?;
                 writeln!(out, "length(v2f_viewSpaceNormal) = {:.4}", n.length())?;

@@ -31,6 +31,8 @@ pub enum Seen {
 #[derive(Clone, Debug)]
 pub struct Shaded {
     pub material: String,
+    /// What the reference could not load, and what it used instead.
+    pub notes: Vec<String>,
     /// Blended over what lies behind it: the screen shows a mix, not this fragment.
     pub transparent: bool,
     /// `material_alpha`, the fragment's alpha.
@@ -65,7 +67,9 @@ pub fn probe(
                     name, transparent, ..
                 } => {
                     let (material, transparent) = (name.clone(), *transparent);
-                    scene.load_surface(surface, cache)?;
+                    let notes = (scene.load_surface_or_default(surface, cache).into_iter())
+                        .map(|e| format!("{e}; the default white texture, as the lab draws it"))
+                        .collect();
                     if step >= 8 {
                         scene.load_environment(cache)?;
                     }
@@ -77,6 +81,7 @@ pub fn probe(
                     let centre = DVec2::new(x as f64 + 0.5, y as f64 + 0.5);
                     Seen::Surface(Shaded {
                         material,
+                        notes,
                         transparent,
                         alpha: pixel.alpha,
                         input: fragment_input(scene, hit.triangle, centre),

@@ -254,19 +254,48 @@ impl Scene {
 
     /// Loads the texture files of surface `surface` (an index into `surfaces`).
     pub fn load_surface(&mut self, surface: usize, cache: &mut TextureCache) -> Result<()> {
-        if let Surface::Shaded {
-            diffuse_texture,
-            specular_texture,
-            ..
-        } = &self.surfaces[surface]
-        {
-            for path in [diffuse_texture, specular_texture].into_iter().flatten() {
-                if !self.textures.contains_key(path) {
-                    self.textures.insert(path.clone(), cache.map(path)?);
-                }
+        for path in self.files_of(surface) {
+            if !self.textures.contains_key(&path) {
+                let texture = cache.map(&path)?;
+                self.textures.insert(path, texture);
             }
         }
         Ok(())
+    }
+
+    /// As [`Scene::load_surface`], but a file that cannot be loaded is the 1×1 white
+    /// default, as the lab draws it; the errors are returned.
+    pub fn load_surface_or_default(
+        &mut self,
+        surface: usize,
+        cache: &mut TextureCache,
+    ) -> Vec<String> {
+        let mut errors = Vec::new();
+        for path in self.files_of(surface) {
+            if !self.textures.contains_key(&path) {
+                let texture = cache.map(&path).unwrap_or_else(|error| {
+                    errors.push(format!("{error:#}"));
+                    Arc::new(MipTexture::white())
+                });
+                self.textures.insert(path, texture);
+            }
+        }
+        errors
+    }
+
+    fn files_of(&self, surface: usize) -> Vec<PathBuf> {
+        match &self.surfaces[surface] {
+            Surface::Shaded {
+                diffuse_texture,
+                specular_texture,
+                ..
+            } => [diffuse_texture, specular_texture]
+                .into_iter()
+                .flatten()
+                .cloned()
+                .collect(),
+            Surface::Unlit { .. } => Vec::new(),
+        }
     }
 
     /// Loads the cube map (only steps 8 and 9 read it).

@@ -283,7 +283,7 @@ fn a_pixel_outside_the_image_is_an_error_that_says_the_size() {
     assert!(stderr.contains("X,Y"), "{stderr}");
 }
 
-/// A transparent material is probed, and said to be blended; a camera inside the model
+/// A transparent material is probed, and said to be blended, its missing map named; a camera inside the model
 /// (triangles behind the eye) is probed without a panic.
 #[test]
 fn transparent_surfaces_and_a_camera_inside_the_model() {
@@ -296,7 +296,8 @@ fn transparent_surfaces_and_a_camera_inside_the_model() {
     .unwrap();
     std::fs::write(
         dir.join("quad.mtl"),
-        "newmtl Glass.001\nKd 0.2 0.4 0.8\nd 0.5\n",
+        // A Blender export whose map was not copied along: the lab draws the default.
+        "newmtl Glass.001\nKd 0.2 0.4 0.8\nd 0.5\nmap_Kd -s 2 2 1 textures/glass.png\n",
     )
     .unwrap();
     let model = dir.join("quad.obj");
