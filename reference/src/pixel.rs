@@ -24,7 +24,7 @@ pub enum Seen {
     Nothing,
     /// The light's marker sphere, drawn in one colour by its own shader.
     LightMarker,
-    Surface(Shaded),
+    Surface(Box<Shaded>),
 }
 
 /// A model surface at a pixel, and the step's terms there.
@@ -79,7 +79,7 @@ pub fn probe(
                             terms.push((n, v))
                         });
                     let centre = DVec2::new(x as f64 + 0.5, y as f64 + 0.5);
-                    Seen::Surface(Shaded {
+                    Seen::Surface(Box::new(Shaded {
                         material,
                         notes,
                         transparent,
@@ -88,7 +88,7 @@ pub fn probe(
                         terms,
                         colour: pixel.colour,
                         range: pixel.range,
-                    })
+                    }))
                 }
             }
         }

@@ -6,6 +6,7 @@
 //! asked for ([`Scene::load_surface`]), through a [`TextureCache`] that keeps each file's
 //! decoded mip chain for the next scene. [`Scene::new`] loads all of them.
 
+use std::collections::hash_map::Entry;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
@@ -255,9 +256,9 @@ impl Scene {
     /// Loads the texture files of surface `surface` (an index into `surfaces`).
     pub fn load_surface(&mut self, surface: usize, cache: &mut TextureCache) -> Result<()> {
         for path in self.files_of(surface) {
-            if !self.textures.contains_key(&path) {
-                let texture = cache.map(&path)?;
-                self.textures.insert(path, texture);
+            if let Entry::Vacant(slot) = self.textures.entry(path) {
+                let texture = cache.map(slot.key())?;
+                slot.insert(texture);
             }
         }
         Ok(())
@@ -272,12 +273,12 @@ impl Scene {
     ) -> Vec<String> {
         let mut errors = Vec::new();
         for path in self.files_of(surface) {
-            if !self.textures.contains_key(&path) {
-                let texture = cache.map(&path).unwrap_or_else(|error| {
+            if let Entry::Vacant(slot) = self.textures.entry(path) {
+                let texture = cache.map(slot.key()).unwrap_or_else(|error| {
                     errors.push(format!("{error:#}"));
                     Arc::new(MipTexture::white())
                 });
-                self.textures.insert(path, texture);
+                slot.insert(texture);
             }
         }
         errors
