@@ -7,7 +7,8 @@
 //! - [`input`]: what it is given, and the lab's fixed conventions;
 //! - [`scene`]: the settings turned into f64 camera, light, vertices and textures;
 //! - [`raster`]: GL's conventions (pixel centres, culling, LEQUAL, perspective-correct);
-//! - [`sampling`]: sRGB decode, mip chains, trilinear 2D and seamless cube lookups;
+//! - [`srgb`]: the sRGB transfer function and 8-bit codes;
+//! - [`sampling`]: mip chains, trilinear 2D and seamless cube lookups;
 //! - [`shading`]: the nine fragment shaders, with and without the guards;
 //! - [`extremes`]: the probe's extreme cases and the limits the guards choose;
 //! - [`fragment`]: one probe fragment's reference value and tolerance;
@@ -27,6 +28,7 @@ pub mod raster;
 pub mod sampling;
 pub mod scene;
 pub mod shading;
+pub mod srgb;
 
 pub use compare::{compare, Comparison, SrgbFrame, Tolerance, Tolerances};
 pub use image::{interior_mask, render, ReferenceImage};
