@@ -12,6 +12,7 @@ pub mod child;
 pub mod heatmap;
 pub(crate) mod live;
 pub mod mistakes;
+mod pixel;
 pub mod verdict;
 pub mod views;
 
@@ -28,6 +29,7 @@ use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
 use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
+pub use pixel::explain;
 pub use verdict::summary;
 
 /// The environment variable that moves the exercises folder (`--exercise` files).
@@ -206,7 +208,7 @@ pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> Strin
             );
         }
     }
-    text
+    text + &pixel::report_block(verdict, references)
 }
 
 /// A file name for a view: `figure half-vector` → `figure-half-vector`.
@@ -287,7 +289,8 @@ pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result
             println!("wrote {}", dir.join("report.txt").display());
             Ok(false)
         }
-        Outcome::Checked(verdict, frames) => {
+        Outcome::Checked(mut verdict, frames) => {
+            explain(&mut verdict, &references, &lab);
             let text = table(&references, shader, &verdict);
             print!("{text}");
             let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);

@@ -456,7 +456,7 @@ impl Lab {
 }
 
 /// The original program's defaults for a model, with the step's own change to them.
-fn step_defaults(step: &Step, data: &crate::obj::ObjData) -> Settings {
+pub(crate) fn step_defaults(step: &Step, data: &crate::obj::ObjData) -> Settings {
     let mut settings = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
     (step.adjust_defaults)(&mut settings);
     settings

@@ -217,41 +217,54 @@ fn vector(v: DVec3) -> String {
     format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
 }
 
+/// The reference's part of the probe's text: the pixel, its surface and the step's terms,
+/// one `name = value` a line (the check's report quotes it).
+pub fn reference_lines(r: &PixelProbe) -> String {
+    let mut out = String::new();
+    // Writing to a String cannot fail.
+    let _ = write_reference(&mut out, r);
+    out
+}
+
+fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
+    writeln!(out, "pixel = ({}, {})", r.x, r.y)?;
+    match &r.seen {
+        Seen::Nothing => writeln!(out, "material = none")?,
+        Seen::LightMarker => writeln!(out, "material = light marker")?,
+        Seen::Surface(s) => {
+            writeln!(out, "material = {}", s.material)?;
+            for note in &s.notes {
+                writeln!(out, "note = {note}")?;
+            }
+            let n = s.input.view_space_normal;
+            writeln!(out, "v2f_viewSpaceNormal = {}", vector(n))?;
+            writeln!(out, "length(v2f_viewSpaceNormal) = {:.4}", n.length())?;
+            writeln!(
+                out,
+                "v2f_viewSpacePosition = {}",
+                vector(s.input.view_space_position)
+            )?;
+            let uv = s.input.tex_coord;
+            writeln!(out, "v2f_texCoord = ({:.4}, {:.4})", uv.x, uv.y)?;
+            for (name, value) in &s.terms {
+                writeln!(out, "{name} = {}", format_value(value))?;
+            }
+            let c = s.colour;
+            writeln!(
+                out,
+                "fragmentColor = ({:.4}, {:.4}, {:.4}, {:.4})",
+                c.x, c.y, c.z, s.alpha
+            )?;
+        }
+    }
+    Ok(())
+}
+
 impl fmt::Display for Probe {
     /// One quantity a line, `name = value`, in the shader's order: a stable format.
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        let mut out = String::new();
+        let mut out = reference_lines(&self.reference);
         let r = &self.reference;
-        writeln!(out, "pixel = ({}, {})", r.x, r.y)?;
-        match &r.seen {
-            Seen::Nothing => writeln!(out, "material = none")?,
-            Seen::LightMarker => writeln!(out, "material = light marker")?,
-            Seen::Surface(s) => {
-                writeln!(out, "material = {}", s.material)?;
-                for note in &s.notes {
-                    writeln!(out, "note = {note}")?;
-                }
-                let n = s.input.view_space_normal;
-                writeln!(out, "v2f_viewSpaceNormal = {}", vector(n))?;
-                writeln!(out, "length(v2f_viewSpaceNormal) = {:.4}", n.length())?;
-                writeln!(
-                    out,
-                    "v2f_viewSpacePosition = {}",
-                    vector(s.input.view_space_position)
-                )?;
-                let uv = s.input.tex_coord;
-                writeln!(out, "v2f_texCoord = ({:.4}, {:.4})", uv.x, uv.y)?;
-                for (name, value) in &s.terms {
-                    writeln!(out, "{name} = {}", format_value(value))?;
-                }
-                let c = s.colour;
-                writeln!(
-                    out,
-                    "fragmentColor = ({:.4}, {:.4}, {:.4}, {:.4})",
-                    c.x, c.y, c.z, s.alpha
-                )?;
-            }
-        }
         let g = self.gpu;
         writeln!(
             out,

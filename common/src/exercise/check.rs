@@ -11,7 +11,6 @@ use super::views::{self, View};
 use crate::headless::{render_frame, FrameStats, TargetFormat};
 use crate::lab::{vertex_shader_path, Lab};
 use crate::model::Model;
-use crate::settings_file;
 use crate::shader::{build_program, read_source, Program};
 use crate::step::Step;
 
@@ -181,8 +180,7 @@ fn render_view(
     count_non_finite: bool,
     rendered: &mut Rendered,
 ) -> Result<()> {
-    let mut settings = settings_file::merge(&lab.defaults(), &view.overrides, &view.name)?;
-    settings.size = CHECK_SIZE;
+    let mut settings = super::pixel::view_settings(&lab.defaults(), view)?;
     settings.fragment_shader = saved.fragment_shader.clone();
     if settings.environment != lab.settings.environment {
         lab.set_environment(gl, &settings.environment)?;

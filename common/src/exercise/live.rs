@@ -8,7 +8,7 @@ use egui::{Color32, RichText, Ui};
 use glow::HasContext;
 
 use super::check::{self, References, Verdict};
-use super::{heatmap, summary};
+use super::{heatmap, pixel, summary};
 use crate::lab::Lab;
 
 pub struct LiveCheck {
@@ -53,8 +53,9 @@ impl LiveCheck {
         match result {
             Ok(mut rendered) => {
                 self.frames = rendered.frames.remove(0);
-                let verdict =
+                let mut verdict =
                     (self.references).judge_counted(&self.frames, &rendered.non_finite[0]);
+                super::explain(&mut verdict, &self.references, lab);
                 // In the terminal too, a line per check.
                 let words = summary(&verdict).trim_end().replace('\n', " ");
                 lab.messages.push(format!("check: {words}"));
@@ -139,6 +140,9 @@ impl LiveCheck {
             Color32::LIGHT_RED
         };
         ui.label(RichText::new(summary(verdict).trim_end()).color(colour));
+        if let Some(worst) = &verdict.worst_pixel {
+            worst_pixel(ui, worst, &self.references);
+        }
         ui.small(format!("codes of 255; {}", super::tolerance()));
         if !verdict.pass && !stale {
             ui.checkbox(&mut self.show_heat_map, "Show the worst view's heat map")
@@ -178,6 +182,22 @@ impl LiveCheck {
                 legend(ui);
             });
         });
+    }
+}
+
+/// The worst pixel in a line, and a few of the answer's terms there; all of them on hover.
+fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, references: &References) {
+    let view = references.views.get(worst.view).map_or("", |v| &v.name);
+    let all = if worst.terms.is_empty() {
+        worst.terms_error.clone().unwrap_or_default()
+    } else {
+        format!("The answer's quantities there:\n{}", worst.terms.join("\n"))
+    };
+    ui.label(pixel::headline(worst, view)).on_hover_text(&all);
+    let key = pixel::key_lines(worst);
+    if !key.is_empty() {
+        ui.small(format!("the answer there: {}", key.join("; ")))
+            .on_hover_text(all);
     }
 }
 

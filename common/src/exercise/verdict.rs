@@ -100,6 +100,37 @@ pub struct Verdict {
     pub differs: Vec<String>,
     /// The compiler's warnings about the student's shader, when known.
     pub warnings: Vec<String>,
+    /// On a failure, the pixel that differs most in the worst view.
+    pub worst_pixel: Option<WorstPixel>,
+}
+
+/// The pixel of a failing check to look at first: where the student's frame is furthest
+/// from the answer's in the worst view, with the answer's terms there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WorstPixel {
+    /// Index into the views.
+    pub view: usize,
+    /// In the view's image, origin top-left (as `--probe X,Y` takes it).
+    pub x: u32,
+    pub y: u32,
+    /// The 8-bit sRGB codes of the student's frame and of the answer's there.
+    pub student: [u8; 3],
+    pub answer: [u8; 3],
+    /// The answer's terms there from the reference, one `name = value` a line as
+    /// `--probe` prints them; empty until [`super::pixel::explain`] fills them in.
+    pub terms: Vec<String>,
+    /// Why the terms could not be computed, if they could not.
+    pub terms_error: Option<String>,
+}
+
+impl WorstPixel {
+    /// The largest channel difference, in codes.
+    pub fn codes(&self) -> u8 {
+        (0..3)
+            .map(|c| self.student[c].abs_diff(self.answer[c]))
+            .max()
+            .unwrap_or(0)
+    }
 }
 
 impl Verdict {
@@ -162,7 +193,14 @@ pub fn judge(references: &References, frames: &[image::RgbImage], non_finite: &[
         nearest,
         differs: Vec::new(),
         warnings: Vec::new(),
+        worst_pixel: None,
     };
+    if !pass {
+        verdict.worst_pixel = (verdict.worst()).and_then(|view| {
+            let expected = references.expected.get(view)?;
+            super::pixel::worst_in(view, frames.get(view)?, expected)
+        });
+    }
     if !pass && verdict.looks_like.is_none() {
         verdict.differs = what_differs(references, frames, &verdict);
     }

@@ -1,0 +1,174 @@
+//! The pixel a failing check points the student at: the one that differs most in the
+//! worst view, with the answer's quantities there from the reference, so the student
+//! sees which number of the shader to look at (the lab's §2: write a quantity out to
+//! debug it).
+
+use std::fmt::Write as _;
+
+use anyhow::Result;
+use reference::pixel::Seen;
+
+use super::check::{References, CHECK_SIZE};
+use super::verdict::{Verdict, WorstPixel};
+use super::views::View;
+use crate::lab::{step_defaults, Lab};
+use crate::obj::ObjData;
+use crate::probe::{reference_lines, PixelProbe, TextureCache};
+use crate::settings::Settings;
+use crate::settings_file;
+use crate::step::Step;
+
+/// The pixel of `frame` furthest from `expected` (largest channel difference, then the
+/// largest sum over the channels, then the first in reading order); none where they match.
+pub(crate) fn worst_in(
+    view: usize,
+    frame: &image::RgbImage,
+    expected: &image::RgbImage,
+) -> Option<WorstPixel> {
+    if frame.dimensions() != expected.dimensions() {
+        return None;
+    }
+    let mut best: Option<((u8, u32), u32, u32)> = None;
+    for (x, y, p) in frame.enumerate_pixels() {
+        let q = expected.get_pixel(x, y);
+        let d = [0, 1, 2].map(|c| p[c].abs_diff(q[c]));
+        let key = (
+            d.into_iter().max().unwrap_or(0),
+            d.iter().map(|&v| v as u32).sum(),
+        );
+        if key.0 > 0 && best.is_none_or(|(b, ..)| key > b) {
+            best = Some((key, x, y));
+        }
+    }
+    let (_, x, y) = best?;
+    Some(WorstPixel {
+        view,
+        x,
+        y,
+        student: frame.get_pixel(x, y).0,
+        answer: expected.get_pixel(x, y).0,
+        terms: Vec::new(),
+        terms_error: None,
+    })
+}
+
+/// A view's settings at the check's size, over the defaults of the model it draws.
+pub(crate) fn view_settings(defaults: &Settings, view: &View) -> Result<Settings> {
+    let mut settings = settings_file::merge(defaults, &view.overrides, &view.name)?;
+    settings.size = CHECK_SIZE;
+    Ok(settings)
+}
+
+/// The answer's terms at pixel (`x`, `y`) of `view`: the reference scene of the view's
+/// model under the view's settings. `model` is the lab's model, for views without one.
+fn answer_at(step: &Step, model: &ObjData, view: &View, [x, y]: [u32; 2]) -> Result<PixelProbe> {
+    let other;
+    let data = match &view.model {
+        Some(path) => {
+            other = crate::obj::load_obj(path)?;
+            &other
+        }
+        None => model,
+    };
+    let settings = view_settings(&step_defaults(step, data), view)?;
+    let [width, height] = CHECK_SIZE;
+    let mut scene = crate::probe::reference_scene(data, &settings, width, height);
+    let number = super::views::step_number(step) as usize;
+    let formulas = reference::Formulas::Guarded;
+    reference::probe(
+        &mut scene,
+        number,
+        formulas,
+        x,
+        y,
+        &mut TextureCache::default(),
+    )
+}
+
+/// Fills in the answer's terms at the verdict's worst pixel, from the reference; `lab`
+/// is the one `references` were rendered with (its model is the views' model).
+pub fn explain(verdict: &mut Verdict, references: &References, lab: &Lab) {
+    let Some(worst) = verdict.worst_pixel.as_mut() else {
+        return;
+    };
+    let Some(view) = references.views.get(worst.view) else {
+        return;
+    };
+    match answer_at(&references.step, &lab.model.data, view, [worst.x, worst.y]) {
+        Ok(probe) => {
+            worst.terms = reference_lines(&probe)
+                .lines()
+                .map(str::to_string)
+                .collect();
+            if matches!(probe.seen, Seen::Nothing) {
+                worst
+                    .terms
+                    .push("(no surface here: the answer shows the background)".into());
+            }
+        }
+        Err(error) => worst.terms_error = Some(format!("{error:#}")),
+    }
+}
+
+/// The quantities the panel shows of the worst pixel: the surface, then the step's
+/// intensities and its output, as far as the step has them.
+pub(crate) const KEY_TERMS: [&str; 5] = [
+    "material",
+    "incomingIntensity",
+    "specularIntensity",
+    "envSample",
+    "outgoingLight",
+];
+
+/// `x, y` in `view`: the student's codes and the answer's, a line.
+pub(crate) fn headline(worst: &WorstPixel, view: &str) -> String {
+    let [a, b, c] = worst.student;
+    let [d, e, f] = worst.answer;
+    format!(
+        "worst pixel: {},{} in `{view}`: yours ({a}, {b}, {c}), the answer's ({d}, {e}, {f}) \
+         (8-bit codes, {} apart)",
+        worst.x,
+        worst.y,
+        worst.codes()
+    )
+}
+
+/// The key lines of the terms (see [`KEY_TERMS`]); step 1's only term where it has none.
+pub(crate) fn key_lines(worst: &WorstPixel) -> Vec<&str> {
+    let name = |line: &str| line.split(" = ").next().unwrap_or_default().to_string();
+    let mut lines: Vec<&str> = (worst.terms.iter())
+        .filter(|l| KEY_TERMS.contains(&name(l).as_str()))
+        .map(String::as_str)
+        .collect();
+    if lines.len() <= 1 {
+        lines.extend(
+            (worst.terms.iter())
+                .filter(|l| l.starts_with("materialDiffuse ="))
+                .map(String::as_str),
+        );
+    }
+    lines
+}
+
+/// The report's block on the worst pixel: where, both values, and every term there.
+pub(crate) fn report_block(verdict: &Verdict, references: &References) -> String {
+    let Some(worst) = &verdict.worst_pixel else {
+        return String::new();
+    };
+    let view = references.views.get(worst.view).map_or("", |v| &v.name);
+    let mut text = format!("\n{}\n", headline(worst, view));
+    let [width, height] = CHECK_SIZE;
+    let _ = writeln!(
+        text,
+        "The answer's quantities there (the reference, as `--probe {},{} --size {width}x{height}` \
+         prints them with the view's settings):",
+        worst.x, worst.y
+    );
+    if let Some(error) = &worst.terms_error {
+        let _ = writeln!(text, "  (cannot compute them: {error})");
+    }
+    for line in &worst.terms {
+        let _ = writeln!(text, "  {line}");
+    }
+    text
+}

@@ -1,0 +1,209 @@
+//! A failing check points at one pixel: the worst pixel of the worst view, the
+//! student's code and the answer's there, and the answer's quantities at that pixel as
+//! `--probe X,Y` prints them. Here the report of a student-style wrong shader from the
+//! corpus is read as a student would, and its numbers are checked against a probe of
+//! the step run separately with the view's settings, from a settings file.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Duration;
+
+use common::exercise::check::{References, CHECK_SIZE};
+use common::exercise::child;
+use common::exercise::{self, Outcome};
+use common::headless::HeadlessContext;
+use common::{Lab, Options};
+
+/// Set in a child this test binary starts: `STEP\nSHADER\nDIR`.
+const CHILD_JOB: &str = "SHADING_LAB_TEST_PIXEL_CHILD";
+
+/// Not a test by itself: the render child the other tests start (as `--check-render`).
+#[test]
+fn check_render_child() {
+    let Some(job) = std::env::var_os(CHILD_JOB) else {
+        return;
+    };
+    let job = job.to_string_lossy().into_owned();
+    let [step, shader, dir] = job.splitn(3, '\n').collect::<Vec<_>>()[..] else {
+        panic!("{CHILD_JOB}: want STEP, SHADER and DIR on three lines");
+    };
+    let step = tests::step(step.parse().expect("a step number"));
+    std::process::exit(child::serve(step, Path::new(shader), Path::new(dir)));
+}
+
+fn starter(step: usize) -> impl Fn(&Path, &Path) -> Command {
+    move |shader, dir| {
+        let mut command = Command::new(std::env::current_exe().unwrap());
+        command
+            .args(["check_render_child", "--exact", "-q", "--nocapture"])
+            .env(
+                CHILD_JOB,
+                format!("{step}\n{}\n{}", shader.display(), dir.display()),
+            );
+        command
+    }
+}
+
+fn corpus(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("shaders/corpus")
+        .join(name)
+}
+
+/// Checks `shader` as `--check` does and writes its report; the report's text, the
+/// student's frames and the references.
+fn checked(
+    context: &HeadlessContext,
+    step: usize,
+    shader: &Path,
+    report: &str,
+) -> (String, Vec<image::RgbImage>, References) {
+    let options = Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]);
+    let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
+    let references = References::new(&context.gl, &mut lab).unwrap();
+    let cap = Duration::from_secs(60);
+    let Outcome::Checked(mut verdict, frames) =
+        exercise::check_file(&references, &starter(step), shader, cap)
+    else {
+        panic!("{} renders", shader.display());
+    };
+    exercise::explain(&mut verdict, &references, &lab);
+    let text = exercise::table(&references, shader, &verdict);
+    let dir = tests::scratch_dir(report);
+    exercise::write_report(&dir, &references, &frames, &text).unwrap();
+    lab.delete(&context.gl);
+    let report = std::fs::read_to_string(dir.join("report.txt")).unwrap();
+    (report, frames, references)
+}
+
+/// `(R, G, B)` → the codes.
+fn codes(text: &str) -> [u8; 3] {
+    let inner = text.trim().trim_start_matches('(').trim_end_matches(')');
+    let parts: Vec<u8> = inner
+        .split(',')
+        .map(|p| p.trim().parse().unwrap())
+        .collect();
+    [parts[0], parts[1], parts[2]]
+}
+
+#[test]
+fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
+    let context = HeadlessContext::new().unwrap();
+    // A student's Phong: the reflected light direction instead of the half vector.
+    let shader = corpus("s5-phong.glsl");
+    let (report, frames, references) = checked(&context, 5, &shader, "exercise-pixel-fail");
+    assert!(report.contains("FAIL"), "{report}");
+    let headline = (report.lines())
+        .find_map(|l| l.strip_prefix("worst pixel: "))
+        .unwrap_or_else(|| panic!("no worst pixel in the report:\n{report}"));
+    // `X,Y in `VIEW`: yours (…), the answer's (…) (8-bit codes, N apart)`
+    let (at, rest) = headline.split_once(" in `").unwrap();
+    let (view_name, rest) = rest.split_once("`: yours ").unwrap();
+    let (yours, rest) = rest.split_once(", the answer's ").unwrap();
+    let answer = &rest[..rest.find(')').unwrap() + 1];
+    let (x, y) = at.split_once(',').unwrap();
+    let [x, y]: [u32; 2] = [x.parse().unwrap(), y.parse().unwrap()];
+    let (yours, answer) = (codes(yours), codes(answer));
+
+    // The view is the worst one, and the pixel the worst in it.
+    let index = (references.views.iter())
+        .position(|v| v.name == view_name)
+        .unwrap_or_else(|| panic!("no view `{view_name}`"));
+    let (frame, expected) = (&frames[index], &references.expected[index]);
+    assert_eq!(frame.get_pixel(x, y).0, yours);
+    assert_eq!(expected.get_pixel(x, y).0, answer);
+    let most = |a: &image::RgbImage, b: &image::RgbImage| {
+        (a.pixels().zip(b.pixels()))
+            .flat_map(|(p, q)| (0..3).map(move |c| p[c].abs_diff(q[c])))
+            .max()
+            .unwrap()
+    };
+    let here = (0..3).map(|c| yours[c].abs_diff(answer[c])).max().unwrap();
+    assert_eq!(
+        here,
+        most(frame, expected),
+        "not the worst pixel of its view"
+    );
+    assert!(here > exercise::check::MAX_CODES, "{report}");
+    for (other, expected) in frames.iter().zip(&references.expected) {
+        assert!(most(other, expected) <= here, "not the worst view");
+    }
+
+    // The answer's quantities in the report, as `name = value` lines.
+    let block = report
+        .split_once("prints them with the view's settings):\n")
+        .unwrap_or_else(|| panic!("no terms in the report:\n{report}"))
+        .1;
+    let terms: Vec<&str> = (block.lines())
+        .take_while(|l| l.starts_with("  "))
+        .map(str::trim)
+        .collect();
+    let names: Vec<&str> = terms
+        .iter()
+        .map(|l| l.split(" = ").next().unwrap())
+        .collect();
+    for name in [
+        "material",
+        "halfVector",
+        "specularIntensity",
+        "outgoingLight",
+    ] {
+        assert!(names.contains(&name), "{name} missing: {terms:?}");
+    }
+
+    // The step probed on its own, from a settings file with the view's settings, at the
+    // check's size: the same terms, and its screen is the answer's frame there.
+    let view = &references.views[index];
+    let mut table = view.overrides.clone();
+    table.insert("version".into(), toml::Value::Integer(2));
+    if let Some(model) = &view.model {
+        table.insert("model".into(), model.display().to_string().into());
+    }
+    let dir = tests::scratch_dir("exercise-pixel-probe");
+    let settings = dir.join("view.toml");
+    std::fs::write(&settings, toml::to_string(&table).unwrap()).unwrap();
+    let options = Options {
+        settings: Some(settings),
+        ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
+    };
+    let mut lab = Lab::new(&context.gl, tests::step(5), &options).unwrap();
+    let probe = common::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
+    lab.delete(&context.gl);
+    assert_eq!(
+        probe.screen, answer,
+        "the answer's code is not the probe's screen"
+    );
+    let printed = probe.to_string();
+    let probed: Vec<&str> = printed.lines().collect();
+    assert_eq!(
+        probed[..terms.len()],
+        terms[..],
+        "the report's terms are not what --probe {x},{y} prints:\n{printed}"
+    );
+    // And the reference's colour there, encoded, is the answer's code within the tolerance.
+    let colour = (terms.iter())
+        .find_map(|l| l.strip_prefix("fragmentColor = "))
+        .unwrap();
+    let linear: Vec<f64> = (colour.trim_matches(|c| c == '(' || c == ')').split(", "))
+        .map(|v| v.parse().unwrap())
+        .collect();
+    for c in 0..3 {
+        let code = reference::sampling::srgb_code(linear[c]);
+        assert!(
+            code.abs_diff(answer[c]) <= exercise::check::MAX_CODES,
+            "channel {c}: the reference's {code} against the answer's {}",
+            answer[c]
+        );
+    }
+}
+
+#[test]
+fn a_passing_checks_report_has_no_worst_pixel() {
+    let context = HeadlessContext::new().unwrap();
+    // The lab's text in a student's words: passes.
+    let shader = corpus("s5-lab-text.glsl");
+    let (report, ..) = checked(&context, 5, &shader, "exercise-pixel-pass");
+    assert!(report.contains("PASS"), "{report}");
+    assert!(!report.contains("worst pixel"), "{report}");
+    assert!(!report.contains("The answer's quantities"), "{report}");
+}
