@@ -245,7 +245,9 @@ pub fn grade(
                     page::write_cell_report(&out.join(&report), &references, &[], &text)?;
                     (Cell::Error(failure), Some(report))
                 }
-                Outcome::Checked(verdict, frames) => {
+                Outcome::Checked(mut verdict, frames) => {
+                    // The lab's model data stays after its GL objects went.
+                    exercise::explain(&mut verdict, &references, &lab);
                     let thumbnail = format!("thumbnails/{slot}.png");
                     let small = image::imageops::thumbnail(
                         &frames[0],

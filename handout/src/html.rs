@@ -58,6 +58,14 @@ ul.uniforms li.new { background: #e6ffec; }
 .figrow { display: flex; gap: 3mm; margin-bottom: 2mm; break-inside: avoid; page-break-inside: avoid; }
 .figrow figure { flex: 0 1 calc((100% - 6mm) / 3); }
 .figrow figcaption b { color: #1f2328; }
+.pixel { display: flex; gap: 4mm; align-items: flex-start; break-inside: avoid; page-break-inside: avoid; }
+.pixel figure { flex: 0 0 70mm; position: relative; }
+.pixel svg { position: absolute; left: 0; top: 0; width: 100%; height: auto; }
+table.terms { border-collapse: collapse; font-size: 7.6pt; line-height: 1.35; }
+table.terms td { padding: 0 1.5mm; white-space: nowrap; }
+table.terms tr.input td { color: #57606a; }
+.swatch { display: inline-block; width: 3.2mm; height: 3.2mm; border: 1px solid #8c959f;
+          vertical-align: middle; }
 "#;
 
 /// The whole `index.html`.
@@ -158,6 +166,7 @@ fn step_page(html: &mut String, page: &StepPage, step_count: usize) {
     uniform_list(html, page);
     html.push_str("</div>\n");
     lab_figures(html, page);
+    crate::pixel::html(html, page);
     exercise_note(html, source);
 
     match &page.diff {

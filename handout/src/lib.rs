@@ -11,6 +11,7 @@ pub use common::exercise::heatmap;
 pub mod highlight;
 pub mod html;
 pub mod markdown;
+pub mod pixel;
 pub mod render;
 pub mod source;
 pub mod terminal;
@@ -98,6 +99,8 @@ pub struct StepPage {
     /// The lab's figures for the step, one row per comparison.
     pub figure_rows: Vec<Vec<FigureShot>>,
     pub uniforms: Vec<Uniform>,
+    /// One pixel of the default view, term by term; none where no pixel qualifies.
+    pub pixel: Option<pixel::OnePixel>,
 }
 
 /// One of the lab's figures, rendered.
@@ -138,6 +141,7 @@ pub fn read_pages(steps: &[Step]) -> Result<Vec<StepPage>> {
             change: None,
             figure_rows: Vec::new(),
             uniforms: Vec::new(),
+            pixel: None,
         })
         .collect())
 }
@@ -153,7 +157,11 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
     for (page, step) in pages.iter_mut().zip(steps) {
         let started = Instant::now();
         let default_view = Options::with_size(width, height);
-        let render = renderer.render(step, &default_view)?;
+        let (render, pixel) = renderer.render_then(step, &default_view, |lab, image| {
+            pixel::one_pixel(lab, image, previous_image.as_ref())
+                .with_context(|| format!("{}: the pixel term by term", step.name))
+        })?;
+        page.pixel = pixel;
         page.images
             .push(save(&render.image, config, step.name, "Default view")?);
         page.uniforms = shader_uniforms(&page.source.shader, &render.active_uniforms);

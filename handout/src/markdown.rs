@@ -77,6 +77,7 @@ fn step(md: &mut String, page: &StepPage) {
             let _ = writeln!(md, "{}\n\n{}\n", cells.join(" "), captions.join("<br>"));
         }
     }
+    crate::pixel::markdown(md, page);
     match &page.diff {
         None => {
             let _ = writeln!(

@@ -34,17 +34,33 @@ impl Renderer {
 
     /// One frame of the step with these options, at the size they give.
     pub fn render(&self, step: &Step, options: &Options) -> Result<Render> {
+        self.render_then(step, options, |_, _| Ok(()))
+            .map(|(render, ())| render)
+    }
+
+    /// [`Renderer::render`], then `then` with the lab and its frame, before the lab goes.
+    pub fn render_then<T>(
+        &self,
+        step: &Step,
+        options: &Options,
+        then: impl FnOnce(&Lab, &image::RgbImage) -> Result<T>,
+    ) -> Result<(Render, T)> {
         let gl = &self.context.gl;
         let mut lab = Lab::new(gl, step.clone(), options)
             .with_context(|| format!("cannot load {}", step.name))?;
         let [width, height] = lab.settings.size;
-        let image = common::headless::render_srgb(&self.context.gl, &mut lab, width, height);
-        let render = image.map(|image| Render {
-            image,
-            active_uniforms: lab.program.active_uniforms().map(String::from).collect(),
-            messages: std::mem::take(&mut lab.messages),
+        let image = common::headless::render_srgb(&self.context.gl, &mut lab, width, height)
+            .with_context(|| format!("cannot render {}", step.name));
+        let result = image.and_then(|image| {
+            let then = then(&lab, &image)?;
+            let render = Render {
+                image,
+                active_uniforms: lab.program.active_uniforms().map(String::from).collect(),
+                messages: std::mem::take(&mut lab.messages),
+            };
+            Ok((render, then))
         });
         lab.delete(gl);
-        render.with_context(|| format!("cannot render {}", step.name))
+        result
     }
 }

@@ -142,8 +142,8 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     assert_eq!(figures, 26, "the lab's figures");
     assert_eq!(
         links.len(),
-        9 + 18 + 8 + figures,
-        "9 thumbnails, 18 images, 8 changes on screen and the figures"
+        9 + 18 + 8 + figures + 9,
+        "9 thumbnails, 18 images, 8 changes on screen, the figures and 9 marked pixels"
     );
     // Comparisons side by side: step 6's three exponents on one row.
     let rows: Vec<usize> = handout.pages[5].figure_rows.iter().map(Vec::len).collect();

@@ -157,6 +157,9 @@ pub(crate) fn report_block(verdict: &Verdict, references: &References) -> String
     };
     let view = references.views.get(worst.view).map_or("", |v| &v.name);
     let mut text = format!("\n{}\n", headline(worst, view));
+    if worst.terms.is_empty() && worst.terms_error.is_none() {
+        return text;
+    }
     let [width, height] = CHECK_SIZE;
     let _ = writeln!(
         text,
