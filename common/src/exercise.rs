@@ -149,6 +149,7 @@ pub fn check_file(
     match child::render(start, shader, &waits, cap) {
         Ok(rendered) => {
             let mut verdict = references.judge_counted(&rendered.frames, &rendered.non_finite);
+            pixel::add_linear(&mut verdict, &rendered.linear);
             verdict.warnings = rendered.warnings;
             Outcome::Checked(Box::new(verdict), rendered.frames)
         }

@@ -129,6 +129,22 @@ fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
         assert!(most(other, expected) <= here, "not the worst view");
     }
 
+    // The student's linear value there, from the child's float render: its sRGB code is
+    // the student's 8-bit code.
+    let linear = (report.lines())
+        .find_map(|l| l.strip_prefix("yours in linear (a float render): ("))
+        .unwrap_or_else(|| panic!("no linear value:\n{report}"));
+    let linear: Vec<f64> = (linear[..linear.find(')').unwrap()].split(", "))
+        .map(|v| v.parse().unwrap())
+        .collect();
+    for c in 0..3 {
+        let code = reference::sampling::srgb_code(linear[c]);
+        assert!(
+            code.abs_diff(yours[c]) <= 1,
+            "channel {c}: {code} against {yours:?}"
+        );
+    }
+
     // The answer's quantities in the report, as `name = value` lines.
     let block = report
         .split_once("prints them with the view's settings):\n")

@@ -92,6 +92,8 @@ pub struct Rendered {
     pub frames: Vec<Vec<image::RgbImage>>,
     /// NaN or infinite pixels, when counted (else zeros).
     pub non_finite: Vec<Vec<usize>>,
+    /// The float frames the NaNs were counted in, row 0 at the top (else empty).
+    pub linear: Vec<Vec<Vec<[f32; 4]>>>,
     /// Seconds each frame took to draw and read back.
     pub seconds: Vec<Vec<f64>>,
 }
@@ -121,6 +123,7 @@ pub fn render_all(
     let mut rendered = Rendered {
         frames: vec![Vec::new(); n],
         non_finite: vec![Vec::new(); n],
+        linear: vec![Vec::new(); n],
         seconds: vec![Vec::new(); n],
     };
     // A view's own model, loaded once and swapped with the lab's while it draws.
@@ -198,21 +201,23 @@ fn render_view(
             image
         });
         let seconds = started.elapsed().as_secs_f64();
-        let non_finite = match (&frame, count_non_finite) {
+        let linear = match (&frame, count_non_finite) {
             (Ok(_), true) => {
                 render_frame(gl, lab, width, height, TargetFormat::Float32).map(|target| {
-                    let stats = FrameStats::of(&target.read_rgba32f(gl));
+                    let pixels = target.read_rgba32f(gl);
                     target.delete(gl);
-                    stats.non_finite_pixels
+                    pixels
                 })
             }
-            _ => Ok(0),
+            _ => Ok(Vec::new()),
         };
+        let non_finite = (linear.as_ref()).map_or(0, |l| FrameStats::of(l).non_finite_pixels);
         if let Some(program) = program {
             std::mem::swap(&mut lab.program, program);
         }
         rendered.frames[p].push(frame?);
-        rendered.non_finite[p].push(non_finite?);
+        rendered.linear[p].push(linear?);
+        rendered.non_finite[p].push(non_finite);
         rendered.seconds[p].push(seconds);
     }
     Ok(())

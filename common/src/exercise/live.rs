@@ -55,6 +55,7 @@ impl LiveCheck {
                 self.frames = rendered.frames.remove(0);
                 let mut verdict =
                     (self.references).judge_counted(&self.frames, &rendered.non_finite[0]);
+                pixel::add_linear(&mut verdict, &rendered.linear[0]);
                 super::explain(&mut verdict, &self.references, lab);
                 // In the terminal too, a line per check.
                 let words = summary(&verdict).trim_end().replace('\n', " ");
@@ -194,6 +195,9 @@ fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, references: &Ref
         format!("The answer's quantities there:\n{}", worst.terms.join("\n"))
     };
     ui.label(pixel::headline(worst, view)).on_hover_text(&all);
+    if let Some(line) = pixel::linear_line(worst) {
+        ui.small(line);
+    }
     let key = pixel::key_lines(worst);
     if !key.is_empty() {
         ui.small(format!("the answer there: {}", key.join("; ")))

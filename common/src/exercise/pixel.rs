@@ -47,9 +47,19 @@ pub(crate) fn worst_in(
         y,
         student: frame.get_pixel(x, y).0,
         answer: expected.get_pixel(x, y).0,
+        student_linear: None,
         terms: Vec::new(),
         terms_error: None,
     })
+}
+
+/// Adds the student's linear value at the worst pixel from their float frames, one per
+/// view (row 0 at the top), where they have them.
+pub(crate) fn add_linear(verdict: &mut Verdict, linear: &[Vec<[f32; 4]>]) {
+    if let Some(worst) = verdict.worst_pixel.as_mut() {
+        let index = (worst.y * CHECK_SIZE[0] + worst.x) as usize;
+        worst.student_linear = linear.get(worst.view).and_then(|f| f.get(index)).copied();
+    }
 }
 
 /// A view's settings at the check's size, over the defaults of the model it draws.
@@ -133,6 +143,15 @@ pub(crate) fn headline(worst: &WorstPixel, view: &str) -> String {
     )
 }
 
+/// The student's linear value, beside which the answer's is its `fragmentColor`.
+pub(crate) fn linear_line(worst: &WorstPixel) -> Option<String> {
+    let [r, g, b, a] = worst.student_linear?;
+    Some(format!(
+        "yours in linear (a float render): ({r:.4}, {g:.4}, {b:.4}, {a:.4}); the answer's \
+         is its fragmentColor"
+    ))
+}
+
 /// The key lines of the terms (see [`KEY_TERMS`]); step 1's only term where it has none.
 pub(crate) fn key_lines(worst: &WorstPixel) -> Vec<&str> {
     let name = |line: &str| line.split(" = ").next().unwrap_or_default().to_string();
@@ -157,6 +176,9 @@ pub(crate) fn report_block(verdict: &Verdict, references: &References) -> String
     };
     let view = references.views.get(worst.view).map_or("", |v| &v.name);
     let mut text = format!("\n{}\n", headline(worst, view));
+    if let Some(line) = linear_line(worst) {
+        let _ = writeln!(text, "{line}");
+    }
     if worst.terms.is_empty() && worst.terms_error.is_none() {
         return text;
     }

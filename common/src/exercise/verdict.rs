@@ -116,6 +116,8 @@ pub struct WorstPixel {
     /// The 8-bit sRGB codes of the student's frame and of the answer's there.
     pub student: [u8; 3],
     pub answer: [u8; 3],
+    /// The student's linear value there, from the float frame the check counts NaNs in.
+    pub student_linear: Option<[f32; 4]>,
     /// The answer's terms there from the reference, one `name = value` a line as
     /// `--probe` prints them; empty until [`super::pixel::explain`] fills them in.
     pub terms: Vec<String>,
