@@ -14,9 +14,10 @@ use tests::{scratch_dir, step};
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
 /// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
 const HEAT_MAP_BOX: (i32, i32) = (33, 403);
-/// The Fragment Shader combo under a PASS, and under the first check's FAIL.
+/// The Fragment Shader combo under a PASS, and under the first check's FAIL (with its
+/// worst pixel).
 const SHADER_COMBO: (i32, i32) = (125, 412);
-const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 495);
+const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 551);
 /// step05_specular/shaders/fragment.glsl in its list.
 const STEP05_IN_COMBO: (i32, i32) = (136, 531);
 

@@ -141,13 +141,13 @@ impl LiveCheck {
             Color32::LIGHT_RED
         };
         ui.label(RichText::new(summary(verdict).trim_end()).color(colour));
-        if let Some(worst) = &verdict.worst_pixel {
-            worst_pixel(ui, worst, &self.references);
-        }
         ui.small(format!("codes of 255; {}", super::tolerance()));
         if !verdict.pass && !stale {
             ui.checkbox(&mut self.show_heat_map, "Show the worst view's heat map")
                 .on_hover_text(heatmap::scale());
+        }
+        if let Some(worst) = &verdict.worst_pixel {
+            worst_pixel(ui, worst, &self.references);
         }
     }
 
@@ -189,15 +189,13 @@ impl LiveCheck {
 /// The worst pixel in a line, and a few of the answer's terms there; all of them on hover.
 fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, references: &References) {
     let view = references.views.get(worst.view).map_or("", |v| &v.name);
-    let all = if worst.terms.is_empty() {
-        worst.terms_error.clone().unwrap_or_default()
+    let mut all = pixel::linear_line(worst).map_or(String::new(), |l| l + "\n\n");
+    if worst.terms.is_empty() {
+        all += worst.terms_error.as_deref().unwrap_or_default();
     } else {
-        format!("The answer's quantities there:\n{}", worst.terms.join("\n"))
-    };
-    ui.label(pixel::headline(worst, view)).on_hover_text(&all);
-    if let Some(line) = pixel::linear_line(worst) {
-        ui.small(line);
+        all += &format!("The answer's quantities there:\n{}", worst.terms.join("\n"));
     }
+    ui.label(pixel::headline(worst, view)).on_hover_text(&all);
     let key = pixel::key_lines(worst);
     if !key.is_empty() {
         ui.small(format!("the answer there: {}", key.join("; ")))
