@@ -175,6 +175,13 @@ fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
     if let Some(model) = &view.model {
         table.insert("model".into(), model.display().to_string().into());
     }
+    // The report gives the same settings, for the student to probe the view with.
+    let given = report
+        .split_once("\n----\n")
+        .and_then(|(_, rest)| rest.split_once("----\n"))
+        .unwrap_or_else(|| panic!("no settings in the report:\n{report}"))
+        .0;
+    assert_eq!(toml::from_str::<toml::Table>(given).unwrap(), table);
     let dir = tests::scratch_dir("exercise-pixel-probe");
     let settings = dir.join("view.toml");
     std::fs::write(&settings, toml::to_string(&table).unwrap()).unwrap();

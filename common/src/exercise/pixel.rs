@@ -195,5 +195,26 @@ pub(crate) fn report_block(verdict: &Verdict, references: &References) -> String
     for line in &worst.terms {
         let _ = writeln!(text, "  {line}");
     }
+    if let Some(view) = references.views.get(worst.view) {
+        let _ = write!(
+            text,
+            "The view's settings, to see it or probe it yourself: save the lines between the \
+             rules as a file and run the step with `--settings FILE --size {width}x{height} \
+             --probe {},{}` (or without --probe to look at it).\n----\n{}----\n",
+            worst.x,
+            worst.y,
+            settings_text(view)
+        );
+    }
     text
+}
+
+/// A view's settings as a settings file: its overrides, and its model where it has one.
+pub(crate) fn settings_text(view: &View) -> String {
+    let mut table = view.overrides.clone();
+    table.insert("version".into(), settings_file::VERSION.into());
+    if let Some(model) = &view.model {
+        table.insert("model".into(), model.display().to_string().into());
+    }
+    toml::to_string(&table).unwrap_or_default()
 }
