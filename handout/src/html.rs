@@ -103,8 +103,8 @@ fn cover(html: &mut String, handout: &Handout) {
          <p class=\"summary\">Real-time shading in nine steps: Rust and OpenGL 3.3 core.</p>\n\
          <p>One page per step: the lab section it covers, the shader ball rendered with it, \
          the change to the fragment shader since the previous step (as <code>diff -u</code> \
-         shows it), the change to the Rust setup where there is one, and the uniforms the \
-         shader reads.</p>\n\
+         shows it), the change to the Rust setup where there is one, the uniforms the \
+         shader reads, and one pixel's quantities, term by term.</p>\n\
          <p class=\"note\">Made by <code>cargo run -p handout</code> from the step crates' \
          files. Images: the default view at {size}{closeup}, rendered headless{renderer}. \
          To see one change in a terminal: <code>cargo run -p handout -- diff 4 5</code>.</p>\n\
