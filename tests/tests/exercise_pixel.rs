@@ -88,10 +88,25 @@ fn codes(text: &str) -> [u8; 3] {
 
 #[test]
 fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
-    let context = HeadlessContext::new().unwrap();
     // A student's Phong: the reflected light direction instead of the half vector.
-    let shader = corpus("s5-phong.glsl");
-    let (report, frames, references) = checked(&context, 5, &shader, "exercise-pixel-fail");
+    let view = worst_pixel_of(5, "s5-phong.glsl", "exercise-pixel-fail");
+    assert_eq!(view, "specular alone");
+}
+
+#[test]
+fn on_the_coarse_mesh_the_terms_are_the_coarse_meshs() {
+    // The normal used as interpolated: short between the coarse mesh's vertices.
+    let view = worst_pixel_of(3, "s3-raw-normal.glsl", "exercise-pixel-coarse");
+    assert_eq!(view, "coarse mesh");
+}
+
+/// Checks a corpus shader that fails at `step`, reads its report's worst pixel and
+/// checks it against the frames and a probe of the step with the view's settings;
+/// returns the view's name.
+fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
+    let context = HeadlessContext::new().unwrap();
+    let shader = corpus(file);
+    let (report, frames, references) = checked(&context, step, &shader, report_dir);
     assert!(report.contains("FAIL"), "{report}");
     let headline = (report.lines())
         .find_map(|l| l.strip_prefix("worst pixel: "))
@@ -160,8 +175,8 @@ fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
         .collect();
     for name in [
         "material",
-        "halfVector",
-        "specularIntensity",
+        "viewSpaceNormal",
+        "incomingIntensity",
         "outgoingLight",
     ] {
         assert!(names.contains(&name), "{name} missing: {terms:?}");
@@ -189,7 +204,7 @@ fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
         settings: Some(settings),
         ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
     };
-    let mut lab = Lab::new(&context.gl, tests::step(5), &options).unwrap();
+    let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
     let probe = common::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
     lab.delete(&context.gl);
     assert_eq!(
@@ -218,6 +233,7 @@ fn a_failing_checks_report_names_the_worst_pixel_and_the_answers_terms_there() {
             answer[c]
         );
     }
+    view_name.to_string()
 }
 
 #[test]

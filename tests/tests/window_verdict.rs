@@ -51,6 +51,8 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     let first = (s.before_first_frame.iter()).find(|l| l.starts_with("check: "));
     let first = first.expect("the window checks the exercise it opens with");
     assert!(first.contains("FAIL"), "{first}");
+    // The pixel to look at, in the terminal as in the panel; a PASS has none.
+    assert!(first.contains(" worst pixel: "), "{first}");
     // The heat map over a FAIL: the 3D view's corner, the clear colour before, is the
     // map's black (no difference there) with it on.
     let corner = |screen: &image::RgbImage| screen.get_pixel(420, 40).0;
@@ -72,7 +74,10 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     let answer = fs::read_to_string(step(5).fragment_shader).unwrap();
     fs::write(&exercise, &answer).unwrap();
     let pass = check(&s);
-    assert!(pass.contains("PASS"), "{pass}");
+    assert!(
+        pass.contains("PASS") && !pass.contains("worst pixel"),
+        "{pass}"
+    );
     let passed = s.shot("1-pass");
     let after_pass = corner(&passed);
     // "reloaded HH:MM:SS" under the shader's name.

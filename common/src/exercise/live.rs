@@ -58,7 +58,15 @@ impl LiveCheck {
                 pixel::add_linear(&mut verdict, &rendered.linear[0]);
                 super::explain(&mut verdict, &self.references, lab);
                 // In the terminal too, a line per check.
-                let words = summary(&verdict).trim_end().replace('\n', " ");
+                let mut words = summary(&verdict).trim_end().replace('\n', " ");
+                if let Some(worst) = &verdict.worst_pixel {
+                    let view = self
+                        .references
+                        .views
+                        .get(worst.view)
+                        .map_or("", |v| &v.name);
+                    words = format!("{words} {}", pixel::headline(worst, view));
+                }
                 lab.messages.push(format!("check: {words}"));
                 self.verdict = Some(verdict);
                 self.error = None;
