@@ -3,8 +3,9 @@
 //! only safe way to stop it is to kill the process. The child is the same program run
 //! again (a step binary with the hidden flag `--check-render FILE DIR`, `handout` with a
 //! hidden command), which calls [`serve`]: it says `ready` once the shader is built,
-//! then writes one PNG per view into DIR and a line `view N K` on stdout after each (K:
-//! the view's NaN and infinite pixels). Each view has its own cap, a multiple of the
+//! then writes one PNG per view into DIR (and its float frame, for the student's linear
+//! value at the worst pixel) and a line `view N K` on stdout after each (K: the view's
+//! NaN and infinite pixels). Each view has its own cap, a multiple of the
 //! step's own shader's time there ([`super::check::References::caps`]): llvmpipe ends
 //! a loop after 65535 turns, so an endless loop finishes, slowly, and is stopped as one.
 
