@@ -92,7 +92,8 @@ pub struct Rendered {
     pub frames: Vec<Vec<image::RgbImage>>,
     /// NaN or infinite pixels, when counted (else zeros).
     pub non_finite: Vec<Vec<usize>>,
-    /// The float frames the NaNs were counted in, row 0 at the top (else empty).
+    /// The float frames, row 0 at the top, when kept ([`render_keeping_linear`]; else
+    /// empty).
     pub linear: Vec<Vec<Vec<[f32; 4]>>>,
     /// Seconds each frame took to draw and read back.
     pub seconds: Vec<Vec<f64>>,
@@ -117,6 +118,42 @@ pub fn render_all(
     views: &[View],
     programs: &mut [Option<Program>],
     count_non_finite: bool,
+) -> Result<Rendered> {
+    let float = if count_non_finite {
+        Float::Count
+    } else {
+        Float::None
+    };
+    render_frames(gl, lab, views, programs, float)
+}
+
+/// [`render_all`] counting NaNs, keeping the float frames too (for the student's linear
+/// value at the worst pixel; a batch of many programs would hold them all).
+pub(crate) fn render_keeping_linear(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    views: &[View],
+    programs: &mut [Option<Program>],
+) -> Result<Rendered> {
+    render_frames(gl, lab, views, programs, Float::Keep)
+}
+
+/// What a render does with a float frame of each view.
+#[derive(Clone, Copy, PartialEq)]
+enum Float {
+    None,
+    /// Renders it to count the NaN and infinite pixels.
+    Count,
+    /// And keeps it.
+    Keep,
+}
+
+fn render_frames(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    views: &[View],
+    programs: &mut [Option<Program>],
+    float: Float,
 ) -> Result<Rendered> {
     let saved = lab.settings.clone();
     let n = programs.len();
@@ -150,15 +187,7 @@ pub fn render_all(
             }
         };
         swap(lab, &mut other);
-        result = render_view(
-            gl,
-            lab,
-            view,
-            &saved,
-            programs,
-            count_non_finite,
-            &mut rendered,
-        );
+        result = render_view(gl, lab, view, &saved, programs, float, &mut rendered);
         swap(lab, &mut other);
         if result.is_err() {
             break;
@@ -180,7 +209,7 @@ fn render_view(
     view: &View,
     saved: &crate::settings::Settings,
     programs: &mut [Option<Program>],
-    count_non_finite: bool,
+    float: Float,
     rendered: &mut Rendered,
 ) -> Result<()> {
     let mut settings = super::pixel::view_settings(&lab.defaults(), view)?;
@@ -201,8 +230,8 @@ fn render_view(
             image
         });
         let seconds = started.elapsed().as_secs_f64();
-        let linear = match (&frame, count_non_finite) {
-            (Ok(_), true) => {
+        let linear = match (&frame, float) {
+            (Ok(_), Float::Count | Float::Keep) => {
                 render_frame(gl, lab, width, height, TargetFormat::Float32).map(|target| {
                     let pixels = target.read_rgba32f(gl);
                     target.delete(gl);
@@ -216,7 +245,12 @@ fn render_view(
             std::mem::swap(&mut lab.program, program);
         }
         rendered.frames[p].push(frame?);
-        rendered.linear[p].push(linear?);
+        let linear = linear?;
+        rendered.linear[p].push(if float == Float::Keep {
+            linear
+        } else {
+            Vec::new()
+        });
         rendered.non_finite[p].push(non_finite);
         rendered.seconds[p].push(seconds);
     }

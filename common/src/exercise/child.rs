@@ -352,8 +352,12 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
     let result = (|| -> Result<()> {
         let views = views::list(&step, &lab.defaults())?;
         for (i, view) in views.iter().enumerate() {
-            let mut rendered =
-                check::render_all(gl, &mut lab, std::slice::from_ref(view), &mut [None], true)?;
+            let mut rendered = check::render_keeping_linear(
+                gl,
+                &mut lab,
+                std::slice::from_ref(view),
+                &mut [None],
+            )?;
             let frame = rendered.frames.remove(0).remove(0);
             files::save_image(&frame, &dir.join(frame_name(i)))?;
             write_linear(&rendered.linear[0][0], &dir.join(linear_name(i)))?;

@@ -47,7 +47,7 @@ impl LiveCheck {
     /// Checks the program the lab draws with now (after a good save).
     pub fn recheck(&mut self, gl: &glow::Context, lab: &mut Lab) {
         let views = &self.references.views;
-        let result = check::render_all(gl, lab, views, &mut [None], true);
+        let result = check::render_keeping_linear(gl, lab, views, &mut [None]);
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
         self.heat_map = None;
         match result {
