@@ -18,7 +18,7 @@ use std::time::Duration;
 use anyhow::Result;
 
 use super::check::{self, CHECK_SIZE};
-use super::views;
+use super::{pixel, views};
 use crate::cli::Options;
 use crate::files;
 use crate::headless::HeadlessContext;
@@ -212,7 +212,7 @@ fn run_child(
         .collect::<Result<Vec<_>, _>>()?;
     non_finite.resize(views.len(), 0);
     let linear = (0..views.len())
-        .map(|i| read_linear(&dir.join(linear_name(i))))
+        .map(|i| pixel::read_linear(&dir.join(pixel::linear_name(i))))
         .collect();
     Ok(Frames {
         frames,
@@ -265,36 +265,6 @@ fn not_a_file(path: &Path) -> Result<(), Failure> {
 
 fn frame_name(index: usize) -> String {
     format!("{index:02}.png")
-}
-
-/// A view's float frame: RGBA, 32-bit little-endian floats, row 0 at the top.
-fn linear_name(index: usize) -> String {
-    format!("{index:02}.rgba32f")
-}
-
-fn write_linear(pixels: &[[f32; 4]], path: &Path) -> Result<()> {
-    let bytes: Vec<u8> = (pixels.iter().flatten())
-        .flat_map(|v| v.to_le_bytes())
-        .collect();
-    files::write_atomic(path, &bytes)
-}
-
-/// A float frame the child wrote; empty unless it has exactly the check's size (the
-/// file is read only up to that size).
-fn read_linear(path: &Path) -> Vec<[f32; 4]> {
-    let expected = (CHECK_SIZE[0] * CHECK_SIZE[1]) as usize * 16;
-    let mut bytes = Vec::new();
-    let read = std::fs::File::open(path)
-        .and_then(|file| file.take(expected as u64 + 1).read_to_end(&mut bytes));
-    if read.is_err() || bytes.len() != expected {
-        return Vec::new();
-    }
-    (bytes.chunks_exact(16))
-        .map(|p| {
-            let value = |i: usize| f32::from_le_bytes([p[i], p[i + 1], p[i + 2], p[i + 3]]);
-            [value(0), value(4), value(8), value(12)]
-        })
-        .collect()
 }
 
 /// A fresh folder for a child's frames: in the system's temporary folder, or when that
@@ -360,7 +330,7 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
             )?;
             let frame = rendered.frames.remove(0).remove(0);
             files::save_image(&frame, &dir.join(frame_name(i)))?;
-            write_linear(&rendered.linear[0][0], &dir.join(linear_name(i)))?;
+            pixel::write_linear(&rendered.linear[0][0], &dir.join(pixel::linear_name(i)))?;
             println!("view {i} {}", rendered.non_finite[0][0]);
         }
         Ok(())

@@ -4,6 +4,8 @@
 //! debug it).
 
 use std::fmt::Write as _;
+use std::io::Read as _;
+use std::path::Path;
 
 use anyhow::Result;
 use reference::pixel::Seen;
@@ -11,6 +13,7 @@ use reference::pixel::Seen;
 use super::check::{References, CHECK_SIZE};
 use super::verdict::{Verdict, WorstPixel};
 use super::views::View;
+use crate::files;
 use crate::lab::{step_defaults, Lab};
 use crate::obj::ObjData;
 use crate::probe::{reference_lines, PixelProbe, TextureCache};
@@ -217,4 +220,34 @@ pub(crate) fn settings_text(view: &View) -> String {
         table.insert("model".into(), model.display().to_string().into());
     }
     toml::to_string(&table).unwrap_or_default()
+}
+
+/// A view's float frame: RGBA, 32-bit little-endian floats, row 0 at the top.
+pub(crate) fn linear_name(index: usize) -> String {
+    format!("{index:02}.rgba32f")
+}
+
+pub(crate) fn write_linear(pixels: &[[f32; 4]], path: &Path) -> Result<()> {
+    let bytes: Vec<u8> = (pixels.iter().flatten())
+        .flat_map(|v| v.to_le_bytes())
+        .collect();
+    files::write_atomic(path, &bytes)
+}
+
+/// A float frame the child wrote; empty unless it has exactly the check's size (the
+/// file is read only up to that size).
+pub(crate) fn read_linear(path: &Path) -> Vec<[f32; 4]> {
+    let expected = (CHECK_SIZE[0] * CHECK_SIZE[1]) as usize * 16;
+    let mut bytes = Vec::new();
+    let read = std::fs::File::open(path)
+        .and_then(|file| file.take(expected as u64 + 1).read_to_end(&mut bytes));
+    if read.is_err() || bytes.len() != expected {
+        return Vec::new();
+    }
+    (bytes.chunks_exact(16))
+        .map(|p| {
+            let value = |i: usize| f32::from_le_bytes([p[i], p[i + 1], p[i + 2], p[i + 3]]);
+            [value(0), value(4), value(8), value(12)]
+        })
+        .collect()
 }
