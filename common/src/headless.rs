@@ -45,64 +45,52 @@ impl RenderTarget {
             TargetFormat::Srgb8 => glow::SRGB8_ALPHA8,
             TargetFormat::Float32 => glow::RGBA32F,
         };
-        unsafe {
-            let largest = gl.get_parameter_i32(glow::MAX_RENDERBUFFER_SIZE).max(1) as u32;
-            if width > largest || height > largest {
-                bail!(
-                    "size {width}x{height} is too large to render here: this driver's largest \
-                     render target is {largest}x{largest}; give a smaller --size"
-                );
-            }
-            let framebuffer = gl.create_framebuffer().map_err(|e| anyhow!(e))?;
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
-            let colour = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
-            gl.bind_renderbuffer(glow::RENDERBUFFER, Some(colour));
-            gl.renderbuffer_storage(
-                glow::RENDERBUFFER,
-                colour_format,
-                width as i32,
-                height as i32,
+        let largest = unsafe { gl.get_parameter_i32(glow::MAX_RENDERBUFFER_SIZE) }.max(1) as u32;
+        if width > largest || height > largest {
+            bail!(
+                "size {width}x{height} is too large to render here: this driver's largest \
+                 render target is {largest}x{largest}; give a smaller --size"
             );
-            gl.framebuffer_renderbuffer(
-                glow::FRAMEBUFFER,
-                glow::COLOR_ATTACHMENT0,
-                glow::RENDERBUFFER,
-                Some(colour),
-            );
-            let depth = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
-            gl.bind_renderbuffer(glow::RENDERBUFFER, Some(depth));
-            gl.renderbuffer_storage(
-                glow::RENDERBUFFER,
-                glow::DEPTH_COMPONENT24,
-                width as i32,
-                height as i32,
-            );
-            gl.framebuffer_renderbuffer(
-                glow::FRAMEBUFFER,
-                glow::DEPTH_ATTACHMENT,
-                glow::RENDERBUFFER,
-                Some(depth),
-            );
-            let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
-            if status != glow::FRAMEBUFFER_COMPLETE {
-                gl.delete_framebuffer(framebuffer);
-                gl.delete_renderbuffer(colour);
-                gl.delete_renderbuffer(depth);
-                // Incomplete attachments, when the size is allowed, mean the driver
-                // could not allocate them: the size is too large for its memory.
-                bail!(
-                    "cannot render at {width}x{height}: the size is too large for the driver's \
-                     memory (framebuffer status {status:#x}); give a smaller --size"
-                );
-            }
-            Ok(RenderTarget {
-                framebuffer,
-                renderbuffers: [colour, depth],
-                width,
-                height,
-                format,
-            })
         }
+        let framebuffer = unsafe { gl.create_framebuffer() }.map_err(|e| anyhow!(e))?;
+        let colour = unsafe { gl.create_renderbuffer() }.map_err(|e| anyhow!(e))?;
+        let depth = unsafe { gl.create_renderbuffer() }.map_err(|e| anyhow!(e))?;
+        let attachments = [
+            (colour, colour_format, glow::COLOR_ATTACHMENT0),
+            (depth, glow::DEPTH_COMPONENT24, glow::DEPTH_ATTACHMENT),
+        ];
+        let status = unsafe {
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
+            for (renderbuffer, storage, attachment) in attachments {
+                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(renderbuffer));
+                let (w, h) = (width as i32, height as i32);
+                gl.renderbuffer_storage(glow::RENDERBUFFER, storage, w, h);
+                gl.framebuffer_renderbuffer(
+                    glow::FRAMEBUFFER,
+                    attachment,
+                    glow::RENDERBUFFER,
+                    Some(renderbuffer),
+                );
+            }
+            gl.check_framebuffer_status(glow::FRAMEBUFFER)
+        };
+        let target = RenderTarget {
+            framebuffer,
+            renderbuffers: [colour, depth],
+            width,
+            height,
+            format,
+        };
+        if status != glow::FRAMEBUFFER_COMPLETE {
+            target.delete(gl);
+            // Incomplete attachments, when the size is allowed, mean the driver
+            // could not allocate them: the size is too large for its memory.
+            bail!(
+                "cannot render at {width}x{height}: the size is too large for the driver's \
+                 memory (framebuffer status {status:#x}); give a smaller --size"
+            );
+        }
+        Ok(target)
     }
 
     pub fn bind(&self, gl: &glow::Context) {
@@ -140,9 +128,9 @@ impl RenderTarget {
 pub fn read_rgb8(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> image::RgbImage {
     let row = width as usize * 3;
     let mut pixels = vec![0u8; row * height as usize];
+    let data = glow::PixelPackData::Slice(Some(&mut pixels));
     unsafe {
         gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-        let data = glow::PixelPackData::Slice(Some(&mut pixels));
         gl.read_pixels(
             x as i32,
             y as i32,
@@ -162,9 +150,8 @@ pub fn read_rgb8(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> image::
 pub fn read_rgba32f(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> Vec<[f32; 4]> {
     let (w, h) = (width as usize, height as usize);
     let mut pixels = vec![[0f32; 4]; w * h];
+    let data = glow::PixelPackData::Slice(Some(bytemuck::cast_slice_mut(&mut pixels)));
     unsafe {
-        let bytes = std::slice::from_raw_parts_mut(pixels.as_mut_ptr().cast::<u8>(), w * h * 16);
-        let data = glow::PixelPackData::Slice(Some(bytes));
         gl.read_pixels(
             x as i32,
             y as i32,

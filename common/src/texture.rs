@@ -80,32 +80,32 @@ pub fn white_colour_map(gl: &glow::Context) -> glow::Texture {
 
 /// Uploads every level given, level 0 first.
 fn upload_2d(gl: &glow::Context, levels: &[image::RgbaImage], space: ColourSpace) -> glow::Texture {
+    let texture = unsafe { gl.create_texture() }.expect("create texture");
+    unsafe { gl.bind_texture(glow::TEXTURE_2D, Some(texture)) };
+    let storage = allocate(gl, glow::TEXTURE_2D, levels, space);
+    for (level, image) in levels.iter().enumerate() {
+        upload_level(gl, glow::TEXTURE_2D, level, image, space, storage);
+    }
+    let parameters = [
+        (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+        (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+        (glow::TEXTURE_WRAP_S, glow::REPEAT),
+        (glow::TEXTURE_WRAP_T, glow::REPEAT),
+    ];
     unsafe {
-        let texture = gl.create_texture().expect("create texture");
-        gl.bind_texture(glow::TEXTURE_2D, Some(texture));
-        let storage = allocate(gl, glow::TEXTURE_2D, levels, space);
-        for (level, image) in levels.iter().enumerate() {
-            upload_level(gl, glow::TEXTURE_2D, level, image, space, storage);
-        }
-        let parameters = [
-            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
-            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-            (glow::TEXTURE_WRAP_S, glow::REPEAT),
-            (glow::TEXTURE_WRAP_T, glow::REPEAT),
-        ];
         for (name, value) in parameters {
             gl.tex_parameter_i32(glow::TEXTURE_2D, name, value as i32);
         }
         gl.bind_texture(glow::TEXTURE_2D, None);
-        texture
     }
+    texture
 }
 
 /// Allocates all levels at once where the context can (GL 4.2 or ARB_texture_storage):
 /// Mesa otherwise allocates per image, then again when the texture is first drawn and
 /// copies it all (for a big cube map, much more memory touched). `false` when it
 /// cannot, and each level is then specified with `glTexImage2D`.
-unsafe fn allocate(
+fn allocate(
     gl: &glow::Context,
     target: u32,
     levels: &[image::RgbaImage],
@@ -118,12 +118,12 @@ unsafe fn allocate(
         let (width, height) = levels[0].dimensions();
         let count = levels.len() as i32;
         let format = internal_format(space);
-        gl.tex_storage_2d(target, count, format, width as i32, height as i32);
+        unsafe { gl.tex_storage_2d(target, count, format, width as i32, height as i32) };
     }
     has_storage
 }
 
-unsafe fn upload_level(
+fn upload_level(
     gl: &glow::Context,
     target: u32,
     level: usize,
@@ -135,30 +135,35 @@ unsafe fn upload_level(
     let texels = glow::PixelUnpackData::Slice(Some(image.as_raw()));
     let (format, kind) = (glow::RGBA, glow::UNSIGNED_BYTE);
     if allocated {
-        gl.tex_sub_image_2d(
-            target,
-            level as i32,
-            0,
-            0,
-            width,
-            height,
-            format,
-            kind,
-            texels,
-        );
+        let (x, y) = (0, 0);
+        unsafe {
+            gl.tex_sub_image_2d(
+                target,
+                level as i32,
+                x,
+                y,
+                width,
+                height,
+                format,
+                kind,
+                texels,
+            )
+        };
     } else {
         let internal = internal_format(space) as i32;
-        gl.tex_image_2d(
-            target,
-            level as i32,
-            internal,
-            width,
-            height,
-            0,
-            format,
-            kind,
-            texels,
-        );
+        unsafe {
+            gl.tex_image_2d(
+                target,
+                level as i32,
+                internal,
+                width,
+                height,
+                0,
+                format,
+                kind,
+                texels,
+            )
+        };
     }
 }
 

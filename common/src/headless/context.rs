@@ -114,6 +114,8 @@ impl HeadlessContext {
             }
             match way.open() {
                 Ok(backend) => {
+                    // SAFETY: the functions are the current context's, and the backend
+                    // that keeps it alive is kept beside them.
                     let gl = unsafe {
                         glow::Context::from_loader_function_cstr(|name| {
                             backend.get_proc_address(name)

@@ -23,7 +23,7 @@ impl DeviceContext {
             .collect();
         let mut last_error = anyhow!("EGL lists no devices");
         for device in &devices {
-            match unsafe { Self::on_device(device) } {
+            match Self::on_device(device) {
                 Ok(context) => return Ok(context),
                 Err(e) => last_error = e,
             }
@@ -31,22 +31,23 @@ impl DeviceContext {
         Err(last_error)
     }
 
-    unsafe fn on_device(device: &Device) -> Result<DeviceContext> {
-        let display = Display::with_device(device, None)?;
+    fn on_device(device: &Device) -> Result<DeviceContext> {
+        // SAFETY: its one precondition is on a DRM display handle, and none is passed.
+        let display = unsafe { Display::with_device(device, None) }?;
         let template = ConfigTemplateBuilder::default()
             .with_surface_type(ConfigSurfaceTypes::empty())
             .build();
-        let config = display
-            .find_configs(template)?
+        // SAFETY: neither the template nor the attributes name a window, the one object
+        // these two calls need to be valid.
+        let config = unsafe { display.find_configs(template) }?
             .next()
             .ok_or_else(|| anyhow!("no EGL config"))?;
         let attributes = ContextAttributesBuilder::new()
             .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
             .with_profile(GlProfile::Core)
             .build(None);
-        let context = display
-            .create_context(&config, &attributes)?
-            .make_current_surfaceless()?;
+        let context =
+            unsafe { display.create_context(&config, &attributes) }?.make_current_surfaceless()?;
         Ok(DeviceContext { context, display })
     }
 

@@ -26,8 +26,8 @@ impl SurfacelessContext {
         // SAFETY: libEGL's initialisers have no preconditions; glutin loads it the same way.
         let library = unsafe { libloading::Library::new("libEGL.so.1") }
             .context("cannot load libEGL.so.1 (apt-get install libegl1)")?;
-        let egl = unsafe { load(&library) }?;
-        let context = unsafe { create(&egl) }?;
+        let egl = load(&library)?;
+        let context = create(&egl)?;
         Ok(SurfacelessContext {
             egl: Box::new(egl),
             display: context.0,
@@ -45,38 +45,41 @@ impl Drop for SurfacelessContext {
     /// Releases and destroys the context. The display stays initialised: every context
     /// of this process shares it (EGL gives one display per platform).
     fn drop(&mut self) {
-        unsafe {
-            if self.egl.GetCurrentContext() == self.context {
-                let none = egl::NO_SURFACE;
+        if unsafe { self.egl.GetCurrentContext() } == self.context {
+            let none = egl::NO_SURFACE;
+            unsafe {
                 self.egl
-                    .MakeCurrent(self.display, none, none, egl::NO_CONTEXT);
-            }
-            self.egl.DestroyContext(self.display, self.context);
+                    .MakeCurrent(self.display, none, none, egl::NO_CONTEXT)
+            };
         }
+        unsafe { self.egl.DestroyContext(self.display, self.context) };
     }
 }
 
 /// EGL's functions, from the library or (extensions) through `eglGetProcAddress`.
-unsafe fn load(library: &libloading::Library) -> Result<egl::Egl> {
+fn load(library: &libloading::Library) -> Result<egl::Egl> {
     type GetProcAddress = unsafe extern "C" fn(*const c_char) -> *const c_void;
-    let get_proc_address: libloading::Symbol<GetProcAddress> = library
-        .get(b"eglGetProcAddress\0")
-        .context("libEGL.so.1 has no eglGetProcAddress")?;
+    // SAFETY: the type is eglGetProcAddress's signature in the EGL specification.
+    let get_proc_address: libloading::Symbol<GetProcAddress> =
+        unsafe { library.get(b"eglGetProcAddress\0") }
+            .context("libEGL.so.1 has no eglGetProcAddress")?;
     Ok(egl::Egl::load_with(|name| {
         let name = CString::new(name).expect("EGL names have no NUL");
-        match library.get::<*const c_void>(name.as_bytes_with_nul()) {
+        // SAFETY: read as an untyped address; the bindings give it its type.
+        match unsafe { library.get::<*const c_void>(name.as_bytes_with_nul()) } {
             Ok(symbol) => *symbol,
-            Err(_) => get_proc_address(name.as_ptr()),
+            Err(_) => unsafe { get_proc_address(name.as_ptr()) },
         }
     }))
 }
 
-unsafe fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
-    let extensions = egl.QueryString(egl::NO_DISPLAY, egl::EXTENSIONS as EGLint);
+fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
+    let extensions = unsafe { egl.QueryString(egl::NO_DISPLAY, egl::EXTENSIONS as EGLint) };
     let extensions = if extensions.is_null() {
         ""
     } else {
-        CStr::from_ptr(extensions).to_str().unwrap_or("")
+        // SAFETY: EGL returns a NUL-terminated string that lives as long as the library.
+        unsafe { CStr::from_ptr(extensions) }.to_str().unwrap_or("")
     };
     if !extensions
         .split(' ')
@@ -88,22 +91,24 @@ unsafe fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         bail!("this EGL has no eglGetPlatformDisplayEXT");
     }
     let no_attributes = [egl::NONE as EGLint];
-    let display = egl.GetPlatformDisplayEXT(
-        PLATFORM_SURFACELESS_MESA,
-        egl::DEFAULT_DISPLAY as *mut c_void,
-        no_attributes.as_ptr(),
-    );
+    let display = unsafe {
+        egl.GetPlatformDisplayEXT(
+            PLATFORM_SURFACELESS_MESA,
+            egl::DEFAULT_DISPLAY as *mut c_void,
+            no_attributes.as_ptr(),
+        )
+    };
     if display == egl::NO_DISPLAY {
         bail!("no surfaceless EGL display ({})", error(egl));
     }
     let (mut major, mut minor) = (0, 0);
-    if egl.Initialize(display, &mut major, &mut minor) == egl::FALSE {
+    if unsafe { egl.Initialize(display, &mut major, &mut minor) } == egl::FALSE {
         bail!(
             "cannot initialise the surfaceless EGL display ({})",
             error(egl)
         );
     }
-    if egl.BindAPI(egl::OPENGL_API) == egl::FALSE {
+    if unsafe { egl.BindAPI(egl::OPENGL_API) } == egl::FALSE {
         bail!("this EGL has no desktop OpenGL ({})", error(egl));
     }
     // Any surface type: the context draws only into framebuffer objects.
@@ -117,13 +122,15 @@ unsafe fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
     .map(|v| v as EGLint);
     let mut config: EGLConfig = std::ptr::null();
     let mut count = 0;
-    let chosen = egl.ChooseConfig(
-        display,
-        config_attributes.as_ptr(),
-        &mut config,
-        1,
-        &mut count,
-    );
+    let chosen = unsafe {
+        egl.ChooseConfig(
+            display,
+            config_attributes.as_ptr(),
+            &mut config,
+            1,
+            &mut count,
+        )
+    };
     if chosen == egl::FALSE || count < 1 {
         bail!("no surfaceless EGL config for OpenGL ({})", error(egl));
     }
@@ -137,24 +144,27 @@ unsafe fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         egl::NONE,
     ]
     .map(|v| v as EGLint);
-    let context = egl.CreateContext(
-        display,
-        config,
-        egl::NO_CONTEXT,
-        context_attributes.as_ptr(),
-    );
+    let context = unsafe {
+        egl.CreateContext(
+            display,
+            config,
+            egl::NO_CONTEXT,
+            context_attributes.as_ptr(),
+        )
+    };
     if context == egl::NO_CONTEXT {
         bail!("no OpenGL 3.3 core context ({})", error(egl));
     }
-    if egl.MakeCurrent(display, egl::NO_SURFACE, egl::NO_SURFACE, context) == egl::FALSE {
+    let none = egl::NO_SURFACE;
+    if unsafe { egl.MakeCurrent(display, none, none, context) } == egl::FALSE {
         let message = error(egl);
-        egl.DestroyContext(display, context);
+        unsafe { egl.DestroyContext(display, context) };
         bail!("cannot make the context current without a surface ({message})");
     }
     Ok((display, context))
 }
 
 /// EGL's last error, as its code.
-unsafe fn error(egl: &egl::Egl) -> String {
-    format!("EGL error {:#x}", egl.GetError())
+fn error(egl: &egl::Egl) -> String {
+    format!("EGL error {:#x}", unsafe { egl.GetError() })
 }

@@ -166,21 +166,23 @@ impl CubeMapDecode {
         let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
         check_cube_map_fits(gl, &self.folder, max_side)?;
         clear_gl_errors(gl);
-        let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
+        let texture = unsafe { gl.create_texture() }.map_err(|e| anyhow!(e))?;
         let uploaded = self.upload_faces(gl, texture, max_side);
-        unsafe {
-            if let Err(e) = uploaded {
+        if let Err(e) = uploaded {
+            unsafe {
                 gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
                 gl.delete_texture(texture);
-                return Err(e);
             }
-            let parameters = [
-                (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
-                (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-                (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-                (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-                (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
-            ];
+            return Err(e);
+        }
+        let parameters = [
+            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
+        ];
+        unsafe {
             for (name, value) in parameters {
                 gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
             }
@@ -204,15 +206,13 @@ impl CubeMapDecode {
                     self.folder.display()
                 );
             }
-            unsafe {
-                gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
-                if face == 0 {
-                    storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
-                }
-                let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
-                for (level, image) in levels.iter().enumerate() {
-                    upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
-                }
+            unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture)) };
+            if face == 0 {
+                storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
+            }
+            let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
+            for (level, image) in levels.iter().enumerate() {
+                upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
             }
             // `levels` is dropped here: the driver holds the face now.
             check_upload(gl).map_err(|e| {

@@ -84,19 +84,20 @@ pub(super) fn declared_size(path: &Path) -> Option<(u32, u32)> {
 /// Whether a mipmapped sRGB texture of this size fits, asked of a proxy texture (its
 /// width reads 0 at a level the driver cannot hold).
 fn fits(gl: &glow::Context, proxy: u32, width: u32, height: u32) -> bool {
-    unsafe {
-        clear_gl_errors(gl);
-        let levels = 32 - width.max(height).leading_zeros();
-        let format = internal_format(ColourSpace::Srgb) as i32;
-        let mut fits = true;
-        for level in 0..levels as i32 {
-            let w = (width >> level).max(1) as i32;
-            let h = (height >> level).max(1) as i32;
-            let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
+    clear_gl_errors(gl);
+    let levels = 32 - width.max(height).leading_zeros();
+    let format = internal_format(ColourSpace::Srgb) as i32;
+    let mut fits = true;
+    for level in 0..levels as i32 {
+        let w = (width >> level).max(1) as i32;
+        let h = (height >> level).max(1) as i32;
+        let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
+        let width_held = unsafe {
             gl.tex_image_2d(proxy, level, format, w, h, 0, glow::RGBA, kind, pixels);
-            fits &= gl.get_tex_level_parameter_i32(proxy, level, glow::TEXTURE_WIDTH) != 0;
-        }
-        clear_gl_errors(gl);
-        fits
+            gl.get_tex_level_parameter_i32(proxy, level, glow::TEXTURE_WIDTH)
+        };
+        fits &= width_held != 0;
     }
+    clear_gl_errors(gl);
+    fits
 }

@@ -61,17 +61,15 @@ impl BareFrame {
     pub fn new(gl: &glow::Context, lab: &Lab, viewport: [i32; 4]) -> Result<BareFrame> {
         let program = lab.program.program;
         let mut frame_uniforms = Vec::new();
-        unsafe {
-            for index in 0..gl.get_active_uniforms(program) {
-                let Some(active) = gl.get_active_uniform(program, index) else {
-                    continue;
-                };
-                if MATERIAL_UNIFORMS.contains(&active.name.as_str()) {
-                    continue; // set per chunk below
-                }
-                if let Some(uniform) = read_uniform(gl, program, &active.name, active.utype) {
-                    frame_uniforms.push(uniform);
-                }
+        for index in 0..unsafe { gl.get_active_uniforms(program) } {
+            let Some(active) = (unsafe { gl.get_active_uniform(program, index) }) else {
+                continue;
+            };
+            if MATERIAL_UNIFORMS.contains(&active.name.as_str()) {
+                continue; // set per chunk below
+            }
+            if let Some(uniform) = read_uniform(gl, program, &active.name, active.utype) {
+                frame_uniforms.push(uniform);
             }
         }
         let environment_map = lab
@@ -141,35 +139,33 @@ impl BareFrame {
         let model_to_world = Mat4::from_translation(lab.settings.light.position(centre))
             * Mat4::from_scale(Vec3::splat(0.03 * lab.model.radius()));
         let matrix = view_to_clip * world_to_view * model_to_world;
-        unsafe {
-            let location = |name| {
-                gl.get_uniform_location(light_program, name)
-                    .ok_or_else(|| anyhow!("no {name}"))
-            };
-            let light_matrix = Uniform {
-                location: location("modelToClipTransform")?,
-                value: Value::Floats(glow::FLOAT_MAT4, matrix.to_cols_array().to_vec()),
-            };
-            let light_colour = Uniform {
-                location: location("colour")?,
-                value: Value::Floats(glow::FLOAT_VEC4, vec![1.0, 1.0, 0.0, 1.0]),
-            };
-            let (light_vertex_array, light_buffers) = upload_mesh(gl, &vertices, &indices)?;
-            Ok(BareFrame {
-                viewport,
-                program,
-                frame_uniforms,
-                environment_map,
-                vertex_array: common::tools::vertex_array(&lab.model),
-                draws,
-                light_program,
-                light_vertex_array,
-                light_buffers,
-                light_index_count: indices.len() as i32,
-                light_matrix,
-                light_colour,
-            })
-        }
+        let location = |name| {
+            unsafe { gl.get_uniform_location(light_program, name) }
+                .ok_or_else(|| anyhow!("no {name}"))
+        };
+        let light_matrix = Uniform {
+            location: location("modelToClipTransform")?,
+            value: Value::Floats(glow::FLOAT_MAT4, matrix.to_cols_array().to_vec()),
+        };
+        let light_colour = Uniform {
+            location: location("colour")?,
+            value: Value::Floats(glow::FLOAT_VEC4, vec![1.0, 1.0, 0.0, 1.0]),
+        };
+        let (light_vertex_array, light_buffers) = upload_mesh(gl, &vertices, &indices)?;
+        Ok(BareFrame {
+            viewport,
+            program,
+            frame_uniforms,
+            environment_map,
+            vertex_array: common::tools::vertex_array(&lab.model),
+            draws,
+            light_program,
+            light_vertex_array,
+            light_buffers,
+            light_index_count: indices.len() as i32,
+            light_matrix,
+            light_colour,
+        })
     }
 
     /// The frame: the same state, uniforms, binds and draws as `Lab::render`, in order.
@@ -188,53 +184,50 @@ impl BareFrame {
             gl.enable(glow::CULL_FACE);
             gl.cull_face(glow::BACK);
             gl.use_program(Some(self.program));
-            for uniform in &self.frame_uniforms {
-                apply(gl, uniform);
-            }
-            if let Some(texture) = self.environment_map {
+        }
+        for uniform in &self.frame_uniforms {
+            apply(gl, uniform);
+        }
+        if let Some(texture) = self.environment_map {
+            unsafe {
                 gl.active_texture(glow::TEXTURE4);
                 gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
             }
-            gl.bind_vertex_array(Some(self.vertex_array));
-            let mut blending = false;
-            for draw in &self.draws {
-                if draw.transparent && !blending {
-                    blending = true;
-                    gl.enable(glow::BLEND);
-                    gl.blend_func(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA);
-                }
-                for uniform in &draw.material {
-                    apply(gl, uniform);
-                }
+        }
+        unsafe { gl.bind_vertex_array(Some(self.vertex_array)) };
+        let mut blending = false;
+        for draw in &self.draws {
+            if draw.transparent && !blending {
+                blending = true;
+                enable_blending(gl);
+            }
+            for uniform in &draw.material {
+                apply(gl, uniform);
+            }
+            let (count, first) = (draw.count, draw.first_index);
+            unsafe {
                 for (unit, texture) in draw.textures {
                     gl.active_texture(glow::TEXTURE0 + unit);
                     gl.bind_texture(glow::TEXTURE_2D, Some(texture));
                 }
-                gl.draw_elements(
-                    glow::TRIANGLES,
-                    draw.count,
-                    glow::UNSIGNED_INT,
-                    draw.first_index,
-                );
+                gl.draw_elements(glow::TRIANGLES, count, glow::UNSIGNED_INT, first);
             }
-            if !blending {
-                // Model::draw turns blending on for its second pass even when it is empty.
-                gl.enable(glow::BLEND);
-                gl.blend_func(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA);
-            }
+        }
+        if !blending {
+            // Model::draw turns blending on for its second pass even when it is empty.
+            enable_blending(gl);
+        }
+        unsafe {
             gl.disable(glow::BLEND);
             gl.bind_vertex_array(None);
-
             gl.use_program(Some(self.light_program));
-            apply(gl, &self.light_matrix);
-            apply(gl, &self.light_colour);
+        }
+        apply(gl, &self.light_matrix);
+        apply(gl, &self.light_colour);
+        let count = self.light_index_count;
+        unsafe {
             gl.bind_vertex_array(Some(self.light_vertex_array));
-            gl.draw_elements(
-                glow::TRIANGLES,
-                self.light_index_count,
-                glow::UNSIGNED_INT,
-                0,
-            );
+            gl.draw_elements(glow::TRIANGLES, count, glow::UNSIGNED_INT, 0);
             gl.bind_vertex_array(None);
             gl.use_program(None);
         }
@@ -251,13 +244,20 @@ impl BareFrame {
     }
 }
 
-unsafe fn read_uniform(
+fn enable_blending(gl: &glow::Context) {
+    unsafe {
+        gl.enable(glow::BLEND);
+        gl.blend_func(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA);
+    }
+}
+
+fn read_uniform(
     gl: &glow::Context,
     program: glow::Program,
     name: &str,
     kind: u32,
 ) -> Option<Uniform> {
-    let location = gl.get_uniform_location(program, name)?;
+    let location = unsafe { gl.get_uniform_location(program, name) }?;
     let floats = match kind {
         glow::FLOAT => 1,
         glow::FLOAT_VEC2 => 2,
@@ -269,27 +269,29 @@ unsafe fn read_uniform(
     };
     let value = if floats == 0 {
         let mut v = [0i32];
-        gl.get_uniform_i32(program, &location, &mut v);
+        unsafe { gl.get_uniform_i32(program, &location, &mut v) };
         Value::Int(v[0])
     } else {
         let mut v = vec![0f32; floats];
-        gl.get_uniform_f32(program, &location, &mut v);
+        unsafe { gl.get_uniform_f32(program, &location, &mut v) };
         Value::Floats(kind, v)
     };
     Some(Uniform { location, value })
 }
 
-unsafe fn apply(gl: &glow::Context, uniform: &Uniform) {
+fn apply(gl: &glow::Context, uniform: &Uniform) {
     let location = Some(&uniform.location);
-    match &uniform.value {
-        Value::Int(v) => gl.uniform_1_i32(location, *v),
-        Value::Floats(kind, v) => match *kind {
-            glow::FLOAT => gl.uniform_1_f32(location, v[0]),
-            glow::FLOAT_VEC2 => gl.uniform_2_f32(location, v[0], v[1]),
-            glow::FLOAT_VEC3 => gl.uniform_3_f32(location, v[0], v[1], v[2]),
-            glow::FLOAT_VEC4 => gl.uniform_4_f32(location, v[0], v[1], v[2], v[3]),
-            glow::FLOAT_MAT3 => gl.uniform_matrix_3_f32_slice(location, false, v),
-            _ => gl.uniform_matrix_4_f32_slice(location, false, v),
-        },
+    unsafe {
+        match &uniform.value {
+            Value::Int(v) => gl.uniform_1_i32(location, *v),
+            Value::Floats(kind, v) => match *kind {
+                glow::FLOAT => gl.uniform_1_f32(location, v[0]),
+                glow::FLOAT_VEC2 => gl.uniform_2_f32(location, v[0], v[1]),
+                glow::FLOAT_VEC3 => gl.uniform_3_f32(location, v[0], v[1], v[2]),
+                glow::FLOAT_VEC4 => gl.uniform_4_f32(location, v[0], v[1], v[2], v[3]),
+                glow::FLOAT_MAT3 => gl.uniform_matrix_3_f32_slice(location, false, v),
+                _ => gl.uniform_matrix_4_f32_slice(location, false, v),
+            },
+        }
     }
 }
