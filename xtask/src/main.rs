@@ -7,35 +7,31 @@ mod tradeoffs;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cargo xtask TASK [ARGS]
+use clap::{Parser, Subcommand};
 
-tasks:
-  bench        measure start-up, frames, loads and shader reloads; writes docs/performance.md
-               (flags: see xtask/src/bench/mod.rs, e.g. --only frame,reload --no-write)
-  tradeoffs    measure the lab's speed-for-accuracy choices; writes docs/tradeoffs.md
-               (--frames N, --output PATH, --no-write)
-  gen-assets   regenerate the bundled assets under common/assets/ (or [OUTPUT_DIR])";
+/// The workspace's tools: the benchmark, the trade-off report, the bundled assets.
+#[derive(Parser)]
+#[command(name = "xtask", bin_name = "cargo xtask")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Measure start-up, frames, loads and shader reloads; writes docs/performance.md
+    Bench(bench::Arguments),
+    /// Measure the lab's speed-for-accuracy choices; writes docs/tradeoffs.md
+    Tradeoffs(tradeoffs::Arguments),
+    /// Regenerate the bundled assets under common/assets/ (or OUTPUT_DIR)
+    GenAssets(gen_assets::Arguments),
+}
 
 fn main() -> ExitCode {
-    let mut args = std::env::args().skip(1);
-    let task = args.next();
-    let args: Vec<String> = args.collect();
-    let result = match task.as_deref() {
-        Some("bench") => bench::main(args),
-        Some("tradeoffs") => tradeoffs::main(args),
-        Some("gen-assets") => gen_assets::main(args),
-        Some("help" | "--help" | "-h") => {
-            println!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
-        Some(other) => {
-            eprintln!("error: no task named {other:?}\n\n{USAGE}");
-            return ExitCode::FAILURE;
-        }
-        None => {
-            eprintln!("{USAGE}");
-            return ExitCode::FAILURE;
-        }
+    let result = match Cli::parse().task {
+        Task::Bench(arguments) => bench::main(arguments),
+        Task::Tradeoffs(arguments) => tradeoffs::main(arguments),
+        Task::GenAssets(arguments) => gen_assets::main(arguments),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,7 +4,7 @@
 //!
 //! ```sh
 //! LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all \
-//!     --toggle-collect=bench_first_frame_after_edit target/release/bench --edit-count
+//!     --toggle-collect=bench_first_frame_after_edit target/release/xtask bench --edit-count
 //! ```
 //!
 //! (`--toggle-collect=bench_frames_after_edit` for the frames after it.) PIECE takes a

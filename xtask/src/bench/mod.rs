@@ -4,13 +4,13 @@
 //! window's frame interval, OBJ and cube-map loads, shader reload latency, and with
 //! `--build` the build times.
 //!
-//! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
-//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug,
-//! scene, phases, required, cubemap, frame, window-frame, obj, reload, compile-level),
-//! `--no-write` (print only), `--before DIR` (release step binaries of an earlier build,
-//! run in turns with the current ones in the `required` rows). Large inputs
-//! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
-//! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
+//! Flags (`cargo xtask bench --help`): `--build` (also time a cold build: minutes),
+//! `--frames N` (per step, default 300), `--runs N` (start-ups and loads, default 5),
+//! `--only a,b` (of the `SECTIONS` below), `--no-write` (print only), `--before DIR`
+//! (release step binaries of an earlier build, run in turns with the current ones in the
+//! `required` rows). Large inputs are generated under `target/bench-inputs/` on first
+//! use. `--edit-count` is for counting a shader edit's instructions under callgrind (see
+//! `edit_count.rs`).
 
 mod bare;
 mod compile_level;
@@ -37,41 +37,75 @@ use std::process::Command;
 use anyhow::{bail, Context, Result};
 use common::headless::HeadlessContext;
 
+/// The sections `--only` picks from, in the order they run.
+const SECTIONS: [&str; 11] = [
+    "phases",
+    "startup",
+    "debug",
+    "scene",
+    "window-frame",
+    "required",
+    "cubemap",
+    "frame",
+    "obj",
+    "reload",
+    "compile-level",
+];
+
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true, disable_help_subcommand = true)]
+pub struct Arguments {
+    #[command(subcommand)]
+    child: Option<Child>,
+    #[command(flatten)]
+    flags: Flags,
+}
+
+#[derive(clap::Args)]
 struct Flags {
+    /// Also time a cold build (minutes)
+    #[arg(long)]
     build: bool,
+    /// Timed frames per step
+    #[arg(long, value_name = "N", default_value_t = 300)]
     frames: usize,
+    /// Start-ups and loads per row
+    #[arg(long, value_name = "N", default_value_t = 5)]
     runs: usize,
+    /// Only these sections, e.g. frame,reload
+    #[arg(long, value_name = "SECTIONS", value_delimiter = ',', value_parser = SECTIONS)]
     only: Option<Vec<String>>,
+    /// Print only; leave docs/performance.md as it is
+    #[arg(long = "no-write", action = clap::ArgAction::SetFalse)]
     write: bool,
-    /// Release step binaries of an earlier build, for the `required` rows' before/after.
+    /// Release step binaries of an earlier build, run in turns with the current ones in
+    /// the `required` rows
+    #[arg(long, value_name = "DIR")]
     before: Option<PathBuf>,
 }
 
-impl Flags {
-    fn parse(mut args: impl Iterator<Item = String>) -> Result<Flags> {
-        let mut flags = Flags {
-            build: false,
-            frames: 300,
-            runs: 5,
-            only: None,
-            write: true,
-            before: None,
-        };
-        while let Some(arg) = args.next() {
-            let mut value = || args.next().with_context(|| format!("{arg} needs a value"));
-            match arg.as_str() {
-                "--build" => flags.build = true,
-                "--frames" => flags.frames = value()?.parse()?,
-                "--runs" => flags.runs = value()?.parse()?,
-                "--only" => flags.only = Some(value()?.split(',').map(str::to_string).collect()),
-                "--no-write" => flags.write = false,
-                "--before" => flags.before = Some(PathBuf::from(value()?)),
-                _ => bail!("unknown flag {arg} (see the top of xtask/src/bench/mod.rs)"),
-            }
-        }
-        Ok(flags)
-    }
+/// The modes of this program that the bench runs as its child processes, and the
+/// instruction count of a shader edit.
+#[derive(clap::Subcommand)]
+enum Child {
+    /// One step 9 shader edit and its frames, for callgrind (see edit_count.rs)
+    #[command(long_flag = "edit-count")]
+    EditCount {
+        /// A piece taken out of the shader: no-cube-map, no-2d-maps, no-maps, no-pow or
+        /// texcoord
+        piece: Option<String>,
+    },
+    #[command(long_flag = "load-obj", hide = true)]
+    LoadObj { path: PathBuf },
+    #[command(long_flag = "load-obj-tobj", hide = true)]
+    LoadObjTobj { path: PathBuf },
+    #[command(long_flag = "compile-level-child", hide = true)]
+    CompileLevelChild { folder: PathBuf },
+    #[command(long_flag = "window-frame-child", hide = true)]
+    WindowFrameChild(window_frame_child::Arguments),
+}
 
+impl Flags {
     fn wants(&self, section: &str) -> bool {
         self.only
             .as_ref()
@@ -79,26 +113,17 @@ impl Flags {
     }
 }
 
-/// `cargo xtask bench [FLAGS]`; `args` are the flags.
-pub fn main(args: Vec<String>) -> Result<()> {
-    let mut args = args.into_iter().peekable();
-    let child = match args.peek().map(String::as_str) {
-        Some("--load-obj") => Some(loads::ObjLoader::Current),
-        Some("--load-obj-tobj") => Some(loads::ObjLoader::Previous),
-        _ => None,
-    };
-    if args.peek().map(String::as_str) == Some("--edit-count") {
-        edit_count::run(&args.nth(1).unwrap_or_default())
-    } else if args.peek().map(String::as_str) == Some("--compile-level-child") {
-        let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
-        compile_level::child(&folder)
-    } else if args.peek().map(String::as_str) == Some("--window-frame-child") {
-        window_frame_child::child(args.skip(1))
-    } else if let Some(loader) = child {
-        let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
-        loads::child_load_obj(&path, loader)
-    } else {
-        Flags::parse(args).and_then(|flags| run(&flags))
+/// `cargo xtask bench [FLAGS]`, or one of its child modes.
+pub fn main(arguments: Arguments) -> Result<()> {
+    match arguments.child {
+        None => run(&arguments.flags),
+        Some(Child::EditCount { piece }) => edit_count::run(piece.as_deref().unwrap_or_default()),
+        Some(Child::LoadObj { path }) => loads::child_load_obj(&path, loads::ObjLoader::Current),
+        Some(Child::LoadObjTobj { path }) => {
+            loads::child_load_obj(&path, loads::ObjLoader::Previous)
+        }
+        Some(Child::CompileLevelChild { folder }) => compile_level::child(&folder),
+        Some(Child::WindowFrameChild(arguments)) => window_frame_child::child(arguments),
     }
 }
 

@@ -2,7 +2,9 @@
 //! the bare loop in a window made with the window's own GL setup. Each prints `frame
 //! done` after each frame, as the step binary does.
 
-use anyhow::{bail, Context, Result};
+use std::path::PathBuf;
+
+use anyhow::Result;
 use common::glow::HasContext;
 use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
 use common::tools::glutin::prelude::*;
@@ -19,41 +21,48 @@ use super::bare::BareFrame;
 use super::frame::{HEIGHT, WIDTH};
 
 /// `xtask bench --window-frame-child KIND STEP FRAMES [STEP OPTIONS]`.
-pub fn child(mut args: impl Iterator<Item = String>) -> Result<()> {
-    let kind = args.next().unwrap_or_default();
-    let step: usize = args.next().context("a step number")?.parse()?;
-    let frames: usize = args.next().context("a frame count")?.parse()?;
+#[derive(clap::Args)]
+pub struct Arguments {
+    kind: ChildKind,
+    step: usize,
+    frames: usize,
+    #[arg(long)]
+    model: Option<PathBuf>,
+    #[arg(long)]
+    envmap: Option<String>,
+}
+
+/// The same view headless, or the bare loop in a window (as the lab's window asks for
+/// its GL, or with EGL).
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ChildKind {
+    Headless,
+    Bare,
+    BareEgl,
+}
+
+pub fn child(arguments: Arguments) -> Result<()> {
+    let Arguments {
+        kind, step, frames, ..
+    } = arguments;
     let mut options = Options::with_size(WIDTH, HEIGHT);
-    while let Some(flag) = args.next() {
-        let value = args
-            .next()
-            .with_context(|| format!("{flag} needs a value"))?;
-        match flag.as_str() {
-            "--model" => options.model = Some(value.into()),
-            "--envmap" => options.envmap = Some(value),
-            _ => bail!("the child takes --model and --envmap, not {flag}"),
-        }
-    }
-    match kind.as_str() {
-        "headless" => headless(step, frames, &options),
-        "bare" | "bare-egl" => {
-            let api = match kind.as_str() {
-                "bare" => ApiPreference::FallbackEgl, // what the window asks for
-                _ => ApiPreference::PreferEgl,
-            };
-            let mut app = BareApp {
-                step,
-                frames,
-                options,
-                api,
-                running: None,
-                error: None,
-            };
-            EventLoop::new()?.run_app(&mut app)?;
-            app.error.map_or(Ok(()), Err)
-        }
-        _ => bail!("unknown kind {kind}"),
-    }
+    options.model = arguments.model;
+    options.envmap = arguments.envmap;
+    let api = match kind {
+        ChildKind::Headless => return headless(step, frames, &options),
+        ChildKind::Bare => ApiPreference::FallbackEgl, // what the window asks for
+        ChildKind::BareEgl => ApiPreference::PreferEgl,
+    };
+    let mut app = BareApp {
+        step,
+        frames,
+        options,
+        api,
+        running: None,
+        error: None,
+    };
+    EventLoop::new()?.run_app(&mut app)?;
+    app.error.map_or(Ok(()), Err)
 }
 
 fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {

@@ -19,10 +19,16 @@ use anyhow::{Context, Result};
 /// The command line written into generated text files, so readers know where they come from.
 pub const COMMAND: &str = "cargo xtask gen-assets";
 
-/// `cargo xtask gen-assets [OUTPUT_DIR]`; `args` is the folder, if any.
-pub fn main(args: Vec<String>) -> Result<()> {
-    let output = match args.into_iter().next() {
-        Some(dir) => PathBuf::from(dir),
+#[derive(clap::Args)]
+pub struct Arguments {
+    /// Where to write them [default: common/assets]
+    output_dir: Option<PathBuf>,
+}
+
+/// `cargo xtask gen-assets [OUTPUT_DIR]`.
+pub fn main(arguments: Arguments) -> Result<()> {
+    let output = match arguments.output_dir {
+        Some(dir) => dir,
         // The xtask crate sits beside common/ in the workspace.
         None => Path::new(env!("CARGO_MANIFEST_DIR"))
             .parent()

@@ -8,8 +8,9 @@
 //! Every number comes from the run. The variants live in `tests/` only: shaders in
 //! `xtask/shaders/tradeoffs/`, each a copy of a step's shader with one change.
 //!
-//! Options: `--frames N` timed frames per contender (default 60, at least 30),
-//! `--output PATH` (default `docs/tradeoffs.md`), `--no-write` to only print.
+//! Options (`cargo xtask tradeoffs --help`): `--frames N` timed frames per contender
+//! (default 60, at least 30), `--output PATH` (default `docs/tradeoffs.md`),
+//! `--no-write` to only print.
 
 mod antialiasing;
 mod encoding;
@@ -38,40 +39,39 @@ use self::report::{Section, SummaryRow};
 const MINIMUM_FRAMES: usize = 30;
 const DEFAULT_FRAMES: usize = 60;
 
-struct Arguments {
+#[derive(clap::Args)]
+pub struct Arguments {
+    /// Timed frames per contender, at least 30
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_FRAMES)]
     frames: usize,
+    /// Where to write the report [default: docs/tradeoffs.md]
+    #[arg(long, value_name = "PATH")]
     output: Option<PathBuf>,
+    /// Only print the report
+    #[arg(long, conflicts_with = "output")]
+    no_write: bool,
 }
 
-fn arguments(args: Vec<String>) -> Result<Arguments> {
-    let mut arguments = Arguments {
-        frames: DEFAULT_FRAMES,
-        // The xtask crate sits in the workspace root, beside docs/.
-        output: Path::new(env!("CARGO_MANIFEST_DIR"))
-            .parent()
-            .map(|root| root.join("docs/tradeoffs.md")),
-    };
-    let mut args = args.into_iter();
-    while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--frames" => {
-                let n: usize = args.next().context("--frames N")?.parse()?;
-                if n < MINIMUM_FRAMES {
-                    bail!("--frames must be at least {MINIMUM_FRAMES}");
-                }
-                arguments.frames = n;
-            }
-            "--output" => arguments.output = Some(args.next().context("--output PATH")?.into()),
-            "--no-write" => arguments.output = None,
-            other => bail!("unknown argument {other}: use --frames N, --output PATH or --no-write"),
+impl Arguments {
+    fn output(&self) -> Option<PathBuf> {
+        if self.no_write {
+            return None;
         }
+        // The xtask crate sits in the workspace root, beside docs/.
+        let default = || {
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .parent()
+                .map(|root| root.join("docs/tradeoffs.md"))
+        };
+        self.output.clone().or_else(default)
     }
-    Ok(arguments)
 }
 
-/// `cargo xtask tradeoffs [OPTIONS]`; `args` are the options.
-pub fn main(args: Vec<String>) -> Result<()> {
-    let arguments = arguments(args)?;
+/// `cargo xtask tradeoffs [OPTIONS]`.
+pub fn main(arguments: Arguments) -> Result<()> {
+    if arguments.frames < MINIMUM_FRAMES {
+        bail!("--frames must be at least {MINIMUM_FRAMES}");
+    }
     let started = Instant::now();
     let load_before = machine::load_average();
     let idle_before = machine::load_one_minute();
@@ -127,7 +127,7 @@ pub fn main(args: Vec<String>) -> Result<()> {
         &sections,
     );
     println!("{text}");
-    if let Some(path) = &arguments.output {
+    if let Some(path) = &arguments.output() {
         std::fs::write(path, &text).with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
     }
