@@ -6,12 +6,13 @@
 //!
 //! Flags (`cargo xtask bench --help`): `--build` (also time a cold build: minutes),
 //! `--frames N` (per step, default 300), `--runs N` (start-ups and loads, default 5),
-//! `--only a,b` (of the `SECTIONS` below), `--no-write` (print only), `--before DIR`
+//! `--only a,b` (of the sections in `arguments.rs`), `--no-write` (print only), `--before DIR`
 //! (release step binaries of an earlier build, run in turns with the current ones in the
 //! `required` rows). Large inputs are generated under `target/bench-inputs/` on first
 //! use. `--edit-count` is for counting a shader edit's instructions under callgrind (see
 //! `edit_count.rs`).
 
+mod arguments;
 mod bare;
 mod compile_level;
 mod compile_times;
@@ -36,82 +37,10 @@ use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 use common::headless::HeadlessContext;
+use tests::display::Display;
 
-/// The sections `--only` picks from, in the order they run.
-const SECTIONS: [&str; 11] = [
-    "phases",
-    "startup",
-    "debug",
-    "scene",
-    "window-frame",
-    "required",
-    "cubemap",
-    "frame",
-    "obj",
-    "reload",
-    "compile-level",
-];
-
-#[derive(clap::Args)]
-#[command(args_conflicts_with_subcommands = true, disable_help_subcommand = true)]
-pub struct Arguments {
-    #[command(subcommand)]
-    child: Option<Child>,
-    #[command(flatten)]
-    flags: Flags,
-}
-
-#[derive(clap::Args)]
-struct Flags {
-    /// Also time a cold build (minutes)
-    #[arg(long)]
-    build: bool,
-    /// Timed frames per step
-    #[arg(long, value_name = "N", default_value_t = 300)]
-    frames: usize,
-    /// Start-ups and loads per row
-    #[arg(long, value_name = "N", default_value_t = 5)]
-    runs: usize,
-    /// Only these sections, e.g. frame,reload
-    #[arg(long, value_name = "SECTIONS", value_delimiter = ',', value_parser = SECTIONS)]
-    only: Option<Vec<String>>,
-    /// Print only; leave docs/performance.md as it is
-    #[arg(long = "no-write", action = clap::ArgAction::SetFalse)]
-    write: bool,
-    /// Release step binaries of an earlier build, run in turns with the current ones in
-    /// the `required` rows
-    #[arg(long, value_name = "DIR")]
-    before: Option<PathBuf>,
-}
-
-/// The modes of this program that the bench runs as its child processes, and the
-/// instruction count of a shader edit.
-#[derive(clap::Subcommand)]
-enum Child {
-    /// One step 9 shader edit and its frames, for callgrind (see edit_count.rs)
-    #[command(long_flag = "edit-count")]
-    EditCount {
-        /// A piece taken out of the shader: no-cube-map, no-2d-maps, no-maps, no-pow or
-        /// texcoord
-        piece: Option<String>,
-    },
-    #[command(long_flag = "load-obj", hide = true)]
-    LoadObj { path: PathBuf },
-    #[command(long_flag = "load-obj-tobj", hide = true)]
-    LoadObjTobj { path: PathBuf },
-    #[command(long_flag = "compile-level-child", hide = true)]
-    CompileLevelChild { folder: PathBuf },
-    #[command(long_flag = "window-frame-child", hide = true)]
-    WindowFrameChild(window_frame_child::Arguments),
-}
-
-impl Flags {
-    fn wants(&self, section: &str) -> bool {
-        self.only
-            .as_ref()
-            .is_none_or(|only| only.iter().any(|s| s == section))
-    }
-}
+pub use self::arguments::Arguments;
+use self::arguments::{Child, Flags};
 
 /// `cargo xtask bench [FLAGS]`, or one of its child modes.
 pub fn main(arguments: Arguments) -> Result<()> {
@@ -190,6 +119,19 @@ fn step_binary(name: &str, release: bool) -> Result<PathBuf> {
 }
 
 fn run(flags: &Flags) -> Result<()> {
+    let results = measure(flags)?;
+    let table = results.markdown();
+    println!("{table}");
+    if flags.write {
+        let doc = workspace_dir().join("docs/performance.md");
+        report::write_into(&doc, &table)?;
+        eprintln!("wrote {}", doc.display());
+    }
+    Ok(())
+}
+
+/// Every section the flags ask for, in order.
+fn measure(flags: &Flags) -> Result<report::Results> {
     let exe = std::env::current_exe()?;
     let target_dir = exe
         .parent()
@@ -222,113 +164,10 @@ fn run(flags: &Flags) -> Result<()> {
         .any(|section| flags.wants(section))
         .then(tests::display::Display::find)
         .flatten();
-    if flags.wants("startup") {
-        let binary = release_binary("step09_emissive")?;
-        results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
-    }
-    if flags.wants("debug") {
-        eprintln!("start-up of the debug build, in turns with the release build …");
-        let (debug, release) = (
-            debug_binary("step09_emissive")?,
-            release_binary("step09_emissive")?,
-        );
-        results.debug_build = Some(startup::measure_debug_build(
-            &debug, &release, &inputs, flags.runs,
-        )?);
-    }
-    if flags.wants("scene") {
-        let (release, debug) = (
-            release_binary("step09_emissive")?,
-            debug_binary("step09_emissive")?,
-        );
-        results.scenes = scene::measure(
-            [&release, &debug],
-            &context,
-            &inputs,
-            flags.runs,
-            flags.frames,
-            display.as_ref(),
-        )?;
-    }
-    if flags.wants("window-frame") {
-        match &display {
-            Some(display) => {
-                let repeats = ((flags.runs / 2).max(2), (flags.frames / 2).max(20));
-                results.window_frames = window_frame::measure_all(display, &inputs, repeats)?
-            }
-            None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
-        }
-    }
-    if flags.wants("required") {
-        results.required = required::measure(
-            release_binary,
-            flags.before.as_deref(),
-            &inputs,
-            flags.runs,
-            display.as_ref(),
-        )?;
-    }
-    if flags.wants("cubemap") {
-        eprintln!("cube map load …");
-        results.cube_map = Some(loads::measure_cube_map(
-            &context,
-            &inputs.cube_map,
-            flags.runs,
-        )?);
-    }
-    if flags.wants("frame") {
-        for n in 1..=9 {
-            eprintln!("frames: step {n} …");
-            results
-                .frames
-                .push(frame::measure_step(&context, n, flags.frames)?);
-        }
-    }
-    if flags.wants("obj") {
-        eprintln!("OBJ loads …");
-        let ball = common::lab::default_model_path();
-        for loader in [loads::ObjLoader::Current, loads::ObjLoader::Previous] {
-            for (name, path) in [
-                ("shader ball", &ball),
-                ("generated sphere", &inputs.sphere_obj),
-            ] {
-                let result = loads::measure_obj(name, path, flags.runs, loader)?;
-                if path == &inputs.sphere_obj && result.triangles != inputs.sphere_triangles {
-                    bail!(
-                        "the sphere loaded {} triangles, not {}",
-                        result.triangles,
-                        inputs.sphere_triangles
-                    );
-                }
-                match loader {
-                    loads::ObjLoader::Current => results.objs.push(result),
-                    loads::ObjLoader::Previous => results.previous_objs.push(result),
-                }
-            }
-        }
-    }
+    measure_start_ups(flags, &inputs, &context, display.as_ref(), &mut results)?;
+    measure_loads_and_frames(flags, &inputs, &context, &mut results)?;
     if flags.wants("reload") {
-        eprintln!("shader reload …");
-        results.reload = Some(reload::measure(&context, &inputs.folder, 24)?);
-        match &display {
-            Some(display) => {
-                eprintln!("shader reload in a window on display {} …", display.name);
-                let binary = release_binary("step09_emissive")?;
-                let scenes = scene::prepare(&inputs.folder)?;
-                let heavy = [
-                    "--model".to_string(),
-                    scenes.large.display().to_string(),
-                    "--envmap".to_string(),
-                    inputs.cube_map.display().to_string(),
-                ];
-                for view in [("shader ball", &[][..]), ("heavy house", &heavy[..])] {
-                    let result =
-                        window_reload::measure(&binary, display, &inputs.folder, view, 24)?;
-                    results.window_reload.push(result);
-                }
-            }
-            None => eprintln!("no display and no Xvfb: the window's reload is skipped"),
-        }
+        measure_reloads(&inputs, &context, display.as_ref(), &mut results)?;
     }
     drop(context);
     if flags.wants("compile-level") {
@@ -341,12 +180,139 @@ fn run(flags: &Flags) -> Result<()> {
 
     // Other processes' load changes every number here: say how it moved.
     results.machine += &format!(", {} at the end; {reference}", load_average());
-    let table = results.markdown();
-    println!("{table}");
-    if flags.write {
-        let doc = workspace_dir().join("docs/performance.md");
-        report::write_into(&doc, &table)?;
-        eprintln!("wrote {}", doc.display());
+    Ok(results)
+}
+
+/// The sections that start the step's binary: startup, debug, scene, window-frame and
+/// required.
+fn measure_start_ups(
+    flags: &Flags,
+    inputs: &inputs::Inputs,
+    context: &HeadlessContext,
+    display: Option<&Display>,
+    results: &mut report::Results,
+) -> Result<()> {
+    if flags.wants("startup") {
+        let binary = release_binary("step09_emissive")?;
+        results.startups = startup::measure_all(&binary, inputs, flags.runs, display)?;
+    }
+    if flags.wants("debug") {
+        eprintln!("start-up of the debug build, in turns with the release build …");
+        let (debug, release) = (
+            debug_binary("step09_emissive")?,
+            release_binary("step09_emissive")?,
+        );
+        results.debug_build = Some(startup::measure_debug_build(
+            &debug, &release, inputs, flags.runs,
+        )?);
+    }
+    if flags.wants("scene") {
+        let (release, debug) = (
+            release_binary("step09_emissive")?,
+            debug_binary("step09_emissive")?,
+        );
+        let binaries = [release.as_path(), debug.as_path()];
+        results.scenes =
+            scene::measure(binaries, context, inputs, flags.runs, flags.frames, display)?;
+    }
+    if flags.wants("window-frame") {
+        match display {
+            Some(display) => {
+                let repeats = ((flags.runs / 2).max(2), (flags.frames / 2).max(20));
+                results.window_frames = window_frame::measure_all(display, inputs, repeats)?
+            }
+            None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
+        }
+    }
+    if flags.wants("required") {
+        let before = flags.before.as_deref();
+        results.required = required::measure(release_binary, before, inputs, flags.runs, display)?;
+    }
+    Ok(())
+}
+
+/// The headless sections: cubemap, frame and obj.
+fn measure_loads_and_frames(
+    flags: &Flags,
+    inputs: &inputs::Inputs,
+    context: &HeadlessContext,
+    results: &mut report::Results,
+) -> Result<()> {
+    if flags.wants("cubemap") {
+        eprintln!("cube map load …");
+        let cube_map = loads::measure_cube_map(context, &inputs.cube_map, flags.runs)?;
+        results.cube_map = Some(cube_map);
+    }
+    if flags.wants("frame") {
+        for n in 1..=9 {
+            eprintln!("frames: step {n} …");
+            results
+                .frames
+                .push(frame::measure_step(context, n, flags.frames)?);
+        }
+    }
+    if flags.wants("obj") {
+        eprintln!("OBJ loads …");
+        (results.objs, results.previous_objs) = measure_obj_loads(inputs, flags.runs)?;
+    }
+    Ok(())
+}
+
+/// The shader ball and the generated sphere, with the lab's loader and the previous one.
+fn measure_obj_loads(
+    inputs: &inputs::Inputs,
+    runs: usize,
+) -> Result<(Vec<loads::ObjResult>, Vec<loads::ObjResult>)> {
+    let ball = common::lab::default_model_path();
+    let files = [
+        ("shader ball", &ball),
+        ("generated sphere", &inputs.sphere_obj),
+    ];
+    let (mut current, mut previous) = (Vec::new(), Vec::new());
+    for loader in [loads::ObjLoader::Current, loads::ObjLoader::Previous] {
+        for (name, path) in files {
+            let result = loads::measure_obj(name, path, runs, loader)?;
+            if path == &inputs.sphere_obj && result.triangles != inputs.sphere_triangles {
+                bail!(
+                    "the sphere loaded {} triangles, not {}",
+                    result.triangles,
+                    inputs.sphere_triangles
+                );
+            }
+            match loader {
+                loads::ObjLoader::Current => current.push(result),
+                loads::ObjLoader::Previous => previous.push(result),
+            }
+        }
+    }
+    Ok((current, previous))
+}
+
+/// The shader edit headless, then in the window on the ball and on the heavy house.
+fn measure_reloads(
+    inputs: &inputs::Inputs,
+    context: &HeadlessContext,
+    display: Option<&Display>,
+    results: &mut report::Results,
+) -> Result<()> {
+    eprintln!("shader reload …");
+    results.reload = Some(reload::measure(context, &inputs.folder, 24)?);
+    let Some(display) = display else {
+        eprintln!("no display and no Xvfb: the window's reload is skipped");
+        return Ok(());
+    };
+    eprintln!("shader reload in a window on display {} …", display.name);
+    let binary = release_binary("step09_emissive")?;
+    let scenes = scene::prepare(&inputs.folder)?;
+    let heavy = [
+        "--model".to_string(),
+        scenes.large.display().to_string(),
+        "--envmap".to_string(),
+        inputs.cube_map.display().to_string(),
+    ];
+    for view in [("shader ball", &[][..]), ("heavy house", &heavy[..])] {
+        let result = window_reload::measure(&binary, display, &inputs.folder, view, 24)?;
+        results.window_reload.push(result);
     }
     Ok(())
 }
