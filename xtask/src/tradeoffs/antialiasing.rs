@@ -12,7 +12,7 @@ use super::images::{box_downsample, CodeImage, ImageError};
 use super::references::References;
 use super::report::{self, Section, SummaryRow, Table, ERROR_COLUMNS};
 use super::targets::{self, ColourFormat, Target};
-use super::timing::{self, Contender};
+use super::timing::{self, Contender, Timing};
 
 const STEP: usize = 9;
 const SUPERSAMPLING: u32 = 4; // per axis: 16 samples per pixel
@@ -44,12 +44,22 @@ fn render_supersampled(gl: &glow::Context, lab: &mut Lab) -> Result<CodeImage> {
     Ok(CodeImage::from_linear(WIDTH, HEIGHT, &linear))
 }
 
+/// What was measured: GL's limits, each way of sampling's errors, and the times (one per
+/// row that could be measured, then the supersampled render's).
+pub struct Antialiasing {
+    max_samples: i32,
+    max_size: i32,
+    edge_pixels: usize,
+    interior_pixels: usize,
+    rows: Vec<(String, Option<i32>, Measured)>,
+    timings: Vec<Timing>,
+}
+
 pub fn measure(
     gl: &glow::Context,
     references: &References,
     frames_to_time: usize,
-    summary: &mut Vec<SummaryRow>,
-) -> Result<Section> {
+) -> Result<Antialiasing> {
     let (max_samples, max_size) = targets::limits(gl);
     if (WIDTH * SUPERSAMPLING).max(HEIGHT * SUPERSAMPLING) as i32 > max_size {
         anyhow::bail!("the supersampled reference needs renderbuffers larger than {max_size}");
@@ -131,10 +141,30 @@ pub fn measure(
         target.delete(gl);
     }
     lab.into_inner().delete(gl);
+    Ok(Antialiasing {
+        max_samples,
+        max_size,
+        edge_pixels: edges.iter().filter(|&&e| e).count(),
+        interior_pixels: interior.iter().filter(|&&i| i).count(),
+        rows,
+        timings,
+    })
+}
 
-    let (big_width, big_height) = (WIDTH * SUPERSAMPLING, HEIGHT * SUPERSAMPLING);
-    let samples_per_pixel = SUPERSAMPLING * SUPERSAMPLING;
-    let mut section = Section::new(
+impl Antialiasing {
+    /// The section, and the summary's rows.
+    pub fn report(&self, summary: &mut Vec<SummaryRow>) -> Section {
+        let Antialiasing {
+            max_samples,
+            max_size,
+            edge_pixels,
+            interior_pixels,
+            rows,
+            timings,
+        } = self;
+        let (big_width, big_height) = (WIDTH * SUPERSAMPLING, HEIGHT * SUPERSAMPLING);
+        let samples_per_pixel = SUPERSAMPLING * SUPERSAMPLING;
+        let mut section = Section::new(
         "6. Anti-aliasing",
         &format!(
             "The lab samples each pixel once, at its centre, so edges are stair-stepped. MSAA \
@@ -150,89 +180,88 @@ pub fn measure(
          GPU does that in fixed-function hardware, so MSAA's cost here is not a GPU's."
         ),
     );
-    section.paragraph(format!(
-        "This GL allows up to {max_samples} samples (`GL_MAX_SAMPLES`) and renderbuffers up \
-         to {max_size} pixels a side. {} edge pixels, {} interior.",
-        edges.iter().filter(|&&e| e).count(),
-        interior.iter().filter(|&&i| i).count(),
-    ));
-    let mut table = Table::new(
-        &[
-            &["samples", "GL gave"][..],
-            &ERROR_COLUMNS[..],
-            &["mean at edges", "p99 at edges", "mean inside", "ms / frame"],
-        ]
-        .concat(),
-    );
-    let mut timing_index = 0;
-    let mut measured = Vec::new();
-    for (name, allocated, result) in &rows {
-        let mut cells = vec![
-            name.clone(),
-            allocated.map_or("–".into(), |s| s.max(1).to_string()),
-        ];
-        match result {
-            Ok([all, at_edges, inside]) => {
-                let time = timings[timing_index];
-                timing_index += 1;
-                cells.extend(report::error_cells(all));
-                cells.extend([
-                    report::codes(at_edges.mean),
-                    report::codes(at_edges.p99),
-                    report::codes(inside.mean),
-                    time.text(),
-                ]);
-                summary.push(SummaryRow {
-                    trade: "6. anti-aliasing, step 9".into(),
-                    variant: name.clone(),
-                    error: Some(*all),
-                    quantity: format!("edges mean {}", report::codes(at_edges.mean)),
-                    cost: Some(time),
-                });
-                measured.push((name.clone(), *at_edges, time));
+        section.paragraph(format!(
+            "This GL allows up to {max_samples} samples (`GL_MAX_SAMPLES`) and renderbuffers up \
+         to {max_size} pixels a side. {edge_pixels} edge pixels, {interior_pixels} interior.",
+        ));
+        let mut table = Table::new(
+            &[
+                &["samples", "GL gave"][..],
+                &ERROR_COLUMNS[..],
+                &["mean at edges", "p99 at edges", "mean inside", "ms / frame"],
+            ]
+            .concat(),
+        );
+        let mut timing_index = 0;
+        let mut measured = Vec::new();
+        for (name, allocated, result) in rows {
+            let mut cells = vec![
+                name.clone(),
+                allocated.map_or("–".into(), |s| s.max(1).to_string()),
+            ];
+            match result {
+                Ok([all, at_edges, inside]) => {
+                    let time = timings[timing_index];
+                    timing_index += 1;
+                    cells.extend(report::error_cells(all));
+                    cells.extend([
+                        report::codes(at_edges.mean),
+                        report::codes(at_edges.p99),
+                        report::codes(inside.mean),
+                        time.text(),
+                    ]);
+                    summary.push(SummaryRow {
+                        trade: "6. anti-aliasing, step 9".into(),
+                        variant: name.clone(),
+                        error: Some(*all),
+                        quantity: format!("edges mean {}", report::codes(at_edges.mean)),
+                        cost: Some(time),
+                    });
+                    measured.push((name.clone(), *at_edges, time));
+                }
+                Err(why) => {
+                    cells.push(why.clone());
+                    cells.extend(std::iter::repeat_n(String::new(), ERROR_COLUMNS.len() + 3));
+                }
             }
-            Err(why) => {
-                cells.push(why.clone());
-                cells.extend(std::iter::repeat_n(String::new(), ERROR_COLUMNS.len() + 3));
-            }
+            table.row(cells);
         }
-        table.row(cells);
-    }
-    let supersampled = timings[timing_index];
-    table.row(
-        [
-            vec![
-                format!("{samples_per_pixel}× supersampling (reference)"),
-                format!("{SUPERSAMPLING}×{SUPERSAMPLING} grid"),
-            ],
-            vec![String::new(); ERROR_COLUMNS.len() + 3],
-            vec![supersampled.text()],
-        ]
-        .concat(),
-    );
-    summary.push(SummaryRow {
-        trade: "6. anti-aliasing, step 9".into(),
-        variant: format!("{samples_per_pixel}× supersampling (render only)"),
-        error: None,
-        quantity: String::new(),
-        cost: Some(supersampled),
-    });
-    section.table(&table);
-    section.paragraph(format!(
-        "The supersampled time is the {big_width}×{big_height} render alone; the box filter \
+        let supersampled = timings[timing_index];
+        table.row(
+            [
+                vec![
+                    format!("{samples_per_pixel}× supersampling (reference)"),
+                    format!("{SUPERSAMPLING}×{SUPERSAMPLING} grid"),
+                ],
+                vec![String::new(); ERROR_COLUMNS.len() + 3],
+                vec![supersampled.text()],
+            ]
+            .concat(),
+        );
+        summary.push(SummaryRow {
+            trade: "6. anti-aliasing, step 9".into(),
+            variant: format!("{samples_per_pixel}× supersampling (render only)"),
+            error: None,
+            quantity: String::new(),
+            cost: Some(supersampled),
+        });
+        section.table(&table);
+        section.paragraph(format!(
+            "The supersampled time is the {big_width}×{big_height} render alone; the box filter \
          ran on the CPU and is not counted."
-    ));
-    let (none_name, none_edges, none_time) = measured[0].clone();
-    let (best_name, best_edges, best_time) =
-        measured.last().cloned().unwrap_or(measured[0].clone());
-    section.takeaway = format!(
-        "At edges the error falls from a mean of {} codes ({none_name}) to {} ({best_name}), \
+        ));
+        let (none_name, none_edges, none_time) = measured[0].clone();
+        let (best_name, best_edges, best_time) =
+            measured.last().cloned().unwrap_or(measured[0].clone());
+        section.takeaway = format!(
+            "At edges the error falls from a mean of {} codes ({none_name}) to {} ({best_name}), \
          which changes the frame time by {}; {samples_per_pixel}× supersampling changes it \
          by {} against one sample.",
-        report::codes(none_edges.mean),
-        report::codes(best_edges.mean),
-        report::cost_change(&best_time, &none_time),
-        report::cost_change(&supersampled, &none_time),
-    );
-    Ok(section)
+            report::codes(none_edges.mean),
+            report::codes(best_edges.mean),
+            report::cost_change(&best_time, &none_time),
+            report::cost_change(&supersampled, &none_time),
+        );
+        section
+    }
 }

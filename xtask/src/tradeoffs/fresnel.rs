@@ -8,7 +8,7 @@ use common::glam::Vec3;
 use common::{glow, Frame, Lab, Step};
 use xtask::tradeoffs_math::{
     curve_error_over_angle, fresnel_exact, normal_incidence_reflectance, schlick, ComplexIor,
-    DIELECTRIC_IOR, GOLD_IOR, GOLD_WAVELENGTHS_NM,
+    CurveError, DIELECTRIC_IOR, GOLD_IOR, GOLD_WAVELENGTHS_NM,
 };
 
 use super::frames::{self, variant_shader};
@@ -16,7 +16,7 @@ use super::images::ImageError;
 use super::references::References;
 use super::report::{self, Section, SummaryRow, Table, ERROR_COLUMNS};
 use super::targets::ColourFormat;
-use super::timing;
+use super::timing::{self, Timing};
 
 /// Sets the exact variant's index of refraction, after the step's own uniforms.
 fn ior_uniforms<const STEP: usize, const GOLD: bool>(frame: &mut Frame) {
@@ -97,39 +97,61 @@ fn vector(v: [f64; 3]) -> String {
     format!("({:.2}, {:.2}, {:.2})", v[0], v[1], v[2])
 }
 
+/// Schlick's reflectance against the Fresnel equations' over the angle of incidence:
+/// the largest error of the three channels, and the mean over angle and channels.
+struct Curve {
+    surface: &'static str,
+    r0_name: &'static str,
+    worst: CurveError,
+    mean: f64,
+}
+
+/// One approximation's frame against the frame with the Fresnel equations.
+struct Compared {
+    step: usize,
+    surface: &'static str,
+    variant: String,
+    /// Which of [`Fresnel::curves`] it stands for.
+    curve: usize,
+    error: ImageError,
+}
+
+/// What was measured: the curves in f64, steps 7 and 9's frames, and per step the time
+/// of Schlick (the lab) and of the equations.
+pub struct Fresnel {
+    curves: [Curve; 3],
+    images: Vec<Compared>,
+    costs: Vec<(usize, Vec<Timing>)>,
+}
+
+fn curve(
+    surface: &'static str,
+    r0_name: &'static str,
+    r0: [f64; 3],
+    ior: [ComplexIor; 3],
+) -> Curve {
+    let errors: Vec<_> = (0..3)
+        .map(|c| curve_error_over_angle(|x| schlick(r0[c], x), |x| fresnel_exact(x, ior[c])))
+        .collect();
+    let worst = errors
+        .iter()
+        .copied()
+        .max_by(|a, b| a.max.total_cmp(&b.max))
+        .unwrap();
+    let mean = errors.iter().map(|e| e.mean).sum::<f64>() / 3.0;
+    Curve {
+        surface,
+        r0_name,
+        worst,
+        mean,
+    }
+}
+
 pub fn measure(
     gl: &glow::Context,
     references: &References,
     frames_to_time: usize,
-    summary: &mut Vec<SummaryRow>,
-) -> Result<Section> {
-    let mut section = Section::new(
-        "2. Fresnel: Schlick's approximation or the Fresnel equations",
-        "Step 7 weights the highlight, and step 8 the reflection, with Schlick's \
-         approximation r0 + (1 − r0)(1 − cos θ)⁵, taking r0 from the material's specular \
-         colour. The exact alternative is the Fresnel equations for unpolarised light on a \
-         surface of complex index of refraction n + ik \
-         (`xtask/shaders/tradeoffs/fresnel_exact_step07.glsl`, `…_step09.glsl`). Gold: \
-         Johnson and Christy (1972) as tabulated on refractiveindex.info, at the entries \
-         nearest 650, 550 and 450 nm, not checked against the table here (check before quoting). \
-         The dielectric is n = 1.5. Image errors are over the gold sphere's interior pixels \
-         (the exact variant gives every material the same index, so only the gold's \
-         pixels are compared), against the frame with the Fresnel equations.",
-    );
-    let mut indices = Table::new(&["channel", "λ (nm)", "n", "k", "r0 from (n, k)"]);
-    for (c, name) in ["red", "green", "blue"].iter().enumerate() {
-        let ior = GOLD_IOR[c];
-        indices.row(vec![
-            name.to_string(),
-            format!("{:.1}", GOLD_WAVELENGTHS_NM[c]),
-            format!("{}", ior.n),
-            format!("{}", ior.k),
-            report::number(normal_incidence_reflectance(ior)),
-        ]);
-    }
-    section.paragraph("Gold's index of refraction:");
-    section.table(&indices);
-
+) -> Result<Fresnel> {
     // The reflectance over the angle of incidence, 0° to 90° in 0.01° steps. The lab's
     // r0 is the gold's specular colour (with a white specular map).
     let lab_r0 = {
@@ -141,45 +163,17 @@ pub fn measure(
         lab.delete(gl);
         ks
     };
-    let mut curves = Table::new(&["surface", "Schlick's r0", "max |ΔR| (at θ)", "mean |ΔR|"]);
-    let mut curve_line = |surface: &str, r0_name: &str, r0: [f64; 3], ior: [ComplexIor; 3]| {
-        let errors: Vec<_> = (0..3)
-            .map(|c| curve_error_over_angle(|x| schlick(r0[c], x), |x| fresnel_exact(x, ior[c])))
-            .collect();
-        let worst = errors
-            .iter()
-            .copied()
-            .max_by(|a, b| a.max.total_cmp(&b.max))
-            .unwrap();
-        let mean = errors.iter().map(|e| e.mean).sum::<f64>() / 3.0;
-        curves.row(vec![
-            surface.into(),
-            r0_name.into(),
-            format!(
-                "{} ({:.1}°)",
-                report::number(worst.max),
-                worst.worst_angle_deg
-            ),
-            report::number(mean),
-        ]);
-        worst.max
-    };
     let gold_r0 = GOLD_IOR.map(normal_incidence_reflectance);
-    let gold_lab_curve = curve_line("gold", "Ks of the lab", lab_r0, GOLD_IOR);
-    let gold_ior_curve = curve_line("gold", "from (n, k)", gold_r0, GOLD_IOR);
     let glass_r0 = normal_incidence_reflectance(DIELECTRIC_IOR);
-    let glass_curve = curve_line("n = 1.5", "0.04", [glass_r0; 3], [DIELECTRIC_IOR; 3]);
-    section.paragraph(
-        "Reflectance error of Schlick against the Fresnel equations over the angle of \
-         incidence (the largest of the three channels, and the mean over angle and channels):",
-    );
-    section.table(&curves);
+    let curves = [
+        curve("gold", "Ks of the lab", lab_r0, GOLD_IOR),
+        curve("gold", "from (n, k)", gold_r0, GOLD_IOR),
+        curve("n = 1.5", "0.04", [glass_r0; 3], [DIELECTRIC_IOR; 3]),
+    ];
 
     let gold_pixels = references.interior_gold();
-    let mut images =
-        Table::new(&[&["step", "surface", "Fresnel"][..], &ERROR_COLUMNS[..]].concat());
-    let mut timings_table = Table::new(&["step", "Fresnel", "ms / frame", "against Schlick"]);
-    let mut step9_gold_error = None;
+    let mut images = Vec::new();
+    let mut costs = Vec::new();
     for step in [7, 9] {
         let (mut gold, mut glass) = variants(gl, step)?;
         for (surface, list) in [("gold", &mut gold), ("n = 1.5", &mut glass)] {
@@ -188,27 +182,16 @@ pub fn measure(
             let reference = frames::render_exact(gl, &mut reference_variant.lab)?;
             for (i, variant) in approximations.iter_mut().enumerate() {
                 let image = frames::render_exact(gl, &mut variant.lab)?;
-                let error = ImageError::between(&image, &reference, Some(&gold_pixels));
-                let mut cells = vec![step.to_string(), surface.into(), variant.name.clone()];
-                cells.extend(report::error_cells(&error));
-                images.row(cells);
-                if step != 9 {
-                    continue;
-                }
-                let curve = match (surface, i) {
-                    ("gold", 0) => gold_lab_curve,
-                    ("gold", _) => gold_ior_curve,
-                    _ => glass_curve,
-                };
-                if surface == "gold" && i == 0 {
-                    step9_gold_error = Some(error);
-                }
-                summary.push(SummaryRow {
-                    trade: format!("2. Fresnel, {surface}, step 9"),
+                images.push(Compared {
+                    step,
+                    surface,
                     variant: variant.name.clone(),
-                    error: Some(error),
-                    quantity: format!("max |ΔR| {}", report::number(curve)),
-                    cost: None,
+                    curve: match (surface, i) {
+                        ("gold", 0) => 0,
+                        ("gold", _) => 1,
+                        _ => 2,
+                    },
+                    error: ImageError::between(&image, &reference, Some(&gold_pixels)),
                 });
             }
         }
@@ -220,22 +203,105 @@ pub fn measure(
         let t = timing::time_in_turn(gl, &mut [a, b], frames_to_time);
         ta.delete(gl);
         tb.delete(gl);
-        timings_table.row(vec![
-            step.to_string(),
-            "Schlick (the lab)".into(),
-            t[0].text(),
-            "".into(),
-        ]);
-        timings_table.row(vec![
-            step.to_string(),
-            "Fresnel equations".into(),
-            t[1].text(),
-            report::cost_change(&t[1], &t[0]),
-        ]);
-        if step == 9 {
-            for row in summary.iter_mut().rev().take(3) {
-                row.cost = Some(t[0]);
+        costs.push((step, t));
+        for variant in gold.into_iter().chain(glass) {
+            variant.lab.delete(gl);
+        }
+    }
+    Ok(Fresnel {
+        curves,
+        images,
+        costs,
+    })
+}
+
+impl Fresnel {
+    /// The section, and the summary's rows.
+    pub fn report(&self, summary: &mut Vec<SummaryRow>) -> Section {
+        let mut section = Section::new(
+            "2. Fresnel: Schlick's approximation or the Fresnel equations",
+            "Step 7 weights the highlight, and step 8 the reflection, with Schlick's \
+             approximation r0 + (1 − r0)(1 − cos θ)⁵, taking r0 from the material's specular \
+             colour. The exact alternative is the Fresnel equations for unpolarised light on a \
+             surface of complex index of refraction n + ik \
+             (`xtask/shaders/tradeoffs/fresnel_exact_step07.glsl`, `…_step09.glsl`). Gold: \
+             Johnson and Christy (1972) as tabulated on refractiveindex.info, at the entries \
+             nearest 650, 550 and 450 nm, not checked against the table here (check before quoting). \
+             The dielectric is n = 1.5. Image errors are over the gold sphere's interior pixels \
+             (the exact variant gives every material the same index, so only the gold's \
+             pixels are compared), against the frame with the Fresnel equations.",
+        );
+        let mut indices = Table::new(&["channel", "λ (nm)", "n", "k", "r0 from (n, k)"]);
+        for (c, name) in ["red", "green", "blue"].iter().enumerate() {
+            let ior = GOLD_IOR[c];
+            indices.row(vec![
+                name.to_string(),
+                format!("{:.1}", GOLD_WAVELENGTHS_NM[c]),
+                format!("{}", ior.n),
+                format!("{}", ior.k),
+                report::number(normal_incidence_reflectance(ior)),
+            ]);
+        }
+        section.paragraph("Gold's index of refraction:");
+        section.table(&indices);
+
+        let mut curves = Table::new(&["surface", "Schlick's r0", "max |ΔR| (at θ)", "mean |ΔR|"]);
+        for c in &self.curves {
+            curves.row(vec![
+                c.surface.into(),
+                c.r0_name.into(),
+                format!(
+                    "{} ({:.1}°)",
+                    report::number(c.worst.max),
+                    c.worst.worst_angle_deg
+                ),
+                report::number(c.mean),
+            ]);
+        }
+        section.paragraph(
+            "Reflectance error of Schlick against the Fresnel equations over the angle of \
+             incidence (the largest of the three channels, and the mean over angle and channels):",
+        );
+        section.table(&curves);
+
+        let step9_cost = self.costs.iter().find(|(step, _)| *step == 9);
+        let mut images =
+            Table::new(&[&["step", "surface", "Fresnel"][..], &ERROR_COLUMNS[..]].concat());
+        for compared in &self.images {
+            let mut cells = vec![
+                compared.step.to_string(),
+                compared.surface.into(),
+                compared.variant.clone(),
+            ];
+            cells.extend(report::error_cells(&compared.error));
+            images.row(cells);
+            if compared.step == 9 {
+                let curve = self.curves[compared.curve].worst.max;
+                summary.push(SummaryRow {
+                    trade: format!("2. Fresnel, {}, step 9", compared.surface),
+                    variant: compared.variant.clone(),
+                    error: Some(compared.error),
+                    quantity: format!("max |ΔR| {}", report::number(curve)),
+                    cost: step9_cost.map(|(_, t)| t[0]),
+                });
             }
+        }
+        let mut timings_table = Table::new(&["step", "Fresnel", "ms / frame", "against Schlick"]);
+        for (step, t) in &self.costs {
+            timings_table.row(vec![
+                step.to_string(),
+                "Schlick (the lab)".into(),
+                t[0].text(),
+                "".into(),
+            ]);
+            timings_table.row(vec![
+                step.to_string(),
+                "Fresnel equations".into(),
+                t[1].text(),
+                report::cost_change(&t[1], &t[0]),
+            ]);
+        }
+        if let Some((_, t)) = step9_cost {
             summary.push(SummaryRow {
                 trade: "2. Fresnel, step 9".into(),
                 variant: "Fresnel equations (reference)".into(),
@@ -243,23 +309,21 @@ pub fn measure(
                 quantity: String::new(),
                 cost: Some(t[1]),
             });
+            let step9_gold = self.images.iter().find(|c| c.step == 9 && c.curve == 0);
             section.takeaway = takeaway(
-                step9_gold_error,
-                gold_lab_curve,
-                gold_ior_curve,
-                glass_curve,
-                &t,
+                step9_gold.map(|c| c.error),
+                self.curves[0].worst.max,
+                self.curves[1].worst.max,
+                self.curves[2].worst.max,
+                t,
             );
         }
-        for variant in gold.into_iter().chain(glass) {
-            variant.lab.delete(gl);
-        }
+        section.paragraph("The frames against the frame with the Fresnel equations (codes):");
+        section.table(&images);
+        section.paragraph("The cost:");
+        section.table(&timings_table);
+        section
     }
-    section.paragraph("The frames against the frame with the Fresnel equations (codes):");
-    section.table(&images);
-    section.paragraph("The cost:");
-    section.table(&timings_table);
-    Ok(section)
 }
 
 fn takeaway(

@@ -14,7 +14,7 @@ use super::frames::{self, HEIGHT, WIDTH};
 use super::images::{CodeImage, ImageError};
 use super::report::{self, Section, SummaryRow, Table};
 use super::targets::ColourFormat;
-use super::timing::{self, Contender};
+use super::timing::{self, Contender, Timing};
 
 const STEP: usize = 9;
 /// The same without the mirror reflection of the environment (step 8's addition).
@@ -86,11 +86,29 @@ struct Level {
     no_mirror_image: CodeImage,
 }
 
-pub fn measure(
-    gl: &glow::Context,
-    frames_to_time: usize,
-    summary: &mut Vec<SummaryRow>,
-) -> Result<Section> {
+/// One tessellation's frames against the finest one's.
+struct Compared {
+    tessellation: Tessellation,
+    triangles: usize,
+    is_reference: bool,
+    /// Pixels that are model in one frame and background in the other.
+    silhouette: usize,
+    /// Over the pixels that show the model in both frames.
+    shading: ImageError,
+    /// Over the pixels that show it in either.
+    model: ImageError,
+    all: ImageError,
+    /// Step 7's frame (no mirror), over the model in either.
+    no_mirror: ImageError,
+    time: Timing,
+}
+
+/// What was measured: every tessellation, coarse to fine (the last is the reference).
+pub struct MeshDensity {
+    levels: Vec<Compared>,
+}
+
+pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity> {
     let dir = std::env::temp_dir().join(format!("shading-lab-tradeoffs-{}", std::process::id()));
     let default = frames::lab(gl, tests::step(STEP), None)?;
     let no_mirror_default = frames::lab(gl, tests::step(NO_MIRROR_STEP), None)?;
@@ -135,23 +153,7 @@ pub fn measure(
     let reference = &levels.last().expect("levels").image;
     let no_mirror_reference = &levels.last().expect("levels").no_mirror_image;
     let reference_covered = covered(reference);
-    let mut table = Table::new(&[
-        "segments × rings",
-        "triangles",
-        "silhouette px",
-        "model in both: mean",
-        "p99",
-        "max",
-        "model in either: mean",
-        "p99",
-        "model px > 1 code",
-        "PSNR, all pixels",
-        "step 7 (no mirror), model: mean",
-        "p99",
-        "ms / frame",
-    ]);
-    let mut passing = Vec::new();
-    let mut candidates = Vec::new();
+    let mut compared = Vec::new();
     for (level, time) in levels.iter().zip(&timings) {
         let image_covered = covered(&level.image);
         let either: Vec<bool> = image_covered
@@ -169,73 +171,115 @@ pub fn measure(
             .zip(&reference_covered)
             .filter(|(a, b)| a != b)
             .count();
-        let model = ImageError::between(&level.image, reference, Some(&either));
-        let shading = ImageError::between(&level.image, reference, Some(&both));
-        let all = ImageError::between(&level.image, reference, None);
-        let no_mirror =
-            ImageError::between(&level.no_mirror_image, no_mirror_reference, Some(&either));
-        let Tessellation { segments, rings } = level.tessellation;
-        let is_reference = std::ptr::eq(&level.image, reference);
-        let mut name = format!("{segments} × {rings}");
-        if level.tessellation == DEFAULT_TESSELLATION {
-            name += " (the asset)";
-        }
-        if is_reference {
-            name += " (reference)";
-        }
-        if !is_reference {
-            passing.push([model.mean < 1.0, model.p99 <= 1.0, no_mirror.p99 <= 1.0]);
-            candidates.push((
-                name.clone(),
-                level.triangles,
-                [model, model, no_mirror],
-                *time,
-            ));
-        }
-        table.row(vec![
-            name.clone(),
-            level.triangles.to_string(),
-            silhouette.to_string(),
-            report::codes(shading.mean),
-            report::codes(shading.p99),
-            report::codes(shading.max),
-            report::codes(model.mean),
-            report::codes(model.p99),
-            report::percent(model.over_one_code),
-            report::psnr(all.psnr),
-            report::codes(no_mirror.mean),
-            report::codes(no_mirror.p99),
-            time.text(),
-        ]);
-        summary.push(SummaryRow {
-            trade: "7. mesh density, step 9".into(),
-            variant: format!("{name}, {} triangles", level.triangles),
-            error: (!is_reference).then_some(all),
-            quantity: format!("{silhouette} silhouette px"),
-            cost: Some(*time),
+        compared.push(Compared {
+            tessellation: level.tessellation,
+            triangles: level.triangles,
+            is_reference: std::ptr::eq(&level.image, reference),
+            silhouette,
+            shading: ImageError::between(&level.image, reference, Some(&both)),
+            model: ImageError::between(&level.image, reference, Some(&either)),
+            all: ImageError::between(&level.image, reference, None),
+            no_mirror: ImageError::between(
+                &level.no_mirror_image,
+                no_mirror_reference,
+                Some(&either),
+            ),
+            time: *time,
         });
     }
-    // For each criterion, the coarsest level from which every finer one also passes.
-    let coarsest_within = [0, 1, 2].map(|c| {
-        let last_failing = passing.iter().rposition(|p| !p[c]);
-        let first = last_failing.map_or(0, |i| i + 1);
-        candidates.get(first).cloned()
-    });
-    let default_time = levels
-        .iter()
-        .zip(&timings)
-        .find(|(l, _)| l.tessellation == DEFAULT_TESSELLATION)
-        .map(|(_, t)| *t)
-        .unwrap_or_default();
-    let reference_triangles = levels.last().map_or(0, |l| l.triangles);
-    let reference_time = timings.last().copied().unwrap_or_default();
     for level in levels {
         level.lab.delete(gl);
     }
+    Ok(MeshDensity { levels: compared })
+}
 
-    let mut section = Section::new(
-        "7. Mesh density",
-        "The shader ball is a mesh: its spheres are polygons with smooth normals. Fewer \
+impl MeshDensity {
+    /// The section, and the summary's rows.
+    pub fn report(&self, summary: &mut Vec<SummaryRow>) -> Section {
+        let mut table = Table::new(&[
+            "segments × rings",
+            "triangles",
+            "silhouette px",
+            "model in both: mean",
+            "p99",
+            "max",
+            "model in either: mean",
+            "p99",
+            "model px > 1 code",
+            "PSNR, all pixels",
+            "step 7 (no mirror), model: mean",
+            "p99",
+            "ms / frame",
+        ]);
+        let mut passing = Vec::new();
+        let mut candidates = Vec::new();
+        for level in &self.levels {
+            let Compared {
+                silhouette,
+                shading,
+                model,
+                all,
+                no_mirror,
+                time,
+                is_reference,
+                ..
+            } = *level;
+            let Tessellation { segments, rings } = level.tessellation;
+            let mut name = format!("{segments} × {rings}");
+            if level.tessellation == DEFAULT_TESSELLATION {
+                name += " (the asset)";
+            }
+            if is_reference {
+                name += " (reference)";
+            }
+            if !is_reference {
+                passing.push([model.mean < 1.0, model.p99 <= 1.0, no_mirror.p99 <= 1.0]);
+                candidates.push((
+                    name.clone(),
+                    level.triangles,
+                    [model, model, no_mirror],
+                    time,
+                ));
+            }
+            table.row(vec![
+                name.clone(),
+                level.triangles.to_string(),
+                silhouette.to_string(),
+                report::codes(shading.mean),
+                report::codes(shading.p99),
+                report::codes(shading.max),
+                report::codes(model.mean),
+                report::codes(model.p99),
+                report::percent(model.over_one_code),
+                report::psnr(all.psnr),
+                report::codes(no_mirror.mean),
+                report::codes(no_mirror.p99),
+                time.text(),
+            ]);
+            summary.push(SummaryRow {
+                trade: "7. mesh density, step 9".into(),
+                variant: format!("{name}, {} triangles", level.triangles),
+                error: (!is_reference).then_some(all),
+                quantity: format!("{silhouette} silhouette px"),
+                cost: Some(time),
+            });
+        }
+        // For each criterion, the coarsest level from which every finer one also passes.
+        let coarsest_within = [0, 1, 2].map(|c| {
+            let last_failing = passing.iter().rposition(|p: &[bool; 3]| !p[c]);
+            let first = last_failing.map_or(0, |i| i + 1);
+            candidates.get(first).cloned()
+        });
+        let default_time = (self.levels.iter())
+            .find(|l| l.tessellation == DEFAULT_TESSELLATION)
+            .map(|l| l.time)
+            .unwrap_or_default();
+        let reference_triangles = self.levels.last().map_or(0, |l| l.triangles);
+        let reference_time = self.levels.last().map(|l| l.time).unwrap_or_default();
+
+        let mut section = Section::new(
+            "7. Mesh density",
+            "The shader ball is a mesh: its spheres are polygons with smooth normals. Fewer \
          triangles draw faster; too few show a polygonal silhouette and a distorted \
          highlight. The ball is rebuilt by its generator (`xtask/src/ball`) at each \
          tessellation, loaded as an OBJ, and step 9 is drawn with the default ball's camera \
@@ -244,41 +288,42 @@ pub fn measure(
          that show the model in both frames (this includes the outlines inside the model, \
          such as the window's edge in front of the inner sphere, which move too); *model in \
          either*: also the silhouette pixels.",
-    );
-    section.paragraph(format!(
-        "Two criteria for \"within one code\": (a) {}; (b) {}. Each names the coarsest \
+        );
+        section.paragraph(format!(
+            "Two criteria for \"within one code\": (a) {}; (b) {}. Each names the coarsest \
          tessellation from which every finer one also passes; (c) is (b) for step \
          {NO_MIRROR_STEP}, the same scene without the mirror reflection, which follows the \
          interpolated normal and so shows the facets most.",
-        CRITERIA[0], CRITERIA[1]
-    ));
-    section.table(&table);
-    let label = ["a", "b", "c"];
-    let verdict = |c: usize| match &coarsest_within[c] {
-        Some((name, triangles, errors, time)) => format!(
-            "by ({}) it is {name}, {triangles} triangles (mean {}, p99 {} codes){}",
-            label[c],
-            report::codes(errors[c].mean),
-            report::codes(errors[c].p99),
-            if c < 2 {
-                format!(", drawn in {}", timing::ms(time.median))
-            } else {
-                String::new()
-            },
-        ),
-        None => format!("by ({}) none coarser than the reference passes", label[c]),
-    };
-    section.takeaway = format!(
-        "The coarsest ball within one code of the {reference_triangles}-triangle reference: \
+            CRITERIA[0], CRITERIA[1]
+        ));
+        section.table(&table);
+        let label = ["a", "b", "c"];
+        let verdict = |c: usize| match &coarsest_within[c] {
+            Some((name, triangles, errors, time)) => format!(
+                "by ({}) it is {name}, {triangles} triangles (mean {}, p99 {} codes){}",
+                label[c],
+                report::codes(errors[c].mean),
+                report::codes(errors[c].p99),
+                if c < 2 {
+                    format!(", drawn in {}", timing::ms(time.median))
+                } else {
+                    String::new()
+                },
+            ),
+            None => format!("by ({}) none coarser than the reference passes", label[c]),
+        };
+        section.takeaway = format!(
+            "The coarsest ball within one code of the {reference_triangles}-triangle reference: \
          {}; {}; {}. The asset's {} × {} draws in {} and the reference in {}: model only what \
          the scene requires.",
-        verdict(0),
-        verdict(1),
-        verdict(2),
-        DEFAULT_TESSELLATION.segments,
-        DEFAULT_TESSELLATION.rings,
-        timing::ms(default_time.median),
-        timing::ms(reference_time.median),
-    );
-    Ok(section)
+            verdict(0),
+            verdict(1),
+            verdict(2),
+            DEFAULT_TESSELLATION.segments,
+            DEFAULT_TESSELLATION.rings,
+            timing::ms(default_time.median),
+            timing::ms(reference_time.median),
+        );
+        section
+    }
 }

@@ -91,29 +91,19 @@ pub fn main(arguments: Arguments) -> Result<()> {
     let frames = arguments.frames;
 
     progress("1. output encoding");
-    sections.push(encoding::measure(gl, &references, frames, &mut summary)?);
+    sections.push(encoding::measure(gl, &references, frames)?.report(&mut summary));
     progress("2. Fresnel");
-    sections.push(fresnel::measure(gl, &references, frames, &mut summary)?);
+    sections.push(fresnel::measure(gl, &references, frames)?.report(&mut summary));
     progress("3. Blinn-Phong normalization");
-    sections.push(normalization::measure(gl, frames, &mut summary)?);
+    sections.push(normalization::measure(gl, frames)?.report(&mut summary));
     progress("4. precision");
-    sections.push(precision::measure(gl, &references, frames, &mut summary)?);
+    sections.push(precision::measure(gl, &references, frames)?.report(&mut summary));
     progress("5. shading rate");
-    sections.push(shading_rate::measure(
-        gl,
-        &references,
-        frames,
-        &mut summary,
-    )?);
+    sections.push(shading_rate::measure(gl, &references, frames)?.report(&mut summary));
     progress("6. anti-aliasing");
-    sections.push(antialiasing::measure(
-        gl,
-        &references,
-        frames,
-        &mut summary,
-    )?);
+    sections.push(antialiasing::measure(gl, &references, frames)?.report(&mut summary));
     progress("7. mesh density");
-    sections.push(mesh_density::measure(gl, frames, &mut summary)?);
+    sections.push(mesh_density::measure(gl, frames)?.report(&mut summary));
     progress("done");
 
     let load_after = machine::load_average();

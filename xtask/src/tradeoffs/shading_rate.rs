@@ -15,7 +15,7 @@ use super::images::ImageError;
 use super::references::References;
 use super::report::{self, Section, SummaryRow, Table, ERROR_COLUMNS};
 use super::targets::ColourFormat;
-use super::timing;
+use super::timing::{self, Timing};
 
 /// `source` with `#define STEP n` after its `#version` line.
 fn with_step(source: &str, step: usize) -> String {
@@ -38,30 +38,27 @@ pub fn gouraud_lab(gl: &glow::Context, step: usize) -> Result<Lab> {
     Ok(lab)
 }
 
+/// One step's frame shaded per pixel and per vertex, against the reference.
+struct StepRates {
+    step: usize,
+    per_pixel: ImageError,
+    per_vertex: ImageError,
+    /// Per pixel, per vertex.
+    timings: Vec<Timing>,
+}
+
+/// What was measured: steps 5 to 9.
+pub struct ShadingRate {
+    steps: Vec<StepRates>,
+    ball_triangles: usize,
+}
+
 pub fn measure(
     gl: &glow::Context,
     references: &References,
     frames_to_time: usize,
-    summary: &mut Vec<SummaryRow>,
-) -> Result<Section> {
-    let mut section = Section::new(
-        "5. Shading rate: per pixel or per vertex (Gouraud)",
-        "The lab shades every pixel: the vertex shader only hands on the position and the \
-         normal. Gouraud shading computes the same lighting once per vertex and interpolates \
-         the light over the triangle (`xtask/shaders/tradeoffs/gouraud_vertex.glsl` and \
-         `gouraud_fragment.glsl`, the diffuse texture still applied per pixel, the \
-         environment looked up per vertex at its top level). Both against the f64 \
-         reference on the interior pixels, steps 5 to 9, on the default shader ball.",
-    );
-    let mut table = Table::new(
-        &[
-            &["step", "shading"][..],
-            &ERROR_COLUMNS[..],
-            &["ms / frame", "against per pixel"],
-        ]
-        .concat(),
-    );
-    let mut step9 = None;
+) -> Result<ShadingRate> {
+    let mut steps = Vec::new();
     for n in 5..=9 {
         let mut per_pixel = frames::lab(gl, tests::step(n), None)?;
         let mut gouraud = gouraud_lab(gl, n)?;
@@ -87,47 +84,86 @@ pub fn measure(
         };
         per_pixel.delete(gl);
         gouraud.delete(gl);
-        for (name, error, time) in [
-            ("per pixel (the lab)", pixel_error, timings[0]),
-            ("per vertex (Gouraud)", vertex_error, timings[1]),
-        ] {
-            let mut cells = vec![tests::step(n).name.to_string(), name.into()];
-            cells.extend(report::error_cells(&error));
-            cells.push(time.text());
-            cells.push(if name.starts_with("per vertex") {
-                report::cost_change(&time, &timings[0])
-            } else {
-                String::new()
-            });
-            table.row(cells);
-            if n == 9 || n == 6 {
-                summary.push(SummaryRow {
-                    trade: format!("5. shading rate, step {n}"),
-                    variant: name.into(),
-                    error: Some(error),
-                    quantity: String::new(),
-                    cost: Some(time),
+        steps.push(StepRates {
+            step: n,
+            per_pixel: pixel_error,
+            per_vertex: vertex_error,
+            timings,
+        });
+    }
+    Ok(ShadingRate {
+        steps,
+        ball_triangles: ball_triangles(),
+    })
+}
+
+impl ShadingRate {
+    /// The section, and the summary's rows.
+    pub fn report(&self, summary: &mut Vec<SummaryRow>) -> Section {
+        let mut section = Section::new(
+            "5. Shading rate: per pixel or per vertex (Gouraud)",
+            "The lab shades every pixel: the vertex shader only hands on the position and the \
+             normal. Gouraud shading computes the same lighting once per vertex and interpolates \
+             the light over the triangle (`xtask/shaders/tradeoffs/gouraud_vertex.glsl` and \
+             `gouraud_fragment.glsl`, the diffuse texture still applied per pixel, the \
+             environment looked up per vertex at its top level). Both against the f64 \
+             reference on the interior pixels, steps 5 to 9, on the default shader ball.",
+        );
+        let mut table = Table::new(
+            &[
+                &["step", "shading"][..],
+                &ERROR_COLUMNS[..],
+                &["ms / frame", "against per pixel"],
+            ]
+            .concat(),
+        );
+        for rates in &self.steps {
+            let (n, timings) = (rates.step, &rates.timings);
+            for (name, error, time) in [
+                ("per pixel (the lab)", rates.per_pixel, timings[0]),
+                ("per vertex (Gouraud)", rates.per_vertex, timings[1]),
+            ] {
+                let mut cells = vec![tests::step(n).name.to_string(), name.into()];
+                cells.extend(report::error_cells(&error));
+                cells.push(time.text());
+                cells.push(if name.starts_with("per vertex") {
+                    report::cost_change(&time, &timings[0])
+                } else {
+                    String::new()
                 });
+                table.row(cells);
+                if n == 9 || n == 6 {
+                    summary.push(SummaryRow {
+                        trade: format!("5. shading rate, step {n}"),
+                        variant: name.into(),
+                        error: Some(error),
+                        quantity: String::new(),
+                        cost: Some(time),
+                    });
+                }
             }
         }
-        if n == 9 {
-            step9 = Some((pixel_error, vertex_error, timings));
-        }
+        section.table(&table);
+        let step9 = self.steps.iter().find(|r| r.step == 9);
+        let StepRates {
+            per_pixel: pixel,
+            per_vertex: vertex,
+            timings,
+            ..
+        } = step9.expect("step 9 measured");
+        section.takeaway = format!(
+            "On step 9, Gouraud shading is off by up to {} codes (mean {}, {} of the pixels \
+             more than one code) where per-pixel shading is off by {} at most; per-vertex \
+             lighting changes the frame time by {} on this {}-triangle ball.",
+            report::codes(vertex.max),
+            report::codes(vertex.mean),
+            report::percent(vertex.over_one_code),
+            report::codes(pixel.max),
+            report::cost_change(&timings[1], &timings[0]),
+            self.ball_triangles,
+        );
+        section
     }
-    section.table(&table);
-    let (pixel, vertex, timings) = step9.expect("step 9 measured");
-    section.takeaway = format!(
-        "On step 9, Gouraud shading is off by up to {} codes (mean {}, {} of the pixels \
-         more than one code) where per-pixel shading is off by {} at most; per-vertex \
-         lighting changes the frame time by {} on this {}-triangle ball.",
-        report::codes(vertex.max),
-        report::codes(vertex.mean),
-        report::percent(vertex.over_one_code),
-        report::codes(pixel.max),
-        report::cost_change(&timings[1], &timings[0]),
-        ball_triangles(),
-    );
-    Ok(section)
 }
 
 fn ball_triangles() -> usize {
