@@ -1,6 +1,6 @@
-//! Helpers for the workspace tests (and the tools in `xtask`): every step, headless
-//! renders, image checks, an X display and a Wayland compositor for window tests. The
-//! f64 reference renderer is its own crate, re-exported here.
+//! Helpers for the workspace tests: every step, headless renders, image checks, windows
+//! on an X display (the display itself is `xtask::display`, which the bench shares) and
+//! a Wayland compositor. The f64 reference renderer is its own crate, re-exported here.
 
 use std::path::{Path, PathBuf};
 

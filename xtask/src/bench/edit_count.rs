@@ -69,7 +69,7 @@ fn without(piece: &str) -> Result<Vec<(&'static str, &'static str)>> {
 pub fn run(piece: &str) -> Result<()> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let step = tests::step(9);
+    let step = all_steps::step(9);
     let mut shader = std::fs::read_to_string(&step.fragment_shader)?;
     for (from, to) in without(piece)? {
         if !shader.contains(from) {

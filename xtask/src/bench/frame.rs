@@ -47,7 +47,7 @@ impl FrameResult {
 
 pub fn measure_step(context: &HeadlessContext, n: usize, frames: usize) -> Result<FrameResult> {
     let gl = &context.gl;
-    let step = tests::step(n);
+    let step = all_steps::step(n);
     let name = step.name;
     let mut lab = Lab::new(gl, step, &Options::with_size(WIDTH, HEIGHT))?;
     lab.messages.clear();
@@ -98,7 +98,7 @@ pub fn measure_lab(
     frames: usize,
 ) -> Result<(Summary, usize)> {
     let gl = &context.gl;
-    let mut lab = Lab::new(gl, tests::step(n), options)?;
+    let mut lab = Lab::new(gl, all_steps::step(n), options)?;
     lab.messages.clear();
     let triangles = lab.model.data.indices.len() / 3;
     let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;

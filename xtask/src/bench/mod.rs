@@ -37,7 +37,7 @@ use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 use common::headless::HeadlessContext;
-use tests::display::Display;
+use xtask::display::Display;
 
 pub use self::arguments::Arguments;
 use self::arguments::{Child, Flags};
@@ -162,7 +162,7 @@ fn measure(flags: &Flags) -> Result<report::Results> {
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
     let display = (["startup", "reload", "scene", "window-frame", "required"].iter())
         .any(|section| flags.wants(section))
-        .then(tests::display::Display::find)
+        .then(xtask::display::Display::find)
         .flatten();
     measure_start_ups(flags, &inputs, &context, display.as_ref(), &mut results)?;
     measure_loads_and_frames(flags, &inputs, &context, &mut results)?;

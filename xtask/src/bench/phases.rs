@@ -46,7 +46,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.lap("EGL device context (loads the driver)", Some(gl));
     let model = Model::load(gl, &lab::default_model_path())?;
     watch.lap("shader ball: OBJ + its texture", Some(gl));
-    let step = tests::step(9);
+    let step = all_steps::step(9);
     let program = load_program(gl, &lab::vertex_shader_path(), &step.fragment_shader)?;
     watch.lap("step 9 program: compile + link", Some(gl));
     let cube = texture::load_cube_map(gl, cube_map)?;
@@ -82,7 +82,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
         ..Options::with_size(WIDTH, HEIGHT)
     };
     watch.clock = Instant::now();
-    let mut lab = Lab::new(gl, tests::step(9), &options)?;
+    let mut lab = Lab::new(gl, all_steps::step(9), &options)?;
     watch.lap("`Lab::new`: the above together", Some(gl));
     let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
     target.bind(gl);

@@ -36,7 +36,7 @@ pub struct ReloadResult {
 
 pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result<ReloadResult> {
     let gl = &context.gl;
-    let step = tests::step(9);
+    let step = all_steps::step(9);
     let original = fs::read_to_string(&step.fragment_shader)?;
     let dir = folder.join("reload");
     fs::create_dir_all(&dir)?;

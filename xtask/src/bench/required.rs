@@ -11,7 +11,7 @@ use anyhow::Result;
 use super::inputs::Inputs;
 use super::startup::start_once;
 use super::stats::Summary;
-use tests::display::Display;
+use xtask::display::Display;
 
 /// First frame (ms) and the process's peak resident memory (MB), over the runs.
 pub struct Sample {

@@ -13,7 +13,7 @@ use common::Options;
 use super::inputs::Inputs;
 use super::startup::{self, Launch, StartupResult};
 use super::stats::Summary;
-use tests::display::Display;
+use xtask::display::Display;
 
 /// The two houses: the lab's size and a heavier one.
 pub struct Scenes {

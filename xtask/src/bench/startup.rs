@@ -13,7 +13,7 @@ use anyhow::{bail, Context, Result};
 
 use super::inputs::Inputs;
 use super::stats::Summary;
-use tests::display::Display;
+use xtask::display::Display;
 
 pub struct StartupResult {
     pub label: String,

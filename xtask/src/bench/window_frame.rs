@@ -25,7 +25,7 @@ use super::frame::{HEIGHT, WIDTH};
 use super::inputs::Inputs;
 use super::stats::Summary;
 use super::{debug_binary, release_binary, scene};
-use tests::display::Display;
+use xtask::display::Display;
 
 const WARM_UP: usize = 20;
 
@@ -250,7 +250,13 @@ pub fn measure_all(
     ];
     let model = |obj: &Path| ["--model".to_string(), obj.display().to_string()];
     let mut cases: Vec<(String, usize, Vec<String>)> = (1..=9)
-        .map(|n| (format!("{}, shader ball", tests::step(n).name), n, vec![]))
+        .map(|n| {
+            (
+                format!("{}, shader ball", all_steps::step(n).name),
+                n,
+                vec![],
+            )
+        })
         .collect();
     cases.push((
         "step 9, house".into(),
@@ -263,7 +269,7 @@ pub fn measure_all(
         [model(&scenes.large), envmap].concat(),
     ));
     for (label, step, args) in cases {
-        let name = tests::step(step).name;
+        let name = all_steps::step(step).name;
         let binaries = [release_binary(name)?, debug_binary(name)?];
         let mut kinds = vec![Kind::Window, Kind::Bare, Kind::Headless];
         if step == 9 {

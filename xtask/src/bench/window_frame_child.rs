@@ -68,7 +68,7 @@ pub fn child(arguments: Arguments) -> Result<()> {
 fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let mut lab = Lab::new(gl, tests::step(step), options)?;
+    let mut lab = Lab::new(gl, all_steps::step(step), options)?;
     let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
     target.bind(gl);
     for _ in 0..frames {
@@ -94,7 +94,7 @@ impl BareApp {
         let size = PhysicalSize::new(panel + WIDTH, HEIGHT);
         let attributes = Window::default_attributes().with_inner_size(size);
         let parts = create_window(event_loop, attributes, self.api)?;
-        let mut lab = Lab::new(&parts.gl, tests::step(self.step), &self.options)?;
+        let mut lab = Lab::new(&parts.gl, all_steps::step(self.step), &self.options)?;
         let viewport = [panel as i32, 0, WIDTH as i32, HEIGHT as i32];
         lab.render(&parts.gl, viewport); // sets the uniforms the bare frame reads back
         let bare = BareFrame::new(&parts.gl, &lab, viewport)?;

@@ -16,7 +16,7 @@ use anyhow::{anyhow, Context, Result};
 
 use super::reload::{edited, first_step, PAUSE};
 use super::stats::Summary;
-use tests::display::{lines_of, wait_for_line, Display};
+use xtask::display::{lines_of, wait_for_line, Display};
 
 pub struct WindowReload {
     /// What was edited: the shader ball or a scene.
@@ -64,7 +64,7 @@ fn measure_one(
     (first, edits): (usize, usize),
     env: &[(&str, &str)],
 ) -> Result<Vec<f64>> {
-    let original = fs::read_to_string(&tests::step(9).fragment_shader)?;
+    let original = fs::read_to_string(&all_steps::step(9).fragment_shader)?;
     let dir = folder.join("window-reload");
     fs::create_dir_all(&dir)?;
     let shader = dir.join("fragment.glsl");

@@ -64,7 +64,7 @@ pub fn measure(
     if (WIDTH * SUPERSAMPLING).max(HEIGHT * SUPERSAMPLING) as i32 > max_size {
         anyhow::bail!("the supersampled reference needs renderbuffers larger than {max_size}");
     }
-    let mut lab = frames::lab(gl, tests::step(STEP), None)?;
+    let mut lab = frames::lab(gl, all_steps::step(STEP), None)?;
     let reference = render_supersampled(gl, &mut lab)?;
     let edges = references.edges();
     let interior = &references.interior;

@@ -45,7 +45,7 @@ pub fn measure(
     references: &References,
     frames_to_time: usize,
 ) -> Result<Encoding> {
-    let step = || tests::step(STEP);
+    let step = || all_steps::step(STEP);
     let mut exact = frames::lab(gl, step(), None)?;
     // The sRGB appendix's figure of step 9: the lab's shader with pow(c, 1/2.2) added.
     let pow_shader = common::figures::folder(&step()).map(|f| f.join("srgb-twice.glsl"));

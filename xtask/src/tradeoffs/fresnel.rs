@@ -38,7 +38,7 @@ fn exact_step(step: usize, gold: bool) -> Step {
     };
     Step {
         set_uniforms,
-        ..tests::step(step)
+        ..all_steps::step(step)
     }
 }
 
@@ -57,11 +57,11 @@ fn variants(gl: &glow::Context, step: usize) -> Result<(Vec<Variant>, Vec<Varian
     let shader = || Some(variant_shader(&format!("fresnel_exact_step{step:02}.glsl")));
     let gold_r0 = GOLD_IOR.map(normal_incidence_reflectance);
     let glass_r0 = normal_incidence_reflectance(DIELECTRIC_IOR);
-    let lab = frames::lab(gl, tests::step(step), None)?;
+    let lab = frames::lab(gl, all_steps::step(step), None)?;
     let ks = lab.settings.materials["main_sphere"].specular;
-    let mut from_ior = frames::lab(gl, tests::step(step), None)?;
+    let mut from_ior = frames::lab(gl, all_steps::step(step), None)?;
     set_gold_specular(&mut from_ior, gold_r0);
-    let mut glass_schlick = frames::lab(gl, tests::step(step), None)?;
+    let mut glass_schlick = frames::lab(gl, all_steps::step(step), None)?;
     set_gold_specular(&mut glass_schlick, [glass_r0; 3]);
     let gold = vec![
         Variant {
@@ -155,7 +155,7 @@ pub fn measure(
     // The reflectance over the angle of incidence, 0° to 90° in 0.01° steps. The lab's
     // r0 is the gold's specular colour (with a white specular map).
     let lab_r0 = {
-        let lab = frames::lab(gl, tests::step(7), None)?;
+        let lab = frames::lab(gl, all_steps::step(7), None)?;
         let ks = lab.settings.materials["main_sphere"]
             .specular
             .as_dvec3()

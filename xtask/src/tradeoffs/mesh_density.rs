@@ -70,7 +70,7 @@ fn lab_on(gl: &glow::Context, step: usize, obj: &Path, default: &Lab) -> Result<
         model: Some(obj.to_path_buf()),
         ..Options::with_size(WIDTH, HEIGHT)
     };
-    let mut lab = Lab::new(gl, tests::step(step), &options)?;
+    let mut lab = Lab::new(gl, all_steps::step(step), &options)?;
     lab.settings = default.settings.clone();
     lab.model.data.aabb_min = default.model.data.aabb_min;
     lab.model.data.aabb_max = default.model.data.aabb_max;
@@ -110,8 +110,8 @@ pub struct MeshDensity {
 
 pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity> {
     let dir = std::env::temp_dir().join(format!("shading-lab-tradeoffs-{}", std::process::id()));
-    let default = frames::lab(gl, tests::step(STEP), None)?;
-    let no_mirror_default = frames::lab(gl, tests::step(NO_MIRROR_STEP), None)?;
+    let default = frames::lab(gl, all_steps::step(STEP), None)?;
+    let no_mirror_default = frames::lab(gl, all_steps::step(NO_MIRROR_STEP), None)?;
     let mut levels = Vec::new();
     for (segments, rings) in TESSELLATIONS {
         let tessellation = Tessellation { segments, rings };

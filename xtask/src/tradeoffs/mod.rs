@@ -5,7 +5,7 @@
 //! precision, shading rate, anti-aliasing, mesh density) it renders the lab headless at
 //! 960×640 with the choice and its alternatives, measures the error against a
 //! reference and the frame time, prints a report and writes it to `docs/tradeoffs.md`.
-//! Every number comes from the run. The variants live in `tests/` only: shaders in
+//! Every number comes from the run. The variants live here only: shaders in
 //! `xtask/shaders/tradeoffs/`, each a copy of a step's shader with one change.
 //!
 //! Options (`cargo xtask tradeoffs --help`): `--frames N` timed frames per contender

@@ -75,8 +75,8 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<Normalizatio
     let energies = Normalization::ALL.map(energy).into();
 
     // The image of step 6 with each factor, against the exact one.
-    let step = || tests::step(6);
-    let step5_shader = tests::step(5).fragment_shader;
+    let step = || all_steps::step(6);
+    let step5_shader = all_steps::step(5).fragment_shader;
     let mut none = frames::lab(gl, step(), Some(step5_shader))?;
     let mut lab = frames::lab(gl, step(), None)?;
     let mut exact = frames::lab(

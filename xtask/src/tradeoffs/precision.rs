@@ -27,7 +27,7 @@ pub fn measure(
     let mut labs = Vec::new();
     let mut errors = Vec::new();
     for n in 1..=9 {
-        let mut lab = frames::lab(gl, tests::step(n), None)?;
+        let mut lab = frames::lab(gl, all_steps::step(n), None)?;
         let image = frames::render_exact(gl, &mut lab)?;
         errors.push(ImageError::between(
             &image,
@@ -89,7 +89,7 @@ impl Precision {
         );
         for (i, error) in errors.iter().enumerate() {
             let n = i + 1;
-            let mut cells = vec![tests::step(n).name.to_string()];
+            let mut cells = vec![all_steps::step(n).name.to_string()];
             cells.extend(report::error_cells(error));
             cells.push(timings[i].text());
             cells.push(timings_text(&cpu_times[i]));

@@ -32,8 +32,8 @@ pub struct References {
 impl References {
     pub fn render(gl: &glow::Context) -> Result<References> {
         // Steps 1 to 8 share the default scene; step 9 gives the inner sphere a glow.
-        let default_lab = frames::lab(gl, tests::step(1), None)?;
-        let glowing_lab = frames::lab(gl, tests::step(9), None)?;
+        let default_lab = frames::lab(gl, all_steps::step(1), None)?;
+        let glowing_lab = frames::lab(gl, all_steps::step(9), None)?;
         let default_scene = Scene::new(
             &default_lab.model.data,
             &default_lab.settings,

@@ -25,7 +25,7 @@ fn with_step(source: &str, step: usize) -> String {
 
 /// The lab of `step` drawing with the Gouraud program.
 pub fn gouraud_lab(gl: &glow::Context, step: usize) -> Result<Lab> {
-    let mut lab = frames::lab(gl, tests::step(step), None)?;
+    let mut lab = frames::lab(gl, all_steps::step(step), None)?;
     let (vertex, fragment) = (
         variant_shader("gouraud_vertex.glsl"),
         variant_shader("gouraud_fragment.glsl"),
@@ -60,7 +60,7 @@ pub fn measure(
 ) -> Result<ShadingRate> {
     let mut steps = Vec::new();
     for n in 5..=9 {
-        let mut per_pixel = frames::lab(gl, tests::step(n), None)?;
+        let mut per_pixel = frames::lab(gl, all_steps::step(n), None)?;
         let mut gouraud = gouraud_lab(gl, n)?;
         let reference = references.step(n);
         let interior = Some(&references.interior[..]);
@@ -123,7 +123,7 @@ impl ShadingRate {
                 ("per pixel (the lab)", rates.per_pixel, timings[0]),
                 ("per vertex (Gouraud)", rates.per_vertex, timings[1]),
             ] {
-                let mut cells = vec![tests::step(n).name.to_string(), name.into()];
+                let mut cells = vec![all_steps::step(n).name.to_string(), name.into()];
                 cells.extend(report::error_cells(&error));
                 cells.push(time.text());
                 cells.push(if name.starts_with("per vertex") {
