@@ -4,7 +4,7 @@
 //! - `--exercise` starts (or reopens) `exercises/STEP.glsl`, a copy of the previous
 //!   step's shader, and the window checks it after each good save.
 //! - `--check FILE` renders FILE (in a child process, see [`child`]) and the step's
-//!   shader on the [`views`], prints a table and writes heat maps beside a report.
+//!   shader on the views (`views.rs`), prints a table and writes heat maps beside a report.
 //! - [`check::References`] and [`child::render`] are what `handout grade` calls.
 
 pub mod check;
@@ -13,7 +13,7 @@ pub mod heatmap;
 pub(crate) mod live;
 pub mod mistakes;
 pub mod verdict;
-pub mod views;
+tools_modules!(views);
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -52,13 +52,14 @@ pub fn template_path() -> PathBuf {
 
 /// `--exercise`: makes the step's exercise file from the previous step's shader (step 1:
 /// the template) unless it exists, which is never overwritten. Returns its path.
+#[cfg(feature = "tools")]
 pub fn start(step: &Step) -> Result<PathBuf> {
     let path = exercise_path(step);
     start_at(step, &path)?;
     Ok(path)
 }
 
-/// [`start`] with the exercise file at `path`.
+/// `start` with the exercise file at `path`.
 pub fn start_at(step: &Step, path: &Path) -> Result<()> {
     let path = path.to_path_buf();
     if path.exists() {

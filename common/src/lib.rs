@@ -2,29 +2,45 @@
 //! `magic`. A step crate names its fragment shader and its section's setup in a
 //! [`Step`] and calls [`run`]; tests and tools use [`Lab`] and [`headless`] directly.
 
+/// Modules that no step (nor the handout) names: public with the `tools` feature, for
+/// the tests and tools that take the lab apart; otherwise the lab's own, where what
+/// only those call is unused.
+macro_rules! tools_modules {
+    ($($name:ident),* $(,)?) => {$(
+        #[cfg(feature = "tools")]
+        pub mod $name;
+        #[cfg(not(feature = "tools"))]
+        #[allow(dead_code, unused_imports)]
+        mod $name;
+    )*};
+}
+
 // What a step uses: its description and the frame it sets uniforms on.
 pub mod step;
 pub use step::{Frame, Step};
 pub use {glam, glow};
 
 // The lab itself: the scene, its settings, and what it is loaded from.
-pub mod camera;
 pub mod cli;
 pub mod exercise;
 pub mod figures;
 pub mod files;
-pub mod lab;
-pub mod light_sphere;
-pub mod limits;
 pub mod model;
-pub mod obj;
-pub mod reload;
 pub mod settings;
-pub mod settings_file;
-pub mod shader;
-pub mod texture;
 pub use cli::Options;
 pub use lab::Lab;
+
+tools_modules!(
+    camera,
+    lab,
+    light_sphere,
+    limits,
+    obj,
+    reload,
+    settings_file,
+    shader,
+    texture
+);
 
 // Where it is drawn: a window with the panel, or headless into an image.
 pub mod headless;

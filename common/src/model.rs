@@ -266,7 +266,7 @@ impl Model {
         }
     }
 
-    /// Half the bounding-box diagonal (see [`crate::obj::bounding_radius`]).
+    /// Half the bounding-box diagonal (see `obj::bounding_radius`).
     pub fn radius(&self) -> f32 {
         self.data.radius()
     }

@@ -99,7 +99,7 @@ pub struct Settings {
     pub environment: String,
     /// By material name.
     pub materials: BTreeMap<String, MaterialSettings>,
-    /// The model's size ([`crate::obj::bounding_radius`]), which the camera's nearest
+    /// The model's size (`obj::bounding_radius`), which the camera's nearest
     /// distance follows; not a setting, so not saved.
     #[serde(skip)]
     pub model_radius: f32,

@@ -128,6 +128,7 @@ pub fn read(path: &Path) -> Result<Mistake> {
 
 /// The file without its `//!` header: what the step's shader with the replacement
 /// must be.
+#[cfg(feature = "tools")]
 pub fn without_header(text: &str) -> String {
     let lines: Vec<&str> = text
         .split('\n')
