@@ -95,7 +95,7 @@ pub fn start_at(step: &Step, path: &Path) -> Result<()> {
 /// The window's lab in exercise mode. An exercise file that does not compile still
 /// opens: the shader it was made from draws, the error shows in the panel, and the
 /// first good save replaces it, as with any reload.
-pub fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+pub(crate) fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
     let error = match Lab::new(gl, step.clone(), options) {
         Ok(lab) => return Ok(lab),
         Err(error) => error,
@@ -114,7 +114,7 @@ pub fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab
 }
 
 /// Starts this step binary again as a render child (`--check-render FILE DIR`).
-pub fn step_child(shader: &Path, dir: &Path) -> Command {
+pub(crate) fn step_child(shader: &Path, dir: &Path) -> Command {
     let exe = std::env::current_exe()
         .unwrap_or_else(|_| PathBuf::from(std::env::args().next().unwrap_or_default()));
     let mut command = Command::new(exe);
@@ -211,7 +211,7 @@ pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> Strin
 }
 
 /// A file name for a view: `figure half-vector` → `figure-half-vector`.
-pub fn slug(name: &str) -> String {
+pub(crate) fn slug(name: &str) -> String {
     let mut slug = String::new();
     for c in name.chars() {
         if c.is_ascii_alphanumeric() {
@@ -274,7 +274,7 @@ pub fn write_report(
 }
 
 /// `--check FILE`: prints the table, writes the report; true when every view passes.
-pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
+pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     let mut lab = Lab::new(gl, step, &Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]))?;

@@ -26,14 +26,14 @@ use crate::step::Step;
 
 /// The longest the child may take to start (the process, the model, the shader's build),
 /// and the most any one view may take, before it is killed.
-pub const RENDER_CAP: Duration = Duration::from_secs(20);
+pub(crate) const RENDER_CAP: Duration = Duration::from_secs(20);
 
 /// The most memory the child may allocate: far more than any check needs, and far less
 /// than a shader that makes the compiler grow without end would take from the machine.
 pub const MEMORY_CAP_BYTES: u64 = 3 << 30;
 
 /// The name a timeout gives while the child starts, before any view.
-pub const STARTING: &str = "start-up (building the shader and loading the model)";
+pub(crate) const STARTING: &str = "start-up (building the shader and loading the model)";
 
 /// Why a student's shader has no frames.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,7 +75,7 @@ impl std::fmt::Display for Failure {
 const EXIT_COMPILE: i32 = 3;
 
 /// How to start a child that serves `(shader, dir)`.
-pub type Starter<'a> = &'a dyn Fn(&Path, &Path) -> Command;
+pub(crate) type Starter<'a> = &'a dyn Fn(&Path, &Path) -> Command;
 
 /// A view as the parent waits for it: its name, its cap and the step's own time there.
 #[derive(Clone, Debug)]

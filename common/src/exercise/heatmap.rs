@@ -3,8 +3,8 @@
 
 /// Differences are multiplied by this before they are coloured, so that a change of
 /// `FULL_SCALE_CODES` or more is white.
-pub const GAIN: u32 = 4;
-pub const FULL_SCALE_CODES: u32 = 255 / GAIN;
+pub(crate) const GAIN: u32 = 4;
+pub(crate) const FULL_SCALE_CODES: u32 = 255 / GAIN;
 
 /// The scale in words, for captions.
 pub fn scale() -> String {

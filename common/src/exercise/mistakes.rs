@@ -91,7 +91,7 @@ pub fn up_to(step: &Step) -> Result<Vec<Mistake>> {
 }
 
 /// Reads a mistake file's header.
-pub fn read(path: &Path) -> Result<Mistake> {
+pub(crate) fn read(path: &Path) -> Result<Mistake> {
     let text = crate::files::read_text(path, crate::files::Kind::Shader)?;
     let field = |key: &str| {
         let prefix = format!("//! {key}: ");

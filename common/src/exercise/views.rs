@@ -13,7 +13,7 @@ use crate::settings::Settings;
 use crate::step::Step;
 
 /// The seed of the varied views: fixed, so every run and every machine checks the same.
-pub const SEED: u64 = 16;
+pub(crate) const SEED: u64 = 16;
 
 /// How many views come from the seed.
 pub const SEEDED_VIEWS: usize = 4;
@@ -43,7 +43,7 @@ impl View {
 }
 
 /// The lab section a step is, from its crate name (`step05_specular` → 5).
-pub fn step_number(step: &Step) -> u32 {
+pub(crate) fn step_number(step: &Step) -> u32 {
     let digits: String = (step.name.chars())
         .skip_while(|c| !c.is_ascii_digit())
         .take_while(char::is_ascii_digit)
@@ -52,7 +52,7 @@ pub fn step_number(step: &Step) -> u32 {
 }
 
 /// The coarse sphere of the `coarse mesh` view.
-pub fn coarse_model() -> PathBuf {
+pub(crate) fn coarse_model() -> PathBuf {
     crate::lab::assets_dir().join("models/coarse_sphere.obj")
 }
 
