@@ -23,7 +23,7 @@ const SECTIONS: [&str; 11] = [
 #[command(args_conflicts_with_subcommands = true, disable_help_subcommand = true)]
 pub struct Arguments {
     #[command(subcommand)]
-    pub(super) child: Option<Child>,
+    pub(super) mode: Option<Mode>,
     #[command(flatten)]
     pub(super) flags: Flags,
 }
@@ -54,7 +54,7 @@ pub(super) struct Flags {
 /// The modes of this program that the bench runs as its child processes, and the
 /// instruction count of a shader edit.
 #[derive(clap::Subcommand)]
-pub(super) enum Child {
+pub(super) enum Mode {
     /// One step 9 shader edit and its frames, for callgrind (see edit_count.rs)
     #[command(long_flag = "edit-count")]
     EditCount {

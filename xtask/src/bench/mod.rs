@@ -40,19 +40,19 @@ use common::headless::HeadlessContext;
 use xtask::display::Display;
 
 pub use self::arguments::Arguments;
-use self::arguments::{Child, Flags};
+use self::arguments::{Flags, Mode};
 
 /// `cargo xtask bench [FLAGS]`, or one of its child modes.
 pub fn main(arguments: Arguments) -> Result<()> {
-    match arguments.child {
+    match arguments.mode {
         None => run(&arguments.flags),
-        Some(Child::EditCount { piece }) => edit_count::run(piece.as_deref().unwrap_or_default()),
-        Some(Child::LoadObj { path }) => loads::child_load_obj(&path, loads::ObjLoader::Current),
-        Some(Child::LoadObjTobj { path }) => {
+        Some(Mode::EditCount { piece }) => edit_count::run(piece.as_deref().unwrap_or_default()),
+        Some(Mode::LoadObj { path }) => loads::child_load_obj(&path, loads::ObjLoader::Current),
+        Some(Mode::LoadObjTobj { path }) => {
             loads::child_load_obj(&path, loads::ObjLoader::Previous)
         }
-        Some(Child::CompileLevelChild { folder }) => compile_level::child(&folder),
-        Some(Child::WindowFrameChild(arguments)) => window_frame_child::child(arguments),
+        Some(Mode::CompileLevelChild { folder }) => compile_level::child(&folder),
+        Some(Mode::WindowFrameChild(arguments)) => window_frame_child::child(arguments),
     }
 }
 

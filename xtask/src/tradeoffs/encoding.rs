@@ -16,8 +16,11 @@ use super::timing::{self, Timing};
 
 const STEP: usize = 9;
 
-/// The encodes compared: name, target format and the curve it stores.
-const VARIANTS: [(&str, ColourFormat, fn(f64) -> f64); 3] = [
+/// An encode: its name, the target format it stores into and the curve it stores.
+type Variant = (&'static str, ColourFormat, fn(f64) -> f64);
+
+/// The encodes compared.
+const VARIANTS: [Variant; 3] = [
     (
         "FRAMEBUFFER_SRGB, SRGB8 target (the lab)",
         ColourFormat::Srgb8,
