@@ -165,21 +165,21 @@ impl Antialiasing {
         let (big_width, big_height) = (WIDTH * SUPERSAMPLING, HEIGHT * SUPERSAMPLING);
         let samples_per_pixel = SUPERSAMPLING * SUPERSAMPLING;
         let mut section = Section::new(
-        "6. Anti-aliasing",
-        &format!(
-            "The lab samples each pixel once, at its centre, so edges are stair-stepped. MSAA \
-         takes several coverage samples per pixel and shades once per pixel per triangle; \
-         GL averages them when the multisampled buffer is resolved (a blit). The reference \
-         is step {STEP} rendered at {big_width}×{big_height} ({samples_per_pixel} samples per \
-         pixel, each shaded) and averaged over {SUPERSAMPLING}×{SUPERSAMPLING} blocks in \
-         linear light. Errors over all pixels, over the edge pixels (near a silhouette, \
-         crease or depth step: the pixels the reference comparison's interior mask leaves out) and over \
-         the interior ones. MSAA frames are rendered to RGBA32F and resolved there for the \
-         errors, and to SRGB8 (with the resolve) for the times. A software renderer such as \
-         llvmpipe rasterizes, depth-tests, stores and resolves every sample on the CPU; a \
-         GPU does that in fixed-function hardware, so MSAA's cost here is not a GPU's."
-        ),
-    );
+            "6. Anti-aliasing",
+            &format!(
+                "The lab samples each pixel once, at its centre, so edges are stair-stepped. MSAA \
+             takes several coverage samples per pixel and shades once per pixel per triangle; \
+             GL averages them when the multisampled buffer is resolved (a blit). The reference \
+             is step {STEP} rendered at {big_width}×{big_height} ({samples_per_pixel} samples per \
+             pixel, each shaded) and averaged over {SUPERSAMPLING}×{SUPERSAMPLING} blocks in \
+             linear light. Errors over all pixels, over the edge pixels (near a silhouette, \
+             crease or depth step: the pixels the reference comparison's interior mask leaves out) and over \
+             the interior ones. MSAA frames are rendered to RGBA32F and resolved there for the \
+             errors, and to SRGB8 (with the resolve) for the times. A software renderer such as \
+             llvmpipe rasterizes, depth-tests, stores and resolves every sample on the CPU; a \
+             GPU does that in fixed-function hardware, so MSAA's cost here is not a GPU's."
+            ),
+        );
         section.paragraph(format!(
             "This GL allows up to {max_samples} samples (`GL_MAX_SAMPLES`) and renderbuffers up \
          to {max_size} pixels a side. {edge_pixels} edge pixels, {interior_pixels} interior.",

@@ -67,15 +67,15 @@ impl Precision {
             cpu_times,
         } = self;
         let mut section = Section::new(
-        "4. Precision: GPU f32 against the f64 reference",
-        "The GPU shades in 32-bit floats; the reference renders the same scene on the CPU \
-         in f64 with its own rasterizer and texture filtering (`reference/`), with \
-         the lab's formulas. Each step's exact (RGBA32F) frame is compared on the interior \
-         pixels, where the value does not depend on how an edge is resolved (the reference \
-         comparison's interior mask, background included); *px > 1 code* counts pixels that would show a \
-         different 8-bit code by more than one. The f64 cost is one CPU thread, not an \
-         optimized renderer: it says what exactness costs here, not what it must cost.",
-    );
+            "4. Precision: GPU f32 against the f64 reference",
+            "The GPU shades in 32-bit floats; the reference renders the same scene on the CPU \
+             in f64 with its own rasterizer and texture filtering (`reference/`), with \
+             the lab's formulas. Each step's exact (RGBA32F) frame is compared on the interior \
+             pixels, where the value does not depend on how an edge is resolved (the reference \
+             comparison's interior mask, background included); *px > 1 code* counts pixels that would show a \
+             different 8-bit code by more than one. The f64 cost is one CPU thread, not an \
+             optimized renderer: it says what exactness costs here, not what it must cost.",
+        );
         let mut table = Table::new(
             &[
                 &["step"][..],
