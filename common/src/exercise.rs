@@ -31,11 +31,11 @@ use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
 pub use verdict::summary;
 
 /// The environment variable that moves the exercises folder (`--exercise` files).
-pub const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
+pub(crate) const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
 
 /// Where a step's exercise file is: `STEP.glsl` in the folder `SHADING_LAB_EXERCISES`
 /// names, else in the workspace's `exercises/` (git-ignored).
-pub fn exercise_path(step: &Step) -> PathBuf {
+pub(crate) fn exercise_path(step: &Step) -> PathBuf {
     let folder = match std::env::var_os(EXERCISES_VARIABLE).filter(|v| !v.is_empty()) {
         Some(folder) => PathBuf::from(folder),
         None => mistakes::workspace_of(step)
@@ -46,7 +46,7 @@ pub fn exercise_path(step: &Step) -> PathBuf {
 }
 
 /// The lab's template shader, where step 1's exercise starts.
-pub fn template_path() -> PathBuf {
+pub(crate) fn template_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/template.glsl")
 }
 
@@ -60,7 +60,7 @@ pub fn start(step: &Step) -> Result<PathBuf> {
 }
 
 /// `start` with the exercise file at `path`.
-pub fn start_at(step: &Step, path: &Path) -> Result<()> {
+pub(crate) fn start_at(step: &Step, path: &Path) -> Result<()> {
     let path = path.to_path_buf();
     if path.exists() {
         println!(
@@ -226,7 +226,7 @@ pub(crate) fn slug(name: &str) -> String {
 /// The default report folder for a checked file, `NAME-check/`, never in the source
 /// tree: beside the file when it is in an `exercises/` folder, else in the working
 /// directory when that is outside the workspace, else in the system's temporary folder.
-pub fn default_report_dir(shader: &Path) -> PathBuf {
+pub(crate) fn default_report_dir(shader: &Path) -> PathBuf {
     let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
     let name = format!("{stem}-check");
     let folder = shader.parent().unwrap_or(Path::new("."));

@@ -62,3 +62,36 @@ pub fn reload_attempts(reloader: &ShaderReloader) -> usize {
 pub fn vertex_array(model: &Model) -> glow::VertexArray {
     model.vertex_array
 }
+
+/// Where exercise mode keeps its files: what the lab itself calls in `common::exercise`,
+/// for the tests of it.
+pub mod exercise {
+    use std::path::{Path, PathBuf};
+
+    use anyhow::Result;
+
+    use crate::Step;
+
+    /// The environment variable that moves the exercises folder.
+    pub const EXERCISES_VARIABLE: &str = crate::exercise::EXERCISES_VARIABLE;
+
+    /// Where a step's exercise file is.
+    pub fn exercise_path(step: &Step) -> PathBuf {
+        crate::exercise::exercise_path(step)
+    }
+
+    /// The lab's template shader, where step 1's exercise starts.
+    pub fn template_path() -> PathBuf {
+        crate::exercise::template_path()
+    }
+
+    /// `--exercise` with the exercise file at `path`: made unless it exists.
+    pub fn start_at(step: &Step, path: &Path) -> Result<()> {
+        crate::exercise::start_at(step, path)
+    }
+
+    /// The report folder `--check` writes into when none is given.
+    pub fn default_report_dir(shader: &Path) -> PathBuf {
+        crate::exercise::default_report_dir(shader)
+    }
+}
