@@ -4,7 +4,7 @@
 //! - `--exercise` starts (or reopens) `exercises/STEP.glsl`, a copy of the previous
 //!   step's shader, and the window checks it after each good save.
 //! - `--check FILE` renders FILE (in a child process, see [`child`]) and the step's
-//!   shader on the [`views`], prints a table and writes heat maps beside a report.
+//!   shader on the views (`views.rs`), prints a table and writes heat maps beside a report.
 //! - [`check::References`] and [`child::render`] are what `handout grade` calls.
 
 pub mod check;
@@ -14,7 +14,7 @@ pub(crate) mod live;
 pub mod mistakes;
 mod pixel;
 pub mod verdict;
-pub mod views;
+tools_modules!(views);
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -33,11 +33,11 @@ pub use pixel::explain;
 pub use verdict::summary;
 
 /// The environment variable that moves the exercises folder (`--exercise` files).
-pub const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
+pub(crate) const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
 
 /// Where a step's exercise file is: `STEP.glsl` in the folder `SHADING_LAB_EXERCISES`
 /// names, else in the workspace's `exercises/` (git-ignored).
-pub fn exercise_path(step: &Step) -> PathBuf {
+pub(crate) fn exercise_path(step: &Step) -> PathBuf {
     let folder = match std::env::var_os(EXERCISES_VARIABLE).filter(|v| !v.is_empty()) {
         Some(folder) => PathBuf::from(folder),
         None => mistakes::workspace_of(step)
@@ -48,20 +48,21 @@ pub fn exercise_path(step: &Step) -> PathBuf {
 }
 
 /// The lab's template shader, where step 1's exercise starts.
-pub fn template_path() -> PathBuf {
+pub(crate) fn template_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/template.glsl")
 }
 
 /// `--exercise`: makes the step's exercise file from the previous step's shader (step 1:
 /// the template) unless it exists, which is never overwritten. Returns its path.
+#[cfg(feature = "tools")]
 pub fn start(step: &Step) -> Result<PathBuf> {
     let path = exercise_path(step);
     start_at(step, &path)?;
     Ok(path)
 }
 
-/// [`start`] with the exercise file at `path`.
-pub fn start_at(step: &Step, path: &Path) -> Result<()> {
+/// `start` with the exercise file at `path`.
+pub(crate) fn start_at(step: &Step, path: &Path) -> Result<()> {
     let path = path.to_path_buf();
     if path.exists() {
         println!(
@@ -96,7 +97,7 @@ pub fn start_at(step: &Step, path: &Path) -> Result<()> {
 /// The window's lab in exercise mode. An exercise file that does not compile still
 /// opens: the shader it was made from draws, the error shows in the panel, and the
 /// first good save replaces it, as with any reload.
-pub fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+pub(crate) fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
     let error = match Lab::new(gl, step.clone(), options) {
         Ok(lab) => return Ok(lab),
         Err(error) => error,
@@ -115,7 +116,7 @@ pub fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab
 }
 
 /// Starts this step binary again as a render child (`--check-render FILE DIR`).
-pub fn step_child(shader: &Path, dir: &Path) -> Command {
+pub(crate) fn step_child(shader: &Path, dir: &Path) -> Command {
     let exe = std::env::current_exe()
         .unwrap_or_else(|_| PathBuf::from(std::env::args().next().unwrap_or_default()));
     let mut command = Command::new(exe);
@@ -213,7 +214,7 @@ pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> Strin
 }
 
 /// A file name for a view: `figure half-vector` → `figure-half-vector`.
-pub fn slug(name: &str) -> String {
+pub(crate) fn slug(name: &str) -> String {
     let mut slug = String::new();
     for c in name.chars() {
         if c.is_ascii_alphanumeric() {
@@ -228,7 +229,7 @@ pub fn slug(name: &str) -> String {
 /// The default report folder for a checked file, `NAME-check/`, never in the source
 /// tree: beside the file when it is in an `exercises/` folder, else in the working
 /// directory when that is outside the workspace, else in the system's temporary folder.
-pub fn default_report_dir(shader: &Path) -> PathBuf {
+pub(crate) fn default_report_dir(shader: &Path) -> PathBuf {
     let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
     let name = format!("{stem}-check");
     let folder = shader.parent().unwrap_or(Path::new("."));
@@ -276,7 +277,7 @@ pub fn write_report(
 }
 
 /// `--check FILE`: prints the table, writes the report; true when every view passes.
-pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
+pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     let mut lab = Lab::new(gl, step, &Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]))?;

@@ -118,7 +118,7 @@ pub struct Probe {
 
 /// The reference's step number for the lab's step.
 fn step_number(lab: &Lab) -> usize {
-    crate::exercise::views::step_number(&lab.step) as usize
+    lab.step.number() as usize
 }
 
 /// Checks that pixel (`x`, `y`), origin top-left, lies in a `width`×`height` image.

@@ -37,6 +37,15 @@ impl Step {
             adjust_defaults: |_| {},
         }
     }
+
+    /// The lab section the step is, from its crate name (`step05_specular` → 5).
+    pub fn number(&self) -> u32 {
+        let digits: String = (self.name.chars())
+            .skip_while(|c| !c.is_ascii_digit())
+            .take_while(char::is_ascii_digit)
+            .collect();
+        digits.parse().unwrap_or(0)
+    }
 }
 
 /// The path of a file in the calling crate, e.g. `shader_path!("shaders/fragment.glsl")`.

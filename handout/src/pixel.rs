@@ -116,7 +116,7 @@ pub fn one_pixel(
     let Some((_, x, y)) = best else {
         return Ok(None);
     };
-    let step = common::exercise::views::step_number(&lab.step) as usize;
+    let step = lab.step.number() as usize;
     let formulas = reference::Formulas::Guarded;
     let mut cache = TextureCache::default();
     let probe = reference::probe(&mut scene, step, formulas, x, y, &mut cache)?;

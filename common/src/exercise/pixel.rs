@@ -86,7 +86,7 @@ fn answer_at(step: &Step, model: &ObjData, view: &View, [x, y]: [u32; 2]) -> Res
     let settings = view_settings(&step_defaults(step, data), view)?;
     let [width, height] = CHECK_SIZE;
     let mut scene = crate::probe::reference_scene(data, &settings, width, height);
-    let number = super::views::step_number(step) as usize;
+    let number = step.number() as usize;
     let formulas = reference::Formulas::Guarded;
     reference::probe(
         &mut scene,

@@ -13,7 +13,7 @@ use crate::settings::Settings;
 use crate::step::Step;
 
 /// The seed of the varied views: fixed, so every run and every machine checks the same.
-pub const SEED: u64 = 16;
+pub(crate) const SEED: u64 = 16;
 
 /// How many views come from the seed.
 pub const SEEDED_VIEWS: usize = 4;
@@ -42,17 +42,8 @@ impl View {
     }
 }
 
-/// The lab section a step is, from its crate name (`step05_specular` → 5).
-pub fn step_number(step: &Step) -> u32 {
-    let digits: String = (step.name.chars())
-        .skip_while(|c| !c.is_ascii_digit())
-        .take_while(char::is_ascii_digit)
-        .collect();
-    digits.parse().unwrap_or(0)
-}
-
 /// The coarse sphere of the `coarse mesh` view.
-pub fn coarse_model() -> PathBuf {
+pub(crate) fn coarse_model() -> PathBuf {
     crate::lab::assets_dir().join("models/coarse_sphere.obj")
 }
 
@@ -74,7 +65,7 @@ pub fn list(step: &Step, defaults: &Settings) -> Result<Vec<View>> {
         }
         views.push(View::new(format!("figure {}", figure.name), overrides));
     }
-    views.extend(isolating(step_number(step), defaults));
+    views.extend(isolating(step.number(), defaults));
     views.extend(seeded(defaults));
     Ok(views)
 }

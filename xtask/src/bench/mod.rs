@@ -4,14 +4,15 @@
 //! window's frame interval, OBJ and cube-map loads, shader reload latency, and with
 //! `--build` the build times.
 //!
-//! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
-//! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug,
-//! scene, phases, required, cubemap, frame, window-frame, obj, reload, compile-level),
-//! `--no-write` (print only), `--before DIR` (release step binaries of an earlier build,
-//! run in turns with the current ones in the `required` rows). Large inputs
-//! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
-//! counting a shader edit's instructions under callgrind (see `edit_count.rs`).
+//! Flags (`cargo xtask bench --help`): `--build` (also time a cold build: minutes),
+//! `--frames N` (per step, default 300), `--runs N` (start-ups and loads, default 5),
+//! `--only a,b` (of the sections in `arguments.rs`), `--no-write` (print only), `--before DIR`
+//! (release step binaries of an earlier build, run in turns with the current ones in the
+//! `required` rows). Large inputs are generated under `target/bench-inputs/` on first
+//! use. `--edit-count` is for counting a shader edit's instructions under callgrind (see
+//! `edit_count.rs`).
 
+mod arguments;
 mod bare;
 mod compile_level;
 mod compile_times;
@@ -36,69 +37,22 @@ use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 use common::headless::HeadlessContext;
+use xtask::display::Display;
 
-struct Flags {
-    build: bool,
-    frames: usize,
-    runs: usize,
-    only: Option<Vec<String>>,
-    write: bool,
-    /// Release step binaries of an earlier build, for the `required` rows' before/after.
-    before: Option<PathBuf>,
-}
+pub use self::arguments::Arguments;
+use self::arguments::{Flags, Mode};
 
-impl Flags {
-    fn parse(mut args: impl Iterator<Item = String>) -> Result<Flags> {
-        let mut flags = Flags {
-            build: false,
-            frames: 300,
-            runs: 5,
-            only: None,
-            write: true,
-            before: None,
-        };
-        while let Some(arg) = args.next() {
-            let mut value = || args.next().with_context(|| format!("{arg} needs a value"));
-            match arg.as_str() {
-                "--build" => flags.build = true,
-                "--frames" => flags.frames = value()?.parse()?,
-                "--runs" => flags.runs = value()?.parse()?,
-                "--only" => flags.only = Some(value()?.split(',').map(str::to_string).collect()),
-                "--no-write" => flags.write = false,
-                "--before" => flags.before = Some(PathBuf::from(value()?)),
-                _ => bail!("unknown flag {arg} (see the top of xtask/src/bench/mod.rs)"),
-            }
+/// `cargo xtask bench [FLAGS]`, or one of its child modes.
+pub fn main(arguments: Arguments) -> Result<()> {
+    match arguments.mode {
+        None => run(&arguments.flags),
+        Some(Mode::EditCount { piece }) => edit_count::run(piece.as_deref().unwrap_or_default()),
+        Some(Mode::LoadObj { path }) => loads::child_load_obj(&path, loads::ObjLoader::Current),
+        Some(Mode::LoadObjTobj { path }) => {
+            loads::child_load_obj(&path, loads::ObjLoader::Previous)
         }
-        Ok(flags)
-    }
-
-    fn wants(&self, section: &str) -> bool {
-        self.only
-            .as_ref()
-            .is_none_or(|only| only.iter().any(|s| s == section))
-    }
-}
-
-/// `cargo xtask bench [FLAGS]`; `args` are the flags.
-pub fn main(args: Vec<String>) -> Result<()> {
-    let mut args = args.into_iter().peekable();
-    let child = match args.peek().map(String::as_str) {
-        Some("--load-obj") => Some(loads::ObjLoader::Current),
-        Some("--load-obj-tobj") => Some(loads::ObjLoader::Previous),
-        _ => None,
-    };
-    if args.peek().map(String::as_str) == Some("--edit-count") {
-        edit_count::run(&args.nth(1).unwrap_or_default())
-    } else if args.peek().map(String::as_str) == Some("--compile-level-child") {
-        let folder = args.nth(1).map(PathBuf::from).unwrap_or_default();
-        compile_level::child(&folder)
-    } else if args.peek().map(String::as_str) == Some("--window-frame-child") {
-        window_frame_child::child(args.skip(1))
-    } else if let Some(loader) = child {
-        let path = args.nth(1).map(PathBuf::from).unwrap_or_default();
-        loads::child_load_obj(&path, loader)
-    } else {
-        Flags::parse(args).and_then(|flags| run(&flags))
+        Some(Mode::CompileLevelChild { folder }) => compile_level::child(&folder),
+        Some(Mode::WindowFrameChild(arguments)) => window_frame_child::child(arguments),
     }
 }
 
@@ -165,6 +119,19 @@ fn step_binary(name: &str, release: bool) -> Result<PathBuf> {
 }
 
 fn run(flags: &Flags) -> Result<()> {
+    let results = measure(flags)?;
+    let table = results.markdown();
+    println!("{table}");
+    if flags.write {
+        let doc = workspace_dir().join("docs/performance.md");
+        report::write_into(&doc, &table)?;
+        eprintln!("wrote {}", doc.display());
+    }
+    Ok(())
+}
+
+/// Every section the flags ask for, in order.
+fn measure(flags: &Flags) -> Result<report::Results> {
     let exe = std::env::current_exe()?;
     let target_dir = exe
         .parent()
@@ -195,115 +162,12 @@ fn run(flags: &Flags) -> Result<()> {
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
     let display = (["startup", "reload", "scene", "window-frame", "required"].iter())
         .any(|section| flags.wants(section))
-        .then(tests::display::Display::find)
+        .then(xtask::display::Display::find)
         .flatten();
-    if flags.wants("startup") {
-        let binary = release_binary("step09_emissive")?;
-        results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
-    }
-    if flags.wants("debug") {
-        eprintln!("start-up of the debug build, in turns with the release build …");
-        let (debug, release) = (
-            debug_binary("step09_emissive")?,
-            release_binary("step09_emissive")?,
-        );
-        results.debug_build = Some(startup::measure_debug_build(
-            &debug, &release, &inputs, flags.runs,
-        )?);
-    }
-    if flags.wants("scene") {
-        let (release, debug) = (
-            release_binary("step09_emissive")?,
-            debug_binary("step09_emissive")?,
-        );
-        results.scenes = scene::measure(
-            [&release, &debug],
-            &context,
-            &inputs,
-            flags.runs,
-            flags.frames,
-            display.as_ref(),
-        )?;
-    }
-    if flags.wants("window-frame") {
-        match &display {
-            Some(display) => {
-                let repeats = ((flags.runs / 2).max(2), (flags.frames / 2).max(20));
-                results.window_frames = window_frame::measure_all(display, &inputs, repeats)?
-            }
-            None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
-        }
-    }
-    if flags.wants("required") {
-        results.required = required::measure(
-            release_binary,
-            flags.before.as_deref(),
-            &inputs,
-            flags.runs,
-            display.as_ref(),
-        )?;
-    }
-    if flags.wants("cubemap") {
-        eprintln!("cube map load …");
-        results.cube_map = Some(loads::measure_cube_map(
-            &context,
-            &inputs.cube_map,
-            flags.runs,
-        )?);
-    }
-    if flags.wants("frame") {
-        for n in 1..=9 {
-            eprintln!("frames: step {n} …");
-            results
-                .frames
-                .push(frame::measure_step(&context, n, flags.frames)?);
-        }
-    }
-    if flags.wants("obj") {
-        eprintln!("OBJ loads …");
-        let ball = common::lab::default_model_path();
-        for loader in [loads::ObjLoader::Current, loads::ObjLoader::Previous] {
-            for (name, path) in [
-                ("shader ball", &ball),
-                ("generated sphere", &inputs.sphere_obj),
-            ] {
-                let result = loads::measure_obj(name, path, flags.runs, loader)?;
-                if path == &inputs.sphere_obj && result.triangles != inputs.sphere_triangles {
-                    bail!(
-                        "the sphere loaded {} triangles, not {}",
-                        result.triangles,
-                        inputs.sphere_triangles
-                    );
-                }
-                match loader {
-                    loads::ObjLoader::Current => results.objs.push(result),
-                    loads::ObjLoader::Previous => results.previous_objs.push(result),
-                }
-            }
-        }
-    }
+    measure_start_ups(flags, &inputs, &context, display.as_ref(), &mut results)?;
+    measure_loads_and_frames(flags, &inputs, &context, &mut results)?;
     if flags.wants("reload") {
-        eprintln!("shader reload …");
-        results.reload = Some(reload::measure(&context, &inputs.folder, 24)?);
-        match &display {
-            Some(display) => {
-                eprintln!("shader reload in a window on display {} …", display.name);
-                let binary = release_binary("step09_emissive")?;
-                let scenes = scene::prepare(&inputs.folder)?;
-                let heavy = [
-                    "--model".to_string(),
-                    scenes.large.display().to_string(),
-                    "--envmap".to_string(),
-                    inputs.cube_map.display().to_string(),
-                ];
-                for view in [("shader ball", &[][..]), ("heavy house", &heavy[..])] {
-                    let result =
-                        window_reload::measure(&binary, display, &inputs.folder, view, 24)?;
-                    results.window_reload.push(result);
-                }
-            }
-            None => eprintln!("no display and no Xvfb: the window's reload is skipped"),
-        }
+        measure_reloads(&inputs, &context, display.as_ref(), &mut results)?;
     }
     drop(context);
     if flags.wants("compile-level") {
@@ -316,12 +180,139 @@ fn run(flags: &Flags) -> Result<()> {
 
     // Other processes' load changes every number here: say how it moved.
     results.machine += &format!(", {} at the end; {reference}", load_average());
-    let table = results.markdown();
-    println!("{table}");
-    if flags.write {
-        let doc = workspace_dir().join("docs/performance.md");
-        report::write_into(&doc, &table)?;
-        eprintln!("wrote {}", doc.display());
+    Ok(results)
+}
+
+/// The sections that start the step's binary: startup, debug, scene, window-frame and
+/// required.
+fn measure_start_ups(
+    flags: &Flags,
+    inputs: &inputs::Inputs,
+    context: &HeadlessContext,
+    display: Option<&Display>,
+    results: &mut report::Results,
+) -> Result<()> {
+    if flags.wants("startup") {
+        let binary = release_binary("step09_emissive")?;
+        results.startups = startup::measure_all(&binary, inputs, flags.runs, display)?;
+    }
+    if flags.wants("debug") {
+        eprintln!("start-up of the debug build, in turns with the release build …");
+        let (debug, release) = (
+            debug_binary("step09_emissive")?,
+            release_binary("step09_emissive")?,
+        );
+        results.debug_build = Some(startup::measure_debug_build(
+            &debug, &release, inputs, flags.runs,
+        )?);
+    }
+    if flags.wants("scene") {
+        let (release, debug) = (
+            release_binary("step09_emissive")?,
+            debug_binary("step09_emissive")?,
+        );
+        let binaries = [release.as_path(), debug.as_path()];
+        results.scenes =
+            scene::measure(binaries, context, inputs, flags.runs, flags.frames, display)?;
+    }
+    if flags.wants("window-frame") {
+        match display {
+            Some(display) => {
+                let repeats = ((flags.runs / 2).max(2), (flags.frames / 2).max(20));
+                results.window_frames = window_frame::measure_all(display, inputs, repeats)?
+            }
+            None => eprintln!("no display and no Xvfb: the window's frame interval is skipped"),
+        }
+    }
+    if flags.wants("required") {
+        let before = flags.before.as_deref();
+        results.required = required::measure(release_binary, before, inputs, flags.runs, display)?;
+    }
+    Ok(())
+}
+
+/// The headless sections: cubemap, frame and obj.
+fn measure_loads_and_frames(
+    flags: &Flags,
+    inputs: &inputs::Inputs,
+    context: &HeadlessContext,
+    results: &mut report::Results,
+) -> Result<()> {
+    if flags.wants("cubemap") {
+        eprintln!("cube map load …");
+        let cube_map = loads::measure_cube_map(context, &inputs.cube_map, flags.runs)?;
+        results.cube_map = Some(cube_map);
+    }
+    if flags.wants("frame") {
+        for n in 1..=9 {
+            eprintln!("frames: step {n} …");
+            results
+                .frames
+                .push(frame::measure_step(context, n, flags.frames)?);
+        }
+    }
+    if flags.wants("obj") {
+        eprintln!("OBJ loads …");
+        (results.objs, results.previous_objs) = measure_obj_loads(inputs, flags.runs)?;
+    }
+    Ok(())
+}
+
+/// The shader ball and the generated sphere, with the lab's loader and the previous one.
+fn measure_obj_loads(
+    inputs: &inputs::Inputs,
+    runs: usize,
+) -> Result<(Vec<loads::ObjResult>, Vec<loads::ObjResult>)> {
+    let ball = common::lab::default_model_path();
+    let files = [
+        ("shader ball", &ball),
+        ("generated sphere", &inputs.sphere_obj),
+    ];
+    let (mut current, mut previous) = (Vec::new(), Vec::new());
+    for loader in [loads::ObjLoader::Current, loads::ObjLoader::Previous] {
+        for (name, path) in files {
+            let result = loads::measure_obj(name, path, runs, loader)?;
+            if path == &inputs.sphere_obj && result.triangles != inputs.sphere_triangles {
+                bail!(
+                    "the sphere loaded {} triangles, not {}",
+                    result.triangles,
+                    inputs.sphere_triangles
+                );
+            }
+            match loader {
+                loads::ObjLoader::Current => current.push(result),
+                loads::ObjLoader::Previous => previous.push(result),
+            }
+        }
+    }
+    Ok((current, previous))
+}
+
+/// The shader edit headless, then in the window on the ball and on the heavy house.
+fn measure_reloads(
+    inputs: &inputs::Inputs,
+    context: &HeadlessContext,
+    display: Option<&Display>,
+    results: &mut report::Results,
+) -> Result<()> {
+    eprintln!("shader reload …");
+    results.reload = Some(reload::measure(context, &inputs.folder, 24)?);
+    let Some(display) = display else {
+        eprintln!("no display and no Xvfb: the window's reload is skipped");
+        return Ok(());
+    };
+    eprintln!("shader reload in a window on display {} …", display.name);
+    let binary = release_binary("step09_emissive")?;
+    let scenes = scene::prepare(&inputs.folder)?;
+    let heavy = [
+        "--model".to_string(),
+        scenes.large.display().to_string(),
+        "--envmap".to_string(),
+        inputs.cube_map.display().to_string(),
+    ];
+    for view in [("shader ball", &[][..]), ("heavy house", &heavy[..])] {
+        let result = window_reload::measure(&binary, display, &inputs.folder, view, 24)?;
+        results.window_reload.push(result);
     }
     Ok(())
 }

@@ -2,7 +2,9 @@
 //! the bare loop in a window made with the window's own GL setup. Each prints `frame
 //! done` after each frame, as the step binary does.
 
-use anyhow::{bail, Context, Result};
+use std::path::PathBuf;
+
+use anyhow::Result;
 use common::glow::HasContext;
 use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
 use common::tools::glutin::prelude::*;
@@ -19,47 +21,54 @@ use super::bare::BareFrame;
 use super::frame::{HEIGHT, WIDTH};
 
 /// `xtask bench --window-frame-child KIND STEP FRAMES [STEP OPTIONS]`.
-pub fn child(mut args: impl Iterator<Item = String>) -> Result<()> {
-    let kind = args.next().unwrap_or_default();
-    let step: usize = args.next().context("a step number")?.parse()?;
-    let frames: usize = args.next().context("a frame count")?.parse()?;
+#[derive(clap::Args)]
+pub struct Arguments {
+    kind: ChildKind,
+    step: usize,
+    frames: usize,
+    #[arg(long)]
+    model: Option<PathBuf>,
+    #[arg(long)]
+    envmap: Option<String>,
+}
+
+/// The same view headless, or the bare loop in a window (as the lab's window asks for
+/// its GL, or with EGL).
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ChildKind {
+    Headless,
+    Bare,
+    BareEgl,
+}
+
+pub fn child(arguments: Arguments) -> Result<()> {
+    let Arguments {
+        kind, step, frames, ..
+    } = arguments;
     let mut options = Options::with_size(WIDTH, HEIGHT);
-    while let Some(flag) = args.next() {
-        let value = args
-            .next()
-            .with_context(|| format!("{flag} needs a value"))?;
-        match flag.as_str() {
-            "--model" => options.model = Some(value.into()),
-            "--envmap" => options.envmap = Some(value),
-            _ => bail!("the child takes --model and --envmap, not {flag}"),
-        }
-    }
-    match kind.as_str() {
-        "headless" => headless(step, frames, &options),
-        "bare" | "bare-egl" => {
-            let api = match kind.as_str() {
-                "bare" => ApiPreference::FallbackEgl, // what the window asks for
-                _ => ApiPreference::PreferEgl,
-            };
-            let mut app = BareApp {
-                step,
-                frames,
-                options,
-                api,
-                running: None,
-                error: None,
-            };
-            EventLoop::new()?.run_app(&mut app)?;
-            app.error.map_or(Ok(()), Err)
-        }
-        _ => bail!("unknown kind {kind}"),
-    }
+    options.model = arguments.model;
+    options.envmap = arguments.envmap;
+    let api = match kind {
+        ChildKind::Headless => return headless(step, frames, &options),
+        ChildKind::Bare => ApiPreference::FallbackEgl, // what the window asks for
+        ChildKind::BareEgl => ApiPreference::PreferEgl,
+    };
+    let mut app = BareApp {
+        step,
+        frames,
+        options,
+        api,
+        running: None,
+        error: None,
+    };
+    EventLoop::new()?.run_app(&mut app)?;
+    app.error.map_or(Ok(()), Err)
 }
 
 fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let mut lab = Lab::new(gl, tests::step(step), options)?;
+    let mut lab = Lab::new(gl, all_steps::step(step), options)?;
     let target = RenderTarget::new(gl, WIDTH, HEIGHT, TargetFormat::Srgb8)?;
     target.bind(gl);
     for _ in 0..frames {
@@ -85,7 +94,7 @@ impl BareApp {
         let size = PhysicalSize::new(panel + WIDTH, HEIGHT);
         let attributes = Window::default_attributes().with_inner_size(size);
         let parts = create_window(event_loop, attributes, self.api)?;
-        let mut lab = Lab::new(&parts.gl, tests::step(self.step), &self.options)?;
+        let mut lab = Lab::new(&parts.gl, all_steps::step(self.step), &self.options)?;
         let viewport = [panel as i32, 0, WIDTH as i32, HEIGHT as i32];
         lab.render(&parts.gl, viewport); // sets the uniforms the bare frame reads back
         let bare = BareFrame::new(&parts.gl, &lab, viewport)?;
