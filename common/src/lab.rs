@@ -2,6 +2,7 @@
 //! renderer that both the window and `--screenshot` use.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use anyhow::Result;
 use glam::Vec4Swizzles;
@@ -19,7 +20,7 @@ use crate::settings_file;
 use crate::shader::{build_program, read_source, Program};
 use crate::step::{Frame, Step};
 use crate::texture::{self, CubeMapDecode};
-pub use environment::Environment;
+pub use environment::{Environment, Polled};
 
 /// The bundled models, shaders and cube maps.
 pub fn assets_dir() -> PathBuf {
@@ -124,8 +125,24 @@ impl Preparing {
     }
 
     pub fn finish(self, gl: &glow::Context) -> Result<Lab> {
+        Lab::from_prepared(gl, self.join()?, None)
+    }
+
+    /// As [`Self::finish`], but a cube map decoding since the start is uploaded between
+    /// frames by [`Lab::poll_environment`], and the stand-in is drawn until it is
+    /// complete: for the window, whose first frame then waits for none of it. `wake` is
+    /// called from a decoding thread each time a face is ready.
+    pub fn finish_while_loading(
+        self,
+        gl: &glow::Context,
+        wake: Arc<dyn Fn() + Send + Sync>,
+    ) -> Result<Lab> {
+        Lab::from_prepared(gl, self.join()?, Some(wake))
+    }
+
+    fn join(self) -> Result<Prepared> {
         match self.0.join() {
-            Ok(prepared) => Lab::from_prepared(gl, prepared?),
+            Ok(prepared) => prepared,
             Err(_) => anyhow::bail!("loading the scene failed unexpectedly"),
         }
     }
@@ -134,7 +151,7 @@ impl Preparing {
 impl Lab {
     /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
     pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
-        Lab::from_prepared(gl, Lab::prepare(step, options)?)
+        Lab::from_prepared(gl, Lab::prepare(step, options)?, None)
     }
 
     /// The part of [`Lab::new`] that needs no GL context.
@@ -190,8 +207,13 @@ impl Lab {
     }
 
     /// The part of [`Lab::new`] that needs the GL context: uploads and builds, and loads
-    /// the textures the program samples.
-    pub fn from_prepared(gl: &glow::Context, prepared: Prepared) -> Result<Lab> {
+    /// the textures the program samples (the cube map later, with `wake`: see
+    /// [`Preparing::finish_while_loading`]).
+    fn from_prepared(
+        gl: &glow::Context,
+        prepared: Prepared,
+        wake: Option<Arc<dyn Fn() + Send + Sync>>,
+    ) -> Result<Lab> {
         let Prepared {
             step,
             settings,
@@ -210,7 +232,10 @@ impl Lab {
         )?;
         let reloader = ShaderReloader::new(&vertex_shader_path(), &fragment_shader, Some(sources));
         let mut environment = Environment::new(gl, &settings.environment, early_cube_map)?;
-        environment.load_for(gl, &program)?;
+        match wake {
+            Some(wake) => environment.start_loading(gl, &program, wake)?,
+            None => environment.load_for(gl, &program)?,
+        }
         messages.extend(model.load_maps(gl, |sampler| program.is_active(sampler)).1);
         let light_sphere = LightSphere::new(gl)?;
         unsafe {
@@ -419,6 +444,20 @@ impl Lab {
         self.environment.set(gl, name_or_dir, &self.program)?;
         self.settings.environment = name_or_dir.to_string();
         Ok(())
+    }
+
+    /// Uploads the next face of a cube map being loaded while the window draws, if one
+    /// is decoded. If it cannot be loaded and the program samples it, that program
+    /// cannot draw, and the error is returned; otherwise it is a warning, and the cube
+    /// map is loaded again when a shader samples it.
+    pub fn poll_environment(&mut self, gl: &glow::Context) -> Result<Polled> {
+        match self.environment.poll(gl) {
+            Err(e) if !self.program.samples_cube_map() => {
+                self.messages.push(format!("warning: {e:#}"));
+                Ok(Polled::Done)
+            }
+            polled => polled,
+        }
     }
 
     /// Moves time on: the light animation.

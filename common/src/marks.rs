@@ -6,7 +6,8 @@ use crate::reload::Reload;
 /// Lines on stderr that let a parent process time a run without its exit: with
 /// `SHADING_LAB_MARK_FIRST_FRAME` set, `first frame done` after the first finished frame
 /// (rendered and, in a window, swapped) and `reloaded frame done` after the first frame
-/// drawn with a reloaded shader; with `SHADING_LAB_MARK_FRAMES` set, `frame done` after
+/// drawn with a reloaded shader, `complete frame done` after the first frame drawn with
+/// the complete cube map (in a window, where the first may show its stand-in); with `SHADING_LAB_MARK_FRAMES` set, `frame done` after
 /// every frame, so a test can tell an idle window (which draws nothing) from a busy one.
 #[derive(Default)]
 pub(crate) struct FrameMarks {
@@ -19,8 +20,12 @@ impl FrameMarks {
         self.reloaded |= matches!(outcome, Reload::Loaded(_));
     }
 
-    pub(crate) fn frame_done(&mut self) {
+    /// `complete`: the frame was drawn with everything loaded (no stand-in cube map).
+    pub(crate) fn frame_done(&mut self, complete: bool) {
         mark_first_frame();
+        if complete {
+            mark_complete_frame();
+        }
         if marks_every_frame() {
             eprintln!("frame done");
         }
@@ -36,6 +41,17 @@ pub(crate) fn mark_first_frame() {
     FIRST.call_once(|| {
         if marks_first_frames() {
             eprintln!("first frame done");
+        }
+    });
+}
+
+/// `complete frame done`, once per process: after the first frame drawn with the
+/// complete cube map (the window draws frames with a stand-in while it loads).
+pub(crate) fn mark_complete_frame() {
+    static FIRST: std::sync::Once = std::sync::Once::new();
+    FIRST.call_once(|| {
+        if marks_first_frames() {
+            eprintln!("complete frame done");
         }
     });
 }

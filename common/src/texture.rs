@@ -18,7 +18,10 @@ use glow::HasContext;
 pub use cache::TextureCache;
 #[cfg(feature = "tools")]
 pub(crate) use cube::read_cube_faces;
-pub use cube::{check_cube_map_folder, cube_face_path, load_cube_map, CubeMapDecode, CUBE_FACES};
+pub use cube::{
+    check_cube_map_folder, cube_face_path, load_cube_map, CubeMapDecode, CubeMapUpload, Uploading,
+    CUBE_FACES,
+};
 use decode::read_rgba_within;
 pub use decode::{read_rgba, MAX_IMAGE_SIDE};
 pub use limits::gl_limit;

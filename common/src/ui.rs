@@ -184,8 +184,8 @@ pub fn panel(
             reset_light = ui.button("Reset light").clicked();
         });
         section(ui, "Environment", |ui| {
-            let sampled = lab.program.samples_cube_map();
-            environment(ui, &reads, state, &mut lab.settings, sampled, &mut actions)
+            let cube_map = (lab.program.samples_cube_map(), lab.environment.is_loading());
+            environment(ui, &reads, state, &mut lab.settings, cube_map, &mut actions)
         });
         section(ui, "Camera", |ui| camera(ui, &mut lab.settings.camera));
         let mut reset_material = false;

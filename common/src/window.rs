@@ -19,7 +19,7 @@ use crate::cli::Options;
 use crate::exercise::live::LiveCheck;
 use crate::files;
 use crate::headless::{non_finite_warning, read_rgb8};
-use crate::lab::{Lab, Preparing};
+use crate::lab::{Lab, Polled, Preparing};
 use crate::marks::FrameMarks;
 use crate::reload::POLL_INTERVAL;
 use crate::settings::CameraSettings;
@@ -218,7 +218,10 @@ impl ApplicationHandler for App {
             }
             WindowEvent::RedrawRequested => {
                 self.frames += 1;
-                let last = self.options.frames.is_some_and(|n| self.frames >= n);
+                // `--frames N` ends on a frame drawn with the complete cube map, so that
+                // a saved picture never shows the stand-in.
+                let loading = running.lab.environment.is_loading();
+                let last = !loading && self.options.frames.is_some_and(|n| self.frames >= n);
                 let capture = if last {
                     self.options.window_capture.as_deref()
                 } else {
@@ -245,10 +248,27 @@ impl ApplicationHandler for App {
             running.reloaded(&outcome);
             self.redraw.request(Duration::ZERO);
         }
+        // The cube map's faces, one per turn of the loop, after the first frame: input
+        // is handled between them, and the frame after the last one draws with it.
+        if self.frames > 0 {
+            match running.lab.poll_environment(&running.gl) {
+                Ok(Polled::Idle) => {}
+                Ok(Polled::Face) => self.redraw.wake(),
+                Ok(Polled::Done) => self.redraw.request(Duration::ZERO),
+                Err(error) => {
+                    self.error = Some(error);
+                    event_loop.exit();
+                    return;
+                }
+            }
+        }
         let light = &running.lab.settings.light;
         let animating = light.yaw_speed != 0.0 || light.pitch_speed != 0.0;
         let now = Instant::now();
-        if self.options.frames.is_some() || animating || self.redraw.take_due(now) {
+        // `--frames N` draws on and on up to N; then only when something asks (the last
+        // face of the cube map does).
+        let counting = self.options.frames.is_some_and(|n| self.frames < n);
+        if counting || animating || self.redraw.take_due(now) {
             running.window.request_redraw();
             event_loop.set_control_flow(ControlFlow::Wait);
         } else {
@@ -336,11 +356,13 @@ impl Running {
         if let Err(e) = self.surface.swap_buffers(&self.context) {
             eprintln!("warning: swap buffers failed: {e}");
         }
-        self.marks.frame_done();
-        // Once per new program, after its first frame is shown (so as not to delay it):
-        // its NaN and infinite pixels, which the screen shows black, counted in a float
-        // frame and said.
-        if width > panel && height > 0 && self.counted_program != Some(self.lab.program.program) {
+        let loading = self.lab.environment.is_loading();
+        self.marks.frame_done(!loading);
+        // Once per new program, after its first frame with the complete cube map is
+        // shown (so as not to delay it): its NaN and infinite pixels, which the screen
+        // shows black, counted in a float frame and said.
+        let counted = self.counted_program == Some(self.lab.program.program);
+        if width > panel && height > 0 && !loading && !counted {
             self.counted_program = Some(self.lab.program.program);
             match non_finite_warning(gl, &mut self.lab, width - panel, height) {
                 Ok(Some(warning)) => {
@@ -403,8 +425,9 @@ fn open(
     });
     let on_repaint = redraw.clone();
     (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
+    let on_face = redraw.clone();
     let mut lab = match prepared {
-        Some(preparing) => preparing.finish(&gl)?,
+        Some(preparing) => preparing.finish_while_loading(&gl, Arc::new(move || on_face.wake()))?,
         None if options.exercise => crate::exercise::open_lab(&gl, step, options)?,
         None => Lab::new(&gl, step, options)?,
     };

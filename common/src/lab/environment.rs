@@ -1,13 +1,16 @@
 //! The environment cube map, loaded only once a shader samples it. Until then the
-//! step's `Frame` hands out a 1×1 black stand-in, which nothing samples.
+//! step's `Frame` hands out a 1×1 black stand-in, which nothing samples. The window may
+//! also draw with the stand-in while the faces are still being decoded and uploaded
+//! ([`Environment::start_loading`]); a picture that is saved never does.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use anyhow::{Context as _, Result};
 use glow::HasContext;
 
 use crate::shader::Program;
-use crate::texture::{self, CubeMapDecode};
+use crate::texture::{self, CubeMapDecode, CubeMapUpload, Uploading};
 
 pub struct Environment {
     /// As chosen: a bundled cube map's name or a folder.
@@ -17,7 +20,21 @@ pub struct Environment {
     /// Its faces being decoded since before the GL context was made, if it was guessed
     /// that the shader samples it.
     early: Option<CubeMapDecode>,
+    /// Its faces being uploaded one by one between frames, since the window opened.
+    loading: Option<CubeMapUpload>,
     stand_in: glow::Texture,
+}
+
+/// What [`Environment::poll`] did.
+#[derive(Debug, PartialEq, Eq)]
+pub enum Polled {
+    /// Nothing: no cube map is being loaded, or its next face is not decoded yet.
+    Idle,
+    /// One more face is uploaded; the next may be waiting.
+    Face,
+    /// The loading is over: the next frame draws with the complete cube map (or, after
+    /// a warning, with the stand-in still).
+    Done,
 }
 
 impl Environment {
@@ -34,6 +51,7 @@ impl Environment {
             early: early.filter(|decode| decode.folder() == folder),
             folder,
             loaded: None,
+            loading: None,
             stand_in: black_cube_map(gl)?,
         })
     }
@@ -47,22 +65,78 @@ impl Environment {
         self.loaded.is_some()
     }
 
-    /// Loads the cube map if `program` samples it and it is not loaded yet.
+    /// Whether its faces are still being uploaded while the stand-in is drawn.
+    pub fn is_loading(&self) -> bool {
+        self.loading.is_some()
+    }
+
+    /// Loads the cube map if `program` samples it and it is not loaded yet, waiting for
+    /// the rest of a load in progress.
     pub fn load_for(&mut self, gl: &glow::Context, program: &Program) -> Result<()> {
         if !program.samples_cube_map() || self.loaded.is_some() {
             return Ok(());
         }
-        let texture = match self.early.take() {
-            Some(decode) => decode.upload(gl),
-            None => texture::load_cube_map(gl, &self.folder),
+        let texture = match (self.loading.take(), self.early.take()) {
+            (Some(upload), _) => upload.finish(gl),
+            (None, Some(decode)) => decode.upload(gl),
+            (None, None) => texture::load_cube_map(gl, &self.folder),
         };
-        self.loaded = Some(texture.with_context(|| {
-            format!(
-                "the shader samples the environment cube map `{}`",
-                self.name
-            )
-        })?);
+        self.loaded = Some(texture.with_context(|| self.sampled_by_shader())?);
         Ok(())
+    }
+
+    /// As [`Self::load_for`], but a decode started early is uploaded face by face by
+    /// [`Self::poll`] while the stand-in is drawn; `wake` is called from a decoding
+    /// thread each time a face is ready.
+    pub fn start_loading(
+        &mut self,
+        gl: &glow::Context,
+        program: &Program,
+        wake: Arc<dyn Fn() + Send + Sync>,
+    ) -> Result<()> {
+        if !program.samples_cube_map() || self.loaded.is_some() || self.loading.is_some() {
+            return Ok(());
+        }
+        let Some(decode) = self.early.take() else {
+            return self.load_for(gl, program);
+        };
+        let upload = decode
+            .begin_upload(gl)
+            .with_context(|| self.sampled_by_shader())?;
+        upload.on_face(wake);
+        self.loading = Some(upload);
+        Ok(())
+    }
+
+    /// Uploads the next decoded face of a load in progress, if one is ready. On an
+    /// error the stand-in stays and nothing is loading any more.
+    pub fn poll(&mut self, gl: &glow::Context) -> Result<Polled> {
+        let Some(upload) = self.loading.take() else {
+            return Ok(Polled::Idle);
+        };
+        let had = upload.faces();
+        match upload.next_face(gl, false) {
+            Ok(Uploading::Pending(upload)) => {
+                let polled = match upload.faces() > had {
+                    true => Polled::Face,
+                    false => Polled::Idle,
+                };
+                self.loading = Some(upload);
+                Ok(polled)
+            }
+            Ok(Uploading::Done(texture)) => {
+                self.loaded = Some(texture);
+                Ok(Polled::Done)
+            }
+            Err(e) => Err(e.context(self.sampled_by_shader())),
+        }
+    }
+
+    fn sampled_by_shader(&self) -> String {
+        format!(
+            "the shader samples the environment cube map `{}`",
+            self.name
+        )
     }
 
     /// Switches to another cube map, loaded now if `program` samples it; on failure
@@ -83,10 +157,16 @@ impl Environment {
         if let Some(texture) = self.loaded.take() {
             unsafe { gl.delete_texture(texture) };
         }
+        if let Some(upload) = self.loading.take() {
+            upload.delete(gl);
+        }
         self.early = None;
     }
 
     pub fn delete(&self, gl: &glow::Context) {
+        if let Some(upload) = &self.loading {
+            upload.delete(gl);
+        }
         unsafe {
             if let Some(texture) = self.loaded {
                 gl.delete_texture(texture);

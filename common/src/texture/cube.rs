@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc;
+use std::sync::{mpsc, Arc, Mutex};
 
 use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
@@ -114,26 +114,38 @@ enum Decoded {
     Done(Result<()>),
 }
 
+/// What a decoding thread calls after each face it hands over: the window's wake-up.
+type Wake = Arc<Mutex<Option<Arc<dyn Fn() + Send + Sync>>>>;
+
 /// A cube map's faces and mip levels being decoded on worker threads.
 pub struct CubeMapDecode {
     folder: PathBuf,
     decoded: mpsc::Receiver<Decoded>,
+    wake: Wake,
 }
 
 impl CubeMapDecode {
     /// Starts decoding the folder's faces now; [`Self::upload`] takes them.
     pub fn start(folder: &Path, max_side: u32) -> CubeMapDecode {
         let (sender, decoded) = mpsc::channel();
-        let thread_folder = folder.to_path_buf();
+        let wake: Wake = Arc::default();
+        let (thread_folder, thread_wake) = (folder.to_path_buf(), wake.clone());
         let spawned = std::thread::Builder::new()
             .name("cube map decode".into())
             .spawn(move || {
+                let woken = |sent| {
+                    let wake = thread_wake.lock().map(|w| w.clone()).ok().flatten();
+                    if let Some(wake) = wake {
+                        wake();
+                    }
+                    sent
+                };
                 let result = read_cube_levels(&thread_folder, true, max_side, |face, levels| {
                     // The receiver gone means the cube map is no longer wanted.
-                    (sender.send(Decoded::Face(face, levels)))
+                    woken(sender.send(Decoded::Face(face, levels)))
                         .map_err(|_| anyhow!("the cube map is no longer wanted"))
                 });
-                let _ = sender.send(Decoded::Done(result));
+                let _ = woken(sender.send(Decoded::Done(result)));
             });
         if let Err(e) = spawned {
             let (sender, failed) = mpsc::channel();
@@ -141,11 +153,13 @@ impl CubeMapDecode {
             return CubeMapDecode {
                 folder: folder.to_path_buf(),
                 decoded: failed,
+                wake,
             };
         }
         CubeMapDecode {
             folder: folder.to_path_buf(),
             decoded,
+            wake,
         }
     }
 
@@ -163,70 +177,159 @@ impl CubeMapDecode {
 
     /// Uploads the faces as they are decoded, in face order, and makes the texture.
     pub fn upload(self, gl: &glow::Context) -> Result<glow::Texture> {
+        self.begin_upload(gl)?.finish(gl)
+    }
+
+    /// Makes the texture, to take the faces one by one with [`CubeMapUpload::next_face`].
+    pub fn begin_upload(self, gl: &glow::Context) -> Result<CubeMapUpload> {
         let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
         check_cube_map_fits(gl, &self.folder, max_side)?;
         clear_gl_errors(gl);
         let texture = unsafe { gl.create_texture().map_err(|e| anyhow!(e))? };
-        let uploaded = self.upload_faces(gl, texture, max_side);
-        unsafe {
-            if let Err(e) = uploaded {
-                gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-                gl.delete_texture(texture);
-                return Err(e);
-            }
-            let parameters = [
-                (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
-                (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-                (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-                (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-                (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
-            ];
-            for (name, value) in parameters {
-                gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
-            }
-            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+        Ok(CubeMapUpload {
+            decode: self,
+            texture,
+            max_side,
+            storage: false,
+            faces: 0,
+        })
+    }
+}
+
+/// A cube map whose faces are uploaded as they are decoded, while frames go on.
+pub struct CubeMapUpload {
+    decode: CubeMapDecode,
+    texture: glow::Texture,
+    max_side: u32,
+    storage: bool,
+    /// How many faces are uploaded.
+    faces: usize,
+}
+
+/// What [`CubeMapUpload::next_face`] did.
+pub enum Uploading {
+    /// Not all six faces are in yet.
+    Pending(CubeMapUpload),
+    /// The complete, mipmapped cube map.
+    Done(glow::Texture),
+}
+
+impl CubeMapUpload {
+    /// `wake` is called (on a decoding thread) each time a face is ready to be uploaded,
+    /// and when the decoding ends.
+    pub fn on_face(&self, wake: Arc<dyn Fn() + Send + Sync>) {
+        if let Ok(mut slot) = self.decode.wake.lock() {
+            *slot = Some(wake);
         }
-        Ok(texture)
     }
 
-    fn upload_faces(&self, gl: &glow::Context, texture: glow::Texture, max: u32) -> Result<()> {
-        let mut storage = false;
-        for decoded in self.decoded.iter() {
-            let (face, levels) = match decoded {
-                Decoded::Face(face, levels) => (face, levels),
-                Decoded::Done(result) => return result,
-            };
-            let size = levels[0].width();
-            if size > max {
-                bail!(
-                    "cube map {}: its {size}×{size} faces are larger than this driver allows \
-                     ({max}×{max}); try smaller faces",
-                    self.folder.display()
-                );
+    /// How many of the six faces are uploaded.
+    pub fn faces(&self) -> usize {
+        self.faces
+    }
+
+    /// Uploads the next face if it is decoded (with `wait`, once it is), or finishes the
+    /// texture once the six are in. On an error the texture is deleted.
+    pub fn next_face(self, gl: &glow::Context, wait: bool) -> Result<Uploading> {
+        let decoded = match wait {
+            true => self.decode.decoded.recv().ok(),
+            false => match self.decode.decoded.try_recv() {
+                Ok(decoded) => Some(decoded),
+                Err(mpsc::TryRecvError::Empty) => return Ok(Uploading::Pending(self)),
+                Err(mpsc::TryRecvError::Disconnected) => None,
+            },
+        };
+        let texture = self.texture;
+        let outcome = match decoded {
+            Some(Decoded::Face(face, levels)) => self.upload_face(gl, face, levels),
+            Some(Decoded::Done(Ok(()))) if self.faces == CUBE_FACES.len() => {
+                finish(gl, texture);
+                return Ok(Uploading::Done(texture));
             }
+            Some(Decoded::Done(Err(e))) => Err(e),
+            Some(Decoded::Done(Ok(()))) | None => Err(anyhow!(
+                "cube map {}: its decoding stopped before all six faces were read",
+                self.decode.folder.display()
+            )),
+        };
+        if outcome.is_err() {
             unsafe {
-                gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
-                if face == 0 {
-                    storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
-                }
-                let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
-                for (level, image) in levels.iter().enumerate() {
-                    upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
-                }
+                gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+                gl.delete_texture(texture);
             }
-            // `levels` is dropped here: the driver holds the face now.
-            check_upload(gl).map_err(|e| {
-                anyhow!(
-                    "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
-                     try smaller faces (this driver allows at most {max}×{max}, memory permitting)",
-                    self.folder.display()
-                )
-            })?;
         }
-        bail!(
-            "cube map {}: its decoding stopped before all six faces were read",
-            self.folder.display()
-        )
+        outcome.map(Uploading::Pending)
+    }
+
+    /// Uploads the rest of the faces, waiting for each, and makes the texture.
+    pub fn finish(mut self, gl: &glow::Context) -> Result<glow::Texture> {
+        loop {
+            match self.next_face(gl, true)? {
+                Uploading::Done(texture) => return Ok(texture),
+                Uploading::Pending(rest) => self = rest,
+            }
+        }
+    }
+
+    /// Deletes the texture made so far (the decoding stops once this is dropped).
+    pub fn delete(&self, gl: &glow::Context) {
+        unsafe { gl.delete_texture(self.texture) };
+    }
+
+    fn upload_face(
+        mut self,
+        gl: &glow::Context,
+        face: usize,
+        levels: Vec<image::RgbaImage>,
+    ) -> Result<CubeMapUpload> {
+        let (size, max) = (levels[0].width(), self.max_side);
+        if size > max {
+            bail!(
+                "cube map {}: its {size}×{size} faces are larger than this driver allows \
+                 ({max}×{max}); try smaller faces",
+                self.decode.folder.display()
+            );
+        }
+        unsafe {
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(self.texture));
+            if face == 0 {
+                self.storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
+            }
+            let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
+            for (level, image) in levels.iter().enumerate() {
+                upload_level(gl, target, level, image, ColourSpace::Srgb, self.storage);
+            }
+            // Frames are drawn between faces: leave no half-made texture bound.
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+        }
+        drop(levels); // the driver holds the face now
+        check_upload(gl).map_err(|e| {
+            anyhow!(
+                "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
+                 try smaller faces (this driver allows at most {max}×{max}, memory permitting)",
+                self.decode.folder.display()
+            )
+        })?;
+        self.faces += 1;
+        Ok(self)
+    }
+}
+
+/// The sampling parameters of a complete cube map.
+fn finish(gl: &glow::Context, texture: glow::Texture) {
+    unsafe {
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
+        let parameters = [
+            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
+        ];
+        for (name, value) in parameters {
+            gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
+        }
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
     }
 }
 

@@ -22,13 +22,14 @@ fn bundled_meaning(name: &str) -> Option<&'static str> {
     }
 }
 
-/// The ambient light and the cube map (`sampled`: whether the shader samples one).
+/// The ambient light and the cube map (`cube_map`: whether the shader samples one, and
+/// whether it is still loading, drawn meanwhile with a black stand-in).
 pub(super) fn environment(
     ui: &mut Ui,
     reads: &Reads,
     state: &UiState,
     settings: &mut Settings,
-    sampled: bool,
+    (sampled, loading): (bool, bool),
     actions: &mut Vec<Action>,
 ) {
     reads.control(ui, &["ambientLightColourAndIntensity"], |ui| {
@@ -62,5 +63,9 @@ pub(super) fn environment(
         })
         .response
         .on_hover_text(hover);
+    if loading {
+        ui.label("Environment map: loading…")
+            .on_hover_text("Drawn black until its six faces are in");
+    }
     reads.note(ui, &["environmentCubeTexture"]);
 }

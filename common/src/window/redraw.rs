@@ -37,6 +37,11 @@ impl Redraw {
         }
     }
 
+    /// Wakes the event loop without asking for a draw (for work it does between frames).
+    pub fn wake(&self) {
+        let _ = self.proxy.send_event(());
+    }
+
     /// Whether a draw is due by `now`; a due request is taken.
     pub fn take_due(&self, now: Instant) -> bool {
         let mut at = self.lock();
