@@ -176,7 +176,8 @@ impl Environment {
     }
 }
 
-/// A 1×1 black cube map: what a step binds while no shader samples the environment.
+/// A 1×1 black cube map: what a step binds while no shader samples the environment,
+/// or while it loads.
 fn black_cube_map(gl: &glow::Context) -> Result<glow::Texture> {
     unsafe {
         let texture = gl.create_texture().map_err(|e| anyhow::anyhow!(e))?;
@@ -194,9 +195,14 @@ fn black_cube_map(gl: &glow::Context) -> Result<glow::Texture> {
                 glow::PixelUnpackData::Slice(Some(&[0, 0, 0, 255])),
             );
         }
+        // The loaded cube map's sampling, so that drawing with it after the stand-in
+        // needs no new shader variant (llvmpipe compiles one per sampler state).
         for (name, value) in [
-            (glow::TEXTURE_MIN_FILTER, glow::NEAREST),
-            (glow::TEXTURE_MAG_FILTER, glow::NEAREST),
+            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
         ] {
             gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
         }

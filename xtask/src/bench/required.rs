@@ -1,15 +1,17 @@
 //! Only what the scene requires: the first frame and the peak memory of a step that
 //! does not sample the cube map (step 1) against one that does (step 9) and against no
 //! cube map at all, of an MTL whose 300 materials share one 2048² texture, and of the
-//! lab-like house in the window. With `--before DIR` (release step binaries of an
-//! earlier build), each launch also runs those, in turns with the current ones.
+//! lab-like house in the window, in the release and the debug build: its first frame,
+//! and its first frame drawn with the complete cube map. With `--before DIR` (release
+//! step binaries of an earlier build, and its debug ones in `DIR/debug`), each launch
+//! also runs those, in turns with the current ones.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
 use super::inputs::Inputs;
-use super::startup::start_once;
+use super::startup::{start_once, Started as Run};
 use super::stats::Summary;
 use tests::display::Display;
 
@@ -31,6 +33,8 @@ struct Launch {
     step: &'static str,
     args: Vec<String>,
     display: Option<String>,
+    /// The `cargo run` build's binary, not the release one.
+    debug: bool,
 }
 
 /// The launches in turns, `runs` times each; `binary(step)` is the current build's.
@@ -41,6 +45,7 @@ pub fn measure(
     runs: usize,
     display: Option<&Display>,
 ) -> Result<Vec<Row>> {
+    mip_levels(&inputs.cube_map, runs)?;
     let atlas = atlas_models(&inputs.folder, &inputs.cube_map)?;
     let house = super::scene::prepare(&inputs.folder)?.small;
     let screenshot = inputs.folder.join("required.png").display().to_string();
@@ -54,6 +59,7 @@ pub fn measure(
             .map(|s| s.to_string())
             .collect(),
         display: None,
+        debug: false,
     };
     let (many, one) = (atlas.0.display().to_string(), atlas.1.display().to_string());
     let house = house.display().to_string();
@@ -85,22 +91,36 @@ pub fn measure(
         ),
     ];
     if let Some(display) = display {
-        for (step, number) in [("step09_emissive", 9), ("step01_basic", 1)] {
-            launches.push(Launch {
-                label: format!("step {number} window `--frames 1`, house, 2048² JPEG cube map"),
-                step,
-                args: ["--frames", "1", "--model", &house, "--envmap", &big]
-                    .map(String::from)
-                    .to_vec(),
-                display: Some(display.name.clone()),
-            });
+        for (build, debug) in [("", false), (" (debug build)", true)] {
+            for (step, number) in [("step09_emissive", 9), ("step01_basic", 1)] {
+                launches.push(Launch {
+                    label: format!(
+                        "step {number} window `--frames 1`{build}, house, 2048² JPEG cube map"
+                    ),
+                    step,
+                    args: ["--frames", "1", "--model", &house, "--envmap", &big]
+                        .map(String::from)
+                        .to_vec(),
+                    display: Some(display.name.clone()),
+                    debug,
+                });
+            }
         }
     }
     let mut rows = Vec::new();
     for launch in &launches {
         eprintln!("only what is required: {} …", launch.label);
-        let current = binary(launch.step)?;
-        let earlier = before.map(|dir| dir.join(launch.step));
+        let (current, earlier) = match launch.debug {
+            true => (
+                super::debug_binary(launch.step)?,
+                before.map(|dir| dir.join("debug").join(launch.step)),
+            ),
+            false => (
+                binary(launch.step)?,
+                before.map(|dir| dir.join(launch.step)),
+            ),
+        };
+        let earlier = earlier.filter(|path| path.is_file());
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for _ in 0..runs {
             ours.push(run_once(&current, launch)?);
@@ -108,32 +128,38 @@ pub fn measure(
                 theirs.push(run_once(earlier, launch)?);
             }
         }
-        let row = Row {
-            label: launch.label.clone(),
-            current: sample(&ours),
-            before: earlier.map(|_| sample(&theirs)),
+        let mut row = |label: String, frame: fn(&Run) -> f64| {
+            let row = Row {
+                label,
+                current: sample(&ours, frame),
+                before: earlier.as_ref().map(|_| sample(&theirs, frame)),
+            };
+            // Each row as it is measured, so a later failure does not lose it.
+            eprintln!("{}", super::report::required_row(&row));
+            rows.push(row);
         };
-        // Each row as it is measured, so a later failure does not lose it.
-        eprintln!("{}", super::report::required_row(&row));
-        rows.push(row);
+        row(launch.label.clone(), |run| run.first_frame_ms);
+        if launch.display.is_some() {
+            let label = format!("{}, drawn with the complete cube map", launch.label);
+            row(label, |run| run.complete_frame_ms);
+        }
     }
     Ok(rows)
 }
 
-fn sample(runs: &[(f64, f64)]) -> Sample {
-    let first: Vec<f64> = runs.iter().map(|r| r.0).collect();
-    let peak: Vec<f64> = runs.iter().map(|r| r.1).collect();
+fn sample(runs: &[Run], frame: fn(&Run) -> f64) -> Sample {
+    let first: Vec<f64> = runs.iter().map(frame).collect();
+    let peak: Vec<f64> = runs.iter().map(|r| r.peak_mb).collect();
     Sample {
         first_frame: Summary::of(&first),
         peak_mb: Summary::of(&peak),
     }
 }
 
-/// One start: its first frame in ms and its peak memory in MB.
-fn run_once(binary: &Path, launch: &Launch) -> Result<(f64, f64)> {
+/// One start: its first frame, its first complete frame, its peak memory.
+fn run_once(binary: &Path, launch: &Launch) -> Result<Run> {
     let display = launch.display.iter().map(|d| ("DISPLAY", d.clone()));
-    let started = start_once(binary, &launch.args, &display.collect::<Vec<_>>())?;
-    Ok((started.first_frame_ms, started.peak_mb))
+    start_once(binary, &launch.args, &display.collect::<Vec<_>>())
 }
 
 /// The MTL of the bad-input report: 300 materials, each with `map_Kd atlas.jpg` (a
@@ -158,4 +184,68 @@ fn atlas_models(folder: &Path, cube_map: &Path) -> Result<(PathBuf, PathBuf)> {
         paths.push(path);
     }
     Ok((paths[0].clone(), paths[1].clone()))
+}
+
+/// The cube map's mip levels two ways, from the six decoded faces, each ending with
+/// `glFinish`: made on the CPU (`kernels`, what the lab does, on one thread here) and
+/// uploaded level by level, against level 0 uploaded and `glGenerateMipmap` (the
+/// driver's, which on llvmpipe renders them). Printed, `runs` times in turns; ms.
+pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
+    use common::glow::{self, HasContext};
+    use common::texture::{self, ColourSpace};
+
+    let context = common::headless::HeadlessContext::new()?;
+    let gl = &context.gl;
+    let faces = common::tools::read_cube_faces(cube_map)?;
+    let upload = |level: i32, image: &image::RgbaImage, face: u32| unsafe {
+        gl.tex_image_2d(
+            glow::TEXTURE_CUBE_MAP_POSITIVE_X + face,
+            level,
+            glow::SRGB8_ALPHA8 as i32,
+            image.width() as i32,
+            image.height() as i32,
+            0,
+            glow::RGBA,
+            glow::UNSIGNED_BYTE,
+            glow::PixelUnpackData::Slice(Some(image.as_raw())),
+        )
+    };
+    let timed = |driver: bool| -> Result<f64> {
+        let faces = faces.clone();
+        let start = std::time::Instant::now();
+        unsafe {
+            let cube = gl.create_texture().map_err(anyhow::Error::msg)?;
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(cube));
+            for (face, image) in faces.into_iter().enumerate() {
+                if driver {
+                    upload(0, &image, face as u32);
+                } else {
+                    let levels = texture::with_mip_levels(image, ColourSpace::Srgb);
+                    for (level, image) in levels.iter().enumerate() {
+                        upload(level as i32, image, face as u32);
+                    }
+                }
+            }
+            if driver {
+                gl.generate_mipmap(glow::TEXTURE_CUBE_MAP);
+            }
+            gl.finish();
+            let ms = start.elapsed().as_secs_f64() * 1000.0;
+            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+            gl.delete_texture(cube);
+            Ok(ms)
+        }
+    };
+    let (mut cpu, mut driver) = (Vec::new(), Vec::new());
+    for _ in 0..runs {
+        cpu.push(timed(false)?);
+        driver.push(timed(true)?);
+    }
+    let (cpu, driver) = (Summary::of(&cpu), Summary::of(&driver));
+    eprintln!(
+        "cube map mip levels and upload from decoded faces: CPU (kernels) {:.1} ms \
+         ({:.1}–{:.1}), glGenerateMipmap {:.1} ms ({:.1}–{:.1}), n={runs}",
+        cpu.median, cpu.min, cpu.max, driver.median, driver.min, driver.max
+    );
+    Ok([cpu, driver])
 }

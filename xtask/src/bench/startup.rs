@@ -114,6 +114,9 @@ pub fn measure(binary: &Path, launch: &Launch, runs: usize) -> Result<StartupRes
 pub struct Started {
     /// Spawn → `first frame done`.
     pub first_frame_ms: f64,
+    /// Spawn → `complete frame done`: the first frame drawn with the complete cube map.
+    /// A binary that prints no such line waited for it before its first frame.
+    pub complete_frame_ms: f64,
     /// Spawn → exit.
     pub exit_ms: f64,
     /// The process's peak resident memory, from the kernel's own account of it
@@ -134,12 +137,14 @@ pub fn start_once(binary: &Path, args: &[String], env: &[(&str, String)]) -> Res
         .spawn()
         .with_context(|| format!("cannot start {}", binary.display()))?;
     let stderr = child.stderr.take().expect("piped stderr");
-    let mut seen = None;
+    let (mut seen, mut complete) = (None, None);
     let mut other = Vec::new();
     for line in BufReader::new(stderr).lines() {
         let line = line?;
         if line == "first frame done" && seen.is_none() {
             seen = Some(start.elapsed());
+        } else if line == "complete frame done" && complete.is_none() {
+            complete = Some(start.elapsed());
         } else {
             other.push(line);
         }
@@ -149,6 +154,7 @@ pub fn start_once(binary: &Path, args: &[String], env: &[(&str, String)]) -> Res
     match seen {
         Some(at) if status.success() => Ok(Started {
             first_frame_ms: at.as_secs_f64() * 1000.0,
+            complete_frame_ms: complete.unwrap_or(at).as_secs_f64() * 1000.0,
             exit_ms: ended.as_secs_f64() * 1000.0,
             peak_mb: peak_kb as f64 / 1024.0,
         }),
