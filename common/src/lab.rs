@@ -112,6 +112,8 @@ pub struct Prepared {
     fragment_shader: PathBuf,
     sources: (String, String),
     early_cube_map: Option<CubeMapDecode>,
+    /// The material maps the shader's text names, decoded (those that could be).
+    early_maps: Vec<(PathBuf, texture::ColourSpace, Vec<image::RgbaImage>)>,
 }
 
 /// [`Lab::prepare`] on a thread of its own, so that it overlaps the making of a window
@@ -120,8 +122,20 @@ pub struct Preparing(std::thread::JoinHandle<Result<Prepared>>);
 
 impl Preparing {
     pub fn start(step: Step, options: &Options) -> Preparing {
+        Preparing::start_with(step, options, false)
+    }
+
+    /// For a window, which draws before the cube map is in: its decoding gives way to
+    /// the rest (see [`CubeMapDecode::start_early`]).
+    pub fn start_for_window(step: Step, options: &Options) -> Preparing {
+        Preparing::start_with(step, options, true)
+    }
+
+    fn start_with(step: Step, options: &Options, background: bool) -> Preparing {
         let options = options.clone();
-        Preparing(std::thread::spawn(move || Lab::prepare(step, &options)))
+        Preparing(std::thread::spawn(move || {
+            Lab::prepare_with(step, &options, background)
+        }))
     }
 
     pub fn finish(self, gl: &glow::Context) -> Result<Lab> {
@@ -156,6 +170,10 @@ impl Lab {
 
     /// The part of [`Lab::new`] that needs no GL context.
     pub fn prepare(step: Step, options: &Options) -> Result<Prepared> {
+        Lab::prepare_with(step, options, false)
+    }
+
+    fn prepare_with(step: Step, options: &Options, background: bool) -> Result<Prepared> {
         let file = options
             .settings
             .as_deref()
@@ -192,8 +210,14 @@ impl Lab {
         texture::check_cube_map_folder(&folder)?;
         // Only a guess from the text: whether the program samples it is known once linked.
         let early_cube_map = (sources.1.contains("samplerCube"))
-            .then(|| CubeMapDecode::start_early(&folder))
+            .then(|| CubeMapDecode::start_early(&folder, background))
             .flatten();
+        // Meanwhile, on this thread, the material maps the shader's text names.
+        let early_maps = (Model::maps_to_decode_early(&data, &sources.1).into_iter())
+            .filter_map(|(path, space)| {
+                texture::decode_early(&path, space).map(|levels| (path, space, levels))
+            })
+            .collect();
         Ok(Prepared {
             step,
             settings,
@@ -203,6 +227,7 @@ impl Lab {
             fragment_shader,
             sources,
             early_cube_map,
+            early_maps,
         })
     }
 
@@ -223,8 +248,11 @@ impl Lab {
             fragment_shader,
             sources,
             early_cube_map,
+            early_maps,
         } = prepared;
         let mut model = Model::upload_without_maps(gl, data)?;
+        model.add_early_maps(early_maps);
+
         let program = build_program(
             gl,
             (&vertex_shader_path(), &sources.0),
@@ -237,6 +265,7 @@ impl Lab {
             None => environment.load_for(gl, &program)?,
         }
         messages.extend(model.load_maps(gl, |sampler| program.is_active(sampler)).1);
+
         let light_sphere = LightSphere::new(gl)?;
         unsafe {
             gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);

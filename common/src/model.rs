@@ -153,7 +153,41 @@ impl Model {
             };
             format!("warning: {named}: {error}; using the default texture")
         });
+        self.cache.forget_early();
         (changed, warnings.collect())
+    }
+
+    /// The map files that a shader whose text is `source` may sample, of the materials
+    /// faces use, each once: what can be decoded before there is a GL context.
+    pub fn maps_to_decode_early(data: &ObjData, source: &str) -> Vec<(PathBuf, ColourSpace)> {
+        let mut used = vec![false; data.materials.len()];
+        for chunk in &data.chunks {
+            used[chunk.material] = true;
+        }
+        let mut files: Vec<(PathBuf, ColourSpace)> = Vec::new();
+        for (material, _) in data.materials.iter().zip(used).filter(|(_, u)| *u) {
+            let named = [
+                &material.diffuse_texture,
+                &material.specular_texture,
+                &material.opacity_texture,
+                &material.normal_texture,
+            ];
+            for (file, (_, sampler, _, space)) in named.into_iter().zip(MAPS) {
+                if let Some(file) = file.as_ref().filter(|_| source.contains(sampler)) {
+                    if !files.iter().any(|(f, s)| f == file && *s == space) {
+                        files.push((file.clone(), space));
+                    }
+                }
+            }
+        }
+        files
+    }
+
+    /// Levels decoded before there was a GL context, for [`Self::load_maps`] to upload.
+    pub fn add_early_maps(&mut self, maps: Vec<(PathBuf, ColourSpace, Vec<image::RgbaImage>)>) {
+        for (path, space, levels) in maps {
+            self.cache.add_early(&path, space, levels);
+        }
     }
 
     /// Takes over the texture files `old` loaded, before its maps load, so that what

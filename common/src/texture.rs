@@ -42,13 +42,25 @@ pub enum ColourSpace {
 
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
 pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
+    load_texture_from(gl, path, space, None)
+}
+
+/// [`load_texture`], with its levels if [`decode_early`] made them.
+pub(crate) fn load_texture_from(
+    gl: &glow::Context,
+    path: &Path,
+    space: ColourSpace,
+    early: Option<Vec<image::RgbaImage>>,
+) -> Result<glow::Texture> {
     let max_side = gl_limit(gl, glow::MAX_TEXTURE_SIZE);
     check_texture_fits(gl, path, max_side)?;
-    let mut image = read_rgba_within(path, max_side)?;
-    // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
-    let (width, height) = image.dimensions();
-    kernels::texels::flip_rows(&mut image, width as usize * 4);
-    let levels = with_mip_levels(image, space);
+    let fits =
+        |levels: &Vec<image::RgbaImage>| levels[0].width().max(levels[0].height()) <= max_side;
+    let levels = match early.filter(fits) {
+        Some(levels) => levels,
+        None => decode_levels(path, space, max_side)?,
+    };
+    let (width, height) = levels[0].dimensions();
     clear_gl_errors(gl);
     let texture = upload_2d(gl, &levels, space);
     if let Err(e) = check_upload(gl) {
@@ -59,6 +71,26 @@ pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Resu
         );
     }
     Ok(texture)
+}
+
+/// A texture file's levels, rows flipped for GL.
+fn decode_levels(path: &Path, space: ColourSpace, max_side: u32) -> Result<Vec<image::RgbaImage>> {
+    let mut image = read_rgba_within(path, max_side)?;
+    // OBJ texture coordinates have v = 0 at the bottom, images store the top row first.
+    let width = image.width();
+    kernels::texels::flip_rows(&mut image, width as usize * 4);
+    Ok(with_mip_levels(image, space))
+}
+
+/// A texture's levels decoded before there is a GL context, if its file declares a size
+/// every driver takes; `None` otherwise, or if it cannot be read (its upload then reads
+/// it again and says why).
+pub fn decode_early(path: &Path, space: ColourSpace) -> Option<Vec<image::RgbaImage>> {
+    const EARLY_SIDE: u32 = 4096;
+    let (width, height) = limits::declared_size(path)?;
+    (width.max(height) <= EARLY_SIDE)
+        .then(|| decode_levels(path, space, EARLY_SIDE).ok())
+        .flatten()
 }
 
 /// A 1×1 texture of one colour, for maps a material does not have.

@@ -61,7 +61,7 @@ pub fn run(step: Step, options: Options) -> Result<()> {
     };
     let redraw = Redraw::new(event_loop.create_proxy());
     // The model, settings and cube map are read while the window and its context are made.
-    let prepared = (!options.exercise).then(|| Preparing::start(step.clone(), &options));
+    let prepared = (!options.exercise).then(|| Preparing::start_for_window(step.clone(), &options));
     let mut app = App {
         step,
         prepared,

@@ -9,7 +9,7 @@ use std::time::SystemTime;
 use anyhow::{anyhow, Result};
 use glow::HasContext;
 
-use super::{load_texture, ColourSpace};
+use super::{load_texture_from, ColourSpace};
 
 /// A file as it is now: its canonical path and, so that an edited file is read again,
 /// its modification time and length.
@@ -40,6 +40,8 @@ struct Entry {
 #[derive(Default)]
 pub struct TextureCache {
     entries: HashMap<Key, Entry>,
+    /// Levels decoded before there was a GL context, for the first loads.
+    early: HashMap<Key, Vec<image::RgbaImage>>,
 }
 
 impl TextureCache {
@@ -50,15 +52,25 @@ impl TextureCache {
         path: &Path,
         space: ColourSpace,
     ) -> Result<glow::Texture> {
-        let entry = self
-            .entries
-            .entry(Key::of(path, space))
-            .or_insert_with(|| Entry {
-                loaded: load_texture(gl, path, space).map_err(|e| format!("{e:#}")),
-                in_use: false,
-            });
+        let key = Key::of(path, space);
+        let early = self.early.remove(&key);
+        let entry = self.entries.entry(key).or_insert_with(|| Entry {
+            loaded: load_texture_from(gl, path, space, early).map_err(|e| format!("{e:#}")),
+            in_use: false,
+        });
         entry.in_use = true;
         entry.loaded.clone().map_err(|e| anyhow!(e))
+    }
+
+    /// A file's levels decoded early ([`super::decode_early`]), for its first load. A
+    /// file changed since is read again.
+    pub fn add_early(&mut self, path: &Path, space: ColourSpace, levels: Vec<image::RgbaImage>) {
+        self.early.insert(Key::of(path, space), levels);
+    }
+
+    /// Drops the early levels that no load took.
+    pub fn forget_early(&mut self) {
+        self.early.clear();
     }
 
     /// How many files were decoded (failures included).

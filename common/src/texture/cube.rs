@@ -127,6 +127,10 @@ pub struct CubeMapDecode {
 impl CubeMapDecode {
     /// Starts decoding the folder's faces now; [`Self::upload`] takes them.
     pub fn start(folder: &Path, max_side: u32) -> CubeMapDecode {
+        CubeMapDecode::start_with(folder, max_side, false)
+    }
+
+    fn start_with(folder: &Path, max_side: u32, background: bool) -> CubeMapDecode {
         let (sender, decoded) = mpsc::channel();
         let wake: Wake = Arc::default();
         let (thread_folder, thread_wake) = (folder.to_path_buf(), wake.clone());
@@ -140,6 +144,9 @@ impl CubeMapDecode {
                     }
                     sent
                 };
+                if background {
+                    background_priority();
+                }
                 let result = read_cube_levels(&thread_folder, true, max_side, |face, levels| {
                     // The receiver gone means the cube map is no longer wanted.
                     woken(sender.send(Decoded::Face(face, levels)))
@@ -165,10 +172,12 @@ impl CubeMapDecode {
 
     /// Starts decoding before there is a GL context, if the faces are of a size every
     /// driver takes; `None` otherwise (load it with [`load_cube_map`] once there is one).
-    pub fn start_early(folder: &Path) -> Option<CubeMapDecode> {
+    /// `background`: the decoding threads give way to the process's others (and to the
+    /// X server's), for a window whose first frame does not wait for the cube map.
+    pub fn start_early(folder: &Path, background: bool) -> Option<CubeMapDecode> {
         let (width, height) = declared_size(&cube_face_path(folder, CUBE_FACES[0]).ok()?)?;
         (width == height && width <= EARLY_DECODE_SIDE)
-            .then(|| CubeMapDecode::start(folder, EARLY_DECODE_SIDE))
+            .then(|| CubeMapDecode::start_with(folder, EARLY_DECODE_SIDE, background))
     }
 
     pub fn folder(&self) -> &Path {
@@ -330,6 +339,16 @@ fn finish(gl: &glow::Context, texture: glow::Texture) {
             gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
         }
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+    }
+}
+
+/// Lowers the calling thread's scheduling priority (on Linux a thread's nice value is
+/// its own, and the workers it spawns inherit it); elsewhere nothing.
+fn background_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: setpriority only reads its integer arguments; `0` is this thread.
+    unsafe {
+        libc::setpriority(libc::PRIO_PROCESS, 0, 10);
     }
 }
 
