@@ -45,7 +45,6 @@ pub fn measure(
     runs: usize,
     display: Option<&Display>,
 ) -> Result<Vec<Row>> {
-    mip_levels(&inputs.cube_map, runs)?;
     let atlas = atlas_models(&inputs.folder, &inputs.cube_map)?;
     let house = super::scene::prepare(&inputs.folder)?.small;
     let screenshot = inputs.folder.join("required.png").display().to_string();
@@ -144,6 +143,9 @@ pub fn measure(
             row(label, |run| run.complete_frame_ms);
         }
     }
+    // Last: the faces it decodes raise this process's peak memory, which a child's
+    // `ru_maxrss` would include (a spawned child starts in the parent's memory).
+    mip_levels(&inputs.cube_map, runs)?;
     Ok(rows)
 }
 
