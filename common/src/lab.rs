@@ -355,6 +355,13 @@ impl Lab {
     /// cannot draw, and the error is returned; otherwise it is a warning, and the cube
     /// map is loaded again when a shader samples it.
     pub fn poll_environment(&mut self, gl: &glow::Context) -> Result<Polled> {
+        // A shader or a picture that waited for it found it broken: the program in use,
+        // the one the window opened with, samples it too.
+        if let Some(error) = self.environment.take_failure() {
+            if self.program.samples_cube_map() {
+                anyhow::bail!("{error}");
+            }
+        }
         match self.environment.poll(gl) {
             Err(e) if !self.program.samples_cube_map() => {
                 self.messages.push(format!("warning: {e:#}"));
@@ -362,6 +369,12 @@ impl Lab {
             }
             polled => polled,
         }
+    }
+
+    /// Waits for the rest of a cube map that the window is loading, if the program
+    /// samples it: a picture that is saved never shows the stand-in.
+    pub fn finish_loading(&mut self, gl: &glow::Context) -> Result<()> {
+        self.environment.load_for(gl, &self.program)
     }
 
     /// Moves time on: the light animation.

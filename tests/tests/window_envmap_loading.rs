@@ -229,6 +229,16 @@ fn the_stand_in_is_drawn_until_the_faces_are_in_then_the_reflection() {
     let later = render_srgb(&context, &mut lab, VIEW, VIEW).unwrap();
     assert_same(&later, &complete, "the frame after the last face");
     lab.delete(gl);
+
+    // The window's Screenshot button (F12) while it loads waits for the rest.
+    let mut lab = Preparing::start(step(9), &options(&sky))
+        .finish_while_loading(gl, no_wake())
+        .unwrap();
+    lab.finish_loading(gl).unwrap();
+    assert!(lab.environment.is_loaded() && !lab.environment.is_loading());
+    let saved = render_srgb(&context, &mut lab, VIEW, VIEW).unwrap();
+    assert_same(&saved, &complete, "a picture saved while it loaded");
+    lab.delete(gl);
 }
 
 #[test]
@@ -299,5 +309,18 @@ fn a_face_that_fails_at_the_end_keeps_the_last_good_shader() {
     };
     assert!(message.contains("negz.jpg"), "{message}");
     assert_eq!(lab.program.program, kept);
+    lab.delete(gl);
+
+    // A reload of a shader that samples it, while the one it started with (which does
+    // too) is drawn: refused, and then the start's program cannot draw either, which
+    // the window's next poll says as the start-up's error.
+    let mut lab = open();
+    let outcome = lab.set_fragment_shader(gl, &step(8).fragment_shader);
+    let Some(Reload::Failed(message)) = outcome else {
+        panic!("a shader sampling a broken cube map was accepted: {outcome:?}");
+    };
+    assert!(message.contains("negz.jpg"), "{message}");
+    let error = lab.poll_environment(gl).unwrap_err();
+    assert!(format!("{error:#}").contains("negz.jpg"), "{error:#}");
     lab.delete(gl);
 }

@@ -22,6 +22,8 @@ pub struct Environment {
     early: Option<CubeMapDecode>,
     /// Its faces being uploaded one by one between frames, since the window opened.
     loading: Option<CubeMapUpload>,
+    /// Why that loading failed, when a shader or a picture waited for it.
+    failed: Option<String>,
     stand_in: glow::Texture,
 }
 
@@ -52,6 +54,7 @@ impl Environment {
             folder,
             loaded: None,
             loading: None,
+            failed: None,
             stand_in: black_cube_map(gl)?,
         })
     }
@@ -76,12 +79,17 @@ impl Environment {
         if !program.samples_cube_map() || self.loaded.is_some() {
             return Ok(());
         }
+        let was_loading = self.loading.is_some();
         let texture = match (self.loading.take(), self.early.take()) {
             (Some(upload), _) => upload.finish(gl),
             (None, Some(decode)) => decode.upload(gl),
             (None, None) => texture::load_cube_map(gl, &self.folder),
         };
-        self.loaded = Some(texture.with_context(|| self.sampled_by_shader())?);
+        let texture = texture.with_context(|| self.sampled_by_shader());
+        if let (Err(e), true) = (&texture, was_loading) {
+            self.failed = Some(format!("{e:#}"));
+        }
+        self.loaded = Some(texture?);
         Ok(())
     }
 
@@ -132,6 +140,12 @@ impl Environment {
         }
     }
 
+    /// Why the load the window went on drawing during failed, once, if a shader or a
+    /// picture that waited for it found out first.
+    pub fn take_failure(&mut self) -> Option<String> {
+        self.failed.take()
+    }
+
     fn sampled_by_shader(&self) -> String {
         format!(
             "the shader samples the environment cube map `{}`",
@@ -161,6 +175,7 @@ impl Environment {
             upload.delete(gl);
         }
         self.early = None;
+        self.failed = None;
     }
 
     pub fn delete(&self, gl: &glow::Context) {

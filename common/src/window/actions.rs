@@ -210,6 +210,7 @@ impl Running {
             .find(|p| !p.exists() && !p.with_extension("toml").exists())
             .unwrap_or_default();
         let [width, height] = self.lab.settings.size;
+        self.lab.finish_loading(gl)?;
         let image = render_srgb(gl, &mut self.lab, width, height)?;
         files::save_image(&image, &png)?;
         settings_file::save(&self.lab.settings, &png.with_extension("toml"))?;
