@@ -2,24 +2,25 @@
 //! renderer that both the window and `--screenshot` use.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use anyhow::Result;
 use glam::Vec4Swizzles;
 use glow::HasContext;
 
 mod environment;
+mod prepare;
 
 use crate::cli::Options;
-use crate::figures::{self, Figure};
+use crate::figures::Figure;
 use crate::light_sphere::LightSphere;
 use crate::model::Model;
 use crate::reload::{Reload, ShaderReloader};
 use crate::settings::{self, Settings, CLEAR_COLOUR};
-use crate::settings_file;
-use crate::shader::{build_program, read_source, Program};
+use crate::shader::{build_program, Program};
 use crate::step::{Frame, Step};
-use crate::texture::{self, CubeMapDecode};
-pub use environment::Environment;
+pub use environment::{Environment, Polled};
+pub use prepare::{Prepared, Preparing};
 
 /// The bundled models, shaders and cube maps.
 pub fn assets_dir() -> PathBuf {
@@ -99,99 +100,20 @@ pub struct Lab {
     textures_changed: bool,
 }
 
-/// What a lab reads before there is a GL context: the settings, the model's data, the
-/// shader sources, and, when the shader declares a cube map, its faces being decoded.
-/// All of it can be made on another thread while the window and its context are made.
-pub struct Prepared {
-    step: Step,
-    settings: Settings,
-    data: crate::obj::ObjData,
-    messages: Vec<String>,
-    figure: Option<String>,
-    fragment_shader: PathBuf,
-    sources: (String, String),
-    early_cube_map: Option<CubeMapDecode>,
-}
-
-/// [`Lab::prepare`] on a thread of its own, so that it overlaps the making of a window
-/// or a headless context; [`Preparing::finish`] then needs the context.
-pub struct Preparing(std::thread::JoinHandle<Result<Prepared>>);
-
-impl Preparing {
-    pub fn start(step: Step, options: &Options) -> Preparing {
-        let options = options.clone();
-        Preparing(std::thread::spawn(move || Lab::prepare(step, &options)))
-    }
-
-    pub fn finish(self, gl: &glow::Context) -> Result<Lab> {
-        match self.0.join() {
-            Ok(prepared) => Lab::from_prepared(gl, prepared?),
-            Err(_) => anyhow::bail!("loading the scene failed unexpectedly"),
-        }
-    }
-}
-
 impl Lab {
     /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
     pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
-        Lab::from_prepared(gl, Lab::prepare(step, options)?)
-    }
-
-    /// The part of [`Lab::new`] that needs no GL context.
-    pub fn prepare(step: Step, options: &Options) -> Result<Prepared> {
-        let file = options
-            .settings
-            .as_deref()
-            .map(settings_file::read)
-            .transpose()?;
-        // As the settings are applied: `--set model=` over `--model` over the file.
-        let model_path = settings_file::model_of_sets(&options.set)
-            .or_else(|| options.model.clone())
-            .or_else(|| file.as_ref().and_then(settings_file::model_of))
-            .unwrap_or_else(default_model_path);
-        let data = crate::obj::load_obj(&model_path)?;
-        let mut settings = step_defaults(&step, &data);
-        let figure = (options.figure.as_deref())
-            .map(|name| figures::find(&step, name))
-            .transpose()?;
-        if let Some(figure) = &figure {
-            settings = figure.apply(&settings)?;
-        }
-        let mut messages = data.warnings.clone();
-        if let (Some(mut file), Some(path)) = (file, &options.settings) {
-            let source = path.display().to_string();
-            messages.extend(settings_file::upgrade(&mut file, data.centre(), &source));
-            settings = settings_file::merge_noting(&settings, &file, &source, &mut messages)?;
-        }
-        let settings = options.apply_noting(settings, &mut messages)?;
-
-        let fragment_shader =
-            (settings.fragment_shader.clone()).unwrap_or_else(|| step.fragment_shader.clone());
-        let sources = (
-            read_source(&vertex_shader_path())?,
-            read_source(&fragment_shader)?,
-        );
-        let folder = environment_folder(&settings.environment);
-        texture::check_cube_map_folder(&folder)?;
-        // Only a guess from the text: whether the program samples it is known once linked.
-        let early_cube_map = (sources.1.contains("samplerCube"))
-            .then(|| CubeMapDecode::start_early(&folder))
-            .flatten();
-        Ok(Prepared {
-            step,
-            settings,
-            data,
-            messages,
-            figure: figure.map(|f| f.name),
-            fragment_shader,
-            sources,
-            early_cube_map,
-        })
+        Lab::from_prepared(gl, Lab::prepare(step, options)?, None)
     }
 
     /// The part of [`Lab::new`] that needs the GL context: uploads and builds, and loads
-    /// the textures the program samples.
-    pub fn from_prepared(gl: &glow::Context, prepared: Prepared) -> Result<Lab> {
+    /// the textures the program samples (the cube map later, with `wake`: see
+    /// [`Preparing::finish_while_loading`]).
+    fn from_prepared(
+        gl: &glow::Context,
+        prepared: Prepared,
+        wake: Option<Arc<dyn Fn() + Send + Sync>>,
+    ) -> Result<Lab> {
         let Prepared {
             step,
             settings,
@@ -201,8 +123,11 @@ impl Lab {
             fragment_shader,
             sources,
             early_cube_map,
+            early_maps,
         } = prepared;
         let mut model = Model::upload_without_maps(gl, data)?;
+        model.add_early_maps(early_maps);
+
         let program = build_program(
             gl,
             (&vertex_shader_path(), &sources.0),
@@ -210,8 +135,12 @@ impl Lab {
         )?;
         let reloader = ShaderReloader::new(&vertex_shader_path(), &fragment_shader, Some(sources));
         let mut environment = Environment::new(gl, &settings.environment, early_cube_map)?;
-        environment.load_for(gl, &program)?;
+        match wake {
+            Some(wake) => environment.start_loading(gl, &program, wake)?,
+            None => environment.load_for(gl, &program)?,
+        }
         messages.extend(model.load_maps(gl, |sampler| program.is_active(sampler)).1);
+
         let light_sphere = LightSphere::new(gl)?;
         unsafe {
             gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
@@ -433,6 +362,33 @@ impl Lab {
         self.environment.set(gl, name_or_dir, &self.program)?;
         self.settings.environment = name_or_dir.to_string();
         Ok(())
+    }
+
+    /// Uploads the next face of a cube map being loaded while the window draws, if one
+    /// is decoded. If it cannot be loaded and the program samples it, that program
+    /// cannot draw, and the error is returned; otherwise it is a warning, and the cube
+    /// map is loaded again when a shader samples it.
+    pub fn poll_environment(&mut self, gl: &glow::Context) -> Result<Polled> {
+        // A shader or a picture that waited for it found it broken: the program in use,
+        // the one the window opened with, samples it too.
+        if let Some(error) = self.environment.take_failure() {
+            if self.program.samples_cube_map() {
+                anyhow::bail!("{error}");
+            }
+        }
+        match self.environment.poll(gl) {
+            Err(e) if !self.program.samples_cube_map() => {
+                self.messages.push(format!("warning: {e:#}"));
+                Ok(Polled::Done)
+            }
+            polled => polled,
+        }
+    }
+
+    /// Waits for the rest of a cube map that the window is loading, if the program
+    /// samples it: a picture that is saved never shows the stand-in.
+    pub fn finish_loading(&mut self, gl: &glow::Context) -> Result<()> {
+        self.environment.load_for(gl, &self.program)
     }
 
     /// Moves time on: the light animation.

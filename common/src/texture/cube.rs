@@ -4,13 +4,16 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc;
+use std::sync::{mpsc, Arc, Mutex};
 
 use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
-use super::limits::{check_cube_map_fits, check_upload, clear_gl_errors, declared_size};
-use super::{allocate, gl_limit, read_rgba_within, upload_level, with_mip_levels, ColourSpace};
+use super::limits::{check_cube_map_fits, clear_gl_errors, declared_size};
+
+mod upload;
+use super::{gl_limit, read_rgba_within, with_mip_levels, ColourSpace};
+pub use upload::{CubeMapUpload, Uploading};
 
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
 pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
@@ -114,26 +117,45 @@ enum Decoded {
     Done(Result<()>),
 }
 
+/// What a decoding thread calls after each face it hands over: the window's wake-up.
+type Wake = Arc<Mutex<Option<Arc<dyn Fn() + Send + Sync>>>>;
+
 /// A cube map's faces and mip levels being decoded on worker threads.
 pub struct CubeMapDecode {
     folder: PathBuf,
     decoded: mpsc::Receiver<Decoded>,
+    wake: Wake,
 }
 
 impl CubeMapDecode {
     /// Starts decoding the folder's faces now; [`Self::upload`] takes them.
     pub fn start(folder: &Path, max_side: u32) -> CubeMapDecode {
+        CubeMapDecode::start_with(folder, max_side, false)
+    }
+
+    fn start_with(folder: &Path, max_side: u32, background: bool) -> CubeMapDecode {
         let (sender, decoded) = mpsc::channel();
-        let thread_folder = folder.to_path_buf();
+        let wake: Wake = Arc::default();
+        let (thread_folder, thread_wake) = (folder.to_path_buf(), wake.clone());
         let spawned = std::thread::Builder::new()
             .name("cube map decode".into())
             .spawn(move || {
+                let woken = |sent| {
+                    let wake = thread_wake.lock().map(|w| w.clone()).ok().flatten();
+                    if let Some(wake) = wake {
+                        wake();
+                    }
+                    sent
+                };
+                if background {
+                    background_priority();
+                }
                 let result = read_cube_levels(&thread_folder, true, max_side, |face, levels| {
                     // The receiver gone means the cube map is no longer wanted.
-                    (sender.send(Decoded::Face(face, levels)))
+                    woken(sender.send(Decoded::Face(face, levels)))
                         .map_err(|_| anyhow!("the cube map is no longer wanted"))
                 });
-                let _ = sender.send(Decoded::Done(result));
+                let _ = woken(sender.send(Decoded::Done(result)));
             });
         if let Err(e) = spawned {
             let (sender, failed) = mpsc::channel();
@@ -141,20 +163,24 @@ impl CubeMapDecode {
             return CubeMapDecode {
                 folder: folder.to_path_buf(),
                 decoded: failed,
+                wake,
             };
         }
         CubeMapDecode {
             folder: folder.to_path_buf(),
             decoded,
+            wake,
         }
     }
 
     /// Starts decoding before there is a GL context, if the faces are of a size every
     /// driver takes; `None` otherwise (load it with [`load_cube_map`] once there is one).
-    pub fn start_early(folder: &Path) -> Option<CubeMapDecode> {
+    /// `background`: the decoding threads give way to the process's others (and to the
+    /// X server's), for a window whose first frame does not wait for the cube map.
+    pub fn start_early(folder: &Path, background: bool) -> Option<CubeMapDecode> {
         let (width, height) = declared_size(&cube_face_path(folder, CUBE_FACES[0]).ok()?)?;
         (width == height && width <= EARLY_DECODE_SIDE)
-            .then(|| CubeMapDecode::start(folder, EARLY_DECODE_SIDE))
+            .then(|| CubeMapDecode::start_with(folder, EARLY_DECODE_SIDE, background))
     }
 
     pub fn folder(&self) -> &Path {
@@ -163,70 +189,32 @@ impl CubeMapDecode {
 
     /// Uploads the faces as they are decoded, in face order, and makes the texture.
     pub fn upload(self, gl: &glow::Context) -> Result<glow::Texture> {
+        self.begin_upload(gl)?.finish(gl)
+    }
+
+    /// Makes the texture, to take the faces one by one with [`CubeMapUpload::next_face`].
+    pub fn begin_upload(self, gl: &glow::Context) -> Result<CubeMapUpload> {
         let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
         check_cube_map_fits(gl, &self.folder, max_side)?;
         clear_gl_errors(gl);
         let texture = unsafe { gl.create_texture() }.map_err(|e| anyhow!(e))?;
-        let uploaded = self.upload_faces(gl, texture, max_side);
-        if let Err(e) = uploaded {
-            unsafe {
-                gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-                gl.delete_texture(texture);
-            }
-            return Err(e);
-        }
-        let parameters = [
-            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
-            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
-        ];
-        unsafe {
-            for (name, value) in parameters {
-                gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
-            }
-            gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-        }
-        Ok(texture)
+        Ok(CubeMapUpload {
+            decode: self,
+            texture,
+            max_side,
+            storage: false,
+            faces: 0,
+        })
     }
+}
 
-    fn upload_faces(&self, gl: &glow::Context, texture: glow::Texture, max: u32) -> Result<()> {
-        let mut storage = false;
-        for decoded in self.decoded.iter() {
-            let (face, levels) = match decoded {
-                Decoded::Face(face, levels) => (face, levels),
-                Decoded::Done(result) => return result,
-            };
-            let size = levels[0].width();
-            if size > max {
-                bail!(
-                    "cube map {}: its {size}×{size} faces are larger than this driver allows \
-                     ({max}×{max}); try smaller faces",
-                    self.folder.display()
-                );
-            }
-            unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture)) };
-            if face == 0 {
-                storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
-            }
-            let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32;
-            for (level, image) in levels.iter().enumerate() {
-                upload_level(gl, target, level, image, ColourSpace::Srgb, storage);
-            }
-            // `levels` is dropped here: the driver holds the face now.
-            check_upload(gl).map_err(|e| {
-                anyhow!(
-                    "cube map {}: its {size}×{size} faces could not be uploaded: {e}; \
-                     try smaller faces (this driver allows at most {max}×{max}, memory permitting)",
-                    self.folder.display()
-                )
-            })?;
-        }
-        bail!(
-            "cube map {}: its decoding stopped before all six faces were read",
-            self.folder.display()
-        )
+/// Lowers the calling thread's scheduling priority (on Linux a thread's nice value is
+/// its own, and the workers it spawns inherit it); elsewhere nothing.
+fn background_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: setpriority only reads its integer arguments; `0` is this thread.
+    unsafe {
+        libc::setpriority(libc::PRIO_PROCESS, 0, 10);
     }
 }
 
