@@ -22,8 +22,8 @@ pub const CHECK_SIZE: [u32; 2] = [384, 256];
 /// A student's render may take this many times the step's own shader's time on a view
 /// before it is stopped as a runaway, and never less than `RENDER_FLOOR`: far above the
 /// spread of timings on a loaded machine, far below an endless loop.
-pub const RENDER_MULTIPLE: u32 = 25;
-pub const RENDER_FLOOR: Duration = Duration::from_secs(2);
+pub(crate) const RENDER_MULTIPLE: u32 = 25;
+pub(crate) const RENDER_FLOOR: Duration = Duration::from_secs(2);
 
 /// A frame the student's may look like instead of the step's: a mistake, or the
 /// previous step's shader (the section's change not made).
@@ -80,7 +80,7 @@ fn candidate_of(mistake: &Mistake, source: String) -> Candidate {
 }
 
 /// The fragment shader of the step before this one, if there is one.
-pub fn previous_step_shader(step: &Step) -> Option<PathBuf> {
+pub(crate) fn previous_step_shader(step: &Step) -> Option<PathBuf> {
     let folders = mistakes::step_folders(mistakes::workspace_of(step)?);
     let index = folders.iter().position(|f| f.ends_with(step.name))?;
     let previous = folders.get(index.checked_sub(1)?)?;

@@ -17,7 +17,7 @@ pub const P99_CODES: u8 = 1;
 /// A candidate is named only when the student's frames are at most this fraction as far
 /// from its frames as from the step's (the mean code difference over the views): then it
 /// explains most of the difference. docs/exercises.md gives the measurements behind it.
-pub const NAME_RATIO: f64 = 0.1;
+pub(crate) const NAME_RATIO: f64 = 0.1;
 
 /// How far one frame is from another, in 8-bit sRGB codes.
 #[derive(Clone, Copy, Debug, PartialEq)]
