@@ -13,6 +13,7 @@ macro_rules! controls {
     () => {
         "In the window (over the 3D view):
   left-drag     orbit the camera around the model
+  left-click    pin that pixel: the panel's Pixel section shows its terms
   right-drag    move the camera nearer or farther
   mouse wheel   zoom: the same, in steps
   R             reset the view to the one the window opened with

@@ -22,6 +22,7 @@ mod editors;
 mod edits;
 mod environment;
 mod figure_combo;
+pub mod pixel;
 use editors::{camera, light, materials};
 pub use edits::quit_dialog;
 use edits::{reset, undo_keys, Part};
@@ -38,6 +39,8 @@ pub enum Action {
     LoadEnvironment(String),
     SaveSettings(PathBuf),
     Screenshot,
+    /// Forget the pinned pixel.
+    Unpin,
     /// A lab figure, or `None` for the student's own settings.
     ShowFigure(Option<Figure>),
     /// Close the window, after saving the settings to the path if one is given.
@@ -73,6 +76,8 @@ pub struct UiState {
     pub compared_from: Option<String>,
     /// The path typed after Model's "Open…", while its field is open.
     pub model_to_open: Option<String>,
+    /// The pinned pixel's values, which the window keeps up to date.
+    pub pixel: Option<pixel::Shown>,
 }
 
 impl UiState {
@@ -106,6 +111,7 @@ impl UiState {
             asking_to_quit: false,
             compared_from: None,
             model_to_open: None,
+            pixel: None,
         }
     }
 }
@@ -193,6 +199,12 @@ pub fn panel(
             reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
         });
         section(ui, "Mouse and keys", keys);
+        // Last, so that pinning a pixel moves nothing above it.
+        section(ui, "Pixel", |ui| {
+            if pixel::pixel(ui, state.pixel.as_ref()) {
+                actions.push(Action::Unpin);
+            }
+        });
         if reset_light {
             reset(state, lab, Part::Light, &mut actions);
         }

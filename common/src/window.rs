@@ -31,6 +31,7 @@ pub(crate) mod gl_setup;
 mod keys;
 mod panel;
 mod panel_cache;
+pub(crate) mod pixel;
 mod redraw;
 pub use gl_setup::{create_window, GlWindowParts};
 use glutin_winit::ApiPreference;
@@ -119,6 +120,11 @@ struct Running {
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
     dragging: Option<MouseButton>,
+    /// Where the left button went down over the 3D view: a release near it is a click.
+    pressed_at: Option<PhysicalPosition<f64>>,
+    /// The pinned pixel and its values.
+    pixel: pixel::Pixel,
+    redraw: Redraw,
     /// The camera the window opened with, for the reset key.
     start_camera: CameraSettings,
     /// The light's animation speeds (yaw, pitch) while it is stopped by its key.
@@ -190,10 +196,20 @@ impl ApplicationHandler for App {
                 let over_view = running.cursor.x as f32 >= running.panel_pixels();
                 match state {
                     ElementState::Pressed if over_view && !response.consumed => {
-                        running.dragging = Some(button)
+                        running.dragging = Some(button);
+                        running.pressed_at =
+                            (button == MouseButton::Left).then_some(running.cursor);
                     }
                     ElementState::Released if running.dragging == Some(button) => {
-                        running.dragging = None
+                        running.dragging = None;
+                        let (at, now) = (running.pressed_at.take(), running.cursor);
+                        let slop = pixel::CLICK_SLOP * running.window.scale_factor();
+                        let near = |at: PhysicalPosition<f64>| {
+                            (at.x - now.x).abs() <= slop && (at.y - now.y).abs() <= slop
+                        };
+                        if button == MouseButton::Left && at.is_some_and(near) {
+                            running.clicked_view();
+                        }
                     }
                     _ => {}
                 }
@@ -262,6 +278,7 @@ impl ApplicationHandler for App {
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
         if let Some(running) = &mut self.running {
             running.egui.destroy();
+            running.pixel.delete(&running.gl);
             running.lab.delete(&running.gl);
             // Leave the thread with no current context, for whatever runs on it next.
             let _ = running.context.make_not_current_in_place();
@@ -285,6 +302,11 @@ impl Running {
         if self.lab.take_textures_changed() {
             register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
         }
+        self.ui.pixel = self.pixel.shown(self.lab.settings.size);
+        let marker = self
+            .pixel
+            .pinned()
+            .map(|[x, y]| [x + self.panel_pixels() as u32, y]);
         let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
@@ -298,6 +320,9 @@ impl Running {
                 live.overlay(root);
             }
             actions.extend(ui::quit_dialog(root.ctx(), ui));
+            if let Some(at) = marker {
+                pixel::draw_marker(root.ctx(), at);
+            }
         });
         for action in actions {
             self.act(action);
@@ -316,8 +341,11 @@ impl Running {
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
             self.lab.settings.size = [width - panel, height];
+            let wake = self.redraw.clone();
+            (self.pixel).before_frame(&self.lab, move || wake.request(Duration::ZERO));
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
+            self.pixel.after_view(gl, [panel, 0, width - panel, height]);
             if let Some(path) = capture {
                 let image = read_rgb8(gl, [panel, 0, width - panel, height]);
                 files::save_image(&image, path)?;
@@ -337,6 +365,9 @@ impl Running {
             eprintln!("warning: swap buffers failed: {e}");
         }
         self.marks.frame_done();
+        if self.pixel.after_swap(gl, &mut self.lab) {
+            self.window.request_redraw();
+        }
         // Once per new program, after its first frame is shown (so as not to delay it):
         // its NaN and infinite pixels, which the screen shows black, counted in a float
         // frame and said.
@@ -436,6 +467,9 @@ fn open(
         last_frame: Instant::now(),
         cursor: PhysicalPosition::new(0.0, 0.0),
         dragging: None,
+        pressed_at: None,
+        pixel: pixel::Pixel::default(),
+        redraw: redraw.clone(),
         marks: FrameMarks::default(),
         exercise,
         own: None,

@@ -36,6 +36,7 @@ impl Running {
     /// exercise check, which judges a good build and is out of date after a bad one.
     pub(super) fn reloaded(&mut self, outcome: &Reload) {
         self.marks.reload(outcome);
+        self.pixel.program_changed();
         match outcome {
             Reload::Loaded(_) => {
                 self.ui.shader_status.loaded();
@@ -64,8 +65,11 @@ impl Running {
             action,
             Action::SaveSettings(_) | Action::Screenshot | Action::Quit { save: Some(_) }
         );
+        // A new shader, cube map or figure changes the GPU's value at the pinned pixel.
+        self.pixel.program_changed();
         let result = match action {
             Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
+                self.pixel.model_changed();
                 register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
                 self.ui.selected_material = ui::first_material(&self.lab);
                 self.ui.history.forget_edits();
@@ -83,6 +87,10 @@ impl Running {
                 .map(|()| format!("environment {name}")),
             Action::SaveSettings(path) => self.save_settings(&path),
             Action::Screenshot => self.screenshot(),
+            Action::Unpin => {
+                self.pixel.unpin();
+                Ok("unpinned the pixel".into())
+            }
             Action::ShowFigure(figure) => self.show_figure(figure),
             Action::Quit { save } => {
                 let saved = save.map(|path| self.save_settings(&path)).transpose();
@@ -104,6 +112,28 @@ impl Running {
                 eprintln!("error: {error:#}");
                 format!("error: {error:#}")
             }
+        };
+    }
+
+    /// A click (no drag) on the 3D view at the cursor: pins that pixel, or on the
+    /// pinned one's marker unpins it.
+    pub(super) fn clicked_view(&mut self) {
+        let x = (self.cursor.x - self.panel_pixels() as f64).floor();
+        let y = self.cursor.y.floor();
+        let [width, height] = self.lab.settings.size;
+        if x < 0.0 || y < 0.0 || x >= width as f64 || y >= height as f64 {
+            return;
+        }
+        let [x, y] = [x as u32, y as u32];
+        let slop = super::pixel::CLICK_SLOP * self.window.scale_factor();
+        let on_marker = (self.pixel.pinned())
+            .is_some_and(|[px, py]| x.abs_diff(px) as f64 <= slop && y.abs_diff(py) as f64 <= slop);
+        self.ui.status = if on_marker {
+            self.pixel.unpin();
+            "unpinned the pixel".into()
+        } else {
+            self.pixel.pin([x, y]);
+            format!("pinned pixel ({x}, {y}): its terms are in Pixel, at the panel's foot")
         };
     }
 

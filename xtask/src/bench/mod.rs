@@ -6,7 +6,8 @@
 //!
 //! Flags: `--build` (also time a cold build: minutes), `--frames N` (per step, default
 //! 300), `--runs N` (start-ups and loads, default 5), `--only a,b` (of startup, debug,
-//! scene, phases, required, cubemap, frame, window-frame, obj, reload, compile-level),
+//! scene, phases, required, cubemap, frame, window-frame, obj, reload, probe,
+//! compile-level),
 //! `--no-write` (print only), `--before DIR` (release step binaries of an earlier build,
 //! run in turns with the current ones in the `required` rows). Large inputs
 //! are generated under `target/bench-inputs/` on first use. `--edit-count` is for
@@ -21,6 +22,7 @@ mod inputs;
 mod loads;
 mod phases;
 mod previous;
+mod probe;
 mod reload;
 mod report;
 mod required;
@@ -193,10 +195,18 @@ fn run(flags: &Flags) -> Result<()> {
     };
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
-    let display = (["startup", "reload", "scene", "window-frame", "required"].iter())
-        .any(|section| flags.wants(section))
-        .then(tests::display::Display::find)
-        .flatten();
+    let display = ([
+        "startup",
+        "reload",
+        "scene",
+        "window-frame",
+        "required",
+        "probe",
+    ]
+    .iter())
+    .any(|section| flags.wants(section))
+    .then(tests::display::Display::find)
+    .flatten();
     if flags.wants("startup") {
         let binary = release_binary("step09_emissive")?;
         results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
@@ -303,6 +313,12 @@ fn run(flags: &Flags) -> Result<()> {
                 }
             }
             None => eprintln!("no display and no Xvfb: the window's reload is skipped"),
+        }
+    }
+    if flags.wants("probe") {
+        match &display {
+            Some(display) => results.probe = probe::measure_all(display, &inputs, flags.runs)?,
+            None => eprintln!("no display and no Xvfb: the pixel values are skipped"),
         }
     }
     drop(context);

@@ -42,6 +42,8 @@ pub struct Results {
     pub build: Option<BuildResult>,
     /// Only what the scene requires: start-ups with their peak memory.
     pub required: Vec<super::required::Row>,
+    /// A change → the pinned pixel's values shown, in the window.
+    pub probe: Vec<super::probe::ProbeRow>,
 }
 
 fn spread_ms(s: &Summary) -> String {
@@ -236,6 +238,7 @@ impl Results {
                 verdict(o.triangles_per_second() > 3e6 && o.peak_ratio() < 4.0)
             );
         }
+        super::probe::rows(&self.probe, w);
         for r in &self.window_reload {
             let _ = writeln!(
                 w,

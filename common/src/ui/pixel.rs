@@ -1,0 +1,162 @@
+//! The panel's Pixel section: the pinned pixel's terms, in the shader's order and by
+//! its GLSL names, from the reference, beside what the GPU drew there.
+
+use egui::{Color32, RichText, Ui};
+use glam::DVec3;
+use reference::pixel::{Seen, Shaded};
+use reference::sampling::srgb_code;
+use reference::shading::Value;
+
+use crate::exercise::verdict::MAX_CODES;
+use crate::probe::{codes_off, format_value, PixelProbe};
+
+/// What the window knows of the pinned pixel.
+pub struct Shown {
+    /// In the 3D view, physical pixels, origin top-left.
+    pub pixel: [u32; 2],
+    /// The 3D view's size in physical pixels.
+    pub size: [u32; 2],
+    /// The reference's terms, or why there are none.
+    pub reference: Option<Result<PixelProbe, String>>,
+    /// The current shader's output there, linear.
+    pub gpu: Option<[f32; 4]>,
+    /// The 8-bit sRGB code on screen.
+    pub screen: Option<[u8; 3]>,
+    /// Some value is from before the last change (the new one is being computed).
+    pub updating: bool,
+}
+
+const HINT: &str = "click the 3D view to see one pixel's terms";
+
+/// The section's contents; true when Unpin was clicked.
+pub fn pixel(ui: &mut Ui, shown: Option<&Shown>) -> bool {
+    let Some(shown) = shown else {
+        ui.small(HINT);
+        return false;
+    };
+    let mut unpin = false;
+    ui.horizontal(|ui| {
+        let [x, y] = shown.pixel;
+        let [w, h] = shown.size;
+        ui.label(format!("pixel ({x}, {y}) of {w}×{h}"));
+        if shown.updating {
+            ui.small("updating…");
+        }
+        unpin = (ui.button("Unpin"))
+            .on_hover_text("Forget this pixel (a click on its marker does too)")
+            .clicked();
+    });
+    let seen = match &shown.reference {
+        None => {
+            ui.small("computing…");
+            None
+        }
+        Some(Err(error)) => {
+            ui.colored_label(Color32::LIGHT_RED, format!("error: {error}"));
+            None
+        }
+        Some(Ok(probe)) => Some(&probe.seen),
+    };
+    egui::Grid::new("pixel terms")
+        .num_columns(3)
+        .striped(true)
+        .show(ui, |ui| {
+            match seen {
+                Some(Seen::Nothing) => row(ui, "material", "none: no surface here", None),
+                Some(Seen::LightMarker) => row(
+                    ui,
+                    "material",
+                    "the light's marker (its own shader, one colour)",
+                    None,
+                ),
+                Some(Seen::Surface(s)) => surface(ui, s),
+                None => {}
+            }
+            gpu_and_screen(ui, shown, seen);
+        });
+    unpin
+}
+
+/// The surface's inputs, the shader's terms and its output.
+fn surface(ui: &mut Ui, s: &Shaded) {
+    row(ui, "material", &s.material, None);
+    let n = s.input.view_space_normal;
+    let normal = format!("{}, length {:.4}", vector(n), n.length());
+    row(ui, "v2f_viewSpaceNormal", &normal, None);
+    let p = vector(s.input.view_space_position);
+    row(ui, "v2f_viewSpacePosition", &p, None);
+    let uv = s.input.tex_coord;
+    row(
+        ui,
+        "v2f_texCoord",
+        &format!("({:.4}, {:.4})", uv.x, uv.y),
+        None,
+    );
+    for (name, value) in &s.terms {
+        let colour = match value {
+            Value::Colour(c) => Some(encoded(*c)),
+            _ => None,
+        };
+        row(ui, name, &format_value(value), colour);
+    }
+    let c = s.colour;
+    let output = format!("({:.4}, {:.4}, {:.4}, {:.4})", c.x, c.y, c.z, s.alpha);
+    row(ui, "fragmentColor", &output, Some(encoded(c)));
+}
+
+/// The GPU's float value, the screen's code and how far the screen is from the
+/// reference.
+fn gpu_and_screen(ui: &mut Ui, shown: &Shown, seen: Option<&Seen>) {
+    match shown.gpu {
+        Some(g) => {
+            let text = format!("({:.4}, {:.4}, {:.4}, {:.4})", g[0], g[1], g[2], g[3]);
+            let colour = DVec3::new(g[0] as f64, g[1] as f64, g[2] as f64);
+            row(ui, "gpu", &text, Some(encoded(colour)));
+        }
+        None => row(ui, "gpu", "…", None),
+    }
+    let Some([r, g, b]) = shown.screen else {
+        return row(ui, "screen", "…", None);
+    };
+    row(
+        ui,
+        "screen",
+        &format!("({r}, {g}, {b})"),
+        Some(Color32::from_rgb(r, g, b)),
+    );
+    let Some(Seen::Surface(s)) = seen else {
+        return;
+    };
+    ui.label("difference");
+    if s.transparent {
+        ui.label("blended, not compared");
+    } else {
+        let off = codes_off(s.range, [r, g, b]);
+        let text = format!("{off} codes ({MAX_CODES} allowed)");
+        match off > MAX_CODES {
+            true => ui.colored_label(Color32::LIGHT_RED, format!("{text}: over")),
+            false => ui.label(text),
+        };
+    }
+    ui.end_row();
+}
+
+/// One quantity: its GLSL name, its value and, for a colour, a swatch.
+fn row(ui: &mut Ui, name: &str, value: &str, swatch: Option<Color32>) {
+    ui.label(RichText::new(name).small());
+    ui.label(RichText::new(value).monospace().small());
+    if let Some(colour) = swatch {
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
+        ui.painter().rect_filled(rect, 2.0, colour);
+    }
+    ui.end_row();
+}
+
+/// A linear colour as the screen shows it: sRGB-encoded and clamped.
+fn encoded(c: DVec3) -> Color32 {
+    Color32::from_rgb(srgb_code(c.x), srgb_code(c.y), srgb_code(c.z))
+}
+
+fn vector(v: DVec3) -> String {
+    format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
+}

@@ -1,0 +1,370 @@
+//! The pinned pixel: a click on the 3D view without a drag pins it, and the panel's
+//! Pixel section shows the step's terms there from the reference next to what the GPU
+//! drew. The reference runs on a thread of its own, so the frame does not wait for it;
+//! the GPU's value is one pixel shaded into a 1×1 float target after the frame, and
+//! both are computed again only when something they depend on changed.
+
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use anyhow::Result;
+
+use crate::headless::{read_rgb8, read_rgba32f, RenderTarget, TargetFormat};
+use crate::lab::Lab;
+use crate::obj::ObjData;
+use crate::probe::{reference_scene, PixelProbe, Probe, TextureCache};
+use crate::settings::Settings;
+use crate::ui::pixel::Shown;
+
+/// What the reference thread is asked: the scene's numbers, shared, and one pixel.
+pub struct Request {
+    pub generation: u64,
+    /// The model's data, one copy per model (it can be large), shared with the window.
+    pub data: Arc<ObjData>,
+    pub settings: Settings,
+    /// The step's number, 1 to 9: which shader the reference computes.
+    pub step: usize,
+    /// Origin top-left, in a frame of `settings.size`.
+    pub pixel: [u32; 2],
+}
+
+/// The reference's terms for a [`Request`], and how long they took.
+pub struct Answer {
+    pub generation: u64,
+    pub probe: Result<PixelProbe, String>,
+    pub took: Duration,
+}
+
+/// A thread that computes the reference at one pixel; the latest request wins (those
+/// that came while it was busy are dropped). It keeps the textures it decoded.
+pub struct ReferenceWorker {
+    requests: Sender<Request>,
+    answers: Receiver<Answer>,
+}
+
+impl ReferenceWorker {
+    /// Starts the thread; `answered` is called after each answer (to wake the window).
+    pub fn start(answered: impl Fn() + Send + 'static) -> ReferenceWorker {
+        let (requests, asked) = channel::<Request>();
+        let (told, answers) = channel();
+        std::thread::spawn(move || {
+            let mut cache = TextureCache::default();
+            while let Ok(mut request) = asked.recv() {
+                while let Ok(newer) = asked.try_recv() {
+                    request = newer;
+                }
+                let start = Instant::now();
+                let probe = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    reference_at(&request, &mut cache)
+                }));
+                let probe = match probe {
+                    Ok(probe) => probe.map_err(|e| format!("{e:#}")),
+                    Err(_) => {
+                        cache = TextureCache::default();
+                        Err("the reference failed at this pixel (an internal error)".into())
+                    }
+                };
+                let answer = Answer {
+                    generation: request.generation,
+                    probe,
+                    took: start.elapsed(),
+                };
+                if told.send(answer).is_err() {
+                    break;
+                }
+                answered();
+            }
+        });
+        ReferenceWorker { requests, answers }
+    }
+
+    pub fn ask(&self, request: Request) {
+        let _ = self.requests.send(request);
+    }
+
+    /// The latest answer that came since the last call, if any.
+    pub fn latest(&self) -> Option<Answer> {
+        self.answers.try_iter().last()
+    }
+
+    /// Waits up to `limit` for the answer to `generation` (older ones are dropped).
+    #[cfg(feature = "tools")]
+    pub fn wait_for(&self, generation: u64, limit: Duration) -> Option<Answer> {
+        let end = Instant::now() + limit;
+        loop {
+            let left = end.checked_duration_since(Instant::now())?;
+            let answer = self.answers.recv_timeout(left).ok()?;
+            if answer.generation == generation {
+                return Some(answer);
+            }
+        }
+    }
+}
+
+fn reference_at(request: &Request, cache: &mut TextureCache) -> Result<PixelProbe> {
+    let [width, height] = request.settings.size;
+    let [x, y] = request.pixel;
+    crate::probe::check_pixel([x, y], [width, height])?;
+    let mut scene = reference_scene(&request.data, &request.settings, width, height);
+    let formulas = reference::Formulas::Guarded;
+    reference::probe(&mut scene, request.step, formulas, x, y, cache)
+}
+
+/// The GPU's float output at one pixel: the frame's viewport placed so that the pixel
+/// falls on a 1×1 float target, so that only it is shaded and stored.
+pub struct GpuPixel {
+    target: RenderTarget,
+}
+
+impl GpuPixel {
+    pub fn new(gl: &glow::Context) -> Result<GpuPixel> {
+        let target = RenderTarget::new(gl, 1, 1, TargetFormat::Float32)?;
+        unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
+        Ok(GpuPixel { target })
+    }
+
+    /// The linear output at `pixel` (origin top-left) of a frame of `size`; the default
+    /// framebuffer is bound after.
+    pub fn read(
+        &self,
+        gl: &glow::Context,
+        lab: &mut Lab,
+        size: [u32; 2],
+        pixel: [u32; 2],
+    ) -> [f32; 4] {
+        let [width, height] = size.map(|n| n as i32);
+        let (x, y) = (pixel[0] as i32, height - 1 - pixel[1] as i32);
+        self.target.bind(gl);
+        lab.render_pixel(gl, [-x, -y, width, height], [0, 0]);
+        let value = read_rgba32f(gl, [0, 0, 1, 1])[0];
+        unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
+        value
+    }
+
+    pub fn delete(&self, gl: &glow::Context) {
+        self.target.delete(gl);
+    }
+}
+
+/// Everything the values depend on: when it differs from the last, they are computed
+/// again.
+#[derive(Clone, PartialEq)]
+struct Key {
+    settings: Settings,
+    pixel: [u32; 2],
+    model: u64,
+    program: u64,
+}
+
+/// The window's pinned pixel, its values, and what computes them.
+#[derive(Default)]
+pub(super) struct Pixel {
+    pinned: Option<[u32; 2]>,
+    worker: Option<ReferenceWorker>,
+    gpu_pixel: Option<GpuPixel>,
+    /// The current model's data as the worker shares it; `None` after a model change.
+    data: Option<Arc<ObjData>>,
+    /// Counts of model and program changes, for [`Key`].
+    models: u64,
+    programs: u64,
+    key: Option<Key>,
+    generation: u64,
+    reference: Option<(u64, Result<PixelProbe, String>)>,
+    /// How long the last answer took on the reference's thread.
+    reference_took: Duration,
+    screen: Option<(u64, [u8; 3])>,
+    gpu: Option<(u64, [f32; 4])>,
+    /// The GPU's float value is still to be read for the current generation.
+    gpu_due: bool,
+    /// The generation when the pixel was pinned: older answers are another pixel's.
+    since: u64,
+    /// The generation whose values were last shown complete (printed, marked).
+    told: u64,
+    /// A new pin's values are printed once, when they are first complete.
+    print: bool,
+}
+
+/// Pixels the pointer may move between press and release for a click, not a drag.
+pub(super) const CLICK_SLOP: f64 = 4.0;
+
+impl Pixel {
+    pub(super) fn pinned(&self) -> Option<[u32; 2]> {
+        self.pinned
+    }
+
+    /// Pins `pixel` of the 3D view (physical pixels, origin top-left).
+    pub(super) fn pin(&mut self, pixel: [u32; 2]) {
+        self.pinned = Some(pixel);
+        self.key = None;
+        self.since = self.generation;
+        self.print = true;
+        self.reference = None;
+        self.screen = None;
+        self.gpu = None;
+    }
+
+    pub(super) fn unpin(&mut self) {
+        self.pinned = None;
+        self.key = None;
+    }
+
+    /// Another model is loaded: its data goes to the worker anew.
+    pub(super) fn model_changed(&mut self) {
+        self.data = None;
+        self.models += 1;
+    }
+
+    /// The program, or anything else the GPU's value depends on, may have changed.
+    pub(super) fn program_changed(&mut self) {
+        self.programs += 1;
+    }
+
+    /// Takes the worker's answers; what the panel shows now.
+    pub(super) fn shown(&mut self, size: [u32; 2]) -> Option<Shown> {
+        let answer = self.worker.as_ref().and_then(ReferenceWorker::latest);
+        if let Some(answer) = answer.filter(|a| a.generation > self.since) {
+            self.reference = Some((answer.generation, answer.probe));
+            self.reference_took = answer.took;
+        }
+        let pixel = self.pinned?;
+        let current = |g: &u64| *g == self.generation;
+        Some(Shown {
+            pixel,
+            size,
+            reference: self.reference.as_ref().map(|(_, r)| r.clone()),
+            gpu: self.gpu.map(|(_, v)| v),
+            screen: self.screen.map(|(_, v)| v),
+            updating: !(self.reference.as_ref().is_some_and(|(g, _)| current(g))
+                && self.gpu.is_some_and(|(g, _)| current(&g))),
+        })
+    }
+
+    /// Before the frame is drawn: asks for new values if what they depend on changed.
+    /// `wake` asks the window for a frame when the reference's answer comes.
+    pub(super) fn before_frame(&mut self, lab: &Lab, wake: impl Fn() + Send + 'static) {
+        let Some(pixel) = self.pinned else { return };
+        let [width, height] = lab.settings.size;
+        if pixel[0] >= width || pixel[1] >= height {
+            self.unpin(); // the view shrank past it
+            return;
+        }
+        let key = Key {
+            settings: lab.settings.clone(),
+            pixel,
+            model: self.models,
+            program: self.programs,
+        };
+        if self.key.as_ref() == Some(&key) {
+            return;
+        }
+        self.key = Some(key);
+        self.generation += 1;
+        self.gpu_due = true;
+        let data = (self.data)
+            .get_or_insert_with(|| Arc::new(lab.model.data.clone()))
+            .clone();
+        let worker = self
+            .worker
+            .get_or_insert_with(|| ReferenceWorker::start(wake));
+        worker.ask(Request {
+            generation: self.generation,
+            data,
+            settings: lab.settings.clone(),
+            step: crate::exercise::views::step_number(&lab.step) as usize,
+            pixel,
+        });
+    }
+
+    /// Right after the 3D view is drawn into the default framebuffer, at `view` (x, y,
+    /// width, height), before anything is drawn over it: the 8-bit code on screen.
+    pub(super) fn after_view(&mut self, gl: &glow::Context, view: [u32; 4]) {
+        let (Some([x, y]), true) = (self.pinned, self.gpu_due) else {
+            return;
+        };
+        let [left, _, _, height] = view;
+        let code = read_rgb8(gl, [left + x, height - 1 - y, 1, 1]);
+        let p = code.get_pixel(0, 0);
+        self.screen = Some((self.generation, [p[0], p[1], p[2]]));
+    }
+
+    /// After the swap: the GPU's float value, if due. True when the panel needs another
+    /// frame to show what changed.
+    pub(super) fn after_swap(&mut self, gl: &glow::Context, lab: &mut Lab) -> bool {
+        let Some(pixel) = self.pinned else {
+            return false;
+        };
+        if std::mem::take(&mut self.gpu_due) {
+            let target = match &self.gpu_pixel {
+                Some(target) => Ok(target),
+                None => GpuPixel::new(gl).map(|t| &*self.gpu_pixel.insert(t)),
+            };
+            match target {
+                Ok(target) => {
+                    let value = target.read(gl, lab, lab.settings.size, pixel);
+                    self.gpu = Some((self.generation, value));
+                }
+                Err(e) => eprintln!("warning: cannot read the pinned pixel's value: {e:#}"),
+            }
+            return true;
+        }
+        self.tell_complete();
+        false
+    }
+
+    /// Once the panel has shown a generation's values complete: prints the pixel's text
+    /// for a new pin, and with `SHADING_LAB_MARK_PROBE` set marks `pixel values shown;
+    /// reference N ms` on stderr (the bench times a change to this line).
+    fn tell_complete(&mut self) {
+        let (Some((rg, Ok(reference))), Some((gg, gpu)), Some((sg, screen))) =
+            (&self.reference, self.gpu, self.screen)
+        else {
+            return;
+        };
+        let g = self.generation;
+        if *rg != g || gg != g || sg != g || self.told == g {
+            return;
+        }
+        self.told = g;
+        if std::mem::take(&mut self.print) {
+            let probe = Probe {
+                reference: reference.clone(),
+                gpu,
+                screen,
+            };
+            println!("pinned pixel:\n{probe}");
+        }
+        if std::env::var_os("SHADING_LAB_MARK_PROBE").is_some() {
+            let ms = self.reference_took.as_secs_f64() * 1000.0;
+            eprintln!("pixel values shown; reference {ms:.2} ms");
+        }
+    }
+
+    pub(super) fn delete(&self, gl: &glow::Context) {
+        if let Some(target) = &self.gpu_pixel {
+            target.delete(gl);
+        }
+    }
+}
+
+/// A crosshair around the pinned pixel, `at` in the window's physical pixels, drawn by
+/// egui over the 3D view: it is in no screenshot, and it leaves the pixel itself (and
+/// its neighbours) as the frame drew them.
+pub(super) fn draw_marker(ctx: &egui::Context, [x, y]: [u32; 2]) {
+    use egui::{pos2, vec2, Color32, Stroke};
+    let points = ctx.pixels_per_point();
+    let centre = pos2((x as f32 + 0.5) / points, (y as f32 + 0.5) / points);
+    let layer = egui::LayerId::new(egui::Order::Foreground, egui::Id::unique("pinned pixel"));
+    let painter = ctx.layer_painter(layer);
+    let (gap, arm) = (4.0, 12.0);
+    for direction in [
+        vec2(1.0, 0.0),
+        vec2(-1.0, 0.0),
+        vec2(0.0, 1.0),
+        vec2(0.0, -1.0),
+    ] {
+        let line = [centre + direction * gap, centre + direction * arm];
+        painter.line_segment(line, Stroke::new(3.0, Color32::BLACK));
+        painter.line_segment(line, Stroke::new(1.0, Color32::WHITE));
+    }
+}

@@ -1,0 +1,209 @@
+//! One pixel, term by term, in the window: a click on the 3D view (no drag) pins a pixel
+//! and the window shows its terms; a drag pins nothing; a click on the marker unpins.
+//! The window prints a new pin's values on stdout in `--probe`'s format, which these
+//! tests read; the mouse is the X server's own (xdotool, under an Xvfb of the test's
+//! own), at scale factors 1 and 2. And headless: the window's reference thread and its
+//! 1×1 GPU read give what `--probe` gives.
+
+use std::time::Duration;
+
+use common::cli::Size;
+use common::exercise::verdict::MAX_CODES;
+use common::headless::HeadlessContext;
+use common::probe::{gpu_at, reference_at, TextureCache};
+use common::tools::{GpuPixel, ReferenceWorker, Request, PANEL_WIDTH};
+use common::{Lab, Options};
+use tests::display::{capture_screen, has_xdotool, window_child, Display, Session};
+use tests::{scratch_dir, step};
+
+const CHILD: &str = "SHADING_LAB_TEST_WINDOW_PIXEL";
+/// The window in logical pixels: the 400-point panel and a 200×320 view.
+const WINDOW: [u32; 2] = [600, 320];
+
+/// The lines the window printed for one pin, from `material = ` to its last line.
+fn pinned_lines(s: &Session) -> Vec<String> {
+    s.output_line(|l| l == "pinned pixel:");
+    let mut lines = Vec::new();
+    loop {
+        let line = s.output_line(|_| true);
+        let last = line.starts_with("difference = ")
+            || (line.starts_with("screen = ") && lines.iter().any(|l| l == "material = none"));
+        lines.push(line);
+        if last {
+            return lines;
+        }
+    }
+}
+
+fn value<'a>(lines: &'a [String], name: &str) -> &'a str {
+    let prefix = format!("{name} = ");
+    (lines.iter())
+        .find_map(|l| l.strip_prefix(&prefix))
+        .unwrap_or_else(|| panic!("no {name} in {lines:?}"))
+}
+
+/// "(12, 34, 56)" as numbers.
+fn code(text: &str) -> [u8; 3] {
+    let parts: Vec<u8> = (text.trim_matches(['(', ')']).split(", "))
+        .map(|n| n.parse().unwrap())
+        .collect();
+    [parts[0], parts[1], parts[2]]
+}
+
+#[test]
+fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
+    if std::env::var_os(CHILD).is_some() {
+        let size = Size {
+            width: WINDOW[0],
+            height: WINDOW[1],
+        };
+        let options = Options {
+            size: Some(size),
+            ..Options::default()
+        };
+        common::run_with(step(5), options).expect("the window runs");
+        return;
+    }
+    if !has_xdotool() {
+        return;
+    }
+    let test = "a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing";
+    for scale in [1, 2] {
+        let Some(display) = Display::xvfb() else {
+            return Display::skip_without();
+        };
+        let dir = scratch_dir(&format!("window_pixel-scale{scale}"));
+        let command = window_child(test, (CHILD, "1".as_ref()), &display);
+        let mut command = command;
+        command.env("WINIT_X11_SCALE_FACTOR", scale.to_string());
+        let s = Session::start(command, &display, &dir);
+        let panel = PANEL_WIDTH as i32 * scale;
+        let view = [
+            (WINDOW[0] as i32 - PANEL_WIDTH as i32) * scale,
+            WINDOW[1] as i32 * scale,
+        ];
+        let centre = (panel + view[0] / 2, view[1] / 2);
+
+        // A drag over the ball orbits and pins nothing: the next pin printed is the
+        // background's click after it.
+        s.xdotool(&[
+            "mousemove",
+            "--sync",
+            &centre.0.to_string(),
+            &centre.1.to_string(),
+        ]);
+        s.xdotool(&["mousedown", "1"]);
+        for i in 1..=6 {
+            let (x, y) = (centre.0 + 5 * i, centre.1 + 2 * i);
+            s.xdotool(&["mousemove", "--sync", &x.to_string(), &y.to_string()]);
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        s.xdotool(&["mouseup", "1"]);
+        s.settle();
+        s.click(panel + 3 * scale, 3 * scale);
+        let background = pinned_lines(&s);
+        assert_eq!(
+            value(&background, "material"),
+            "none",
+            "at scale {scale}, a drag pins nothing and the corner is background: {background:?}"
+        );
+        assert_eq!(
+            value(&background, "pixel"),
+            format!("({}, {})", 3 * scale, 3 * scale)
+        );
+
+        // The ball's middle: its material, the GPU's values next to the reference's.
+        s.click(centre.0, centre.1);
+        let ball = pinned_lines(&s);
+        let material = value(&ball, "material");
+        assert!(
+            ["main_sphere", "inner_sphere"].contains(&material),
+            "at scale {scale} the view's middle is the ball: {ball:?}"
+        );
+        let want = format!("({}, {})", view[0] / 2, view[1] / 2);
+        assert_eq!(value(&ball, "pixel"), want, "the pixel under the pointer");
+        for name in [
+            "viewSpaceDirToEye",
+            "halfVector",
+            "specularIntensity",
+            "fragmentColor",
+        ] {
+            value(&ball, name); // step 5's terms, by their GLSL names
+        }
+        let difference = value(&ball, "difference");
+        let off: u8 = difference.split(' ').next().unwrap().parse().unwrap();
+        assert!(
+            off <= MAX_CODES,
+            "the screen is the reference's colour: {ball:?}"
+        );
+        // What it says is on screen is what the X server shows there: the marker leaves
+        // the pixel itself alone.
+        let screen = capture_screen(&s.display).expect("the screen can be read");
+        let shown = screen.get_pixel(centre.0 as u32, centre.1 as u32).0;
+        assert_eq!(
+            code(value(&ball, "screen")),
+            shown,
+            "at scale {scale}: {ball:?}"
+        );
+
+        // A click on the marker unpins (nothing printed); another click pins again.
+        s.click(centre.0, centre.1);
+        std::thread::sleep(Duration::from_millis(500));
+        s.settle();
+        let printed: Vec<String> = s.output.try_iter().collect();
+        assert!(
+            printed.is_empty(),
+            "a click on the marker unpins: {printed:?}"
+        );
+        s.click(centre.0, centre.1);
+        assert_eq!(value(&pinned_lines(&s), "material"), material);
+        drop(s);
+    }
+}
+
+/// The window's reference thread and its 1×1 GPU read give, at a pixel, what `--probe`
+/// gives there (a whole-frame target, the reference on the calling thread).
+#[test]
+fn the_windows_pixel_values_are_the_probes() {
+    let context = HeadlessContext::new().unwrap();
+    let gl = &context.gl;
+    for n in [2, 5, 9] {
+        let mut lab = Lab::new(gl, step(n), &Options::with_size(200, 150)).unwrap();
+        let size = lab.settings.size;
+        let worker = ReferenceWorker::start(|| {});
+        let gpu_pixel = GpuPixel::new(gl).unwrap();
+        let data = std::sync::Arc::new(lab.model.data.clone());
+        let mut cache = TextureCache::default();
+        for (generation, pixel) in [[100, 75], [0, 0], [199, 149], [60, 40], [130, 100]]
+            .into_iter()
+            .enumerate()
+        {
+            let generation = generation as u64 + 1;
+            worker.ask(Request {
+                generation,
+                data: data.clone(),
+                settings: lab.settings.clone(),
+                step: n,
+                pixel,
+            });
+            let answer = worker
+                .wait_for(generation, Duration::from_secs(60))
+                .unwrap();
+            let want = reference_at(&lab, size, pixel, &mut cache).unwrap();
+            let got = answer.probe.unwrap();
+            assert_eq!(
+                format!("{got:?}"),
+                format!("{want:?}"),
+                "step {n} {pixel:?}"
+            );
+            let (float, _) = gpu_at(gl, &mut lab, size, pixel).unwrap();
+            let one = gpu_pixel.read(gl, &mut lab, size, pixel);
+            assert_eq!(
+                one, float,
+                "step {n} at {pixel:?}: the 1×1 read is the frame's"
+            );
+        }
+        gpu_pixel.delete(gl);
+        lab.delete(gl);
+    }
+}
