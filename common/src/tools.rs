@@ -25,7 +25,7 @@ pub const LIGHT_SPHERE_SHADERS: [&str; 2] = [
 
 /// The panel's width in logical pixels, left of the 3D view.
 pub use crate::ui::PANEL_WIDTH;
-/// The window's pinned pixel: its reference thread and its 1×1 GPU read, for the tests
+/// The window's pinned pixel: its reference thread and its GPU read, for the tests
 /// and the bench's `probe` rows.
 pub use crate::window::pixel::{Answer, GpuPixel, ReferenceWorker, Request};
 /// The window's GL setup (the same config, context and swap interval), for the bench's

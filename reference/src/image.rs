@@ -194,7 +194,7 @@ pub fn shade_pixel(
         diffuse,
         specular,
         tex_coord_derivatives,
-        environment: scene.environment(),
+        environment: scene.environment_for(step),
         reflection_derivatives,
         lookup,
     };

@@ -286,8 +286,18 @@ impl Scene {
 
     /// The cube map, once loaded; before, a black one.
     pub fn environment(&self) -> &CubeMap {
-        static BLACK: OnceLock<CubeMap> = OnceLock::new();
         debug_assert!(self.environment.is_some(), "cube map not loaded");
+        self.environment_for(8)
+    }
+
+    /// The cube map step `step` samples: steps 1 to 7 never do, so for them it need not
+    /// be loaded (a pixel's probe loads it only for 8 and 9).
+    pub fn environment_for(&self, step: usize) -> &CubeMap {
+        static BLACK: OnceLock<CubeMap> = OnceLock::new();
+        debug_assert!(
+            step < 8 || self.environment.is_some(),
+            "cube map not loaded"
+        );
         self.environment
             .as_deref()
             .unwrap_or_else(|| BLACK.get_or_init(CubeMap::black))

@@ -3,7 +3,7 @@
 //! The window prints a new pin's values on stdout in `--probe`'s format, which these
 //! tests read; the mouse is the X server's own (xdotool, under an Xvfb of the test's
 //! own), at scale factors 1 and 2. And headless: the window's reference thread and its
-//! 1×1 GPU read give what `--probe` gives.
+//! GPU read give what `--probe` gives.
 
 use std::time::Duration;
 
@@ -145,6 +145,10 @@ fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
             shown,
             "at scale {scale}: {ball:?}"
         );
+        // The panel scrolled to its foot, the Pixel section, to look at.
+        s.xdotool(&["mousemove", "--sync", &(100 * scale).to_string(), "200"]);
+        s.xdotool(&["click", "--repeat", "20", "--delay", "30", "5"]);
+        s.shot(&format!("pinned-at-scale-{scale}"));
 
         // A click on the marker unpins (nothing printed); another click pins again.
         s.click(centre.0, centre.1);
@@ -161,7 +165,7 @@ fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
     }
 }
 
-/// The window's reference thread and its 1×1 GPU read give, at a pixel, what `--probe`
+/// The window's reference thread and its GPU read give, at a pixel, what `--probe`
 /// gives there (a whole-frame target, the reference on the calling thread).
 #[test]
 fn the_windows_pixel_values_are_the_probes() {
@@ -171,7 +175,7 @@ fn the_windows_pixel_values_are_the_probes() {
         let mut lab = Lab::new(gl, step(n), &Options::with_size(200, 150)).unwrap();
         let size = lab.settings.size;
         let worker = ReferenceWorker::start(|| {});
-        let gpu_pixel = GpuPixel::new(gl).unwrap();
+        let mut gpu_pixel = GpuPixel::default();
         let data = std::sync::Arc::new(lab.model.data.clone());
         let mut cache = TextureCache::default();
         for (generation, pixel) in [[100, 75], [0, 0], [199, 149], [60, 40], [130, 100]]
@@ -197,10 +201,10 @@ fn the_windows_pixel_values_are_the_probes() {
                 "step {n} {pixel:?}"
             );
             let (float, _) = gpu_at(gl, &mut lab, size, pixel).unwrap();
-            let one = gpu_pixel.read(gl, &mut lab, size, pixel);
+            let one = gpu_pixel.read(gl, &mut lab, size, pixel).unwrap();
             assert_eq!(
                 one, float,
-                "step {n} at {pixel:?}: the 1×1 read is the frame's"
+                "step {n} at {pixel:?}: the window's read is the probe's"
             );
         }
         gpu_pixel.delete(gl);

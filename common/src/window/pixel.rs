@@ -1,7 +1,7 @@
 //! The pinned pixel: a click on the 3D view without a drag pins it, and the panel's
 //! Pixel section shows the step's terms there from the reference next to what the GPU
 //! drew. The reference runs on a thread of its own, so the frame does not wait for it;
-//! the GPU's value is one pixel shaded into a 1×1 float target after the frame, and
+//! the GPU's value is that one pixel shaded into a float target after the frame, and
 //! both are computed again only when something they depend on changed.
 
 use std::sync::mpsc::{channel, Receiver, Sender};
@@ -111,39 +111,45 @@ fn reference_at(request: &Request, cache: &mut TextureCache) -> Result<PixelProb
     reference::probe(&mut scene, request.step, formulas, x, y, cache)
 }
 
-/// The GPU's float output at one pixel: the frame's viewport placed so that the pixel
-/// falls on a 1×1 float target, so that only it is shaded and stored.
+/// The GPU's float output at one pixel: the frame drawn into a float target of the
+/// view's size, as `--probe` draws it (the same viewport, so the same rasterization),
+/// with only that pixel cleared and shaded. The target is kept while the size is.
+#[derive(Default)]
 pub struct GpuPixel {
-    target: RenderTarget,
+    target: Option<RenderTarget>,
 }
 
 impl GpuPixel {
-    pub fn new(gl: &glow::Context) -> Result<GpuPixel> {
-        let target = RenderTarget::new(gl, 1, 1, TargetFormat::Float32)?;
-        unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
-        Ok(GpuPixel { target })
-    }
-
     /// The linear output at `pixel` (origin top-left) of a frame of `size`; the default
     /// framebuffer is bound after.
     pub fn read(
-        &self,
+        &mut self,
         gl: &glow::Context,
         lab: &mut Lab,
         size: [u32; 2],
         pixel: [u32; 2],
-    ) -> [f32; 4] {
-        let [width, height] = size.map(|n| n as i32);
-        let (x, y) = (pixel[0] as i32, height - 1 - pixel[1] as i32);
-        self.target.bind(gl);
-        lab.render_pixel(gl, [-x, -y, width, height], [0, 0]);
-        let value = read_rgba32f(gl, [0, 0, 1, 1])[0];
+    ) -> Result<[f32; 4]> {
+        let [width, height] = size;
+        if let Some(old) = self.target.take_if(|t| [t.width, t.height] != size) {
+            old.delete(gl);
+        }
+        let target = match self.target.take() {
+            Some(target) => target,
+            None => RenderTarget::new(gl, width, height, TargetFormat::Float32)?,
+        };
+        let target = &*self.target.insert(target);
+        let (x, y) = (pixel[0], height - 1 - pixel[1]);
+        target.bind(gl);
+        lab.render_pixel(gl, target.viewport(), [x as i32, y as i32]);
+        let value = read_rgba32f(gl, [x, y, 1, 1])[0];
         unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
-        value
+        Ok(value)
     }
 
     pub fn delete(&self, gl: &glow::Context) {
-        self.target.delete(gl);
+        if let Some(target) = &self.target {
+            target.delete(gl);
+        }
     }
 }
 
@@ -162,7 +168,7 @@ struct Key {
 pub(super) struct Pixel {
     pinned: Option<[u32; 2]>,
     worker: Option<ReferenceWorker>,
-    gpu_pixel: Option<GpuPixel>,
+    gpu_pixel: GpuPixel,
     /// The current model's data as the worker shares it; `None` after a model change.
     data: Option<Arc<ObjData>>,
     /// Counts of model and program changes, for [`Key`].
@@ -295,15 +301,9 @@ impl Pixel {
             return false;
         };
         if std::mem::take(&mut self.gpu_due) {
-            let target = match &self.gpu_pixel {
-                Some(target) => Ok(target),
-                None => GpuPixel::new(gl).map(|t| &*self.gpu_pixel.insert(t)),
-            };
-            match target {
-                Ok(target) => {
-                    let value = target.read(gl, lab, lab.settings.size, pixel);
-                    self.gpu = Some((self.generation, value));
-                }
+            let size = lab.settings.size;
+            match self.gpu_pixel.read(gl, lab, size, pixel) {
+                Ok(value) => self.gpu = Some((self.generation, value)),
                 Err(e) => eprintln!("warning: cannot read the pinned pixel's value: {e:#}"),
             }
             return true;
@@ -332,7 +332,7 @@ impl Pixel {
                 gpu,
                 screen,
             };
-            println!("pinned pixel:\n{probe}");
+            print!("pinned pixel:\n{probe}");
         }
         if std::env::var_os("SHADING_LAB_MARK_PROBE").is_some() {
             let ms = self.reference_took.as_secs_f64() * 1000.0;
@@ -341,9 +341,7 @@ impl Pixel {
     }
 
     pub(super) fn delete(&self, gl: &glow::Context) {
-        if let Some(target) = &self.gpu_pixel {
-            target.delete(gl);
-        }
+        self.gpu_pixel.delete(gl);
     }
 }
 
