@@ -146,7 +146,12 @@ fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
             "at scale {scale}: {ball:?}"
         );
         // The panel scrolled to its foot, the Pixel section, to look at.
-        s.xdotool(&["mousemove", "--sync", &(100 * scale).to_string(), "200"]);
+        s.xdotool(&[
+            "mousemove",
+            "--sync",
+            &(100 * scale).to_string(),
+            &(180 * scale).to_string(),
+        ]);
         s.xdotool(&["click", "--repeat", "20", "--delay", "30", "5"]);
         s.shot(&format!("pinned-at-scale-{scale}"));
 

@@ -127,17 +127,18 @@ fn gpu_and_screen(ui: &mut Ui, shown: &Shown, seen: Option<&Seen>) {
     let Some(Seen::Surface(s)) = seen else {
         return;
     };
-    ui.label("difference");
-    if s.transparent {
-        ui.label("blended, not compared");
+    ui.label(RichText::new("difference").small());
+    let text = if s.transparent {
+        RichText::new("blended, not compared")
     } else {
         let off = codes_off(s.range, [r, g, b]);
         let text = format!("{off} codes ({MAX_CODES} allowed)");
         match off > MAX_CODES {
-            true => ui.colored_label(Color32::LIGHT_RED, format!("{text}: over")),
-            false => ui.label(text),
-        };
-    }
+            true => RichText::new(format!("{text}: over")).color(Color32::LIGHT_RED),
+            false => RichText::new(text),
+        }
+    };
+    ui.label(text.monospace().small());
     ui.end_row();
 }
 
