@@ -177,8 +177,9 @@ pub(super) struct Pixel {
     key: Option<Key>,
     generation: u64,
     reference: Option<(u64, Result<PixelProbe, String>)>,
-    /// How long the last answer took on the reference's thread.
+    /// How long the last answer took on the reference's thread, and the last GPU read.
     reference_took: Duration,
+    gpu_took: Duration,
     screen: Option<(u64, [u8; 3])>,
     gpu: Option<(u64, [f32; 4])>,
     /// The GPU's float value is still to be read for the current generation.
@@ -301,8 +302,10 @@ impl Pixel {
             return false;
         };
         if std::mem::take(&mut self.gpu_due) {
-            let size = lab.settings.size;
-            match self.gpu_pixel.read(gl, lab, size, pixel) {
+            let (size, start) = (lab.settings.size, Instant::now());
+            let value = self.gpu_pixel.read(gl, lab, size, pixel);
+            self.gpu_took = start.elapsed();
+            match value {
                 Ok(value) => self.gpu = Some((self.generation, value)),
                 Err(e) => eprintln!("warning: cannot read the pinned pixel's value: {e:#}"),
             }
@@ -314,7 +317,7 @@ impl Pixel {
 
     /// Once the panel has shown a generation's values complete: prints the pixel's text
     /// for a new pin, and with `SHADING_LAB_MARK_PROBE` set marks `pixel values shown;
-    /// reference N ms` on stderr (the bench times a change to this line).
+    /// reference R ms; gpu G ms` on stderr (the bench times a change to this line).
     fn tell_complete(&mut self) {
         let (Some((rg, Ok(reference))), Some((gg, gpu)), Some((sg, screen))) =
             (&self.reference, self.gpu, self.screen)
@@ -335,8 +338,9 @@ impl Pixel {
             print!("pinned pixel:\n{probe}");
         }
         if std::env::var_os("SHADING_LAB_MARK_PROBE").is_some() {
-            let ms = self.reference_took.as_secs_f64() * 1000.0;
-            eprintln!("pixel values shown; reference {ms:.2} ms");
+            let ms = |d: Duration| d.as_secs_f64() * 1000.0;
+            let (reference, gpu) = (ms(self.reference_took), ms(self.gpu_took));
+            eprintln!("pixel values shown; reference {reference:.2} ms; gpu {gpu:.2} ms");
         }
     }
 

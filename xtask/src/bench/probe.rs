@@ -28,8 +28,9 @@ pub struct ProbeRow {
     pub material: String,
     /// Change → the panel showing its values, ms.
     pub latency: Summary,
-    /// Of it, the reference's time on its thread, ms.
+    /// Of it, the reference's time on its thread, and the GPU's pixel after the frame, ms.
     pub reference: Summary,
+    pub gpu: Summary,
 }
 
 /// The ball and the heavy house, in the release and the debug build, `4 × runs`
@@ -95,16 +96,18 @@ fn measure_one(
     let result = pin_and_time(display, &errors, &output, changes);
     let _ = child.kill();
     let _ = child.wait();
-    let (material, latency, reference) = result.with_context(|| label.to_string())?;
+    let (material, latency, [reference, gpu]) = result.with_context(|| label.to_string())?;
     Ok(ProbeRow {
         label: label.to_string(),
         material,
         latency: Summary::of(&latency),
         reference: Summary::of(&reference),
+        gpu: Summary::of(&gpu),
     })
 }
 
-type Times = (String, Vec<f64>, Vec<f64>);
+/// The material pinned; the latencies, and the reference's and the GPU's parts, ms.
+type Times = (String, Vec<f64>, [Vec<f64>; 2]);
 
 fn pin_and_time(
     display: &Display,
@@ -119,43 +122,36 @@ fn pin_and_time(
     // The 3D view's middle, right of the 400 px panel (scale factor 1).
     let panel = common::tools::PANEL_WIDTH as i32;
     let (x, y) = (panel + (WINDOW[0] - panel) / 2, WINDOW[1] / 2);
-    xdotool(
-        &display.name,
-        &["mousemove", "--sync", &x.to_string(), &y.to_string()],
-    );
+    let at = [x.to_string(), y.to_string()];
+    xdotool(&display.name, &["mousemove", "--sync", &at[0], &at[1]]);
     xdotool(&display.name, &["click", "1"]);
     shown(errors, Duration::from_secs(120))?;
-    let mut material = String::new();
-    wait_for_line(output, Duration::from_secs(10), |l| {
-        let found = l.strip_prefix("material = ");
-        material = found.unwrap_or_default().to_string();
-        found.is_some()
-    })
-    .map_err(|other| anyhow!("the pin printed no material: {other:?}"))?;
-    let (mut latency, mut reference) = (Vec::new(), Vec::new());
+    let material = std::iter::from_fn(|| output.recv_timeout(Duration::from_secs(10)).ok())
+        .find_map(|l| l.strip_prefix("material = ").map(str::to_string))
+        .context("the pin printed no material")?;
+    let (mut latency, mut reference, mut gpu) = (Vec::new(), Vec::new(), Vec::new());
     for change in 0..changes {
         std::thread::sleep(Duration::from_millis(150));
         let button = if change % 2 == 0 { "4" } else { "5" };
         let start = Instant::now();
         xdotool(&display.name, &["click", button]);
-        let took =
-            shown(errors, Duration::from_secs(60)).with_context(|| format!("change {change}"))?;
+        let limit = Duration::from_secs(60);
+        let took = shown(errors, limit).with_context(|| format!("change {change}"))?;
         latency.push(start.elapsed().as_secs_f64() * 1000.0);
-        reference.push(took);
+        reference.push(took[0]);
+        gpu.push(took[1]);
     }
-    Ok((material, latency, reference))
+    Ok((material, latency, [reference, gpu]))
 }
 
-/// Waits for `pixel values shown; reference N ms`; N.
-fn shown(errors: &Receiver<String>, limit: Duration) -> Result<f64> {
+/// Waits for `pixel values shown; reference R ms; gpu G ms`; R and G.
+fn shown(errors: &Receiver<String>, limit: Duration) -> Result<[f64; 2]> {
     let end = Instant::now() + limit;
     let mut other = Vec::new();
     while let Ok(line) = errors.recv_timeout(end.saturating_duration_since(Instant::now())) {
         if let Some(rest) = line.strip_prefix("pixel values shown; reference ") {
-            return rest
-                .trim_end_matches(" ms")
-                .parse()
-                .context("the reference's time");
+            let (reference, gpu) = (rest.split_once(" ms; gpu ")).context("the GPU's time")?;
+            return Ok([reference.parse()?, gpu.trim_end_matches(" ms").parse()?]);
         }
         other.push(line);
     }
@@ -168,7 +164,7 @@ pub fn rows(rows: &[ProbeRow], w: &mut String) {
     for r in rows {
         let _ = writeln!(
             w,
-            "| change → the Pixel section's values updated, in the window (step 9, {}, pinned on {}: a wheel notch) | median {:.0} ms, p95 {:.0} ms (n={}); of it the reference on its thread: median {:.1} ms, p95 {:.1} ms | | | |",
+            "| change → the Pixel section's values updated, in the window (step 9, {}, pinned on {}: a wheel notch) | median {:.0} ms, p95 {:.0} ms (n={}); of it the reference on its thread: median {:.1} ms, p95 {:.1} ms; the GPU's pixel after the frame: median {:.1} ms | | | |",
             r.label,
             r.material,
             r.latency.median,
@@ -176,6 +172,7 @@ pub fn rows(rows: &[ProbeRow], w: &mut String) {
             r.latency.count,
             r.reference.median,
             r.reference.p95,
+            r.gpu.median,
         );
     }
 }
