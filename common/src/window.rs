@@ -341,8 +341,7 @@ impl Running {
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
             self.lab.settings.size = [width - panel, height];
-            let wake = self.redraw.clone();
-            (self.pixel).before_frame(&self.lab, move || wake.request(Duration::ZERO));
+            self.pixel.before_frame(&self.lab, &self.redraw);
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
             self.pixel.after_view(gl, [panel, 0, width - panel, height]);

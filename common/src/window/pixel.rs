@@ -2,7 +2,8 @@
 //! Pixel section shows the step's terms there from the reference next to what the GPU
 //! drew. The reference runs on a thread of its own, so the frame does not wait for it;
 //! the GPU's value is that one pixel shaded into a float target after the frame, and
-//! both are computed again only when something they depend on changed.
+//! both are computed again only when something they depend on changed (while it keeps
+//! changing, ten times a second).
 
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
@@ -16,6 +17,8 @@ use crate::obj::ObjData;
 use crate::probe::{reference_scene, PixelProbe, Probe, TextureCache};
 use crate::settings::Settings;
 use crate::ui::pixel::Shown;
+
+use super::redraw::Redraw;
 
 /// What the reference thread is asked: the scene's numbers, shared, and one pixel.
 pub struct Request {
@@ -190,7 +193,14 @@ pub(super) struct Pixel {
     told: u64,
     /// A new pin's values are printed once, when they are first complete.
     print: bool,
+    /// When values were last asked for: while the scene changes frame after frame (a
+    /// drag, the light turning) they are asked at most every [`EVERY`].
+    asked: Option<Instant>,
 }
+
+/// The shortest time between two computations of the values while the scene keeps
+/// changing: often enough to read, seldom enough not to take a core from the frame.
+const EVERY: Duration = Duration::from_millis(100);
 
 /// Pixels the pointer may move between press and release for a click, not a drag.
 pub(super) const CLICK_SLOP: f64 = 4.0;
@@ -206,6 +216,7 @@ impl Pixel {
         self.key = None;
         self.since = self.generation;
         self.print = true;
+        self.asked = None; // a new pin is computed at once
         self.reference = None;
         self.screen = None;
         self.gpu = None;
@@ -247,9 +258,9 @@ impl Pixel {
         })
     }
 
-    /// Before the frame is drawn: asks for new values if what they depend on changed.
-    /// `wake` asks the window for a frame when the reference's answer comes.
-    pub(super) fn before_frame(&mut self, lab: &Lab, wake: impl Fn() + Send + 'static) {
+    /// Before the frame is drawn: asks for new values if what they depend on changed,
+    /// or if that was asked too recently, for a frame when it is time to.
+    pub(super) fn before_frame(&mut self, lab: &Lab, redraw: &Redraw) {
         let Some(pixel) = self.pinned else { return };
         let [width, height] = lab.settings.size;
         if pixel[0] >= width || pixel[1] >= height {
@@ -265,15 +276,21 @@ impl Pixel {
         if self.key.as_ref() == Some(&key) {
             return;
         }
+        let now = Instant::now();
+        if let Some(wait) = (self.asked).and_then(|at| (at + EVERY).checked_duration_since(now)) {
+            redraw.request(wait);
+            return;
+        }
+        self.asked = Some(now);
         self.key = Some(key);
         self.generation += 1;
         self.gpu_due = true;
         let data = (self.data)
             .get_or_insert_with(|| Arc::new(lab.model.data.clone()))
             .clone();
-        let worker = self
-            .worker
-            .get_or_insert_with(|| ReferenceWorker::start(wake));
+        let wake = redraw.clone();
+        let worker = (self.worker)
+            .get_or_insert_with(|| ReferenceWorker::start(move || wake.request(Duration::ZERO)));
         worker.ask(Request {
             generation: self.generation,
             data,

@@ -26,11 +26,16 @@ pub struct ProbeRow {
     pub label: String,
     /// What the pinned pixel shows (a material, or `none`).
     pub material: String,
+    /// Change → the first frame drawn after it (the view updated), ms.
+    pub frame: Summary,
     /// Change → the panel showing its values, ms.
     pub latency: Summary,
     /// Of it, the reference's time on its thread, and the GPU's pixel after the frame, ms.
     pub reference: Summary,
     pub gpu: Summary,
+    /// The frame interval while the light turns (a change every frame), ms: with the
+    /// pixel pinned, and after it is unpinned.
+    pub turning: [Summary; 2],
 }
 
 /// The ball and the heavy house, in the release and the debug build, `4 × runs`
@@ -85,6 +90,7 @@ fn measure_one(
         .args(["--size", &format!("{}x{}", WINDOW[0], WINDOW[1])])
         .env("DISPLAY", &display.name)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+        .env("SHADING_LAB_MARK_FRAMES", "1")
         .env("SHADING_LAB_MARK_PROBE", "1")
         .env_remove("WINIT_X11_SCALE_FACTOR")
         .stdout(Stdio::piped())
@@ -93,21 +99,28 @@ fn measure_one(
         .with_context(|| format!("cannot start {}", binary.display()))?;
     let errors = lines_of(child.stderr.take().expect("piped stderr"));
     let output = lines_of(child.stdout.take().expect("piped stdout"));
-    let result = pin_and_time(display, &errors, &output, changes);
+    let result = pin_and_time(display, &errors, &output, changes).and_then(|times| {
+        tests::display::focus(&display.name, &child);
+        Ok((times, turning(display, &errors)?))
+    });
     let _ = child.kill();
     let _ = child.wait();
-    let (material, latency, [reference, gpu]) = result.with_context(|| label.to_string())?;
+    let ((material, [frame, latency, reference, gpu]), turning) =
+        result.with_context(|| label.to_string())?;
     Ok(ProbeRow {
         label: label.to_string(),
         material,
+        frame: Summary::of(&frame),
         latency: Summary::of(&latency),
         reference: Summary::of(&reference),
         gpu: Summary::of(&gpu),
+        turning,
     })
 }
 
-/// The material pinned; the latencies, and the reference's and the GPU's parts, ms.
-type Times = (String, Vec<f64>, [Vec<f64>; 2]);
+/// The material pinned; per change, ms: the first frame, the values shown, and of
+/// that the reference's and the GPU's parts.
+type Times = (String, [Vec<f64>; 4]);
 
 fn pin_and_time(
     display: &Display,
@@ -125,35 +138,70 @@ fn pin_and_time(
     let at = [x.to_string(), y.to_string()];
     xdotool(&display.name, &["mousemove", "--sync", &at[0], &at[1]]);
     xdotool(&display.name, &["click", "1"]);
-    shown(errors, Duration::from_secs(120))?;
+    shown(errors, Instant::now(), Duration::from_secs(120))?;
     let material = std::iter::from_fn(|| output.recv_timeout(Duration::from_secs(10)).ok())
         .find_map(|l| l.strip_prefix("material = ").map(str::to_string))
         .context("the pin printed no material")?;
-    let (mut latency, mut reference, mut gpu) = (Vec::new(), Vec::new(), Vec::new());
+    let mut times: [Vec<f64>; 4] = Default::default();
     for change in 0..changes {
         std::thread::sleep(Duration::from_millis(150));
+        let _ = errors.try_iter().count(); // frames before the change
         let button = if change % 2 == 0 { "4" } else { "5" };
         let start = Instant::now();
         xdotool(&display.name, &["click", button]);
         let limit = Duration::from_secs(60);
-        let took = shown(errors, limit).with_context(|| format!("change {change}"))?;
-        latency.push(start.elapsed().as_secs_f64() * 1000.0);
-        reference.push(took[0]);
-        gpu.push(took[1]);
+        let took = shown(errors, start, limit).with_context(|| format!("change {change}"))?;
+        for (list, ms) in times.iter_mut().zip(took) {
+            list.push(ms);
+        }
     }
-    Ok((material, latency, [reference, gpu]))
+    Ok((material, times))
 }
 
-/// Waits for `pixel values shown; reference R ms; gpu G ms`; R and G.
-fn shown(errors: &Receiver<String>, limit: Duration) -> Result<[f64; 2]> {
+/// The frame interval with the light turning (Space), pinned, then unpinned by a click
+/// on the marker (the pointer is still on it).
+fn turning(display: &Display, errors: &Receiver<String>) -> Result<[Summary; 2]> {
+    xdotool(&display.name, &["key", "space"]);
+    let pinned = intervals(errors, 40)?;
+    xdotool(&display.name, &["click", "1"]);
+    let unpinned = intervals(errors, 40)?;
+    Ok([pinned, unpinned])
+}
+
+/// The median interval of `frames` frames, after 10 of warm-up.
+fn intervals(errors: &Receiver<String>, frames: usize) -> Result<Summary> {
+    let mut at = Vec::new();
+    while at.len() < frames + 11 {
+        let line = (errors.recv_timeout(Duration::from_secs(30)))
+            .context("the window stopped drawing while the light turns")?;
+        if line == "frame done" {
+            at.push(Instant::now());
+        }
+    }
+    let ms: Vec<f64> = (at[10..].windows(2))
+        .map(|w| (w[1] - w[0]).as_secs_f64() * 1000.0)
+        .collect();
+    Ok(Summary::of(&ms))
+}
+
+/// Waits for `pixel values shown; reference R ms; gpu G ms`; ms from `start` to the
+/// first `frame done` and to that line, then R and G.
+fn shown(errors: &Receiver<String>, start: Instant, limit: Duration) -> Result<[f64; 4]> {
     let end = Instant::now() + limit;
-    let mut other = Vec::new();
+    let (mut other, mut frame) = (Vec::new(), None);
+    let since = |start: Instant| start.elapsed().as_secs_f64() * 1000.0;
     while let Ok(line) = errors.recv_timeout(end.saturating_duration_since(Instant::now())) {
         if let Some(rest) = line.strip_prefix("pixel values shown; reference ") {
+            let shown = since(start);
             let (reference, gpu) = (rest.split_once(" ms; gpu ")).context("the GPU's time")?;
-            return Ok([reference.parse()?, gpu.trim_end_matches(" ms").parse()?]);
+            let gpu = gpu.trim_end_matches(" ms").parse()?;
+            return Ok([frame.unwrap_or(shown), shown, reference.parse()?, gpu]);
         }
-        other.push(line);
+        if line == "frame done" {
+            frame.get_or_insert_with(|| since(start));
+        } else {
+            other.push(line);
+        }
     }
     bail!("no `pixel values shown` from the window within {limit:?}: {other:?}")
 }
@@ -164,15 +212,18 @@ pub fn rows(rows: &[ProbeRow], w: &mut String) {
     for r in rows {
         let _ = writeln!(
             w,
-            "| change → the Pixel section's values updated, in the window (step 9, {}, pinned on {}: a wheel notch) | median {:.0} ms, p95 {:.0} ms (n={}); of it the reference on its thread: median {:.1} ms, p95 {:.1} ms; the GPU's pixel after the frame: median {:.1} ms | | | |",
+            "| change → the Pixel section's values updated, in the window (step 9, {}, pinned on {}: a wheel notch) | median {:.0} ms, p95 {:.0} ms (n={}), the view itself updated at median {:.0} ms; of it the reference on its thread: median {:.1} ms, p95 {:.1} ms; the GPU's pixel after the frame: median {:.1} ms. Frame interval with the light turning: {:.1} ms pinned, {:.1} ms unpinned | | | |",
             r.label,
             r.material,
             r.latency.median,
             r.latency.p95,
             r.latency.count,
+            r.frame.median,
             r.reference.median,
             r.reference.p95,
             r.gpu.median,
+            r.turning[0].median,
+            r.turning[1].median,
         );
     }
 }
