@@ -195,18 +195,18 @@ fn run(flags: &Flags) -> Result<()> {
     };
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
-    let display = ([
+    let windowed = [
         "startup",
         "reload",
         "scene",
         "window-frame",
         "required",
         "probe",
-    ]
-    .iter())
-    .any(|section| flags.wants(section))
-    .then(tests::display::Display::find)
-    .flatten();
+    ];
+    let display = (windowed.iter())
+        .any(|section| flags.wants(section))
+        .then(tests::display::Display::find)
+        .flatten();
     if flags.wants("startup") {
         let binary = release_binary("step09_emissive")?;
         results.startups = startup::measure_all(&binary, &inputs, flags.runs, display.as_ref())?;
