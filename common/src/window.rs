@@ -202,14 +202,7 @@ impl ApplicationHandler for App {
                     }
                     ElementState::Released if running.dragging == Some(button) => {
                         running.dragging = None;
-                        let (at, now) = (running.pressed_at.take(), running.cursor);
-                        let slop = pixel::CLICK_SLOP * running.window.scale_factor();
-                        let near = |at: PhysicalPosition<f64>| {
-                            (at.x - now.x).abs() <= slop && (at.y - now.y).abs() <= slop
-                        };
-                        if button == MouseButton::Left && at.is_some_and(near) {
-                            running.clicked_view();
-                        }
+                        running.released(button);
                     }
                     _ => {}
                 }

@@ -13,6 +13,8 @@ use crate::reload::Reload;
 use crate::settings::Settings;
 use crate::settings_file;
 use crate::ui::{self, Action, History, LocalTime, SAVED_FOLDER};
+use winit::dpi::PhysicalPosition;
+use winit::event::MouseButton;
 use winit::event_loop::ActiveEventLoop;
 
 /// The student's own settings, kept while a figure is shown, and their edits' history.
@@ -115,9 +117,22 @@ impl Running {
         };
     }
 
+    /// A button let go after it was pressed over the 3D view: with the left one near
+    /// where it went down, a click, not a drag.
+    pub(super) fn released(&mut self, button: MouseButton) {
+        let (at, now) = (self.pressed_at.take(), self.cursor);
+        let slop = super::pixel::CLICK_SLOP * self.window.scale_factor();
+        let near = |at: PhysicalPosition<f64>| {
+            (at.x - now.x).abs() <= slop && (at.y - now.y).abs() <= slop
+        };
+        if button == MouseButton::Left && at.is_some_and(near) {
+            self.clicked_view();
+        }
+    }
+
     /// A click (no drag) on the 3D view at the cursor: pins that pixel, or on the
     /// pinned one's marker unpins it.
-    pub(super) fn clicked_view(&mut self) {
+    fn clicked_view(&mut self) {
         let x = (self.cursor.x - self.panel_pixels() as f64).floor();
         let y = self.cursor.y.floor();
         let [width, height] = self.lab.settings.size;
