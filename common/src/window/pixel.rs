@@ -3,7 +3,7 @@
 //! drew. The reference runs on a thread of its own, so the frame does not wait for it;
 //! the GPU's value is that one pixel shaded into a float target after the frame, and
 //! both are computed again only when something they depend on changed (while it keeps
-//! changing, ten times a second).
+//! changing, four times a second).
 
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
@@ -200,7 +200,7 @@ pub(super) struct Pixel {
 
 /// The shortest time between two computations of the values while the scene keeps
 /// changing: often enough to read, seldom enough not to take a core from the frame.
-const EVERY: Duration = Duration::from_millis(100);
+const EVERY: Duration = Duration::from_millis(250);
 
 /// Pixels the pointer may move between press and release for a click, not a drag.
 pub(super) const CLICK_SLOP: f64 = 4.0;

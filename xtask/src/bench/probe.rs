@@ -85,6 +85,36 @@ fn measure_one(
     args: &[String],
     changes: usize,
 ) -> Result<ProbeRow> {
+    let times = in_window(display, binary, args, |errors, output| {
+        pin_and_time(display, errors, output, changes)
+    });
+    let ((material, [frame, latency, reference, gpu]), turning) = times
+        .and_then(|times| {
+            // The light turning from the start: a change every frame.
+            let args = [args, &["--set".into(), "light.yaw_speed=30".into()]].concat();
+            let turning = in_window(display, binary, &args, |errors, _| turning(display, errors));
+            Ok((times, turning?))
+        })
+        .with_context(|| label.to_string())?;
+    Ok(ProbeRow {
+        label: label.to_string(),
+        material,
+        frame: Summary::of(&frame),
+        latency: Summary::of(&latency),
+        reference: Summary::of(&reference),
+        gpu: Summary::of(&gpu),
+        turning,
+    })
+}
+
+/// `measure` on the window `binary args`, its stderr and stdout line by line, after its
+/// first frame.
+fn in_window<T>(
+    display: &Display,
+    binary: &Path,
+    args: &[String],
+    measure: impl FnOnce(&Receiver<String>, &Receiver<String>) -> Result<T>,
+) -> Result<T> {
     let mut child = Command::new(binary)
         .args(args)
         .args(["--size", &format!("{}x{}", WINDOW[0], WINDOW[1])])
@@ -99,23 +129,16 @@ fn measure_one(
         .with_context(|| format!("cannot start {}", binary.display()))?;
     let errors = lines_of(child.stderr.take().expect("piped stderr"));
     let output = lines_of(child.stdout.take().expect("piped stdout"));
-    let result = pin_and_time(display, &errors, &output, changes).and_then(|times| {
-        tests::display::focus(&display.name, &child);
-        Ok((times, turning(display, &errors)?))
+    let first = wait_for_line(&errors, Duration::from_secs(120), |l| {
+        l == "first frame done"
     });
+    let result = match first {
+        Ok(_) => measure(&errors, &output),
+        Err(other) => Err(anyhow!("no first frame: {other:?}")),
+    };
     let _ = child.kill();
     let _ = child.wait();
-    let ((material, [frame, latency, reference, gpu]), turning) =
-        result.with_context(|| label.to_string())?;
-    Ok(ProbeRow {
-        label: label.to_string(),
-        material,
-        frame: Summary::of(&frame),
-        latency: Summary::of(&latency),
-        reference: Summary::of(&reference),
-        gpu: Summary::of(&gpu),
-        turning,
-    })
+    result
 }
 
 /// The material pinned; per change, ms: the first frame, the values shown, and of
@@ -128,10 +151,6 @@ fn pin_and_time(
     output: &Receiver<String>,
     changes: usize,
 ) -> Result<Times> {
-    wait_for_line(errors, Duration::from_secs(120), |l| {
-        l == "first frame done"
-    })
-    .map_err(|other| anyhow!("no first frame: {other:?}"))?;
     // The 3D view's middle, right of the 400 px panel (scale factor 1).
     let panel = common::tools::PANEL_WIDTH as i32;
     let (x, y) = (panel + (WINDOW[0] - panel) / 2, WINDOW[1] / 2);
@@ -144,7 +163,7 @@ fn pin_and_time(
         .context("the pin printed no material")?;
     let mut times: [Vec<f64>; 4] = Default::default();
     for change in 0..changes {
-        std::thread::sleep(Duration::from_millis(150));
+        std::thread::sleep(Duration::from_millis(300));
         let _ = errors.try_iter().count(); // frames before the change
         let button = if change % 2 == 0 { "4" } else { "5" };
         let start = Instant::now();
@@ -158,30 +177,36 @@ fn pin_and_time(
     Ok((material, times))
 }
 
-/// The frame interval with the light turning (Space), pinned, then unpinned by a click
-/// on the marker (the pointer is still on it).
+/// The frame interval with the light turning: pinned and unpinned in turns, by clicks
+/// on the view's middle (the marker, once pinned), three times each.
 fn turning(display: &Display, errors: &Receiver<String>) -> Result<[Summary; 2]> {
-    xdotool(&display.name, &["key", "space"]);
-    let pinned = intervals(errors, 40)?;
-    xdotool(&display.name, &["click", "1"]);
-    let unpinned = intervals(errors, 40)?;
-    Ok([pinned, unpinned])
+    let panel = common::tools::PANEL_WIDTH as i32;
+    let (x, y) = (panel + (WINDOW[0] - panel) / 2, WINDOW[1] / 2);
+    let at = [x.to_string(), y.to_string()];
+    xdotool(&display.name, &["mousemove", "--sync", &at[0], &at[1]]);
+    let (mut pinned, mut unpinned) = (Vec::new(), Vec::new());
+    for _ in 0..3 {
+        unpinned.extend(intervals(errors, 30)?);
+        xdotool(&display.name, &["click", "1"]);
+        pinned.extend(intervals(errors, 30)?);
+        xdotool(&display.name, &["click", "1"]);
+    }
+    Ok([Summary::of(&pinned), Summary::of(&unpinned)])
 }
 
-/// The median interval of `frames` frames, after 10 of warm-up.
-fn intervals(errors: &Receiver<String>, frames: usize) -> Result<Summary> {
+/// The intervals of `frames` frames, ms, after 5 of warm-up.
+fn intervals(errors: &Receiver<String>, frames: usize) -> Result<Vec<f64>> {
     let mut at = Vec::new();
-    while at.len() < frames + 11 {
+    while at.len() < frames + 6 {
         let line = (errors.recv_timeout(Duration::from_secs(30)))
             .context("the window stopped drawing while the light turns")?;
         if line == "frame done" {
             at.push(Instant::now());
         }
     }
-    let ms: Vec<f64> = (at[10..].windows(2))
+    Ok((at[5..].windows(2))
         .map(|w| (w[1] - w[0]).as_secs_f64() * 1000.0)
-        .collect();
-    Ok(Summary::of(&ms))
+        .collect())
 }
 
 /// Waits for `pixel values shown; reference R ms; gpu G ms`; ms from `start` to the
