@@ -31,6 +31,7 @@ pub(crate) mod gl_setup;
 mod keys;
 mod panel;
 mod panel_cache;
+pub(crate) mod pixel;
 mod redraw;
 pub use gl_setup::{create_window, GlWindowParts};
 use glutin_winit::ApiPreference;
@@ -119,6 +120,11 @@ struct Running {
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
     dragging: Option<MouseButton>,
+    /// Where the left button went down over the 3D view: a release near it is a click.
+    pressed_at: Option<PhysicalPosition<f64>>,
+    /// The pinned pixel and its values.
+    pixel: pixel::Pixel,
+    redraw: Redraw,
     /// The camera the window opened with, for the reset key.
     start_camera: CameraSettings,
     /// The light's animation speeds (yaw, pitch) while it is stopped by its key.
@@ -190,10 +196,13 @@ impl ApplicationHandler for App {
                 let over_view = running.cursor.x as f32 >= running.panel_pixels();
                 match state {
                     ElementState::Pressed if over_view && !response.consumed => {
-                        running.dragging = Some(button)
+                        running.dragging = Some(button);
+                        running.pressed_at =
+                            (button == MouseButton::Left).then_some(running.cursor);
                     }
                     ElementState::Released if running.dragging == Some(button) => {
-                        running.dragging = None
+                        running.dragging = None;
+                        running.released(button);
                     }
                     _ => {}
                 }
@@ -282,6 +291,7 @@ impl ApplicationHandler for App {
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
         if let Some(running) = &mut self.running {
             running.egui.destroy();
+            running.pixel.delete(&running.gl);
             running.lab.delete(&running.gl);
             // Leave the thread with no current context, for whatever runs on it next.
             let _ = running.context.make_not_current_in_place();
@@ -305,6 +315,11 @@ impl Running {
         if self.lab.take_textures_changed() {
             register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
         }
+        self.ui.pixel = self.pixel.shown(self.lab.settings.size);
+        let marker = self
+            .pixel
+            .pinned()
+            .map(|[x, y]| [x + self.panel_pixels() as u32, y]);
         let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
@@ -318,6 +333,9 @@ impl Running {
                 live.overlay(root);
             }
             actions.extend(ui::quit_dialog(root.ctx(), ui));
+            if let Some(at) = marker {
+                pixel::draw_marker(root.ctx(), at);
+            }
         });
         for action in actions {
             self.act(action);
@@ -336,8 +354,10 @@ impl Running {
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
             self.lab.settings.size = [width - panel, height];
+            self.pixel.before_frame(&self.lab, &self.redraw);
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
+            self.pixel.after_view(gl, [panel, 0, width - panel, height]);
             if let Some(path) = capture {
                 let image = read_rgb8(gl, [panel, 0, width - panel, height]);
                 files::save_image(&image, path)?;
@@ -358,6 +378,9 @@ impl Running {
         }
         let loading = self.lab.environment.is_loading();
         self.marks.frame_done(!loading);
+        if self.pixel.after_swap(gl, &mut self.lab) {
+            self.window.request_redraw();
+        }
         // Once per new program, after its first frame with the complete cube map is
         // shown (so as not to delay it): its NaN and infinite pixels, which the screen
         // shows black, counted in a float frame and said.
@@ -459,6 +482,9 @@ fn open(
         last_frame: Instant::now(),
         cursor: PhysicalPosition::new(0.0, 0.0),
         dragging: None,
+        pressed_at: None,
+        pixel: pixel::Pixel::default(),
+        redraw: redraw.clone(),
         marks: FrameMarks::default(),
         exercise,
         own: None,

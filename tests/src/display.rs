@@ -7,7 +7,7 @@ use std::process::{Child, Command, Stdio};
 use std::sync::mpsc::Receiver;
 use std::time::{Duration, Instant};
 
-pub use xtask::display::{lines_of, wait_for_line, Display};
+pub use xtask::display::{lines_of, wait_for_line, xdotool, Display};
 
 /// This test binary again, running only the test `test`, as the child that opens the
 /// window: it sees `var` set to `value` (the child's branch of the test) and `display`.
@@ -18,17 +18,6 @@ pub fn window_child(test: &str, (var, value): (&str, &OsStr), display: &Display)
         .env(var, value)
         .env("DISPLAY", &display.name);
     command
-}
-
-/// xdotool on `display`: the X server's own input (XTest), as a person's mouse and keys.
-/// Panics when it fails.
-pub fn xdotool(display: &str, args: &[&str]) {
-    let status = Command::new("xdotool")
-        .args(args)
-        .env("DISPLAY", display)
-        .status()
-        .expect("xdotool runs");
-    assert!(status.success(), "xdotool {args:?} failed");
 }
 
 /// Whether xdotool is installed; a window-input test without it is skipped, except

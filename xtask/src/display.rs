@@ -102,3 +102,14 @@ pub fn wait_for_line(
     }
     Err(other)
 }
+
+/// xdotool on `display`: the X server's own input (XTest), as a person's mouse and keys.
+/// Panics when it fails.
+pub fn xdotool(display: &str, args: &[&str]) {
+    let status = Command::new("xdotool")
+        .args(args)
+        .env("DISPLAY", display)
+        .status()
+        .expect("xdotool runs");
+    assert!(status.success(), "xdotool {args:?} failed");
+}

@@ -22,6 +22,7 @@ mod inputs;
 mod loads;
 mod phases;
 mod previous;
+mod probe;
 mod reload;
 mod report;
 mod required;
@@ -160,7 +161,15 @@ fn measure(flags: &Flags) -> Result<report::Results> {
     };
 
     // An X display for the windowed runs: the current one, or an Xvfb started for them.
-    let display = (["startup", "reload", "scene", "window-frame", "required"].iter())
+    let windowed = [
+        "startup",
+        "reload",
+        "scene",
+        "window-frame",
+        "required",
+        "probe",
+    ];
+    let display = (windowed.iter())
         .any(|section| flags.wants(section))
         .then(xtask::display::Display::find)
         .flatten();
@@ -168,6 +177,12 @@ fn measure(flags: &Flags) -> Result<report::Results> {
     measure_loads_and_frames(flags, &inputs, &context, &mut results)?;
     if flags.wants("reload") {
         measure_reloads(&inputs, &context, display.as_ref(), &mut results)?;
+    }
+    if flags.wants("probe") {
+        match &display {
+            Some(display) => results.probe = probe::measure_all(display, &inputs, flags.runs)?,
+            None => eprintln!("no display and no Xvfb: the pixel values are skipped"),
+        }
     }
     drop(context);
     if flags.wants("compile-level") {

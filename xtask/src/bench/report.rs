@@ -44,6 +44,8 @@ pub struct Results {
     pub build: Option<BuildResult>,
     /// Only what the scene requires: start-ups with their peak memory.
     pub required: Vec<super::required::Row>,
+    /// A change → the pinned pixel's values shown, in the window.
+    pub probe: Vec<super::probe::ProbeRow>,
 }
 
 fn spread_ms(s: &Summary) -> String {
@@ -162,6 +164,7 @@ impl Results {
             self.cube_map_rows(),
             self.frame_rows(),
             self.obj_rows(),
+            self.probe_rows(),
             self.reload_rows(),
             self.compile_level_rows(),
             self.build_rows(),

@@ -124,6 +124,12 @@ impl Results {
         rows
     }
 
+    pub(super) fn probe_rows(&self) -> Vec<String> {
+        let mut rows = String::new();
+        super::super::probe::rows(&self.probe, &mut rows);
+        rows.lines().map(String::from).collect()
+    }
+
     pub(super) fn obj_rows(&self) -> Vec<String> {
         let row = |o: &ObjResult| {
             let big = o.triangles > 100_000;
