@@ -54,6 +54,7 @@ mod window;
 pub mod tools;
 
 mod marks;
+mod threads;
 
 use clap::Parser;
 use std::process::ExitCode;

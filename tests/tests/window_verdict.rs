@@ -126,10 +126,11 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
 
 /// Text pixels in the line under the Fragment Shader combo at `combo_y`, where the time
 /// of "reloaded HH:MM:SS" is (right of the next section's "Light", were the line empty).
+/// The small text's strokes are dim, and a time of thin digits (11:11) has few of them.
 fn status_pixels(screen: &image::RgbImage, combo_y: i32) -> usize {
     let rows = (combo_y + 11) as u32..(combo_y + 24) as u32;
-    rows.flat_map(|y| (60..100).map(move |x| (x, y)))
-        .filter(|&(x, y)| screen.get_pixel(x, y).0.iter().all(|&c| c > 120))
+    rows.flat_map(|y| (60..110).map(move |x| (x, y)))
+        .filter(|&(x, y)| screen.get_pixel(x, y).0.iter().all(|&c| c > 70))
         .count()
 }
 

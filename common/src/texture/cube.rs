@@ -148,7 +148,7 @@ impl CubeMapDecode {
                     sent
                 };
                 if background {
-                    background_priority();
+                    crate::threads::background_priority();
                 }
                 let result = read_cube_levels(&thread_folder, true, max_side, |face, levels| {
                     // The receiver gone means the cube map is no longer wanted.
@@ -205,16 +205,6 @@ impl CubeMapDecode {
             storage: false,
             faces: 0,
         })
-    }
-}
-
-/// Lowers the calling thread's scheduling priority (on Linux a thread's nice value is
-/// its own, and the workers it spawns inherit it); elsewhere nothing.
-fn background_priority() {
-    #[cfg(target_os = "linux")]
-    // SAFETY: setpriority only reads its integer arguments; `0` is this thread.
-    unsafe {
-        libc::setpriority(libc::PRIO_PROCESS, 0, 10);
     }
 }
 

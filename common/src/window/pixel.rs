@@ -52,6 +52,7 @@ impl ReferenceWorker {
         let (requests, asked) = channel::<Request>();
         let (told, answers) = channel();
         std::thread::spawn(move || {
+            crate::threads::background_priority();
             let mut cache = TextureCache::default();
             while let Ok(mut request) = asked.recv() {
                 while let Ok(newer) = asked.try_recv() {
