@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use super::window_frame_child;
 
 /// The sections `--only` picks from, in the order they run.
-const SECTIONS: [&str; 11] = [
+const SECTIONS: [&str; 12] = [
     "phases",
     "startup",
     "debug",
@@ -16,6 +16,7 @@ const SECTIONS: [&str; 11] = [
     "frame",
     "obj",
     "reload",
+    "probe",
     "compile-level",
 ];
 
