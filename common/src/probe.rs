@@ -116,11 +116,6 @@ pub struct Probe {
     pub screen: [u8; 3],
 }
 
-/// The reference's step number for the lab's step.
-fn step_number(lab: &Lab) -> usize {
-    lab.step.number() as usize
-}
-
 /// Checks that pixel (`x`, `y`), origin top-left, lies in a `width`×`height` image.
 pub fn check_pixel([x, y]: [u32; 2], [width, height]: [u32; 2]) -> Result<()> {
     if x >= width || y >= height {
@@ -134,19 +129,31 @@ pub fn check_pixel([x, y]: [u32; 2], [width, height]: [u32; 2]) -> Result<()> {
     Ok(())
 }
 
-/// The reference's terms at pixel (`x`, `y`) of the lab's current frame at `size`,
-/// loading through `cache` only what that pixel needs.
-pub fn reference_at(
-    lab: &Lab,
+/// The reference's terms of step `step` at pixel (`x`, `y`) of a `size` frame of `data`
+/// under `settings`, loading through `cache` only what that pixel needs.
+pub fn reference_of(
+    data: &ObjData,
+    settings: &Settings,
+    step: usize,
     size: [u32; 2],
     [x, y]: [u32; 2],
     cache: &mut TextureCache,
 ) -> Result<PixelProbe> {
     let [width, height] = size;
-    check_pixel([x, y], [width, height])?;
-    let mut scene = reference_scene(&lab.model.data, &lab.settings, width, height);
-    let formulas = reference::Formulas::Guarded;
-    reference::probe(&mut scene, step_number(lab), formulas, x, y, cache)
+    check_pixel([x, y], size)?;
+    let mut scene = reference_scene(data, settings, width, height);
+    reference::probe(&mut scene, step, reference::Formulas::Guarded, x, y, cache)
+}
+
+/// [`reference_of`] the lab's current frame at `size`.
+pub fn reference_at(
+    lab: &Lab,
+    size: [u32; 2],
+    pixel: [u32; 2],
+    cache: &mut TextureCache,
+) -> Result<PixelProbe> {
+    let step = lab.step.number() as usize;
+    reference_of(&lab.model.data, &lab.settings, step, size, pixel, cache)
 }
 
 /// What the GPU draws at pixel (`x`, `y`) (origin top-left) of a frame at `size`: the
@@ -213,7 +220,8 @@ pub fn format_value(value: &Value) -> String {
     }
 }
 
-fn vector(v: DVec3) -> String {
+/// A vector as the probe prints it.
+pub(crate) fn vector(v: DVec3) -> String {
     format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
 }
 

@@ -255,13 +255,11 @@ impl Scene {
 
     /// Loads the texture files of surface `surface` (an index into `surfaces`).
     pub fn load_surface(&mut self, surface: usize, cache: &mut TextureCache) -> Result<()> {
-        for path in self.files_of(surface) {
-            if let Entry::Vacant(slot) = self.textures.entry(path) {
-                let texture = cache.map(slot.key())?;
-                slot.insert(texture);
-            }
-        }
-        Ok(())
+        let mut first_error = None;
+        self.load_files(surface, cache, |error| {
+            first_error.get_or_insert(error);
+        });
+        first_error.map_or(Ok(()), Err)
     }
 
     /// As [`Scene::load_surface`], but a file that cannot be loaded is the 1×1 white
@@ -272,16 +270,27 @@ impl Scene {
         cache: &mut TextureCache,
     ) -> Vec<String> {
         let mut errors = Vec::new();
+        self.load_files(surface, cache, |error| errors.push(format!("{error:#}")));
+        errors
+    }
+
+    /// Loads the surface's files not loaded yet; a file that fails is the white default,
+    /// and its error goes to `failed`.
+    fn load_files(
+        &mut self,
+        surface: usize,
+        cache: &mut TextureCache,
+        mut failed: impl FnMut(anyhow::Error),
+    ) {
         for path in self.files_of(surface) {
             if let Entry::Vacant(slot) = self.textures.entry(path) {
                 let texture = cache.map(slot.key()).unwrap_or_else(|error| {
-                    errors.push(format!("{error:#}"));
+                    failed(error);
                     Arc::new(MipTexture::white())
                 });
                 slot.insert(texture);
             }
         }
-        errors
     }
 
     fn files_of(&self, surface: usize) -> Vec<PathBuf> {
@@ -312,12 +321,6 @@ impl Scene {
         let loaded = path.as_ref().and_then(|p| self.textures.get(p));
         debug_assert!(path.is_none() || loaded.is_some(), "texture not loaded");
         loaded.map_or(&self.white, |t| t)
-    }
-
-    /// The cube map, once loaded; before, a black one (steps 1 to 7 never sample it).
-    pub fn environment(&self) -> &CubeMap {
-        debug_assert!(self.environment.is_some(), "cube map not loaded");
-        self.environment_for(8)
     }
 
     /// The cube map step `step` samples: steps 1 to 7 never do, so for them it need not

@@ -84,18 +84,9 @@ fn answer_at(step: &Step, model: &ObjData, view: &View, [x, y]: [u32; 2]) -> Res
         None => model,
     };
     let settings = view_settings(&step_defaults(step, data), view)?;
-    let [width, height] = CHECK_SIZE;
-    let mut scene = crate::probe::reference_scene(data, &settings, width, height);
     let number = step.number() as usize;
-    let formulas = reference::Formulas::Guarded;
-    reference::probe(
-        &mut scene,
-        number,
-        formulas,
-        x,
-        y,
-        &mut TextureCache::default(),
-    )
+    let cache = &mut TextureCache::default();
+    crate::probe::reference_of(data, &settings, number, CHECK_SIZE, [x, y], cache)
 }
 
 /// Fills in the answer's terms at the verdict's worst pixel, from the reference; `lab`

@@ -8,7 +8,7 @@ use reference::sampling::srgb_code;
 use reference::shading::Value;
 
 use crate::exercise::verdict::MAX_CODES;
-use crate::probe::{codes_off, format_value, PixelProbe};
+use crate::probe::{codes_off, format_value, vector, PixelProbe};
 
 /// What the window knows of the pinned pixel.
 pub struct Shown {
@@ -156,8 +156,4 @@ fn row(ui: &mut Ui, name: &str, value: &str, swatch: Option<Color32>) {
 /// A linear colour as the screen shows it: sRGB-encoded and clamped.
 fn encoded(c: DVec3) -> Color32 {
     Color32::from_rgb(srgb_code(c.x), srgb_code(c.y), srgb_code(c.z))
-}
-
-fn vector(v: DVec3) -> String {
-    format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
 }

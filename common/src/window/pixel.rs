@@ -14,7 +14,7 @@ use anyhow::Result;
 use crate::headless::{read_rgb8, read_rgba32f, RenderTarget, TargetFormat};
 use crate::lab::Lab;
 use crate::obj::ObjData;
-use crate::probe::{reference_scene, PixelProbe, Probe, TextureCache};
+use crate::probe::{PixelProbe, Probe, TextureCache};
 use crate::settings::Settings;
 use crate::ui::pixel::Shown;
 
@@ -107,12 +107,14 @@ impl ReferenceWorker {
 }
 
 fn reference_at(request: &Request, cache: &mut TextureCache) -> Result<PixelProbe> {
-    let [width, height] = request.settings.size;
-    let [x, y] = request.pixel;
-    crate::probe::check_pixel([x, y], [width, height])?;
-    let mut scene = reference_scene(&request.data, &request.settings, width, height);
-    let formulas = reference::Formulas::Guarded;
-    reference::probe(&mut scene, request.step, formulas, x, y, cache)
+    let Request {
+        data,
+        settings,
+        step,
+        pixel,
+        ..
+    } = request;
+    crate::probe::reference_of(data, settings, *step, settings.size, *pixel, cache)
 }
 
 /// The GPU's float output at one pixel: the frame drawn into a float target of the
