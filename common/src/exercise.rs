@@ -276,32 +276,73 @@ pub fn write_report(
     files::write_atomic(&dir.join("report.txt"), report.as_bytes())
 }
 
-/// `--check FILE`: prints the table, writes the report; true when every view passes.
-pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
-    let context = HeadlessContext::new()?;
-    let gl = &context.gl;
-    let mut lab = Lab::new(gl, step, &Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]))?;
-    let references = References::new(gl, &mut lab)?;
-    match check_file(&references, &step_child, shader, child::RENDER_CAP) {
-        Outcome::Failed(failure) => {
-            let text = format!("Check of {}: FAIL: {failure}\n", shader.display());
-            print!("{text}");
-            let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
-            write_report(&dir, &references, &[], &text)?;
-            println!("wrote {}", dir.join("report.txt").display());
-            Ok(false)
-        }
-        Outcome::Checked(mut verdict, frames) => {
-            explain(&mut verdict, &references, &lab);
-            let text = table(&references, shader, &verdict);
-            print!("{text}");
-            let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
-            write_report(&dir, &references, &frames, &text)?;
-            println!(
-                "wrote {} and the heat maps beside it",
-                dir.join("report.txt").display()
-            );
-            Ok(verdict.pass)
+/// The check's scene, as `--check` and the window's check build it: a headless lab of
+/// the step's own shader (so it loads what the answer reads), and the references
+/// rendered with it. Nothing of a window's state (its model, figure, cube map, shader or
+/// loaded textures) enters it.
+pub(crate) struct Scene {
+    pub references: References,
+    pub lab: Lab,
+    /// Last: the lab's GL objects belong to it.
+    pub _context: HeadlessContext,
+}
+
+impl Scene {
+    pub(crate) fn new(step: Step) -> Result<Scene> {
+        let context = HeadlessContext::new()?;
+        let gl = &context.gl;
+        let mut lab = Lab::new(gl, step, &Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]))?;
+        let references = References::new(gl, &mut lab)?;
+        Ok(Scene {
+            references,
+            lab,
+            _context: context,
+        })
+    }
+
+    /// Checks `shader` (rendered by a child, as `--check` does) and explains the verdict
+    /// at its worst pixel; `text` is the table `--check` prints.
+    pub(crate) fn judge(&self, shader: &Path) -> Judged {
+        match check_file(&self.references, &step_child, shader, child::RENDER_CAP) {
+            Outcome::Failed(failure) => Judged {
+                text: format!("Check of {}: FAIL: {failure}\n", shader.display()),
+                outcome: Outcome::Failed(failure),
+            },
+            Outcome::Checked(mut verdict, frames) => {
+                explain(&mut verdict, &self.references, &self.lab);
+                Judged {
+                    text: table(&self.references, shader, &verdict),
+                    outcome: Outcome::Checked(verdict, frames),
+                }
+            }
         }
     }
+}
+
+/// One file judged: the outcome, and the table `--check` prints of it.
+pub(crate) struct Judged {
+    pub outcome: Outcome,
+    pub text: String,
+}
+
+/// `--check FILE`: prints the table, writes the report; true when every view passes.
+pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
+    let scene = Scene::new(step)?;
+    let judged = scene.judge(shader);
+    print!("{}", judged.text);
+    let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
+    let (frames, pass): (&[image::RgbImage], bool) = match &judged.outcome {
+        Outcome::Failed(_) => (&[], false),
+        Outcome::Checked(verdict, frames) => (frames, verdict.pass),
+    };
+    write_report(&dir, &scene.references, frames, &judged.text)?;
+    if frames.is_empty() {
+        println!("wrote {}", dir.join("report.txt").display());
+    } else {
+        println!(
+            "wrote {} and the heat maps beside it",
+            dir.join("report.txt").display()
+        );
+    }
+    Ok(pass)
 }

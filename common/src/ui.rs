@@ -116,6 +116,28 @@ impl UiState {
     }
 }
 
+impl UiState {
+    /// In an exercise the Fragment Shader combo offers no answer: the shaders of this
+    /// step and of later ones go; the earlier steps' (where exercises start) and the
+    /// file drawn now (the exercise) stay.
+    pub fn hide_answers(&mut self, lab: &Lab) {
+        let drawn = lab.fragment_shader();
+        let drawn = drawn.canonicalize().unwrap_or(drawn.to_path_buf());
+        let number = lab.step.number();
+        self.fragment_shaders
+            .retain(|p| *p == drawn || step_of_shader(p).is_some_and(|n| n < number));
+    }
+}
+
+/// The step number of a step's own shader, `…/stepNN_name/shaders/fragment.glsl`.
+fn step_of_shader(path: &Path) -> Option<u32> {
+    let folder = path.parent()?.parent()?.file_name()?.to_str()?;
+    let digits: String = (folder.strip_prefix("step")?.chars())
+        .take_while(char::is_ascii_digit)
+        .collect();
+    digits.parse().ok()
+}
+
 /// The lab's favourite, "main_sphere", when the model has it.
 pub fn first_material(lab: &Lab) -> String {
     let materials = &lab.settings.materials;

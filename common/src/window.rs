@@ -320,6 +320,9 @@ impl Running {
             .pixel
             .pinned()
             .map(|[x, y]| [x + self.panel_pixels() as u32, y]);
+        if let Some(live) = self.exercise.as_mut() {
+            live.poll(&mut self.lab.messages);
+        }
         let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
         let mut actions = Vec::new();
         self.egui.run(&self.window, |root| {
@@ -461,13 +464,17 @@ fn open(
         let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
         let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
     }
-    let exercise = match options.exercise {
-        true => Some(LiveCheck::new(&gl, &mut lab)?),
-        false => None,
-    };
-    let mut ui = UiState::new(&lab);
-    register_thumbnails(&mut egui, &mut ui, &lab);
     let start_shader = lab.fragment_shader().to_path_buf();
+    let on_check = redraw.clone();
+    let exercise = options.exercise.then(|| {
+        let wake = Arc::new(move || on_check.request(Duration::ZERO));
+        LiveCheck::new(lab.step.clone(), &start_shader, wake)
+    });
+    let mut ui = UiState::new(&lab);
+    if options.exercise {
+        ui.hide_answers(&lab);
+    }
+    register_thumbnails(&mut egui, &mut ui, &lab);
     Ok(Running {
         start_camera: lab.settings.camera.clone(),
         paused_light: None,

@@ -1,88 +1,127 @@
-//! The window's live check in exercise mode: after each good save, the shader being
-//! drawn is rendered on the check views into offscreen targets in the window's own
-//! context and judged; the panel shows match or differs per view, the mean and max
-//! differences, the worst view, and can lay that view's heat map over the 3D view.
+//! The window's check in exercise mode: `--check` itself, on a thread of its own. After
+//! each good save of the exercise file, the thread judges the file as `--check` does
+//! ([`super::Scene`]: the step's own scene, its references, the child render), so the
+//! panel's verdict is the command line's whatever the window draws. The panel shows
+//! match or differs per view, the mean and max differences, the worst view, and can lay
+//! that view's heat map over the 3D view.
 
-use anyhow::Result;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{self, Receiver, Sender};
+use std::sync::Arc;
+
 use egui::{Color32, RichText, Ui};
-use glow::HasContext;
 
-use super::check::{self, References, Verdict};
-use super::{heatmap, pixel, summary};
-use crate::lab::Lab;
+use super::check::{self, Verdict};
+use super::{heatmap, pixel, summary, Outcome, Scene};
+use crate::step::Step;
+
+/// What the window calls when a check is done, so that it draws the panel again.
+pub type Wake = Arc<dyn Fn() + Send + Sync>;
+
+/// A file to check, and when it was saved (the time the panel shows).
+struct Request {
+    file: PathBuf,
+    at: String,
+}
+
+/// What the thread hands back for a request: a judgement, or why the check cannot run.
+type Answer = Result<Checked, String>;
+
+/// One judgement of the exercise file, as `--check` gives it.
+struct Checked {
+    /// The verdict, or why the file has no frames (it does not build, it is too slow…).
+    outcome: Result<Box<Verdict>, String>,
+    /// The worst view's heat map, when a view differs.
+    heat_map: Option<image::RgbImage>,
+    /// The table `--check` prints.
+    table: String,
+    /// What the verdict is of: the file, and when it was saved.
+    checked: String,
+}
 
 pub struct LiveCheck {
-    references: References,
-    verdict: Option<Verdict>,
-    frames: Vec<image::RgbImage>,
+    /// The exercise file: the one file the check judges.
+    file: PathBuf,
+    requests: Sender<Request>,
+    answers: Receiver<Answer>,
+    /// A check asked for and not answered yet.
+    running: bool,
+    last: Option<Checked>,
     /// Why the last check could not run, if it could not.
     error: Option<String>,
     show_heat_map: bool,
     heat_map: Option<egui::TextureHandle>,
-    /// What the verdict is of: the file, and when it was checked.
-    checked: Option<String>,
     /// Why the verdict no longer holds (a broken save, another shader drawn), if it does not.
     out_of_date: Option<String>,
 }
 
 impl LiveCheck {
-    /// Renders the step's shader and the mistakes once, then checks the lab's shader.
-    pub fn new(gl: &glow::Context, lab: &mut Lab) -> Result<LiveCheck> {
-        let references = References::new(gl, lab)?;
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
+    /// Starts the check's thread and checks `file` (the exercise file) as it is now.
+    pub fn new(step: Step, file: &Path, wake: Wake) -> LiveCheck {
+        let (requests, incoming) = mpsc::channel();
+        let (answer, answers) = mpsc::channel();
+        let spawned = std::thread::Builder::new()
+            .name("exercise check".into())
+            .spawn(move || work(step, &incoming, &answer, &wake));
         let mut live = LiveCheck {
-            references,
-            verdict: None,
-            frames: Vec::new(),
-            error: None,
+            file: file.to_path_buf(),
+            requests,
+            answers,
+            running: false,
+            last: None,
+            error: spawned
+                .err()
+                .map(|e| format!("cannot start the check's thread: {e}")),
             show_heat_map: false,
             heat_map: None,
-            checked: None,
             out_of_date: None,
         };
-        live.recheck(gl, lab);
-        Ok(live)
+        live.recheck();
+        live
     }
 
-    /// Checks the program the lab draws with now (after a good save).
-    pub fn recheck(&mut self, gl: &glow::Context, lab: &mut Lab) {
-        let views = &self.references.views;
-        let result = check::render_keeping_linear(gl, lab, views, &mut [None]);
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
-        self.heat_map = None;
-        match result {
-            Ok(mut rendered) => {
-                self.frames = rendered.frames.remove(0);
-                let mut verdict =
-                    (self.references).judge_counted(&self.frames, &rendered.non_finite[0]);
-                pixel::add_linear(&mut verdict, &rendered.linear[0]);
-                super::explain(&mut verdict, &self.references, lab);
-                // In the terminal too, a line per check.
-                let mut words = summary(&verdict).trim_end().replace('\n', " ");
-                if let Some(worst) = &verdict.worst_pixel {
-                    let view = self
-                        .references
-                        .views
-                        .get(worst.view)
-                        .map_or("", |v| &v.name);
-                    words = format!("{words} {}", pixel::headline(worst, view));
+    /// Checks the exercise file again (after a good save, F5 or "Check again"). Until
+    /// the answer comes, the verdict shown is the last one, marked as being checked.
+    pub fn recheck(&mut self) {
+        let at = crate::ui::LocalTime::now().time_of_day();
+        let request = Request {
+            file: self.file.clone(),
+            at,
+        };
+        match self.requests.send(request) {
+            Ok(()) => self.running = true,
+            Err(_) => self.error = Some("the check's thread has stopped".into()),
+        }
+    }
+
+    /// Takes the thread's answers; the terminal gets a line per check (and its table).
+    pub fn poll(&mut self, messages: &mut Vec<String>) {
+        while let Ok(answer) = self.answers.try_recv() {
+            self.running = false;
+            self.heat_map = None;
+            match answer {
+                Ok(checked) => {
+                    messages.push(checked.table.trim_end().to_string());
+                    messages.push(format!("check: {}", headline(&checked)));
+                    self.last = Some(checked);
+                    self.error = None;
+                    self.out_of_date = None;
                 }
-                lab.messages.push(format!("check: {words}"));
-                self.verdict = Some(verdict);
-                self.error = None;
-                let file = lab.fragment_shader().file_name().unwrap_or_default();
-                let at = crate::ui::LocalTime::now().time_of_day();
-                self.checked = Some(format!("{} as saved at {at}", file.to_string_lossy()));
-                self.out_of_date = None;
+                Err(error) => {
+                    messages.push(format!("check: cannot check: {error}"));
+                    self.error = Some(error);
+                    if self.last.is_some() {
+                        self.out_of_date = Some("the last check could not run".into());
+                    }
+                }
             }
-            Err(error) => self.error = Some(format!("{error:#}")),
         }
     }
 
     /// The verdict no longer holds, and why: it stays shown, marked out of date, until
     /// the next check.
     pub fn out_of_date(&mut self, why: String) {
-        if self.verdict.is_some() {
+        if self.last.is_some() {
             lab_message(&why);
             self.out_of_date = Some(why);
         }
@@ -96,15 +135,28 @@ impl LiveCheck {
     }
 
     fn contents(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            let again = ui
+                .add_enabled(!self.running, egui::Button::new("Check again"))
+                .on_hover_text("Check the exercise file as it is on disk now (F5)");
+            if again.clicked() {
+                self.recheck();
+            }
+            if self.running {
+                ui.spinner();
+                ui.small("checking…");
+            }
+        });
         if let Some(error) = &self.error {
-            ui.colored_label(Color32::LIGHT_RED, format!("cannot check: {error}"));
+            ui.colored_label(
+                Color32::LIGHT_RED,
+                format!("cannot check: {error}. Mend it, then Check again (F5)."),
+            );
         }
-        let Some(verdict) = &self.verdict else {
+        let Some(last) = &self.last else {
             return;
         };
-        if let Some(checked) = &self.checked {
-            ui.small(format!("checked: {checked}"));
-        }
+        ui.small(format!("checked: {}", last.checked));
         if let Some(why) = &self.out_of_date {
             ui.colored_label(
                 Color32::YELLOW,
@@ -112,37 +164,18 @@ impl LiveCheck {
             );
         }
         // An out-of-date verdict is shown dimmed, not in the colours of a current one.
-        let stale = self.out_of_date.is_some();
+        let stale = self.out_of_date.is_some() || self.running;
         if stale {
             ui.multiply_opacity(0.5);
         }
-        let worst = verdict.worst();
-        egui::Grid::new("exercise views")
-            .striped(true)
-            .show(ui, |ui| {
-                ui.strong("view");
-                ui.strong("");
-                ui.strong("mean");
-                ui.strong("max");
-                ui.end_row();
-                for (i, view) in verdict.views.iter().enumerate() {
-                    let d = view.difference;
-                    let name = if Some(i) == worst && !view.passes() {
-                        format!("{} (worst)", view.name)
-                    } else {
-                        view.name.clone()
-                    };
-                    ui.small(name);
-                    if view.passes() {
-                        ui.colored_label(Color32::LIGHT_GREEN, "match");
-                    } else {
-                        ui.colored_label(Color32::LIGHT_RED, "differs");
-                    }
-                    ui.small(format!("{:.3}", d.mean));
-                    ui.small(d.max.to_string());
-                    ui.end_row();
-                }
-            });
+        let verdict = match &last.outcome {
+            Ok(verdict) => verdict,
+            Err(failure) => {
+                ui.colored_label(Color32::LIGHT_RED, format!("FAIL: {failure}"));
+                return;
+            }
+        };
+        views_grid(ui, verdict);
         let colour = if verdict.pass {
             Color32::LIGHT_GREEN
         } else {
@@ -150,34 +183,37 @@ impl LiveCheck {
         };
         ui.label(RichText::new(summary(verdict).trim_end()).color(colour));
         ui.small(format!("codes of 255; {}", super::tolerance()));
-        if !verdict.pass && !stale {
+        if !verdict.pass && !stale && last.heat_map.is_some() {
             ui.checkbox(&mut self.show_heat_map, "Show the worst view's heat map")
                 .on_hover_text(heatmap::scale());
         }
         if let Some(worst) = &verdict.worst_pixel {
-            worst_pixel(ui, worst, &self.references);
+            worst_pixel(ui, worst, verdict);
         }
     }
 
     /// Over the 3D view when the toggle is on: the worst view's heat map.
     /// Not over a pass (all black: it would show nothing) or an out-of-date verdict.
     pub fn overlay(&mut self, root: &mut Ui) {
-        let differs = self.verdict.as_ref().is_some_and(|v| !v.pass);
-        if !self.show_heat_map || !differs || self.out_of_date.is_some() {
+        if !self.show_heat_map || self.out_of_date.is_some() || self.running {
             return;
         }
-        let Some(worst) = self.verdict.as_ref().and_then(Verdict::worst) else {
+        let Some(last) = &self.last else {
             return;
         };
-        let (references, frames) = (&self.references, &self.frames);
+        let (Ok(verdict), Some(map)) = (&last.outcome, &last.heat_map) else {
+            return;
+        };
+        let Some(worst) = verdict.worst().filter(|_| !verdict.pass) else {
+            return;
+        };
         let texture = self.heat_map.get_or_insert_with(|| {
-            let map = references.heat_map(worst, &frames[worst]);
             let size = [map.width() as usize, map.height() as usize];
             let image = egui::ColorImage::from_rgb(size, map.as_raw());
             root.ctx()
                 .load_texture("exercise heat map", image, egui::TextureOptions::NEAREST)
         });
-        let name = self.references.views[worst].name.clone();
+        let name = verdict.views[worst].name.clone();
         egui::CentralPanel::no_frame().show(root, |ui| {
             let size = ui.available_size();
             let aspect = check::CHECK_SIZE[0] as f32 / check::CHECK_SIZE[1] as f32;
@@ -194,9 +230,97 @@ impl LiveCheck {
     }
 }
 
+/// The check's thread: builds `--check`'s scene for `step` once (again after a failure,
+/// at the next request), then judges each requested file, the latest when several wait.
+fn work(step: Step, requests: &Receiver<Request>, answers: &Sender<Answer>, wake: &Wake) {
+    let mut scene: Option<Scene> = None;
+    while let Ok(mut request) = requests.recv() {
+        while let Ok(newer) = requests.try_recv() {
+            request = newer;
+        }
+        if scene.is_none() {
+            match Scene::new(step.clone()) {
+                Ok(made) => scene = Some(made),
+                Err(error) => {
+                    let _ = answers.send(Err(format!("{error:#}")));
+                    wake();
+                    continue;
+                }
+            }
+        }
+        let Some(scene) = &scene else { continue };
+        let judged = scene.judge(&request.file);
+        let name = request.file.file_name().unwrap_or_default();
+        let checked = format!("{} as saved at {}", name.to_string_lossy(), request.at);
+        let (outcome, heat_map) = match judged.outcome {
+            Outcome::Checked(verdict, frames) => {
+                let worst = verdict.worst().filter(|_| !verdict.pass);
+                let map = worst.and_then(|w| Some(scene.references.heat_map(w, frames.get(w)?)));
+                (Ok(verdict), map)
+            }
+            Outcome::Failed(failure) => (Err(failure.to_string()), None),
+        };
+        let answer = Checked {
+            outcome,
+            heat_map,
+            table: judged.text,
+            checked,
+        };
+        if answers.send(Ok(answer)).is_err() {
+            return;
+        }
+        wake();
+    }
+}
+
+/// The check in one line, for the terminal.
+fn headline(checked: &Checked) -> String {
+    let verdict = match &checked.outcome {
+        Ok(verdict) => verdict,
+        Err(failure) => return format!("FAIL: {}", failure.replace('\n', " ")),
+    };
+    let mut words = summary(verdict).trim_end().replace('\n', " ");
+    if let Some(worst) = &verdict.worst_pixel {
+        let view = verdict.views.get(worst.view).map_or("", |v| &v.name);
+        words = format!("{words} {}", pixel::headline(worst, view));
+    }
+    words
+}
+
+/// A row per view: match or differs, the mean and the max.
+fn views_grid(ui: &mut Ui, verdict: &Verdict) {
+    let worst = verdict.worst();
+    egui::Grid::new("exercise views")
+        .striped(true)
+        .show(ui, |ui| {
+            ui.strong("view");
+            ui.strong("");
+            ui.strong("mean");
+            ui.strong("max");
+            ui.end_row();
+            for (i, view) in verdict.views.iter().enumerate() {
+                let d = view.difference;
+                let name = if Some(i) == worst && !view.passes() {
+                    format!("{} (worst)", view.name)
+                } else {
+                    view.name.clone()
+                };
+                ui.small(name);
+                if view.passes() {
+                    ui.colored_label(Color32::LIGHT_GREEN, "match");
+                } else {
+                    ui.colored_label(Color32::LIGHT_RED, "differs");
+                }
+                ui.small(format!("{:.3}", d.mean));
+                ui.small(d.max.to_string());
+                ui.end_row();
+            }
+        });
+}
+
 /// The worst pixel in a line, and a few of the answer's terms there; all of them on hover.
-fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, references: &References) {
-    let view = references.views.get(worst.view).map_or("", |v| &v.name);
+fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, verdict: &Verdict) {
+    let view = verdict.views.get(worst.view).map_or("", |v| &v.name);
     let mut all = pixel::linear_line(worst).map_or(String::new(), |l| l + "\n\n");
     if worst.terms.is_empty() {
         all += worst.terms_error.as_deref().unwrap_or_default();

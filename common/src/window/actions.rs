@@ -42,9 +42,7 @@ impl Running {
         match outcome {
             Reload::Loaded(_) => {
                 self.ui.shader_status.loaded();
-                if let Some(live) = &mut self.exercise {
-                    live.recheck(&self.gl, &mut self.lab);
-                }
+                self.check_exercise_file(true);
             }
             Reload::Failed(_) => {
                 self.ui.shader_status.failed();
@@ -168,7 +166,7 @@ impl Running {
     /// After the window's shader changed: the exercise check belongs to the exercise
     /// file, so it is checked again when that file is back (and `built`), and is out of
     /// date while another file draws.
-    fn check_exercise_file(&mut self, built: bool) {
+    pub(super) fn check_exercise_file(&mut self, built: bool) {
         let Some(live) = &mut self.exercise else {
             return;
         };
@@ -176,7 +174,7 @@ impl Running {
         let drawn = self.lab.fragment_shader().to_path_buf();
         if same(&drawn, &self.start_shader) {
             if built {
-                live.recheck(&self.gl, &mut self.lab);
+                live.recheck();
             }
         } else {
             live.out_of_date(format!(

@@ -18,11 +18,11 @@ impl Running {
                 return !open && !event.repeat;
             }
             _ if event.repeat => {}
-            Key::Named(NamedKey::F5) => {
-                if let Some(outcome) = self.lab.reload_shaders(&self.gl) {
-                    self.reloaded(&outcome);
-                }
-            }
+            Key::Named(NamedKey::F5) => match self.lab.reload_shaders(&self.gl) {
+                Some(outcome) => self.reloaded(&outcome),
+                // Nothing to build again: in an exercise, F5 still checks the file again.
+                None => self.check_exercise_file(true),
+            },
             Key::Named(NamedKey::F12) => self.act(Action::Screenshot),
             Key::Named(NamedKey::Space) => self.toggle_light_animation(),
             Key::Character("r" | "R") => self.lab.settings.camera = self.start_camera.clone(),
