@@ -21,9 +21,10 @@ pub const CHECK_SIZE: [u32; 2] = [384, 256];
 
 /// A student's render may take this many times the step's own shader's time on a view
 /// before it is stopped as a runaway, and never less than `RENDER_FLOOR`: far above the
-/// spread of timings on a loaded machine, far below an endless loop.
+/// spread of timings on a loaded machine (two cores shared with the window or a build),
+/// far below an endless loop.
 pub(crate) const RENDER_MULTIPLE: u32 = 25;
-pub(crate) const RENDER_FLOOR: Duration = Duration::from_secs(2);
+pub(crate) const RENDER_FLOOR: Duration = Duration::from_secs(5);
 
 /// A frame the student's may look like instead of the step's: a mistake, or the
 /// previous step's shader (the section's change not made).

@@ -21,7 +21,7 @@ use super::check::{self, CHECK_SIZE};
 use super::{pixel, views};
 use crate::cli::Options;
 use crate::files;
-use crate::headless::HeadlessContext;
+use crate::headless::{render_frame, HeadlessContext, TargetFormat};
 use crate::lab::Lab;
 use crate::step::Step;
 
@@ -318,6 +318,14 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
             return EXIT_COMPILE;
         }
     };
+    // The driver compiles the shader's machine code at its first draw into each kind of
+    // target: one pixel of each here, under the start-up's cap, so that a view's cap
+    // measures its render and not the compiler on a busy machine.
+    for format in [TargetFormat::Srgb8, TargetFormat::Float32] {
+        if let Ok(target) = render_frame(gl, &mut lab, 1, 1, format) {
+            target.delete(gl);
+        }
+    }
     println!("ready");
     let result = (|| -> Result<()> {
         let views = views::list(&step, &lab.defaults())?;
