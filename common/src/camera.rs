@@ -3,6 +3,7 @@
 
 use glam::{Mat3, Mat4, Vec3};
 
+use crate::limits::range_of;
 use crate::settings::{CameraSettings, LightSettings};
 
 pub const FIELD_OF_VIEW_DEG: f32 = 45.0;
@@ -41,17 +42,14 @@ impl CameraSettings {
     }
 
     /// Left-drag, in the original's directions: right increases yaw, down increases
-    /// pitch. Degrees per pixel, so the speed does not depend on the frame rate.
+    /// pitch. Degrees per pixel, so the speed does not depend on the frame rate. The
+    /// pitch stays in its range ([`range_of`], the panel's and a file's too).
     pub fn orbit(&mut self, dx_pixels: f32, dy_pixels: f32) {
         const DEG_PER_PIXEL: f32 = 0.3;
         self.yaw_deg += dx_pixels * DEG_PER_PIXEL;
-        self.pitch_deg = (self.pitch_deg + dy_pixels * DEG_PER_PIXEL).clamp(-89.0, 89.0);
-    }
-
-    /// Right-drag: dragging down moves away; never closer than 1 (see
-    /// [`crate::settings::Settings::zoom_camera`] for a model smaller than that).
-    pub fn zoom(&mut self, dy_pixels: f32) {
-        self.distance = (self.distance * (1.0 + dy_pixels * 0.005)).max(1.0);
+        let pitch = range_of("camera.pitch_deg");
+        self.pitch_deg =
+            (self.pitch_deg + dy_pixels * DEG_PER_PIXEL).clamp(*pitch.start(), *pitch.end());
     }
 }
 

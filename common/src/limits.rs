@@ -13,8 +13,8 @@ pub const LARGEST_VALUE: f32 = 1e15;
 
 /// The highest specular exponent, as the panel's slider.
 pub const MAX_SPECULAR_EXPONENT: f32 = 2000.0;
-/// The camera's nearest distance to the origin, as right-drag keeps it (for a model
-/// smaller than that, its own size: see `Settings::range`).
+/// The camera's nearest distance to the origin (for a model smaller than that, its own
+/// size: `Settings::range`, which the panel, the wheel and right-drag keep to).
 pub const NEAREST_CAMERA: f32 = 1.0;
 /// The fastest the light's animation turns, degrees per second, as the panel's sliders.
 pub const FASTEST_LIGHT: f32 = 360.0;

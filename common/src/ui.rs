@@ -215,7 +215,7 @@ pub fn panel(
             let cube_map = (lab.program.samples_cube_map(), lab.environment.is_loading());
             environment(ui, &reads, state, &mut lab.settings, cube_map, &mut actions)
         });
-        section(ui, "Camera", |ui| camera(ui, &mut lab.settings.camera));
+        section(ui, "Camera", |ui| camera(ui, &mut lab.settings));
         let mut reset_material = false;
         section(ui, "Materials", |ui| {
             reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)

@@ -213,10 +213,10 @@ impl ApplicationHandler for App {
                     (position.y - running.cursor.y) as f32,
                 );
                 running.cursor = position;
-                let camera = &mut running.lab.settings.camera;
+                let settings = &mut running.lab.settings;
                 match running.dragging {
-                    Some(MouseButton::Left) => camera.orbit(dx, dy),
-                    Some(MouseButton::Right) => camera.zoom(dy),
+                    Some(MouseButton::Left) => settings.camera.orbit(dx, dy),
+                    Some(MouseButton::Right) => settings.zoom_camera(dy),
                     _ => {}
                 }
             }

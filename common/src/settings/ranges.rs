@@ -25,9 +25,9 @@ impl Settings {
         }
     }
 
-    /// Right-drag or the wheel ([`super::CameraSettings::zoom`]), never nearer than
-    /// this model's [`Settings::nearest_camera`], which for a model smaller than 1 is
-    /// nearer than 1.
+    /// The window's right-drag (dragging down moves away) and its wheel (a notch is
+    /// 20 px of drag): the one zoom, never nearer than this model's
+    /// [`Settings::nearest_camera`], which for a model smaller than 1 is nearer than 1.
     pub fn zoom_camera(&mut self, dy_pixels: f32) {
         let nearest = self.nearest_camera();
         let camera = &mut self.camera;

@@ -4,7 +4,7 @@ use egui::{ComboBox, DragValue, Slider, Ui};
 
 use super::widgets::{angle, colour, number, slider, Reads};
 use super::UiState;
-use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
+use crate::settings::{LightSettings, MaterialSettings, Settings};
 
 pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
     reads.control(ui, &["viewSpaceLightPosition"], |ui| {
@@ -24,12 +24,20 @@ pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
     });
 }
 
-pub(super) fn camera(ui: &mut Ui, camera: &mut CameraSettings) {
+/// The distance's range is this model's ([`Settings::range`]): egui clamps a field's
+/// value to its range each frame, so any other range would move the camera.
+pub(super) fn camera(ui: &mut Ui, settings: &mut Settings) {
+    let range = settings.range("camera.distance");
+    let camera = &mut settings.camera;
     angle(ui, "Yaw", &mut camera.yaw_deg);
     let pitch = Slider::new(&mut camera.pitch_deg, -89.0..=89.0);
     slider(ui, pitch.text("Pitch"), -89.0..=89.0);
-    let distance = DragValue::new(&mut camera.distance).speed(0.01);
-    number(ui, distance.prefix("Distance "), 1.0..=f64::from(f32::MAX));
+    // A hundredth of the nearest distance a pixel: 0.01 for the lab's models, and as
+    // fine a step for a model in millimetres.
+    let speed = 0.01 * f64::from(*range.start());
+    let distance = DragValue::new(&mut camera.distance).speed(speed);
+    let range = f64::from(*range.start())..=f64::from(*range.end());
+    number(ui, distance.prefix("Distance "), range);
 }
 
 /// Pick a material, edit it, and see its texture maps; true when its reset is clicked.

@@ -53,6 +53,6 @@ impl Running {
             MouseScrollDelta::LineDelta(_, y) => y,
             MouseScrollDelta::PixelDelta(pixels) => pixels.y as f32 / 20.0,
         };
-        self.lab.settings.camera.zoom(-20.0 * notches);
+        self.lab.settings.zoom_camera(-20.0 * notches);
     }
 }
