@@ -134,4 +134,19 @@ mod tests {
         assert!(tiny.camera.distance < 0.002 && tiny.camera.distance >= tiny.nearest_camera());
         assert!(clamp("camera.distance", f32::NAN).value.is_nan());
     }
+
+    /// The start distance is the model's own (3.1 × its radius), so a model in
+    /// millimetres opens as large as the lab's do; its range keeps it there.
+    #[test]
+    fn a_small_model_starts_at_its_own_distance_and_a_notch_brings_it_nearer() {
+        let mut cube = Settings::for_model(Vec3::splat(-0.005), Vec3::splat(0.005), &[]);
+        let start = cube.camera.distance;
+        assert!((start - 3.1 * 0.005 * 3f32.sqrt()).abs() < 1e-6, "{start}");
+        assert!(cube.clamp_all().is_empty());
+        assert_eq!(cube.camera.distance, start, "nothing moves it to 1");
+        cube.zoom_camera(-20.0);
+        assert!((cube.camera.distance - 0.9 * start).abs() < 1e-7);
+        cube.zoom_camera(1e6);
+        assert!(cube.camera.distance > start);
+    }
 }
