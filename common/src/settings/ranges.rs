@@ -25,9 +25,9 @@ impl Settings {
         }
     }
 
-    /// Right-drag or the wheel ([`super::CameraSettings::zoom`]), never nearer than
-    /// this model's [`Settings::nearest_camera`], which for a model smaller than 1 is
-    /// nearer than 1.
+    /// The window's right-drag (dragging down moves away) and its wheel (a notch is
+    /// 20 px of drag): the one zoom, never nearer than this model's
+    /// [`Settings::nearest_camera`], which for a model smaller than 1 is nearer than 1.
     pub fn zoom_camera(&mut self, dy_pixels: f32) {
         let nearest = self.nearest_camera();
         let camera = &mut self.camera;
@@ -133,5 +133,20 @@ mod tests {
         tiny.zoom_camera(-100.0);
         assert!(tiny.camera.distance < 0.002 && tiny.camera.distance >= tiny.nearest_camera());
         assert!(clamp("camera.distance", f32::NAN).value.is_nan());
+    }
+
+    /// The start distance is the model's own (3.1 × its radius), so a model in
+    /// millimetres opens as large as the lab's do; its range keeps it there.
+    #[test]
+    fn a_small_model_starts_at_its_own_distance_and_a_notch_brings_it_nearer() {
+        let mut cube = Settings::for_model(Vec3::splat(-0.005), Vec3::splat(0.005), &[]);
+        let start = cube.camera.distance;
+        assert!((start - 3.1 * 0.005 * 3f32.sqrt()).abs() < 1e-6, "{start}");
+        assert!(cube.clamp_all().is_empty());
+        assert_eq!(cube.camera.distance, start, "nothing moves it to 1");
+        cube.zoom_camera(-20.0);
+        assert!((cube.camera.distance - 0.9 * start).abs() < 1e-7);
+        cube.zoom_camera(1e6);
+        assert!(cube.camera.distance > start);
     }
 }
