@@ -359,7 +359,8 @@ impl Lab {
     /// Switches the environment cube map, loading it now if the shader samples it; on
     /// failure the current one stays.
     pub fn set_environment(&mut self, gl: &glow::Context, name_or_dir: &str) -> Result<()> {
-        self.environment.set(gl, name_or_dir, &self.program)?;
+        let warnings = self.environment.set(gl, name_or_dir, &self.program)?;
+        self.messages.extend(warnings);
         self.settings.environment = name_or_dir.to_string();
         Ok(())
     }

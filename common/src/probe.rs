@@ -212,6 +212,62 @@ pub fn codes_off(range: [DVec3; 2], screen: [u8; 3]) -> u8 {
         .unwrap_or(0)
 }
 
+/// How the GPU's value at a pixel stands against the reference's.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Difference {
+    /// A transparent surface: blended with what is behind it, not compared.
+    Blended,
+    /// The screen is this many codes from the reference (the largest channel).
+    Codes(u8),
+    /// The screen is not the reference's surface but, within the check's tolerance, what
+    /// [`PixelProbe::others`] says may show there instead (named here): the pixel's
+    /// centre is on an edge, and which side the GPU draws the reference cannot say.
+    OtherSide(String),
+}
+
+/// The light marker's one colour.
+const MARKER_COLOUR: DVec3 = DVec3::new(1.0, 1.0, 0.0);
+
+/// How many codes the screen is from what `seen` shows; `None` for a blended surface.
+fn codes_off_seen(seen: &Seen, screen: [u8; 3]) -> Option<u8> {
+    let one = |c: DVec3| codes_off([c; 2], screen);
+    match seen {
+        Seen::Nothing => Some(one(reference::input::CLEAR_COLOUR.as_dvec3())),
+        Seen::LightMarker => Some(one(MARKER_COLOUR)),
+        Seen::Surface(s) if s.transparent => None,
+        Seen::Surface(s) => Some(codes_off(s.range, screen)),
+    }
+}
+
+/// What a pixel shows, in words.
+pub fn seen_name(seen: &Seen) -> String {
+    match seen {
+        Seen::Nothing => "the background".into(),
+        Seen::LightMarker => "the light marker".into(),
+        Seen::Surface(s) => format!("{} (triangle {})", s.material, s.triangle),
+    }
+}
+
+/// How the screen's code `screen` stands against the reference at its pixel: the codes
+/// off for a surface, or that the GPU drew what may show there instead; `None` where
+/// the reference sees the background or the light marker and so does the GPU.
+pub fn difference(r: &PixelProbe, screen: [u8; 3]) -> Option<Difference> {
+    let max = crate::exercise::verdict::MAX_CODES;
+    let off = codes_off_seen(&r.seen, screen);
+    if off.is_some_and(|off| off > max) {
+        let other =
+            (r.others.iter()).find(|o| codes_off_seen(o, screen).is_none_or(|off| off <= max));
+        if let Some(other) = other {
+            return Some(Difference::OtherSide(seen_name(other)));
+        }
+    }
+    match (&r.seen, off) {
+        (Seen::Surface(_), None) => Some(Difference::Blended),
+        (Seen::Surface(_), Some(off)) => Some(Difference::Codes(off)),
+        _ => None,
+    }
+}
+
 /// A scalar or vector the way the probe prints it.
 pub fn format_value(value: &Value) -> String {
     match value {
@@ -237,10 +293,17 @@ pub fn reference_lines(r: &PixelProbe) -> String {
 fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
     writeln!(out, "pixel = ({}, {})", r.x, r.y)?;
     match &r.seen {
-        Seen::Nothing => writeln!(out, "material = none")?,
-        Seen::LightMarker => writeln!(out, "material = light marker")?,
+        Seen::Nothing => {
+            writeln!(out, "material = none")?;
+            write_others(out, r)?;
+        }
+        Seen::LightMarker => {
+            writeln!(out, "material = light marker")?;
+            write_others(out, r)?;
+        }
         Seen::Surface(s) => {
             writeln!(out, "material = {}", s.material)?;
+            write_others(out, r)?;
             for note in &s.notes {
                 writeln!(out, "note = {note}")?;
             }
@@ -268,6 +331,21 @@ fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
     Ok(())
 }
 
+/// What else may show at the pixel, if anything.
+fn write_others(out: &mut String, r: &PixelProbe) -> fmt::Result {
+    if r.others.is_empty() {
+        return Ok(());
+    }
+    let names: Vec<String> = r.others.iter().map(seen_name).collect();
+    writeln!(
+        out,
+        "edge = {} may show here instead: the pixel's centre is within 1/128 pixel of an \
+         edge, and which side the GPU draws is up to its f32 arithmetic (or, exactly on the \
+         edge, its driver)",
+        names.join(", ")
+    )
+}
+
 impl fmt::Display for Probe {
     /// One quantity a line, `name = value`, in the shader's order: a stable format.
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
@@ -281,22 +359,27 @@ impl fmt::Display for Probe {
         )?;
         let [sr, sg, sb] = self.screen;
         writeln!(out, "screen = ({sr}, {sg}, {sb})")?;
-        if let Seen::Surface(s) = &r.seen {
-            if s.transparent {
-                writeln!(
-                    out,
-                    "difference = not compared (transparent: blended with what is behind)"
-                )?;
-            } else {
-                let off = codes_off(s.range, self.screen);
-                let max = crate::exercise::verdict::MAX_CODES;
-                let verdict = if off > max {
-                    " (over the check's tolerance)"
-                } else {
-                    ""
+        let max = crate::exercise::verdict::MAX_CODES;
+        match difference(r, self.screen) {
+            None => {}
+            Some(Difference::Blended) => writeln!(
+                out,
+                "difference = not compared (transparent: blended with what is behind)"
+            )?,
+            Some(Difference::Codes(off)) => {
+                let verdict = match off > max {
+                    true => " (over the check's tolerance)",
+                    false => "",
                 };
                 writeln!(out, "difference = {off} codes of {max} allowed{verdict}")?;
             }
+            Some(Difference::OtherSide(drawn)) => writeln!(
+                out,
+                "difference = cannot say: the GPU drew {drawn} here, which may show instead \
+                 of {} (the pixel's centre is on an edge); the screen is within {max} codes \
+                 of the reference's value for it",
+                seen_name(&r.seen)
+            )?,
         }
         f.write_str(&out)
     }

@@ -6,9 +6,11 @@
 //!
 //! - [`input`]: what it is given, and the lab's fixed conventions;
 //! - [`scene`]: the settings turned into f64 camera, light, vertices and textures;
-//! - [`raster`]: GL's conventions (pixel centres, culling, LEQUAL, perspective-correct);
+//! - [`raster`]: GL's conventions (pixel centres, culling, clipping, the fill rule,
+//!   LEQUAL, perspective-correct);
 //! - [`srgb`]: the sRGB transfer function and 8-bit codes;
 //! - [`sampling`]: mip chains, trilinear 2D and seamless cube lookups;
+//! - [`faces`]: which file is a cube map's face, the rule the lab follows too;
 //! - [`shading`]: the nine fragment shaders, with and without the guards;
 //! - [`extremes`]: the probe's extreme cases and the limits the guards choose;
 //! - [`fragment`]: one probe fragment's reference value and tolerance;
@@ -19,6 +21,7 @@
 
 pub mod compare;
 pub mod extremes;
+pub mod faces;
 pub mod fragment;
 pub mod guards;
 pub mod image;

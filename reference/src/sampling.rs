@@ -8,6 +8,7 @@ use std::path::Path;
 use anyhow::{bail, Context as _, Result};
 use glam::{DVec2, DVec3};
 
+use super::faces;
 use super::srgb::{decoded, srgb_code_fast};
 pub use super::srgb::{linear_to_srgb, srgb_code, srgb_to_linear};
 
@@ -220,9 +221,6 @@ pub fn read_image(path: &Path) -> Result<image::RgbaImage> {
         .to_rgba8())
 }
 
-/// GL's cube faces in order: +X −X +Y −Y +Z −Z.
-const FACE_NAMES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
-
 /// A point of face `face` at face coordinates s, t in [0, 1] (t = 0 is the image's
 /// top row), as a direction: the table in common/assets/README.md.
 fn face_direction(face: usize, s: f64, t: f64) -> DVec3 {
@@ -281,36 +279,34 @@ pub struct CubeMap {
 }
 
 impl CubeMap {
-    /// The six face files of a folder, posx … negz, each the first of .png, .jpg and
-    /// .jpeg that exists (or the .png, if none does).
+    /// The six face files of a folder, posx … negz, by [`faces::face_file`]'s rule
+    /// (the lab's); where a face has none, the `.png` it would be.
     pub fn face_paths(folder: &Path) -> Vec<std::path::PathBuf> {
-        FACE_NAMES
-            .iter()
-            .map(|name| {
-                let path = |e: &str| folder.join(format!("{name}.{e}"));
-                ["png", "jpg", "jpeg"]
-                    .iter()
-                    .map(|e| path(e))
-                    .find(|p| p.is_file())
-                    .unwrap_or_else(|| path("png"))
+        (faces::CUBE_FACES.iter())
+            .map(|face| match faces::face_file(folder, face) {
+                Ok(file) => file.path,
+                Err(_) => folder.join(format!("{face}.png")),
             })
             .collect()
     }
 
-    /// A folder with posx … negz, .png or .jpg.
+    /// A folder with posx … negz, .png or .jpg, each face by [`faces::face_file`].
     pub fn load(folder: &Path) -> Result<CubeMap> {
-        let mut faces = Vec::new();
-        for path in CubeMap::face_paths(folder) {
-            if !path.is_file() {
-                bail!(
-                    "reference: cube map face {} missing in {}",
-                    path.file_stem().unwrap_or_default().to_string_lossy(),
-                    folder.display()
-                );
-            }
-            faces.push(MipTexture::from_srgb_rows(&read_image(&path)?));
+        let mut loaded = Vec::new();
+        for face in faces::CUBE_FACES {
+            let path = match faces::face_file(folder, face) {
+                Ok(file) => file.path,
+                Err(faces::FaceProblem::NoFolder) => {
+                    bail!(
+                        "reference: cube map folder {} cannot be read",
+                        folder.display()
+                    )
+                }
+                Err(problem) => bail!("reference: {problem}"),
+            };
+            loaded.push(MipTexture::from_srgb_rows(&read_image(&path)?));
         }
-        Ok(CubeMap { faces })
+        Ok(CubeMap { faces: loaded })
     }
 
     /// A 1×1 black cube map, for a scene whose cube map is not loaded.

@@ -16,7 +16,7 @@ use anyhow::{bail, Result};
 use glam::{DMat3, DMat4, DVec2, DVec3, Vec3};
 
 use super::input::{Model, View, FAR, FIELD_OF_VIEW_DEG, NEAR};
-use super::raster::{self, Coverage, Hit, ScreenVertex};
+use super::raster::{self, Candidates, Coverage, Hit, ScreenVertex};
 use super::sampling::{CubeMap, MipTexture};
 use super::shading::{Light, Material, Uniforms};
 
@@ -351,6 +351,16 @@ impl Scene {
         }
         let screen = |i: usize| &self.vertices[i].screen;
         raster::hit_at(
+            self.triangles.iter().map(|t| t.map(screen)),
+            DVec2::new(x as f64 + 0.5, y as f64 + 0.5),
+        )
+    }
+
+    /// What one pixel centre sees, and what else the GPU may show there (the centre is
+    /// near an edge that decides it).
+    pub fn candidates_at(&self, x: u32, y: u32) -> Candidates {
+        let screen = |i: usize| &self.vertices[i].screen;
+        raster::candidates_at(
             self.triangles.iter().map(|t| t.map(screen)),
             DVec2::new(x as f64 + 0.5, y as f64 + 0.5),
         )

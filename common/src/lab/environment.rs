@@ -154,17 +154,22 @@ impl Environment {
     }
 
     /// Switches to another cube map, loaded now if `program` samples it; on failure
-    /// the current one stays.
-    pub fn set(&mut self, gl: &glow::Context, name: &str, program: &Program) -> Result<()> {
+    /// the current one stays. The warnings name the faces that exist twice.
+    pub fn set(
+        &mut self,
+        gl: &glow::Context,
+        name: &str,
+        program: &Program,
+    ) -> Result<Vec<String>> {
         let folder = super::environment_folder(name);
-        texture::check_cube_map_folder(&folder)?;
+        let warnings = texture::check_cube_map_folder(&folder)?;
         let loaded = match program.samples_cube_map() {
             true => Some(texture::load_cube_map(gl, &folder)?),
             false => None,
         };
         self.free(gl);
         (self.name, self.folder, self.loaded) = (name.to_string(), folder, loaded);
-        Ok(())
+        Ok(warnings)
     }
 
     fn free(&mut self, gl: &glow::Context) {

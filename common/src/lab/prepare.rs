@@ -118,7 +118,7 @@ impl Lab {
             read_source(&fragment_shader)?,
         );
         let folder = environment_folder(&settings.environment);
-        texture::check_cube_map_folder(&folder)?;
+        messages.extend(texture::check_cube_map_folder(&folder)?);
         // Only a guess from the text: whether the program samples it is known once linked.
         let early_cube_map = (sources.1.contains("samplerCube"))
             .then(|| CubeMapDecode::start_early(&folder, background))

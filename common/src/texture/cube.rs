@@ -16,66 +16,44 @@ use super::{gl_limit, read_rgba_within, with_mip_levels, ColourSpace};
 pub use upload::{CubeMapUpload, Uploading};
 
 /// The six faces in GL's order (`TEXTURE_CUBE_MAP_POSITIVE_X + i`).
-pub const CUBE_FACES: [&str; 6] = ["posx", "negx", "posy", "negy", "posz", "negz"];
+pub use reference::faces::CUBE_FACES;
+use reference::faces::{FaceFile, FaceProblem};
 
 /// Faces up to this side are decoded before the GL context exists; a bigger one waits
 /// for the driver's own size checks, so that a face it refuses is never decoded.
 const EARLY_DECODE_SIDE: u32 = 4096;
 
 /// The file of one face in a cube-map folder: `posx.png` or `posx.jpg` (or `.jpeg`), in
-/// any case (`POSX.PNG`, as some tools write). The error says what is there instead:
-/// no folder (with the bundled cube maps' names), a folder or a broken link where the
-/// face should be, or a face in a format that is not read.
+/// any case (`POSX.PNG`, as some tools write), by the rule the reference follows too
+/// ([`reference::faces::face_file`]). The error says what is there instead: no folder
+/// (with the bundled cube maps' names), a folder or a broken link where the face should
+/// be, or a face in a format that is not read.
 pub fn cube_face_path(folder: &Path, face: &str) -> Result<PathBuf> {
-    let expected = format!("a cube map folder needs all of {}", CUBE_FACES.join(" "));
-    let entries = match std::fs::read_dir(folder) {
-        Ok(entries) => entries,
-        Err(_) => return Err(folder_not_found(folder)),
-    };
-    let mut candidates: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.file_stem().is_some_and(|s| s.eq_ignore_ascii_case(face)))
-        .collect();
-    candidates.sort();
-    let readable = |p: &Path| {
-        let extension = p
-            .extension()
-            .map(|e| e.to_string_lossy().to_ascii_lowercase());
-        matches!(extension.as_deref(), Some("png" | "jpg" | "jpeg"))
-    };
-    if let Some(path) = candidates.iter().find(|p| readable(p) && p.is_file()) {
-        return Ok(path.clone());
-    }
-    match candidates.first() {
-        Some(path) if readable(path) && path.is_dir() => bail!(
-            "cube map face {} is a folder, not an image ({expected})",
-            path.display()
-        ),
-        Some(path) if readable(path) => bail!(
-            "cube map face {} is a link that loops or whose target is missing ({expected})",
-            path.display()
-        ),
-        Some(path) => bail!(
-            "cube map face {}: this format is not read; convert it to .png or .jpg ({expected})",
-            path.display()
-        ),
-        None => bail!(
-            "cube map face missing: {} (expected {face}.png or {face}.jpg; {expected})",
-            folder.join(format!("{face}.png")).display(),
-        ),
-    }
+    cube_face_file(folder, face).map(|file| file.path)
+}
+
+/// As [`cube_face_path`], with the face's other files that are not used.
+fn cube_face_file(folder: &Path, face: &str) -> Result<FaceFile> {
+    reference::faces::face_file(folder, face).map_err(|problem| match problem {
+        FaceProblem::NoFolder => folder_not_found(folder),
+        problem => anyhow!("{problem}"),
+    })
 }
 
 /// Whether a folder looks like a cube map (it is a folder and has all six face files)
 /// without decoding anything: what choosing a cube map costs when no shader samples it.
-pub fn check_cube_map_folder(folder: &Path) -> Result<()> {
+/// The warnings name each face that exists twice, and the file used.
+pub fn check_cube_map_folder(folder: &Path) -> Result<Vec<String>> {
     if !folder.is_dir() {
         return Err(folder_not_found(folder));
     }
+    let mut warnings = Vec::new();
     for face in CUBE_FACES {
-        cube_face_path(folder, face)?;
+        if let Some(warning) = cube_face_file(folder, face)?.warning() {
+            warnings.push(format!("warning: {warning}"));
+        }
     }
-    Ok(())
+    Ok(warnings)
 }
 
 /// A cube map folder that is not there, with the bundled cube maps' names.
