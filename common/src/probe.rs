@@ -375,9 +375,9 @@ impl fmt::Display for Probe {
             }
             Some(Difference::OtherSide(drawn)) => writeln!(
                 out,
-                "difference = cannot say: the GPU drew {drawn} here, which may show instead \
-                 of {} (the pixel's centre is on an edge); the screen is within {max} codes \
-                 of the reference's value for it",
+                "difference = cannot say: the pixel's centre is on an edge, and the GPU drew \
+                 {drawn} here instead of {}, which GL allows; the screen is within {max} \
+                 codes of the reference's value for {drawn}",
                 seen_name(&r.seen)
             )?,
         }

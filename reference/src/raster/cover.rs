@@ -48,11 +48,13 @@ impl Coverage {
 }
 
 /// GL requires only that exactly one of two triangles sharing an edge draws a pixel
-/// centre on it. Drivers use the top-left rule in GL's window coordinates (y up): a
-/// centre on a triangle's left edge is drawn, one on its right edge is not, and one on a
-/// horizontal edge is drawn when the triangle lies above the edge in GL's window, that
-/// is below it on the y-down screen. `inward` is the edge's normal into the triangle,
-/// on the y-down screen.
+/// centre on it (OpenGL 3.3 core, 3.6.1). Mesa's llvmpipe, like D3D-style hardware, uses
+/// the top-left rule, applied in GL's window coordinates, whose y grows upwards; another
+/// driver's choice is why a centre on an edge also lists the other side. A centre on a triangle's left edge
+/// is drawn, one on its right edge is not, and one on a horizontal edge is drawn when
+/// the triangle lies above the edge on screen (the rule's "top" is the lower y in GL's
+/// window). tests/tests/probe_edges.rs checks this against the GPU. `inward` is the
+/// edge's normal into the triangle, on the y-down screen.
 pub fn fill_rule_draws(inward: DVec2) -> bool {
     let horizontal = inward.x.abs() <= 1e-9 * inward.length();
     match horizontal {
