@@ -2,8 +2,8 @@
 //! reference both follow, so that they show the same sky. A face is `posx.png`,
 //! `posx.jpg` or `posx.jpeg` in any case (`POSX.PNG`, as some tools write). Where a
 //! folder has more than one of them, `.png` comes before `.jpg` before `.jpeg`, then
-//! the lower-case name, then the name's order; the others are named so that the lab can
-//! warn.
+//! the lower-case name, then the name's order; the others are named, for the lab to
+//! warn about.
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -20,25 +20,6 @@ pub struct FaceFile {
     pub path: PathBuf,
     /// Other image files of the same face in the folder, not used.
     pub ignored: Vec<PathBuf>,
-}
-
-impl FaceFile {
-    /// The warning that the face exists more than once, if it does.
-    pub fn warning(&self) -> Option<String> {
-        if self.ignored.is_empty() {
-            return None;
-        }
-        let others = (self.ignored.iter())
-            .map(|p| p.display().to_string())
-            .collect::<Vec<_>>()
-            .join(" and ");
-        let used = self.path.display();
-        Some(format!(
-            "cube map face {used} exists more than once: {others} is the same face; using \
-             {used} (.png before .jpg, lower case first): remove or rename the other so \
-             that the folder says which sky it is"
-        ))
-    }
 }
 
 /// Why a folder has no usable file for a face.
@@ -137,12 +118,5 @@ pub fn face_files(folder: &Path) -> Result<Vec<FaceFile>, FaceProblem> {
     CUBE_FACES
         .iter()
         .map(|face| face_file(folder, face))
-        .collect()
-}
-
-/// The warnings that a folder's faces exist twice, one a face.
-pub fn duplicate_warnings(folder: &Path) -> Vec<String> {
-    (CUBE_FACES.iter())
-        .filter_map(|face| face_file(folder, face).ok()?.warning())
         .collect()
 }

@@ -42,18 +42,30 @@ fn cube_face_file(folder: &Path, face: &str) -> Result<FaceFile> {
 
 /// Whether a folder looks like a cube map (it is a folder and has all six face files)
 /// without decoding anything: what choosing a cube map costs when no shader samples it.
-/// The warnings name each face that exists twice, and the file used.
+/// The warnings name the faces that exist more than once, and the files used.
 pub fn check_cube_map_folder(folder: &Path) -> Result<Vec<String>> {
     if !folder.is_dir() {
         return Err(folder_not_found(folder));
     }
-    let mut warnings = Vec::new();
+    let mut doubled = Vec::new();
     for face in CUBE_FACES {
-        if let Some(warning) = cube_face_file(folder, face)?.warning() {
-            warnings.push(format!("warning: {warning}"));
+        let file = cube_face_file(folder, face)?;
+        if !file.ignored.is_empty() {
+            let name = |p: &Path| p.file_name().unwrap_or_default().to_string_lossy().into_owned();
+            let ignored: Vec<String> = file.ignored.iter().map(|p| name(p)).collect();
+            doubled.push(format!("{} (used) and {}", name(&file.path), ignored.join(" and ")));
         }
     }
-    Ok(warnings)
+    if doubled.is_empty() {
+        return Ok(Vec::new());
+    }
+    Ok(vec![format!(
+        "warning: cube map folder {} has a face more than once: {}. The lab and its probe \
+         use .png before .jpg, lower case first; remove or rename the files not used so \
+         that the folder says which sky it is",
+        folder.display(),
+        doubled.join("; ")
+    )])
 }
 
 /// A cube map folder that is not there, with the bundled cube maps' names.

@@ -113,7 +113,8 @@ impl Setup {
         // The sign of the triangle's winding seen from the eye, also for a corner behind
         // it: a front face winds clockwise on the y-down screen, a negative determinant.
         let det = v[0].homogeneous.dot(e[0]);
-        if !(det < 0.0) {
+        // (NaN too: a corner that is not a number draws nothing.)
+        if det.is_nan() || det >= 0.0 {
             return None;
         }
         let edges = e.map(|e| -e);
@@ -144,7 +145,7 @@ impl Setup {
     /// far planes is within [`UNSURE`] of it.
     fn fragment(&self, p: DVec2) -> Option<Fragment> {
         let d = self.distances(p);
-        if d.iter().any(|&d| !(d >= -UNSURE)) {
+        if d.iter().any(|&d| d.is_nan() || d < -UNSURE) {
             return None;
         }
         let drawn = (0..3).all(|i| d[i] > ON_EDGE || (d[i] >= -ON_EDGE && self.rule[i]));
