@@ -1,28 +1,45 @@
 //! `handout grade DIR`: the exercise check (`common::exercise`) on a class's files, one
-//! folder per student with files named by step (`alice/step05_specular.glsl`). It writes
-//! `grade.html` (students × steps: pass, fail and the mistake, missing with the file of
-//! a near name, or why a file has no picture; each cell linked to its report and heat
-//! maps; totals per student and step, mistakes by how many students made them) and
-//! `grade.csv` for a gradebook. The rest of the class is graded whatever one file does.
+//! folder per student with files named by step (`alice/step05_specular.glsl`, or one or
+//! two folders down: `ben/lab4/step05_specular.glsl`). It writes `grade.html` (students
+//! × steps: pass, fail and the mistake, missing with the file of a near name, or why a
+//! file has no picture; each cell linked to its report and heat maps; pass rates over
+//! the students who handed a step in; every file not graded, with why) and `grade.csv`
+//! for a gradebook. The rest of the class is graded whatever one file does; what fails
+//! on the grader's side (a write, the temporary folder) ends the run with an error and
+//! leaves the last complete grade in place (`output.rs`).
 
+mod csv;
+mod names;
+mod output;
 mod page;
+mod report;
+mod walk;
+mod words;
 
-use std::ffi::OsStr;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use anyhow::{bail, Context as _, Result};
+use anyhow::{anyhow, bail, Result};
 use common::exercise::check::{References, CHECK_SIZE};
 use common::exercise::child::Failure;
 use common::exercise::{self, Outcome};
 use common::headless::HeadlessContext;
 use common::{Lab, Options, Step};
 
-pub use page::{csv, document, GRADE_CSV};
+pub use csv::csv;
+pub use names::{relation, student_order, Relation};
+pub use page::document;
+pub use report::utc_now;
+pub use walk::{walk, Class, Handed, Link, StepFiles, Unused, MAX_DEPTH};
+pub use words::{cell_words, compiler_message, hint, mistake, result};
 
 /// The table's file, in the output folder, with `thumbnails/` and `reports/` beside it.
 pub const GRADE_HTML: &str = "grade.html";
+
+/// The gradebook's file, beside `grade.html`.
+pub const GRADE_CSV: &str = "grade.csv";
 
 /// One student's result for one step.
 pub enum Cell {
@@ -41,21 +58,45 @@ pub enum Cell {
         mean: f64,
         max: u8,
     },
-    /// No file by the step's name; a file in the folder with a name near it, if any.
+    /// No file by the step's name; a file with a name near it, if any (under the
+    /// student's folder).
     Missing {
         near: Option<PathBuf>,
     },
+    /// The file is there but holds nothing (or only blanks).
+    Empty,
     /// Does not compile, too slow, not a file, or another failure: the words.
     Error(Failure),
 }
 
-/// A cell with the file it is about, how long its check took and its report folder
+/// A cell with the files it is about, how long its check took and its report folder
 /// (relative to the output folder).
 pub struct Graded {
+    /// The file checked, or where it was expected.
     pub file: PathBuf,
+    /// The file as the page names it: `student/step05_specular.glsl`.
+    pub shown: String,
+    pub files: StepFiles,
     pub cell: Cell,
-    pub seconds: f64,
+    /// None when nothing was checked (a missing or empty file).
+    pub seconds: Option<f64>,
     pub report: Option<String>,
+}
+
+impl Graded {
+    /// Whether the student handed the step in (a file by its name, empty or not).
+    pub fn handed_in(&self) -> bool {
+        !matches!(self.cell, Cell::Missing { .. })
+    }
+
+    pub fn passed(&self) -> bool {
+        matches!(self.cell, Cell::Pass { .. })
+    }
+
+    /// Handed in and not passing.
+    pub fn failing(&self) -> bool {
+        self.handed_in() && !self.passed()
+    }
 }
 
 pub struct Grades {
@@ -68,127 +109,15 @@ pub struct Grades {
     pub renderer: String,
     /// When the run started, UTC, `YYYY-MM-DD HH:MM`.
     pub date: String,
-    /// Files in the student folders that no step names, even nearly (`carol/README.txt`).
-    pub not_graded: Vec<String>,
-}
-
-/// The student folders in `dir`, sorted, and the steps any of them has a file for (or a
-/// file with a near name).
-pub fn class(dir: &Path, all_steps: &[Step]) -> Result<(Vec<PathBuf>, Vec<Step>)> {
-    let entries = std::fs::read_dir(dir)
-        .with_context(|| format!("cannot read the class folder {}", dir.display()))?;
-    let mut students: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_dir())
-        .collect();
-    students.sort();
-    if students.is_empty() {
-        bail!(
-            "{} has no student folders: make one folder per student with files named by \
-             step, e.g. {}/alice/step05_specular.glsl",
-            dir.display(),
-            dir.display()
-        );
-    }
-    let steps: Vec<Step> = all_steps
-        .iter()
-        .enumerate()
-        .filter(|(n, step)| {
-            students.iter().any(|s| {
-                s.join(format!("{}.glsl", step.name)).exists()
-                    || near_name(s, step, n + 1).is_some()
-            })
-        })
-        .map(|(_, step)| step.clone())
-        .collect();
-    if steps.is_empty() {
-        bail!(
-            "no student folder in {} has a file named by a step (e.g. step05_specular.glsl)",
-            dir.display()
-        );
-    }
-    Ok((students, steps))
-}
-
-/// A file in `folder` whose name is near step `number`'s file name but not it: another
-/// case (`Step07_fresnel.glsl`), the number alone (`step5.glsl`, `05.glsl`), or a few
-/// letters off (`step05_speculer.glsl`); never a file whose number is another step's.
-pub fn near_name(folder: &Path, step: &Step, number: usize) -> Option<PathBuf> {
-    let exact = format!("{}.glsl", step.name);
-    let entries = std::fs::read_dir(folder).ok()?;
-    let mut best: Option<(f64, PathBuf)> = None;
-    for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
-        let name = path
-            .file_name()
-            .unwrap_or_default()
-            .to_string_lossy()
-            .to_lowercase();
-        if name == exact && path.file_name() == Some(OsStr::new(&exact)) {
-            continue;
-        }
-        let stem = name.split('.').next().unwrap_or_default().to_string();
-        let digits: String = stem.chars().filter(char::is_ascii_digit).collect();
-        let letters: String = stem.chars().filter(char::is_ascii_alphabetic).collect();
-        let rest = letters.strip_prefix("step").unwrap_or(&letters);
-        let step_letters: String = step
-            .name
-            .chars()
-            .filter(char::is_ascii_alphabetic)
-            .collect();
-        let same_number =
-            digits.parse::<usize>().ok() == Some(number) && step_letters.contains(rest);
-        // A number that is another step's rules the file out.
-        let number_of_file = digits.parse::<usize>().ok();
-        if number_of_file.is_some_and(|n| n != number) {
-            continue;
-        }
-        let score = if name == exact {
-            1.0
-        } else if same_number {
-            0.95
-        } else if strsim::levenshtein(&stem, step.name) <= 2 {
-            0.9
-        } else {
-            0.0
-        };
-        if score >= 0.9 && best.as_ref().is_none_or(|(b, _)| score > *b) {
-            best = Some((score, path));
-        }
-    }
-    best.map(|(_, path)| path)
-}
-
-/// The files of the student folders that are neither a step's file nor near a step's
-/// name, as `student/file`: said on the page, so that nothing is skipped without a word.
-pub fn not_graded(students: &[PathBuf], all_steps: &[Step]) -> Vec<String> {
-    let mut files = Vec::new();
-    for student in students {
-        let Ok(entries) = std::fs::read_dir(student) else {
-            continue;
-        };
-        let mut names: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
-        names.sort();
-        for path in names.into_iter().filter(|p| p.is_file()) {
-            let named = all_steps.iter().enumerate().any(|(n, step)| {
-                path.file_name() == Some(OsStr::new(&format!("{}.glsl", step.name)))
-                    || near_name(student, step, n + 1).as_deref() == Some(path.as_path())
-            });
-            if !named {
-                let who = student.file_name().unwrap_or_default().to_string_lossy();
-                let what = path.file_name().unwrap_or_default().to_string_lossy();
-                files.push(format!("{who}/{what}"));
-            }
-        }
-    }
-    files
+    /// Every file under the class folder that was not graded, with why.
+    pub not_graded: Vec<Unused>,
 }
 
 /// A name for a student's files that is safe in a file name and a URL, and distinct for
 /// distinct folder names: letters, digits, `-` and `_` kept, any other byte as `~XX`.
-pub fn slot(student: &OsStr) -> String {
-    let bytes = student.as_encoded_bytes();
+pub fn slot(student: &std::ffi::OsStr) -> String {
     let mut slot = String::new();
-    for &b in bytes {
+    for &b in student.as_encoded_bytes() {
         if b.is_ascii_alphanumeric() || b == b'-' || b == b'_' {
             slot.push(b as char);
         } else {
@@ -196,6 +125,17 @@ pub fn slot(student: &OsStr) -> String {
         }
     }
     slot
+}
+
+/// A line of progress on stdout; a stdout that cannot be written (a full disk, a closed
+/// pipe) ends the grade with an error rather than a panic.
+pub fn say(line: &str) -> Result<()> {
+    let mut stdout = std::io::stdout().lock();
+    writeln!(stdout, "{line}")
+        .and_then(|()| stdout.flush())
+        .map_err(|e| {
+            anyhow!("cannot write the grade's progress to standard output: {e} (is the disk full?)")
+        })
 }
 
 /// Grades the class in `dir` into `out`; `start` makes a render child for a step number.
@@ -206,141 +146,186 @@ pub fn grade(
     start: &dyn Fn(usize, &Path, &Path) -> Command,
     cap: Duration,
 ) -> Result<Grades> {
-    let (students, steps) = class(dir, all_steps)?;
-    let thumbnails = out.join("thumbnails");
-    std::fs::create_dir_all(&thumbnails)
-        .with_context(|| format!("cannot make {}", thumbnails.display()))?;
+    output::install_handlers();
+    let staging = output::Staging::new(out)?;
+    let own = out.canonicalize().ok();
+    let class = walk(dir, all_steps, own.as_deref())?;
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
-    let date = page::utc_now();
-    let mut cells: Vec<Vec<Graded>> = students.iter().map(|_| Vec::new()).collect();
-    for step in &steps {
-        let number = all_steps
-            .iter()
-            .position(|s| s.name == step.name)
-            .unwrap_or(0)
-            + 1;
+    let date = utc_now();
+    let mut cells: Vec<Vec<Graded>> = class.students.iter().map(|_| Vec::new()).collect();
+    for (column, step) in class.steps.iter().enumerate() {
+        output::check_stop(out)?;
+        let number = step.number() as usize;
         let options = Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]);
         let mut lab = Lab::new(gl, step.clone(), &options)?;
         let references = References::new(gl, &mut lab)?;
         lab.delete(gl);
         let starter = |shader: &Path, folder: &Path| start(number, shader, folder);
-        for (s, student) in students.iter().enumerate() {
-            let file = student.join(format!("{}.glsl", step.name));
-            let name = student.file_name().unwrap_or_default();
-            let slot = format!("{}-{}", slot(name), step.name);
-            let started = Instant::now();
-            let outcome = exercise::check_file(&references, &starter, &file, cap);
-            let seconds = started.elapsed().as_secs_f64();
-            let report = format!("reports/{slot}");
-            let (cell, report) = match outcome {
-                Outcome::Failed(Failure::Missing(_)) => (
-                    Cell::Missing {
-                        near: near_name(student, step, number),
-                    },
-                    None,
-                ),
-                Outcome::Failed(failure) => {
-                    let text = format!("Check of {}: FAIL: {failure}\n", file.display());
-                    page::write_cell_report(&out.join(&report), &references, &[], &text)?;
-                    (Cell::Error(failure), Some(report))
+        let check = Check {
+            references: &references,
+            lab: &lab,
+            starter: &starter,
+            cap,
+            into: staging.path(),
+            out,
+        };
+        for (s, student) in class.students.iter().enumerate() {
+            output::check_stop(out)?;
+            let files = student.steps[column].clone();
+            let graded = check.one(student, step, files)?;
+            let time = graded
+                .seconds
+                .map_or(String::new(), |s| format!(" ({s:.1} s)"));
+            let mut from = String::new();
+            if let Some(handed) = &graded.files.graded {
+                if handed.relative.components().count() > 1 {
+                    from += &format!(" [from {}]", graded.shown);
                 }
-                Outcome::Checked(mut verdict, frames) => {
-                    // The lab's model data stays after its GL objects went.
-                    exercise::explain(&mut verdict, &references, &lab);
-                    let thumbnail = format!("thumbnails/{slot}.png");
-                    let small = image::imageops::thumbnail(
-                        &frames[0],
-                        CHECK_SIZE[0] / 2,
-                        CHECK_SIZE[1] / 2,
+                if let Some(link) = handed.link.as_ref().filter(|l| l.outside) {
+                    from += &format!(
+                        " [a link out of the class folder, to {}]",
+                        link.target.display()
                     );
-                    common::files::save_image(&small, &out.join(&thumbnail))?;
-                    let text = exercise::table(&references, &file, &verdict);
-                    page::write_cell_report(&out.join(&report), &references, &frames, &text)?;
-                    let cell = if verdict.pass {
-                        Cell::Pass { thumbnail }
-                    } else {
-                        let differences = verdict.views.iter().map(|v| v.difference);
-                        Cell::Fail {
-                            thumbnail,
-                            looks_like: (verdict.looks_like.as_ref())
-                                .map(|l| (l.candidate.title.clone(), l.candidate.section.clone())),
-                            differs: verdict.differs.clone(),
-                            failed_views: verdict.views.iter().filter(|v| !v.passes()).count(),
-                            views: verdict.views.len(),
-                            mean: differences.clone().map(|d| d.mean).sum::<f64>()
-                                / verdict.views.len().max(1) as f64,
-                            max: differences.map(|d| d.max).max().unwrap_or(0),
-                        }
-                    };
-                    (cell, Some(report))
                 }
-            };
-            println!(
-                "{} {}: {} ({seconds:.1} s)",
-                name.to_string_lossy(),
+            }
+            say(&format!(
+                "{} {}: {}{from}{time}",
+                student.name,
                 step.name,
-                cell_words(&cell)
-            );
-            cells[s].push(Graded {
-                file,
-                cell,
-                seconds,
-                report,
-            });
+                cell_words(&graded.cell)
+            ))?;
+            cells[s].push(graded);
         }
     }
+    output::check_stop(out)?;
     let grades = Grades {
-        students: students
-            .iter()
-            .map(|s| {
-                s.file_name()
-                    .unwrap_or_default()
-                    .to_string_lossy()
-                    .into_owned()
-            })
-            .collect(),
-        steps,
+        students: class.students.iter().map(|s| s.name.clone()).collect(),
+        steps: class.steps,
         cells,
         cap,
         renderer: context.renderer(),
         date,
-        not_graded: not_graded(&students, all_steps),
+        not_graded: class.unused,
     };
-    for file in &grades.not_graded {
-        eprintln!("not graded: {file} (no step's name, even nearly)");
+    if !grades.not_graded.is_empty() {
+        say(&format!(
+            "{} files not graded (listed on the page under \"Files not graded\"):",
+            grades.not_graded.len()
+        ))?;
+        for file in &grades.not_graded {
+            say(&format!("  not graded: {}: {}", file.file, file.reason))?;
+        }
     }
-    common::files::write_atomic(&out.join(GRADE_HTML), document(&grades).as_bytes())?;
-    common::files::write_atomic(&out.join(GRADE_CSV), csv(&grades).as_bytes())?;
+    let write = |name: &str, text: String| {
+        common::files::write_atomic(&staging.path().join(name), text.as_bytes())
+    };
+    write(GRADE_HTML, document(&grades))?;
+    write(GRADE_CSV, csv(&grades))?;
+    output::check_stop(out)?;
+    staging.commit()?;
     Ok(grades)
 }
 
-/// A cell in a line, for the terminal.
-pub fn cell_words(cell: &Cell) -> String {
-    match cell {
-        Cell::Pass { .. } => "pass".to_string(),
-        Cell::Fail {
-            looks_like: Some((title, section)),
-            ..
-        } => {
-            format!("fail: looks like {title} (lab section {section})")
+/// What checking one file needs: the step's references, where the run writes.
+struct Check<'a> {
+    references: &'a References,
+    lab: &'a Lab,
+    starter: &'a dyn Fn(&Path, &Path) -> Command,
+    cap: Duration,
+    /// The run's own folder, moved into `out` at the end.
+    into: &'a Path,
+    out: &'a Path,
+}
+
+impl Check<'_> {
+    fn one(&self, student: &walk::Student, step: &Step, files: StepFiles) -> Result<Graded> {
+        let expected = student.folder.join(format!("{}.glsl", step.name));
+        let Some(handed) = files.graded.clone() else {
+            return Ok(Graded {
+                shown: format!("{}/{}.glsl", student.name, step.name),
+                file: expected,
+                cell: Cell::Missing {
+                    near: files.near.clone(),
+                },
+                files,
+                seconds: None,
+                report: None,
+            });
+        };
+        let shown = format!("{}/{}", student.name, handed.relative.display());
+        let file = handed.path.clone();
+        let mut graded = Graded {
+            file: file.clone(),
+            shown,
+            files,
+            cell: Cell::Empty,
+            seconds: None,
+            report: None,
+        };
+        if is_empty(&file) {
+            return Ok(graded);
         }
-        Cell::Fail {
-            failed_views,
-            views,
-            ..
-        } => format!("fail: {failed_views} of {views} views differ, no known mistake matches"),
-        Cell::Missing { near: Some(near) } => format!(
-            "missing: did you mean {}?",
-            near.file_name().unwrap_or_default().to_string_lossy()
-        ),
-        Cell::Missing { near: None } => "missing".to_string(),
-        Cell::Error(failure) => match failure {
-            Failure::Compile(log) => format!(
-                "fail: does not compile: {}",
-                log.lines().next().unwrap_or("")
-            ),
-            other => format!("fail: {other}"),
-        },
+        let slot = format!(
+            "{}-{}",
+            slot(student.folder.file_name().unwrap_or_default()),
+            step.name
+        );
+        let started = Instant::now();
+        let outcome = exercise::check_file(self.references, self.starter, &file, self.cap);
+        graded.seconds = Some(started.elapsed().as_secs_f64());
+        // A render child ended by the signal is not the student's failure.
+        output::check_stop(self.out)?;
+        let report = format!("reports/{slot}");
+        let (cell, report) = match outcome {
+            Outcome::Failed(Failure::Missing(_)) => (Cell::Missing { near: None }, None),
+            Outcome::Failed(failure) => {
+                if let Failure::Crashed(why) = &failure {
+                    self.blame(&graded.shown, step, why)?;
+                }
+                let text = format!("Check of {}: FAIL: {failure}\n", file.display());
+                report::write_cell_report(&self.into.join(&report), self.references, &[], &text)?;
+                (Cell::Error(failure), Some(report))
+            }
+            Outcome::Checked(mut verdict, frames) => {
+                // The lab's model data stays after its GL objects went.
+                exercise::explain(&mut verdict, self.references, self.lab);
+                let thumbnail = format!("thumbnails/{slot}.png");
+                let small =
+                    image::imageops::thumbnail(&frames[0], CHECK_SIZE[0] / 2, CHECK_SIZE[1] / 2);
+                common::files::save_image(&small, &self.into.join(&thumbnail))?;
+                let text = exercise::table(self.references, &file, &verdict);
+                let dir = self.into.join(&report);
+                report::write_cell_report(&dir, self.references, &frames, &text)?;
+                (words::cell_of(&verdict, thumbnail), Some(report))
+            }
+        };
+        graded.cell = cell;
+        graded.report = report;
+        Ok(graded)
     }
+
+    /// When a render fails for no reason the shader shows, renders the step's own
+    /// shader the same way: when that fails too, the fault is the grader's (a full
+    /// disk, the temporary folder, the driver), and the run ends with the message.
+    fn blame(&self, shown: &str, step: &Step, why: &str) -> Result<()> {
+        let answer = &step.fragment_shader;
+        let outcome = exercise::check_file(self.references, self.starter, answer, self.cap);
+        output::check_stop(self.out)?;
+        if let Outcome::Failed(failure) = outcome {
+            bail!(
+                "cannot grade {shown}: the render failed ({why}), and the step's own shader \
+                 {} fails the same way ({failure}), so the fault is on the grader's side, not \
+                 the student's: fix that and grade again",
+                answer.display()
+            );
+        }
+        Ok(())
+    }
+}
+
+/// An empty file, or one of only blanks: there is no shader to compile.
+fn is_empty(path: &Path) -> bool {
+    common::files::read(path, common::files::Kind::Shader)
+        .is_ok_and(|bytes| bytes.iter().all(u8::is_ascii_whitespace))
 }

@@ -57,8 +57,10 @@ enum Command {
     Grade {
         /// The class folder.
         dir: PathBuf,
-        /// The longest one render may take before it counts as a timeout, in seconds.
-        #[arg(long, value_name = "SECONDS", default_value_t = 20)]
+        /// The longest one render may take before it counts as a timeout, in seconds
+        /// (1 to 3600).
+        #[arg(long, value_name = "SECONDS", default_value_t = 20,
+              value_parser = clap::value_parser!(u64).range(1..=3600))]
         cap: u64,
     },
     /// Internal, for `grade`: render FILE with step STEP's setup on its check views into DIR.
@@ -125,14 +127,15 @@ fn run(cli: Cli) -> Result<()> {
             &out,
             &steps,
             &start,
-            std::time::Duration::from_secs((*cap).max(1)),
+            std::time::Duration::from_secs(*cap),
         )?;
-        println!(
-            "wrote {} ({} students × {} steps)",
+        let count = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
+        handout::grade::say(&format!(
+            "wrote {} ({} × {})",
             out.join(handout::grade::GRADE_HTML).display(),
-            grades.students.len(),
-            grades.steps.len()
-        );
+            count(grades.students.len(), "student"),
+            count(grades.steps.len(), "step")
+        ))?;
         return Ok(());
     }
     if let Some(Command::Diff { from, to, color }) = &cli.command {
