@@ -119,16 +119,32 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
     );
     // Totals per student and per step, and the mistakes by how many made them.
     assert!(alice[2].contains("1 of 2"), "{}", alice[2]);
-    assert!(html.contains("<td>1 of 4 (25 %)</td>"), "{html}");
-    // A file no step names is said, on the page and in the terminal, not skipped.
-    let not_graded = &html[html.find("Files not graded").expect("the list")..];
-    assert!(not_graded.contains("dave/README.txt"), "{not_graded}");
+    // Pass rates over the students who handed the step in.
     assert!(
-        !not_graded.contains("step5.glsl"),
-        "a near name is in its cell: {not_graded}"
+        html.contains(
+            "<td data-step=\"step04_ambient\">0 of 2 (0 %)<div class=\"note\">2 missing</div></td>"
+        ),
+        "{html}"
     );
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(stderr.contains("not graded: dave/README.txt"), "{stderr}");
+    assert!(
+        html.contains("<td data-step=\"step05_specular\">1 of 3 (33 %)<div class=\"note\">1 missing</div></td>"),
+        "{html}"
+    );
+    // A file no step names is said, on the page and in the terminal, not skipped; so is
+    // a near name, beside its cell's "did you mean".
+    let not_graded = &html[html.find("Files not graded").expect("the list")..];
+    assert!(
+        not_graded.contains("<code>dave/README.txt</code></td><td>no step's name, even nearly"),
+        "{not_graded}"
+    );
+    assert!(
+        not_graded.contains("<code>dave/step5.glsl</code></td><td>its name is not step05_specular.glsl: did you mean it?"),
+        "{not_graded}"
+    );
+    assert!(
+        stdout.contains("not graded: dave/README.txt: no step's name"),
+        "{stdout}"
+    );
     assert!(
         html.contains("Mistakes by how many students made them"),
         "{html}"
@@ -148,18 +164,28 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
     // The gradebook: a header and a line per student and step.
     let csv = std::fs::read_to_string(out.join(handout::grade::GRADE_CSV)).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines[0], "student,step,result,mistake,mean,max,seconds");
-    assert_eq!(lines.len(), 1 + 4 * 2, "{csv}");
+    assert_eq!(
+        lines[0],
+        "student,step,file,result,mistake,hint,compiler message,notes,mean,max,seconds"
+    );
     assert!(
-        lines
-            .iter()
-            .any(|l| l.starts_with("bob,step05_specular,fail,the half vector is not normalized,")),
+        lines.iter().any(|l| l.starts_with(
+            "bob,step05_specular,bob/step05_specular.glsl,fail,the half vector is not normalized,"
+        )),
         "{csv}"
     );
     assert!(
         lines
             .iter()
-            .any(|l| l.starts_with("carol,step05_specular,too slow,")),
+            .any(|l| l.starts_with("carol,step05_specular,carol/step05_specular.glsl,too slow,")),
+        "{csv}"
+    );
+    // The compiler's message is one quoted field, over the lines it takes.
+    assert!(
+        csv.contains(&format!(
+            "bob,step04_ambient,bob/step04_ambient.glsl,does not compile,,\
+             fix the first error the compiler names (file:line),\"{compile_line}"
+        )),
         "{csv}"
     );
     // A thumbnail for each file that rendered, and no temporary files.

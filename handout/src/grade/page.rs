@@ -280,7 +280,11 @@ fn cell_html(step: &str, graded: &Graded) -> String {
             ..
         } => {
             let why = match looks_like {
-                Some((title, _)) => format!("looks like {}", escape(title)),
+                Some((title, section)) => format!(
+                    "looks like {} <span class=\"note\">(the lab's section {})</span>",
+                    escape(title),
+                    escape(section)
+                ),
                 None => format!(
                     "<details><summary>{NO_KNOWN_MISTAKE}</summary>{}</details>",
                     escape(&hint(graded))

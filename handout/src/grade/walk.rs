@@ -87,7 +87,7 @@ pub fn walk(dir: &Path, all_steps: &[Step], skip: Option<&Path>) -> Result<Class
         let path = entry.path();
         let shown = entry.file_name().to_string_lossy().into_owned();
         if is_skipped(&path, skip) {
-            unused.push(said(&shown, "the grade's own output (--out): not graded"));
+            unused.push(said(&shown, "the grade's own output (--out)"));
         } else if shown.starts_with('.') {
             unused.push(said(&shown, "hidden: not looked into"));
         } else if path.is_dir() {
@@ -224,8 +224,8 @@ fn is_skipped(path: &Path, skip: Option<&Path>) -> bool {
     skip.is_some_and(|skip| path.canonicalize().is_ok_and(|p| p == skip))
 }
 
-/// The files and file links under a student's folder; what is not one (a hidden or too
-/// deep folder, a link to a folder, a pipe) goes to `unused` with its reason.
+/// The files and file links under a student's folder (and folders named `*.glsl`); a
+/// hidden or too deep folder or a link to a folder goes to `unused` with its reason.
 fn entries(
     folder: &Path,
     student: &str,
@@ -256,8 +256,15 @@ fn entries(
         let kind = entry.file_type();
         let hidden = name_of(relative).starts_with('.');
         if kind.is_dir() {
+            // A folder by a step's file name is graded, and so said to be a folder.
+            if name_of(relative).ends_with(".glsl") && entry.depth() <= MAX_DEPTH {
+                found.push(Entry {
+                    relative: relative.to_path_buf(),
+                    path: entry.path().to_path_buf(),
+                });
+            }
             if is_skipped(entry.path(), skip) {
-                unused.push(said(&shown, "the grade's own output (--out): not graded"));
+                unused.push(said(&shown, "the grade's own output (--out)"));
                 walk.skip_current_dir();
             } else if hidden {
                 unused.push(said(
@@ -280,19 +287,12 @@ fn entries(
             unused.push(said(&shown, "a link to a folder: not followed"));
             continue;
         }
-        // A file, a link to one or a link to nothing: the check says what a link to
-        // nothing is when a step names it.
-        if kind.is_file() || kind.is_symlink() {
-            found.push(Entry {
-                relative: relative.to_path_buf(),
-                path: entry.path().to_path_buf(),
-            });
-        } else {
-            unused.push(said(
-                &shown,
-                "not a regular file (a pipe, socket or device)",
-            ));
-        }
+        // A file, a link to one or to nothing, a pipe: the check says what it is when a
+        // step names it.
+        found.push(Entry {
+            relative: relative.to_path_buf(),
+            path: entry.path().to_path_buf(),
+        });
     }
     found
 }
