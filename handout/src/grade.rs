@@ -128,13 +128,17 @@ pub fn slot(student: &std::ffi::OsStr) -> String {
 }
 
 /// A line of progress on stdout; a stdout that cannot be written (a full disk, a closed
-/// pipe) ends the grade with an error rather than a panic.
+/// pipe) ends the grade with an error rather than a panic, before the new grade replaces
+/// the last one.
 pub fn say(line: &str) -> Result<()> {
     let mut stdout = std::io::stdout().lock();
     writeln!(stdout, "{line}")
         .and_then(|()| stdout.flush())
         .map_err(|e| {
-            anyhow!("cannot write the grade's progress to standard output: {e} (is the disk full?)")
+            anyhow!(
+                "cannot write the grade's progress to standard output: {e} (a full disk or a \
+                 closed pipe?)"
+            )
         })
 }
 

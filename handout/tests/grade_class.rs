@@ -348,7 +348,7 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
 
 /// The page at 1920 px in headless Chromium: the grid fills the width, no row is tall,
 /// and `#failing&step=step05_specular` shows only that column and the students failing
-/// it. A page beside it reads the page's layout and writes it out.
+/// it. A page beside it (`grade_probe.html`) reads the page's layout and writes it out.
 fn in_chromium(out: &Path) {
     let Some(chromium) = ["chromium", "chromium-browser"]
         .into_iter()
@@ -361,7 +361,7 @@ fn in_chromium(out: &Path) {
         return;
     };
     let probe = out.join("probe.html");
-    std::fs::write(&probe, PROBE).unwrap();
+    std::fs::write(&probe, include_str!("grade_probe.html")).unwrap();
     let output = Command::new(chromium)
         .args([
             "--headless",
@@ -400,29 +400,3 @@ fn in_chromium(out: &Path) {
     assert_eq!(shown, ["Émile", "Zoë Martin"], "{result}");
     assert_eq!(value("filtered shown"), "2 of 11 students shown");
 }
-
-const PROBE: &str = r#"<!DOCTYPE html><html><body style="margin:0">
-<iframe id="all" src="grade.html" style="width:1920px;height:1000px;border:0"></iframe>
-<iframe id="filtered" src="grade.html#failing&amp;step=step05_specular"
-  style="width:1920px;height:1000px;border:0"></iframe>
-<pre id="result"></pre>
-<script>
-window.onload = function () {
-  var lines = [];
-  ['all', 'filtered'].forEach(function (id) {
-    var doc = document.getElementById(id).contentDocument;
-    var grid = doc.getElementById('grid');
-    lines.push(id + ' width ' + Math.round(grid.getBoundingClientRect().width) + ' of ' +
-      doc.documentElement.clientWidth);
-    doc.querySelectorAll('#grid tbody tr').forEach(function (r) {
-      lines.push(id + ' row ' + r.cells[0].textContent + ': ' +
-        (r.hidden ? 'hidden' : Math.round(r.getBoundingClientRect().height)));
-    });
-    lines.push(id + ' columns ' + Array.prototype.map.call(doc.querySelectorAll('#grid thead th'),
-      function (c) { return c.hidden ? '-' : c.textContent; }).join('|'));
-    lines.push(id + ' shown ' + doc.getElementById('shown').textContent);
-  });
-  document.getElementById('result').textContent = lines.join('\n');
-};
-</script></body></html>
-"#;
