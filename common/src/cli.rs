@@ -30,6 +30,8 @@ While a text field in the panel has the focus, keys go to it (Ctrl+V pastes, Esc
 pub const CONTROLS: &str = controls!();
 
 #[derive(Parser, Clone, Debug, Default)]
+// The headless renders, which --time-limit needs one of.
+#[command(group(clap::ArgGroup::new("headless").multiple(true).args(["screenshot", "stats", "probe"])))]
 #[command(
     about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.",
     long_about = "One step of the Shading Lab: a shader ball lit by the step's fragment shader.\n\n\
@@ -51,7 +53,8 @@ pub struct Options {
     /// Size of the window in logical pixels (the desktop's scale factor multiplies them),
     /// or of a --screenshot in pixels, WIDTHxHEIGHT [default: 960x640]. The 3D view is the
     /// window less the 400-point panel.
-    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    // Hyphen values are taken, so that `-5x5` is this flag's bad value, not a flag.
+    #[arg(long, value_name = "WxH", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: Option<Size>,
 
     /// Show one of the lab's figures for this step (its settings and shader, from the
@@ -60,7 +63,7 @@ pub struct Options {
     pub figure: Option<String>,
 
     /// List this step's figures, a line each, and exit.
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = SCENE_FLAGS)]
     pub list_figures: bool,
 
     /// Load the scene (camera, light, materials, shader, size…) from a TOML settings file,
@@ -78,7 +81,7 @@ pub struct Options {
     /// would write at --size), one `name = value` a line: the reference's terms of the
     /// step's shader, then what the GPU drew there (`gpu`, linear) and on screen (`screen`,
     /// 8-bit sRGB). Renders headless, with or without --screenshot.
-    #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+    #[arg(long, value_name = "X,Y", value_parser = parse_pixel, allow_hyphen_values = true)]
     pub probe: Option<[u32; 2]>,
 
     /// Render headless into a linear float target and print the frame's min / max / mean
@@ -108,7 +111,7 @@ pub struct Options {
     pub camera_pitch: Option<f32>,
 
     /// Camera distance from the world origin, at least 1 (or the model's size, if less) [default: 3.1 × |centre − bounding-box min|].
-    #[arg(long, value_name = "D", value_parser = parse_finite)]
+    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = parse_finite)]
     pub camera_distance: Option<f32>,
 
     /// Light orbit yaw around the model's centre [default: 25].
@@ -120,18 +123,19 @@ pub struct Options {
     pub light_pitch: Option<f32>,
 
     /// Light distance from the model's centre [default: 1.3 × half the bounding-box diagonal].
-    #[arg(long, value_name = "D", value_parser = parse_finite)]
+    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = parse_finite)]
     pub light_distance: Option<f32>,
 
     /// Exercise mode: write this step's shader yourself. Opens exercises/STEP.glsl (made
     /// from the previous step's shader if it does not exist; never overwritten) with hot
     /// reload, and the panel checks each good save against the step's own shader.
-    #[arg(long, conflicts_with = "fragment_shader")]
+    #[arg(long, conflicts_with_all = ["fragment_shader", "screenshot", "stats", "probe"])]
     pub exercise: bool,
 
     /// Check a fragment shader against this step's own on the check views: prints a table,
-    /// writes heat maps and a report, and exits 0 only when every view passes.
-    #[arg(long, value_name = "FILE")]
+    /// writes heat maps and a report, and exits 0 only when every view passes. It uses the
+    /// check's own scene and size, so it takes no other flag but --report.
+    #[arg(long, value_name = "FILE", conflicts_with_all = SCENE_FLAGS, conflicts_with = "list_figures")]
     pub check: Option<PathBuf>,
 
     /// With --check: the folder for the report and heat maps [default: NAME-check beside FILE].
@@ -143,7 +147,7 @@ pub struct Options {
     pub check_render: Vec<PathBuf>,
 
     /// Close the window after N frames (for scripted checks).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, conflicts_with_all = ["screenshot", "stats", "probe"])]
     pub frames: Option<u64>,
 
     /// With --frames: after the last frame, write the window's 3D view, read back from
@@ -151,7 +155,44 @@ pub struct Options {
     /// view's physical pixels: at a scale factor of 2, twice its logical width and height.
     #[arg(long, value_name = "PATH", requires = "frames")]
     pub window_capture: Option<PathBuf>,
+
+    /// With --screenshot, --stats or --probe: the most seconds each part of the render
+    /// (loading the scene and building the shader, then each frame drawn) may take before
+    /// it is stopped, as --check stops a runaway shader; 0 for no limit
+    /// [default: 20].
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        requires = "headless",
+        allow_hyphen_values = true
+    )]
+    pub time_limit: Option<u64>,
 }
+
+/// The scene's and the render's flags, which `--check` (its own scene and size) and
+/// `--list-figures` do not use: given with one of them, each is an error naming both
+/// flags rather than a flag dropped without a word.
+const SCENE_FLAGS: [&str; 19] = [
+    "screenshot",
+    "stats",
+    "probe",
+    "size",
+    "figure",
+    "settings",
+    "set",
+    "model",
+    "envmap",
+    "fragment_shader",
+    "camera_yaw",
+    "camera_pitch",
+    "camera_distance",
+    "light_yaw",
+    "light_pitch",
+    "light_distance",
+    "exercise",
+    "frames",
+    "time_limit",
+];
 
 /// A width and height in pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -173,6 +214,10 @@ fn parse_pixel(text: &str) -> Result<[u32; 2], String> {
     match text.split_once(',') {
         Some((x, y)) => match (parse(x), parse(y)) {
             (Ok(x), Ok(y)) => Ok([x, y]),
+            _ if [x, y].iter().any(|p| p.trim().starts_with('-')) => Err(format!(
+                "'{text}' is outside the image: X and Y count from 0 at its top-left \
+                 corner, e.g. --probe 480,320"
+            )),
             _ => Err(format!(
                 "'{text}' is not a pixel: write two whole numbers X,Y, e.g. --probe 480,320"
             )),
@@ -188,6 +233,12 @@ pub fn parse_size(text: &str) -> Result<Size, String> {
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(error)?;
     // As u64 first, so that a side too large for a u32 is named as too large.
     let side = |s: &str| -> Result<u32, String> {
+        if s.trim().starts_with('-') && s.trim()[1..].parse::<u64>().is_ok() {
+            return Err(format!(
+                "`{text}`: a side of {} pixels: each side must be 1 to {MAX_SIDE}",
+                s.trim()
+            ));
+        }
         let side: u64 = s.trim().parse().map_err(|_| error())?;
         u32::try_from(side).map_err(|_| {
             format!(

@@ -65,33 +65,25 @@ pub fn start(step: &Step) -> Result<PathBuf> {
 pub(crate) fn start_at(step: &Step, path: &Path) -> Result<()> {
     let path = path.to_path_buf();
     if path.exists() {
-        println!(
-            "exercise: {} exists; opening it (it is never overwritten)",
+        return files::print(format_args!(
+            "exercise: {} exists; opening it (it is never overwritten)\n",
             path.display()
-        );
-        return Ok(());
+        ));
     }
     let from = check::previous_step_shader(step).unwrap_or_else(template_path);
     let text = files::read_text(&from, files::Kind::Shader)
         .with_context(|| format!("cannot start the exercise from {}", from.display()))?;
     let folder = path.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(folder)
-        .with_context(|| format!("cannot make the exercises folder {}", folder.display()))?;
-    // Written beside it and moved into place, so there is never half a file; the move
-    // does not replace a file made meanwhile.
-    let temporary = folder.join(format!(".{}.glsl.tmp", step.name));
-    std::fs::write(&temporary, text)
-        .with_context(|| format!("cannot write {}", temporary.display()))?;
-    let placed = std::fs::hard_link(&temporary, &path);
-    let _ = std::fs::remove_file(&temporary);
-    placed.with_context(|| format!("cannot make {}", path.display()))?;
-    println!(
-        "exercise: wrote {} (a copy of {}); edit it for {} and save: the panel checks each save",
+    // Whole or not at all, and never over a file made meanwhile.
+    (files::make_folder(folder, "the exercise file"))
+        .and_then(|()| files::write_new(&path, text.as_bytes()))
+        .map_err(|e| files::from_variable(e, EXERCISES_VARIABLE, "the exercises folder"))?;
+    files::print(format_args!(
+        "exercise: wrote {} (a copy of {}); edit it for {} and save: the panel checks each save\n",
         path.display(),
         from.display(),
         step.title
-    );
-    Ok(())
+    ))
 }
 
 /// The window's lab in exercise mode. An exercise file that does not compile still
@@ -329,20 +321,26 @@ pub(crate) struct Judged {
 pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
     let scene = Scene::new(step)?;
     let judged = scene.judge(shader);
-    print!("{}", judged.text);
     let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
     let (frames, pass): (&[image::RgbImage], bool) = match &judged.outcome {
+        // The check's own failure, not the shader's: an error, with no verdict.
+        Outcome::Failed(failure @ child::Failure::Unwritable(_)) => {
+            anyhow::bail!("{failure}; no report was written")
+        }
         Outcome::Failed(_) => (&[], false),
         Outcome::Checked(verdict, frames) => (frames, verdict.pass),
     };
-    write_report(&dir, &scene.references, frames, &judged.text)?;
+    // The report first: where it cannot be written, that is the error, not a verdict.
+    write_report(&dir, &scene.references, frames, &judged.text)
+        .with_context(|| format!("the check of {} has no report", shader.display()))?;
+    files::print(&judged.text)?;
     if frames.is_empty() {
-        println!("wrote {}", dir.join("report.txt").display());
+        files::print(format_args!("wrote {}\n", dir.join("report.txt").display()))?;
     } else {
-        println!(
-            "wrote {} and the heat maps beside it",
+        files::print(format_args!(
+            "wrote {} and the heat maps beside it\n",
             dir.join("report.txt").display()
-        );
+        ))?;
     }
     Ok(pass)
 }

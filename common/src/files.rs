@@ -1,12 +1,34 @@
 //! Reading and writing the user's files safely: every file the program reads is a
 //! regular file under a size cap (so `/dev/zero` or a FIFO is an error, not a hang or
-//! unbounded memory), and every file it writes appears whole or not at all.
+//! unbounded memory), and every file it writes appears whole or not at all, through
+//! one write path ([`write_atomic`]); what it prints goes through [`print`].
 
 use std::fs::{File, OpenOptions};
-use std::io::{Read, Write};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Context as _, Result};
+
+mod stdout;
+mod write;
+pub use stdout::{print, stdout_error};
+pub use write::{
+    clear_own_files, encode_image, ignore_file_size_signal, image_format, make_folder, save_image,
+    write_atomic, write_new, WriteError,
+};
+
+/// `error` about a path that came from the environment variable `variable` (naming
+/// `what`), with the variable named and what to do, when it is set.
+pub fn from_variable(error: anyhow::Error, variable: &str, what: &str) -> anyhow::Error {
+    match std::env::var_os(variable).filter(|v| !v.is_empty()) {
+        Some(value) => error.context(format!(
+            "{variable}={} names {what}: make it name a folder you may write to, or unset \
+             it to use the default",
+            value.to_string_lossy()
+        )),
+        None => error,
+    }
+}
 
 /// What kind of file is read, with its size cap.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -216,182 +238,4 @@ pub fn text_lossy(path: &Path, kind: Kind, bytes: Vec<u8>) -> Result<(String, Op
 /// The line (from 1) that byte `at` is on.
 fn line_of(bytes: &[u8], at: usize) -> usize {
     1 + bytes[..at].iter().filter(|&&b| b == b'\n').count()
-}
-
-/// The image formats the program can write, by extension; anything else is refused
-/// before a file is made.
-pub fn image_format(path: &Path) -> Result<image::ImageFormat> {
-    let extension = path
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase());
-    match extension.as_deref() {
-        Some("png") => Ok(image::ImageFormat::Png),
-        Some("jpg" | "jpeg") => Ok(image::ImageFormat::Jpeg),
-        _ => bail!(
-            "cannot write {}: give a .png (or .jpg) name; other image formats are not supported",
-            path.display()
-        ),
-    }
-}
-
-/// Encodes an image in the format its name asks for, in memory.
-pub fn encode_image(image: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
-    let format = image_format(path)?;
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    image
-        .write_to(&mut bytes, format)
-        .with_context(|| format!("cannot encode {}", path.display()))?;
-    Ok(bytes.into_inner())
-}
-
-/// Writes an image (PNG or JPEG, by its name) whole or not at all, as [`write_atomic`].
-pub fn save_image(image: &image::RgbImage, path: &Path) -> Result<()> {
-    write_atomic(path, &encode_image(image, path)?)
-}
-
-/// Writes `bytes` to `path` whole or not at all: into a temporary file beside it, which
-/// is flushed to the disk and then renamed over the target, so a full disk or a failed
-/// write leaves the old file (or none) and never a cut one. A symbolic link is followed,
-/// so its target is written and the link stays. On any error the temporary file is
-/// removed.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let target = resolve_link(path)?;
-    if let Ok(metadata) = std::fs::metadata(&target) {
-        if !metadata.is_file() {
-            bail!(
-                "cannot write {}: it is not a regular file{}",
-                path.display(),
-                if metadata.is_dir() {
-                    " but a folder"
-                } else {
-                    ""
-                }
-            );
-        }
-    }
-    let folder = match target.parent() {
-        Some(folder) if !folder.as_os_str().is_empty() => folder.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    if !folder.is_dir() {
-        bail!(
-            "cannot write {}: the folder {} does not exist",
-            path.display(),
-            folder.display()
-        );
-    }
-    let name = target
-        .file_name()
-        .ok_or_else(|| anyhow!("cannot write {}: it names no file", path.display()))?;
-    let temporary = folder.join(temporary_name(&name.to_string_lossy()));
-    // The target's permissions, so that a file kept private (0600) stays so.
-    let permissions = std::fs::metadata(&target).ok().map(|m| m.permissions());
-    let written = (|| -> std::io::Result<()> {
-        let mut file = OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&temporary)?;
-        if let Some(permissions) = permissions {
-            file.set_permissions(permissions)?;
-        }
-        file.write_all(bytes)?;
-        file.flush()?;
-        file.sync_all()?;
-        std::fs::rename(&temporary, &target)
-    })();
-    if let Err(e) = written {
-        let _ = std::fs::remove_file(&temporary);
-        return Err(anyhow!(e).context(format!("cannot write {}", path.display())));
-    }
-    Ok(())
-}
-
-/// The longest file name most file systems take, in bytes.
-const NAME_MAX: usize = 255;
-
-/// `.NAME.PID-NANOS.partial`, unique to this process and moment (so a stale one from a
-/// crash is never in the way), with NAME cut short enough (at a character boundary)
-/// that the whole is a name the file system takes even when NAME alone is near the
-/// limit.
-fn temporary_name(name: &str) -> String {
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.subsec_nanos());
-    let suffix = format!(".{}-{nanos}.partial", std::process::id());
-    let room = NAME_MAX - 1 - suffix.len();
-    let mut end = name.len().min(room);
-    while !name.is_char_boundary(end) {
-        end -= 1;
-    }
-    format!(".{}{suffix}", &name[..end])
-}
-
-/// Makes the folder `dir` (and those above it) for `what` (`--report`, say) to write
-/// into. A file in its place is an error that says so, rather than "File exists".
-pub fn make_folder(dir: &Path, what: &str) -> Result<()> {
-    if let Ok(metadata) = std::fs::metadata(dir) {
-        if !metadata.is_dir() {
-            bail!(
-                "cannot write {what} into {}: it is a file, not a folder; give a folder \
-                 name, or move the file away",
-                dir.display()
-            );
-        }
-        return Ok(());
-    }
-    std::fs::create_dir_all(dir).with_context(|| {
-        let blocked = dir
-            .ancestors()
-            .skip(1)
-            .find(|a| a.is_file())
-            .map_or(String::new(), |a| {
-                format!(": {} is a file, not a folder", a.display())
-            });
-        format!(
-            "cannot make the folder {} for {what}{blocked}",
-            dir.display()
-        )
-    })
-}
-
-/// Removes from `dir` the files whose names `ours` accepts, when `dir` is one this
-/// program wrote (it holds `marker`, a file it writes last): a folder used again then
-/// holds only the new run's files, and a folder of the user's is left alone. Returns
-/// whether it was ours.
-pub fn clear_own_files(dir: &Path, marker: &str, ours: impl Fn(&str) -> bool) -> Result<bool> {
-    if !dir.join(marker).is_file() {
-        return Ok(false);
-    }
-    let entries =
-        std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
-    for entry in entries.filter_map(|e| e.ok()) {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if ours(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
-            std::fs::remove_file(entry.path())
-                .with_context(|| format!("cannot remove the old {}", entry.path().display()))?;
-        }
-    }
-    Ok(true)
-}
-
-/// The file a path finally names, links followed (a missing target is fine: it is made).
-fn resolve_link(path: &Path) -> Result<PathBuf> {
-    let mut current = path.to_path_buf();
-    for _ in 0..40 {
-        match std::fs::symlink_metadata(&current) {
-            Ok(m) if m.file_type().is_symlink() => {
-                let link = std::fs::read_link(&current)
-                    .with_context(|| format!("cannot write {}", path.display()))?;
-                current = match current.parent() {
-                    Some(folder) => folder.join(link),
-                    None => link,
-                };
-            }
-            _ => return Ok(current),
-        }
-    }
-    bail!(
-        "cannot write {}: too many symbolic links in a loop",
-        path.display()
-    )
 }

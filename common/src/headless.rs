@@ -15,6 +15,7 @@ mod egl_device;
 mod hidden_window;
 #[cfg(all(unix, not(target_vendor = "apple")))]
 mod surfaceless;
+mod watchdog;
 
 pub use context::{HeadlessContext, HeadlessWay};
 
@@ -210,11 +211,17 @@ pub fn non_finite_warning(
     Ok(FrameStats::of(&pixels).non_finite_warning(pixels.len()))
 }
 
-/// `--screenshot` and `--stats`: renders the step headless at the settings' size.
+/// `--screenshot`, `--stats` and `--probe`: renders the step headless at the settings'
+/// size, each part under the time limit.
 pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     if let Some(path) = &options.screenshot {
         files::image_format(path)?; // before any work, and before any file is made
     }
+    let limit = options
+        .time_limit
+        .map_or(watchdog::DEFAULT_TIME_LIMIT, std::time::Duration::from_secs);
+    let watchdog = watchdog::Watchdog::start(Some(limit));
+    watchdog.part("loading the scene and building the shader");
     // The model, settings and cube map are read while the GL context is made.
     let preparing = crate::lab::Preparing::start(step, options);
     let context = HeadlessContext::new()?;
@@ -224,33 +231,45 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     lab.print_messages();
     let [width, height] = lab.settings.size;
     if let Some(path) = &options.screenshot {
+        watchdog.part("drawing the frame");
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
         crate::marks::mark_first_frame();
         let image = target.read_rgb8(gl);
+        target.delete(gl);
+        watchdog.pause();
         files::save_image(&image, path)?;
+        drop(image);
         let way = match context.way() {
             HeadlessWay::EglDevice => String::new(),
             way => format!(", through {way}"),
         };
-        println!(
-            "wrote {} ({width}x{height}, {}{way})",
+        files::print(format_args!(
+            "wrote {} ({width}x{height}, {}{way})\n",
             path.display(),
             context.renderer()
-        );
+        ))?;
         // NaN and infinite pixels are black in the PNG: say so, as `--stats` would.
         if !options.stats {
+            watchdog.part("drawing the frame again to count its NaN pixels");
             if let Some(warning) = non_finite_warning(gl, &mut lab, width, height)? {
                 eprintln!("{warning}");
             }
         }
     }
     if options.stats {
+        watchdog.part("drawing the frame for --stats");
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
         crate::marks::mark_first_frame();
-        println!("{}", FrameStats::of(&target.read_rgba32f(gl)));
+        let stats = FrameStats::of(&target.read_rgba32f(gl));
+        target.delete(gl);
+        watchdog.pause();
+        files::print(format_args!("{stats}\n"))?;
     }
     if let Some(pixel) = options.probe {
-        print!("{}", crate::probe::probe(gl, &mut lab, pixel)?);
+        watchdog.part("drawing the frame for --probe");
+        let probed = crate::probe::probe(gl, &mut lab, pixel)?;
+        watchdog.pause();
+        files::print(probed)?;
     }
     lab.print_messages();
     Ok(())

@@ -61,6 +61,7 @@ use std::process::ExitCode;
 
 /// A step binary's `main`: parses the command line, then runs the step.
 pub fn run(step: Step) -> ExitCode {
+    files::ignore_file_size_signal();
     let options = Options::parse();
     // The check's render child and `--check` answer with their own exit status.
     if let [shader, dir] = options.check_render.as_slice() {
@@ -96,7 +97,7 @@ pub fn run_with(step: Step, mut options: Options) -> anyhow::Result<()> {
         options.fragment_shader = Some(path);
         window::run(step, options)
     } else if options.list_figures {
-        figures::describe(&step).map(|text| print!("{text}"))
+        files::print(figures::describe(&step)?)
     } else if options.screenshot.is_some() || options.stats || options.probe.is_some() {
         headless::run(step, &options)
     } else {

@@ -23,8 +23,12 @@ pub const CLEAR_COLOUR: Vec3 = Vec3::new(0.05, 0.1, 0.05);
 
 /// The 3D view's size in pixels unless `--size` or a settings file says otherwise.
 pub const DEFAULT_SIZE: [u32; 2] = [960, 640];
-/// The largest width or height `--size` and a settings file may ask for.
-pub const MAX_SIDE: u32 = 16384;
+/// The largest width or height `--size` and a settings file may ask for: what every
+/// render at that size can do. A `--screenshot` also counts its NaN pixels on a float
+/// frame (16 bytes a pixel on the driver, and again when read back), so the side is
+/// where that frame is 1 GiB, not the driver's largest target, whose float frame would
+/// be 4 GiB twice over.
+pub const MAX_SIDE: u32 = 8192;
 
 /// Whether a size is one a frame can be rendered at; the message says the range.
 pub fn check_size([width, height]: [u32; 2]) -> Result<(), String> {

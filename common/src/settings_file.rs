@@ -265,6 +265,15 @@ pub fn set_noting(
     warnings: &mut Vec<String>,
 ) -> Result<Settings> {
     let source = format!("--set {assignment}");
+    // A value is one line of TOML: a line break would start a second key, which the
+    // parse below would drop without a word.
+    if assignment.chars().any(|c| c.is_control() && c != '\t') {
+        bail!(
+            "--set {assignment:?}: the value holds a line break (or another control \
+             character), and a --set takes one KEY=VALUE on one line: give each setting \
+             its own --set, or put several in a --settings file"
+        );
+    }
     let (path, value) = key_path(assignment).map_err(|e| anyhow!("{source}: {e}"))?;
     let value = parse_value(value.trim());
     let mut path: Vec<&str> = path.iter().map(String::as_str).collect();

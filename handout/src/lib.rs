@@ -279,9 +279,7 @@ pub fn shader_uniforms(shader: &str, active: &BTreeSet<String>) -> Vec<Uniform> 
 fn save(image: &image::RgbImage, config: &Config, name: &str, caption: &str) -> Result<Image> {
     let file = format!("{name}.png");
     let path = config.out_dir.join(&file);
-    image
-        .save(&path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    common::files::save_image(image, &path)?;
     Ok(Image {
         file,
         caption: caption.to_string(),
@@ -297,7 +295,7 @@ fn report_messages(step: &str, messages: &[String]) {
 }
 
 fn write_file(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+    common::files::write_atomic(path, text.as_bytes())
 }
 
 /// A step by its number (`5`), crate name (`step05_specular`) or prefix (`step05`).

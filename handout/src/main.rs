@@ -88,6 +88,7 @@ impl Colour {
 }
 
 fn main() -> ExitCode {
+    common::files::ignore_file_size_signal();
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
@@ -149,17 +150,17 @@ fn run(cli: Cli) -> Result<()> {
     };
     let handout = handout::generate(&steps, &config)?;
     let images: usize = handout.pages.iter().map(|page| page.images.len()).sum();
-    println!(
-        "wrote {} ({} steps, {images} images) in {:.1} s",
+    common::files::print(format_args!(
+        "wrote {} ({} steps, {images} images) in {:.1} s\n",
         config.out_dir.join(handout::INDEX_HTML).display(),
         handout.pages.len(),
         started.elapsed().as_secs_f64()
-    );
+    ))?;
     if config.markdown {
-        println!(
-            "wrote {}",
+        common::files::print(format_args!(
+            "wrote {}\n",
             config.out_dir.join(handout::HANDOUT_MD).display()
-        );
+        ))?;
     }
     Ok(())
 }

@@ -27,9 +27,12 @@ pub fn print_diff(old: &Step, new: &Step, colour: ColorChoice) -> Result<()> {
     // anstream drops the colours where they are not wanted.
     let mut stdout = anstream::AutoStream::new(std::io::stdout().lock(), colour);
     // A closed pipe (`| head`) is not an error worth a message.
-    match stdout.write_all(text.as_bytes()) {
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => Ok(other?),
+        other => other.map_err(common::files::stdout_error),
     }
 }
 

@@ -53,6 +53,9 @@ pub enum Failure {
     },
     /// The child failed in another way: what it said.
     Crashed(String),
+    /// The check could not write the frames (a full disk or quota): not the shader's
+    /// doing; what failed, naming the file.
+    Unwritable(String),
 }
 
 impl std::fmt::Display for Failure {
@@ -68,12 +71,18 @@ impl std::fmt::Display for Failure {
                 answer.as_millis()
             ),
             Failure::Crashed(message) => write!(f, "the render failed: {message}"),
+            Failure::Unwritable(message) => write!(
+                f,
+                "the check could not write its frames, so the shader was not judged: {message}"
+            ),
         }
     }
 }
 
 /// Exit status of a child whose shader does not build.
 const EXIT_COMPILE: i32 = 3;
+/// Exit status of a child that could not write a frame (a [`files::WriteError`]).
+const EXIT_UNWRITABLE: i32 = 4;
 
 /// How to start a child that serves `(shader, dir)`.
 pub(crate) type Starter<'a> = &'a dyn Fn(&Path, &Path) -> Command;
@@ -105,7 +114,7 @@ pub fn render(
     startup: Duration,
 ) -> Result<Frames, Failure> {
     not_a_file(shader)?;
-    let dir = scratch_folder().map_err(|e| Failure::Crashed(format!("{e:#}")))?;
+    let dir = scratch_folder().map_err(|e| Failure::Unwritable(format!("{e:#}")))?;
     let result = run_child(&mut start(shader, &dir), &dir, views, startup);
     let _ = std::fs::remove_dir_all(&dir);
     result
@@ -186,6 +195,9 @@ fn run_child(
     let said = errors.join().unwrap_or_default().trim().to_string();
     if status.code() == Some(EXIT_COMPILE) {
         return Err(Failure::Compile(said));
+    }
+    if status.code() == Some(EXIT_UNWRITABLE) {
+        return Err(Failure::Unwritable(said));
     }
     if killed_by_signal(&status) {
         return Err(Failure::Crashed(format!(
@@ -339,7 +351,10 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
         Ok(()) => 0,
         Err(e) => {
             eprintln!("{e:#}");
-            1
+            match e.downcast_ref::<files::WriteError>() {
+                Some(_) => EXIT_UNWRITABLE,
+                None => 1,
+            }
         }
     }
 }
