@@ -57,8 +57,11 @@ pub fn run(step: Step, options: Options) -> Result<()> {
     let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| builder.build()));
     let event_loop = match built {
         Ok(Ok(event_loop)) => event_loop,
-        Ok(Err(e)) => bail!("{}", cannot_open_display(&e.to_string())),
-        Err(_) => bail!("{}", cannot_open_display("the window library failed")),
+        Ok(Err(e)) => bail!("{}", gl_setup::cannot_open_display(&e.to_string())),
+        Err(_) => bail!(
+            "{}",
+            gl_setup::cannot_open_display("the window library failed")
+        ),
     };
     let redraw = Redraw::new(event_loop.create_proxy());
     // The model, settings and cube map are read while the window and its context are made.
@@ -77,23 +80,6 @@ pub fn run(step: Step, options: Options) -> Result<()> {
         Some(error) => Err(error),
         None => Ok(()),
     }
-}
-
-/// "cannot open display :999", the cause without winit's source path, and what to do.
-fn cannot_open_display(cause: &str) -> String {
-    let display = std::env::var("WAYLAND_DISPLAY")
-        .or_else(|_| std::env::var("DISPLAY"))
-        .unwrap_or_default();
-    // "os error at /…/winit-0.30/src/…/mod.rs:788: Failed to open connection to X server"
-    let cause = match cause.split_once(".rs:") {
-        Some((_, rest)) => rest.split_once(": ").map_or(rest, |(_, c)| c),
-        None => cause,
-    };
-    format!(
-        "cannot open display {display}: {cause}.\n\
-         Is an X server running there? Run under one with xvfb-run -a …, \
-         or render without a display: --screenshot out.png"
-    )
 }
 
 struct App {

@@ -6,6 +6,8 @@ use std::fmt;
 use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
 
+use crate::window::gl_setup::OldGl;
+
 #[cfg(not(target_vendor = "apple"))]
 use super::egl_device;
 use super::hidden_window;
@@ -126,6 +128,10 @@ impl HeadlessContext {
                         way,
                         _backend: backend,
                     });
+                }
+                // The driver's GL is too old whichever way is tried: say that alone.
+                Err(e) if e.downcast_ref::<OldGl>().is_some() => {
+                    return Err(e.context("cannot create a headless OpenGL 3.3 context"))
                 }
                 Err(e) => tried.push(format!("{way}: {e:#}")),
             }

@@ -4,10 +4,13 @@
 use std::ffi::{c_void, CStr};
 
 use anyhow::{anyhow, Context as _, Result};
+use glow::HasContext as _;
 use glutin::api::egl::{context::PossiblyCurrentContext, device::Device, display::Display};
 use glutin::config::{ConfigSurfaceTypes, ConfigTemplateBuilder};
 use glutin::context::{ContextApi, ContextAttributesBuilder, GlProfile, Version};
 use glutin::prelude::*;
+
+use crate::window::gl_setup::OldGl;
 
 pub(super) struct DeviceContext {
     context: PossiblyCurrentContext,
@@ -46,14 +49,39 @@ impl DeviceContext {
             .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
             .with_profile(GlProfile::Core)
             .build(None);
-        let context =
-            unsafe { display.create_context(&config, &attributes) }?.make_current_surfaceless()?;
+        let context = match unsafe { display.create_context(&config, &attributes) } {
+            Ok(context) => context.make_current_surfaceless()?,
+            Err(error) => {
+                return Err(
+                    match driver_version(&display, &config).and_then(|v| OldGl::of(&v)) {
+                        Some(old) => anyhow!(old),
+                        None => anyhow!(error),
+                    },
+                )
+            }
+        };
         Ok(DeviceContext { context, display })
     }
 
     pub(super) fn get_proc_address(&self, name: &CStr) -> *const c_void {
         self.display.get_proc_address(name)
     }
+}
+
+/// The `GL_VERSION` of any context the device gives, for the error when it gives no
+/// 3.3 core one (an old driver, or `MESA_GL_VERSION_OVERRIDE`).
+fn driver_version(display: &Display, config: &glutin::api::egl::config::Config) -> Option<String> {
+    let any = ContextAttributesBuilder::new().build(None);
+    // SAFETY: as in `on_device`, nothing names a window; the context is current on this
+    // thread while its version is read, and released after.
+    let context = unsafe { display.create_context(config, &any) }
+        .ok()?
+        .make_current_surfaceless()
+        .ok()?;
+    let gl = unsafe { glow::Context::from_loader_function_cstr(|n| display.get_proc_address(n)) };
+    let version = unsafe { gl.get_parameter_string(glow::VERSION) };
+    let _ = context.make_not_current_in_place();
+    Some(version)
 }
 
 impl Drop for DeviceContext {

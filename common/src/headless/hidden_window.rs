@@ -135,7 +135,9 @@ fn event_loop() -> Result<EventLoop<()>> {
     // winit panics where it cannot run here (macOS off the main thread): an error too.
     let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| builder.build()));
     match built {
-        Ok(event_loop) => event_loop.map_err(|e| anyhow!("{e}")),
+        Ok(event_loop) => {
+            event_loop.map_err(|e| anyhow!("{}", gl_setup::cannot_open_display(&e.to_string())))
+        }
         Err(_) => bail!("winit cannot open a window on this thread"),
     }
 }

@@ -8,6 +8,8 @@ use anyhow::{bail, Context as _, Result};
 use glutin_egl_sys::egl;
 use glutin_egl_sys::egl::types::{EGLConfig, EGLContext, EGLDisplay, EGLint};
 
+use crate::window::gl_setup::OldGl;
+
 /// `EGL_PLATFORM_SURFACELESS_MESA`, which glutin's bindings leave out.
 const PLATFORM_SURFACELESS_MESA: egl::types::EGLenum = 0x31DD;
 
@@ -153,7 +155,11 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         )
     };
     if context == egl::NO_CONTEXT {
-        bail!("no OpenGL 3.3 core context ({})", error(egl));
+        let message = error(egl);
+        if let Some(old) = driver_version(egl, display, config).and_then(|v| OldGl::of(&v)) {
+            return Err(anyhow::anyhow!(old));
+        }
+        bail!("no OpenGL 3.3 core context ({message})");
     }
     let none = egl::NO_SURFACE;
     if unsafe { egl.MakeCurrent(display, none, none, context) } == egl::FALSE {
@@ -162,6 +168,37 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         bail!("cannot make the context current without a surface ({message})");
     }
     Ok((display, context))
+}
+
+/// The `GL_VERSION` of any context the display gives, for the error when it gives no
+/// 3.3 core one (an old driver, or `MESA_GL_VERSION_OVERRIDE`).
+fn driver_version(egl: &egl::Egl, display: EGLDisplay, config: EGLConfig) -> Option<String> {
+    const VERSION: u32 = 0x1F02; // GL_VERSION
+    type GetString = unsafe extern "C" fn(u32) -> *const c_char;
+    let none = [egl::NONE as EGLint];
+    // SAFETY: the display and config are initialised ones; the context made is current
+    // only while its version string is copied, then released and destroyed.
+    unsafe {
+        let context = egl.CreateContext(display, config, egl::NO_CONTEXT, none.as_ptr());
+        if context == egl::NO_CONTEXT {
+            return None;
+        }
+        let mut version = None;
+        let surface = egl::NO_SURFACE;
+        if egl.MakeCurrent(display, surface, surface, context) != egl::FALSE {
+            let address = egl.GetProcAddress(c"glGetString".as_ptr());
+            if !address.is_null() {
+                let get_string: GetString = std::mem::transmute(address);
+                let text = get_string(VERSION);
+                if !text.is_null() {
+                    version = Some(CStr::from_ptr(text).to_string_lossy().into_owned());
+                }
+            }
+            egl.MakeCurrent(display, surface, surface, egl::NO_CONTEXT);
+        }
+        egl.DestroyContext(display, context);
+        version
+    }
 }
 
 /// EGL's last error, as its code.
