@@ -156,10 +156,10 @@ pub struct Options {
     #[arg(long, value_name = "PATH", requires = "frames")]
     pub window_capture: Option<PathBuf>,
 
-    /// With --screenshot, --stats or --probe: the most seconds each part of the render
-    /// (loading the scene and building the shader, then each frame drawn) may take before
-    /// it is stopped, as --check stops a runaway shader; 0 for no limit
-    /// [default: 20].
+    /// With --screenshot, --stats or --probe: the most seconds loading the scene and
+    /// building the shader may take, and each frame drawn for each million pixels of
+    /// --size, before the render is stopped, as --check stops a runaway shader; 0 for no
+    /// limit [default: 20].
     #[arg(
         long,
         value_name = "SECONDS",

@@ -217,11 +217,10 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     if let Some(path) = &options.screenshot {
         files::image_format(path)?; // before any work, and before any file is made
     }
-    let limit = options
-        .time_limit
-        .map_or(watchdog::DEFAULT_TIME_LIMIT, std::time::Duration::from_secs);
-    let watchdog = watchdog::Watchdog::start(Some(limit));
-    watchdog.part("loading the scene and building the shader");
+    let limit =
+        (options.time_limit).map_or(watchdog::DEFAULT_TIME_LIMIT, std::time::Duration::from_secs);
+    let watchdog = watchdog::Watchdog::start(!limit.is_zero());
+    watchdog.part("loading the scene and building the shader", limit);
     // The model, settings and cube map are read while the GL context is made.
     let preparing = crate::lab::Preparing::start(step, options);
     let context = HeadlessContext::new()?;
@@ -230,8 +229,9 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     // What loading found, before a render that may take long.
     lab.print_messages();
     let [width, height] = lab.settings.size;
+    let draw = watchdog::draw_limit(limit, width, height);
     if let Some(path) = &options.screenshot {
-        watchdog.part("drawing the frame");
+        watchdog.part("drawing the frame", draw);
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
         crate::marks::mark_first_frame();
         let image = target.read_rgb8(gl);
@@ -250,14 +250,14 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         ))?;
         // NaN and infinite pixels are black in the PNG: say so, as `--stats` would.
         if !options.stats {
-            watchdog.part("drawing the frame again to count its NaN pixels");
+            watchdog.part("drawing the frame again to count its NaN pixels", draw);
             if let Some(warning) = non_finite_warning(gl, &mut lab, width, height)? {
                 eprintln!("{warning}");
             }
         }
     }
     if options.stats {
-        watchdog.part("drawing the frame for --stats");
+        watchdog.part("drawing the frame for --stats", draw);
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
         crate::marks::mark_first_frame();
         let stats = FrameStats::of(&target.read_rgba32f(gl));
@@ -266,7 +266,7 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         files::print(format_args!("{stats}\n"))?;
     }
     if let Some(pixel) = options.probe {
-        watchdog.part("drawing the frame for --probe");
+        watchdog.part("drawing the frame for --probe", draw);
         let probed = crate::probe::probe(gl, &mut lab, pixel)?;
         watchdog.pause();
         files::print(probed)?;

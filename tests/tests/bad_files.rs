@@ -236,26 +236,25 @@ fn writes_are_whole_or_nothing_and_failures_are_reported() {
     files::write_atomic(&target, b"first").unwrap();
     files::write_atomic(&target, b"second").unwrap();
     assert_eq!(fs::read(&target).unwrap(), b"second");
-    // Through a link the target is written and the link stays.
+    // A link is replaced, never followed: what it named is left as it was.
     let link = dir.join("link.png");
     std::os::unix::fs::symlink(&target, &link).unwrap();
     files::write_atomic(&link, b"third").unwrap();
-    assert!(fs::symlink_metadata(&link)
-        .unwrap()
-        .file_type()
-        .is_symlink());
-    assert_eq!(fs::read(&target).unwrap(), b"third");
-    // A link to a device, a folder, a folder that does not exist: errors, nothing left.
-    let full = dir.join("full.png");
-    std::os::unix::fs::symlink("/dev/full", &full).unwrap();
+    assert!(fs::symlink_metadata(&link).unwrap().file_type().is_file());
+    assert_eq!(fs::read(&link).unwrap(), b"third");
+    assert_eq!(fs::read(&target).unwrap(), b"second");
+    // A device, a folder, a folder that does not exist: errors, nothing left.
+    let full = std::path::PathBuf::from("/dev/full");
     for path in [full.clone(), dir.clone(), dir.join("no/such/out.png")] {
         let error = format!("{:#}", files::write_atomic(&path, b"x").unwrap_err());
         assert!(error.contains("cannot write"), "{error}");
     }
     assert_eq!(leftovers(&dir), Vec::<String>::new());
 
-    // --screenshot: a .bmp is refused before any file is made; /dev/full is an error.
-    for (name, expected) in [("out.bmp", ".png"), ("full.png", "not a regular file")] {
+    // --screenshot: a .bmp is refused before any file is made; a pipe is an error.
+    let made = std::process::Command::new("mkfifo").arg(dir.join("pipe.png")).status();
+    assert!(made.unwrap().success(), "mkfifo");
+    for (name, expected) in [("out.bmp", ".png"), ("pipe.png", "not a regular file")] {
         let path = dir.join(name);
         let options = Options {
             screenshot: Some(path.clone()),

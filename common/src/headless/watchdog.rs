@@ -8,8 +8,17 @@
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
-/// Each part's limit unless `--time-limit` says otherwise: the check's own start-up cap.
+/// The limit unless `--time-limit` says otherwise: the check's own start-up cap.
 pub(crate) const DEFAULT_TIME_LIMIT: Duration = crate::exercise::child::RENDER_CAP;
+
+/// What a frame of `width`×`height` may take under `limit`: `limit` for each million
+/// pixels begun, since a draw's time grows with its pixels, so that the largest size
+/// renders in a slow (debug, shared) build while a runaway shader at the usual sizes is
+/// stopped as soon as the load is.
+pub(crate) fn draw_limit(limit: Duration, width: u32, height: u32) -> Duration {
+    let millions = (u64::from(width) * u64::from(height)).div_ceil(1 << 20);
+    limit.saturating_mul(millions.max(1) as u32)
+}
 
 /// Watches the parts of one render; dropped, it stops watching.
 pub(crate) struct Watchdog {
@@ -22,17 +31,25 @@ struct Shared {
 }
 
 struct State {
-    /// What is being done, and since when; `None` while nothing is watched.
-    part: Option<(&'static str, Instant)>,
+    /// What is being done, its limit, and since when; `None` while nothing is watched.
+    part: Option<Part>,
     done: bool,
 }
 
+#[derive(Clone, Copy)]
+struct Part {
+    what: &'static str,
+    limit: Duration,
+    since: Instant,
+}
+
 impl Watchdog {
-    /// A watchdog that stops any part taking longer than `limit`; none with `None`.
-    pub(crate) fn start(limit: Option<Duration>) -> Watchdog {
-        let Some(limit) = limit.filter(|l| !l.is_zero()) else {
+    /// A watchdog that stops any part taking longer than its limit; with `false`, one
+    /// that watches nothing (`--time-limit 0`).
+    pub(crate) fn start(on: bool) -> Watchdog {
+        if !on {
             return Watchdog { shared: None };
-        };
+        }
         let shared = Arc::new(Shared {
             state: Mutex::new(State {
                 part: None,
@@ -43,16 +60,20 @@ impl Watchdog {
         let watched = Arc::clone(&shared);
         let started = std::thread::Builder::new()
             .name("time limit".into())
-            .spawn(move || watch(&watched, limit));
+            .spawn(move || watch(&watched));
         // No thread, no limit: the render itself still runs.
         Watchdog {
             shared: started.is_ok().then_some(shared),
         }
     }
 
-    /// Starts the limit again for `part` ("drawing the frame"), named if it is stopped.
-    pub(crate) fn part(&self, part: &'static str) {
-        self.set(Some((part, Instant::now())));
+    /// Starts watching `what` ("drawing the frame", named if it is stopped) under `limit`.
+    pub(crate) fn part(&self, what: &'static str, limit: Duration) {
+        self.set(Some(Part {
+            what,
+            limit,
+            since: Instant::now(),
+        }));
     }
 
     /// Stops watching until the next [`Watchdog::part`]: while a file is written.
@@ -60,7 +81,7 @@ impl Watchdog {
         self.set(None);
     }
 
-    fn set(&self, part: Option<(&'static str, Instant)>) {
+    fn set(&self, part: Option<Part>) {
         if let Some(shared) = &self.shared {
             // The watchdog holds the lock while it ends the process, so a file is never
             // begun once it has decided to.
@@ -83,7 +104,7 @@ fn lock(shared: &Shared) -> MutexGuard<'_, State> {
     shared.state.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-fn watch(shared: &Shared, limit: Duration) {
+fn watch(shared: &Shared) {
     let mut state = lock(shared);
     loop {
         if state.done {
@@ -94,10 +115,10 @@ fn watch(shared: &Shared, limit: Duration) {
                 .changed
                 .wait(state)
                 .unwrap_or_else(|e| e.into_inner()),
-            Some((part, since)) => {
-                let left = limit.saturating_sub(since.elapsed());
+            Some(part) => {
+                let left = part.limit.saturating_sub(part.since.elapsed());
                 if left.is_zero() {
-                    stop(part, limit);
+                    stop(part.what, part.limit);
                 }
                 let waited = shared.changed.wait_timeout(state, left);
                 waited.unwrap_or_else(|e| e.into_inner()).0
