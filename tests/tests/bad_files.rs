@@ -252,7 +252,9 @@ fn writes_are_whole_or_nothing_and_failures_are_reported() {
     assert_eq!(leftovers(&dir), Vec::<String>::new());
 
     // --screenshot: a .bmp is refused before any file is made; a pipe is an error.
-    let made = std::process::Command::new("mkfifo").arg(dir.join("pipe.png")).status();
+    let made = std::process::Command::new("mkfifo")
+        .arg(dir.join("pipe.png"))
+        .status();
     assert!(made.unwrap().success(), "mkfifo");
     for (name, expected) in [("out.bmp", ".png"), ("pipe.png", "not a regular file")] {
         let path = dir.join(name);
