@@ -330,10 +330,10 @@ pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) ->
         Outcome::Failed(_) => (&[], false),
         Outcome::Checked(verdict, frames) => (frames, verdict.pass),
     };
-    // The report first: where it cannot be written, that is the error, not a verdict.
-    write_report(&dir, &scene.references, frames, &judged.text)
-        .with_context(|| format!("the check of {} has no report", shader.display()))?;
+    // The verdict stands where its report cannot be written, but the run is an error.
+    let written = write_report(&dir, &scene.references, frames, &judged.text);
     files::print(&judged.text)?;
+    written.with_context(|| format!("the check of {} has no report", shader.display()))?;
     if frames.is_empty() {
         files::print(format_args!("wrote {}\n", dir.join("report.txt").display()))?;
     } else {
