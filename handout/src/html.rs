@@ -1,364 +1,403 @@
 //! The handout as one self-contained HTML page: inline CSS, no scripts, images by
-//! relative links, so it opens offline from file:// and prints one step per A4 page.
+//! relative links, so it opens offline from file:// and prints a cover page and each
+//! step on one sheet ([`crate::layout`] decides the pages).
 
 use std::fmt::Write as _;
 
 use crate::diff::{FileDiff, LineKind};
 use crate::highlight::{escape, highlight_line, Language};
-use crate::{Handout, StepPage};
+use crate::layout::{self, Block, Edition, Font, Pages, Paper, CONTENT_WIDTH_MM};
+use crate::{Handout, Image, StepPage};
 
-/// Light colours only: the page is meant to be printed.
+/// Light colours only: the page is meant to be printed. Every size that decides a
+/// page's height is fixed here, in points or millimetres, and mirrored in
+/// [`crate::layout`]'s fonts and the blocks' estimates.
 const STYLE: &str = r#"
-@page { size: A4; margin: 12mm 12mm 13mm; }
 * { -webkit-print-color-adjust: exact; print-color-adjust: exact; box-sizing: border-box; }
-body { font: 10pt/1.4 "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1f2328;
-       background: #fff; margin: 0 auto; max-width: 186mm; padding: 6mm 0; }
-@media print { body { max-width: none; padding: 0; } }
-section { break-after: page; page-break-after: always; }
-section:last-child { break-after: auto; page-break-after: auto; }
-@media screen { section { border-bottom: 1px solid #d0d7de; padding-bottom: 6mm; margin-bottom: 6mm; } }
-h1 { font-size: 22pt; margin: 0 0 2mm; }
-h2 { font-size: 15pt; margin: 0; }
-h3 { font-size: 10.5pt; margin: 4mm 0 1.5mm; color: #24292f; }
-h3 .counts { font-weight: normal; color: #57606a; font-size: 9pt; }
+body { font: 8.5pt/11pt "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1f2328;
+       background: #fff; margin: 0 auto; width: 186mm; }
+@media screen { body { padding: 6mm 0; } section { border-bottom: 1px solid #d0d7de; padding-bottom: 6mm; margin-bottom: 6mm; }
+                .pb { border-top: 1px dashed #d0d7de; padding-top: 2mm; } }
+section { break-before: page; page-break-before: always; }
+section.cover { break-before: auto; page-break-before: auto; }
+.blk { break-inside: avoid; page-break-inside: avoid; margin: 0 0 1.5mm; }
+.pb { break-before: page; page-break-before: always; }
+h1 { font-size: 22pt; line-height: 26pt; margin: 0 0 2mm; }
+h2 { font-size: 15pt; line-height: 18pt; margin: 0; }
+h3 { font-size: 10pt; line-height: 12pt; margin: 0 0 1mm; color: #24292f; }
+h3 .counts { font-weight: normal; color: #57606a; font-size: 8pt; }
+p { margin: 0; }
 code, pre { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; }
-p { margin: 1mm 0 2mm; }
-.kicker { color: #57606a; font-size: 9pt; margin: 0 0 1mm; }
-.summary { font-size: 11.5pt; font-style: italic; margin: 1mm 0 3mm; }
-.note { color: #57606a; font-size: 9pt; }
-.top { display: flex; gap: 5mm; align-items: flex-start; }
-.figures { display: flex; gap: 3mm; flex: 1 1 0; }
-figure { margin: 0; flex: 1 1 0; }
-aside { flex: 0 0 60mm; }
-aside h3 { margin-top: 0; }
-figure img { display: block; width: 100%; height: auto; border: 1px solid #d0d7de; }
-figcaption { font-size: 8.5pt; color: #57606a; margin-top: 0.8mm; }
-pre.code { font-size: 7.6pt; line-height: 1.3; margin: 0; padding: 1.5mm 0;
-           border: 1px solid #d0d7de; border-radius: 2px; white-space: pre-wrap;
-           overflow-wrap: anywhere; break-inside: avoid; }
-pre.code span.line { display: block; padding: 0 2mm; }
+code { font-size: 1em; }
+.kicker, .note { font-size: 8pt; line-height: 10pt; color: #424a53; }
+.summary { font-size: 10pt; line-height: 13pt; font-style: italic; }
+.row { display: flex; gap: 3mm; align-items: flex-start; }
+figure { margin: 0; flex: none; position: relative; }
+figure img { display: block; border: 0.25mm solid #8c959f; }
+figcaption { font-size: 6.5pt; line-height: 8pt; color: #424a53; margin-top: 0.8mm; }
+figcaption b { color: #1f2328; }
+figure svg { position: absolute; left: 0; top: 0; }
+pre.code { font-size: 6.5pt; line-height: 7.5pt; margin: 0; padding: 0.4mm 0;
+           border: 0.25mm solid #8c959f; white-space: pre-wrap; overflow-wrap: anywhere; }
+pre.code span.line { display: block; padding: 0 1.5mm; }
+pre.code .mark { font-weight: bold; }
 .line.add { background: #e6ffec; }
-.line.del { background: #ffebe9; }
+.line.del { background: #ffebe9; text-decoration: line-through; text-decoration-color: #cf222e; }
 .line.hunk { background: #ddf4ff; color: #0550ae; }
 .line.file { color: #57606a; font-weight: bold; }
+.line.blank { height: 5.5mm; border-bottom: 0.3mm solid #57606a; color: #57606a; }
 .kw { color: #8250df; font-weight: bold; }
 .ty { color: #0550ae; }
-.cm { color: #6e7781; font-style: italic; }
+.cm { color: #57606a; font-style: italic; }
 .nu { color: #953800; }
 .pp { color: #116329; }
 .st { color: #0a3069; }
-h3 { break-after: avoid; page-break-after: avoid; }
-ul.uniforms { list-style: none; padding: 0; margin: 0; font-size: 7.6pt; line-height: 1.45; }
+ul.uniforms { list-style: none; padding: 0; margin: 0; font-size: 6.5pt; line-height: 7.5pt; }
 ul.uniforms li { white-space: nowrap; padding: 0 1mm; }
-ul.uniforms li.new { background: #e6ffec; }
-.contents { display: grid; grid-template-columns: repeat(3, 1fr); gap: 4mm; margin-top: 4mm; }
-.contents a { color: inherit; text-decoration: none; font-size: 8.5pt; }
-.contents img { display: block; width: 100%; height: auto; border: 1px solid #d0d7de; }
-.contents b { display: block; margin-top: 0.8mm; }
-.figrow { display: flex; gap: 3mm; margin-bottom: 2mm; break-inside: avoid; page-break-inside: avoid; }
-.figrow figure { flex: 0 1 calc((100% - 6mm) / 3); }
-.figrow figcaption b { color: #1f2328; }
-.pixel { display: flex; gap: 4mm; align-items: flex-start; break-inside: avoid; page-break-inside: avoid; }
-.pixel figure { flex: 0 0 70mm; position: relative; }
-.pixel svg { position: absolute; left: 0; top: 0; width: 100%; height: auto; }
-table.terms { border-collapse: collapse; font-size: 7.6pt; line-height: 1.35; }
-table.terms td { padding: 0 1.5mm; white-space: nowrap; }
+ul.uniforms li.new { background: #e6ffec; font-weight: bold; }
+.contents { display: flex; flex-wrap: wrap; gap: 3mm; }
+.contents a { color: inherit; text-decoration: none; display: block; }
+.legend { display: flex; align-items: center; gap: 0; margin-top: 0.8mm; font-size: 6.5pt; line-height: 3.2mm; }
+.legend span { width: 9mm; height: 3.2mm; text-align: center; font-family: "DejaVu Sans Mono", monospace; }
+.legend b { margin-left: 1.5mm; font-weight: normal; color: #424a53; }
+table.terms { border-collapse: collapse; font-size: 6.5pt; line-height: 7.5pt; flex: none; }
+table.terms td { padding: 0 1.2mm; white-space: nowrap; }
 table.terms tr.input td { color: #57606a; }
-.swatch { display: inline-block; width: 3.2mm; height: 3.2mm; border: 1px solid #8c959f;
-          vertical-align: middle; }
+.swatch { display: inline-block; width: 2mm; height: 2mm; border: 0.25mm solid #57606a;
+          vertical-align: middle; margin-right: 1mm; }
+.overflow { border: 0.5mm solid #000; padding: 1mm 1.5mm; }
+.mistake pre.code { border-width: 0 0 0 0.8mm; }
 "#;
 
 /// The whole `index.html`.
 pub fn document(handout: &Handout) -> String {
+    render(handout).0
+}
+
+/// What the browser cannot show of a step without a third page.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Overflow {
+    pub step: String,
+    pub left_out: Vec<String>,
+}
+
+/// The page and what had to be left out of it, step by step.
+pub fn render(handout: &Handout) -> (String, Vec<Overflow>) {
     let mut html = String::new();
     html.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    html.push_str("<title>Shading Lab — course handout</title>\n<style>");
+    let _ = write!(
+        html,
+        "<title>Shading Lab — course handout, {}</title>\n<style>\n@page {{ size: {}; margin: {}mm; }}",
+        handout.edition.name(),
+        handout.paper.css(),
+        layout::MARGIN_MM
+    );
     html.push_str(STYLE);
     html.push_str("</style>\n</head>\n<body>\n");
-    cover(&mut html, handout);
-    for page in &handout.pages {
-        step_page(&mut html, page, handout.pages.len());
+    crate::cover::cover(&mut html, handout);
+    let mut overflows = Vec::new();
+    for (index, page) in handout.pages.iter().enumerate() {
+        let count = handout.pages.len();
+        let blocks = match handout.edition {
+            Edition::Teacher => crate::teacher::blocks(page, count),
+            Edition::Student => {
+                let previous = index
+                    .checked_sub(1)
+                    .map(|i| handout.pages[i].source.shader.as_str());
+                crate::student::blocks(page, count, previous)
+            }
+        };
+        let pages = layout::paginate(
+            blocks,
+            handout.paper.content_height(),
+            &continued(page, handout.edition),
+            |left_out| notice(page, handout.paper, left_out),
+        );
+        if !pages.left_out.is_empty() {
+            overflows.push(Overflow {
+                step: page.source.name.clone(),
+                left_out: pages.left_out.clone(),
+            });
+        }
+        step_section(&mut html, page, &pages);
     }
     html.push_str("</body>\n</html>\n");
-    html
+    (html, overflows)
 }
 
-fn cover(html: &mut String, handout: &Handout) {
-    let size = format!("{}×{}", handout.size.width, handout.size.height);
-    let closeup = match &handout.closeup {
-        Some(path) => format!(
-            ", and a close-up with the settings in <code>{}</code>",
-            escape(&file_name(path))
-        ),
-        None => String::new(),
-    };
-    let renderer = if handout.renderer.is_empty() {
-        String::new()
-    } else {
-        format!(" by {}", escape(&handout.renderer))
-    };
-    let _ = write!(
+fn step_section(html: &mut String, page: &StepPage, pages: &Pages) {
+    let _ = writeln!(
         html,
-        "<section class=\"cover\">\n<h1>Shading Lab</h1>\n\
-         <p class=\"summary\">Real-time shading in nine steps: Rust and OpenGL 3.3 core.</p>\n\
-         <p>One page per step: the lab section it covers, the shader ball rendered with it, \
-         the change to the fragment shader since the previous step (as <code>diff -u</code> \
-         shows it), the change to the Rust setup where there is one, the uniforms the \
-         shader reads, and one pixel's quantities, term by term.</p>\n\
-         <p class=\"note\">Made by <code>cargo run -p handout</code> from the step crates' \
-         files. Images: the default view at {size}{closeup}, rendered headless{renderer}. \
-         To see one change in a terminal: <code>cargo run -p handout -- diff 4 5</code>.</p>\n\
-         <p class=\"note\">Exercises: <code>cargo run -p step05_specular -- --exercise</code> \
-         starts step 5 from step 4's shader in <code>exercises/</code> and checks each save \
-         against the step's own shader, naming the mistake it looks like; a teacher grades \
-         a class with <code>cargo run -p handout -- grade DIR</code> (see the README).</p>\n\
-         <div class=\"contents\">\n"
+        "<section class=\"step\" id=\"{}\">",
+        escape(&page.source.name)
     );
-    for page in &handout.pages {
-        let source = &page.source;
-        let _ = write!(html, "<a href=\"#{}\">", escape(&source.name));
-        if let Some(image) = page.images.first() {
-            let _ = write!(
-                html,
-                "<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\">",
-                escape(&image.file),
-                image.width,
-                image.height,
-                escape(&source.name)
-            );
-        }
-        let _ = writeln!(
-            html,
-            "<b>{}</b>{}</a>",
-            escape(&source.title),
-            escape(&source.summary)
-        );
+    for block in &pages.front {
+        html.push_str(&block.html);
     }
-    html.push_str("</div>\n</section>\n");
-}
-
-fn step_page(html: &mut String, page: &StepPage, step_count: usize) {
-    let source = &page.source;
-    let _ = write!(
-        html,
-        "<section class=\"step\" id=\"{name}\">\n\
-         <p class=\"kicker\">Step {number} of {step_count} · <code>{name}</code></p>\n\
-         <h2>{title}</h2>\n<p class=\"summary\">{summary}</p>\n\
-         <div class=\"top\">\n<div class=\"figures\">\n",
-        name = escape(&source.name),
-        number = source.number,
-        title = escape(&source.title),
-        summary = escape(&source.summary),
-    );
-    for image in &page.images {
-        let _ = writeln!(
-            html,
-            "<figure><img src=\"{file}\" width=\"{w}\" height=\"{h}\" alt=\"{name}, {caption}\">\
-             <figcaption>{caption}</figcaption></figure>",
-            file = escape(&image.file),
-            w = image.width,
-            h = image.height,
-            name = escape(&source.name),
-            caption = escape(&image.caption),
-        );
-    }
-    html.push_str("</div>\n");
-    uniform_list(html, page);
-    html.push_str("</div>\n");
-    lab_figures(html, page);
-    crate::pixel::html(html, page);
-    exercise_note(html, source);
-
-    match &page.diff {
-        None => {
-            let _ = writeln!(
-                html,
-                "<h3>The fragment shader: <code>{}</code></h3>",
-                escape(&source.shader_name())
-            );
-            listing(html, &source.shader, Language::Glsl);
-            html.push_str(
-                "<p class=\"note\">The Rust side of the first step only names the step \
-                 and its shader.</p>\n",
-            );
+    for (i, block) in pages.back.iter().enumerate() {
+        if i == 0 {
+            // The back page begins here, at a page break of its own.
+            html.push_str("<div class=\"pb\"></div>\n");
         }
-        Some(diff) => {
-            let previous = source.number - 1;
-            diff_block(
-                html,
-                &format!("Fragment shader since step {previous}"),
-                &diff.shader,
-            );
-            if diff.rust_setup_changes {
-                diff_block(
-                    html,
-                    &format!("Rust setup since step {previous}"),
-                    &diff.rust,
-                );
-            } else {
-                let _ = writeln!(
-                    html,
-                    "<p class=\"note\">Rust setup: unchanged (<code>{}</code> differs from \
-                     step {previous}'s only in the doc line and the step's names).</p>",
-                    escape(&source.lib_rs_name())
-                );
-            }
-        }
+        html.push_str(&block.html);
     }
     html.push_str("</section>\n");
 }
 
-/// How to do the step as an exercise, and the mistakes its check can first name here.
-fn exercise_note(html: &mut String, source: &crate::source::StepSource) {
-    let start = match source.number {
-        1 => "the lab's template shader".to_string(),
-        n => format!("step {}'s shader", n - 1),
-    };
-    let _ = write!(
-        html,
-        "<p class=\"note\"><b>Exercise:</b> <code>cargo run -p {name} -- --exercise</code> \
-         opens <code>exercises/{name}.glsl</code> (made from {start}) and checks each save; \
-         <code>cargo run -p {name} -- --check FILE</code> checks a file.",
-        name = escape(&source.name),
+/// The running head of a step's back page.
+fn continued(page: &StepPage, edition: Edition) -> Block {
+    let text = format!(
+        "Step {} · {} (continued, back of the sheet) · {}",
+        page.source.number,
+        page.source.title,
+        edition.name()
     );
-    let mistakes = common::exercise::mistakes::own(&source.crate_dir).unwrap_or_default();
-    if !mistakes.is_empty() {
-        html.push_str(" From this step on, the check recognises these mistakes:");
-        for (i, mistake) in mistakes.iter().enumerate() {
-            let separator = if i == 0 { " " } else { "; " };
-            let _ = write!(
-                html,
-                "{separator}{} (§{})",
-                escape(&mistake.title),
-                escape(&mistake.section)
-            );
-        }
-        html.push('.');
-    }
-    html.push_str("</p>\n");
+    let html = format!(
+        "<div class=\"blk\"><p class=\"kicker\">{}</p></div>\n",
+        escape(&text)
+    );
+    Block::new(
+        html,
+        layout::NOTE.height(&text, CONTENT_WIDTH_MM),
+        "the running head",
+    )
 }
 
-/// What changed on screen since the previous step, and the lab's figures for the step,
-/// each comparison on a row of its own.
-fn lab_figures(html: &mut String, page: &StepPage) {
-    let figure = |html: &mut String, image: &crate::Image, caption: &str| {
-        let _ = writeln!(
-            html,
-            "<figure><img src=\"{file}\" width=\"{w}\" height=\"{h}\" alt=\"{alt}\">\
-             <figcaption>{caption}</figcaption></figure>",
-            file = escape(&image.file),
-            w = image.width,
-            h = image.height,
-            alt = escape(&image.caption),
-        );
+/// The note that replaces what does not fit on the step's sheet.
+fn notice(page: &StepPage, paper: Paper, left_out: &[String]) -> Block {
+    const LISTED: usize = 6;
+    let mut what = left_out
+        .iter()
+        .take(LISTED)
+        .cloned()
+        .collect::<Vec<_>>()
+        .join("; ");
+    if left_out.len() > LISTED {
+        let _ = write!(what, "; and {} more", left_out.len() - LISTED);
+    }
+    let number = page.source.number;
+    let diff = match number {
+        0 | 1 => "cargo run -p handout -- diff 1 2".to_string(),
+        n => format!("cargo run -p handout -- diff {} {n}", n - 1),
     };
-    if let Some(change) = &page.change {
-        html.push_str("<h3>What changed on screen</h3>\n<div class=\"figrow\">\n");
-        figure(html, change, &escape(&change.caption));
-        html.push_str("</div>\n");
-    }
-    if page.figure_rows.is_empty() {
-        return;
-    }
-    let _ = writeln!(
-        html,
-        "<h3>The lab's figures <span class=\"counts\">(see one with <code>cargo run -p {} \
-         -- --figure NAME</code>, or the panel's Figure combo)</span></h3>",
-        escape(&page.source.name)
+    let text = format!(
+        "Step {number} ({}) is more than one sheet on {}, so this is left out: {what}. \
+         {diff} prints the step's diffs in full, and the step's files have the rest.",
+        page.source.name,
+        paper.name()
     );
-    for row in &page.figure_rows {
-        html.push_str("<div class=\"figrow\">\n");
-        for shot in row {
-            let caption = format!(
-                "<b>{}</b> {} <code>{}</code>",
-                escape(&shot.title),
-                escape(&shot.caption),
-                escape(&shot.name)
-            );
-            figure(html, &shot.image, &caption);
-        }
-        html.push_str("</div>\n");
-    }
+    let html = format!(
+        "<div class=\"blk overflow\"><p><b>Does not fit.</b> {}</p></div>\n",
+        escape(&text).replacen(&diff, &format!("<code>{diff}</code>"), 1)
+    );
+    let text = format!("Does not fit. {text}");
+    // The border and padding: 3 mm.
+    let height = layout::TEXT.height(&text, CONTENT_WIDTH_MM - 4.0) + 3.0;
+    Block::new(html, height, "the note")
 }
 
-fn diff_block(html: &mut String, heading: &str, diff: &FileDiff) {
+/// An image scaled to fit `max_w` × `max_h` millimetres, keeping its shape.
+pub fn fit(image: &Image, max_w: f64, max_h: f64) -> (f64, f64) {
+    let aspect = image.height.max(1) as f64 / image.width.max(1) as f64;
+    let w = max_w.min(max_h / aspect);
+    (w, w * aspect)
+}
+
+/// An `<img>` of `w` × `h` millimetres.
+pub fn img(image: &Image, alt: &str, (w, h): (f64, f64)) -> String {
+    format!(
+        "<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\" style=\"width: {w:.2}mm; height: {h:.2}mm\">",
+        escape(&image.file),
+        image.width,
+        image.height,
+        escape(alt)
+    )
+}
+
+/// A figure `width` mm wide, its image at most `max_h` mm tall, with a caption whose
+/// plain text is `caption_text`; its HTML and height.
+pub fn figure(
+    image: &Image,
+    alt: &str,
+    caption_html: &str,
+    caption_text: &str,
+    width: f64,
+    max_h: f64,
+    overlay: &str,
+) -> (String, f64) {
+    let size = fit(image, width, max_h);
+    let html = format!(
+        "<figure style=\"width: {width:.2}mm\">{}{overlay}<figcaption>{caption_html}</figcaption></figure>\n",
+        img(image, alt, size)
+    );
+    let caption = if caption_text.is_empty() {
+        0.0
+    } else {
+        0.8 + layout::CAPTION.height(caption_text, width)
+    };
+    (html, size.1 + caption)
+}
+
+/// A `<pre>` of lines already in HTML, whose plain texts are `plain`; its HTML and height.
+pub fn pre(lines: &[(&str, String)], plain: &[&str], width: f64) -> (String, f64) {
+    let mut html = String::from("<pre class=\"code\">");
+    for (class, line) in lines {
+        let _ = write!(html, "<span class=\"line {class}\">{line}\n</span>");
+    }
+    html.push_str("</pre>\n");
+    // The padding (1.5 mm a side, 0.4 mm above and below) and the borders.
+    let height = layout::CODE.code_height(plain, width - 3.5) + 1.3;
+    (html, height)
+}
+
+/// A diff as blocks: one per hunk, the first with the heading and the file names.
+pub fn diff_blocks(heading: &str, diff: &FileDiff, what: &str) -> Vec<Block> {
     let (added, removed) = diff.counts();
-    let _ = writeln!(
-        html,
-        "<h3>{} <span class=\"counts\">+{added} −{removed}</span></h3>",
+    let heading_html = format!(
+        "<h3>{} <span class=\"counts\">+{added} −{removed} lines</span></h3>\n",
         escape(heading)
     );
+    let heading_text = format!("{heading} +{added} −{removed} lines");
+    let heading_height = layout::H3_MM * heading_lines(&heading_text) as f64;
     if diff.is_empty() {
-        let _ = writeln!(
-            html,
-            "<p class=\"note\">No change: <code>{}</code> and <code>{}</code> are the same.</p>",
-            escape(&diff.old_name),
-            escape(&diff.new_name)
+        let text = format!(
+            "No change: {} and {} are the same.",
+            diff.old_name, diff.new_name
         );
-        return;
+        let html = format!(
+            "<div class=\"blk\">{heading_html}<p class=\"note\">{}</p></div>\n",
+            escape(&text)
+        );
+        let height = heading_height + layout::NOTE.height(&text, CONTENT_WIDTH_MM);
+        return vec![Block::new(html, height, what.to_string())];
     }
     let language = language_of(&diff.new_name);
-    html.push_str("<pre class=\"code diff\">");
+    // Each hunk with its `@@` line; the file names go with the first.
+    let mut hunks: Vec<Vec<(LineKind, &str)>> = vec![Vec::new()];
     for (kind, line) in diff.lines() {
-        let class = match kind {
-            LineKind::FileHeader => "file",
-            LineKind::Hunk => "hunk",
-            LineKind::Added => "add",
-            LineKind::Removed => "del",
-            LineKind::Context | LineKind::Note => "ctx",
-        };
-        let _ = write!(html, "<span class=\"line {class}\">");
-        match kind {
-            LineKind::Added | LineKind::Removed | LineKind::Context if !line.is_empty() => {
-                // The first character is diff's marker; the rest is code.
-                html.push_str(&escape(&line[..1]));
-                html.push_str(&highlight_line(&line[1..], language));
-            }
-            _ => html.push_str(&escape(line)),
+        let current = hunks.last().map_or(&[][..], Vec::as_slice);
+        if kind == LineKind::Hunk && !only_headers(current) {
+            hunks.push(Vec::new());
         }
-        html.push_str("\n</span>");
+        if let Some(last) = hunks.last_mut() {
+            last.push((kind, line));
+        }
     }
-    html.push_str("</pre>\n");
+    let count = hunks.len();
+    hunks
+        .iter()
+        .enumerate()
+        .map(|(i, hunk)| {
+            let lines: Vec<(&str, String)> = hunk
+                .iter()
+                .map(|&(k, l)| diff_line(k, l, language))
+                .collect();
+            let plain: Vec<&str> = hunk.iter().map(|&(_, l)| l).collect();
+            let (pre_html, pre_height) = pre(&lines, &plain, CONTENT_WIDTH_MM);
+            let (head, head_height) = if i == 0 {
+                (heading_html.as_str(), heading_height)
+            } else {
+                ("", 0.0)
+            };
+            let part = if count == 1 {
+                what.to_string()
+            } else {
+                format!("{what}, hunk {} of {count}", i + 1)
+            };
+            Block::new(
+                format!("<div class=\"blk\">{head}{pre_html}</div>\n"),
+                head_height + pre_height,
+                part,
+            )
+        })
+        .collect()
 }
 
-fn listing(html: &mut String, text: &str, language: Language) {
-    html.push_str("<pre class=\"code\">");
-    for line in text.lines() {
-        let _ = write!(
-            html,
-            "<span class=\"line\">{}\n</span>",
-            highlight_line(line, language)
-        );
-    }
-    html.push_str("</pre>\n");
+fn only_headers(lines: &[(LineKind, &str)]) -> bool {
+    lines.iter().all(|(kind, _)| *kind == LineKind::FileHeader)
 }
 
-fn uniform_list(html: &mut String, page: &StepPage) {
-    html.push_str("<aside>\n<h3>Uniforms the shader reads</h3>\n");
-    if page.uniforms.is_empty() {
-        html.push_str("<p class=\"note\">None.</p>\n</aside>\n");
-        return;
+/// The lines an `h3` of this text takes across the page.
+pub fn heading_lines(text: &str) -> usize {
+    Font {
+        size_pt: 10.0 * 1.1,
+        line_pt: 12.0,
+        mono: false,
     }
-    html.push_str("<ul class=\"uniforms\">\n");
-    let mut any_new = false;
-    for uniform in &page.uniforms {
-        // Like a diff: a `+` marks what the previous step's shader did not read.
-        let new = uniform.new;
-        any_new |= new;
-        let _ = writeln!(
-            html,
-            "<li{}><code>{} <span class=\"ty\">{}</span> {}</code></li>",
-            if new { " class=\"new\"" } else { "" },
-            if new { "+" } else { "&nbsp;" },
-            escape(&uniform.glsl_type),
-            escape(&uniform.name)
-        );
+    .lines(text, CONTENT_WIDTH_MM)
+}
+
+fn diff_line(kind: LineKind, line: &str, language: Language) -> (&'static str, String) {
+    let class = match kind {
+        LineKind::FileHeader => "file",
+        LineKind::Hunk => "hunk",
+        LineKind::Added => "add",
+        LineKind::Removed => "del",
+        LineKind::Context | LineKind::Note => "ctx",
+    };
+    let html = match kind {
+        LineKind::Added | LineKind::Removed | LineKind::Context if !line.is_empty() => {
+            // The first character is diff's marker, bold so it reads without colour.
+            format!(
+                "<span class=\"mark\">{}</span>{}",
+                escape(&line[..1]),
+                highlight_line(&line[1..], language)
+            )
+        }
+        _ => escape(line),
+    };
+    (class, html)
+}
+
+/// A listing as blocks of whole paragraphs (runs of lines between blank lines), so a
+/// long shader breaks between pages only where it has a blank line.
+pub fn listing_blocks(
+    heading_html: &str,
+    heading_height: f64,
+    text: &str,
+    language: Language,
+    what: &str,
+) -> Vec<Block> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut chunks: Vec<&[&str]> = Vec::new();
+    let mut start = 0;
+    for (i, line) in lines.iter().enumerate() {
+        // At least eight lines a chunk, so the listing does not become many small boxes.
+        if line.trim().is_empty() && i + 1 - start >= 8 {
+            chunks.push(&lines[start..=i]);
+            start = i + 1;
+        }
     }
-    html.push_str("</ul>\n");
-    if any_new {
-        html.push_str("<p class=\"note\">+ new in this step</p>\n");
+    if start < lines.len() {
+        chunks.push(&lines[start..]);
     }
-    html.push_str("</aside>\n");
+    let count = chunks.len();
+    chunks
+        .iter()
+        .enumerate()
+        .map(|(i, chunk)| {
+            let html_lines: Vec<(&str, String)> = chunk
+                .iter()
+                .map(|l| ("ctx", highlight_line(l, language)))
+                .collect();
+            let (pre_html, height) = pre(&html_lines, chunk, CONTENT_WIDTH_MM);
+            let (head, head_height) = if i == 0 {
+                (heading_html, heading_height)
+            } else {
+                ("", 0.0)
+            };
+            let part = if count == 1 {
+                what.to_string()
+            } else {
+                format!("{what}, part {} of {count}", i + 1)
+            };
+            Block::new(
+                format!("<div class=\"blk\">{head}{pre_html}</div>\n"),
+                head_height + height,
+                part,
+            )
+        })
+        .collect()
 }
 
 pub fn language_of(file: &str) -> Language {
@@ -369,7 +408,7 @@ pub fn language_of(file: &str) -> Language {
     }
 }
 
-fn file_name(path: &std::path::Path) -> String {
+pub fn file_name(path: &std::path::Path) -> String {
     path.file_name()
         .map(|name| name.to_string_lossy().into_owned())
         .unwrap_or_else(|| path.display().to_string())

@@ -5,15 +5,22 @@
 //! The texts come from disk at run time ([`source::StepSource::read`]), so an edited
 //! shader is in the next handout without a rebuild.
 
+pub mod colour_map;
+pub mod cover;
 pub mod diff;
 pub mod grade;
 pub use common::exercise::heatmap;
 pub mod highlight;
 pub mod html;
+pub mod layout;
 pub mod markdown;
+pub mod pdf;
 pub mod pixel;
 pub mod render;
+pub mod sheet;
 pub mod source;
+pub mod student;
+pub mod teacher;
 pub mod terminal;
 
 use std::collections::BTreeSet;
@@ -25,6 +32,7 @@ use common::cli::Size;
 use common::{figures, Options, Step};
 
 use diff::{diff_steps, StepDiff};
+pub use layout::{Edition, Paper};
 use render::Renderer;
 use source::{declared_uniforms, StepSource};
 
@@ -46,6 +54,10 @@ pub struct Config {
     pub closeup: Option<PathBuf>,
     /// Also write `handout.md`.
     pub markdown: bool,
+    pub edition: Edition,
+    pub paper: Paper,
+    /// Also print `index.html` to a PDF through a Chromium or Chrome found on the machine.
+    pub pdf: bool,
 }
 
 impl Config {
@@ -55,6 +67,9 @@ impl Config {
             size: DEFAULT_SIZE,
             closeup: None,
             markdown: false,
+            edition: Edition::default(),
+            paper: Paper::default(),
+            pdf: false,
         }
     }
 }
@@ -120,6 +135,38 @@ pub struct Handout {
     pub renderer: String,
     pub size: Size,
     pub closeup: Option<PathBuf>,
+    pub edition: Edition,
+    pub paper: Paper,
+    /// What did not fit on a step's sheet, step by step (said on its page too).
+    pub overflows: Vec<html::Overflow>,
+    /// The PDF, when one was printed.
+    pub pdf: Option<PathBuf>,
+}
+
+impl Handout {
+    /// A handout of these pages with nothing rendered (no renderer named), e.g. to lay
+    /// out the texts alone.
+    pub fn of_pages(pages: Vec<StepPage>, edition: Edition, paper: Paper) -> Handout {
+        Handout {
+            pages,
+            renderer: String::new(),
+            size: DEFAULT_SIZE,
+            closeup: None,
+            edition,
+            paper,
+            overflows: Vec::new(),
+            pdf: None,
+        }
+    }
+}
+
+/// The PDF's file name for an edition and paper, e.g. `handout-student-a4.pdf`.
+pub fn pdf_name(edition: Edition, paper: Paper) -> String {
+    let paper = match paper {
+        Paper::A4 => "a4",
+        Paper::Letter => "letter",
+    };
+    format!("handout-{}-{paper}.pdf", edition.flag())
 }
 
 /// The steps' files and the diffs between neighbours; no images or uniforms yet.
@@ -148,6 +195,13 @@ pub fn read_pages(steps: &[Step]) -> Result<Vec<StepPage>> {
 
 /// Renders every step and writes the handout into `config.out_dir`.
 pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
+    // Before any rendering: a missing browser is said at once, not after the images.
+    let browser = match config.pdf {
+        true => {
+            Some(pdf::find_browser().ok_or_else(|| anyhow::anyhow!(pdf::no_browser_message()))?)
+        }
+        false => None,
+    };
     let mut pages = read_pages(steps)?;
     common::files::make_folder(&config.out_dir, "the handout (--out)")?;
     let renderer = Renderer::new()?;
@@ -174,9 +228,9 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
             let caption = format!(
                 "What changed on screen since step {}: {}",
                 page.source.number - 1,
-                heatmap::scale()
+                colour_map::scale()
             );
-            let map = heatmap::heat_map(previous, &render.image);
+            let map = colour_map::change_map(previous, &render.image);
             page.change = Some(save(
                 &map,
                 config,
@@ -204,13 +258,33 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
             started.elapsed().as_secs_f64()
         );
     }
-    let handout = Handout {
+    let mut handout = Handout {
         pages,
         renderer: renderer.name(),
         size: config.size,
         closeup: config.closeup.clone(),
+        edition: config.edition,
+        paper: config.paper,
+        overflows: Vec::new(),
+        pdf: None,
     };
-    write_file(&config.out_dir.join(INDEX_HTML), &html::document(&handout))?;
+    let (page, overflows) = html::render(&handout);
+    for overflow in &overflows {
+        eprintln!(
+            "warning: {} does not fit one sheet of {}: left out {} (the page says so)",
+            overflow.step,
+            config.paper.name(),
+            overflow.left_out.join("; ")
+        );
+    }
+    handout.overflows = overflows;
+    let index = config.out_dir.join(INDEX_HTML);
+    write_file(&index, &page)?;
+    if let Some(browser) = browser {
+        let pdf = config.out_dir.join(pdf_name(config.edition, config.paper));
+        pdf::print(&browser, &index, &pdf)?;
+        handout.pdf = Some(pdf);
+    }
     if config.markdown {
         write_file(
             &config.out_dir.join(HANDOUT_MD),
@@ -296,8 +370,9 @@ fn report_messages(step: &str, messages: &[String]) {
     }
 }
 
+/// Whole or not at all: a reader never sees half a page.
 fn write_file(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+    common::files::write_atomic(path, text.as_bytes())
 }
 
 /// A step by its number (`5`), crate name (`step05_specular`) or prefix (`step05`).

@@ -14,8 +14,9 @@ use common::cli::{parse_size, Size};
 #[command(
     about = "The Shading Lab's course handout and step diffs, made from the step crates' files.",
     long_about = "The Shading Lab's course handout and step diffs, made from the step crates' files.\n\n\
-        Without a command, renders every step headless and writes index.html (one step per \
-        A4 page) with the PNGs beside it into --out."
+        Without a command, renders every step headless and writes index.html (a cover, then \
+        each step on one sheet of --paper) with the PNGs beside it into --out; --pdf also \
+        prints it to a PDF."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -37,6 +38,20 @@ struct Cli {
     /// Also write the handout as Markdown (handout.md, with the same PNGs).
     #[arg(long)]
     markdown: bool,
+
+    /// Which handout: the students' (questions, the shader with blanks, no answers) or
+    /// the teacher's (the answers, diffs, mistakes and the pixel table).
+    #[arg(long, value_name = "EDITION", default_value = "teacher")]
+    edition: handout::Edition,
+
+    /// The paper the pages are laid out for.
+    #[arg(long, value_name = "PAPER", default_value = "a4")]
+    paper: handout::Paper,
+
+    /// Also print the handout to handout-EDITION-PAPER.pdf in --out, through a Chromium or
+    /// Chrome found on the machine (headless).
+    #[arg(long)]
+    pdf: bool,
 }
 
 #[derive(Subcommand)]
@@ -146,6 +161,9 @@ fn run(cli: Cli) -> Result<()> {
         size: cli.size.unwrap_or(handout::DEFAULT_SIZE),
         closeup: cli.closeup,
         markdown: cli.markdown,
+        edition: cli.edition,
+        paper: cli.paper,
+        pdf: cli.pdf,
     };
     let handout = handout::generate(&steps, &config)?;
     let images: usize = handout.pages.iter().map(|page| page.images.len()).sum();
@@ -160,6 +178,9 @@ fn run(cli: Cli) -> Result<()> {
             "wrote {}",
             config.out_dir.join(handout::HANDOUT_MD).display()
         );
+    }
+    if let Some(pdf) = &handout.pdf {
+        println!("wrote {}", pdf.display());
     }
     Ok(())
 }

@@ -162,42 +162,67 @@ fn hex([r, g, b]: [u8; 3]) -> String {
     format!("#{r:02x}{g:02x}{b:02x}")
 }
 
-/// The page's section: the default view with the pixel ringed, and the table.
-pub fn html(html: &mut String, page: &crate::StepPage) {
+/// The ring around the pixel, an SVG over an image shown at `size` millimetres.
+pub fn ring(pixel: &OnePixel, image: &crate::Image, (w, h): (f64, f64)) -> String {
+    // The ring's radius in image pixels: about 2.5 mm on paper, whatever the size.
+    let r = 2.5 * image.width as f64 / w.max(1.0);
+    format!(
+        "<svg viewBox=\"0 0 {iw} {ih}\" style=\"width: {w:.2}mm; height: {h:.2}mm\" aria-hidden=\"true\">\
+         <circle cx=\"{cx}\" cy=\"{cy}\" r=\"{r:.1}\" fill=\"none\" stroke=\"#000\" stroke-width=\"{outer:.1}\"/>\
+         <circle cx=\"{cx}\" cy=\"{cy}\" r=\"{r:.1}\" fill=\"none\" stroke=\"#fff\" stroke-width=\"{inner:.1}\"/></svg>",
+        iw = image.width,
+        ih = image.height,
+        cx = pixel.x as f64 + 0.5,
+        cy = pixel.y as f64 + 0.5,
+        outer = r * 0.35,
+        inner = r * 0.18,
+    )
+}
+
+/// The swatch's label: the colour's 8-bit sRGB codes.
+pub fn codes([r, g, b]: [u8; 3]) -> String {
+    format!("{r:>3} {g:>3} {b:>3}")
+}
+
+/// The page's section: the table of the pixel ringed on the default view, with the
+/// rule that chose it beside it.
+pub fn block(page: &crate::StepPage) -> Option<crate::layout::Block> {
     use crate::highlight::escape;
+    use crate::layout::{Block, CODE, CONTENT_WIDTH_MM, H3_MM, MM_PER_PT, NOTE};
     use std::fmt::Write as _;
-    let (Some(pixel), Some(image)) = (&page.pixel, page.images.first()) else {
-        return;
+    let (Some(pixel), Some(_)) = (&page.pixel, page.images.first()) else {
+        return None;
     };
-    let _ = writeln!(
-        html,
-        "<h3 id=\"{name}-pixel\">One pixel, term by term</h3>\n\
-         <p class=\"note\">The marked pixel, ({x}, {y}) of the default view, is {rule}. \
-         The table gives the step's quantities there, computed by the reference renderer \
-         in the order of the shader, with its GLSL names; the screen shows ({r}, {g}, {b}) \
-         there. <code>{command}</code> prints them, beside what the GPU drew.</p>\n\
-         <div class=\"pixel\">\n<figure><img src=\"{file}\" width=\"{w}\" height=\"{h}\" \
-         alt=\"{name}, pixel ({x}, {y}) marked\">\
-         <svg viewBox=\"0 0 {w} {h}\" width=\"{w}\" height=\"{h}\" aria-hidden=\"true\">\
-         <circle cx=\"{cx}\" cy=\"{cy}\" r=\"14\" fill=\"none\" stroke=\"#000\" stroke-width=\"5\"/>\
-         <circle cx=\"{cx}\" cy=\"{cy}\" r=\"14\" fill=\"none\" stroke=\"#fff\" stroke-width=\"2.5\"/>\
-         </svg><figcaption>Pixel ({x}, {y})</figcaption></figure>\n<table class=\"terms\">",
-        name = escape(&page.source.name),
+    let command = probe_command(page, pixel);
+    let material = (pixel.rows.iter())
+        .find(|row| row.name == "material")
+        .map_or(String::new(), |row| format!(" on {}", row.value));
+    let note = format!(
+        "The pixel ringed on the default view, ({x}, {y}){material}, is {rule}. The table gives the \
+         step's quantities there, computed by the reference renderer in the order of the \
+         shader, with its GLSL names, each colour with a swatch and its 8-bit sRGB codes; \
+         the screen shows ({r}, {g}, {b}) there. {command} prints them, beside what the \
+         GPU drew.",
         x = pixel.x,
         y = pixel.y,
-        rule = escape(&pixel.rule),
+        rule = pixel.rule,
         r = pixel.screen[0],
         g = pixel.screen[1],
         b = pixel.screen[2],
-        command = escape(&probe_command(page, pixel)),
-        file = escape(&image.file),
-        w = image.width,
-        h = image.height,
-        cx = pixel.x as f64 + 0.5,
-        cy = pixel.y as f64 + 0.5,
     );
+    let note_html = escape(&note).replacen(
+        &escape(&command),
+        &format!("<code>{}</code>", escape(&command)),
+        1,
+    );
+    let mut table = String::from("<table class=\"terms\">\n");
     let terms: Vec<&Row> = pixel.terms().collect();
-    for row in &pixel.rows {
+    let mut widest = 0;
+    // The pixel and its material are in the note.
+    let rows: Vec<&Row> = (pixel.rows.iter())
+        .filter(|row| row.name != "pixel" && row.name != "material")
+        .collect();
+    for &row in &rows {
         let class = if terms.contains(&row) {
             "term"
         } else {
@@ -205,19 +230,48 @@ pub fn html(html: &mut String, page: &crate::StepPage) {
         };
         let swatch = row.swatch.map_or(String::new(), |code| {
             format!(
-                "<span class=\"swatch\" style=\"background: {}\"></span>",
-                hex(code)
+                "<span class=\"swatch\" style=\"background: {}\"></span>{}",
+                hex(code),
+                codes(code).replace(' ', "&nbsp;")
             )
         });
+        widest = widest.max(row.name.chars().count() + 12 + row.value.chars().count());
         let _ = writeln!(
-            html,
-            "<tr class=\"{class}\"><td><code>{}</code></td><td>{swatch}</td>\
+            table,
+            "<tr class=\"{class}\"><td><code>{}</code></td><td><code>{swatch}</code></td>\
              <td><code>{}</code></td></tr>",
             escape(&row.name),
             escape(&row.value)
         );
     }
-    html.push_str("</table>\n</div>\n");
+    table.push_str("</table>\n");
+    // Three cells of padding, the swatch and its margin.
+    let table_width = widest as f64 * 0.61 * CODE.size_pt * MM_PER_PT + 6.0 * 1.2 + 3.4;
+    let table_height = rows.len() as f64 * CODE.line_mm();
+    let id = escape(&page.source.name);
+    let heading = "<h3>One pixel, term by term</h3>\n";
+    let note_width = CONTENT_WIDTH_MM - table_width - 3.0;
+    // The heading and the note beside the table where there is room, else above it.
+    let (html, height) = if note_width >= 45.0 {
+        (
+            format!(
+                "<div class=\"row\">{table}<div style=\"width: {note_width:.2}mm\">{heading}<p class=\"note\">{note_html}</p></div></div>\n"
+            ),
+            table_height.max(H3_MM * 2.0 + NOTE.height(&note, note_width)),
+        )
+    } else {
+        (
+            format!(
+                "{heading}<p class=\"note\" style=\"margin-bottom: 1mm\">{note_html}</p>\n{table}"
+            ),
+            H3_MM + NOTE.height(&note, CONTENT_WIDTH_MM) + 1.0 + table_height,
+        )
+    };
+    Some(Block::new(
+        format!("<div class=\"blk\" id=\"{id}-pixel\">{html}</div>\n"),
+        height,
+        "one pixel, term by term",
+    ))
 }
 
 /// The section in `handout.md`: the pixel and the table (Markdown has no overlay).

@@ -31,6 +31,7 @@ fn full_handout() -> &'static (PathBuf, Handout) {
             },
             closeup: Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("closeup.toml")),
             markdown: true,
+            ..Config::new(&dir)
         };
         let handout = handout::generate(&all_steps::all_steps(), &config).expect("generate");
         (dir, handout)
@@ -142,8 +143,9 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     assert_eq!(figures, 26, "the lab's figures");
     assert_eq!(
         links.len(),
-        9 + 18 + 8 + figures + 9,
-        "9 thumbnails, 18 images, 8 changes on screen, the figures and 9 marked pixels"
+        9 + 18 + 8 + figures,
+        "9 thumbnails, 18 images (the pixel ringed on the default view), 8 changes on \
+         screen and the figures"
     );
     // Comparisons side by side: step 6's three exponents on one row.
     let rows: Vec<usize> = handout.pages[5].figure_rows.iter().map(Vec::len).collect();
@@ -224,12 +226,11 @@ fn an_edited_shader_shows_in_the_diff_and_the_handout() {
 
     // The handout's page, made from the same files (no render needed for the texts).
     let pages = handout::read_pages(&[old, new]).unwrap();
-    let document = handout::html::document(&Handout {
+    let document = handout::html::document(&Handout::of_pages(
         pages,
-        renderer: String::new(),
-        size: handout::DEFAULT_SIZE,
-        closeup: None,
-    });
+        handout::Edition::Teacher,
+        handout::Paper::A4,
+    ));
     assert!(document.contains("Edited by the handout test: a &lt; b &amp; c."));
     assert!(document.contains("+++ step05_specular/src/lib.rs"));
 }

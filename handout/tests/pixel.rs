@@ -83,20 +83,41 @@ fn each_page_lists_exactly_its_shaders_terms_at_the_marked_pixel() {
             );
         }
 
-        // The page's section: the heading, the ring at the pixel, the same terms.
-        let start = html
-            .find(&format!(
-                "<h3 id=\"{name}-pixel\">One pixel, term by term</h3>"
-            ))
-            .unwrap_or_else(|| panic!("{name}: no section"));
-        let section = &html[start..start + html[start..].find("</table>").unwrap()];
+        // The step's sheet: the ring at the pixel on the default view; the pixel's
+        // block: the heading, the rule and the same terms.
+        let sheet_start = html
+            .find(&format!("<section class=\"step\" id=\"{name}\">"))
+            .unwrap_or_else(|| panic!("{name}: no sheet"));
+        let sheet = &html[sheet_start..];
+        let sheet = &sheet[..sheet.find("</section>").unwrap()];
         let ring = format!(
             "cx=\"{}\" cy=\"{}\"",
             pixel.x as f64 + 0.5,
             pixel.y as f64 + 0.5
         );
-        assert!(section.contains(&ring), "{name}: no ring at the pixel");
+        assert!(sheet.contains(&ring), "{name}: no ring at the pixel");
+        let start = sheet
+            .find(&format!("id=\"{name}-pixel\""))
+            .unwrap_or_else(|| panic!("{name}: no section"));
+        let section = &sheet[start..];
+        let section = &section[..section.find("</div></div>").unwrap()];
+        assert!(section.contains("One pixel, term by term"), "{name}");
         assert!(section.contains("brightens most") || section.contains("brightest"));
+        // Each swatch is labelled with its colour's codes, for a grey print.
+        for row in pixel
+            .rows
+            .iter()
+            .filter(|r| r.name != "pixel" && r.name != "material")
+        {
+            if let Some(code) = row.swatch {
+                let label = handout::pixel::codes(code).replace(' ', "&nbsp;");
+                assert!(
+                    section.contains(&label),
+                    "{name}: {} has no `{label}`",
+                    row.name
+                );
+            }
+        }
         assert_eq!(html_terms(section), declared, "{name}: the page's rows");
         assert!(markdown.contains(&format!(
             "Pixel ({}, {}) of the default view",
