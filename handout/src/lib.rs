@@ -5,6 +5,7 @@
 //! The texts come from disk at run time ([`source::StepSource::read`]), so an edited
 //! shader is in the next handout without a rebuild.
 
+pub mod code;
 pub mod colour_map;
 pub mod cover;
 pub mod diff;

@@ -4,19 +4,33 @@
 use std::fmt::Write as _;
 
 use crate::diff::FileDiff;
+use crate::layout::Edition;
+use crate::student::Line;
 use crate::{Handout, StepPage};
 
 pub fn document(handout: &Handout) -> String {
     let mut md = String::new();
+    let contents = match handout.edition {
+        Edition::Teacher => {
+            "Teacher's edition. For each step: the lab section it covers, the shader ball \
+             rendered with it, the change to the fragment shader since the previous step (as \
+             `diff -u` shows it), the change to the Rust setup where there is one, and the \
+             uniforms the shader reads."
+        }
+        Edition::Student => {
+            "Student's edition (the answers are in the teacher's). For each step: the lab \
+             section it covers, what your render should look like, the exercise, the lab's \
+             figures to reproduce, and the shader with the step's new lines left blank."
+        }
+    };
     let _ = writeln!(
         md,
         "# Shading Lab — course handout\n\n\
-         Real-time shading in nine steps: Rust and OpenGL 3.3 core. For each step: the lab \
-         section it covers, the shader ball rendered with it, the change to the fragment \
-         shader since the previous step (as `diff -u` shows it), the change to the Rust \
-         setup where there is one, and the uniforms the shader reads.\n\n\
-         Made by `cargo run -p handout -- --markdown` from the step crates' files; images \
-         {}×{}{}. To see one change in a terminal: `cargo run -p handout -- diff 4 5`.\n",
+         Real-time shading in nine steps: Rust and OpenGL 3.3 core. {contents}\n\n\
+         Made by `cargo run -p handout -- --edition {} --markdown` from the step crates' \
+         files; images {}×{}{}. To see one change in a terminal: `cargo run -p handout -- \
+         diff 4 5`.\n",
+        handout.edition.flag(),
         handout.size.width,
         handout.size.height,
         if handout.renderer.is_empty() {
@@ -33,11 +47,71 @@ pub fn document(handout: &Handout) -> String {
             source.title, source.number, source.summary
         );
     }
-    for page in &handout.pages {
+    for (index, page) in handout.pages.iter().enumerate() {
         md.push_str("\n---\n\n");
-        step(&mut md, page);
+        match handout.edition {
+            Edition::Teacher => step(&mut md, page),
+            Edition::Student => {
+                let previous = index
+                    .checked_sub(1)
+                    .map(|i| handout.pages[i].source.shader.as_str());
+                student_step(&mut md, page, previous);
+            }
+        }
     }
     md
+}
+
+/// A step for the students: no diffs, table or mistakes; the shader with blanks.
+fn student_step(md: &mut String, page: &StepPage, previous: Option<&str>) {
+    let source = &page.source;
+    let _ = writeln!(
+        md,
+        "<a id=\"step-{}\"></a>\n\n## {}\n\n`{}` — *{}*\n",
+        source.number, source.title, source.name, source.summary
+    );
+    if let Some(image) = page.images.first() {
+        let _ = writeln!(md, "![What your render should look like]({})\n", image.file);
+    }
+    let _ = writeln!(
+        md,
+        "**Exercise:** `cargo run -p {0} -- --exercise` opens `exercises/{0}.glsl` and checks \
+         each save against the step's own shader.\n",
+        source.name
+    );
+    if !page.figure_rows.is_empty() {
+        let _ = writeln!(
+            md,
+            "### Figures to reproduce\n\n`cargo run -p {} -- --figure NAME`\n",
+            source.name
+        );
+        for shot in page.figure_rows.iter().flatten() {
+            let _ = writeln!(
+                md,
+                "![{}]({})\n\n**{}** (`--figure {}`): {}\n",
+                shot.title, shot.image.file, shot.title, shot.name, shot.caption
+            );
+        }
+    }
+    let _ = writeln!(
+        md,
+        "### Your shader: `{}`, this step's new lines left blank\n\n```glsl",
+        source.shader_name()
+    );
+    let start = crate::student::start_shader(previous);
+    for line in crate::student::with_blanks(&start, &source.shader) {
+        match line {
+            Line::Shown(text) | Line::New(text) => md.push_str(&text),
+            Line::Blank { indent, number } => {
+                let _ = write!(md, "{indent}________________________________ ({number})");
+            }
+            Line::Skipped(count) => {
+                let _ = write!(md, "// … {count} lines as in the previous shader …");
+            }
+        }
+        md.push('\n');
+    }
+    md.push_str("```\n");
 }
 
 fn step(md: &mut String, page: &StepPage) {

@@ -83,7 +83,7 @@ fn collapse(lines: Vec<Line>) -> Vec<Line> {
 }
 
 /// The shader the step's exercise starts from: the previous step's, or the template.
-fn start_shader(previous: Option<&str>) -> String {
+pub fn start_shader(previous: Option<&str>) -> String {
     match previous {
         Some(text) => text.to_string(),
         None => {

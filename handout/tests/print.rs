@@ -270,3 +270,26 @@ fn a_step_too_long_for_its_sheet_says_what_was_left_out() {
         assert!(back.contains(expected), "{what}: the note names {expected}");
     }
 }
+
+#[test]
+fn pdf_without_a_browser_says_what_to_install_and_writes_nothing() {
+    let dir = scratch_dir("handout-no-browser");
+    let empty = dir.join("a PATH without browsers");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = dir.join("out");
+    let output = Command::new(env!("CARGO_BIN_EXE_handout"))
+        .args(["--pdf", "--paper", "letter", "--out"])
+        .arg(&out)
+        .env("PATH", &empty)
+        .output()
+        .expect("run handout");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("--pdf") && stderr.contains("apt-get install chromium"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("print it to PDF there"), "{stderr}");
+    // Said before any rendering: no half-made handout is left behind.
+    assert!(!out.join("index.html").exists());
+}
