@@ -138,8 +138,16 @@ pub fn listing_blocks(
             start = i + 1;
         }
     }
-    if start < lines.len() {
-        chunks.push(&lines[start..]);
+    // A short tail (the end of `main`, say) stays with the paragraph before it.
+    match chunks.last() {
+        Some(last) if lines.len() - start < 8 => {
+            let from = lines.len() - last.len() - (lines.len() - start);
+            let merged = &lines[from..];
+            chunks.pop();
+            chunks.push(merged);
+        }
+        _ if start < lines.len() => chunks.push(&lines[start..]),
+        _ => {}
     }
     let count = chunks.len();
     chunks
