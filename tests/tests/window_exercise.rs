@@ -1,42 +1,29 @@
 //! Exercise mode in a real window: the exercise file starts as the previous step's
 //! shader, and after each good save the panel's check (also printed, a line per check)
 //! names the mistake the saved shader looks like, then passes the step's own shader.
-//! The window runs in a child process (this test binary again) under an X display.
+//! The window is the step's program (the tests' `lab_step`) under an X display.
 
 use std::fs;
-use std::process::Stdio;
+use std::process::{Command, Stdio};
 use std::time::Duration;
 
-use common::cli::Size;
-use common::Options;
-use tests::display::{lines_of, window_child, Display};
+use tests::display::{lines_of, Display};
 use tests::{scratch_dir, step};
-
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_EXERCISE";
 
 #[test]
 fn the_exercise_window_checks_each_good_save_and_names_the_mistake() {
-    if let Some(path) = std::env::var_os(CHILD) {
-        // The child: what `--exercise` does, with the file in a scratch folder.
-        let options = Options {
-            fragment_shader: Some(path.into()),
-            exercise: true,
-            size: Some(Size {
-                width: 720,
-                height: 320,
-            }),
-            ..Options::default()
-        };
-        common::run_with(step(5), options).expect("the window runs");
-        return;
-    }
     let Some(display) = Display::find() else {
         return Display::skip_without();
     };
     let dir = scratch_dir("window_exercise");
     let exercise = dir.join("exercises/step05_specular.glsl");
-    let test = "the_exercise_window_checks_each_good_save_and_names_the_mistake";
-    let mut child = window_child(test, (CHILD, exercise.as_os_str()), &display)
+    // The student's program: step 5 with `--exercise`, its exercises folder a scratch one.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_lab_step"))
+        .env("SHADING_LAB_TEST_STEP", "5")
+        .env("DISPLAY", &display.name)
+        .env("SHADING_LAB_EXERCISES", dir.join("exercises"))
+        .args(["--exercise", "--size", "720x320"])
+        .current_dir(&dir)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()

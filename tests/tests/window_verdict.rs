@@ -5,51 +5,42 @@
 //! screen go to target/test-scratch/<test>/, to look at.
 
 use std::fs;
+use std::process::Command;
 
-use common::cli::Size;
-use common::Options;
-use tests::display::{has_xdotool, window_child, Display, Session};
+use tests::display::{has_xdotool, Display, Session};
 use tests::{scratch_dir, step};
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_VERDICT";
 /// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
-const HEAT_MAP_BOX: (i32, i32) = (33, 403);
+const HEAT_MAP_BOX: (i32, i32) = (33, 426);
 /// The Fragment Shader combo under a PASS, and under the first check's FAIL (with its
 /// worst pixel).
-const SHADER_COMBO: (i32, i32) = (125, 412);
-const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 551);
-/// step05_specular/shaders/fragment.glsl in its list.
-const STEP05_IN_COMBO: (i32, i32) = (136, 531);
+const SHADER_COMBO: (i32, i32) = (125, 435);
+const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 574);
+/// step04_ambient/shaders/fragment.glsl in its list, the last step's before the exercise
+/// file (in an exercise the list holds no answer: no step 5 or later).
+const STEP04_IN_COMBO: (i32, i32) = (136, 531);
 
 #[test]
 fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
-    if let Some(path) = std::env::var_os(CHILD) {
-        let options = Options {
-            fragment_shader: Some(path.into()),
-            exercise: true,
-            size: Some(Size {
-                width: 760,
-                height: 760,
-            }),
-            ..Options::default()
-        };
-        common::run_with(step(5), options).expect("the window runs");
-        return;
-    }
     if !has_xdotool() {
         return;
     }
     let Some(display) = Display::xvfb() else {
         return Display::skip_without();
     };
-    let test = "a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader";
-    let dir = scratch_dir(test);
+    let dir = scratch_dir("a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader");
     let exercise = dir.join("exercises/step05_specular.glsl");
-    let command = window_child(test, (CHILD, exercise.as_os_str()), &display);
+    // The student's program: step 5 with `--exercise`, its exercises folder a scratch one.
+    let mut command = Command::new(env!("CARGO_BIN_EXE_lab_step"));
+    command
+        .env("SHADING_LAB_TEST_STEP", "5")
+        .env("DISPLAY", &display.name)
+        .env("SHADING_LAB_EXERCISES", dir.join("exercises"))
+        .args(["--exercise", "--size", "760x760"]);
     let s = Session::start(command, &display, &dir);
     let check = |s: &Session| s.error_line(|l| l.starts_with("check: "));
-    let first = (s.before_first_frame.iter()).find(|l| l.starts_with("check: "));
-    let first = first.expect("the window checks the exercise it opens with");
+    // The check runs beside the window: its first verdict comes after the first frame.
+    let first = check(&s);
     assert!(first.contains("FAIL"), "{first}");
     // The pixel to look at, in the terminal as in the panel; a PASS has none.
     assert!(first.contains(" worst pixel: "), "{first}");
@@ -111,14 +102,14 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
         status_pixels(&mended, SHADER_COMBO.1) > 20,
         "reloaded again"
     );
-    // The step's own shader picked in the combo: the PASS was the exercise file's.
+    // The previous step's shader picked in the combo: the PASS was the exercise file's.
     s.click(SHADER_COMBO.0, SHADER_COMBO.1);
     s.shot("4-combo");
-    s.click(STEP05_IN_COMBO.0, STEP05_IN_COMBO.1);
+    s.click(STEP04_IN_COMBO.0, STEP04_IN_COMBO.1);
     let other = check(&s);
     assert!(
         other.starts_with("check: out of date: the window now draws")
-            && other.contains("step05_specular/shaders/fragment.glsl"),
+            && other.contains("step04_ambient/shaders/fragment.glsl"),
         "{other}"
     );
     s.shot("5-other-shader");
