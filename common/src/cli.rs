@@ -18,7 +18,7 @@ macro_rules! controls {
   mouse wheel   zoom: the same, in steps
   R             reset the view to the one the window opened with
   Space         stop or restart the light's animation (the panel's speeds)
-  F5            reload the shaders from disk, even unchanged
+  F5            reload the shaders from disk, even unchanged (an exercise: check again)
   F12           screenshot, as the panel's button
   Ctrl+Z        undo a panel edit (Ctrl+Shift+Z redoes it)
   Esc           close a pop-up; else quit (asking first if panel edits are unsaved)
