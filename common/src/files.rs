@@ -91,7 +91,7 @@ pub fn open(path: &Path, kind: Kind) -> Result<(File, u64)> {
     #[cfg(unix)]
     {
         use std::os::unix::fs::OpenOptionsExt;
-        options.custom_flags(libc_nonblock());
+        options.custom_flags(libc::O_NONBLOCK);
     }
     let file = options
         .open(path)
@@ -102,21 +102,6 @@ pub fn open(path: &Path, kind: Kind) -> Result<(File, u64)> {
         .with_context(|| format!("cannot read {noun} {}", path.display()))?;
     check_regular(path, kind, &metadata)?;
     Ok((file, metadata.len()))
-}
-
-#[cfg(unix)]
-fn libc_nonblock() -> i32 {
-    // O_NONBLOCK: the same value on every Linux architecture but alpha/sparc/parisc/mips,
-    // which this lab does not target; macOS and the BSDs use 4.
-    if cfg!(any(
-        target_os = "macos",
-        target_os = "ios",
-        target_os = "freebsd"
-    )) {
-        0x0004
-    } else {
-        0o4000
-    }
 }
 
 fn check_regular(path: &Path, kind: Kind, metadata: &std::fs::Metadata) -> Result<()> {

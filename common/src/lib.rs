@@ -53,6 +53,7 @@ mod window;
 #[cfg(feature = "tools")]
 pub mod tools;
 
+mod clock;
 mod marks;
 mod threads;
 

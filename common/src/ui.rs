@@ -11,11 +11,10 @@ use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
 use crate::lab::{self, Lab};
 
-mod clock;
 mod history;
 mod shader_status;
 mod widgets;
-pub use clock::LocalTime;
+pub use crate::clock::LocalTime;
 pub use history::History;
 pub use shader_status::ShaderStatus;
 mod editors;

@@ -283,6 +283,12 @@ impl Check<'_> {
         let report = format!("reports/{slot}");
         let (cell, report) = match outcome {
             Outcome::Failed(Failure::Missing(_)) => (Cell::Missing { near: None }, None),
+            // The check could not write its frames (a full disk or quota): the grader's
+            // fault, never the student's.
+            Outcome::Failed(Failure::Unwritable(why)) => bail!(
+                "cannot grade {}: the check could not write its frames ({why}), so the fault                  is on the grader's side, not the student's: fix that and grade again",
+                graded.shown
+            ),
             Outcome::Failed(failure) => {
                 if let Failure::Crashed(why) = &failure {
                     self.blame(&graded.shown, step, why)?;

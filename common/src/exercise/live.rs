@@ -83,7 +83,7 @@ impl LiveCheck {
     /// Checks the exercise file again (after a good save, F5 or "Check again"). Until
     /// the answer comes, the verdict shown is the last one, marked as being checked.
     pub fn recheck(&mut self) {
-        let at = crate::ui::LocalTime::now().time_of_day();
+        let at = crate::clock::LocalTime::now().time_of_day();
         let request = Request {
             file: self.file.clone(),
             at,

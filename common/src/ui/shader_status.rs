@@ -6,7 +6,7 @@ use std::path::Path;
 
 use egui::{Color32, RichText, Ui};
 
-use super::clock::LocalTime;
+use crate::clock::LocalTime;
 
 /// The last build of the shader in the window, as the panel shows it.
 #[derive(Default)]
