@@ -9,23 +9,14 @@ use std::process::{Command, Output, Stdio};
 
 use tests::scratch_dir;
 
-/// The step 5 binary beside this test's folder (`cargo build -p step05_specular`, which
-/// CI's `cargo build --workspace` does); a test without it fails rather than skips.
+/// The student's program (the tests' `lab_step`), at step 5 when started with
+/// [`STEP`] set: cargo builds it for these tests.
 pub fn lab_binary() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let binary = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("step05_specular");
-    assert!(
-        binary.is_file(),
-        "{} is missing: run `cargo build -p step05_specular` first",
-        binary.display()
-    );
-    binary
+    PathBuf::from(env!("CARGO_BIN_EXE_lab_step"))
 }
+
+/// The variable that makes `lab_binary` step 5.
+const STEP: (&str, &str) = ("SHADING_LAB_TEST_STEP", "5");
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
@@ -38,6 +29,7 @@ fn under_quota(blocks: u32, dir: &Path, arguments: &[&str]) -> Output {
         script += &format!(" \"${i}\"");
     }
     Command::new("sh")
+        .env(STEP.0, STEP.1)
         .arg("-c")
         .arg(script)
         .arg(lab_binary())
@@ -109,6 +101,7 @@ fn a_link_in_the_output_folder_is_replaced_and_its_target_left_alone() {
         std::os::unix::fs::symlink(&precious, out.join(name)).unwrap();
     }
     let output = Command::new(lab_binary())
+        .env(STEP.0, STEP.1)
         .args(["--screenshot", "out/shot.png", "--size", "32x24"])
         .current_dir(&dir)
         .output()
@@ -118,6 +111,7 @@ fn a_link_in_the_output_folder_is_replaced_and_its_target_left_alone() {
     let shader = dir.join("mine.glsl");
     fs::copy(&tests::step(1).fragment_shader, &shader).unwrap();
     let output = Command::new(lab_binary())
+        .env(STEP.0, STEP.1)
         .args(["--check", "mine.glsl", "--report", "out"])
         .current_dir(&dir)
         .output()
@@ -161,6 +155,7 @@ fn a_full_standard_output_is_an_error_message_not_a_panic() {
             .open("/dev/full")
             .unwrap();
         let output = Command::new(lab_binary())
+            .env(STEP.0, STEP.1)
             .args(arguments)
             .current_dir(&dir)
             .stdout(Stdio::from(full))

@@ -10,24 +10,13 @@ use std::process::{Command, Output};
 use tests::display::Display;
 use tests::scratch_dir;
 
-/// The step 5 binary beside this test's folder (`cargo build -p step05_specular`, which
-/// CI's `cargo build --workspace` does); a test without it fails rather than skips.
+/// The student's program at step 5 (the tests' `lab_step`, which cargo builds for
+/// these tests).
 fn lab() -> Command {
-    let exe = std::env::current_exe().unwrap();
-    let binary = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("step05_specular");
-    assert!(
-        binary.is_file(),
-        "{} is missing: run `cargo build -p step05_specular` first",
-        binary.display()
-    );
     // One folder for every test's children, made once: they run side by side.
     static FOLDER: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    let mut command = Command::new(binary);
+    let mut command = Command::new(env!("CARGO_BIN_EXE_lab_step"));
+    command.env("SHADING_LAB_TEST_STEP", "5");
     command.current_dir(FOLDER.get_or_init(|| scratch_dir("going_wrong_input")));
     command
 }
