@@ -103,8 +103,11 @@ impl Running {
         };
         self.ui.status = match result {
             Ok(done) => {
+                // A full or closed stdout must not close the window (and lose edits).
                 if writes {
-                    println!("{done}");
+                    if let Err(error) = files::print(format_args!("{done}\n")) {
+                        eprintln!("warning: {error:#}");
+                    }
                 }
                 done
             }
