@@ -47,6 +47,15 @@ pub(crate) fn coarse_model() -> PathBuf {
     crate::lab::assets_dir().join("models/coarse_sphere.obj")
 }
 
+/// The textured sphere of the views that show the maps: its diffuse texture has
+/// partial alpha and its specular map is coloured, which the default model's are not.
+pub(crate) fn check_sphere_model() -> PathBuf {
+    crate::lab::assets_dir().join("models/check_sphere.obj")
+}
+
+/// The check sphere's one material (`common/assets/models/check_sphere.mtl`).
+const CHECK_SPHERE_MATERIAL: &str = "check_sphere";
+
 /// The name of the view that moves only the light behind the camera: with `default`,
 /// it tells whether a shader depends on the light at all.
 pub const LIGHT_BEHIND_CAMERA: &str = "light behind the camera";
@@ -83,6 +92,20 @@ fn all_materials(defaults: &Settings, fields: &[(&str, Value)]) -> Value {
     Value::Table(materials)
 }
 
+/// The check sphere's material with `fields` set.
+fn check_sphere(fields: Vec<(&str, Value)>) -> Value {
+    Value::Table(table(vec![(
+        CHECK_SPHERE_MATERIAL,
+        Value::Table(table(fields)),
+    )]))
+}
+
+/// The camera nearer the check sphere than its default, so that the sphere fills the
+/// picture's height and each tile of its maps covers many pixels.
+fn near_sphere() -> Value {
+    Value::Table(table(vec![("distance", Value::Float(3.2))]))
+}
+
 fn colour(rgb: [f64; 3]) -> Value {
     Value::Array(rgb.into_iter().map(Value::Float).collect())
 }
@@ -106,6 +129,18 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
             all_materials(defaults, &[("alpha", Value::Float(0.5))]),
         )]),
     ));
+    // §1: a texel's alpha is not the fragment's; it shows only where the surface is
+    // blended, so the sphere is drawn half transparent.
+    views.push(View {
+        model: Some(check_sphere_model()),
+        ..View::new(
+            "textured sphere, alpha 0.6",
+            table(vec![
+                ("camera", near_sphere()),
+                ("materials", check_sphere(vec![("alpha", Value::Float(0.6))])),
+            ]),
+        )
+    });
     if step >= 2 {
         // Large faces: an interpolated normal is up to a few % short between vertices.
         views.push(View {
@@ -137,6 +172,34 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
                     ("environment", Value::String("None".into())),
                     ("ambient_colour_and_intensity", black()),
                     ("materials", only_reflection()),
+                ]),
+            )
+        });
+    }
+    if step >= 5 {
+        // The highlight alone on the coloured specular map, wide (the sphere's exponent
+        // is low) and near the middle: the light a little beside the camera and behind
+        // it, so that its own small sphere is out of the picture.
+        let camera = &defaults.camera;
+        let light = table(vec![
+            ("yaw_deg", Value::Float(camera.yaw_deg as f64 + 30.0)),
+            ("pitch_deg", Value::Float(camera.pitch_deg as f64 + 10.0)),
+            ("distance", Value::Float(8.0)),
+        ]);
+        views.push(View {
+            model: Some(check_sphere_model()),
+            isolates: Some("the specular term"),
+            ..View::new(
+                "specular map",
+                table(vec![
+                    ("environment", Value::String("None".into())),
+                    ("ambient_colour_and_intensity", black()),
+                    ("camera", near_sphere()),
+                    ("light", Value::Table(light)),
+                    (
+                        "materials",
+                        check_sphere(vec![("diffuse", black()), ("emissive", black())]),
+                    ),
                 ]),
             )
         });

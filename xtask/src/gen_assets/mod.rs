@@ -1,11 +1,13 @@
 //! Generates every committed asset under `common/assets/`: the shader ball model and
-//! its texture, the coarse sphere of the exercise check, and the `None`, `Sky` and `Debug` cube maps.
+//! its texture, the coarse and the textured sphere of the exercise check, and the
+//! `None`, `Sky` and `Debug` cube maps.
 //!
 //! Run `cargo xtask gen-assets [OUTPUT_DIR]`. The output is
 //! deterministic (same bytes every run), so regenerating only shows up in `git diff`
 //! when this program changed. `common/assets/README.md` is written by hand.
 
 mod ball;
+mod check_sphere;
 mod coarse;
 mod cubemaps;
 mod font;
@@ -49,6 +51,7 @@ pub fn main(arguments: Arguments) -> Result<()> {
     );
     indent::write_indent_texture(&models.join("IndentC.png"))?;
     coarse::write_coarse_sphere(&models)?;
+    check_sphere::write_check_sphere(&models)?;
 
     let envmaps = output.join("envmaps");
     for (name, write) in [
