@@ -141,7 +141,15 @@ pub fn check_file(
         .collect();
     match child::render(start, shader, &waits, cap) {
         Ok(rendered) => {
-            let mut verdict = references.judge_counted(&rendered.frames, &rendered.non_finite);
+            // The text the child built, to tell a section's code that adds nothing
+            // from a section not written.
+            let source = files::read_text_lossy(shader, files::Kind::Shader).map(|(t, _)| t);
+            let mut verdict = match source {
+                Ok(source) => {
+                    references.judge_source(&rendered.frames, &rendered.non_finite, &source)
+                }
+                Err(_) => references.judge_counted(&rendered.frames, &rendered.non_finite),
+            };
             pixel::add_linear(&mut verdict, &rendered.linear);
             verdict.warnings = rendered.warnings;
             Outcome::Checked(Box::new(verdict), rendered.frames)

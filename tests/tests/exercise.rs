@@ -212,7 +212,45 @@ fn the_previous_steps_shader_is_named_as_the_missing_change() {
         .looks_like
         .map(|l| l.candidate.title)
         .unwrap_or_default();
-    assert!(!verdict.pass && named.contains("previous step"), "{named}");
+    assert!(
+        !verdict.pass && named.contains("this section's change is missing"),
+        "{named}"
+    );
+    // A comment or a blank line more is still nothing written; a line that computes a
+    // term that is zero everywhere is not, and the check says where it should show.
+    let dir = tests::scratch_dir("exercise-unchanged");
+    let previous = std::fs::read_to_string(tests::step(4).fragment_shader).unwrap();
+    let commented = dir.join("commented.glsl");
+    std::fs::write(
+        &commented,
+        previous.replace("void main()", "// TODO: §5\n\nvoid main()"),
+    )
+    .unwrap();
+    let zero = dir.join("zero.glsl");
+    std::fs::write(
+        &zero,
+        previous.replace(
+            "    fragmentColor = vec4(outgoingLight",
+            "    outgoingLight += material_specular_color * max(0.0, -1.0 - incomingIntensity);\n    fragmentColor = vec4(outgoingLight",
+        ),
+    )
+    .unwrap();
+    let cap = Duration::from_secs(60);
+    let verdict = check(&references, 5, &commented, cap).unwrap();
+    let title = verdict.looks_like.unwrap().candidate.title;
+    assert!(
+        title.contains("this section's change is missing"),
+        "{title}"
+    );
+    assert_eq!(verdict.unchanged, None);
+    let verdict = check(&references, 5, &zero, cap).unwrap();
+    let said = exercise::summary(&verdict);
+    assert!(
+        said.contains("this section's term adds nothing anywhere")
+            && !said.contains("change is missing")
+            && said.contains("largest in the view `specular"),
+        "{said}"
+    );
 }
 
 #[test]

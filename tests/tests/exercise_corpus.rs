@@ -7,7 +7,8 @@
 //! - `// expect: fail, named A|B`: fails, and names A or B (a mistake file's name, or
 //!   `previous-step`); `... or none` also allows no name.
 //!
-//! A `// differs: PHRASE` line asks that what the check says differs include PHRASE.
+//! A `// differs: PHRASE` line asks that what the check says include PHRASE: what
+//! differs, or what it names.
 //!
 //! Each step's files are rendered in one batch in this process (they are trusted: the
 //! child process and its caps are tested in `exercise.rs`).
@@ -118,7 +119,9 @@ fn every_corpus_shader_gets_its_expected_outcome() {
         }
         let rendered = rendered.unwrap();
         for (i, case) in batch.iter().enumerate() {
-            let verdict = references.judge_counted(&rendered.frames[i], &rendered.non_finite[i]);
+            let source = read_source(&case.path).unwrap();
+            let verdict =
+                references.judge_source(&rendered.frames[i], &rendered.non_finite[i], &source);
             let name = named(&verdict);
             let file = case.path.file_name().unwrap().to_string_lossy();
             let max = verdict
@@ -143,9 +146,10 @@ fn every_corpus_shader_gets_its_expected_outcome() {
                 verdict.non_finite(),
                 nearest.unwrap_or_default()
             );
+            let said = common::exercise::summary(&verdict);
             if !verdict.pass {
-                for phrase in &verdict.differs {
-                    println!("    {phrase}");
+                for line in said.lines().skip(1) {
+                    println!("    {line}");
                 }
             }
             if case.pass {
@@ -172,9 +176,13 @@ fn every_corpus_shader_gets_its_expected_outcome() {
                     verdict.pass
                 ));
             }
+            // Step 1 has no light: what differs is never put down to it.
+            if step == 1 && said.contains("light falls") {
+                problems.push(format!("{file}: step 1 has no light: {said:?}"));
+            }
             for phrase in &case.differs {
-                if !verdict.differs.iter().any(|d| d.contains(phrase.as_str())) {
-                    problems.push(format!("{file}: `{phrase}` not in {:?}", verdict.differs));
+                if !said.contains(phrase.as_str()) {
+                    problems.push(format!("{file}: `{phrase}` not in {said:?}"));
                 }
             }
             if name.is_none() && verdict.differs.is_empty() {

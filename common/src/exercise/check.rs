@@ -268,6 +268,44 @@ pub struct References {
     pub seconds: Vec<f64>,
     /// Each candidate with its frames.
     pub candidates: Vec<(Candidate, Vec<image::RgbImage>)>,
+    /// Per 2D map the step's shader samples, what it is called and the frames of the
+    /// step's shader with that lookup white (a material without the map): where they
+    /// differ from `expected`, the map shows.
+    pub maps: Vec<(&'static str, Vec<image::RgbImage>)>,
+    /// Whether the step's shader reads the light (step 1's does not).
+    pub reads_light: bool,
+}
+
+/// The 2D maps a step's shader may sample, with how a verdict names their lookup.
+const MAPS: [(&str, &str); 2] = [
+    (
+        "diffuse_texture",
+        "the diffuse texture's lookup (`texture(diffuse_texture, …)`: its coordinates, or the channels or alpha taken)",
+    ),
+    (
+        "specular_texture",
+        "the specular map's lookup (`texture(specular_texture, …)`: its coordinates, or the channels taken)",
+    ),
+];
+
+/// `source` with each `texture(SAMPLER, …)` call replaced by white; `None` if it has none.
+pub(crate) fn lookup_as_white(source: &str, sampler: &str) -> Option<String> {
+    let call = format!("texture({sampler},");
+    let mut out = String::new();
+    let mut rest = source;
+    let mut replaced = false;
+    while let Some(at) = rest.find(&call) {
+        out += &rest[..at];
+        let mut depth = 0;
+        let end = rest[at..].char_indices().find_map(|(i, c)| {
+            depth += (c == '(') as i32 - (c == ')') as i32;
+            (c == ')' && depth == 0).then_some(at + i + 1)
+        })?;
+        out += "vec4(1.0)";
+        rest = &rest[end..];
+        replaced = true;
+    }
+    replaced.then(|| out + rest)
 }
 
 impl References {
@@ -282,9 +320,23 @@ impl References {
                 .with_context(|| format!("cannot build {}", path.display()))
         };
         let candidates = candidates(&step)?;
-        let mut programs = vec![Some(build(&step.fragment_shader, &own)?)];
+        let answer = build(&step.fragment_shader, &own)?;
+        let reads_light = answer.is_active("viewSpaceLightPosition");
+        let mut programs = vec![Some(answer)];
         for candidate in &candidates {
             programs.push(Some(build(&candidate.path, &candidate.source)?));
+        }
+        // Only the maps the answer samples: a lookup the compiler dropped shows nowhere.
+        let mut maps = Vec::new();
+        for (sampler, name) in MAPS {
+            let answer = programs[0].as_ref();
+            let Some(white) = lookup_as_white(&own, sampler) else {
+                continue;
+            };
+            if answer.is_some_and(|a| a.is_active(sampler)) {
+                programs.push(Some(build(&step.fragment_shader, &white)?));
+                maps.push(name);
+            }
         }
         let rendered = render_all(gl, lab, &views, &mut programs, false);
         for program in programs.iter().flatten() {
@@ -294,12 +346,15 @@ impl References {
         let seconds = rendered.seconds.into_iter().next().unwrap_or_default();
         let mut frames = rendered.frames.into_iter();
         let expected = frames.next().unwrap_or_default();
+        let candidates = candidates.into_iter().zip(frames.by_ref()).collect();
         Ok(References {
             step,
             views,
             expected,
             seconds,
-            candidates: candidates.into_iter().zip(frames).collect(),
+            candidates,
+            maps: maps.into_iter().zip(frames).collect(),
+            reads_light,
         })
     }
 
@@ -311,6 +366,19 @@ impl References {
     /// Judges a student's frames with their NaN and infinite pixel counts.
     pub fn judge_counted(&self, frames: &[image::RgbImage], non_finite: &[usize]) -> Verdict {
         super::verdict::judge(self, frames, non_finite)
+    }
+
+    /// [`Self::judge_counted`] knowing the student's source: a picture equal to the
+    /// previous step's from a shader that is not the previous step's is told so.
+    pub fn judge_source(
+        &self,
+        frames: &[image::RgbImage],
+        non_finite: &[usize],
+        source: &str,
+    ) -> Verdict {
+        let mut verdict = super::verdict::judge(self, frames, non_finite);
+        super::verdict::unchanged::note(&mut verdict, self, source);
+        verdict
     }
 
     /// How long a student's render of each view may take: `RENDER_MULTIPLE` times the

@@ -5,7 +5,9 @@
 use std::fmt::Write as _;
 
 use super::check::{Candidate, References};
-use super::views::LIGHT_BEHIND_CAMERA;
+
+mod differs;
+pub(crate) mod unchanged;
 
 /// A view passes when no pixel's channel differs by more than `MAX_CODES` codes of 255
 /// from the step's own shader, and at most 1 % differ by more than `P99_CODES`: loose
@@ -102,6 +104,9 @@ pub struct Verdict {
     pub warnings: Vec<String>,
     /// On a failure, the pixel that differs most in the worst view.
     pub worst_pixel: Option<WorstPixel>,
+    /// When the picture is the previous step's but the shader is not: where this
+    /// section's term, which adds nothing, should show most.
+    pub unchanged: Option<String>,
 }
 
 /// The pixel of a failing check to look at first: where the student's frame is furthest
@@ -196,6 +201,7 @@ pub fn judge(references: &References, frames: &[image::RgbImage], non_finite: &[
         differs: Vec::new(),
         warnings: Vec::new(),
         worst_pixel: None,
+        unchanged: None,
     };
     if !pass {
         verdict.worst_pixel = (verdict.worst()).and_then(|view| {
@@ -204,113 +210,9 @@ pub fn judge(references: &References, frames: &[image::RgbImage], non_finite: &[
         });
     }
     if !pass && verdict.looks_like.is_none() {
-        verdict.differs = what_differs(references, frames, &verdict);
+        verdict.differs = differs::what_differs(references, frames, &verdict);
     }
     verdict
-}
-
-/// Phrases for a failing file that no known mistake explains.
-fn what_differs(
-    references: &References,
-    frames: &[image::RgbImage],
-    verdict: &Verdict,
-) -> Vec<String> {
-    let mut phrases = Vec::new();
-    let failing: Vec<usize> = (0..verdict.views.len())
-        .filter(|&i| !verdict.views[i].passes())
-        .collect();
-    let names: Vec<&str> = failing
-        .iter()
-        .map(|&i| verdict.views[i].name.as_str())
-        .collect();
-    phrases.push(format!("views that differ: {}", names.join(", ")));
-    // Per term, whether every view that shows it alone matches.
-    let mut terms: Vec<(&str, bool, Vec<&str>)> = Vec::new();
-    for (i, view) in references.views.iter().enumerate() {
-        let Some(term) = view.isolates else { continue };
-        let passes = verdict.views[i].passes();
-        match terms.iter_mut().find(|(t, ..)| *t == term) {
-            Some((_, all, names)) => {
-                *all &= passes;
-                names.push(&view.name);
-            }
-            None => terms.push((term, passes, vec![&view.name])),
-        }
-    }
-    for (term, passes, names) in terms {
-        let result = if passes { "matches" } else { "differs" };
-        phrases.push(format!(
-            "{term} alone {result} (views: {})",
-            names.join(", ")
-        ));
-    }
-    let index = |name: &str| references.views.iter().position(|v| v.name == name);
-    if let (Some(d), Some(l)) = (index("default"), index(LIGHT_BEHIND_CAMERA)) {
-        let student = Difference::of(&frames[d], &frames[l]);
-        let answer = Difference::of(&references.expected[d], &references.expected[l]);
-        if student.passes() && !answer.passes() {
-            phrases
-                .push("it does not depend on the light (moving the light changes nothing)".into());
-        }
-    }
-    let non_finite = verdict.non_finite();
-    if non_finite > 0 {
-        phrases.push(format!(
-            "{non_finite} pixels are NaN or infinite (a division by zero, or pow or sqrt of a negative number?)"
-        ));
-    }
-    // Over the pixels that differ: brighter or darker, black, or the background.
-    let (mut differing, mut black, mut background, mut signed) = (0usize, 0usize, 0usize, 0f64);
-    for &i in &failing {
-        let (frame, expected) = (&frames[i], &references.expected[i]);
-        let clear = *expected.get_pixel(0, 0);
-        for (p, q) in frame.pixels().zip(expected.pixels()) {
-            let most = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap_or(0);
-            if most <= P99_CODES {
-                continue;
-            }
-            differing += 1;
-            black += (p.0 == [0, 0, 0]) as usize;
-            background += (*p == clear) as usize;
-            let luma = |c: &image::Rgb<u8>| {
-                0.2126 * c[0] as f64 + 0.7152 * c[1] as f64 + 0.0722 * c[2] as f64
-            };
-            signed += luma(p) - luma(q);
-        }
-    }
-    if differing > 0 {
-        let share = |n: usize| n * 100 / differing;
-        let mean = signed / differing as f64;
-        if share(black) >= 50 {
-            phrases.push(format!(
-                "black where the answer is not ({} % of the pixels that differ)",
-                share(black)
-            ));
-        } else if share(background) >= 50 {
-            phrases.push(format!(
-                "the background shows where the model should be ({} % of the pixels that differ): fragments discarded, or alpha 0?",
-                share(background)
-            ));
-        } else if mean.abs() >= 2.0 {
-            let word = if mean < 0.0 { "darker" } else { "brighter" };
-            phrases.push(format!(
-                "{word} than the answer, by {:.0} codes on average where it differs",
-                mean.abs()
-            ));
-        } else {
-            phrases.push(
-                "neither darker nor brighter on average: the light falls in other places".into(),
-            );
-        }
-    }
-    // Had it been the previous step's picture, that would have been named.
-    if references.candidates.iter().any(|(c, _)| c.previous_step) {
-        phrases.push(
-            "it is not the previous step's picture either: this section's change is made, but differs"
-                .into(),
-        );
-    }
-    phrases
 }
 
 /// One line or a few: pass, or fail and what it looks like, or what differs.
@@ -330,6 +232,9 @@ pub fn summary(verdict: &Verdict) -> String {
             "It looks like {} (mean {:.2} codes from that, {:.2} from the step's): see the lab's section {}.",
             looks.candidate.title, looks.distance, looks.distance_to_step, looks.candidate.section
         );
+        if let Some(unchanged) = &verdict.unchanged {
+            let _ = writeln!(text, "{unchanged}");
+        }
     } else {
         let _ = writeln!(text, "No known mistake matches. What differs:");
         for phrase in &verdict.differs {
