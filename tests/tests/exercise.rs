@@ -323,9 +323,11 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
         // The views a step's section makes tell something, from that step on.
         let wanted: &[(&str, usize)] = &[
             ("alpha 0.5", 1),
+            ("textured sphere, alpha 0.6", 1),
             ("coarse mesh", 2),
             (views::LIGHT_BEHIND_CAMERA, 2),
             ("specular alone", 5),
+            ("specular map", 5),
             ("mirror alone", 8),
             ("mirror alone on the Debug cube map", 8),
             ("emissive varied", 9),
@@ -338,8 +340,10 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
                 "step {n}: {name} in {names:?}"
             );
         }
-        let coarse = first.iter().find(|v| v.name == "coarse mesh");
-        assert!(coarse.is_none_or(|v| v.model.as_ref().unwrap().is_file()));
+        // The views of another model name a bundled file.
+        for view in first.iter().filter(|v| v.model.is_some()) {
+            assert!(view.model.as_ref().unwrap().is_file(), "{view:?}");
+        }
         // Figures that change only the shader, or repeat another's settings, add none.
         let figure_views = names.iter().filter(|n| n.starts_with("figure ")).count();
         let want = match n {
