@@ -212,7 +212,45 @@ fn the_previous_steps_shader_is_named_as_the_missing_change() {
         .looks_like
         .map(|l| l.candidate.title)
         .unwrap_or_default();
-    assert!(!verdict.pass && named.contains("previous step"), "{named}");
+    assert!(
+        !verdict.pass && named.contains("this section's change is missing"),
+        "{named}"
+    );
+    // A comment or a blank line more is still nothing written; a line that computes a
+    // term that is zero everywhere is not, and the check says where it should show.
+    let dir = tests::scratch_dir("exercise-unchanged");
+    let previous = std::fs::read_to_string(tests::step(4).fragment_shader).unwrap();
+    let commented = dir.join("commented.glsl");
+    std::fs::write(
+        &commented,
+        previous.replace("void main()", "// TODO: §5\n\nvoid main()"),
+    )
+    .unwrap();
+    let zero = dir.join("zero.glsl");
+    std::fs::write(
+        &zero,
+        previous.replace(
+            "    fragmentColor = vec4(outgoingLight",
+            "    outgoingLight += material_specular_color * max(0.0, -1.0 - incomingIntensity);\n    fragmentColor = vec4(outgoingLight",
+        ),
+    )
+    .unwrap();
+    let cap = Duration::from_secs(60);
+    let verdict = check(&references, 5, &commented, cap).unwrap();
+    let title = verdict.looks_like.unwrap().candidate.title;
+    assert!(
+        title.contains("this section's change is missing"),
+        "{title}"
+    );
+    assert_eq!(verdict.unchanged, None);
+    let verdict = check(&references, 5, &zero, cap).unwrap();
+    let said = exercise::summary(&verdict);
+    assert!(
+        said.contains("this section's term adds nothing anywhere")
+            && !said.contains("change is missing")
+            && said.contains("largest in the view `specular"),
+        "{said}"
+    );
 }
 
 #[test]
@@ -285,9 +323,11 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
         // The views a step's section makes tell something, from that step on.
         let wanted: &[(&str, usize)] = &[
             ("alpha 0.5", 1),
+            ("textured sphere, alpha 0.6", 1),
             ("coarse mesh", 2),
             (views::LIGHT_BEHIND_CAMERA, 2),
             ("specular alone", 5),
+            ("specular map", 5),
             ("mirror alone", 8),
             ("mirror alone on the Debug cube map", 8),
             ("emissive varied", 9),
@@ -300,8 +340,10 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
                 "step {n}: {name} in {names:?}"
             );
         }
-        let coarse = first.iter().find(|v| v.name == "coarse mesh");
-        assert!(coarse.is_none_or(|v| v.model.as_ref().unwrap().is_file()));
+        // The views of another model name a bundled file.
+        for view in first.iter().filter(|v| v.model.is_some()) {
+            assert!(view.model.as_ref().unwrap().is_file(), "{view:?}");
+        }
         // Figures that change only the shader, or repeat another's settings, add none.
         let figure_views = names.iter().filter(|n| n.starts_with("figure ")).count();
         let want = match n {
