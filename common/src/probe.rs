@@ -268,11 +268,30 @@ pub fn difference(r: &PixelProbe, screen: [u8; 3]) -> Option<Difference> {
     }
 }
 
-/// A scalar or vector the way the probe prints it.
+/// A scalar or vector the way the probe prints it (a clamped term: its clamped value).
 pub fn format_value(value: &Value) -> String {
     match value {
-        Value::Scalar(v) => format!("{v:.4}"),
+        Value::Scalar(v) | Value::Clamped { value: v, .. } => format!("{v:.4}"),
         Value::Vector(v) | Value::Colour(v) => vector(*v),
+    }
+}
+
+/// The dot product a clamp cut off, where `max(0.0, dot)` made a term 0 (or NaN stayed):
+/// the raw value says why the term is 0 (the light behind the surface, or a vector the
+/// wrong way round).
+pub fn raw_of(value: &Value) -> Option<f64> {
+    match value {
+        Value::Clamped { value, raw } if raw != value => Some(*raw),
+        _ => None,
+    }
+}
+
+/// As [`format_value`], with the raw value beside a clamped one: `0.0000 (raw dot =
+/// -0.4200)`.
+pub fn format_with_raw(value: &Value) -> String {
+    match raw_of(value) {
+        Some(raw) => format!("{} (raw dot = {raw:.4})", format_value(value)),
+        None => format_value(value),
     }
 }
 
@@ -319,6 +338,10 @@ fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
             writeln!(out, "v2f_texCoord = ({:.4}, {:.4})", uv.x, uv.y)?;
             for (name, value) in &s.terms {
                 writeln!(out, "{name} = {}", format_value(value))?;
+                // A line of its own, so that the term's line reads as it always did.
+                if let Some(raw) = raw_of(value) {
+                    writeln!(out, "{name} (raw dot) = {raw:.4}")?;
+                }
             }
             let c = s.colour;
             writeln!(

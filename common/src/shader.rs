@@ -10,6 +10,7 @@ use glow::HasContext;
 
 use crate::files;
 
+pub(crate) mod locals;
 mod macros;
 
 /// Where the lab's vertex attributes live; the lab's ObjModel binds these names.

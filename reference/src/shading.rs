@@ -164,6 +164,30 @@ pub enum Value {
     Vector(DVec3),
     /// Light or a material's colour: shown with a swatch.
     Colour(DVec3),
+    /// `max(0.0, raw)` of a dot product: `value` is what the shader goes on with, `raw`
+    /// the dot product before the clamp, which says why a clamped term is 0.
+    Clamped {
+        value: f64,
+        raw: f64,
+    },
+}
+
+impl Value {
+    /// The value the shader goes on with (a clamped term's clamped value).
+    pub fn components(&self) -> Vec<f64> {
+        match self {
+            Value::Scalar(v) | Value::Clamped { value: v, .. } => vec![*v],
+            Value::Vector(v) | Value::Colour(v) => v.to_array().to_vec(),
+        }
+    }
+}
+
+/// A clamped dot product as [`Value::Clamped`].
+fn clamped(raw: f64) -> Value {
+    Value::Clamped {
+        value: max0(raw),
+        raw,
+    }
 }
 
 /// The colour step `step` (1 to 9) writes for one fragment (its alpha is
@@ -200,8 +224,9 @@ pub fn shade_recorded(
     let d = directions(input, light, formulas);
     record("viewSpaceDirToLight", Vector(d.to_light));
     record("viewSpaceNormal", Vector(d.normal));
-    let incoming_intensity = max0(d.normal.dot(d.to_light));
-    record("incomingIntensity", Scalar(incoming_intensity));
+    let incoming_dot = d.normal.dot(d.to_light);
+    let incoming_intensity = max0(incoming_dot);
+    record("incomingIntensity", clamped(incoming_dot));
     let incoming_light = incoming_intensity * light.colour_and_intensity;
     record("incomingLight", Colour(incoming_light));
     let ambient = light.ambient_colour_and_intensity;
@@ -225,8 +250,9 @@ pub fn shade_recorded(
     } else {
         1.0
     };
-    let cos_half_normal = max0(d.half_vector.dot(d.normal));
-    record("cosHalfNormal", Scalar(cos_half_normal));
+    let half_normal_dot = d.half_vector.dot(d.normal);
+    let cos_half_normal = max0(half_normal_dot);
+    record("cosHalfNormal", clamped(half_normal_dot));
     let specular_intensity = normalization * blinn_phong_lobe(cos_half_normal, exponent, formulas);
     record("specularIntensity", Scalar(specular_intensity));
     let material_specular = textures.specular(input.tex_coord) * material.specular;
