@@ -29,7 +29,7 @@ use crate::headless::HeadlessContext;
 use crate::lab::Lab;
 use crate::step::Step;
 use check::{References, Verdict, CHECK_SIZE, MAX_CODES, P99_CODES};
-pub use pixel::explain;
+pub use pixel::{explain, explain_with_yours};
 pub use verdict::summary;
 
 /// The environment variable that moves the exercises folder (`--exercise` files).
@@ -293,15 +293,17 @@ impl Scene {
     }
 
     /// Checks `shader` (rendered by a child, as `--check` does) and explains the verdict
-    /// at its worst pixel; `text` is the table `--check` prints.
-    pub(crate) fn judge(&self, shader: &Path) -> Judged {
+    /// at its worst pixel, the student's own variables beside the answer's terms;
+    /// `text` is the table `--check` prints.
+    pub(crate) fn judge(&mut self, shader: &Path) -> Judged {
         match check_file(&self.references, &step_child, shader, child::RENDER_CAP) {
             Outcome::Failed(failure) => Judged {
                 text: format!("Check of {}: FAIL: {failure}\n", shader.display()),
                 outcome: Outcome::Failed(failure),
             },
             Outcome::Checked(mut verdict, frames) => {
-                explain(&mut verdict, &self.references, &self.lab);
+                let gl = &self._context.gl;
+                explain_with_yours(&mut verdict, &self.references, gl, &mut self.lab, shader);
                 Judged {
                     text: table(&self.references, shader, &verdict),
                     outcome: Outcome::Checked(verdict, frames),
@@ -319,7 +321,7 @@ pub(crate) struct Judged {
 
 /// `--check FILE`: prints the table, writes the report; true when every view passes.
 pub(crate) fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
-    let scene = Scene::new(step)?;
+    let mut scene = Scene::new(step)?;
     let judged = scene.judge(shader);
     let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
     let (frames, pass): (&[image::RgbImage], bool) = match &judged.outcome {

@@ -12,6 +12,8 @@ use reference::sampling::srgb_code;
 use reference::shading::Value;
 pub use reference::{PixelProbe, TextureCache};
 
+pub mod yours;
+
 use crate::headless::{RenderTarget, TargetFormat};
 use crate::lab::Lab;
 use crate::obj::ObjData;

@@ -248,7 +248,7 @@ fn work(step: Step, requests: &Receiver<Request>, answers: &Sender<Answer>, wake
                 }
             }
         }
-        let Some(scene) = &scene else { continue };
+        let Some(scene) = &mut scene else { continue };
         let judged = scene.judge(&request.file);
         let name = request.file.file_name().unwrap_or_default();
         let checked = format!("{} as saved at {}", name.to_string_lossy(), request.at);
@@ -321,12 +321,7 @@ fn views_grid(ui: &mut Ui, verdict: &Verdict) {
 /// The worst pixel in a line, and a few of the answer's terms there; all of them on hover.
 fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, verdict: &Verdict) {
     let view = verdict.views.get(worst.view).map_or("", |v| &v.name);
-    let mut all = pixel::linear_line(worst).map_or(String::new(), |l| l + "\n\n");
-    if worst.terms.is_empty() {
-        all += worst.terms_error.as_deref().unwrap_or_default();
-    } else {
-        all += &format!("The answer's quantities there:\n{}", worst.terms.join("\n"));
-    }
+    let all = pixel::hover_text(worst);
     ui.label(pixel::headline(worst, view)).on_hover_text(&all);
     let key = pixel::key_lines(worst);
     if !key.is_empty() {

@@ -15,7 +15,9 @@ use super::verdict::{Verdict, WorstPixel};
 use super::views::View;
 use crate::files;
 use crate::lab::{step_defaults, Lab};
+use crate::model::Model;
 use crate::obj::ObjData;
+use crate::probe::yours::{self, Copies, Yours};
 use crate::probe::{reference_lines, PixelProbe, TextureCache};
 use crate::settings::Settings;
 use crate::settings_file;
@@ -53,6 +55,7 @@ pub(crate) fn worst_in(
         student_linear: None,
         terms: Vec::new(),
         terms_error: None,
+        yours: Vec::new(),
     })
 }
 
@@ -92,12 +95,54 @@ fn answer_at(step: &Step, model: &ObjData, view: &View, [x, y]: [u32; 2]) -> Res
 /// Fills in the answer's terms at the verdict's worst pixel, from the reference; `lab`
 /// is the one `references` were rendered with (its model is the views' model).
 pub fn explain(verdict: &mut Verdict, references: &References, lab: &Lab) {
+    answer_terms(verdict, references, lab);
+}
+
+/// [`explain`], and beside the answer's terms the student's own: each local variable of
+/// `shader`'s `main` at the worst pixel, written out by a copy of the shader drawn with
+/// `lab` on the view's scene. The student's shader has rendered every view in the
+/// check's child by now, so one pixel of a copy of it ends in time.
+pub fn explain_with_yours(
+    verdict: &mut Verdict,
+    references: &References,
+    gl: &glow::Context,
+    lab: &mut Lab,
+    shader: &Path,
+) {
+    let probe = answer_terms(verdict, references, lab);
     let Some(worst) = verdict.worst_pixel.as_mut() else {
         return;
     };
     let Some(view) = references.views.get(worst.view) else {
         return;
     };
+    let read = (|| -> Result<Yours, String> {
+        let source = crate::shader::read_source(shader).map_err(|e| format!("{e:#}"))?;
+        let mut copies = Copies::build(gl, shader, &source);
+        let pixel = [worst.x, worst.y];
+        let read = with_view(gl, lab, view, |gl, lab| {
+            Ok(copies.read(gl, lab, CHECK_SIZE, pixel))
+        });
+        copies.delete(gl);
+        read.map_err(|e| format!("{e:#}"))?
+    })();
+    let terms = match &probe {
+        Some(PixelProbe {
+            seen: Seen::Surface(s),
+            ..
+        }) => &s.terms[..],
+        _ => &[],
+    };
+    worst.yours = match read {
+        Ok(yours) => yours::lines(&yours::compare(&yours, terms), &yours),
+        Err(why) => vec![format!("(cannot read your variables: {why})")],
+    };
+}
+
+/// Fills in the answer's terms; the probe they come from, where it could be made.
+fn answer_terms(verdict: &mut Verdict, references: &References, lab: &Lab) -> Option<PixelProbe> {
+    let worst = verdict.worst_pixel.as_mut()?;
+    let view = references.views.get(worst.view)?;
     match answer_at(&references.step, &lab.model.data, view, [worst.x, worst.y]) {
         Ok(probe) => {
             worst.terms = reference_lines(&probe)
@@ -109,9 +154,49 @@ pub fn explain(verdict: &mut Verdict, references: &References, lab: &Lab) {
                     .terms
                     .push("(no surface here: the answer shows the background)".into());
             }
+            Some(probe)
         }
-        Err(error) => worst.terms_error = Some(format!("{error:#}")),
+        Err(error) => {
+            worst.terms_error = Some(format!("{error:#}"));
+            None
+        }
     }
+}
+
+/// Runs `f` with `lab` showing `view` (its settings, cube map and model) as the check
+/// renders it; everything is put back after.
+fn with_view<T>(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    view: &View,
+    f: impl FnOnce(&glow::Context, &mut Lab) -> Result<T>,
+) -> Result<T> {
+    let saved = lab.settings.clone();
+    let mut other = match &view.model {
+        Some(path) => Some(Model::load(gl, path)?),
+        None => None,
+    };
+    if let Some(model) = other.as_mut() {
+        std::mem::swap(&mut lab.model, model);
+    }
+    let result = (|| {
+        let mut settings = view_settings(&lab.defaults(), view)?;
+        settings.fragment_shader = saved.fragment_shader.clone();
+        if settings.environment != lab.settings.environment {
+            lab.set_environment(gl, &settings.environment)?;
+        }
+        lab.settings = settings;
+        f(gl, lab)
+    })();
+    if let Some(mut model) = other {
+        std::mem::swap(&mut lab.model, &mut model);
+        model.delete(gl);
+    }
+    if lab.settings.environment != saved.environment {
+        lab.set_environment(gl, &saved.environment)?;
+    }
+    lab.settings = saved;
+    result
 }
 
 /// The quantities the panel shows of the worst pixel: the surface, then the step's
@@ -147,21 +232,50 @@ pub(crate) fn linear_line(worst: &WorstPixel) -> Option<String> {
 }
 
 /// The key lines of the terms (see [`KEY_TERMS`]); step 1's only term where it has none.
-pub(crate) fn key_lines(worst: &WorstPixel) -> Vec<&str> {
+/// A clamped term has its raw value beside it: `incomingIntensity = 0.0000 (raw dot =
+/// -0.4200)`.
+pub(crate) fn key_lines(worst: &WorstPixel) -> Vec<String> {
     let name = |line: &str| line.split(" = ").next().unwrap_or_default().to_string();
-    let mut lines: Vec<&str> = (worst.terms.iter())
-        .filter(|l| KEY_TERMS.contains(&name(l).as_str()))
-        .map(String::as_str)
+    let with_raw = |i: usize| {
+        let line = &worst.terms[i];
+        let raw = format!("{} (raw dot) = ", name(line));
+        match worst.terms.get(i + 1).and_then(|l| l.strip_prefix(&raw)) {
+            Some(value) => format!("{line} (raw dot = {value})"),
+            None => line.clone(),
+        }
+    };
+    let mut lines: Vec<String> = (0..worst.terms.len())
+        .filter(|&i| KEY_TERMS.contains(&name(&worst.terms[i]).as_str()))
+        .map(with_raw)
         .collect();
     if lines.len() <= 1 {
         lines.extend(
             (worst.terms.iter())
                 .filter(|l| l.starts_with("materialDiffuse ="))
-                .map(String::as_str),
+                .cloned(),
         );
     }
     lines
 }
+
+/// What the panel shows on hovering the worst pixel: the student's linear value, the
+/// answer's terms, and the student's own variables beside them.
+pub(crate) fn hover_text(worst: &WorstPixel) -> String {
+    let mut all = linear_line(worst).map_or(String::new(), |l| l + "\n\n");
+    if worst.terms.is_empty() {
+        all += worst.terms_error.as_deref().unwrap_or_default();
+    } else {
+        all += &format!("The answer's quantities there:\n{}", worst.terms.join("\n"));
+    }
+    if !worst.yours.is_empty() {
+        all += &format!("\n\n{YOURS}\n{}", worst.yours.join("\n"));
+    }
+    all
+}
+
+/// The heading of the student's own variables.
+const YOURS: &str = "Your shader's variables there (the GPU's values, each written out by a copy \
+                     of your shader), beside the answer's terms of the same name:";
 
 /// The report's block on the worst pixel: where, both values, and every term there.
 pub(crate) fn report_block(verdict: &Verdict, references: &References) -> String {
@@ -188,6 +302,12 @@ pub(crate) fn report_block(verdict: &Verdict, references: &References) -> String
     }
     for line in &worst.terms {
         let _ = writeln!(text, "  {line}");
+    }
+    if !worst.yours.is_empty() {
+        let _ = writeln!(text, "{YOURS}");
+        for line in &worst.yours {
+            let _ = writeln!(text, "  {line}");
+        }
     }
     if let Some(view) = references.views.get(worst.view) {
         let _ = write!(

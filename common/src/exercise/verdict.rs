@@ -123,6 +123,9 @@ pub struct WorstPixel {
     pub terms: Vec<String>,
     /// Why the terms could not be computed, if they could not.
     pub terms_error: Option<String>,
+    /// The student's own variables there beside the answer's terms, a line each (see
+    /// [`crate::probe::yours`]); empty where they were not read.
+    pub yours: Vec<String>,
 }
 
 impl WorstPixel {

@@ -3,7 +3,9 @@
 //! drew. The reference runs on a thread of its own, so the frame does not wait for it;
 //! the GPU's value is that one pixel shaded into a float target after the frame, and
 //! both are computed again only when something they depend on changed (while it keeps
-//! changing, four times a second).
+//! changing, four times a second). Beside them, the GPU's value of each local variable
+//! of the running shader's `main` there, from copies of the shader built once per text
+//! ([`crate::probe::yours`]).
 
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
@@ -14,9 +16,11 @@ use anyhow::Result;
 use crate::headless::{read_rgb8, read_rgba32f, RenderTarget, TargetFormat};
 use crate::lab::Lab;
 use crate::obj::ObjData;
+use crate::probe::yours::{self, Copies, Yours};
 use crate::probe::{PixelProbe, Probe, TextureCache};
 use crate::settings::Settings;
 use crate::ui::pixel::Shown;
+use reference::pixel::Seen;
 
 use super::redraw::Redraw;
 
@@ -188,6 +192,10 @@ pub(super) struct Pixel {
     gpu_took: Duration,
     screen: Option<(u64, [u8; 3])>,
     gpu: Option<(u64, [f32; 4])>,
+    /// The running shader's variables at the pixel, and the copies that read them with
+    /// the file and text they were made from.
+    yours: Option<(u64, Result<Yours, String>)>,
+    copies: Option<(std::path::PathBuf, String, Copies)>,
     /// The GPU's float value is still to be read for the current generation.
     gpu_due: bool,
     /// The generation when the pixel was pinned: older answers are another pixel's.
@@ -223,6 +231,7 @@ impl Pixel {
         self.reference = None;
         self.screen = None;
         self.gpu = None;
+        self.yours = None;
     }
 
     pub(super) fn unpin(&mut self) {
@@ -256,6 +265,7 @@ impl Pixel {
             reference: self.reference.as_ref().map(|(_, r)| r.clone()),
             gpu: self.gpu.map(|(_, v)| v),
             screen: self.screen.map(|(_, v)| v),
+            yours: self.yours.as_ref().map(|(_, y)| y.clone()),
             updating: !(self.reference.as_ref().is_some_and(|(g, _)| current(g))
                 && self.gpu.is_some_and(|(g, _)| current(&g))),
         })
@@ -329,10 +339,45 @@ impl Pixel {
                 Ok(value) => self.gpu = Some((self.generation, value)),
                 Err(e) => eprintln!("warning: cannot read the pinned pixel's value: {e:#}"),
             }
+            let yours = self.read_yours(gl, lab, size, pixel);
+            self.yours = Some((self.generation, yours));
             return true;
         }
         self.tell_complete();
         false
+    }
+
+    /// The running shader's variables at `pixel`, from its copies, made again when its
+    /// file or text changed. While the file's last save does not build, the copies of
+    /// the last good text (the one running) are kept.
+    fn read_yours(
+        &mut self,
+        gl: &glow::Context,
+        lab: &mut Lab,
+        size: [u32; 2],
+        pixel: [u32; 2],
+    ) -> Result<Yours, String> {
+        let path = lab.fragment_shader().to_path_buf();
+        let same_file = self.copies.as_ref().is_some_and(|(p, ..)| *p == path);
+        if !(same_file && lab.reloader.error.is_some()) {
+            let source = crate::shader::read_source(&path).map_err(|e| format!("{e:#}"))?;
+            let current =
+                (self.copies.as_ref()).is_some_and(|(p, s, _)| *p == path && *s == source);
+            if !current {
+                if let Some((.., old)) = self.copies.take() {
+                    old.delete(gl);
+                }
+                if lab.reloader.error.is_some() {
+                    return Err("the file's last save does not build: its variables show \
+                                after a save that builds"
+                        .into());
+                }
+                let copies = Copies::build(gl, &path, &source);
+                self.copies = Some((path, source, copies));
+            }
+        }
+        let (.., copies) = self.copies.as_mut().ok_or("no copies")?;
+        copies.read(gl, lab, size, pixel)
     }
 
     /// Once the panel has shown a generation's values complete: prints the pixel's text
@@ -356,6 +401,10 @@ impl Pixel {
                 screen,
             };
             print!("pinned pixel:\n{probe}");
+            if let (Some((_, Ok(y))), Seen::Surface(s)) = (&self.yours, &reference.seen) {
+                let lines = yours::lines(&yours::compare(y, &s.terms), y);
+                print!("your shader's variables:\n{}\n", lines.join("\n"));
+            }
         }
         if std::env::var_os("SHADING_LAB_MARK_PROBE").is_some() {
             let ms = |d: Duration| d.as_secs_f64() * 1000.0;
@@ -366,6 +415,9 @@ impl Pixel {
 
     pub(super) fn delete(&self, gl: &glow::Context) {
         self.gpu_pixel.delete(gl);
+        if let Some((.., copies)) = &self.copies {
+            copies.delete(gl);
+        }
     }
 }
 
