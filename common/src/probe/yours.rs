@@ -16,8 +16,11 @@ use crate::shader::locals::{self, Local, NOT_CAPTURED};
 use crate::shader::{build_program, read_source, Program};
 
 /// A term agrees with the answer's within this, absolute or relative to its size: far
-/// above f32 against f64 arithmetic and texture filtering, far below a wrong formula.
+/// above f32 against f64 arithmetic, far below a wrong formula.
 pub const TOLERANCE: f64 = 0.005;
+/// The same for a colour, which may come from a texture: the GPU may filter a texel
+/// from other mip levels than the reference's exact level of detail.
+pub const COLOUR_TOLERANCE: f64 = 0.02;
 
 /// One of the student's variables at the pixel.
 #[derive(Clone, Debug, PartialEq)]
@@ -136,6 +139,16 @@ impl Copies {
         };
         let target = &*self.target.insert(target);
         let at = [pixel[0], height.saturating_sub(1 + pixel[1])];
+        // A copy may sample what the running shader does not (a variable it computes
+        // but never uses): load that first, as the lab loads what a shader reads.
+        let built = self.locals.iter().filter_map(|(_, p)| p.as_ref().ok());
+        for program in built.flatten() {
+            let (_, warnings) = lab.model.load_maps(gl, |s| program.is_active(s));
+            lab.messages.extend(warnings);
+            lab.environment
+                .load_for(gl, program)
+                .map_err(|e| format!("{e:#}"))?;
+        }
         let messages = lab.messages.len();
         let mut draw = |program: &mut Program| {
             std::mem::swap(&mut lab.program, program);
@@ -222,8 +235,8 @@ pub struct Compared {
     pub first: bool,
 }
 
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= TOLERANCE * b.abs().max(1.0) || (a.is_nan() && b.is_nan())
+fn close(a: f64, b: f64, tolerance: f64) -> bool {
+    (a - b).abs() <= tolerance * b.abs().max(1.0) || (a.is_nan() && b.is_nan())
 }
 
 /// The student's terms beside the answer's `terms` (by GLSL name), the first that
@@ -236,8 +249,12 @@ pub fn compare(yours: &Yours, terms: &[(&'static str, Value)]) -> Vec<Compared> 
             let agreement = match (&term.read, &answer) {
                 (Read::Value(v), Some(a)) => {
                     let theirs = a.components();
+                    let tolerance = match a {
+                        Value::Colour(_) => COLOUR_TOLERANCE,
+                        _ => TOLERANCE,
+                    };
                     let same = |w: &[f64]| {
-                        v.len() == w.len() && v.iter().zip(w).all(|(a, b)| close(*a, *b))
+                        v.len() == w.len() && v.iter().zip(w).all(|(a, b)| close(*a, *b, tolerance))
                     };
                     match (same(&theirs), a) {
                         (true, _) => Agreement::Same,
