@@ -20,6 +20,10 @@ pub const NOT_CAPTURED: f32 = -1.0e30;
 const RENAMED_MAIN: &str = "shadingLabStudentMain_";
 const CAPTURED: &str = "shadingLabCaptured_";
 
+mod tokens;
+
+use tokens::{closing, tokens, Token, KEYWORDS};
+
 /// A local variable of `main`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Local {
@@ -62,122 +66,6 @@ pub struct Locals {
     block_ends: Vec<usize>,
     /// `return`, `break` and `continue` statements in `main`: byte ranges.
     exits: Vec<(usize, usize)>,
-}
-
-#[derive(Clone, Copy, Debug)]
-struct Token<'a> {
-    text: &'a str,
-    start: usize,
-    line: u32,
-}
-
-impl Token<'_> {
-    fn end(&self) -> usize {
-        self.start + self.text.len()
-    }
-    fn is_ident(&self) -> bool {
-        (self.text.as_bytes().first()).is_some_and(|b| b.is_ascii_alphabetic() || *b == b'_')
-    }
-}
-
-const OPERATORS: [&str; 20] = [
-    "<<=", ">>=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "++", "--", "==", "!=",
-    "<=", ">=", "&&", "||", "^^", "<<",
-];
-
-/// GLSL's words that begin a statement or qualify a type, never a type or a variable.
-const KEYWORDS: [&str; 22] = [
-    "return", "break", "continue", "discard", "if", "else", "for", "while", "do", "switch",
-    "case", "default", "const", "in", "out", "inout", "uniform", "highp", "mediump", "lowp",
-    "precise", "invariant",
-];
-
-/// The tokens of `source` outside comments and preprocessor lines.
-fn tokens(source: &str) -> Vec<Token<'_>> {
-    let bytes = source.as_bytes();
-    let mut out = Vec::new();
-    let (mut i, mut line, mut line_start) = (0, 1u32, true);
-    while i < bytes.len() {
-        let b = bytes[i];
-        let next = bytes.get(i + 1).copied();
-        if b == b'\n' {
-            (line, line_start, i) = (line + 1, true, i + 1);
-        } else if b.is_ascii_whitespace() {
-            i += 1;
-        } else if b == b'/' && next == Some(b'/') {
-            while i < bytes.len() && bytes[i] != b'\n' {
-                i += 1;
-            }
-        } else if b == b'/' && next == Some(b'*') {
-            i += 2;
-            while i < bytes.len() && !(bytes[i] == b'*' && bytes.get(i + 1) == Some(&b'/')) {
-                line += (bytes[i] == b'\n') as u32;
-                i += 1;
-            }
-            i = (i + 2).min(bytes.len());
-        } else if b == b'#' && line_start {
-            // A directive, with its continuation lines.
-            while i < bytes.len() && bytes[i] != b'\n' {
-                if bytes[i] == b'\\' && bytes.get(i + 1) == Some(&b'\n') {
-                    line += 1;
-                    i += 1;
-                }
-                i += 1;
-            }
-        } else {
-            line_start = false;
-            let start = i;
-            if b.is_ascii_alphanumeric() || b == b'_' || (b == b'.' && next.is_some_and(|n| n.is_ascii_digit())) {
-                let number = !(b.is_ascii_alphabetic() || b == b'_');
-                while i < bytes.len() {
-                    let c = bytes[i];
-                    let exponent_sign = number
-                        && (c == b'+' || c == b'-')
-                        && matches!(bytes[i - 1], b'e' | b'E');
-                    if c.is_ascii_alphanumeric() || c == b'_' || (number && c == b'.') || exponent_sign {
-                        i += 1;
-                    } else {
-                        break;
-                    }
-                }
-            } else if b >= 0x80 {
-                while i < bytes.len() && bytes[i] >= 0x80 {
-                    i += 1;
-                }
-            } else {
-                let rest = &source[i..];
-                i += (OPERATORS.iter().find(|op| rest.starts_with(**op))).map_or(1, |op| op.len());
-            }
-            out.push(Token {
-                text: &source[start..i],
-                start,
-                line,
-            });
-        }
-    }
-    out
-}
-
-/// The index of the bracket that closes the one at `open` (`(`/`)`, `{`/`}`, `[`/`]`).
-fn closing(tokens: &[Token], open: usize) -> Option<usize> {
-    let (o, c) = match tokens.get(open)?.text {
-        "(" => ("(", ")"),
-        "{" => ("{", "}"),
-        "[" => ("[", "]"),
-        _ => return None,
-    };
-    let mut depth = 0usize;
-    for (i, t) in tokens.iter().enumerate().skip(open) {
-        if t.text == o {
-            depth += 1;
-        } else if t.text == c {
-            depth -= 1;
-            if depth == 0 {
-                return Some(i);
-            }
-        }
-    }
-    None
 }
 
 /// The components of a type the copy can write out, or why it cannot.
@@ -460,58 +348,4 @@ fn widened(local: &Local, part: usize) -> Option<String> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    const SHADER: &str = "#version 330\n\
-        out vec4 fragmentColor; // the colour\n\
-        uniform vec3 c;\n\
-        float helper(float x, out float y) { float t = x; y = t; return t; }\n\
-        void main()\n\
-        {\n\
-            /* vec3 commented = vec3(1); */\n\
-            vec3 a = c * 2.0, b;\n\
-            float later;\n\
-            b = a;\n\
-            if (a.x > 0.0) { float inBranch = 1.0; later = inBranch; } else later = 2.0;\n\
-            mat3 m = mat3(1.0);\n\
-            for (int i = 0; i < 3; i++) { later += 1.0; }\n\
-            if (later > 9.0) return;\n\
-            vec4 all = vec4(a, later);\n\
-            fragmentColor = all;\n\
-        }\n";
-
-    #[test]
-    fn finds_mains_locals_in_order_with_their_lines() {
-        let locals = parse(SHADER).unwrap();
-        let names: Vec<(&str, u32)> = (locals.locals.iter())
-            .map(|l| (l.name.as_str(), l.line))
-            .collect();
-        assert_eq!(
-            names,
-            [("a", 8), ("b", 8), ("later", 9), ("inBranch", 11), ("m", 12), ("all", 15)]
-        );
-        assert_eq!(locals.output, "fragmentColor");
-        assert!(locals.locals[4].unwritable.as_deref().unwrap().contains("matrix"));
-        assert_eq!(locals.locals[5].parts(), 2);
-    }
-
-    #[test]
-    fn a_copy_captures_at_the_blocks_end_and_before_each_exit() {
-        let locals = parse(SHADER).unwrap();
-        let copy = locals.variant(SHADER, Some((2, 0)));
-        assert_eq!(copy.lines().count(), SHADER.lines().count() + 6, "{copy}");
-        assert!(copy.contains("if (later > 9.0) { shadingLabCaptured_ = vec3(float(later), 0.0, 0.0); return; }"), "{copy}");
-        assert!(copy.contains("shadingLabCaptured_ = vec3(float(later), 0.0, 0.0); }\n\nvoid main()"), "{copy}");
-        assert!(copy.contains("void shadingLabStudentMain_()"), "{copy}");
-        // The branch's variable: at its own block's end.
-        let copy = locals.variant(SHADER, Some((3, 0)));
-        assert!(copy.contains("later = inBranch; shadingLabCaptured_ = vec3(float(inBranch), 0.0, 0.0); }"), "{copy}");
-    }
-
-    #[test]
-    fn a_shader_without_main_or_output_says_so() {
-        assert!(parse("void f() {}").unwrap_err().contains("main"));
-        assert!(parse("void main() { }").unwrap_err().contains("out vec4"));
-    }
-}
+mod tests;
