@@ -15,7 +15,7 @@ mod text;
 pub mod yours;
 
 pub(crate) use text::vector;
-pub use text::{format_value, format_with_raw, raw_of, reference_lines};
+pub use text::{format_value, format_with_raw, probe_lines, raw_of, reference_lines};
 
 use crate::headless::{RenderTarget, TargetFormat};
 use crate::lab::Lab;
@@ -276,7 +276,7 @@ pub fn difference(r: &PixelProbe, screen: [u8; 3]) -> Option<Difference> {
 impl fmt::Display for Probe {
     /// One quantity a line, `name = value`, in the shader's order: a stable format.
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        let mut out = reference_lines(&self.reference);
+        let mut out = probe_lines(&self.reference);
         let r = &self.reference;
         let g = self.gpu;
         writeln!(

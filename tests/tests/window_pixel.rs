@@ -20,7 +20,9 @@ const CHILD: &str = "SHADING_LAB_TEST_WINDOW_PIXEL";
 /// The window in logical pixels: the 400-point panel and a 200×320 view.
 const WINDOW: [u32; 2] = [600, 320];
 
-/// The lines the window printed for one pin, from `material = ` to its last line.
+/// The lines the window printed for one pin, from `material = ` to its last line; on a
+/// surface, then the running shader's variables there, to the line that names the first
+/// that differs.
 fn pinned_lines(s: &Session) -> Vec<String> {
     s.output_line(|l| l == "pinned pixel:");
     let mut lines = Vec::new();
@@ -30,9 +32,21 @@ fn pinned_lines(s: &Session) -> Vec<String> {
             || (line.starts_with("screen = ") && lines.iter().any(|l| l == "material = none"));
         lines.push(line);
         if last {
-            return lines;
+            break;
         }
     }
+    if lines.iter().any(|l| l.starts_with("difference = ")) {
+        assert_eq!(s.output_line(|_| true), "your shader's variables:");
+        loop {
+            let line = s.output_line(|_| true);
+            let last = line.starts_with("first differing: ");
+            lines.push(line);
+            if last {
+                break;
+            }
+        }
+    }
+    lines
 }
 
 fn value<'a>(lines: &'a [String], name: &str) -> &'a str {
@@ -130,6 +144,14 @@ fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
         ] {
             value(&ball, name); // step 5's terms, by their GLSL names
         }
+        // The step's own shader's variables, read from the GPU, agree with the answer's.
+        let first = ball.last().unwrap();
+        assert!(
+            first.starts_with("first differing: none: your 11 variables"),
+            "{ball:?}"
+        );
+        let yours = ball.iter().filter(|l| l.starts_with("line ")).count();
+        assert_eq!(yours, 11, "step 5 declares 11 locals: {ball:?}");
         let difference = value(&ball, "difference");
         let off: u8 = difference.split(' ').next().unwrap().parse().unwrap();
         assert!(

@@ -18,7 +18,7 @@ use crate::lab::{step_defaults, Lab};
 use crate::model::Model;
 use crate::obj::ObjData;
 use crate::probe::yours::{self, Copies, Yours};
-use crate::probe::{reference_lines, PixelProbe, TextureCache};
+use crate::probe::{probe_lines, PixelProbe, TextureCache};
 use crate::settings::Settings;
 use crate::settings_file;
 use crate::step::Step;
@@ -145,10 +145,7 @@ fn answer_terms(verdict: &mut Verdict, references: &References, lab: &Lab) -> Op
     let view = references.views.get(worst.view)?;
     match answer_at(&references.step, &lab.model.data, view, [worst.x, worst.y]) {
         Ok(probe) => {
-            worst.terms = reference_lines(&probe)
-                .lines()
-                .map(str::to_string)
-                .collect();
+            worst.terms = probe_lines(&probe).lines().map(str::to_string).collect();
             if matches!(probe.seen, Seen::Nothing) {
                 worst
                     .terms

@@ -41,15 +41,24 @@ pub(crate) fn vector(v: DVec3) -> String {
 }
 
 /// The reference's part of the probe's text: the pixel, its surface and the step's terms,
-/// one `name = value` a line (the check's report quotes it).
+/// one `name = value` a line (the handout's table of one pixel quotes it).
 pub fn reference_lines(r: &PixelProbe) -> String {
     let mut out = String::new();
     // Writing to a String cannot fail.
-    let _ = write_reference(&mut out, r);
+    let _ = write_reference(&mut out, r, false);
     out
 }
 
-fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
+/// [`reference_lines`] as `--probe` prints them (and the check's report quotes them):
+/// after a term that a clamp made 0, a line `NAME (raw dot) = V` with the dot product
+/// before the clamp, which says why.
+pub fn probe_lines(r: &PixelProbe) -> String {
+    let mut out = String::new();
+    let _ = write_reference(&mut out, r, true);
+    out
+}
+
+fn write_reference(out: &mut String, r: &PixelProbe, raw_lines: bool) -> fmt::Result {
     writeln!(out, "pixel = ({}, {})", r.x, r.y)?;
     match &r.seen {
         Seen::Nothing => {
@@ -79,7 +88,7 @@ fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
             for (name, value) in &s.terms {
                 writeln!(out, "{name} = {}", format_value(value))?;
                 // A line of its own, so that the term's line reads as it always did.
-                if let Some(raw) = raw_of(value) {
+                if let Some(raw) = raw_of(value).filter(|_| raw_lines) {
                     writeln!(out, "{name} (raw dot) = {raw:.4}")?;
                 }
             }

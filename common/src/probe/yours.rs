@@ -368,8 +368,8 @@ pub fn first_line(compared: &[Compared]) -> String {
                                  so none is compared: compare the values yourself"
             .into(),
         None => format!(
-            "first differing: none of the {matched} variables named as in the answer: \
-             what differs comes after them (the colour you write out?)"
+            "first differing: none: your {matched} variables named as the answer's terms \
+             agree with them"
         ),
     }
 }
