@@ -9,8 +9,13 @@ use glam::DVec3;
 use glow::HasContext;
 use reference::pixel::Seen;
 use reference::sampling::srgb_code;
-use reference::shading::Value;
 pub use reference::{PixelProbe, TextureCache};
+
+mod text;
+pub mod yours;
+
+pub(crate) use text::vector;
+pub use text::{format_value, format_with_raw, probe_lines, raw_of, reference_lines};
 
 use crate::headless::{RenderTarget, TargetFormat};
 use crate::lab::Lab;
@@ -268,88 +273,10 @@ pub fn difference(r: &PixelProbe, screen: [u8; 3]) -> Option<Difference> {
     }
 }
 
-/// A scalar or vector the way the probe prints it.
-pub fn format_value(value: &Value) -> String {
-    match value {
-        Value::Scalar(v) => format!("{v:.4}"),
-        Value::Vector(v) | Value::Colour(v) => vector(*v),
-    }
-}
-
-/// A vector as the probe prints it.
-pub(crate) fn vector(v: DVec3) -> String {
-    format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
-}
-
-/// The reference's part of the probe's text: the pixel, its surface and the step's terms,
-/// one `name = value` a line (the check's report quotes it).
-pub fn reference_lines(r: &PixelProbe) -> String {
-    let mut out = String::new();
-    // Writing to a String cannot fail.
-    let _ = write_reference(&mut out, r);
-    out
-}
-
-fn write_reference(out: &mut String, r: &PixelProbe) -> fmt::Result {
-    writeln!(out, "pixel = ({}, {})", r.x, r.y)?;
-    match &r.seen {
-        Seen::Nothing => {
-            writeln!(out, "material = none")?;
-            write_others(out, r)?;
-        }
-        Seen::LightMarker => {
-            writeln!(out, "material = light marker")?;
-            write_others(out, r)?;
-        }
-        Seen::Surface(s) => {
-            writeln!(out, "material = {}", s.material)?;
-            write_others(out, r)?;
-            for note in &s.notes {
-                writeln!(out, "note = {note}")?;
-            }
-            let n = s.input.view_space_normal;
-            writeln!(out, "v2f_viewSpaceNormal = {}", vector(n))?;
-            writeln!(out, "length(v2f_viewSpaceNormal) = {:.4}", n.length())?;
-            writeln!(
-                out,
-                "v2f_viewSpacePosition = {}",
-                vector(s.input.view_space_position)
-            )?;
-            let uv = s.input.tex_coord;
-            writeln!(out, "v2f_texCoord = ({:.4}, {:.4})", uv.x, uv.y)?;
-            for (name, value) in &s.terms {
-                writeln!(out, "{name} = {}", format_value(value))?;
-            }
-            let c = s.colour;
-            writeln!(
-                out,
-                "fragmentColor = ({:.4}, {:.4}, {:.4}, {:.4})",
-                c.x, c.y, c.z, s.alpha
-            )?;
-        }
-    }
-    Ok(())
-}
-
-/// What else may show at the pixel, if anything.
-fn write_others(out: &mut String, r: &PixelProbe) -> fmt::Result {
-    if r.others.is_empty() {
-        return Ok(());
-    }
-    let names: Vec<String> = r.others.iter().map(seen_name).collect();
-    writeln!(
-        out,
-        "edge = {} may show here instead: the pixel's centre is within 1/128 pixel of an \
-         edge, and which side the GPU draws is up to its f32 arithmetic (or, exactly on the \
-         edge, its driver)",
-        names.join(", ")
-    )
-}
-
 impl fmt::Display for Probe {
     /// One quantity a line, `name = value`, in the shader's order: a stable format.
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        let mut out = reference_lines(&self.reference);
+        let mut out = probe_lines(&self.reference);
         let r = &self.reference;
         let g = self.gpu;
         writeln!(
