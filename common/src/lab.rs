@@ -296,6 +296,7 @@ impl Lab {
             let (changed, warnings) = self.model.load_maps(gl, |s| program.is_active(s));
             self.textures_changed |= changed;
             self.messages.extend(warnings);
+            crate::reload::phases::mark("built");
         }
     }
 

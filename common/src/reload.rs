@@ -13,6 +13,8 @@ use notify::{EventKind, RecursiveMode, Watcher};
 
 use crate::shader::{build_program, read_source, Program};
 
+pub mod phases;
+
 /// What a check found.
 #[derive(Debug, PartialEq)]
 pub enum Reload {
@@ -85,6 +87,7 @@ impl ShaderReloader {
         let watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
             let Ok(event) = event else { return };
             if event.paths.iter().any(&ours) && may_be_new_text(&event.kind) {
+                phases::mark("seen");
                 let _ = sender.send(());
                 if let Some(wake) = &wake {
                     wake();
@@ -190,7 +193,10 @@ impl ShaderReloader {
         self.attempts += 1;
         let result = build_program(gl, (&self.vertex, &sources.0), (&self.fragment, &sources.1))
             .and_then(|new_program| match accept(&new_program) {
-                Ok(()) => Ok(new_program),
+                Ok(()) => {
+                    phases::mark("accepted");
+                    Ok(new_program)
+                }
                 Err(e) => {
                     new_program.delete(gl);
                     Err(e)

@@ -9,6 +9,7 @@ use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use glow::HasContext;
 
 use crate::files;
+use crate::reload::phases;
 
 mod macros;
 
@@ -41,10 +42,12 @@ pub struct Program {
 /// is refused here, before the driver runs out of memory on it.
 pub fn read_source(path: &Path) -> Result<String> {
     let (text, not_utf8) = files::read_text_lossy(path, files::Kind::Shader)?;
+    phases::mark("read");
     if let Some(warning) = not_utf8 {
         eprintln!("{warning}");
     }
     macros::check(path, &text)?;
+    phases::mark("preprocessed");
     Ok(text)
 }
 
@@ -62,6 +65,7 @@ pub fn build_program(
             return Err(e);
         }
     };
+    phases::mark("compiled");
     let program = unsafe { gl.create_program() }.map_err(|e| anyhow!(e))?;
     let linked = unsafe {
         gl.attach_shader(program, vertex_shader);
@@ -85,11 +89,9 @@ pub fn build_program(
             log.trim_end()
         ));
     }
-    Ok(Program::new(
-        gl,
-        program,
-        vec![vertex.0.into(), fragment.0.into()],
-    ))
+    let program = Program::new(gl, program, vec![vertex.0.into(), fragment.0.into()]);
+    phases::mark("linked");
+    Ok(program)
 }
 
 fn compile(gl: &glow::Context, kind: u32, path: &Path, source: &str) -> Result<glow::Shader> {

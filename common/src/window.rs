@@ -128,7 +128,15 @@ struct Running {
     start_shader: std::path::PathBuf,
     /// The program whose NaN and infinite pixels were last counted.
     counted_program: Option<glow::Program>,
+    /// After a save, no count before this: see [`NAN_COUNT_AFTER_SAVE`].
+    count_not_before: Option<Instant>,
 }
+
+/// How long after a save the window waits before counting the new program's NaN pixels.
+/// The count draws a float frame, for which llvmpipe compiles every variant of the
+/// program again on this thread; done at once, it held up a save that came soon after,
+/// which waited for it before it was even read.
+const NAN_COUNT_AFTER_SAVE: Duration = Duration::from_secs(2);
 
 impl ApplicationHandler for App {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
@@ -240,6 +248,7 @@ impl ApplicationHandler for App {
         };
         // A saved shader is built here, so that it is drawn at once.
         if let Some(outcome) = running.lab.check_shaders(&running.gl) {
+            running.count_not_before = Some(Instant::now() + NAN_COUNT_AFTER_SAVE);
             running.reloaded(&outcome);
             self.redraw.request(Duration::ZERO);
         }
@@ -374,7 +383,12 @@ impl Running {
         // shown (so as not to delay it): its NaN and infinite pixels, which the screen
         // shows black, counted in a float frame and said.
         let counted = self.counted_program == Some(self.lab.program.program);
-        if width > panel && height > 0 && !loading && !counted {
+        let wait = (self.count_not_before).map_or(Duration::ZERO, |at| {
+            at.saturating_duration_since(Instant::now())
+        });
+        if !counted && !wait.is_zero() {
+            self.redraw.request(wait); // a frame then, which counts
+        } else if width > panel && height > 0 && !loading && !counted {
             self.counted_program = Some(self.lab.program.program);
             match non_finite_warning(gl, &mut self.lab, width - panel, height) {
                 Ok(Some(warning)) => {
@@ -484,5 +498,6 @@ fn open(
         quit: false,
         start_shader,
         counted_program: None,
+        count_not_before: None,
     })
 }
