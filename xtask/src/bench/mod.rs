@@ -176,7 +176,8 @@ fn measure(flags: &Flags) -> Result<report::Results> {
     measure_start_ups(flags, &inputs, &context, display.as_ref(), &mut results)?;
     measure_loads_and_frames(flags, &inputs, &context, &mut results)?;
     if flags.wants("reload") {
-        measure_reloads(&inputs, &context, display.as_ref(), &mut results)?;
+        let edits = (flags.runs * 4).max(4);
+        measure_reloads(edits, &inputs, &context, display.as_ref(), &mut results)?;
     }
     if flags.wants("probe") {
         match &display {
@@ -303,21 +304,29 @@ fn measure_obj_loads(
     Ok((current, previous))
 }
 
-/// The shader edit headless, then in the window on the ball and on the heavy house.
+/// The shader edit headless, then in the window on the ball and on the heavy house, in
+/// the release and the debug build; `edits` of each kind.
 fn measure_reloads(
+    edits: usize,
     inputs: &inputs::Inputs,
     context: &HeadlessContext,
     display: Option<&Display>,
     results: &mut report::Results,
 ) -> Result<()> {
     eprintln!("shader reload …");
-    results.reload = Some(reload::measure(context, &inputs.folder, 24)?);
+    results.reload = Some(reload::measure(context, &inputs.folder, edits)?);
     let Some(display) = display else {
         eprintln!("no display and no Xvfb: the window's reload is skipped");
         return Ok(());
     };
     eprintln!("shader reload in a window on display {} …", display.name);
-    let binary = release_binary("step09_emissive")?;
+    let builds = [
+        (release_binary("step09_emissive")?, "release build"),
+        (
+            debug_binary("step09_emissive")?,
+            "debug build (`cargo run`)",
+        ),
+    ];
     let scenes = scene::prepare(&inputs.folder)?;
     let heavy = [
         "--model".to_string(),
@@ -326,8 +335,11 @@ fn measure_reloads(
         inputs.cube_map.display().to_string(),
     ];
     for view in [("shader ball", &[][..]), ("heavy house", &heavy[..])] {
-        let result = window_reload::measure(&binary, display, &inputs.folder, view, 24)?;
-        results.window_reload.push(result);
+        for (binary, build) in &builds {
+            let binary = (binary.as_path(), *build);
+            let result = window_reload::measure(binary, display, view, edits)?;
+            results.window_reload.push(result);
+        }
     }
     Ok(())
 }

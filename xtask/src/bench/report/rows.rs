@@ -3,6 +3,7 @@
 
 use std::fmt::Write as _;
 
+use super::super::window_reload::PHASES;
 use super::*;
 
 impl Results {
@@ -155,12 +156,18 @@ impl Results {
     pub(super) fn reload_rows(&self) -> Vec<String> {
         let mut rows = Vec::new();
         for r in &self.window_reload {
+            let phases: Vec<String> = (PHASES.iter().zip(&r.phases))
+                .map(|((_, name), ms)| format!("{name} {ms:.0}"))
+                .collect();
             rows.push(format!(
-                "| shader edit → new shader on screen, in the window (step 9, {}, the driver's default compiles) | median {:.0} ms, p95 {:.0} ms (n={}); with the quick compiles, in turns: median {:.0} ms, p95 {:.0} ms | {} | < 50 ms | {} |",
+                "| shader edit → new shader on screen, in the window (step 9, {}, {}, the driver's default compiles; a save in place outside the workspace) | median {:.0} ms, p95 {:.0} ms (n={}); ends of its phases, ms after the write: {}, first frame with it swapped {:.0}; with the quick compiles, in turns: median {:.0} ms, p95 {:.0} ms | {} | < 50 ms | {} |",
                 r.label,
+                r.build,
                 r.default.median,
                 r.default.p95,
                 r.default.count,
+                phases.join(", "),
+                r.default.median,
                 r.quick.median,
                 r.quick.p95,
                 original(Figure::ShaderReload),
