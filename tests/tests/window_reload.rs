@@ -1,97 +1,75 @@
-//! An idle window (no input, no animation) draws nothing until something changes, still
-//! shows a saved shader at once (with no error on the way: a save in place is not built
-//! half-written), goes idle again after it, and reports a broken save by file and line.
-//! The window runs in a child process (this test binary again) under a real X display,
-//! so that it can run until the test ends it.
+//! A student's save in the real window: the file saved in place, the new program built
+//! and drawn, its phases marked in order for the bench, and the NaN count of a reloaded
+//! program, which waits until the saves pause, still said.
 
-use std::fs;
-use std::process::Stdio;
-use std::sync::mpsc::Receiver;
-use std::time::Duration;
+use std::process::Command;
 
-use common::cli::Size;
-use common::Options;
-use tests::display::{lines_of, wait_for_line, window_child, Display};
+use tests::display::{has_xdotool, Display, Session};
 use tests::{scratch_dir, step};
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_SHADER";
-
 #[test]
-fn an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one() {
-    if let Some(shader) = std::env::var_os(CHILD) {
-        // The child: the window itself, until the parent ends it.
-        let options = Options {
-            fragment_shader: Some(shader.into()),
-            size: Some(Size {
-                width: 480,
-                height: 200,
-            }),
-            ..Options::default()
-        };
-        common::run_with(step(9), options).expect("the window runs");
+fn a_saved_nan_shader_is_drawn_then_its_nan_pixels_are_said() {
+    if !has_xdotool() {
         return;
     }
-    let Some(display) = Display::find() else {
+    let Some(display) = Display::xvfb() else {
         return Display::skip_without();
     };
-    let dir = scratch_dir("idle_window_reload");
-    let shader = dir.join("fragment.glsl");
-    let original = fs::read_to_string(&step(9).fragment_shader).unwrap();
-    fs::write(&shader, &original).unwrap();
-    let test = "an_idle_window_draws_a_saved_shader_goes_idle_again_and_reports_a_broken_one";
-    let mut child = window_child(test, (CHILD, shader.as_os_str()), &display)
-        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
-        .env("SHADING_LAB_MARK_FRAMES", "1")
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let lines = lines_of(child.stderr.take().unwrap());
+    let dir = scratch_dir("a_saved_nan_shader_is_drawn_then_its_nan_pixels_are_said");
+    let source = std::fs::read_to_string(step(1).fragment_shader).unwrap();
+    let shader = dir.join("mine.glsl");
+    std::fs::write(&shader, &source).unwrap();
+    let mut command = Command::new(env!("CARGO_BIN_EXE_lab_step"));
+    command
+        .env("SHADING_LAB_TEST_STEP", "1")
+        .env("SHADING_LAB_MARK_RELOAD", "1")
+        .env("DISPLAY", &display.name)
+        .args(["--size", "560x160", "--fragment-shader"])
+        .arg(&shader);
+    let mut s = Session::start(command, &display, &dir);
 
-    let first = wait_for(&lines, |l| l == "first frame done");
-    // Long enough for the window to have gone idle (it draws a frame or two and waits).
-    std::thread::sleep(Duration::from_millis(300));
-    let closing = original.rfind('}').unwrap();
-    let edit = format!(
-        "{}    fragmentColor.rgb = fragmentColor.rgb.gbr;\n{}",
-        &original[..closing],
-        &original[closing..]
+    // A student's sqrt of a negative number, saved in place (open, truncate, write).
+    let nan = source.replace(
+        "fragmentColor = vec4(",
+        "fragmentColor = vec4(sqrt(-1.0 - v2f_texCoord.x)) + vec4(",
     );
-    fs::write(&shader, edit).unwrap();
-    let reloaded = wait_for(&lines, |l| l == "reloaded frame done");
-    // Settled, an idle window draws nothing, where one that kept drawing would draw
-    // dozens of frames a second. (A frame or two more would be egui's own.)
-    std::thread::sleep(Duration::from_millis(500));
-    let _settling: Vec<String> = lines.try_iter().collect();
-    std::thread::sleep(Duration::from_secs(1));
-    let idle_frames = lines.try_iter().filter(|l| l == "frame done").count();
-    fs::write(
-        &shader,
-        original.replace("vec3 viewSpaceNormal =", "vec3 viewSpaceNormal"),
-    )
-    .unwrap();
-    let broken = wait_for(&lines, |l| {
-        l.starts_with("error:") && l.contains("fragment.glsl:")
-    });
-
-    let _ = child.kill();
-    let _ = child.wait();
-    drop(display);
-    first.expect("the window drew its first frame");
-    let on_the_way = reloaded.expect("the idle window drew the saved shader");
-    let errors: Vec<&String> = on_the_way.iter().filter(|l| l.contains("error")).collect();
-    assert!(errors.is_empty(), "a good save reported errors: {errors:?}");
-    assert!(
-        idle_frames <= 2,
-        "the window kept drawing after the reload: {idle_frames} frames in 1 s"
+    assert_ne!(
+        nan, source,
+        "step 1's shader has no `fragmentColor = vec4(`"
     );
-    broken.expect("the idle window reported the broken save by file and line");
-}
+    std::fs::write(&shader, nan).unwrap();
 
-/// A liveness check, not a timing one: at most 30 s for a line that `matches`.
-fn wait_for(
-    lines: &Receiver<String>,
-    matches: impl Fn(&str) -> bool,
-) -> Result<Vec<String>, Vec<String>> {
-    wait_for_line(lines, Duration::from_secs(30), matches)
+    // The phases, in the order the bench reads them, each at its time or later.
+    let mut last = 0u128;
+    for phase in [
+        "seen",
+        "read",
+        "preprocessed",
+        "compiled",
+        "linked",
+        "built",
+    ] {
+        let line = s.error_line(|l| l.starts_with(&format!("reload phase {phase} ")));
+        let micros: u128 = line.rsplit(' ').next().unwrap().parse().unwrap();
+        assert!(
+            micros >= last,
+            "{phase} before the phase ahead of it: {line}"
+        );
+        last = micros;
+    }
+    let loaded = s.error_line(|l| l.starts_with("Reloaded shader"));
+    assert!(loaded.contains("mine.glsl"), "{loaded}");
+    // The count comes once the saves pause, for the new program.
+    let warning = s.error_line(|l| l.contains("pixels are NaN or infinite"));
+    let count: u64 = (warning.strip_prefix("warning: "))
+        .and_then(|rest| rest.split(' ').next()?.parse().ok())
+        .unwrap_or_else(|| panic!("no count of pixels: {warning}"));
+    assert!(count > 0, "{warning}");
+
+    // A broken save keeps the new program drawing, and says so.
+    std::fs::write(&shader, "void main() {").unwrap();
+    let kept = s.error_line(|l| l.contains("keeping the last good shader"));
+    assert!(kept.contains("keeping the last good shader"), "{kept}");
+    s.key("Escape");
+    let _ = s.exits_within(std::time::Duration::from_secs(10));
 }
