@@ -89,6 +89,12 @@ pub struct Options {
     #[arg(long)]
     pub stats: bool,
 
+    /// Draw with a variant of one of the lab's speed–accuracy trades, NAME=VARIANT, e.g.
+    /// --trade encoding=pow (repeatable); --trade list lists this step's, the lab's marked.
+    /// With --stats, prints the frame's error against the f64 reference and its cost.
+    #[arg(long, value_name = "NAME=VARIANT")]
+    pub trade: Vec<String>,
+
     /// OBJ file to load instead of the bundled shader ball (its .mtl and textures beside it).
     #[arg(long, value_name = "PATH")]
     pub model: Option<PathBuf>,

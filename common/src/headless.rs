@@ -232,10 +232,8 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
     let draw = watchdog::draw_limit(limit, width, height);
     if let Some(path) = &options.screenshot {
         watchdog.part("drawing the frame", draw);
-        let target = render_frame(gl, &mut lab, width, height, TargetFormat::Srgb8)?;
+        let image = crate::trade::measure::screenshot(gl, &mut lab, [width, height])?;
         crate::marks::mark_first_frame();
-        let image = target.read_rgb8(gl);
-        target.delete(gl);
         watchdog.pause();
         files::save_image(&image, path)?;
         drop(image);
@@ -264,6 +262,15 @@ pub(crate) fn run(step: Step, options: &Options) -> Result<()> {
         target.delete(gl);
         watchdog.pause();
         files::print(format_args!("{stats}\n"))?;
+        if !options.trade.is_empty() {
+            watchdog.part(
+                "measuring the trade's error and cost for --stats",
+                draw * 40,
+            );
+            let text = crate::trade::measure::stats_text(gl, &mut lab, [width, height])?;
+            watchdog.pause();
+            files::print(text)?;
+        }
     }
     if let Some(pixel) = options.probe {
         watchdog.part("drawing the frame for --probe", draw);

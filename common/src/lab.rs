@@ -98,6 +98,8 @@ pub struct Lab {
     pub figure: Option<String>,
     /// A material's texture was loaded since [`Lab::take_textures_changed`] was last asked.
     textures_changed: bool,
+    /// The speed–accuracy trades picked (`--trade`, the panel's Trade section).
+    pub trade: crate::trade::Active,
 }
 
 impl Lab {
@@ -156,6 +158,7 @@ impl Lab {
             messages,
             figure,
             textures_changed: false,
+            trade: crate::trade::Active::from_command_line(),
         })
     }
 
@@ -175,6 +178,7 @@ impl Lab {
         if width <= 0 || height <= 0 {
             return; // a minimised window: nothing to draw
         }
+        (self.trade).swap_in(gl, &mut self.program, &self.reloader.fragment);
         let centre = self.model.centre();
         let world_to_view = self.settings.camera.world_to_view(centre);
         let to_centre = (self.settings.camera.position() - centre).length();
@@ -191,6 +195,7 @@ impl Lab {
             gl.scissor(sx, sy, sw, sh);
             gl.clear_color(CLEAR_COLOUR.x, CLEAR_COLOUR.y, CLEAR_COLOUR.z, 1.0);
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
+            self.trade.after_clear(gl);
             gl.enable(glow::DEPTH_TEST);
             gl.depth_func(glow::LEQUAL);
             gl.enable(glow::CULL_FACE);
@@ -238,6 +243,7 @@ impl Lab {
             gl.use_program(None);
             gl.disable(glow::SCISSOR_TEST);
         }
+        self.trade.swap_out(&mut self.program);
     }
 
     /// The fragment shader file in use.
@@ -405,6 +411,7 @@ impl Lab {
     }
 
     pub fn delete(&self, gl: &glow::Context) {
+        self.trade.delete(gl);
         self.model.delete(gl);
         self.program.delete(gl);
         self.light_sphere.delete(gl);

@@ -28,6 +28,7 @@ pub mod files;
 pub mod model;
 pub mod probe;
 pub mod settings;
+pub mod trade;
 pub use cli::Options;
 pub use lab::Lab;
 
@@ -90,6 +91,9 @@ pub fn run(step: Step) -> ExitCode {
 /// `--list-figures` lists the step's figures. With `--exercise` the window opens on the
 /// exercise file (`fragment_shader` if given, else `exercises/STEP.glsl`), made first.
 pub fn run_with(step: Step, mut options: Options) -> anyhow::Result<()> {
+    if trade::from_command_line(&step, &options.trade)? {
+        return files::print(trade::list(step.number() as usize));
+    }
     if options.exercise {
         let path =
             (options.fragment_shader.clone()).unwrap_or_else(|| exercise::exercise_path(&step));

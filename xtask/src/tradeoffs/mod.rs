@@ -24,7 +24,7 @@ mod precision;
 mod references;
 mod report;
 mod shading_rate;
-mod targets;
+use common::trade::target as targets;
 mod timing;
 
 use std::path::{Path, PathBuf};

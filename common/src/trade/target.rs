@@ -1,9 +1,9 @@
-//! Offscreen framebuffers in the formats the trade-offs need, which common's
+//! Offscreen framebuffers in the formats the trades need, which the headless
 //! `RenderTarget` does not make: an 8-bit UNORM colour buffer (what a shader that
 //! encodes by itself writes to) and multisampled buffers for MSAA.
 
 use anyhow::{anyhow, bail, Result};
-use common::glow::{self, HasContext};
+use glow::HasContext;
 
 /// What the colour buffer stores.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -134,17 +134,15 @@ impl Target {
 
     /// The 8-bit codes of an `Srgb8` or `Unorm8` target, top row first.
     pub fn read_codes(&self, gl: &glow::Context) -> Vec<[u8; 3]> {
-        assert!(self.samples == 0, "resolve a multisampled target first");
         self.bind(gl);
-        let image = common::headless::read_rgb8(gl, [0, 0, self.width, self.height]);
+        let image = crate::headless::read_rgb8(gl, [0, 0, self.width, self.height]);
         image.pixels().map(|p| p.0).collect()
     }
 
     /// The linear floats of a `Float32` target, top row first.
     pub fn read_linear(&self, gl: &glow::Context) -> Vec<[f32; 3]> {
-        assert!(self.samples == 0, "resolve a multisampled target first");
         self.bind(gl);
-        let pixels = common::headless::read_rgba32f(gl, [0, 0, self.width, self.height]);
+        let pixels = crate::headless::read_rgba32f(gl, [0, 0, self.width, self.height]);
         pixels.into_iter().map(|[r, g, b, _]| [r, g, b]).collect()
     }
 
