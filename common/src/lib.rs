@@ -91,7 +91,8 @@ pub fn run(step: Step) -> ExitCode {
 /// `--list-figures` lists the step's figures. With `--exercise` the window opens on the
 /// exercise file (`fragment_shader` if given, else `exercises/STEP.glsl`), made first.
 pub fn run_with(step: Step, mut options: Options) -> anyhow::Result<()> {
-    if trade::from_command_line(&step, &options.trade)? {
+    let headless = options.screenshot.is_some() || options.stats || options.probe.is_some();
+    if trade::from_command_line(&step, &options.trade, headless)? {
         return files::print(trade::list(step.number() as usize));
     }
     if options.exercise {

@@ -277,11 +277,22 @@ impl Selection {
 /// Reads `--trade`: `Ok(true)` for `--trade list` (print [`list`] and stop); else the
 /// picks, which every lab made afterwards starts with. An unknown name or variant, or
 /// one that does not apply to the step, is an error naming what is valid.
-pub fn from_command_line(step: &crate::Step, values: &[String]) -> anyhow::Result<bool> {
+pub fn from_command_line(
+    step: &crate::Step,
+    values: &[String],
+    headless: bool,
+) -> anyhow::Result<bool> {
     if values.iter().any(|v| v.trim() == "list") {
         return Ok(true);
     }
     let selection = Selection::parse(step.number() as usize, values).map_err(anyhow::Error::msg)?;
+    if !headless && selection.samples() > 1 {
+        anyhow::bail!(
+            "--trade msaa={}: the window does not draw MSAA yet; use it with --screenshot, \
+             --stats or --probe",
+            selection.samples()
+        );
+    }
     let _ = state::COMMAND_LINE.set(selection);
     Ok(false)
 }
