@@ -10,6 +10,7 @@
 use std::fmt;
 
 pub mod error;
+pub mod live;
 pub mod measure;
 pub mod shader;
 pub mod state;
@@ -293,7 +294,9 @@ pub fn from_command_line(
             selection.samples()
         );
     }
-    let _ = state::COMMAND_LINE.set(selection);
+    if !values.is_empty() {
+        let _ = state::COMMAND_LINE.set(selection);
+    }
     Ok(false)
 }
 
@@ -357,6 +360,11 @@ pub fn list(step: usize) -> String {
         }
     }
     text
+}
+
+/// Whether `--trade` was given: the window then opens with its Trade section open.
+pub fn given_on_command_line() -> bool {
+    state::COMMAND_LINE.get().is_some()
 }
 
 impl fmt::Display for Selection {

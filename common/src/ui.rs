@@ -23,6 +23,7 @@ mod edits;
 mod environment;
 mod figure_combo;
 pub mod pixel;
+mod trade;
 use editors::{camera, light, materials};
 pub use edits::quit_dialog;
 use edits::{reset, undo_keys, Part};
@@ -221,6 +222,7 @@ pub fn panel(
             reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
         });
         section(ui, "Mouse and keys", keys);
+        trade::section(ui, lab);
         // Last, so that pinning a pixel moves nothing above it.
         section(ui, "Pixel", |ui| {
             if pixel::pixel(ui, state.pixel.as_ref()) {

@@ -344,8 +344,10 @@ impl Running {
         if width > panel && height > 0 {
             self.lab.settings.size = [width - panel, height];
             self.pixel.before_frame(&self.lab, &self.redraw);
+            self.lab.trade.begin_frame(gl);
             self.lab
                 .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
+            self.lab.trade.end_frame(gl, [width - panel, height]);
             self.pixel.after_view(gl, [panel, 0, width - panel, height]);
             if let Some(path) = capture {
                 let image = read_rgb8(gl, [panel, 0, width - panel, height]);
@@ -370,6 +372,7 @@ impl Running {
         if self.pixel.after_swap(gl, &mut self.lab) {
             self.window.request_redraw();
         }
+        crate::trade::live::after_frame(gl, &mut self.lab);
         // Once per new program, after its first frame with the complete cube map is
         // shown (so as not to delay it): its NaN and infinite pixels, which the screen
         // shows black, counted in a float frame and said.

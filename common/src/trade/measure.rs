@@ -54,7 +54,7 @@ pub fn render(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]) -> R
     }
     let bytes: Vec<u8> = single.read_codes(gl).into_iter().flatten().collect();
     single.delete(gl);
-    if lab.trade.error.is_some() {
+    if lab.trade.error.is_some() && !lab.trade.suspended {
         // The lab's variants were drawn instead: not the frame that was asked for.
         anyhow::bail!(
             "--trade {}: not drawn, for the reason above; nothing was written",
@@ -66,6 +66,17 @@ pub fn render(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]) -> R
         codes: Codes::from_bytes(width, height, &bytes),
         samples,
     })
+}
+
+/// Runs `f` with the lab's own variants in use; the picks' program stays built, unused,
+/// so that going back to the picks recompiles nothing.
+pub fn with_lab_variants<T>(lab: &mut Lab, f: impl FnOnce(&mut Lab) -> T) -> T {
+    let picks = std::mem::take(&mut lab.trade.selection);
+    lab.trade.suspended = true;
+    let out = f(lab);
+    lab.trade.suspended = false;
+    lab.trade.selection = picks;
+    out
 }
 
 /// `--screenshot`: the frame as the screen shows it, with the picks.
@@ -245,9 +256,7 @@ pub fn measure_view(gl: &glow::Context, lab: &mut Lab, size: [u32; 2]) -> Result
     let reference = Reference::render(&lab.model.data, &lab.settings, step, size)?;
     let frame = render(gl, lab, size)?;
     // The edges' reference is the lab's own shading, whatever is picked.
-    let picks = std::mem::take(&mut lab.trade.selection);
-    let edges = supersampled(gl, lab, size);
-    lab.trade.selection = picks;
+    let edges = with_lab_variants(lab, |lab| supersampled(gl, lab, size));
     let errors = errors(&frame, &reference, &edges?);
     Ok((frame, errors))
 }

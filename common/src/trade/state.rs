@@ -25,6 +25,11 @@ pub struct Active {
     /// The lab's program and file the last attempt was for, good or bad.
     tried: Option<(glow::Program, PathBuf, Selection)>,
     swapped: bool,
+    /// Set while a frame is drawn with the lab's own variants (the panel's comparison):
+    /// the variant's program stays built and unused, so nothing is recompiled.
+    pub(super) suspended: bool,
+    /// The window's Trade section: its live cost and error (nothing while it is closed).
+    pub live: super::live::Live,
 }
 
 impl Active {
@@ -45,6 +50,9 @@ impl Active {
     /// when the lab's program, its file or the picks changed). A variant that cannot
     /// be built leaves the lab's program drawing, with [`Active::error`] saying why.
     pub fn swap_in(&mut self, gl: &glow::Context, program: &mut Program, fragment: &Path) {
+        if self.suspended {
+            return;
+        }
         let key = (
             program.program,
             fragment.to_path_buf(),
@@ -105,6 +113,9 @@ impl Active {
     /// clear colour is stored as that variant stores any colour, as a program that
     /// encodes in its shader must encode its clear colour too.
     pub fn after_clear(&self, gl: &glow::Context) {
+        if self.suspended {
+            return;
+        }
         let encode: fn(f32) -> f32 = match self.selection.get(Trade::Encoding) {
             "pow" => |c| c.max(0.0).powf(1.0 / 2.2),
             "none" => |c| c,
@@ -122,6 +133,7 @@ impl Active {
         if let Some((program, _, _)) = &self.variant {
             program.delete(gl);
         }
+        self.live.delete(gl);
     }
 
     /// The picks `--trade` asked for (the lab's when none), for a lab being made.
