@@ -14,6 +14,7 @@ pub mod live;
 pub mod measure;
 pub mod shader;
 pub mod state;
+pub mod table;
 pub mod target;
 
 pub use error::ImageError;

@@ -1,7 +1,9 @@
-//! The window's Trade section measures what `--stats --trade …` measures: the step's
-//! program opens in a window (under an Xvfb of the test's own) with `--trade`, which
-//! opens the section; the error the panel prints for the view on screen is compared
-//! with `--stats --trade …` run headless at the 3D view's size.
+//! One measurement of a trade everywhere. The window's Trade section measures what
+//! `--stats --trade …` measures: the step's program opens in a window (under an Xvfb of
+//! the test's own) with `--trade`, which opens the section; the error the panel prints
+//! for the view on screen is compared with `--stats --trade …` run headless at the 3D
+//! view's size. The step's trade table (`cargo xtask tradeoffs`, the handout) gives
+//! the same numbers as `--stats --trade` too.
 
 use std::process::Command;
 
@@ -127,4 +129,59 @@ fn the_panels_error_is_what_stats_says_for_the_same_view() {
             "a variant's error is not nothing: {panel:?}"
         );
     }
+}
+
+#[test]
+fn the_trade_table_gives_what_stats_says_for_each_variant() {
+    use common::headless::HeadlessContext;
+    use common::{Lab, Options};
+    let context = HeadlessContext::new().expect("headless GL");
+    let gl = &context.gl;
+    let options = Options::with_size(240, 160);
+    let mut lab = Lab::new(gl, all_steps::step(7), &options).expect("step 7's lab");
+    let mut progress = Vec::new();
+    let rows = common::trade::table::rows(gl, &mut lab, 3, |done, all| progress.push((done, all)))
+        .expect("the table");
+    lab.delete(gl);
+    let names: Vec<String> = (rows.iter())
+        .map(|r| format!("{}={}", r.trade.info().name, r.variant))
+        .collect();
+    for wanted in [
+        "encoding=none",
+        "fresnel=equations",
+        "normalization=exact",
+        "msaa=4",
+    ] {
+        assert!(
+            names.iter().any(|n| n == wanted),
+            "no {wanted} in {names:?}"
+        );
+    }
+    assert_eq!(progress.last(), Some(&(rows.len(), rows.len())));
+    for name in ["encoding=pow", "fresnel=schlick-ior", "normalization=none"] {
+        let row = &rows[names.iter().position(|n| n == name).unwrap()];
+        let stats = stats_error(7, "240x160", &[name]);
+        let table = Error {
+            mean: (row.error.mean * 100.0).round() / 100.0,
+            p99: row.error.p99,
+            max: row.error.max,
+            psnr: (row.error.psnr * 10.0).round() / 10.0,
+            pixels: row.error.pixels as u64,
+        };
+        assert_same(&table, &stats, name);
+    }
+    let lab_rows: Vec<&String> = (rows.iter().zip(&names))
+        .filter(|(r, _)| r.is_lab)
+        .map(|(_, n)| n)
+        .collect();
+    assert_eq!(
+        lab_rows,
+        [
+            "encoding=srgb",
+            "fresnel=schlick",
+            "normalization=lab",
+            "msaa=1"
+        ],
+        "the lab's variants are marked"
+    );
 }

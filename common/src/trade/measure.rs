@@ -7,7 +7,7 @@ use anyhow::{Context as _, Result};
 use glow::HasContext;
 
 use super::error::{Codes, ImageError};
-use super::target::{ColourFormat, Target};
+use super::target::{self, ColourFormat, Target};
 use super::{Selection, Trade};
 use crate::lab::Lab;
 use crate::obj::ObjData;
@@ -193,9 +193,16 @@ pub fn cost(gl: &glow::Context, lab: &mut Lab, size: [u32; 2], frames: usize) ->
     let [width, height] = size;
     let format = colour_format(&lab.trade.selection);
     let samples = lab.trade.selection.samples();
+    // As `render` draws it: no more samples than GL has.
     let target = match samples {
         1 => Target::new(gl, width, height, format, 0)?,
-        n => Target::new(gl, width, height, format, n)?,
+        n => Target::new(
+            gl,
+            width,
+            height,
+            format,
+            n.min(target::limits(gl).0.max(1)),
+        )?,
     };
     let query = unsafe { gl.create_query() }.ok();
     let (mut gpu, mut cpu) = (Vec::new(), Vec::new());

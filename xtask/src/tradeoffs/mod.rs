@@ -24,6 +24,7 @@ mod precision;
 mod references;
 mod report;
 mod shading_rate;
+mod steps;
 use common::trade::target as targets;
 mod timing;
 
@@ -104,6 +105,8 @@ pub fn main(arguments: Arguments) -> Result<()> {
     sections.push(antialiasing::measure(gl, &references, frames)?.report(&mut summary));
     progress("7. mesh density");
     sections.push(mesh_density::measure(gl, frames)?.report(&mut summary));
+    progress("8. each step's trades, from the trade module");
+    sections.push(steps::measure(gl, frames)?);
     progress("done");
 
     let load_after = machine::load_average();
