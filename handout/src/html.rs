@@ -106,12 +106,23 @@ pub fn render(handout: &Handout) -> (String, Vec<Overflow>) {
                 crate::student::blocks(page, count, previous)
             }
         };
-        let pages = layout::paginate(
-            blocks,
-            handout.paper.content_height(),
-            &continued(page, handout.edition),
-            |left_out| notice(page, handout.paper, left_out),
-        );
+        let paginate = |blocks: Vec<Block>| {
+            layout::paginate(
+                blocks,
+                handout.paper.content_height(),
+                &continued(page, handout.edition),
+                |left_out| notice(page, handout.paper, left_out),
+            )
+        };
+        let mut pages = paginate(blocks.clone());
+        // A sheet the trade table would overflow gets its one-line pointer instead.
+        if let (false, Some(shorter)) = (pages.left_out.is_empty(), crate::trades::shorter(&blocks))
+        {
+            let again = paginate(shorter);
+            if again.left_out.is_empty() {
+                pages = again;
+            }
+        }
         if !pages.left_out.is_empty() {
             overflows.push(Overflow {
                 step: page.source.name.clone(),

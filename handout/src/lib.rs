@@ -23,6 +23,7 @@ pub mod source;
 pub mod student;
 pub mod teacher;
 pub mod terminal;
+pub mod trades;
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -117,6 +118,8 @@ pub struct StepPage {
     pub uniforms: Vec<Uniform>,
     /// One pixel of the default view, term by term; none where no pixel qualifies.
     pub pixel: Option<pixel::OnePixel>,
+    /// The step's trade table at the default view (the teacher's edition shows it).
+    pub trades: trades::TradeTable,
 }
 
 /// One of the lab's figures, rendered.
@@ -190,6 +193,7 @@ pub fn read_pages(steps: &[Step]) -> Result<Vec<StepPage>> {
             figure_rows: Vec::new(),
             uniforms: Vec::new(),
             pixel: None,
+            trades: trades::TradeTable::default(),
         })
         .collect())
 }
@@ -241,6 +245,10 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
         }
         previous_image = Some(render.image);
         page.figure_rows = figure_rows(&renderer, step, &default_view, config)?;
+        page.trades = trades::TradeTable {
+            size: [width, height],
+            rows: renderer.trade_rows(step, &default_view, trades::FRAMES)?,
+        };
 
         if let Some(settings) = &config.closeup {
             let closeup = Options {

@@ -38,6 +38,22 @@ impl Renderer {
             .map(|(render, ())| render)
     }
 
+    /// The step's trade table at these options' view (see `common::trade::table`).
+    pub fn trade_rows(
+        &self,
+        step: &Step,
+        options: &Options,
+        frames: usize,
+    ) -> Result<Vec<common::trade::table::Row>> {
+        let gl = &self.context.gl;
+        let mut lab = Lab::new(gl, step.clone(), options)
+            .with_context(|| format!("cannot load {}", step.name))?;
+        let rows = common::trade::table::rows(gl, &mut lab, frames, |_, _| {})
+            .with_context(|| format!("{}: the trade table", step.name));
+        lab.delete(gl);
+        rows
+    }
+
     /// [`Renderer::render`], then `then` with the lab and its frame, before the lab goes.
     pub fn render_then<T>(
         &self,

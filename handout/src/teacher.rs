@@ -53,6 +53,7 @@ pub fn blocks(page: &StepPage, step_count: usize) -> Vec<Block> {
         "the exercise",
     ));
     blocks.extend(mistake_blocks(page));
+    blocks.extend(crate::trades::block(page));
     match &page.diff {
         None => {
             let heading = format!("The fragment shader: {}", source.shader_name());
