@@ -158,11 +158,15 @@ impl Live {
             if self.printed != answer.generation {
                 self.printed = answer.generation;
                 let [width, height] = answer.key.size();
-                println!(
+                let line = format!(
                     "trade panel: {} at {width}x{height}: error against the f64 reference, \
-                     in 8-bit codes: {}",
+                     in 8-bit codes: {}\n",
                     answer.key.selection, measured.error
                 );
+                // A full or closed stdout must not close the window (and lose edits).
+                if let Err(error) = crate::files::print(line) {
+                    eprintln!("warning: {error:#}");
+                }
             }
         }
         if let (Some(took), Ok(_)) = (answer.reference_took, &answer.result) {

@@ -264,10 +264,14 @@ impl Pixel {
                 gpu,
                 screen,
             };
-            print!("pinned pixel:\n{probe}");
+            let mut text = format!("pinned pixel:\n{probe}");
             if let (Some((_, Ok(y))), Seen::Surface(s)) = (&self.yours, &reference.seen) {
                 let lines = yours::lines(&yours::compare(y, &s.terms), y);
-                print!("your shader's variables:\n{}\n", lines.join("\n"));
+                text += &format!("your shader's variables:\n{}\n", lines.join("\n"));
+            }
+            // A full or closed stdout must not close the window (and lose edits).
+            if let Err(error) = crate::files::print(text) {
+                eprintln!("warning: {error:#}");
             }
         }
         if std::env::var_os("SHADING_LAB_MARK_PROBE").is_some() {
