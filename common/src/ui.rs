@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use egui::{ComboBox, Ui};
+use egui::Ui;
 
 use crate::exercise::live::LiveCheck;
 use crate::figures::{self, Figure};
@@ -22,27 +22,32 @@ mod editors;
 mod edits;
 mod environment;
 mod figure_combo;
+mod files;
+mod format;
+mod picker;
 pub mod pixel;
 use editors::{camera, light, materials};
 pub use edits::quit_dialog;
 use edits::{reset, undo_keys, Part};
 use environment::environment;
 use figure_combo::figure_combo;
+pub use files::short_name;
+use files::{files, save_and_screenshot};
+pub use history::{Pick, Replay};
 use widgets::Reads;
 
 /// Width of the panel in logical pixels (egui's points), as in the original program.
 pub const PANEL_WIDTH: f32 = 400.0;
 
 pub enum Action {
-    LoadModel(PathBuf),
-    LoadFragmentShader(PathBuf),
-    LoadEnvironment(String),
+    /// A model, shader, cube map or figure picked in the panel: an edit, undone as one.
+    Pick(Pick),
+    /// An undone or redone pick to load again, filed back in the history once loaded.
+    Replay(Replay),
     SaveSettings(PathBuf),
     Screenshot,
     /// Forget the pinned pixel.
     Unpin,
-    /// A lab figure, or `None` for the student's own settings.
-    ShowFigure(Option<Figure>),
     /// Close the window, after saving the settings to the path if one is given.
     Quit {
         save: Option<PathBuf>,
@@ -151,6 +156,9 @@ pub fn first_material(lab: &Lab) -> String {
 /// Draws the panel; returns what the window must do with GL. Thumbnails are drawn for
 /// the textures in `state.thumbnails` (the window registers them with egui).
 /// In exercise mode, the check of the student's last good save comes under the title.
+/// Everything is in one scroll area, one row under another: at any window size each
+/// control has its own place and can be scrolled to (the wheel, the bar, Page Up/Down,
+/// Home/End, Tab).
 pub fn panel(
     ui: &mut Ui,
     state: &mut UiState,
@@ -158,21 +166,54 @@ pub fn panel(
     exercise: Option<&mut LiveCheck>,
 ) -> Vec<Action> {
     let mut actions = Vec::new();
-    undo_keys(ui, state, lab);
+    undo_keys(ui, state, lab, &mut actions);
     let before = lab.settings.clone();
-    ui.heading(lab.step.title);
-    if let Some(live) = exercise {
-        live.panel(ui);
-    }
-    let came_from = &mut state.compared_from;
-    if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref(), came_from) {
-        actions.push(Action::ShowFigure(figure));
-    }
+    let page = scroll_keys(ui);
+    let mut undo = None;
+    let scroll = egui::ScrollArea::vertical()
+        .auto_shrink(false)
+        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible);
+    scroll.show(ui, |ui| {
+        if let Some(delta) = page {
+            ui.scroll_with_delta(egui::vec2(0.0, delta));
+        }
+        ui.heading(lab.step.title);
+        if let Some(live) = exercise {
+            live.panel(ui);
+        }
+        let came_from = &mut state.compared_from;
+        if let Some(figure) = figure_combo(ui, &state.figures, lab.figure.as_deref(), came_from) {
+            actions.push(Action::Pick(Pick::Figure(figure.map(|f| f.name))));
+        }
+        undo = undo_row(ui, state, lab, &mut actions);
+        files(ui, state, lab, &mut actions);
+        sections(ui, state, lab, &mut actions);
+        ui.separator();
+        save_and_screenshot(ui, state, &mut actions);
+    });
+    let still_editing = ui.input(|i| i.pointer.any_down()) || ui.ctx().egui_wants_keyboard_input();
+    state.history.track(&before, &lab.settings, still_editing);
+    let replay = match undo {
+        Some(true) => state.history.undo(&mut lab.settings),
+        Some(false) => state.history.redo(&mut lab.settings),
+        None => None,
+    };
+    actions.extend(replay.map(Action::Replay));
+    actions
+}
+
+/// Undo, Redo and Reset all; `Some(true)` for Undo clicked, `Some(false)` for Redo.
+fn undo_row(
+    ui: &mut Ui,
+    state: &mut UiState,
+    lab: &mut Lab,
+    actions: &mut Vec<Action>,
+) -> Option<bool> {
     let mut undo = None;
     ui.horizontal(|ui| {
         let (can_undo, can_redo) = (state.history.can_undo(), state.history.can_redo());
         if (ui.add_enabled(can_undo, egui::Button::new("Undo")))
-            .on_hover_text("Undo the last panel edit (Ctrl+Z)")
+            .on_hover_text("Undo the last panel edit or pick (Ctrl+Z)")
             .clicked()
         {
             undo = Some(true);
@@ -190,58 +231,66 @@ pub fn panel(
             )
             .clicked()
         {
-            reset(state, lab, Part::All, &mut actions);
+            reset(state, lab, Part::All, actions);
         }
     });
-    // Save and Screenshot stay in sight at the bottom, however tall the rest is.
-    egui::Panel::bottom("save and screenshot")
-        .show(ui, |ui| save_and_screenshot(ui, state, &mut actions));
-    let scroll = egui::ScrollArea::vertical()
-        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible);
-    // The files stay in sight: a shader's error shows under its name however far the
-    // panel is scrolled.
-    files(ui, state, lab, &mut actions);
-    scroll.show(ui, |ui| {
-        let reads = Reads {
-            program: &lab.program,
-            shader: &short_name(&lab.reloader.fragment),
-        };
-        let mut reset_light = false;
-        section(ui, "Light", |ui| {
-            light(ui, &reads, &mut lab.settings.light);
-            reset_light = ui.button("Reset light").clicked();
-        });
-        section(ui, "Environment", |ui| {
-            let cube_map = (lab.program.samples_cube_map(), lab.environment.is_loading());
-            environment(ui, &reads, state, &mut lab.settings, cube_map, &mut actions)
-        });
-        section(ui, "Camera", |ui| camera(ui, &mut lab.settings));
-        let mut reset_material = false;
-        section(ui, "Materials", |ui| {
-            reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
-        });
-        section(ui, "Mouse and keys", keys);
-        // Last, so that pinning a pixel moves nothing above it.
-        section(ui, "Pixel", |ui| {
-            if pixel::pixel(ui, state.pixel.as_ref()) {
-                actions.push(Action::Unpin);
-            }
-        });
-        if reset_light {
-            reset(state, lab, Part::Light, &mut actions);
-        }
-        if reset_material {
-            reset(state, lab, Part::Material, &mut actions);
-        }
-    });
-    let still_editing = ui.input(|i| i.pointer.any_down()) || ui.ctx().egui_wants_keyboard_input();
-    state.history.track(&before, &lab.settings, still_editing);
-    match undo {
-        Some(true) => state.history.undo(&mut lab.settings),
-        Some(false) => state.history.redo(&mut lab.settings),
-        None => false,
+    undo
+}
+
+/// The sections of values, each under its header.
+fn sections(ui: &mut Ui, state: &mut UiState, lab: &mut Lab, actions: &mut Vec<Action>) {
+    let reads = Reads {
+        program: &lab.program,
+        shader: &short_name(&lab.reloader.fragment),
     };
-    actions
+    let mut reset_light = false;
+    section(ui, "Light", |ui| {
+        light(ui, &reads, &mut lab.settings);
+        reset_light = ui.button("Reset light").clicked();
+    });
+    section(ui, "Environment", |ui| {
+        let cube_map = (lab.program.samples_cube_map(), lab.environment.is_loading());
+        environment(ui, &reads, state, &mut lab.settings, cube_map, actions)
+    });
+    section(ui, "Camera", |ui| camera(ui, &mut lab.settings));
+    let mut reset_material = false;
+    section(ui, "Materials", |ui| {
+        reset_material = materials(ui, &reads, state, &mut lab.settings, &lab.model)
+    });
+    section(ui, "Mouse and keys", keys);
+    // Last, so that pinning a pixel moves nothing above it.
+    section(ui, "Pixel", |ui| {
+        if pixel::pixel(ui, state.pixel.as_ref()) {
+            actions.push(Action::Unpin);
+        }
+    });
+    if reset_light {
+        reset(state, lab, Part::Light, actions);
+    }
+    if reset_material {
+        reset(state, lab, Part::Material, actions);
+    }
+}
+
+/// How far Page Up/Down, Home and End scroll the panel (points, up positive), unless a
+/// text field takes the keys.
+fn scroll_keys(ui: &mut Ui) -> Option<f32> {
+    if ui.ctx().egui_wants_keyboard_input() {
+        return None;
+    }
+    let page = ui.available_height() * 0.8;
+    ui.input_mut(|i| {
+        let mut take = |key| i.consume_key(egui::Modifiers::NONE, key);
+        [
+            (egui::Key::PageDown, -page),
+            (egui::Key::PageUp, page),
+            (egui::Key::End, -1e9),
+            (egui::Key::Home, 1e9),
+        ]
+        .into_iter()
+        .find(|(key, _)| take(*key))
+        .map(|(_, delta)| delta)
+    })
 }
 
 /// A section of the panel, open at the start.
@@ -249,70 +298,6 @@ fn section(ui: &mut Ui, title: &str, add_contents: impl FnOnce(&mut Ui)) {
     egui::CollapsingHeader::new(title)
         .default_open(true)
         .show(ui, add_contents);
-}
-
-/// The Model and Fragment Shader combos.
-fn files(ui: &mut Ui, state: &mut UiState, lab: &Lab, actions: &mut Vec<Action>) {
-    let current_model = lab.model.data.path.clone();
-    ui.horizontal(|ui| {
-        if let Some(path) = path_combo(ui, "Model", &state.models, &current_model) {
-            actions.push(Action::LoadModel(path));
-        }
-        if ui
-            .button("Open…")
-            .on_hover_text("Load another .obj file by its path")
-            .clicked()
-        {
-            state.model_to_open.get_or_insert_with(String::new);
-        }
-    });
-    if let Some(path) = &mut state.model_to_open {
-        ui.horizontal(|ui| {
-            let field = ui.add(
-                egui::TextEdit::singleline(path)
-                    .hint_text("path/to/model.obj (Blender: File > Export > Wavefront)"),
-            );
-            let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            if (ui.button("Open").clicked() || entered) && !path.trim().is_empty() {
-                actions.push(Action::LoadModel(PathBuf::from(path.trim())));
-            }
-        });
-    }
-    let current_shader = lab.fragment_shader().to_path_buf();
-    if let Some(path) = path_combo(
-        ui,
-        "Fragment Shader",
-        &state.fragment_shaders,
-        &current_shader,
-    ) {
-        actions.push(Action::LoadFragmentShader(path));
-    }
-    let error = lab.reloader.error.as_deref();
-    (state.shader_status).show(ui, error, lab.fragment_shader());
-}
-
-/// The last thing done, then the buttons: the panel at the bottom grows upwards, so the
-/// buttons stay where they are whatever the message's length.
-fn save_and_screenshot(ui: &mut Ui, state: &mut UiState, actions: &mut Vec<Action>) {
-    if !state.status.is_empty() {
-        ui.small(&state.status);
-    }
-    ui.horizontal(|ui| {
-        ui.text_edit_singleline(&mut state.settings_path)
-            .on_hover_text("relative to the folder the lab was started in");
-        if ui.button("Save settings").clicked() {
-            actions.push(Action::SaveSettings(PathBuf::from(&state.settings_path)));
-        }
-    });
-    if ui
-        .button("Screenshot")
-        .on_hover_text(format!(
-            "Writes the 3D view as a PNG (F12) and its settings beside it, in {SAVED_FOLDER}/"
-        ))
-        .clicked()
-    {
-        actions.push(Action::Screenshot);
-    }
 }
 
 /// What the mouse and the keys do in the 3D view (`--help` and the README say the same).
@@ -330,50 +315,6 @@ fn keys(ui: &mut Ui) {
     for note in notes.into_iter().skip(1) {
         ui.small(note);
     }
-}
-
-/// A combo of files shown by name; returns the one picked if it differs. A long name is
-/// cut short with "…" (the label keeps its room), the full path on hover.
-fn path_combo(ui: &mut Ui, label: &str, choices: &[PathBuf], current: &Path) -> Option<PathBuf> {
-    let current = current.canonicalize().unwrap_or(current.to_path_buf());
-    let current = current.as_path();
-    let mut picked = None;
-    ComboBox::from_label(label)
-        .selected_text(cut_short(&short_name(current), 30))
-        .width(240.0)
-        .show_ui(ui, |ui| {
-            for path in choices {
-                if ui
-                    .selectable_label(path == current, short_name(path))
-                    .on_hover_text(path.display().to_string())
-                    .clicked()
-                    && path != current
-                {
-                    picked = Some(path.clone());
-                }
-            }
-        })
-        .response
-        .on_hover_text(current.display().to_string());
-    picked
-}
-
-/// `step05_specular/shaders/fragment.glsl` rather than a long absolute path.
-pub fn short_name(path: &Path) -> String {
-    let parts: Vec<_> = path.components().rev().take(3).collect();
-    let tail: PathBuf = parts.into_iter().rev().collect();
-    tail.display().to_string()
-}
-
-/// At most `chars` characters of `text`, its end kept: a long name gives its start a
-/// "…" so that the combo's label keeps its room.
-fn cut_short(text: &str, chars: usize) -> String {
-    let count = text.chars().count();
-    if count <= chars {
-        return text.to_string();
-    }
-    let tail: String = text.chars().skip(count + 1 - chars).collect();
-    format!("…{tail}")
 }
 
 fn files_in(folder: &Path, extension: &str) -> Vec<PathBuf> {

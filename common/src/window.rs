@@ -10,7 +10,7 @@ use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
 use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
-use winit::dpi::{LogicalSize, PhysicalPosition, PhysicalSize};
+use winit::dpi::{PhysicalPosition, PhysicalSize};
 use winit::event::{ElementState, MouseButton, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Window, WindowId};
@@ -29,12 +29,14 @@ use crate::ui::{self, UiState, PANEL_WIDTH};
 mod actions;
 pub(crate) mod gl_setup;
 mod keys;
+mod open;
 mod panel;
 mod panel_cache;
 pub(crate) mod pixel;
 mod redraw;
+mod widget_dump;
 pub use gl_setup::{create_window, GlWindowParts};
-use glutin_winit::ApiPreference;
+use open::open;
 use panel::Egui;
 use redraw::Redraw;
 
@@ -401,88 +403,4 @@ fn register_thumbnails(egui: &mut Egui, ui: &mut UiState, lab: &Lab) {
                 .or_insert_with(|| egui.painter.register_native_texture(texture));
         }
     }
-}
-
-fn open(
-    event_loop: &ActiveEventLoop,
-    step: Step,
-    prepared: Option<Preparing>,
-    options: &Options,
-    redraw: &Redraw,
-) -> Result<Running> {
-    // --size is the window's, in logical pixels, so the panel keeps its share at any
-    // scale factor; a settings file's size is the 3D view's in pixels, beside the panel.
-    let size = options.size.unwrap_or_default();
-    let attributes = Window::default_attributes()
-        .with_title(format!("Shading Lab — {}", step.title))
-        .with_inner_size(LogicalSize::new(size.width, size.height))
-        .with_resizable(true);
-    // GLX first where there is one (X11), EGL otherwise: with Mesa without a GPU, EGL's
-    // X11 path sends each frame through the X server's socket, GLX through shared memory,
-    // which makes the buffer swap several times cheaper.
-    let GlWindowParts {
-        gl,
-        surface,
-        context,
-        window,
-    } = create_window(event_loop, attributes, ApiPreference::FallbackEgl)?;
-    // The panel first: meanwhile the cube map's faces go on decoding on their threads.
-    let mut egui = Egui::new(event_loop, gl.clone(), window.scale_factor() as f32)?;
-    // The colour picker's numbers as linear fractions, the values the fields beside it
-    // show × 255 (its default is sRGB-encoded bytes, which the lab's "33" is not).
-    // A scroll bar a student sees and can grab, not egui's hairline that floats.
-    (egui.egui_ctx).all_styles_mut(|style| {
-        style.visuals.numeric_color_space = egui::style::NumericColorSpace::Linear;
-        style.spacing.scroll = egui::style::ScrollStyle::solid();
-    });
-    let on_repaint = redraw.clone();
-    (egui.egui_ctx).set_request_repaint_callback(move |info| on_repaint.request(info.delay));
-    let on_face = redraw.clone();
-    let mut lab = match prepared {
-        Some(preparing) => preparing.finish_while_loading(&gl, Arc::new(move || on_face.wake()))?,
-        None if options.exercise => crate::exercise::open_lab(&gl, step, options)?,
-        None => Lab::new(&gl, step, options)?,
-    };
-    let on_save = redraw.clone();
-    (lab.reloader).watch_and_wake(Some(Arc::new(move || on_save.request(Duration::ZERO))));
-    if options.settings.is_some() && options.size.is_none() {
-        let [width, height] = lab.settings.size;
-        let panel = (PANEL_WIDTH as f64 * window.scale_factor()).round() as u32;
-        let _ = window.request_inner_size(PhysicalSize::new(width + panel, height));
-    }
-    let start_shader = lab.fragment_shader().to_path_buf();
-    let on_check = redraw.clone();
-    let exercise = options.exercise.then(|| {
-        let wake = Arc::new(move || on_check.request(Duration::ZERO));
-        LiveCheck::new(lab.step.clone(), &start_shader, wake)
-    });
-    let mut ui = UiState::new(&lab);
-    if options.exercise {
-        ui.hide_answers(&lab);
-    }
-    register_thumbnails(&mut egui, &mut ui, &lab);
-    Ok(Running {
-        start_camera: lab.settings.camera.clone(),
-        paused_light: None,
-        good_settings: lab.settings.clone(),
-        egui,
-        ui,
-        lab,
-        gl,
-        surface,
-        context,
-        window,
-        last_frame: Instant::now(),
-        cursor: PhysicalPosition::new(0.0, 0.0),
-        dragging: None,
-        pressed_at: None,
-        pixel: pixel::Pixel::default(),
-        redraw: redraw.clone(),
-        marks: FrameMarks::default(),
-        exercise,
-        own: None,
-        quit: false,
-        start_shader,
-        counted_program: None,
-    })
 }

@@ -1,43 +1,69 @@
 //! The panel's sections of values: the light, the environment, the camera, the materials.
 
+use std::ops::RangeInclusive;
+
 use egui::{ComboBox, DragValue, Slider, Ui};
 
 use super::widgets::{angle, colour, number, slider, Reads};
 use super::UiState;
-use crate::settings::{LightSettings, MaterialSettings, Settings};
+use crate::limits::range_of;
+use crate::settings::{MaterialSettings, Settings};
 
-pub(super) fn light(ui: &mut Ui, reads: &Reads, light: &mut LightSettings) {
+/// Every range comes from [`Settings::range`] (`limits.rs`), the one rule: egui clamps
+/// a field's value to its range each frame, so a range of its own would change a value
+/// that a flag or a settings file gave.
+pub(super) fn light(ui: &mut Ui, reads: &Reads, settings: &mut Settings) {
+    let range = |key| settings.range(key);
+    let (yaw_speed, pitch_speed) = (range("light.yaw_speed"), range("light.pitch_speed"));
+    let distance = f64_range(range("light.distance"));
+    let colour_range = settings.range("light.colour_and_intensity");
+    let light = &mut settings.light;
     reads.control(ui, &["viewSpaceLightPosition"], |ui| {
         ui.vertical(|ui| {
             angle(ui, "Yaw", &mut light.yaw_deg);
-            let speed = Slider::new(&mut light.yaw_speed, -360.0..=360.0);
-            slider(ui, speed.text("Yaw speed (°/s)"), -360.0..=360.0);
+            labelled_slider(ui, "Yaw speed (°/s)", &mut light.yaw_speed, yaw_speed);
             angle(ui, "Pitch", &mut light.pitch_deg);
-            let speed = Slider::new(&mut light.pitch_speed, -360.0..=360.0);
-            slider(ui, speed.text("Pitch speed (°/s)"), -360.0..=360.0);
-            let distance = DragValue::new(&mut light.distance).speed(0.01);
-            number(ui, distance.prefix("Distance "), 0.0..=f64::from(f32::MAX));
+            labelled_slider(ui, "Pitch speed (°/s)", &mut light.pitch_speed, pitch_speed);
+            let field = DragValue::new(&mut light.distance).speed(0.01);
+            number(ui, field.prefix("Distance "), distance);
         });
     });
     reads.control(ui, &["lightColourAndIntensity"], |ui| {
-        colour(ui, "Colour and intensity", &mut light.colour_and_intensity)
+        colour(
+            ui,
+            "Colour and intensity",
+            &mut light.colour_and_intensity,
+            colour_range,
+        )
     });
 }
 
-/// The distance's range is this model's ([`Settings::range`]): egui clamps a field's
-/// value to its range each frame, so any other range would move the camera.
+/// A slider with its label before it, on its own row: the label says what this slider
+/// sets, never the row above's.
+fn labelled_slider(ui: &mut Ui, label: &str, value: &mut f32, range: RangeInclusive<f32>) {
+    ui.horizontal(|ui| {
+        ui.label(label);
+        let bar = Slider::new(value, range.clone());
+        slider(ui, bar, f64_range(range));
+    });
+}
+
+fn f64_range(range: RangeInclusive<f32>) -> RangeInclusive<f64> {
+    f64::from(*range.start())..=f64::from(*range.end())
+}
+
+/// The distance's range is this model's ([`Settings::range`]).
 pub(super) fn camera(ui: &mut Ui, settings: &mut Settings) {
     let range = settings.range("camera.distance");
+    let pitch = settings.range("camera.pitch_deg");
     let camera = &mut settings.camera;
     angle(ui, "Yaw", &mut camera.yaw_deg);
-    let pitch = Slider::new(&mut camera.pitch_deg, -89.0..=89.0);
-    slider(ui, pitch.text("Pitch"), -89.0..=89.0);
+    labelled_slider(ui, "Pitch (°)", &mut camera.pitch_deg, pitch);
     // A hundredth of the nearest distance a pixel: 0.01 for the lab's models, and as
     // fine a step for a model in millimetres.
     let speed = 0.01 * f64::from(*range.start());
     let distance = DragValue::new(&mut camera.distance).speed(speed);
-    let range = f64::from(*range.start())..=f64::from(*range.end());
-    number(ui, distance.prefix("Distance "), range);
+    number(ui, distance.prefix("Distance "), f64_range(range));
 }
 
 /// Pick a material, edit it, and see its texture maps; true when its reset is clicked.
@@ -79,25 +105,26 @@ pub(super) fn materials(
 }
 
 fn material_editor(ui: &mut Ui, reads: &Reads, material: &mut MaterialSettings) {
+    // A material's name does not change its ranges.
+    let range = |field: &str| range_of(&format!("materials.m.{field}"));
     reads.control(ui, &["material_diffuse_color"], |ui| {
-        colour(ui, "Diffuse", &mut material.diffuse)
+        colour(ui, "Diffuse", &mut material.diffuse, range("diffuse"))
     });
     reads.control(ui, &["material_specular_color"], |ui| {
-        colour(ui, "Specular", &mut material.specular)
+        colour(ui, "Specular", &mut material.specular, range("specular"))
     });
     reads.control(ui, &["material_emissive_color"], |ui| {
-        colour(ui, "Emissive", &mut material.emissive)
+        colour(ui, "Emissive", &mut material.emissive, range("emissive"))
     });
     reads.control(ui, &["material_alpha"], |ui| {
-        slider(
-            ui,
-            Slider::new(&mut material.alpha, 0.0..=1.0).text("Alpha"),
-            0.0..=1.0,
-        );
+        labelled_slider(ui, "Alpha", &mut material.alpha, range("alpha"));
     });
     reads.control(ui, &["material_specular_exponent"], |ui| {
-        let exponent = Slider::new(&mut material.specular_exponent, 1.0..=2000.0);
-        let exponent = exponent.logarithmic(true).text("Specular exponent");
-        slider(ui, exponent, 1.0..=2000.0);
+        let exponent = range("specular_exponent");
+        ui.horizontal(|ui| {
+            ui.label("Specular exponent");
+            let bar = Slider::new(&mut material.specular_exponent, exponent.clone());
+            slider(ui, bar.logarithmic(true), f64_range(exponent));
+        });
     });
 }

@@ -4,11 +4,16 @@ use std::path::PathBuf;
 
 use egui::{Key, KeyboardShortcut, Modifiers, Ui};
 
-use super::{Action, UiState};
+use super::{Action, Pick, UiState};
 use crate::lab::Lab;
 
 /// Ctrl+Z and Ctrl+Shift+Z (Ctrl+Y too), unless a text field takes them for its own text.
-pub(super) fn undo_keys(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) {
+pub(super) fn undo_keys(
+    ui: &mut Ui,
+    state: &mut UiState,
+    lab: &mut Lab,
+    actions: &mut Vec<Action>,
+) {
     if ui.ctx().egui_wants_keyboard_input() {
         return;
     }
@@ -17,14 +22,20 @@ pub(super) fn undo_keys(ui: &mut Ui, state: &mut UiState, lab: &mut Lab) {
         KeyboardShortcut::new(Modifiers::COMMAND, Key::Y),
     ];
     let undo = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
-    ui.input_mut(|i| {
-        // The longer shortcut first: Ctrl+Z would match Ctrl+Shift+Z too.
+    // The longer shortcut first: Ctrl+Z would match Ctrl+Shift+Z too.
+    let keys = ui.input_mut(|i| {
         if redo.iter().any(|s| i.consume_shortcut(s)) {
-            state.history.redo(&mut lab.settings);
-        } else if i.consume_shortcut(&undo) {
-            state.history.undo(&mut lab.settings);
+            Some(false)
+        } else {
+            i.consume_shortcut(&undo).then_some(true)
         }
     });
+    let replay = match keys {
+        Some(true) => state.history.undo(&mut lab.settings),
+        Some(false) => state.history.redo(&mut lab.settings),
+        None => None,
+    };
+    actions.extend(replay.map(Action::Replay));
 }
 
 pub(super) enum Part {
@@ -61,7 +72,7 @@ pub(super) fn reset(state: &UiState, lab: &mut Lab, part: Part, actions: &mut Ve
             settings.ambient_colour_and_intensity = base.ambient_colour_and_intensity;
             settings.materials = base.materials;
             if base.environment != settings.environment {
-                actions.push(Action::LoadEnvironment(base.environment));
+                actions.push(Action::Pick(Pick::Environment(base.environment)));
             }
         }
     }

@@ -4,7 +4,7 @@
 use egui::{ComboBox, Ui};
 
 use super::widgets::{colour, Reads};
-use super::{Action, UiState};
+use super::{Action, Pick, UiState};
 use crate::settings::Settings;
 
 const NOT_LOADED: &str = "This shader samples no cube map, so none is loaded until one does";
@@ -37,6 +37,7 @@ pub(super) fn environment(
             ui,
             "Ambient light",
             &mut settings.ambient_colour_and_intensity,
+            crate::limits::range_of("ambient_colour_and_intensity"),
         )
     });
     let current = settings.environment.clone();
@@ -57,7 +58,7 @@ pub(super) fn environment(
                     None => item,
                 };
                 if item.clicked() && *name != current {
-                    actions.push(Action::LoadEnvironment(name.clone()));
+                    actions.push(Action::Pick(Pick::Environment(name.clone())));
                 }
             }
         })

@@ -40,12 +40,18 @@ pub(super) fn figure_combo(
             }
         });
     if let Some(figure) = shown {
-        ui.label(RichText::new(&figure.caption).small());
+        // Above the caption, whose length varies, and as wide as the panel whatever the
+        // partner's title: a second click at the same place presses it again.
         let back = (came_from.as_ref()).and_then(|name| figures.iter().find(|f| &f.name == name));
         if let Some(other) = back.or_else(|| partner(figures, figure)) {
+            let size = egui::vec2(ui.available_width(), ui.spacing().interact_size.y);
+            let button = egui::Button::new(format!("A/B: {}", other.title)).truncate();
             if ui
-                .button(format!("A/B: {}", other.title))
-                .on_hover_text("The figure the lab compares this one with; press again to go back")
+                .add_sized(size, button)
+                .on_hover_text(format!(
+                    "Show {}, the figure the lab compares this one with; press again to go back",
+                    other.title
+                ))
                 .clicked()
             {
                 choice = Some(Some(other.clone()));
@@ -56,6 +62,7 @@ pub(super) fn figure_combo(
                 };
             }
         }
+        ui.label(RichText::new(&figure.caption).small());
     }
     choice.filter(|new| new.as_ref().map(|f| f.name.as_str()) != current)
 }

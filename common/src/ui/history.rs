@@ -1,9 +1,31 @@
 //! Undo and redo of the panel's edits (Ctrl+Z, Ctrl+Shift+Z). An edit is what the panel
 //! changed in one gesture: a drag, a typed value, a click. Undoing it puts back only the
 //! values it changed, so the camera a student orbited since, or a light that turns, stay
-//! where they are. The model, shader and cube-map combos are one choice each, and stay.
+//! where they are. A pick (a model, a shader, a cube map, a figure) is an edit too: the
+//! window loads it, and undoing it loads the one before ([`Replay`]).
+
+use std::path::PathBuf;
 
 use crate::settings::{CameraSettings, LightSettings, MaterialSettings, Settings};
+
+/// A choice in one of the panel's combos.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Pick {
+    Model(PathBuf),
+    Shader(PathBuf),
+    /// A bundled cube map's name or a folder.
+    Environment(String),
+    /// A figure by its name, or `None` for the student's own settings.
+    Figure(Option<String>),
+}
+
+/// An undone (or redone) pick: the window loads `pick`, then files the edit back with
+/// [`History::replayed`], so that Redo (or Undo) can take it again.
+pub struct Replay {
+    pub pick: Pick,
+    edit: Edit,
+    undone: bool,
+}
 
 /// How many edits are kept.
 const DEPTH: usize = 200;
@@ -19,9 +41,9 @@ pub struct History {
 }
 
 #[derive(Clone)]
-struct Edit {
-    before: Settings,
-    after: Settings,
+enum Edit {
+    Values { before: Settings, after: Settings },
+    Pick { before: Pick, after: Pick },
 }
 
 impl History {
@@ -33,44 +55,78 @@ impl History {
             return;
         }
         match self.undo.last_mut() {
-            Some(last) if self.in_gesture => last.after = after.clone(),
-            _ => {
-                self.undo.push(Edit {
-                    before: before.clone(),
-                    after: after.clone(),
-                });
-                if self.undo.len() > DEPTH {
-                    self.undo.remove(0);
-                }
-            }
+            Some(Edit::Values { after: last, .. }) if self.in_gesture => *last = after.clone(),
+            _ => self.push(Edit::Values {
+                before: before.clone(),
+                after: after.clone(),
+            }),
+        }
+        self.in_gesture = still_editing;
+    }
+
+    /// A pick the window has just loaded, `before` being what was loaded until then.
+    pub fn picked(&mut self, before: Pick, after: Pick) {
+        if before != after {
+            self.push(Edit::Pick { before, after });
+            self.in_gesture = false;
+        }
+    }
+
+    fn push(&mut self, edit: Edit) {
+        self.undo.push(edit);
+        if self.undo.len() > DEPTH {
+            self.undo.remove(0);
         }
         self.redo.clear();
-        self.in_gesture = still_editing;
         self.unsaved = true;
     }
 
-    /// Undoes the last edit in `settings`; false when there is none.
-    pub fn undo(&mut self, settings: &mut Settings) -> bool {
-        let Some(edit) = self.undo.pop() else {
-            return false;
-        };
-        carry_settings(settings, &edit.after, &edit.before);
-        self.redo.push(edit);
+    /// Undoes the last edit in `settings`, or for a pick returns what the window must
+    /// load again.
+    pub fn undo(&mut self, settings: &mut Settings) -> Option<Replay> {
+        let edit = self.undo.pop()?;
         self.in_gesture = false;
         self.unsaved = true;
-        true
+        match edit {
+            Edit::Values { before, after } => {
+                carry_settings(settings, &after, &before);
+                self.redo.push(Edit::Values { before, after });
+                None
+            }
+            Edit::Pick { ref before, .. } => Some(Replay {
+                pick: before.clone(),
+                edit,
+                undone: true,
+            }),
+        }
     }
 
-    /// Makes the last undone edit again; false when there is none.
-    pub fn redo(&mut self, settings: &mut Settings) -> bool {
-        let Some(edit) = self.redo.pop() else {
-            return false;
-        };
-        carry_settings(settings, &edit.before, &edit.after);
-        self.undo.push(edit);
+    /// Makes the last undone edit again, as [`History::undo`] undoes it.
+    pub fn redo(&mut self, settings: &mut Settings) -> Option<Replay> {
+        let edit = self.redo.pop()?;
         self.in_gesture = false;
         self.unsaved = true;
-        true
+        match edit {
+            Edit::Values { before, after } => {
+                carry_settings(settings, &before, &after);
+                self.undo.push(Edit::Values { before, after });
+                None
+            }
+            Edit::Pick { ref after, .. } => Some(Replay {
+                pick: after.clone(),
+                edit,
+                undone: false,
+            }),
+        }
+    }
+
+    /// A replayed pick is loaded: Redo (or Undo) takes it next.
+    pub fn replayed(&mut self, replay: Replay) {
+        match replay.undone {
+            true => self.redo.push(replay.edit),
+            false => self.undo.push(replay.edit),
+        }
+        self.unsaved = true;
     }
 
     pub fn can_undo(&self) -> bool {
@@ -185,12 +241,12 @@ mod tests {
         // The camera is orbited after the edit; undo keeps the orbit.
         let mut now = edited.clone();
         now.camera.yaw_deg = 80.0;
-        assert!(history.undo(&mut now));
+        assert!(history.undo(&mut now).is_none(), "values need no loading");
         assert_eq!(now.materials["main_sphere"].specular_exponent, 22.0);
         assert_eq!(now.camera.yaw_deg, 80.0);
-        assert!(history.redo(&mut now));
+        assert!(history.redo(&mut now).is_none());
         assert_eq!(now.materials["main_sphere"].specular_exponent, 10.0);
-        assert!(!history.redo(&mut now), "nothing more to redo");
+        assert!(!history.can_redo(), "nothing more to redo");
     }
 
     #[test]
@@ -221,8 +277,30 @@ mod tests {
         }
         history.track(&previous, &previous, false); // released
         let mut now = previous.clone();
-        assert!(history.undo(&mut now));
+        assert!(history.can_undo());
+        history.undo(&mut now);
         assert_eq!(now.light.distance, settings().light.distance);
         assert!(!history.can_undo());
+    }
+
+    #[test]
+    fn a_pick_is_an_unsaved_edit_undone_by_loading_the_one_before() {
+        let mut history = History::default();
+        let mut now = settings();
+        let sky = || Pick::Environment("Sky".into());
+        let debug = || Pick::Environment("Debug".into());
+        history.picked(sky(), debug());
+        assert!(history.unsaved() && history.can_undo());
+        let replay = history.undo(&mut now).expect("a pick is loaded again");
+        assert_eq!(replay.pick, sky());
+        assert!(!history.can_redo(), "filed back once loaded");
+        history.replayed(replay);
+        let replay = history.redo(&mut now).expect("and redone");
+        assert_eq!(replay.pick, debug());
+        history.replayed(replay);
+        assert!(history.can_undo() && !history.can_redo());
+        history.picked(debug(), debug());
+        let replay = history.undo(&mut now).unwrap();
+        assert_eq!(replay.pick, sky(), "picking the same again is no edit");
     }
 }

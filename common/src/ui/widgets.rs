@@ -6,6 +6,8 @@ use std::ops::RangeInclusive;
 
 use egui::{Color32, DragValue, Id, Response, RichText, Slider, Ui};
 
+use super::format::{shown, wrapped_degrees};
+
 /// Whether the shader reads the uniform a control sets, and what to say if it does not.
 pub struct Reads<'a> {
     pub program: &'a crate::shader::Program,
@@ -57,33 +59,39 @@ impl Reads<'_> {
 
 /// A linear RGB colour as the original's editor shows it: each component 0–255, the
 /// linear value × 255, so the lab's "33" is 0.129; the value itself on hover. Light
-/// intensities go above 255. The picker shows the same linear values, as fractions.
-pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3) {
-    ui.horizontal(|ui| {
+/// intensities go above 255. `range` is the linear value's (`limits.rs`).
+pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3, range: RangeInclusive<f32>) {
+    let bytes = f64::from(*range.start()) * 255.0..=f64::from(*range.end()) * 255.0;
+    ui.horizontal_wrapped(|ui| {
         let mut rgb = value.to_array();
         let mut clamped = rgb.map(|c| c.clamp(0.0, 1.0));
-        if ui.color_edit_button_rgb(&mut clamped).changed() {
+        if super::picker::picker(ui, &mut clamped) {
             rgb = clamped;
         }
         let mut notes = Vec::new();
         for c in &mut rgb {
-            let mut byte = *c * 255.0;
+            let mut byte = f64::from(*c) * 255.0;
             let id = ui.next_auto_id().with("clamp note");
             let response = ui
                 .add(
                     DragValue::new(&mut byte)
                         .speed(1.0)
-                        .range(0.0..=f32::MAX)
-                        .custom_formatter(|n, _| byte_text(n))
+                        .range(bytes.clone())
+                        .custom_formatter(|n, _| shown(n))
                         .custom_parser(parse_typed),
                 )
-                .on_hover_text(format!("{:.4} (linear: the 0–255 value ÷ 255)", *c));
+                .on_hover_text(format!(
+                    "{} of 255: the linear value {} × 255",
+                    shown(f64::from(*c) * 255.0),
+                    shown(f64::from(*c))
+                ));
             if response.changed() {
-                *c = byte / 255.0;
+                *c = (byte / 255.0) as f32;
             }
-            notes.extend(clamp_note(ui, id, &response, 0.0..=f64::MAX));
+            notes.extend(clamp_note(ui, id, &response, bytes.clone()));
         }
-        ui.label(label);
+        // The field says its scale: a value of 0.9 is 0.9 of 255, not 90 %.
+        ui.label(format!("{label} (of 255)"));
         *value = glam::Vec3::from_array(rgb);
         notes
     })
@@ -95,7 +103,8 @@ pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3) {
 /// A number field with a range: a value typed outside it is clamped by egui, and said.
 pub fn number(ui: &mut Ui, drag: DragValue, range: RangeInclusive<f64>) {
     let id = ui.next_auto_id().with("clamp note");
-    let response = ui.add(drag.range(range.clone()).custom_parser(parse_typed));
+    let drag = drag.range(range.clone()).custom_formatter(|n, _| shown(n));
+    let response = ui.add(drag.custom_parser(parse_typed));
     if let Some(note) = clamp_note(ui, id, &response, range) {
         show_note(ui, &note);
     }
@@ -104,6 +113,7 @@ pub fn number(ui: &mut Ui, drag: DragValue, range: RangeInclusive<f64>) {
 /// A slider, with a value typed into its box outside its range said as [`number`] does.
 pub fn slider(ui: &mut Ui, slider: Slider, range: RangeInclusive<f64>) {
     let id = ui.next_auto_id().with("clamp note");
+    let slider = slider.custom_formatter(|n, _| shown(n));
     let response = ui.add(slider.custom_parser(parse_typed));
     if let Some(note) = clamp_note(ui, id, &response, range) {
         show_note(ui, &note);
@@ -143,7 +153,6 @@ fn clamp_note(ui: &Ui, id: Id, response: &Response, range: RangeInclusive<f64>) 
 }
 
 fn note(text: &str, value: Option<f64>, range: &RangeInclusive<f64>) -> Option<String> {
-    let shown = |v: f64| format!("{}", v as f32);
     match value {
         None if text.is_empty() => None,
         None => Some(format!(
@@ -157,6 +166,11 @@ fn note(text: &str, value: Option<f64>, range: &RangeInclusive<f64>) -> Option<S
             "{text} is above the highest value, so it was clamped to {}",
             shown(*range.end())
         )),
+        // A fraction typed where 0–255 is meant: the colour all but vanishes.
+        Some(v) if v > 0.0 && v < 1.0 && *range.end() >= 255.0 => Some(format!(
+            "{text} of 255 — did you mean {}?",
+            shown(rounded_whole(v * 255.0))
+        )),
         Some(_) => None,
     }
 }
@@ -165,22 +179,22 @@ fn show_note(ui: &mut Ui, note: &str) {
     ui.label(RichText::new(note).small().color(Color32::YELLOW));
 }
 
-/// `33` for a whole number, `229.5` otherwise.
-fn byte_text(n: f64) -> String {
-    if (n - n.round()).abs() < 0.05 {
-        format!("{:.0}", n.round())
-    } else {
-        format!("{n:.1}")
-    }
+/// Half away from zero, as the panel's numbers round.
+fn rounded_whole(v: f64) -> f64 {
+    v.round()
 }
 
+/// An angle field, shown within −180° to 180° (a turning light's angle wraps).
 pub fn angle(ui: &mut Ui, label: &str, degrees: &mut f32) {
     ui.add(
         DragValue::new(degrees)
             .speed(0.5)
             .suffix("°")
-            .prefix(format!("{label} ")),
-    );
+            .prefix(format!("{label} "))
+            .custom_formatter(|n, _| shown(wrapped_degrees(n)))
+            .custom_parser(parse_typed),
+    )
+    .on_hover_text("Degrees, shown within −180° to 180°: a turn more is the same direction");
 }
 
 #[cfg(test)]
@@ -189,8 +203,8 @@ mod tests {
     fn a_value_out_of_range_or_not_a_number_is_said() {
         let range = 1.0..=2000.0;
         assert_eq!(
-            super::note("0", Some(0.0), &range).as_deref(),
-            Some("0 is below the lowest value, so it was clamped to 1")
+            super::note("0.5", Some(0.5), &range).as_deref(),
+            Some("0.5 is below the lowest value, so it was clamped to 1")
         );
         assert_eq!(
             super::note("-5", Some(-5.0), &range).as_deref(),
@@ -208,9 +222,19 @@ mod tests {
     }
 
     #[test]
-    fn a_byte_is_shown_whole_when_it_is_whole() {
-        assert_eq!(super::byte_text(33.0), "33");
-        assert_eq!(super::byte_text(0.9 * 255.0), "229.5");
-        assert_eq!(super::byte_text(25.500_001), "25.5");
+    fn a_fraction_in_a_0_to_255_field_gets_a_hint() {
+        let bytes = 0.0..=255e15;
+        assert_eq!(
+            super::note("0.9", Some(0.9), &bytes).as_deref(),
+            Some("0.9 of 255 — did you mean 230?")
+        );
+        assert_eq!(
+            super::note("0.45", Some(0.45), &bytes).as_deref(),
+            Some("0.45 of 255 — did you mean 115?")
+        );
+        assert_eq!(super::note("0", Some(0.0), &bytes), None);
+        assert_eq!(super::note("33", Some(33.0), &bytes), None);
+        // Alpha's 0–1 is a fraction: no hint there.
+        assert_eq!(super::note("0.5", Some(0.5), &(0.0..=1.0)), None);
     }
 }

@@ -12,7 +12,7 @@ use crate::headless::render_srgb;
 use crate::reload::Reload;
 use crate::settings::Settings;
 use crate::settings_file;
-use crate::ui::{self, Action, History, LocalTime, SAVED_FOLDER};
+use crate::ui::{self, Action, History, LocalTime, Pick, Replay, SAVED_FOLDER};
 use winit::dpi::PhysicalPosition;
 use winit::event::MouseButton;
 use winit::event_loop::ActiveEventLoop;
@@ -59,7 +59,6 @@ impl Running {
 
     /// Carries out what the panel asked for; a failure is shown and the old state kept.
     pub(super) fn act(&mut self, action: Action) {
-        let gl = &*self.gl;
         // What was written, and where, is worth a line in the terminal too.
         let writes = matches!(
             action,
@@ -68,30 +67,14 @@ impl Running {
         // A new shader, cube map or figure changes the GPU's value at the pinned pixel.
         self.pixel.program_changed();
         let result = match action {
-            Action::LoadModel(path) => self.lab.set_model(gl, &path).map(|()| {
-                self.pixel.model_changed();
-                register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
-                self.ui.selected_material = ui::first_material(&self.lab);
-                self.ui.history.forget_edits();
-                self.ui.model_to_open = None;
-                let path = path.canonicalize().unwrap_or(path);
-                if !self.ui.models.contains(&path) {
-                    self.ui.models.push(path.clone());
-                }
-                format!("loaded {}", path.display())
-            }),
-            Action::LoadFragmentShader(path) => Ok(self.switch_shader(&path)),
-            Action::LoadEnvironment(name) => self
-                .lab
-                .set_environment(gl, &name)
-                .map(|()| format!("environment {name}")),
+            Action::Pick(pick) => self.load_pick(pick, None),
+            Action::Replay(replay) => self.load_pick(replay.pick.clone(), Some(replay)),
             Action::SaveSettings(path) => self.save_settings(&path),
             Action::Screenshot => self.screenshot(),
             Action::Unpin => {
                 self.pixel.unpin();
                 Ok("unpinned the pixel".into())
             }
-            Action::ShowFigure(figure) => self.show_figure(figure),
             Action::Quit { save } => {
                 let saved = save.map(|path| self.save_settings(&path)).transpose();
                 if saved.is_ok() {
@@ -113,6 +96,62 @@ impl Running {
                 format!("error: {error:#}")
             }
         };
+    }
+
+    /// Loads a pick from the panel, an edit in its history; or, with `replay`, an undone
+    /// or redone one, filed back once loaded. A pick that fails is no edit.
+    fn load_pick(&mut self, pick: Pick, replay: Option<Replay>) -> Result<String> {
+        let gl = &*self.gl;
+        let before = self.picked_now(&pick);
+        let done = match &pick {
+            Pick::Model(path) => self.load_model(path),
+            Pick::Shader(path) => Ok(self.switch_shader(path)),
+            Pick::Environment(name) => {
+                (self.lab.set_environment(gl, name)).map(|()| format!("environment {name}"))
+            }
+            Pick::Figure(name) => {
+                let figure = (name.as_ref()).map(|name| {
+                    let found = self.ui.figures.iter().find(|f| &f.name == name);
+                    found
+                        .cloned()
+                        .with_context(|| format!("no figure {name} in this step"))
+                });
+                figure
+                    .transpose()
+                    .and_then(|figure| self.show_figure(figure))
+            }
+        }?;
+        match replay {
+            Some(replay) => self.ui.history.replayed(replay),
+            None => {
+                let after = self.picked_now(&pick);
+                self.ui.history.picked(before, after);
+            }
+        }
+        Ok(done)
+    }
+
+    /// What is loaded now of the kind of `pick`.
+    fn picked_now(&self, pick: &Pick) -> Pick {
+        match pick {
+            Pick::Model(_) => Pick::Model(self.lab.model.data.path.clone()),
+            Pick::Shader(_) => Pick::Shader(self.lab.fragment_shader().to_path_buf()),
+            Pick::Environment(_) => Pick::Environment(self.lab.settings.environment.clone()),
+            Pick::Figure(_) => Pick::Figure(self.lab.figure.clone()),
+        }
+    }
+
+    fn load_model(&mut self, path: &Path) -> Result<String> {
+        self.lab.set_model(&self.gl, path)?;
+        self.pixel.model_changed();
+        register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
+        self.ui.selected_material = ui::first_material(&self.lab);
+        self.ui.model_to_open = None;
+        let path = path.canonicalize().unwrap_or(path.to_path_buf());
+        if !self.ui.models.contains(&path) {
+            self.ui.models.push(path.clone());
+        }
+        Ok(format!("loaded {}", path.display()))
     }
 
     /// A button let go after it was pressed over the 3D view: with the left one near
@@ -198,8 +237,12 @@ impl Running {
         });
         self.lab.set_figure(gl, figure.as_ref())?;
         if figure.is_some() {
+            // The edits made on the student's own settings wait in `own`; from one figure
+            // to another they stay, so that Undo goes back through the figures.
+            if self.own.is_none() {
+                self.ui.history.forget_edits();
+            }
             self.own = self.own.take().or(own);
-            self.ui.history.forget_edits();
         } else if let Some(own) = self.own.take() {
             let size = self.lab.settings.size;
             if own.settings.environment != self.lab.settings.environment {

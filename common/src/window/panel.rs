@@ -14,6 +14,7 @@ use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
 use super::panel_cache::{bounds, PanelCache};
+use super::widget_dump;
 
 /// What `egui_glow::EguiGlow` does, with the panel kept (see the module's comment).
 pub struct Egui {
@@ -24,6 +25,8 @@ pub struct Egui {
     shapes: Vec<ClippedShape>,
     pixels_per_point: f32,
     textures_delta: TexturesDelta,
+    /// The test hook's file ([`widget_dump`]).
+    dump: Option<std::path::PathBuf>,
 }
 
 impl Egui {
@@ -42,7 +45,12 @@ impl Egui {
             event_loop.system_theme(),
             Some(painter.egui.max_texture_side()),
         );
+        let dump = widget_dump::path();
+        if dump.is_some() {
+            egui_ctx.enable_accesskit();
+        }
         Ok(Egui {
+            dump,
             egui_ctx,
             painter,
             state,
@@ -64,7 +72,12 @@ impl Egui {
     /// Lays out the UI; [`Egui::paint`] paints it.
     pub fn run(&mut self, window: &Window, run_ui: impl FnMut(&mut egui::Ui)) {
         let input = self.state.take_egui_input(window);
-        let output = self.egui_ctx.run_ui(input, run_ui);
+        let mut output = self.egui_ctx.run_ui(input, run_ui);
+        if let Some(path) = &self.dump {
+            if let Some(update) = output.platform_output.accesskit_update.take() {
+                widget_dump::write(path, &update, self.egui_ctx.content_rect().size());
+            }
+        }
         for (_, viewport) in output.viewport_output {
             let mut ignored = Vec::new(); // a single-window app has no other viewport
             egui_winit::process_viewport_commands(
