@@ -11,6 +11,7 @@ use common::Lab;
 pub mod display;
 pub mod probe;
 pub mod weston;
+pub mod widgets;
 
 pub use all_steps::{all_steps, step};
 /// The f64 reference renderer, a crate of its own (`reference/`).

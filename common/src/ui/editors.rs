@@ -42,9 +42,9 @@ pub(super) fn light(ui: &mut Ui, reads: &Reads, settings: &mut Settings) {
 /// sets, never the row above's.
 fn labelled_slider(ui: &mut Ui, label: &str, value: &mut f32, range: RangeInclusive<f32>) {
     ui.horizontal(|ui| {
-        ui.label(label);
+        let label = ui.label(label);
         let bar = Slider::new(value, range.clone());
-        slider(ui, bar, f64_range(range));
+        slider(ui, bar, f64_range(range), Some(label.id));
     });
 }
 
@@ -122,9 +122,14 @@ fn material_editor(ui: &mut Ui, reads: &Reads, material: &mut MaterialSettings) 
     reads.control(ui, &["material_specular_exponent"], |ui| {
         let exponent = range("specular_exponent");
         ui.horizontal(|ui| {
-            ui.label("Specular exponent");
+            let label = ui.label("Specular exponent");
             let bar = Slider::new(&mut material.specular_exponent, exponent.clone());
-            slider(ui, bar.logarithmic(true), f64_range(exponent));
+            slider(
+                ui,
+                bar.logarithmic(true),
+                f64_range(exponent),
+                Some(label.id),
+            );
         });
     });
 }

@@ -42,8 +42,14 @@ pub struct History {
 
 #[derive(Clone)]
 enum Edit {
-    Values { before: Settings, after: Settings },
-    Pick { before: Pick, after: Pick },
+    Values {
+        before: Box<Settings>,
+        after: Box<Settings>,
+    },
+    Pick {
+        before: Pick,
+        after: Pick,
+    },
 }
 
 impl History {
@@ -55,10 +61,10 @@ impl History {
             return;
         }
         match self.undo.last_mut() {
-            Some(Edit::Values { after: last, .. }) if self.in_gesture => *last = after.clone(),
+            Some(Edit::Values { after: last, .. }) if self.in_gesture => **last = after.clone(),
             _ => self.push(Edit::Values {
-                before: before.clone(),
-                after: after.clone(),
+                before: Box::new(before.clone()),
+                after: Box::new(after.clone()),
             }),
         }
         self.in_gesture = still_editing;

@@ -91,7 +91,10 @@ pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3, range: RangeIncl
             notes.extend(clamp_note(ui, id, &response, bytes.clone()));
         }
         // The field says its scale: a value of 0.9 is 0.9 of 255, not 90 %.
-        ui.label(format!("{label} (of 255)"));
+        // Whole, on the next line if the row has no room: a label wrapped in a wrapping
+        // row would take the row's width, over the fields.
+        let text = egui::Label::new(format!("{label} (of 255)"));
+        ui.add(text.wrap_mode(egui::TextWrapMode::Extend));
         *value = glam::Vec3::from_array(rgb);
         notes
     })
@@ -110,11 +113,15 @@ pub fn number(ui: &mut Ui, drag: DragValue, range: RangeInclusive<f64>) {
     }
 }
 
-/// A slider, with a value typed into its box outside its range said as [`number`] does.
-pub fn slider(ui: &mut Ui, slider: Slider, range: RangeInclusive<f64>) {
+/// A slider, with a value typed into its box outside its range said as [`number`] does;
+/// `label`: the label it is named by (for a screen reader, and the window tests).
+pub fn slider(ui: &mut Ui, slider: Slider, range: RangeInclusive<f64>, label: Option<Id>) {
     let id = ui.next_auto_id().with("clamp note");
     let slider = slider.custom_formatter(|n, _| shown(n));
-    let response = ui.add(slider.custom_parser(parse_typed));
+    let mut response = ui.add(slider.custom_parser(parse_typed));
+    if let Some(label) = label {
+        response = response.labelled_by(label);
+    }
     if let Some(note) = clamp_note(ui, id, &response, range) {
         show_note(ui, &note);
     }

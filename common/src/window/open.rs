@@ -49,21 +49,6 @@ fn fit(wanted: LogicalSize<f64>, room: LogicalSize<f64>) -> LogicalSize<f64> {
     LogicalSize::new(wanted.width.min(room.width), wanted.height.min(room.height))
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_lab_size_where_it_fits_and_the_screen_where_it_does_not() {
-        let laptop = Some((PhysicalSize::new(1920 - 48, 1080 - 96), 1.0));
-        assert_eq!(first_size(laptop), LogicalSize::new(960.0, 640.0));
-        // A 1280×720 screen at scale factor 2 has 640×360 logical pixels, less the margin.
-        let small = Some((PhysicalSize::new(1280 - 96, 720 - 192), 2.0));
-        assert_eq!(first_size(small), LogicalSize::new(592.0, 264.0));
-        assert_eq!(first_size(None), LogicalSize::new(960.0, 640.0));
-    }
-}
-
 pub(super) fn open(
     event_loop: &ActiveEventLoop,
     step: Step,
@@ -156,4 +141,19 @@ pub(super) fn open(
         start_shader,
         counted_program: None,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_lab_size_where_it_fits_and_the_screen_where_it_does_not() {
+        let laptop = Some((PhysicalSize::new(1920 - 48, 1080 - 96), 1.0));
+        assert_eq!(first_size(laptop), LogicalSize::new(960.0, 640.0));
+        // A 1280×720 screen at scale factor 2 has 640×360 logical pixels, less the margin.
+        let small = Some((PhysicalSize::new(1280 - 96, 720 - 192), 2.0));
+        assert_eq!(first_size(small), LogicalSize::new(592.0, 264.0));
+        assert_eq!(first_size(None), LogicalSize::new(960.0, 640.0));
+    }
 }
