@@ -185,6 +185,16 @@ impl Hook {
         row
     }
 
+    /// Opens the combo named `combo` and picks the item that says `choice` (in part).
+    pub fn pick(&self, s: &Session, combo: &str, choice: &str) {
+        let combo = self.press(s, "ComboBox", combo);
+        let widgets = self.widgets(s);
+        let item = (widgets.list.iter())
+            .find(|w| w.role != "Label" && w.name.contains(choice) && w.rect[1] > combo.rect[1])
+            .unwrap_or_else(|| panic!("no {choice:?} in the list: {:#?}", widgets.list));
+        self.click(s, item);
+    }
+
     /// Whether a label that says `text` (in part) is in the window now.
     pub fn says(&self, s: &Session, text: &str) -> bool {
         (self.widgets(s).list.iter()).any(|w| w.role == "Label" && w.name.contains(text))

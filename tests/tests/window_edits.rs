@@ -32,14 +32,8 @@ fn start(test: &str) -> Option<(Display, std::path::PathBuf)> {
     Some((display, scratch_dir(test)))
 }
 
-/// Opens the combo named `label` and picks `choice` in its list.
-fn pick(s: &Session, hook: &Hook, label: &str, choice: &str) {
-    let combo = &hook.press(s, "ComboBox", label);
-    let widgets = hook.widgets(s);
-    let item = (widgets.list.iter())
-        .find(|w| w.role != "Label" && w.name.contains(choice) && w.rect[1] > combo.rect[1])
-        .unwrap_or_else(|| panic!("no {choice:?} in the list of {label}: {:#?}", widgets.list));
-    hook.click(s, item);
+fn pick(s: &Session, hook: &Hook, combo: &str, choice: &str) {
+    hook.pick(s, combo, choice)
 }
 
 fn undo_enabled(s: &Session, hook: &Hook) -> bool {

@@ -4,8 +4,8 @@
 //! the window, the quit question, the lab's "33" typed, a clamped value said, controls
 //! the shader does not read, and where a save goes. Each step is also a screenshot of
 //! the whole screen, in target/test-scratch/<test>-step<N>/, to look at. The clicks are
-//! at the panel's widgets in a 760×760 window at scale factor 1 (egui's layout there
-//! does not vary).
+//! at the panel's widgets where the window's test hook says they are (`tests::widgets`),
+//! scrolled into view, in a 760×760 window at scale factor 1.
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -13,26 +13,15 @@ use std::time::Duration;
 use common::cli::Size;
 use common::Options;
 use tests::display::{has_xdotool, window_child, Display, Session};
+use tests::widgets::{Hook, Widget};
 use tests::{scratch_dir, step};
 
 const CHILD: &str = "SHADING_LAB_TEST_WINDOW_STUDENT";
 /// The window: the 400 px panel and a 3D view beside it.
 const WINDOW: [u32; 2] = [760, 760];
 
-// Where the panel's widgets are in the window (step 6, the shader ball).
-const FIGURE_COMBO: (i32, i32) = (135, 36);
-const FIGURE_NONE: (i32, i32) = (92, 63);
-const FIGURE_EXPONENT_1: (i32, i32) = (110, 86);
-/// The A/B button under a figure's caption of one line, and of two.
-const AB_BUTTON: (i32, i32) = (120, 72);
-const AB_BUTTON_UNDER_TWO_LINES: (i32, i32) = (120, 84);
-const EXPONENT_FIELD: (i32, i32) = (153, 624);
-const DIFFUSE_BUTTON: (i32, i32) = (45, 532);
-const DIFFUSE_FIELDS: [(i32, i32); 3] = [(98, 532), (150, 532), (198, 532)];
-const RESET_MATERIAL: (i32, i32) = (76, 647);
-const SAVE_SETTINGS: (i32, i32) = (349, 723);
-/// The quit question's first button, in the middle of the window.
-const SAVE_AND_QUIT: (i32, i32) = (172, 409);
+/// The quit question's first button.
+const SAVE_AND_QUIT: &str = "Save settings and quit";
 
 /// The child: step N (the variable's value) in a window.
 fn child_window(step_number: &str) {
@@ -46,7 +35,13 @@ fn child_window(step_number: &str) {
     common::run_with(step(step_number.parse().unwrap()), options).expect("the window runs");
 }
 
-fn start(test: &str, step_number: &str) -> Option<(Display, Session)> {
+/// The window of a step, its widgets found by the test hook (`tests::widgets`).
+struct Window {
+    s: Session,
+    hook: Hook,
+}
+
+fn start(test: &str, step_number: &str) -> Option<(Display, Window)> {
     if !has_xdotool() {
         return None;
     }
@@ -55,18 +50,32 @@ fn start(test: &str, step_number: &str) -> Option<(Display, Session)> {
         return None;
     };
     let dir = scratch_dir(&format!("{test}-step{step_number}"));
-    let command = window_child(test, (CHILD, step_number.as_ref()), &display);
-    let session = Session::start(command, &display, &dir);
-    Some((display, session))
+    let mut command = window_child(test, (CHILD, step_number.as_ref()), &display);
+    let hook = Hook::on(&mut command, &dir, 1.0);
+    let s = Session::start(command, &display, &dir);
+    Some((display, Window { s, hook }))
 }
 
-/// Types `text` into the number field at `at`, as a student does: a click to edit it,
-/// select all, the text, Enter.
-fn type_into(s: &Session, at: (i32, i32), text: &str) {
-    s.click(at.0, at.1);
-    s.key("ctrl+a");
-    s.type_text(text);
-    s.key("Return");
+impl Window {
+    /// The specular exponent's number box, beside its slider.
+    fn exponent_field(&self) -> Widget {
+        let row = self.hook.row(&self.s, "Specular exponent", "SpinButton");
+        row.last().expect("the exponent's box").clone()
+    }
+
+    /// The diffuse colour's three fields.
+    fn diffuse_fields(&self) -> Vec<Widget> {
+        self.hook.row(&self.s, "Diffuse (of 255)", "SpinButton")
+    }
+
+    /// Types `text` into the number field, as a student does: a click to edit it,
+    /// select all, the text, Enter.
+    fn type_into(&self, field: &Widget, text: &str) {
+        self.hook.click(&self.s, field);
+        self.s.key("ctrl+a");
+        self.s.type_text(text);
+        self.s.key("Return");
+    }
 }
 
 /// F12's screenshot: the path it printed, and the settings written beside it.
@@ -95,51 +104,57 @@ fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
         return child_window(&n.to_string_lossy());
     }
     let test = "an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it";
-    let Some((_display, mut s)) = start(test, "6") else {
+    let Some((_display, w)) = start(test, "6") else {
         return;
     };
-    type_into(&s, EXPONENT_FIELD, "10");
+    w.type_into(&w.exponent_field(), "10");
+    let Window {
+        s: mut session,
+        hook,
+    } = w;
+    let (s, hook) = (&mut session, &hook);
     s.shot("1-exponent-10");
-    assert_eq!(exponent(&f12(&s).1), 10.0, "the typed exponent");
+    assert_eq!(exponent(&f12(s).1), 10.0, "the typed exponent");
 
     // A figure, then "none": the student's 10, not the step's 55.
-    s.click(FIGURE_COMBO.0, FIGURE_COMBO.1);
-    s.click(FIGURE_EXPONENT_1.0, FIGURE_EXPONENT_1.1);
+    hook.pick(s, "Figure", "xponent 1");
     s.shot("2-figure-exponent-1");
-    assert_eq!(exponent(&f12(&s).1), 1.0, "the figure's exponent");
+    assert_eq!(exponent(&f12(s).1), 1.0, "the figure's exponent");
     // A/B: the figure the lab compares it with, and back.
-    s.click(AB_BUTTON.0, AB_BUTTON.1);
+    let ab = hook.find(s, "Button", "A/B: ");
+    hook.click(s, &ab);
     s.shot("2b-a-b-exponent-55");
-    assert_eq!(exponent(&f12(&s).1), 55.0, "A/B shows exponent 55");
-    s.click(AB_BUTTON_UNDER_TWO_LINES.0, AB_BUTTON_UNDER_TWO_LINES.1);
+    assert_eq!(exponent(&f12(s).1), 55.0, "A/B shows exponent 55");
+    // At the same place, whatever the caption.
+    hook.click(s, &ab);
     s.shot("2c-a-b-back");
-    assert_eq!(exponent(&f12(&s).1), 1.0, "A/B again comes back");
-    s.click(FIGURE_COMBO.0, FIGURE_COMBO.1);
-    s.click(FIGURE_NONE.0, FIGURE_NONE.1);
+    assert_eq!(exponent(&f12(s).1), 1.0, "A/B again comes back");
+    hook.pick(s, "Figure", "none: your own settings");
     s.shot("3-back-to-none");
     assert_eq!(
-        exponent(&f12(&s).1),
+        exponent(&f12(s).1),
         10.0,
         "none gives the student's own back"
     );
 
-    // Undo and redo of the edit, with the keys.
+    // Undo and redo of the edit, with the keys: "none" gave back the student's own edits.
     s.click(700, 700); // the 3D view: away from the panel's fields
     s.key("ctrl+z");
     s.shot("4-undone");
-    assert_eq!(exponent(&f12(&s).1), 55.0, "Ctrl+Z undoes the edit");
+    assert_eq!(exponent(&f12(s).1), 55.0, "Ctrl+Z undoes the edit");
     s.key("ctrl+shift+z");
-    assert_eq!(exponent(&f12(&s).1), 10.0, "Ctrl+Shift+Z redoes it");
+    assert_eq!(exponent(&f12(s).1), 10.0, "Ctrl+Shift+Z redoes it");
     // Reset material puts the step's back; Undo brings the student's back again.
-    s.click(RESET_MATERIAL.0, RESET_MATERIAL.1);
+    hook.press(s, "Button", "Reset material");
     s.shot("4b-reset-material");
-    assert_eq!(exponent(&f12(&s).1), 55.0, "Reset material");
+    assert_eq!(exponent(&f12(s).1), 55.0, "Reset material");
     s.click(700, 700);
     s.key("ctrl+z");
-    assert_eq!(exponent(&f12(&s).1), 10.0, "Ctrl+Z undoes the reset");
+    assert_eq!(exponent(&f12(s).1), 10.0, "Ctrl+Z undoes the reset");
 
     // Esc with the colour picker open closes the picker, not the window.
-    s.click(DIFFUSE_BUTTON.0, DIFFUSE_BUTTON.1);
+    let picker = hook.row(s, "Diffuse (of 255)", "Unknown");
+    hook.click(s, &picker[0]);
     let open = s.shot("5-picker-open");
     s.key("Escape");
     let closed = s.shot("6-picker-closed");
@@ -163,7 +178,7 @@ fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
     // Esc, then its "Save settings and quit": the edit is in the saved file.
     s.key("Escape");
     s.shot("9-asks-again");
-    s.click(SAVE_AND_QUIT.0, SAVE_AND_QUIT.1);
+    hook.click(s, &hook.find(s, "Button", SAVE_AND_QUIT));
     assert!(s.exits_within(Duration::from_secs(30)), "it quits");
     let saved = s.dir.join("saved/step06_normalized.toml");
     let saved = common::settings_file::read(&saved).expect("the settings were saved");
@@ -177,14 +192,20 @@ fn typing_the_labs_33_gives_the_labs_grey() {
     if let Some(n) = std::env::var_os(CHILD) {
         return child_window(&n.to_string_lossy());
     }
-    let Some((_display, mut s)) = start("typing_the_labs_33_gives_the_labs_grey", "6") else {
+    let Some((_display, w)) = start("typing_the_labs_33_gives_the_labs_grey", "6") else {
         return;
     };
-    for field in DIFFUSE_FIELDS {
-        type_into(&s, field, "33");
+    for field in w.diffuse_fields() {
+        w.type_into(&field, "33");
     }
-    s.shot("diffuse-33");
-    let (_, settings) = f12(&s);
+    for field in w.diffuse_fields() {
+        assert!(
+            field.name.starts_with("33 of 255"),
+            "shown as typed: {field:?}"
+        );
+    }
+    w.s.shot("diffuse-33");
+    let (_, settings) = f12(&w.s);
     let diffuse = main_sphere(&settings)["diffuse"].as_array().unwrap();
     for c in diffuse {
         let c = c.as_float().unwrap();
@@ -192,13 +213,19 @@ fn typing_the_labs_33_gives_the_labs_grey() {
     }
     // Esc while typing leaves the field (egui applies what was typed as it is typed), not
     // the window.
-    s.click(EXPONENT_FIELD.0, EXPONENT_FIELD.1);
+    let field = w.exponent_field();
+    let Window {
+        s: mut session,
+        hook,
+    } = w;
+    let s = &mut session;
+    hook.click(s, &field);
     s.key("ctrl+a");
     s.type_text("77");
     s.key("Escape");
     s.shot("esc-in-a-field");
     assert!(s.child.try_wait().unwrap().is_none(), "Esc in a field quit");
-    assert_eq!(exponent(&f12(&s).1), 77.0, "the value typed before Esc");
+    assert_eq!(exponent(&f12(s).1), 77.0, "the value typed before Esc");
 }
 
 /// Save settings and F12 write under saved/ with a readable time, and say the full path.
@@ -208,11 +235,11 @@ fn saves_go_to_the_ignored_folder_and_say_where() {
         return child_window(&n.to_string_lossy());
     }
     let test = "saves_go_to_the_ignored_folder_and_say_where";
-    let Some((_display, mut s)) = start(test, "5") else {
+    let Some((_display, mut w)) = start(test, "5") else {
         return;
     };
-    let (png, _) = f12(&s);
-    let folder = s.dir.join("saved").canonicalize().unwrap();
+    let (png, _) = f12(&w.s);
+    let folder = w.s.dir.join("saved").canonicalize().unwrap();
     assert_eq!(png.parent(), Some(folder.as_path()), "{}", png.display());
     let name = png.file_name().unwrap().to_string_lossy().into_owned();
     // step05_specular-2026-12-17_18-31-02.png
@@ -224,16 +251,16 @@ fn saves_go_to_the_ignored_folder_and_say_where() {
         time.len() == 19 && time.as_bytes()[10] == b'_' && time.as_bytes()[4] == b'-',
         "a date and time in the name, not {time}"
     );
-    s.shot("1-before-save");
-    s.click(SAVE_SETTINGS.0, SAVE_SETTINGS.1);
-    s.shot("2-saved");
-    let line = s.output_line(|l| l.starts_with("saved "));
+    w.s.shot("1-before-save");
+    w.hook.press(&w.s, "Button", "Save settings");
+    w.s.shot("2-saved");
+    let line = w.s.output_line(|l| l.starts_with("saved "));
     let saved = folder.join("step05_specular.toml");
     assert_eq!(Path::new(&line["saved ".len()..]), saved, "{line}");
     assert!(saved.is_file());
-    s.key("Escape");
+    w.s.key("Escape");
     assert!(
-        s.exits_within(Duration::from_secs(30)),
+        w.s.exits_within(Duration::from_secs(30)),
         "nothing unsaved: Esc quits"
     );
 }
@@ -248,11 +275,12 @@ fn a_control_the_shader_does_not_read_is_dimmed() {
     }
     let test = "a_control_the_shader_does_not_read_is_dimmed";
     let field = |step_number: &str| {
-        let (_display, s) = start(test, step_number)?;
-        let screen = s.shot("panel");
+        let (_display, w) = start(test, step_number)?;
+        let first = w.diffuse_fields()[0].clone();
+        let screen = w.s.shot("panel");
         // The diffuse colour's first number field, just inside its left edge.
-        let (x, y) = DIFFUSE_FIELDS[0];
-        Some(screen.get_pixel(x as u32 - 20, y as u32).0)
+        let (_, y) = first.centre(1.0);
+        Some(screen.get_pixel(first.rect[0] as u32 + 3, y as u32).0)
     };
     let Some(read) = field("5") else {
         return;
@@ -275,26 +303,39 @@ fn yellow_pixels(screen: &image::RgbImage, top: u32, bottom: u32) -> usize {
         .count()
 }
 
-/// An exponent of 0 or "abc" does not become 1.00 without a word: the panel says what
-/// it did with it under the field.
+/// An exponent of -5 or "abc" does not become 0 without a word: the panel says what
+/// it did with it under the field (0 itself is in the rule's range, `limits.rs`).
 #[test]
 fn a_clamped_value_is_said() {
     if let Some(n) = std::env::var_os(CHILD) {
         return child_window(&n.to_string_lossy());
     }
-    let Some((_display, s)) = start("a_clamped_value_is_said", "6") else {
+    let Some((_display, w)) = start("a_clamped_value_is_said", "6") else {
         return;
     };
-    let below = (EXPONENT_FIELD.1 + 10) as u32;
+    let field = w.exponent_field();
+    let s = &w.s;
+    let below = field.rect[3] as u32;
     assert_eq!(yellow_pixels(&s.shot("1-start"), below, below + 16), 0);
-    type_into(&s, EXPONENT_FIELD, "0");
-    let clamped = s.shot("2-typed-0");
-    assert_eq!(exponent(&f12(&s).1), 1.0, "0 is clamped to 1");
+    // xdotool would take "-5" for an option of its own: the minus key, then 5.
+    w.hook.click(s, &field);
+    s.key("ctrl+a");
+    s.key("minus");
+    s.type_text("5");
+    s.key("Return");
+    let clamped = s.shot("2-typed-minus-5");
+    assert_eq!(exponent(&f12(s).1), 0.0, "-5 is clamped to 0");
     assert!(
         yellow_pixels(&clamped, below, below + 16) > 50,
         "a note under the exponent says it was clamped"
     );
-    type_into(&s, EXPONENT_FIELD, "abc");
+    let note = "-5 is below the lowest value, so it was clamped to 0";
+    let label = w.hook.find(s, "Label", note);
+    assert!(
+        label.rect[2] <= 392.0,
+        "the note is whole, inside the panel: {label:?}"
+    );
+    w.type_into(&field, "abc");
     s.shot("3-typed-abc");
-    assert_eq!(exponent(&f12(&s).1), 1.0, "abc leaves it as it was");
+    assert_eq!(exponent(&f12(s).1), 0.0, "abc leaves it as it was");
 }

@@ -8,17 +8,8 @@ use std::fs;
 use std::process::Command;
 
 use tests::display::{has_xdotool, Display, Session};
+use tests::widgets::Hook;
 use tests::{scratch_dir, step};
-
-/// "Show the worst view's heat map", under the first check's FAIL (760×760 window).
-const HEAT_MAP_BOX: (i32, i32) = (33, 426);
-/// The Fragment Shader combo under a PASS, and under the first check's FAIL (with its
-/// worst pixel).
-const SHADER_COMBO: (i32, i32) = (125, 435);
-const SHADER_COMBO_UNDER_FAIL: (i32, i32) = (125, 574);
-/// step04_ambient/shaders/fragment.glsl in its list, the last step's before the exercise
-/// file (in an exercise the list holds no answer: no step 5 or later).
-const STEP04_IN_COMBO: (i32, i32) = (136, 531);
 
 #[test]
 fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
@@ -37,7 +28,10 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
         .env("DISPLAY", &display.name)
         .env("SHADING_LAB_EXERCISES", dir.join("exercises"))
         .args(["--exercise", "--size", "760x760"]);
+    let hook = Hook::on(&mut command, &dir, 1.0);
     let s = Session::start(command, &display, &dir);
+    // "reloaded HH:MM:SS" under the shader's name.
+    let reloaded = |s: &Session| hook.says(s, "reloaded ");
     let check = |s: &Session| s.error_line(|l| l.starts_with("check: "));
     // The check runs beside the window: its first verdict comes after the first frame.
     let first = check(&s);
@@ -49,16 +43,12 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     let corner = |screen: &image::RgbImage| screen.get_pixel(420, 40).0;
     let failed = s.shot("0-fail");
     let clear = corner(&failed);
-    assert_eq!(
-        status_pixels(&failed, SHADER_COMBO_UNDER_FAIL.1),
-        0,
-        "no reload yet"
-    );
+    assert!(!reloaded(&s), "no reload yet");
     assert!(
         clear[1] > clear[0] + 10,
         "the clear colour is green: {clear:?}"
     );
-    s.click(HEAT_MAP_BOX.0, HEAT_MAP_BOX.1);
+    hook.press(&s, "CheckBox", "Show the worst view's heat map");
     let map = corner(&s.shot("0b-heat-map"));
     assert!(map.iter().all(|&c| c < 12), "the heat map's black: {map:?}");
 
@@ -71,9 +61,8 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     );
     let passed = s.shot("1-pass");
     let after_pass = corner(&passed);
-    // "reloaded HH:MM:SS" under the shader's name.
     assert!(
-        status_pixels(&passed, SHADER_COMBO.1) > 20,
+        reloaded(&s),
         "the save's reload is said under the shader's name"
     );
     assert_eq!(
@@ -98,14 +87,10 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
     assert!(check(&s).contains("PASS"));
     let mended = s.shot("3-mended");
     assert_eq!(red_pixels(&mended), 0, "no error left once mended");
-    assert!(
-        status_pixels(&mended, SHADER_COMBO.1) > 20,
-        "reloaded again"
-    );
+    assert!(reloaded(&s), "reloaded again");
     // The previous step's shader picked in the combo: the PASS was the exercise file's.
-    s.click(SHADER_COMBO.0, SHADER_COMBO.1);
-    s.shot("4-combo");
-    s.click(STEP04_IN_COMBO.0, STEP04_IN_COMBO.1);
+    // (In an exercise the list holds no answer: no step 5 or later.)
+    hook.pick(&s, "Fragment Shader", "step04_ambient");
     let other = check(&s);
     assert!(
         other.starts_with("check: out of date: the window now draws")
@@ -113,16 +98,6 @@ fn a_pass_is_marked_out_of_date_by_a_broken_save_and_another_shader() {
         "{other}"
     );
     s.shot("5-other-shader");
-}
-
-/// Text pixels in the line under the Fragment Shader combo at `combo_y`, where the time
-/// of "reloaded HH:MM:SS" is (right of the next section's "Light", were the line empty).
-/// The small text's strokes are dim, and a time of thin digits (11:11) has few of them.
-fn status_pixels(screen: &image::RgbImage, combo_y: i32) -> usize {
-    let rows = (combo_y + 11) as u32..(combo_y + 24) as u32;
-    rows.flat_map(|y| (60..110).map(move |x| (x, y)))
-        .filter(|&(x, y)| screen.get_pixel(x, y).0.iter().all(|&c| c > 70))
-        .count()
 }
 
 /// The panel's pure red: its shader-error heading.

@@ -4,7 +4,7 @@ use std::ops::RangeInclusive;
 
 use egui::{ComboBox, DragValue, Slider, Ui};
 
-use super::widgets::{angle, colour, number, slider, Reads};
+use super::widgets::{angle, colour, number, show_note, slider, Reads};
 use super::UiState;
 use crate::limits::range_of;
 use crate::settings::{MaterialSettings, Settings};
@@ -41,11 +41,14 @@ pub(super) fn light(ui: &mut Ui, reads: &Reads, settings: &mut Settings) {
 /// A slider with its label before it, on its own row: the label says what this slider
 /// sets, never the row above's.
 fn labelled_slider(ui: &mut Ui, label: &str, value: &mut f32, range: RangeInclusive<f32>) {
-    ui.horizontal(|ui| {
+    let note = ui.horizontal(|ui| {
         let label = ui.label(label);
         let bar = Slider::new(value, range.clone());
-        slider(ui, bar, f64_range(range), Some(label.id));
+        slider(ui, bar, f64_range(range), label.id)
     });
+    if let Some(note) = note.inner {
+        show_note(ui, &note);
+    }
 }
 
 fn f64_range(range: RangeInclusive<f32>) -> RangeInclusive<f64> {
@@ -121,15 +124,13 @@ fn material_editor(ui: &mut Ui, reads: &Reads, material: &mut MaterialSettings) 
     });
     reads.control(ui, &["material_specular_exponent"], |ui| {
         let exponent = range("specular_exponent");
-        ui.horizontal(|ui| {
+        let note = ui.horizontal(|ui| {
             let label = ui.label("Specular exponent");
             let bar = Slider::new(&mut material.specular_exponent, exponent.clone());
-            slider(
-                ui,
-                bar.logarithmic(true),
-                f64_range(exponent),
-                Some(label.id),
-            );
+            slider(ui, bar.logarithmic(true), f64_range(exponent), label.id)
         });
+        if let Some(note) = note.inner {
+            show_note(ui, &note);
+        }
     });
 }

@@ -114,17 +114,18 @@ pub fn number(ui: &mut Ui, drag: DragValue, range: RangeInclusive<f64>) {
 }
 
 /// A slider, with a value typed into its box outside its range said as [`number`] does;
-/// `label`: the label it is named by (for a screen reader, and the window tests).
-pub fn slider(ui: &mut Ui, slider: Slider, range: RangeInclusive<f64>, label: Option<Id>) {
+/// `label`: the label it is named by (for a screen reader, and the window tests). The
+/// note comes back, to show under the slider's row (within a row it would be cut off).
+pub fn slider(
+    ui: &mut Ui,
+    slider: Slider,
+    range: RangeInclusive<f64>,
+    label: Id,
+) -> Option<String> {
     let id = ui.next_auto_id().with("clamp note");
     let slider = slider.custom_formatter(|n, _| shown(n));
-    let mut response = ui.add(slider.custom_parser(parse_typed));
-    if let Some(label) = label {
-        response = response.labelled_by(label);
-    }
-    if let Some(note) = clamp_note(ui, id, &response, range) {
-        show_note(ui, &note);
-    }
+    let response = ui.add(slider.custom_parser(parse_typed)).labelled_by(label);
+    clamp_note(ui, id, &response, range)
 }
 
 thread_local! {
@@ -182,7 +183,7 @@ fn note(text: &str, value: Option<f64>, range: &RangeInclusive<f64>) -> Option<S
     }
 }
 
-fn show_note(ui: &mut Ui, note: &str) {
+pub fn show_note(ui: &mut Ui, note: &str) {
     ui.label(RichText::new(note).small().color(Color32::YELLOW));
 }
 

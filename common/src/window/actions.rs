@@ -123,6 +123,9 @@ impl Running {
         }?;
         match replay {
             Some(replay) => self.ui.history.replayed(replay),
+            // "none" brings back the student's own settings and their own edits, the
+            // last first: it undoes the visit to the figures rather than adding to it.
+            None if pick == Pick::Figure(None) => {}
             None => {
                 let after = self.picked_now(&pick);
                 self.ui.history.picked(before, after);
