@@ -124,10 +124,18 @@ fn shown(field: &Widget) -> &str {
     field.name.split(" of 255").next().unwrap_or_default()
 }
 
-fn type_into(s: &Session, hook: &Hook, field: &Widget, text: &str) {
+/// Types a number into a field key by key, a frame each, as a student types: the point
+/// of "114." stays while the rest comes.
+fn type_into(s: &Session, hook: &Hook, field: &Widget, number: &str) {
     hook.click(s, field);
     s.key("ctrl+a");
-    s.type_text(text);
+    for c in number.chars() {
+        match c {
+            '.' => s.key("period"),
+            '-' => s.key("minus"),
+            digit => s.key(&digit.to_string()),
+        }
+    }
     s.key("Return");
 }
 

@@ -134,8 +134,9 @@ fn check_size(display: &Display, dir: &Path, step: u32, scale: &str, args: &[&st
     if args.contains(&"--exercise") {
         // The verdict comes after the first frame, and makes the check's part taller.
         p.s.error_line(|l| l.starts_with("check: "));
-        p.s.settle();
     }
+    // The thumbnails and the cube map come after the first frame, and move rows down.
+    p.s.settle();
     let first = p.widgets();
     let frames = page_through(&p, &name.replace(' ', "_"));
     let never = in_view_somewhere(&first, &frames);

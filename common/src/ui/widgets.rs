@@ -70,7 +70,13 @@ pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3, range: RangeIncl
         }
         let mut notes = Vec::new();
         for c in &mut rgb {
-            let mut byte = f64::from(*c) * 255.0;
+            // The byte last typed, while it is still this value: the linear f32 × 255
+            // is a hair off it (113.99999 for 114), and egui would write that back into
+            // the text being typed, eating the point of "114.".
+            let typed = ui.next_auto_id().with("typed byte");
+            let mut byte = (ui.data(|d| d.get_temp::<f64>(typed)))
+                .filter(|b| (b / 255.0) as f32 == *c)
+                .unwrap_or(f64::from(*c) * 255.0);
             let id = ui.next_auto_id().with("clamp note");
             let response = ui
                 .add(
@@ -87,6 +93,7 @@ pub fn colour(ui: &mut Ui, label: &str, value: &mut glam::Vec3, range: RangeIncl
                 ));
             if response.changed() {
                 *c = (byte / 255.0) as f32;
+                ui.data_mut(|d| d.insert_temp(typed, byte));
             }
             notes.extend(clamp_note(ui, id, &response, bytes.clone()));
         }
