@@ -190,6 +190,7 @@ pub fn panel(
         sections(ui, state, lab, &mut actions);
         ui.separator();
         save_and_screenshot(ui, state, &mut actions);
+        tab_into_view(ui);
     });
     let still_editing = ui.input(|i| i.pointer.any_down()) || ui.ctx().egui_wants_keyboard_input();
     state.history.track(&before, &lab.settings, still_editing);
@@ -272,10 +273,22 @@ fn sections(ui: &mut Ui, state: &mut UiState, lab: &mut Lab, actions: &mut Vec<A
     }
 }
 
+/// Tab moves the focus to the next control: the panel scrolls to show it.
+fn tab_into_view(ui: &mut Ui) {
+    if !ui.input(|i| i.key_pressed(egui::Key::Tab)) {
+        return;
+    }
+    let focused = ui.ctx().memory(|m| m.focused());
+    if let Some(response) = focused.and_then(|id| ui.ctx().read_response(id)) {
+        ui.scroll_to_rect(response.rect, None);
+    }
+}
+
 /// How far Page Up/Down, Home and End scroll the panel (points, up positive), unless a
 /// text field takes the keys.
 fn scroll_keys(ui: &mut Ui) -> Option<f32> {
-    if ui.ctx().egui_wants_keyboard_input() {
+    // Only a text field takes them: a button that Tab focused does not.
+    if ui.ctx().text_edit_focused() {
         return None;
     }
     let page = ui.available_height() * 0.8;

@@ -213,6 +213,16 @@ fn the_wheel_the_bar_and_the_keys_scroll_and_save_is_reached_and_used() {
         dragged < start - 10.0,
         "dragging the bar scrolls: {start} → {dragged}"
     );
+    // Tab from control to control: the panel follows the focus.
+    p.s.key("Home");
+    for _ in 0..40 {
+        p.s.key("Tab");
+    }
+    let tabbed = top(&p);
+    assert!(
+        tabbed < start - 10.0,
+        "Tab scrolls to the focus: {start} → {tabbed}"
+    );
     // End: Save settings in view, and it saves.
     p.s.key("End");
     let widgets = p.widgets();
