@@ -12,6 +12,14 @@ pub struct Codes {
     pub codes: Vec<[f64; 3]>,
 }
 
+/// A frame's codes as the slice [`ImageError::between`] compares.
+impl std::ops::Deref for Codes {
+    type Target = [[f64; 3]];
+    fn deref(&self) -> &[[f64; 3]] {
+        &self.codes
+    }
+}
+
 impl Codes {
     pub fn from_bytes(width: u32, height: u32, bytes: &[u8]) -> Codes {
         let codes = (bytes.chunks_exact(3))
@@ -60,14 +68,23 @@ pub struct ImageError {
     pub max: f64,
     /// Peak signal-to-noise ratio, dB (infinite when the frames are equal).
     pub psnr: f64,
+    /// Share of the pixels with a channel more than one code off.
+    pub over_one_code: f64,
 }
 
 impl ImageError {
-    /// Compares `image` with `reference` where `mask` is true (everywhere without one).
-    pub fn between(image: &Codes, reference: &Codes, mask: Option<&[bool]>) -> ImageError {
-        let mut worst_of_pixels = Vec::with_capacity(image.codes.len());
+    /// Compares `image` with `reference`, pixel by pixel in codes, where `mask` is true
+    /// (everywhere without one). The window's trade, `--stats` and the tradeoffs report
+    /// all measure with this.
+    pub fn between(
+        image: &[[f64; 3]],
+        reference: &[[f64; 3]],
+        mask: Option<&[bool]>,
+    ) -> ImageError {
+        debug_assert_eq!(image.len(), reference.len(), "frames of one size");
+        let mut worst_of_pixels = Vec::with_capacity(image.len());
         let (mut sum, mut squares, mut max) = (0.0, 0.0, 0.0f64);
-        for (i, (a, b)) in image.codes.iter().zip(&reference.codes).enumerate() {
+        for (i, (a, b)) in image.iter().zip(reference).enumerate() {
             // Where the reference is undefined (NaN), nothing can be compared.
             if mask.is_some_and(|m| !m[i]) || b.iter().any(|c| !c.is_finite()) {
                 continue;
@@ -90,12 +107,14 @@ impl ImageError {
         worst_of_pixels.sort_by(f64::total_cmp);
         let p99 = worst_of_pixels[((0.99 * pixels as f64).ceil() as usize).clamp(1, pixels) - 1];
         let mse = squares / (3 * pixels) as f64;
+        let over_one = worst_of_pixels.iter().filter(|&&w| w > 1.0).count();
         ImageError {
             pixels,
             mean: sum / (3 * pixels) as f64,
             p99,
             max,
             psnr: 10.0 * (255.0 * 255.0 / mse).log10(),
+            over_one_code: over_one as f64 / pixels as f64,
         }
     }
 }

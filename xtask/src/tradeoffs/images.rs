@@ -8,24 +8,20 @@
 
 use xtask::tradeoffs_math::linear_to_srgb;
 
+/// A frame's sRGB codes (as floats), row by row.
 #[derive(Clone)]
 pub struct CodeImage {
-    pub width: u32,
-    pub height: u32,
     pub codes: Vec<[f64; 3]>,
 }
 
 impl CodeImage {
     pub fn from_linear(width: u32, height: u32, linear: &[[f64; 3]]) -> CodeImage {
-        let codes = linear
+        let codes: Vec<_> = linear
             .iter()
             .map(|p| p.map(|c| 255.0 * linear_to_srgb(c)))
             .collect();
-        CodeImage {
-            width,
-            height,
-            codes,
-        }
+        debug_assert_eq!(codes.len(), (width * height) as usize, "a pixel each");
+        CodeImage { codes }
     }
 
     pub fn from_linear_f32(width: u32, height: u32, linear: &[[f32; 3]]) -> CodeImage {
@@ -34,12 +30,9 @@ impl CodeImage {
     }
 
     pub fn from_bytes(width: u32, height: u32, bytes: &[[u8; 3]]) -> CodeImage {
-        let codes = bytes.iter().map(|p| p.map(f64::from)).collect();
-        CodeImage {
-            width,
-            height,
-            codes,
-        }
+        let codes: Vec<_> = bytes.iter().map(|p| p.map(f64::from)).collect();
+        debug_assert_eq!(codes.len(), (width * height) as usize, "a pixel each");
+        CodeImage { codes }
     }
 
     /// Pixels that show the model (or the light marker): not exactly the clear colour,
@@ -54,7 +47,6 @@ impl CodeImage {
     pub fn rounded(&self) -> CodeImage {
         CodeImage {
             codes: self.codes.iter().map(|p| p.map(f64::round)).collect(),
-            ..*self
         }
     }
 }
@@ -80,64 +72,13 @@ pub fn box_downsample(width: u32, linear: &[[f32; 3]], factor: u32) -> Vec<[f64;
     out
 }
 
-/// How far one frame is from another on a set of pixels, in codes.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ImageError {
-    pub pixels: usize,
-    /// Mean absolute difference over the pixels' channels.
-    pub mean: f64,
-    /// The largest channel difference.
-    pub max: f64,
-    /// 99% of the pixels have no channel further off than this.
-    pub p99: f64,
-    /// Peak signal-to-noise ratio, dB (infinite when the frames are equal).
-    pub psnr: f64,
-    /// Share of the pixels with a channel more than one code off.
-    pub over_one_code: f64,
-}
+/// The error measure: the trade module's, so that the report's numbers are the window's.
+pub use common::trade::error::ImageError;
 
-impl ImageError {
-    /// Compares `image` with `reference` where `mask` is true (everywhere without one).
-    /// Pixels where the reference is not a number are skipped.
-    pub fn between(image: &CodeImage, reference: &CodeImage, mask: Option<&[bool]>) -> ImageError {
-        assert_eq!(
-            (image.width, image.height),
-            (reference.width, reference.height)
-        );
-        let mut pixel_max = Vec::with_capacity(image.codes.len());
-        let (mut sum, mut squares, mut max, mut over_one) = (0.0, 0.0, 0.0f64, 0usize);
-        for (i, (a, b)) in image.codes.iter().zip(&reference.codes).enumerate() {
-            if mask.is_some_and(|m| !m[i]) || b.iter().any(|c| !c.is_finite()) {
-                continue;
-            }
-            let mut worst = 0.0f64;
-            for c in 0..3 {
-                let d = (a[c] - b[c]).abs();
-                let d = if d.is_nan() { 255.0 } else { d };
-                sum += d;
-                squares += d * d;
-                worst = worst.max(d);
-            }
-            max = max.max(worst);
-            if worst > 1.0 {
-                over_one += 1;
-            }
-            pixel_max.push(worst);
-        }
-        let pixels = pixel_max.len();
-        if pixels == 0 {
-            return ImageError::default();
-        }
-        pixel_max.sort_by(f64::total_cmp);
-        let p99 = pixel_max[((0.99 * pixels as f64).ceil() as usize).clamp(1, pixels) - 1];
-        let mse = squares / (3 * pixels) as f64;
-        ImageError {
-            pixels,
-            mean: sum / (3 * pixels) as f64,
-            max,
-            p99,
-            psnr: 10.0 * (255.0 * 255.0 / mse).log10(),
-            over_one_code: over_one as f64 / pixels as f64,
-        }
+/// An image's codes as the slice [`ImageError::between`] compares.
+impl std::ops::Deref for CodeImage {
+    type Target = [[f64; 3]];
+    fn deref(&self) -> &[[f64; 3]] {
+        &self.codes
     }
 }
