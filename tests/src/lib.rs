@@ -154,3 +154,17 @@ mod compare_tests {
         assert_eq!(d.share_over(200), 0.0);
     }
 }
+
+/// Runs the student's program, `lab` (an integration test's
+/// `env!("CARGO_BIN_EXE_lab_step")`), as step `n` with the command line `args`: whether
+/// it succeeded, its stdout and its stderr.
+pub fn run_lab(lab: &str, n: usize, args: &[&str]) -> (bool, String, String) {
+    let output = std::process::Command::new(lab)
+        .env("SHADING_LAB_TEST_STEP", n.to_string())
+        .args(args)
+        .output()
+        .expect("the step program starts");
+    let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    (output.status.success(), stdout, stderr)
+}

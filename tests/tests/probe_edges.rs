@@ -8,7 +8,6 @@
 //! column are pixel centres, and a square's diagonal runs through pixel centres too.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use common::glam::{DVec2, DVec3};
 use common::headless::HeadlessContext;
@@ -167,41 +166,9 @@ fn centres_on_horizontal_vertical_and_boundary_edges_are_drawn_as_the_gpu_draws_
     lab.delete(gl);
 }
 
-/// Runs a step binary's command line in a child of this test (the step's `main`).
+/// Runs a step's command line in the student's program.
 fn run_step(n: usize, args: &[&str]) -> (bool, String, String) {
-    let output = Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "probe_edges_child",
-            "--nocapture",
-            "--test-threads=1",
-        ])
-        .env(
-            "SHADING_LAB_PROBE_EDGES_CHILD",
-            format!("{n}\u{1f}{}", args.join("\u{1f}")),
-        )
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
-    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
-    (output.status.success(), stdout, stderr)
-}
-
-/// The child of [`run_step`]: parses the arguments as the step binary does and runs them.
-#[test]
-fn probe_edges_child() {
-    let Ok(line) = std::env::var("SHADING_LAB_PROBE_EDGES_CHILD") else {
-        return;
-    };
-    let mut parts = line.split('\u{1f}');
-    let n: usize = parts.next().unwrap().parse().unwrap();
-    let args = std::iter::once("step").chain(parts);
-    use clap::Parser as _;
-    let options = Options::try_parse_from(args).unwrap_or_else(|e| e.exit());
-    if let Err(error) = common::run_with(step(n), options) {
-        eprintln!("error: {error:#}");
-        std::process::exit(1);
-    }
+    tests::run_lab(env!("CARGO_BIN_EXE_lab_step"), n, args)
 }
 
 /// A probe's `name = value` line.
