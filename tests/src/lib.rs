@@ -168,3 +168,18 @@ pub fn run_lab(lab: &str, n: usize, args: &[&str]) -> (bool, String, String) {
     let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
     (output.status.success(), stdout, stderr)
 }
+
+/// How the check starts its render child in these tests: the student's program, `lab`
+/// (`env!("CARGO_BIN_EXE_lab_step")`), as step `n` with `--check-render SHADER DIR`,
+/// as a step binary starts itself.
+pub fn check_child(lab: &'static str, n: usize) -> impl Fn(&Path, &Path) -> std::process::Command {
+    move |shader, dir| {
+        let mut command = std::process::Command::new(lab);
+        command
+            .env("SHADING_LAB_TEST_STEP", n.to_string())
+            .arg("--check-render")
+            .arg(shader)
+            .arg(dir);
+        command
+    }
+}

@@ -11,41 +11,15 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use common::exercise::check::{References, Verdict};
-use common::exercise::child::{self, Failure};
+use common::exercise::child::Failure;
 use common::exercise::{self, mistakes, views, Outcome};
 use common::headless::HeadlessContext;
 use common::shader::{build_program, read_source};
 use common::{Lab, Options};
 
-/// Set in a child this test binary starts: `STEP\nSHADER\nDIR`.
-const CHILD_JOB: &str = "SHADING_LAB_TEST_CHECK_CHILD";
-
-/// Not a test by itself: the render child the other tests start (a step binary would
-/// be started with `--check-render`; the test binary cannot take that flag).
-#[test]
-fn check_render_child() {
-    let Some(job) = std::env::var_os(CHILD_JOB) else {
-        return;
-    };
-    let job = job.to_string_lossy().into_owned();
-    let [step, shader, dir] = job.splitn(3, '\n').collect::<Vec<_>>()[..] else {
-        panic!("{CHILD_JOB}: want STEP, SHADER and DIR on three lines");
-    };
-    let step = tests::step(step.parse().expect("a step number"));
-    std::process::exit(child::serve(step, Path::new(shader), Path::new(dir)));
-}
-
+/// The check's render child: the student's program at `step`.
 fn starter(step: usize) -> impl Fn(&Path, &Path) -> Command {
-    move |shader, dir| {
-        let mut command = Command::new(std::env::current_exe().unwrap());
-        command
-            .args(["check_render_child", "--exact", "-q", "--nocapture"])
-            .env(
-                CHILD_JOB,
-                format!("{step}\n{}\n{}", shader.display(), dir.display()),
-            );
-        command
-    }
+    tests::check_child(env!("CARGO_BIN_EXE_lab_step"), step)
 }
 
 fn exercise_shader(name: &str) -> PathBuf {

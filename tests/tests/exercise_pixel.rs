@@ -9,39 +9,13 @@ use std::process::Command;
 use std::time::Duration;
 
 use common::exercise::check::{References, CHECK_SIZE};
-use common::exercise::child;
 use common::exercise::{self, Outcome};
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
 
-/// Set in a child this test binary starts: `STEP\nSHADER\nDIR`.
-const CHILD_JOB: &str = "SHADING_LAB_TEST_PIXEL_CHILD";
-
-/// Not a test by itself: the render child the other tests start (as `--check-render`).
-#[test]
-fn check_render_child() {
-    let Some(job) = std::env::var_os(CHILD_JOB) else {
-        return;
-    };
-    let job = job.to_string_lossy().into_owned();
-    let [step, shader, dir] = job.splitn(3, '\n').collect::<Vec<_>>()[..] else {
-        panic!("{CHILD_JOB}: want STEP, SHADER and DIR on three lines");
-    };
-    let step = tests::step(step.parse().expect("a step number"));
-    std::process::exit(child::serve(step, Path::new(shader), Path::new(dir)));
-}
-
+/// The check's render child: the student's program at `step`.
 fn starter(step: usize) -> impl Fn(&Path, &Path) -> Command {
-    move |shader, dir| {
-        let mut command = Command::new(std::env::current_exe().unwrap());
-        command
-            .args(["check_render_child", "--exact", "-q", "--nocapture"])
-            .env(
-                CHILD_JOB,
-                format!("{step}\n{}\n{}", shader.display(), dir.display()),
-            );
-        command
-    }
+    tests::check_child(env!("CARGO_BIN_EXE_lab_step"), step)
 }
 
 fn corpus(name: &str) -> PathBuf {
