@@ -1,7 +1,7 @@
 //! The handout's "what changed on screen" maps, in a colour map that stays readable in
 //! black and white: viridis, whose lightness rises steadily from dark purple to yellow,
 //! so a grey photocopy still orders the changes. The amplification is the check's
-//! (`common::exercise::heatmap`), so the same change reaches full scale in both.
+//! (`lab_check::exercise::heatmap`), so the same change reaches full scale in both.
 
 use std::fmt::Write as _;
 

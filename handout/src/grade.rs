@@ -1,4 +1,4 @@
-//! `handout grade DIR`: the exercise check (`common::exercise`) on a class's files, one
+//! `handout grade DIR`: the exercise check (`lab_check::exercise`) on a class's files, one
 //! folder per student with files named by step (`alice/step05_specular.glsl`, or one or
 //! two folders down: `ben/lab4/step05_specular.glsl`). It writes `grade.html` (students
 //! × steps: pass, fail and the mistake, missing with the file of a near name, or why a
@@ -22,11 +22,12 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, bail, Result};
-use common::exercise::check::{References, CHECK_SIZE};
-use common::exercise::child::Failure;
-use common::exercise::{self, Outcome};
-use common::headless::HeadlessContext;
-use common::{Lab, Options, Step};
+use common::{Options, Step};
+use lab_check::exercise::check::{References, CHECK_SIZE};
+use lab_check::exercise::child::Failure;
+use lab_check::exercise::{self, Outcome};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 
 pub use csv::csv;
 pub use names::{relation, student_order, Relation};
@@ -222,7 +223,7 @@ pub fn grade(
         }
     }
     let write = |name: &str, text: String| {
-        common::files::write_atomic(&staging.path().join(name), text.as_bytes())
+        lab_scene::files::write_atomic(&staging.path().join(name), text.as_bytes())
     };
     write(GRADE_HTML, document(&grades))?;
     write(GRADE_CSV, csv(&grades))?;
@@ -303,7 +304,7 @@ impl Check<'_> {
                 let thumbnail = format!("thumbnails/{slot}.png");
                 let small =
                     image::imageops::thumbnail(&frames[0], CHECK_SIZE[0] / 2, CHECK_SIZE[1] / 2);
-                common::files::save_image(&small, &self.into.join(&thumbnail))?;
+                lab_scene::files::save_image(&small, &self.into.join(&thumbnail))?;
                 let text = exercise::table(self.references, &file, &verdict);
                 let dir = self.into.join(&report);
                 report::write_cell_report(&dir, self.references, &frames, &text)?;
@@ -336,6 +337,6 @@ impl Check<'_> {
 
 /// An empty file, or one of only blanks: there is no shader to compile.
 fn is_empty(path: &Path) -> bool {
-    common::files::read(path, common::files::Kind::Shader)
+    lab_scene::files::read(path, lab_scene::files::Kind::Shader)
         .is_ok_and(|bytes| bytes.iter().all(u8::is_ascii_whitespace))
 }

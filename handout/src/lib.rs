@@ -10,7 +10,7 @@ pub mod colour_map;
 pub mod cover;
 pub mod diff;
 pub mod grade;
-pub use common::exercise::heatmap;
+pub use lab_check::exercise::heatmap;
 pub mod highlight;
 pub mod html;
 pub mod layout;
@@ -30,8 +30,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context as _, Result};
-use common::cli::Size;
-use common::{figures, Options, Step};
+use common::{Options, Step};
+use lab_render::figures;
+use lab_scene::cli::Size;
 
 use diff::{diff_steps, StepDiff};
 pub use layout::{Edition, Paper};
@@ -208,7 +209,7 @@ pub fn generate(steps: &[Step], config: &Config) -> Result<Handout> {
         false => None,
     };
     let mut pages = read_pages(steps)?;
-    common::files::make_folder(&config.out_dir, "the handout (--out)")?;
+    lab_scene::files::make_folder(&config.out_dir, "the handout (--out)")?;
     let renderer = Renderer::new()?;
     let Size { width, height } = config.size;
     let mut previous_uniforms = BTreeSet::new();
@@ -362,7 +363,7 @@ pub fn shader_uniforms(shader: &str, active: &BTreeSet<String>) -> Vec<Uniform> 
 fn save(image: &image::RgbImage, config: &Config, name: &str, caption: &str) -> Result<Image> {
     let file = format!("{name}.png");
     let path = config.out_dir.join(&file);
-    common::files::save_image(image, &path)?;
+    lab_scene::files::save_image(image, &path)?;
     Ok(Image {
         file,
         caption: caption.to_string(),
@@ -379,7 +380,7 @@ fn report_messages(step: &str, messages: &[String]) {
 
 /// Whole or not at all: a reader never sees half a page.
 fn write_file(path: &Path, text: &str) -> Result<()> {
-    common::files::write_atomic(path, text.as_bytes())
+    lab_scene::files::write_atomic(path, text.as_bytes())
 }
 
 /// A step by its number (`5`), crate name (`step05_specular`) or prefix (`step05`).

@@ -8,7 +8,7 @@ use std::time::Instant;
 use anstream::ColorChoice;
 use anyhow::Result;
 use clap::{Parser, Subcommand, ValueEnum};
-use common::cli::{parse_size, Size};
+use lab_scene::cli::{parse_size, Size};
 
 #[derive(Parser)]
 #[command(
@@ -105,7 +105,7 @@ impl Colour {
 }
 
 fn main() -> ExitCode {
-    common::files::ignore_file_size_signal();
+    lab_scene::files::ignore_file_size_signal();
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
@@ -120,7 +120,7 @@ fn run(cli: Cli) -> Result<()> {
     if let Some(Command::CheckRender { step, file, dir }) = &cli.command {
         let step = (steps.get(step.wrapping_sub(1)).cloned())
             .ok_or_else(|| anyhow::anyhow!("no step {step}: the steps are 1 to 9"))?;
-        std::process::exit(common::exercise::child::serve(step, file, dir));
+        std::process::exit(lab_check::exercise::child::serve(step, file, dir));
     }
     if let Some(Command::Grade { dir, cap }) = &cli.command {
         let out = cli
@@ -171,14 +171,14 @@ fn run(cli: Cli) -> Result<()> {
     };
     let handout = handout::generate(&steps, &config)?;
     let images: usize = handout.pages.iter().map(|page| page.images.len()).sum();
-    common::files::print(format_args!(
+    lab_scene::files::print(format_args!(
         "wrote {} ({} steps, {images} images) in {:.1} s\n",
         config.out_dir.join(handout::INDEX_HTML).display(),
         handout.pages.len(),
         started.elapsed().as_secs_f64()
     ))?;
     if config.markdown {
-        common::files::print(format_args!(
+        lab_scene::files::print(format_args!(
             "wrote {}\n",
             config.out_dir.join(handout::HANDOUT_MD).display()
         ))?;

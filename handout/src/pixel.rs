@@ -3,8 +3,8 @@
 //! lab's Part 1: "the goal of it all is computing the colour for a single pixel").
 
 use anyhow::Result;
-use common::probe::{reference_lines, reference_scene, TextureCache};
-use common::Lab;
+use lab_check::probe::{reference_lines, reference_scene, TextureCache};
+use lab_render::Lab;
 use reference::pixel::Seen;
 use reference::sampling::srgb_code;
 use reference::scene::Surface;

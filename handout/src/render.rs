@@ -3,8 +3,9 @@
 use std::collections::BTreeSet;
 
 use anyhow::{Context as _, Result};
-use common::headless::HeadlessContext;
-use common::{Lab, Options, Step};
+use common::{Options, Step};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 
 /// One GL context for all the renders of a handout.
 pub struct Renderer {
@@ -38,17 +39,17 @@ impl Renderer {
             .map(|(render, ())| render)
     }
 
-    /// The step's trade table at these options' view (see `common::trade::table`).
+    /// The step's trade table at these options' view (see `lab_check::trade::table`).
     pub fn trade_rows(
         &self,
         step: &Step,
         options: &Options,
         frames: usize,
-    ) -> Result<Vec<common::trade::table::Row>> {
+    ) -> Result<Vec<lab_check::trade::table::Row>> {
         let gl = &self.context.gl;
         let mut lab = Lab::new(gl, step.clone(), options)
             .with_context(|| format!("cannot load {}", step.name))?;
-        let rows = common::trade::table::rows(gl, &mut lab, frames, |_, _| {})
+        let rows = lab_check::trade::table::rows(gl, &mut lab, frames, |_, _| {})
             .with_context(|| format!("{}: the trade table", step.name));
         lab.delete(gl);
         rows
@@ -65,7 +66,7 @@ impl Renderer {
         let mut lab = Lab::new(gl, step.clone(), options)
             .with_context(|| format!("cannot load {}", step.name))?;
         let [width, height] = lab.settings.size;
-        let image = common::headless::render_srgb(&self.context.gl, &mut lab, width, height)
+        let image = lab_render::headless::render_srgb(&self.context.gl, &mut lab, width, height)
             .with_context(|| format!("cannot render {}", step.name));
         let result = image.and_then(|image| {
             let then = then(&lab, &image)?;

@@ -196,7 +196,7 @@ fn uniform_cell(page: &StepPage, width: f64) -> (String, f64) {
 /// The mistakes the check can first name at this step, each with the replacement that
 /// makes it and its explanation from the file's `//!` header.
 fn mistake_blocks(page: &StepPage) -> Vec<Block> {
-    let mistakes = common::exercise::mistakes::own(&page.source.crate_dir).unwrap_or_default();
+    let mistakes = lab_check::exercise::mistakes::own(&page.source.crate_dir).unwrap_or_default();
     let heading = "Mistakes the check recognises from this step on";
     mistakes
         .iter()

@@ -32,7 +32,7 @@ pub fn print_diff(old: &Step, new: &Step, colour: ColorChoice) -> Result<()> {
         .and_then(|()| stdout.flush())
     {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => other.map_err(common::files::stdout_error),
+        other => other.map_err(lab_scene::files::stdout_error),
     }
 }
 

@@ -1,11 +1,11 @@
 //! The teacher's edition's trade table: each trade of the step with more than one
 //! variant, each variant's error against the f64 reference and its cost at the default
-//! view, from the lab's trade module (`common::trade::table`, the rows of the window's
+//! view, from the lab's trade module (`lab_check::trade::table`, the rows of the window's
 //! Trade section, `--stats --trade` and `cargo xtask tradeoffs`). One short paragraph,
 //! so that the step still fits its sheet.
 
-use common::trade::table::Row;
-use common::trade::Trade;
+use lab_check::trade::table::Row;
+use lab_scene::trade::Trade;
 
 use crate::highlight::escape;
 use crate::layout::{self, Block};

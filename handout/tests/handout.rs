@@ -8,11 +8,11 @@ use std::process::{Command, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use common::cli::Size;
 use common::Step;
 use handout::diff::diff_steps;
 use handout::source::StepSource;
 use handout::{Config, Handout};
+use lab_scene::cli::Size;
 use tests::scratch_dir;
 
 const WIDTH: u32 = 240;

@@ -129,15 +129,15 @@ fn each_page_lists_exactly_its_shaders_terms_at_the_marked_pixel() {
 #[test]
 fn the_marked_pixel_is_what_probe_prints_there_and_shows_the_section() {
     let (dir, handout) = handout();
-    let context = common::headless::HeadlessContext::new().unwrap();
+    let context = lab_render::headless::HeadlessContext::new().unwrap();
     for (page, step) in handout.pages.iter().zip(all_steps::all_steps()) {
         let name = &page.source.name;
         let pixel = page.pixel.as_ref().unwrap();
         let image = &page.images[0];
         // The page's command: `--probe X,Y --size WxH` on the default view.
         let options = Options::with_size(image.width, image.height);
-        let mut lab = common::Lab::new(&context.gl, step, &options).unwrap();
-        let probe = common::probe::probe(&context.gl, &mut lab, [pixel.x, pixel.y]).unwrap();
+        let mut lab = lab_render::Lab::new(&context.gl, step, &options).unwrap();
+        let probe = lab_check::probe::probe(&context.gl, &mut lab, [pixel.x, pixel.y]).unwrap();
         lab.delete(&context.gl);
         let printed = probe.to_string();
         for row in &pixel.rows {

@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use common::cli::Size;
 use common::Step;
 use handout::{Config, Edition, Handout, Paper};
+use lab_scene::cli::Size;
 use tests::scratch_dir;
 
 /// The most pages a handout may have: the cover and two per step (no appendix).

@@ -222,7 +222,7 @@ pub fn read_image(path: &Path) -> Result<image::RgbaImage> {
 }
 
 /// A point of face `face` at face coordinates s, t in [0, 1] (t = 0 is the image's
-/// top row), as a direction: the table in common/assets/README.md.
+/// top row), as a direction: the table in common/scene/assets/README.md.
 fn face_direction(face: usize, s: f64, t: f64) -> DVec3 {
     let (sc, tc) = (2.0 * s - 1.0, 2.0 * t - 1.0);
     match face {

@@ -2,8 +2,7 @@
 
 use common::glam::Mat3;
 use common::glow;
-use common::model::TU_ENV_MAP;
-use common::{shader_path, Frame, Step};
+use common::{shader_path, Frame, Step, TU_ENV_MAP};
 
 pub fn step() -> Step {
     Step {

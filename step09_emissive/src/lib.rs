@@ -2,9 +2,7 @@
 
 use common::glam::{Mat3, Vec3};
 use common::glow;
-use common::model::TU_ENV_MAP;
-use common::settings::Settings;
-use common::{shader_path, Frame, Step};
+use common::{shader_path, Frame, Settings, Step, TU_ENV_MAP};
 
 pub fn step() -> Step {
     Step {

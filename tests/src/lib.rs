@@ -5,8 +5,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
-use common::headless::{render_frame, HeadlessContext, TargetFormat};
-use common::Lab;
+use lab_render::headless::{render_frame, HeadlessContext, TargetFormat};
+use lab_render::Lab;
 
 pub mod display;
 pub mod probe;
@@ -24,7 +24,7 @@ pub fn render_srgb(
     width: u32,
     height: u32,
 ) -> Result<image::RgbImage> {
-    common::headless::render_srgb(&context.gl, lab, width, height)
+    lab_render::headless::render_srgb(&context.gl, lab, width, height)
 }
 
 /// One frame of a step as linear floats.

@@ -13,9 +13,9 @@ use std::path::Path;
 use anyhow::{anyhow, bail, Result};
 use common::glam::{Mat3, Mat4, Vec3, Vec4};
 use common::glow::{self, HasContext};
-use common::headless::{RenderTarget, TargetFormat};
-use common::model::{TU_DIFFUSE, TU_ENV_MAP, TU_SPECULAR};
-use common::shader::{build_program, read_source, Program};
+use lab_render::headless::{RenderTarget, TargetFormat};
+use lab_render::model::{TU_DIFFUSE, TU_ENV_MAP, TU_SPECULAR};
+use lab_render::shader::{build_program, read_source, Program};
 
 pub use crate::reference::fragment::FragmentCase;
 
@@ -128,7 +128,7 @@ pub fn run_fragment_shader(
         (TU_ENV_MAP, glow::TEXTURE_CUBE_MAP, textures.environment),
     ];
     for (unit, target, texture) in units {
-        common::model::bind_texture(gl, unit, target, texture);
+        lab_render::model::bind_texture(gl, unit, target, texture);
     }
     let result = draw_points(gl, &mut program, cases.len(), |p, index| {
         let c = &cases[index];

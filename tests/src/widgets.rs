@@ -1,5 +1,5 @@
 //! The panel's widgets as the window's test hook writes them (`SHADING_LAB_DUMP_WIDGETS`,
-//! common/src/window/widget_dump.rs): each interactive widget's role, rectangle in points,
+//! common/window/src/window/widget_dump.rs): each interactive widget's role, rectangle in points,
 //! name and value. Window tests find controls by name with it, rather than by fixed
 //! coordinates, and check that no two overlap.
 

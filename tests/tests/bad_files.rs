@@ -5,10 +5,12 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use common::files::{self, Kind};
-use common::headless::HeadlessContext;
-use common::obj::load_obj;
-use common::{texture, Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::texture;
+use lab_render::Lab;
+use lab_scene::files::{self, Kind};
+use lab_scene::obj::load_obj;
 use tests::{scratch_dir, step};
 
 /// A PNG of a few dozen bytes whose header declares `width`×`height` RGBA texels.
@@ -280,13 +282,13 @@ fn writes_are_whole_or_nothing_and_failures_are_reported() {
     assert_eq!(leftovers(&dir), Vec::<String>::new());
     // Save settings goes the same way.
     let saved = dir.join("saved.toml");
-    let settings = common::settings::Settings::for_model(
+    let settings = lab_scene::settings::Settings::for_model(
         common::glam::Vec3::ZERO,
         common::glam::Vec3::ONE,
         &[],
     );
-    common::settings_file::save(&settings, &saved).unwrap();
-    assert!(common::settings_file::save(&settings, &full).is_err());
+    lab_scene::settings_file::save(&settings, &saved).unwrap();
+    assert!(lab_scene::settings_file::save(&settings, &full).is_err());
     assert!(fs::read_to_string(&saved).unwrap().contains("[camera]"));
 }
 
@@ -296,13 +298,13 @@ fn saving_keeps_long_names_and_modes_and_says_what_is_in_the_way() {
     let dir = scratch_dir("saving");
     // A valid name near the limit: the temporary file's name must fit too.
     let long = dir.join(format!("{}.png", "a".repeat(240)));
-    common::files::write_atomic(&long, b"first").unwrap();
-    common::files::write_atomic(&long, b"second").unwrap();
+    lab_scene::files::write_atomic(&long, b"first").unwrap();
+    lab_scene::files::write_atomic(&long, b"second").unwrap();
     assert_eq!(fs::read(&long).unwrap(), b"second");
     let private = dir.join("private.toml");
     fs::write(&private, "old").unwrap();
     fs::set_permissions(&private, fs::Permissions::from_mode(0o600)).unwrap();
-    common::files::write_atomic(&private, b"new").unwrap();
+    lab_scene::files::write_atomic(&private, b"new").unwrap();
     let mode = fs::metadata(&private).unwrap().permissions().mode() & 0o777;
     assert_eq!(mode, 0o600, "the target's mode is kept");
     let leftovers: Vec<_> = fs::read_dir(&dir)
@@ -313,13 +315,13 @@ fn saving_keeps_long_names_and_modes_and_says_what_is_in_the_way() {
     assert!(leftovers.is_empty(), "{leftovers:?}");
 
     // A file where a folder is wanted (`--report FILE`, `handout --out FILE`).
-    let error = common::files::make_folder(&private, "the report (--report)").unwrap_err();
+    let error = lab_scene::files::make_folder(&private, "the report (--report)").unwrap_err();
     let error = format!("{error:#}");
     assert!(
         error.contains("private.toml") && error.contains("is a file"),
         "{error}"
     );
-    let error = common::files::make_folder(&private.join("below"), "x").unwrap_err();
+    let error = lab_scene::files::make_folder(&private.join("below"), "x").unwrap_err();
     assert!(
         format!("{error:#}").contains("is a file, not a folder"),
         "{error:#}"
@@ -332,10 +334,10 @@ fn saving_keeps_long_names_and_modes_and_says_what_is_in_the_way() {
     fs::create_dir_all(&report).unwrap();
     fs::write(report.join("07-old-view-heat.png"), "old").unwrap();
     fs::write(report.join("notes.txt"), "mine").unwrap();
-    assert!(!common::files::clear_own_files(&report, "report.txt", heat).unwrap());
+    assert!(!lab_scene::files::clear_own_files(&report, "report.txt", heat).unwrap());
     assert!(report.join("07-old-view-heat.png").exists());
     fs::write(report.join("report.txt"), "a report").unwrap();
-    assert!(common::files::clear_own_files(&report, "report.txt", heat).unwrap());
+    assert!(lab_scene::files::clear_own_files(&report, "report.txt", heat).unwrap());
     assert!(!report.join("07-old-view-heat.png").exists());
     assert!(report.join("notes.txt").exists());
 }

@@ -7,11 +7,13 @@ use std::path::Path;
 
 use clap::Parser as _;
 use common::glam::Vec3;
-use common::headless::HeadlessContext;
-use common::obj::load_obj;
-use common::reload::{Reload, ShaderReloader};
-use common::settings::{self, CLEAR_COLOUR};
-use common::{lab, Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::lab;
+use lab_render::reload::{Reload, ShaderReloader};
+use lab_render::Lab;
+use lab_scene::obj::load_obj;
+use lab_scene::settings::{self, CLEAR_COLOUR};
 use tests::{render_float, scratch_dir, step, FloatImage};
 
 fn model_options(path: &Path) -> Options {
@@ -58,7 +60,7 @@ fn models_of_any_size_are_drawn() {
         assert_eq!(image.non_finite_count(), 0);
     }
     // The lab's own models keep the original's planes (and so their goldens).
-    let models = fs::read_dir(lab::assets_dir().join("models")).unwrap();
+    let models = fs::read_dir(lab_scene::assets::assets_dir().join("models")).unwrap();
     for path in models.map(|e| e.unwrap().path()) {
         if path.extension().is_some_and(|e| e == "obj") {
             let mut lab = Lab::new(&context.gl, step(1), &model_options(&path)).unwrap();
@@ -112,7 +114,7 @@ fn numbers_that_are_not_finite_are_refused_or_left_out() {
         assert!(error.contains(key), "{error}");
     }
     // What the panel's check (and every other source's) names: the key.
-    let material = common::obj::Material::with_defaults("gold");
+    let material = lab_scene::obj::Material::with_defaults("gold");
     let mut settings = settings::Settings::for_model(Vec3::ZERO, Vec3::ONE, &[material]);
     assert_eq!(settings.check(), Ok(()));
     settings.materials.get_mut("gold").unwrap().diffuse.y = f32::INFINITY;
@@ -215,12 +217,12 @@ fn messages_name_the_file_line_or_key() {
     let shader = dir.join("binary.glsl");
     fs::write(&shader, b"\x00\xff\xfe\x00").unwrap();
     check(
-        common::shader::read_source(&shader).unwrap_err(),
+        lab_render::shader::read_source(&shader).unwrap_err(),
         &["binary.glsl:1:", "UTF-8"],
     );
     let png = dir.join("broken.png");
     fs::write(&png, b"\x89PNG\r\n\x1a\nnot really").unwrap();
-    let error = format!("{:#}", common::texture::read_rgba(&png).unwrap_err());
+    let error = format!("{:#}", lab_render::texture::read_rgba(&png).unwrap_err());
     assert!(error.contains("broken.png"), "{error}");
     let cause = error.rsplit(": ").nth(1).unwrap_or_default();
     assert_eq!(
@@ -244,16 +246,16 @@ fn messages_name_the_file_line_or_key() {
         ),
     ] {
         check(
-            common::settings_file::set(&defaults, set).unwrap_err(),
+            lab_scene::settings_file::set(&defaults, set).unwrap_err(),
             &[key],
         );
     }
     let context = HeadlessContext::new().unwrap();
-    let large = common::headless::RenderTarget::new(
+    let large = lab_render::headless::RenderTarget::new(
         &context.gl,
         16384,
         16384,
-        common::headless::TargetFormat::Float32,
+        lab_render::headless::TargetFormat::Float32,
     );
     if let Err(e) = large {
         check(e, &["16384x16384", "too large"]);
@@ -296,7 +298,7 @@ fn hot_reload_reports_bad_saves_and_waits_for_new_files() {
     let good = fs::read_to_string(step(1).fragment_shader).unwrap();
     fs::write(&fragment, &good).unwrap();
     let vertex = lab::vertex_shader_path();
-    let mut program = common::tools::load_program(&context.gl, &vertex, &fragment).unwrap();
+    let mut program = lab_testkit::load_program(&context.gl, &vertex, &fragment).unwrap();
     let mut reloader = ShaderReloader::new(&vertex, &fragment, None);
     assert!(matches!(
         reloader.reload_if_changed(&context.gl, &mut program),

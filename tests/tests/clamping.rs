@@ -5,9 +5,10 @@
 
 use std::fs;
 
-use common::headless::HeadlessContext;
-use common::settings::{self, Settings, CLEAR_COLOUR};
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::settings::{self, Settings, CLEAR_COLOUR};
 use tests::{render_float, scratch_dir, step, FloatImage};
 
 fn options(set: &[&str]) -> Options {
@@ -288,13 +289,13 @@ fn a_settings_files_environment_is_a_path_from_its_folder() {
     fs::create_dir_all(&sky).unwrap();
     let file = dir.join("env.toml");
     fs::write(&file, "environment = \"Sky\"\n").unwrap();
-    let table = common::settings_file::read(&file).unwrap();
+    let table = lab_scene::settings_file::read(&file).unwrap();
     assert_eq!(
         table["environment"].as_str(),
         Some(&*sky.display().to_string())
     );
     fs::write(&file, "environment = \"Debug\"\n").unwrap();
-    let table = common::settings_file::read(&file).unwrap();
+    let table = lab_scene::settings_file::read(&file).unwrap();
     assert_eq!(
         table["environment"].as_str(),
         Some("Debug"),

@@ -6,8 +6,8 @@
 
 use std::path::{Path, PathBuf};
 
-use common::texture::CUBE_FACES;
 use image::{ImageFormat, Rgb, RgbImage};
+use lab_render::texture::CUBE_FACES;
 use tests::scratch_dir;
 
 /// The sky used: a warm red. The other file of each face is a cold blue.

@@ -5,9 +5,9 @@
 use std::fs;
 use std::path::Path;
 
-use common::headless::HeadlessContext;
-use common::lab::{assets_dir, environment_folder};
-use common::texture::{self, CUBE_FACES};
+use lab_render::headless::HeadlessContext;
+use lab_render::texture::{self, CUBE_FACES};
+use lab_scene::assets::{assets_dir, environment_folder};
 use tests::scratch_dir;
 
 fn faces(dir: &Path, extension: &str) {
@@ -96,7 +96,7 @@ fn a_saved_file_holds_whole_paths_that_load_back_from_anywhere() {
         .strip_prefix(std::env::current_dir().unwrap())
         .map(Path::to_path_buf)
         .unwrap_or(sky.clone());
-    let mut settings = common::settings::Settings::for_model(
+    let mut settings = lab_scene::settings::Settings::for_model(
         common::glam::Vec3::ZERO,
         common::glam::Vec3::ONE,
         &[],
@@ -104,15 +104,15 @@ fn a_saved_file_holds_whole_paths_that_load_back_from_anywhere() {
     settings.environment = relative.display().to_string();
     let saved = dir.join("saved").join("view.toml");
     fs::create_dir_all(saved.parent().unwrap()).unwrap();
-    common::settings_file::save(&settings, &saved).unwrap();
-    let table = common::settings_file::read(&saved).unwrap();
+    lab_scene::settings_file::save(&settings, &saved).unwrap();
+    let table = lab_scene::settings_file::read(&saved).unwrap();
     let environment = table["environment"].as_str().unwrap();
     assert_eq!(
         Path::new(environment).canonicalize().unwrap(),
         sky.canonicalize().unwrap()
     );
     settings.environment = "Sky".into();
-    common::settings_file::save(&settings, &saved).unwrap();
-    let table = common::settings_file::read(&saved).unwrap();
+    lab_scene::settings_file::save(&settings, &saved).unwrap();
+    let table = lab_scene::settings_file::read(&saved).unwrap();
     assert_eq!(table["environment"].as_str(), Some("Sky"));
 }

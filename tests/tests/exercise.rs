@@ -1,4 +1,4 @@
-//! Exercise mode's check (`common::exercise`): each step's own shader passes, the same
+//! Exercise mode's check (`lab_check::exercise`): each step's own shader passes, the same
 //! maths in another order passes, each mistake in the catalogue fails and is named, a
 //! shader that does not compile is reported with its file and line, a folder or a
 //! dangling link given as the file is said to be one, the compiler's warnings are shown,
@@ -10,12 +10,13 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use common::exercise::check::{References, Verdict};
-use common::exercise::child::Failure;
-use common::exercise::{self, mistakes, views, Outcome};
-use common::headless::HeadlessContext;
-use common::shader::{build_program, read_source};
-use common::{Lab, Options};
+use common::Options;
+use lab_check::exercise::check::{References, Verdict};
+use lab_check::exercise::child::Failure;
+use lab_check::exercise::{self, mistakes, views, Outcome};
+use lab_render::headless::HeadlessContext;
+use lab_render::shader::{build_program, read_source};
+use lab_render::Lab;
 
 /// The check's render child: the student's program at `step`.
 fn starter(step: usize) -> impl Fn(&Path, &Path) -> Command {
@@ -60,7 +61,7 @@ fn judge_source(
     source: &str,
 ) -> Verdict {
     let gl = &context.gl;
-    let vertex = common::lab::vertex_shader_path();
+    let vertex = lab_render::lab::vertex_shader_path();
     let program = build_program(
         gl,
         (&vertex, &read_source(&vertex).unwrap()),

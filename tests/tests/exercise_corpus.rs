@@ -15,10 +15,11 @@
 
 use std::path::{Path, PathBuf};
 
-use common::exercise::check::{self, References, Verdict};
-use common::headless::HeadlessContext;
-use common::shader::{build_program, read_source};
-use common::{Lab, Options};
+use common::Options;
+use lab_check::exercise::check::{self, References, Verdict};
+use lab_render::headless::HeadlessContext;
+use lab_render::shader::{build_program, read_source};
+use lab_render::Lab;
 
 struct Case {
     path: PathBuf,
@@ -93,7 +94,7 @@ fn every_corpus_shader_gets_its_expected_outcome() {
     assert!(cases.len() >= 40, "{} cases", cases.len());
     let context = HeadlessContext::new().unwrap();
     let gl = &context.gl;
-    let vertex = common::lab::vertex_shader_path();
+    let vertex = lab_render::lab::vertex_shader_path();
     let vertex_source = read_source(&vertex).unwrap();
     let mut problems = Vec::new();
     let mut largest_for_correct = (0u8, String::new());
@@ -146,7 +147,7 @@ fn every_corpus_shader_gets_its_expected_outcome() {
                 verdict.non_finite(),
                 nearest.unwrap_or_default()
             );
-            let said = common::exercise::summary(&verdict);
+            let said = lab_check::exercise::summary(&verdict);
             if !verdict.pass {
                 for line in said.lines().skip(1) {
                     println!("    {line}");

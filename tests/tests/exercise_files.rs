@@ -2,8 +2,8 @@
 //! one replacement, starting an exercise copies the previous step and never overwrites,
 //! the exercises folder can be chosen, and a check's report never lands in the source tree.
 
-use common::exercise::mistakes;
-use common::tools::exercise;
+use lab_check::exercise::mistakes;
+use lab_testkit::exercise;
 
 #[test]
 fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {
@@ -109,7 +109,7 @@ fn the_exercises_folder_can_be_chosen() {
 #[cfg(unix)]
 #[test]
 fn the_render_child_has_a_memory_cap_and_a_signal_is_explained() {
-    use common::exercise::child::{self, Failure, MEMORY_CAP_BYTES};
+    use lab_check::exercise::child::{self, Failure, MEMORY_CAP_BYTES};
     use std::path::Path;
     use std::process::Command;
     use std::time::Duration;

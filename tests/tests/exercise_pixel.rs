@@ -8,10 +8,11 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use common::exercise::check::{References, CHECK_SIZE};
-use common::exercise::{self, Outcome};
-use common::headless::HeadlessContext;
-use common::{Lab, Options};
+use common::Options;
+use lab_check::exercise::check::{References, CHECK_SIZE};
+use lab_check::exercise::{self, Outcome};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 
 /// The check's render child: the student's program at `step`.
 fn starter(step: usize) -> impl Fn(&Path, &Path) -> Command {
@@ -179,7 +180,7 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
         ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
     };
     let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
-    let probe = common::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
+    let probe = lab_check::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
     lab.delete(&context.gl);
     assert_eq!(
         probe.screen, answer,

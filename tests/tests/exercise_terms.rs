@@ -3,11 +3,12 @@
 //! constant (a texture lookup by white, the default texture of a material without a map)
 //! fails some view. So a student who leaves out, say, the specular map fails the check.
 
-use common::exercise::check::{self, Difference};
-use common::exercise::views;
-use common::headless::HeadlessContext;
-use common::shader::{build_program, read_source};
-use common::{Lab, Options};
+use common::Options;
+use lab_check::exercise::check::{self, Difference};
+use lab_check::exercise::views;
+use lab_render::headless::HeadlessContext;
+use lab_render::shader::{build_program, read_source};
+use lab_render::Lab;
 
 /// The uniforms the fragment shader `source` declares, with their types.
 fn declared(source: &str) -> Vec<(String, String)> {
@@ -85,7 +86,7 @@ fn the_variant_is_the_shader_with_one_input_a_constant() {
 fn every_uniform_and_sampler_the_answer_reads_shows_in_some_view() {
     let context = HeadlessContext::new().unwrap();
     let gl = &context.gl;
-    let vertex = common::lab::vertex_shader_path();
+    let vertex = lab_render::lab::vertex_shader_path();
     let vertex_source = read_source(&vertex).unwrap();
     let mut unseen = Vec::new();
     for n in 1..=9 {

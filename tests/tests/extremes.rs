@@ -15,8 +15,8 @@
 //! `cargo test -p tests --test extremes -- --nocapture`, summarised in docs/accuracy.md.
 
 use common::glam::{DVec3, Mat3};
-use common::headless::HeadlessContext;
-use common::texture::{self, ColourSpace};
+use lab_render::headless::HeadlessContext;
+use lab_render::texture::{self, ColourSpace};
 use tests::probe::{self, FragmentCase, ProbeTextures};
 use tests::reference::extremes::cases;
 use tests::reference::fragment::CaseTextures;
@@ -34,13 +34,13 @@ fn case_textures() -> CaseTextures {
     CaseTextures {
         diffuse: MipTexture::load_colour_map(&texture_path()).unwrap(),
         specular: MipTexture::white(),
-        environment: CubeMap::load(&common::lab::environment_folder("Sky")).unwrap(),
+        environment: CubeMap::load(&lab_scene::assets::environment_folder("Sky")).unwrap(),
         view_to_world: view_to_world(),
     }
 }
 
 fn texture_path() -> std::path::PathBuf {
-    common::lab::assets_dir().join("models/IndentC.png")
+    lab_scene::assets::assets_dir().join("models/IndentC.png")
 }
 
 fn near(a: DVec3, b: DVec3) -> bool {
@@ -55,7 +55,8 @@ fn every_step_survives_the_extreme_cases() {
     let gpu_textures = ProbeTextures {
         diffuse: texture::load_texture(gl, &texture_path(), ColourSpace::Srgb).unwrap(),
         specular: texture::solid_texture(gl, [255; 4], ColourSpace::Linear),
-        environment: texture::load_cube_map(gl, &common::lab::environment_folder("Sky")).unwrap(),
+        environment: texture::load_cube_map(gl, &lab_scene::assets::environment_folder("Sky"))
+            .unwrap(),
         view_to_world: t.view_to_world,
     };
     let cases = cases();

@@ -5,9 +5,10 @@
 //! in tests/tests/steps.rs; regenerate with `UPDATE_GOLDENS=1 cargo test -p tests --test
 //! figures`.
 
-use common::figures::{self, Figure};
-use common::headless::HeadlessContext;
-use common::{Lab, Options, Step};
+use common::{Options, Step};
+use lab_render::figures::{self, Figure};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 use tests::{all_steps, changed_lines, compare, goldens_dir, render_float, render_srgb, step};
 
 const WIDTH: u32 = 240;

@@ -8,10 +8,10 @@ use std::fs;
 use std::path::Path;
 
 use common::glam::Vec3;
-use common::obj::{load_obj, ObjData};
-use common::settings::Settings;
-use common::settings_file;
-use common::tools::load_obj_with_tobj;
+use lab_scene::obj::{load_obj, ObjData};
+use lab_scene::settings::Settings;
+use lab_scene::settings_file;
+use lab_testkit::load_obj_with_tobj;
 use proptest::prelude::*;
 use tests::scratch_dir;
 
@@ -247,7 +247,7 @@ proptest! {
         let dir = scratch_dir("fuzz_settings");
         let path = dir.join("random.toml");
         fs::write(&path, &text).unwrap();
-        let materials = ["default", "Material.001"].map(common::obj::Material::with_defaults);
+        let materials = ["default", "Material.001"].map(lab_scene::obj::Material::with_defaults);
         let defaults = Settings::for_model(Vec3::splat(-1.0), Vec3::ONE, &materials);
         // Accepted settings are drawable and within every range (clamped, with a
         // warning naming the source for each value that was not).

@@ -121,12 +121,12 @@ fn a_link_in_the_output_folder_is_replaced_and_its_target_left_alone() {
     // A settings save through a link, as the window's Save does.
     let settings = out.join("view.toml");
     std::os::unix::fs::symlink(&precious, &settings).unwrap();
-    let defaults = common::settings::Settings::for_model(
+    let defaults = lab_scene::settings::Settings::for_model(
         common::glam::Vec3::ZERO,
         common::glam::Vec3::ONE,
         &[],
     );
-    common::settings_file::save(&defaults, &settings).unwrap();
+    lab_scene::settings_file::save(&defaults, &settings).unwrap();
 
     assert_eq!(fs::read_to_string(&precious).unwrap(), "not the lab's");
     for name in ["shot.png", "report.txt", "view.toml"] {

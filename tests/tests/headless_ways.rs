@@ -7,9 +7,9 @@ use std::ffi::OsStr;
 use std::path::Path;
 use std::process::{Command, Output};
 
-use common::cli::Size;
-use common::headless::HeadlessWay;
 use common::Options;
+use lab_render::headless::HeadlessWay;
+use lab_scene::cli::Size;
 use tests::display::Display;
 use tests::weston::Weston;
 use tests::{compare, scratch_dir, step};

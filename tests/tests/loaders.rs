@@ -4,11 +4,14 @@
 use std::fs;
 use std::path::Path;
 
-use common::headless::HeadlessContext;
-use common::model::Model;
-use common::obj::load_obj;
-use common::tools::load_program;
-use common::{lab, texture, Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::lab;
+use lab_render::model::Model;
+use lab_render::texture;
+use lab_render::Lab;
+use lab_scene::obj::load_obj;
+use lab_testkit::load_program;
 use tests::{render_float, scratch_dir, step};
 
 fn write(path: &Path, text: &str) {
@@ -73,7 +76,7 @@ fn negative_indices_count_back_from_the_last_vertex() {
     write(&positive, &format!("{vertices}f 1 2 3\nf 2 4 3\n"));
     write(&negative, &format!("{vertices}f -4 -3 -2\nf -3 -1 -2\n"));
     let (a, b) = (load_obj(&positive).unwrap(), load_obj(&negative).unwrap());
-    let corners = |d: &common::obj::ObjData| {
+    let corners = |d: &lab_scene::obj::ObjData| {
         d.indices
             .iter()
             .map(|&i| d.vertices[i as usize].position)

@@ -4,8 +4,8 @@
 use std::fs;
 use std::path::Path;
 
-use common::obj::{load_obj, ObjData};
-use common::tools::{load_obj_fast, load_obj_with_tobj};
+use lab_scene::obj::{load_obj, ObjData};
+use lab_testkit::{load_obj_fast, load_obj_with_tobj};
 use tests::scratch_dir;
 
 fn assert_same(fast: &ObjData, tobj: &ObjData, what: &str) {
@@ -50,7 +50,7 @@ const QUAD: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
 
 #[test]
 fn the_shader_ball_is_read_fast_and_the_same() {
-    let path = common::lab::default_model_path();
+    let path = lab_scene::assets::default_model_path();
     let fast = load_obj_fast(&path)
         .unwrap()
         .expect("the fast reader takes the ball");

@@ -9,11 +9,14 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser as _;
 use common::glam::{Vec2, Vec3};
-use common::headless::HeadlessContext;
-use common::obj::{load_obj, ObjData};
-use common::settings::CLEAR_COLOUR;
-use common::tools::{load_obj_with_tobj, load_program};
-use common::{lab, shader, Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::lab;
+use lab_render::shader;
+use lab_render::Lab;
+use lab_scene::obj::{load_obj, ObjData};
+use lab_scene::settings::CLEAR_COLOUR;
+use lab_testkit::{load_obj_with_tobj, load_program};
 use tests::{render_float, scratch_dir};
 
 const TRIANGLE: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 0.5 0\nvt 0 0.25\n";
@@ -295,7 +298,7 @@ fn a_macro_bomb_is_refused_and_line_directives_point_into_the_file() {
 
 #[test]
 fn a_size_too_large_says_so() {
-    let error = common::cli::parse_size("99999999999x1").unwrap_err();
+    let error = lab_scene::cli::parse_size("99999999999x1").unwrap_err();
     assert!(
         error.contains("too large") && error.contains("99999999999"),
         "{error}"

@@ -4,11 +4,12 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use common::headless::HeadlessContext;
-use common::model::Model;
-use common::reload::Reload;
-use common::texture::CUBE_FACES;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::model::Model;
+use lab_render::reload::Reload;
+use lab_render::texture::CUBE_FACES;
+use lab_render::Lab;
 use tests::{scratch_dir, step};
 
 /// A folder of six files named as faces that are not images: decoding any of them fails.
@@ -239,7 +240,7 @@ fn a_new_model_reuses_the_textures_it_shares_with_the_last() {
     lab.set_model(gl, &second).unwrap();
     assert_eq!(lab.model.textures_of(0)[0].1, texture);
     // Another model: the atlas is no longer held, only that model's own files.
-    let ball = common::lab::default_model_path();
+    let ball = lab_scene::assets::default_model_path();
     lab.set_model(gl, &ball).unwrap();
     let alone = Lab::new(gl, step(1), &Options::with_size(32, 32)).unwrap();
     assert_eq!(lab.model.loaded_files(), alone.model.loaded_files());

@@ -3,9 +3,10 @@
 //! the reference's colour encodes to the screen's code within the check's tolerance,
 //! and every step lists exactly the local variables its shader declares.
 
-use common::headless::HeadlessContext;
-use common::probe::{self, Probe};
-use common::{Lab, Options};
+use common::Options;
+use lab_check::probe::{self, Probe};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 use tests::reference::pixel::{Seen, Shaded};
 use tests::reference::{self, Formulas};
 use tests::{render_float, render_srgb, scratch_dir, step};
@@ -235,7 +236,7 @@ fn the_probe_goes_with_a_screenshot_a_figure_and_another_shader() {
     assert!(ok, "{stderr}");
     assert_eq!(value(&values(&stdout), "material"), "inner_sphere");
 
-    let figures = common::figures::list(&step(5)).unwrap();
+    let figures = lab_render::figures::list(&step(5)).unwrap();
     let figure = figures.first().expect("step 5 has figures");
     let (ok, stdout, stderr) = run_step(5, &["--probe", "480,320", "--figure", &figure.name]);
     assert!(ok, "{stderr}");
@@ -306,11 +307,11 @@ fn transparent_surfaces_and_a_camera_inside_the_model() {
 #[test]
 fn the_reference_and_the_lab_share_their_conventions() {
     use reference::input;
-    assert_eq!(input::CLEAR_COLOUR, common::settings::CLEAR_COLOUR);
+    assert_eq!(input::CLEAR_COLOUR, lab_scene::settings::CLEAR_COLOUR);
     assert_eq!(
         input::FIELD_OF_VIEW_DEG,
-        common::camera::FIELD_OF_VIEW_DEG as f64
+        lab_scene::camera::FIELD_OF_VIEW_DEG as f64
     );
-    assert_eq!(input::NEAR as f32, common::camera::NEAR);
-    assert_eq!(input::FAR as f32, common::camera::FAR);
+    assert_eq!(input::NEAR as f32, lab_scene::camera::NEAR);
+    assert_eq!(input::FAR as f32, lab_scene::camera::FAR);
 }

@@ -10,9 +10,10 @@
 use std::path::{Path, PathBuf};
 
 use common::glam::{DVec2, DVec3};
-use common::headless::HeadlessContext;
-use common::probe::{self, Difference, Probe};
-use common::{Lab, Options};
+use common::Options;
+use lab_check::probe::{self, Difference, Probe};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 use tests::reference::input::CLEAR_COLOUR;
 use tests::reference::pixel::{PixelProbe, Seen, Shaded};
 use tests::reference::sampling::srgb_code;

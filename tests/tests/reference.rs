@@ -16,8 +16,9 @@ use std::sync::OnceLock;
 
 use common::glam::{DMat3, DMat4, DVec3};
 use common::glow::{self, HasContext};
-use common::headless::HeadlessContext;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 use tests::reference::{
     self, guards, Comparison, Formulas, Scene, SrgbFrame, Tolerance, Tolerances,
 };
@@ -55,7 +56,7 @@ fn default_scene(lab: &Lab) -> &'static (Scene, Vec<bool>) {
 }
 
 fn scene_of(lab: &Lab, normal_transform: Option<DMat3>) -> (Scene, Vec<bool>) {
-    let scene = common::probe::reference_frame_scene(
+    let scene = lab_check::probe::reference_frame_scene(
         &lab.model.data,
         &lab.settings,
         [WIDTH, HEIGHT],
@@ -370,14 +371,14 @@ fn the_vertex_shader_turns_normals_by_the_inverse_transpose() {
             })
             .collect()
     };
-    for error in check(&common::lab::vertex_shader_path()) {
+    for error in check(&lab_render::lab::vertex_shader_path()) {
         assert!(
             error < 1e-6,
             "the vertex shader's normal is {error} off the inverse transpose's"
         );
     }
     // A vertex shader turning normals by the model-to-view matrix itself fails.
-    let source = std::fs::read_to_string(common::lab::vertex_shader_path()).unwrap();
+    let source = std::fs::read_to_string(lab_render::lab::vertex_shader_path()).unwrap();
     let from = "modelToViewNormalTransform * normalAttribute";
     assert!(source.contains(from));
     let path = scratch_dir("reference-vertex-normal").join("vertex.glsl");

@@ -6,9 +6,10 @@ use std::fs;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use common::headless::HeadlessContext;
-use common::reload::Reload;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::reload::Reload;
+use lab_render::Lab;
 use tests::{render_float, scratch_dir, step};
 
 const GOOD_RED: &str = "#version 330\nout vec4 fragmentColor;\nvoid main()\n{\n    fragmentColor = vec4(1.0, 0.0, 0.0, 1.0);\n}\n";
@@ -96,13 +97,13 @@ fn an_unchanged_failing_text_is_not_tried_again() {
     let mut lab = watched_lab(&context, &shader);
     fs::write(&shader, BROKEN).unwrap();
     wait_for_reload(&context, &mut lab, Duration::from_secs(3)).expect("the broken save is seen");
-    assert_eq!(common::tools::reload_attempts(&lab.reloader), 1);
+    assert_eq!(lab_testkit::reload_attempts(&lab.reloader), 1);
     // Saving the same text again (an editor touching the file) is not a new attempt,
     // nor is the once-a-second fallback look.
     fs::write(&shader, BROKEN).unwrap();
     assert!(wait_for_reload(&context, &mut lab, Duration::from_millis(1300)).is_none());
     assert_eq!(
-        common::tools::reload_attempts(&lab.reloader),
+        lab_testkit::reload_attempts(&lab.reloader),
         1,
         "the same failing text was compiled again"
     );
@@ -160,7 +161,7 @@ fn the_vertex_shader_is_watched_too_and_switching_shaders_follows_the_same_rules
     fs::write(&red, GOOD_RED).unwrap();
     fs::write(&broken, BROKEN).unwrap();
     let mut lab = Lab::new(&context.gl, step(5), &Options::with_size(32, 32)).unwrap();
-    assert_eq!(lab.reloader.vertex, common::lab::vertex_shader_path());
+    assert_eq!(lab.reloader.vertex, lab_render::lab::vertex_shader_path());
     let outcome = lab.set_fragment_shader(&context.gl, &broken);
     assert!(matches!(outcome, Some(Reload::Failed(_))), "{outcome:?}");
     let before = centre_colour(&context, &mut lab);

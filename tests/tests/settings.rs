@@ -3,9 +3,10 @@
 
 use std::fs;
 
-use common::headless::HeadlessContext;
-use common::settings_file;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::settings_file;
 use tests::{render_srgb, scratch_dir, step};
 
 #[test]

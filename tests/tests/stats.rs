@@ -1,8 +1,9 @@
 //! `--stats`: the frame statistics, and the extremes tried by hand through `--set`
 //! render no NaN or Inf in any step.
 
-use common::headless::{render_frame, FrameStats, HeadlessContext, TargetFormat};
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::{render_frame, FrameStats, HeadlessContext, TargetFormat};
+use lab_render::Lab;
 use tests::all_steps;
 
 #[test]

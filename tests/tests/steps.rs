@@ -8,9 +8,10 @@
 
 use std::ffi::OsStr;
 
-use common::headless::HeadlessContext;
-use common::{Lab, Options};
+use common::Options;
 use glam::Vec3;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 use tests::display::Display;
 use tests::{all_steps, compare, goldens_dir, render_float, render_srgb, step, FloatImage};
 
@@ -132,7 +133,7 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
     if std::env::var_os("UPDATE_GOLDENS").is_some() {
         return; // the goldens are being rewritten beside it: nothing to compare with yet
     }
-    let envs = common::tools::QUICK_SHADER_COMPILES.map(|(k, v)| (k, OsStr::new(v)));
+    let envs = lab_testkit::QUICK_SHADER_COMPILES.map(|(k, v)| (k, OsStr::new(v)));
     let stdout = goldens_in_a_child(&envs);
     let renderer = stdout.lines().find_map(|l| l.strip_prefix("renderer: "));
     let renderer = renderer.expect("the golden test names its renderer");
@@ -192,7 +193,7 @@ fn expect_way(stdout: &str, way: &str) {
 }
 
 fn model_pixels(image: &FloatImage) -> impl Iterator<Item = usize> + '_ {
-    let clear = common::settings::CLEAR_COLOUR;
+    let clear = lab_scene::settings::CLEAR_COLOUR;
     image.pixels.iter().enumerate().filter_map(move |(i, p)| {
         let rgb = Vec3::new(p[0], p[1], p[2]);
         (rgb != clear).then_some(i)

@@ -8,11 +8,12 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use common::exercise::check::{References, CHECK_SIZE};
-use common::exercise::{self, Outcome};
-use common::headless::HeadlessContext;
-use common::probe;
-use common::{Lab, Options};
+use common::Options;
+use lab_check::exercise::check::{References, CHECK_SIZE};
+use lab_check::exercise::{self, Outcome};
+use lab_check::probe;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
 use tests::reference::pixel::Seen;
 use tests::reference::shading::Value;
 
@@ -245,7 +246,7 @@ fn a_clamped_term_shows_its_raw_value() {
 fn the_steps_own_shaders_agree_with_the_answer_everywhere() {
     // No false alarm: at many pixels of every step, each of the step's own variables
     // read from the GPU is the reference's within the tolerance.
-    use common::probe::yours::{compare, Agreement, Copies};
+    use lab_check::probe::yours::{compare, Agreement, Copies};
     let context = HeadlessContext::new().unwrap();
     let gl = &context.gl;
     let size = [120, 80];

@@ -3,8 +3,8 @@
 //! every level; cube-map faces keep the one-by-one error rules.
 
 use common::glow::{self, HasContext};
-use common::headless::HeadlessContext;
-use common::texture::{self, with_mip_levels, ColourSpace, CUBE_FACES};
+use lab_render::headless::HeadlessContext;
+use lab_render::texture::{self, with_mip_levels, ColourSpace, CUBE_FACES};
 use tests::scratch_dir;
 
 /// A test image with every code in every channel, in no particular order.
@@ -216,7 +216,7 @@ fn a_cube_map_gets_every_level_of_every_face() {
             .unwrap();
     }
     let cube = texture::load_cube_map(gl, &dir).unwrap();
-    let faces = common::tools::read_cube_faces(&dir).unwrap();
+    let faces = lab_testkit::read_cube_faces(&dir).unwrap();
     for (k, face) in faces.into_iter().enumerate() {
         let levels = with_mip_levels(face, ColourSpace::Srgb);
         let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + k as u32;

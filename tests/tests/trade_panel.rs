@@ -133,15 +133,17 @@ fn the_panels_error_is_what_stats_says_for_the_same_view() {
 
 #[test]
 fn the_trade_table_gives_what_stats_says_for_each_variant() {
-    use common::headless::HeadlessContext;
-    use common::{Lab, Options};
+    use common::Options;
+    use lab_render::headless::HeadlessContext;
+    use lab_render::Lab;
     let context = HeadlessContext::new().expect("headless GL");
     let gl = &context.gl;
     let options = Options::with_size(240, 160);
     let mut lab = Lab::new(gl, all_steps::step(7), &options).expect("step 7's lab");
     let mut progress = Vec::new();
-    let rows = common::trade::table::rows(gl, &mut lab, 3, |done, all| progress.push((done, all)))
-        .expect("the table");
+    let rows =
+        lab_check::trade::table::rows(gl, &mut lab, 3, |done, all| progress.push((done, all)))
+            .expect("the table");
     lab.delete(gl);
     let names: Vec<String> = (rows.iter())
         .map(|r| format!("{}={}", r.trade.info().name, r.variant))

@@ -38,10 +38,10 @@ fn each_variant_shader_is_its_step_shader_with_one_change() {
 
 #[test]
 fn variant_shaders_compile_and_link() {
-    use common::shader::{build_program, read_source};
-    let context = common::headless::HeadlessContext::new().unwrap();
+    use lab_render::shader::{build_program, read_source};
+    let context = lab_render::headless::HeadlessContext::new().unwrap();
     let gl = &context.gl;
-    let vertex = common::lab::vertex_shader_path();
+    let vertex = lab_render::lab::vertex_shader_path();
     let vertex_source = read_source(&vertex).unwrap();
     for (file, _, _) in VARIANTS {
         let path = variant_path(file);

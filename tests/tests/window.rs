@@ -3,9 +3,10 @@
 
 use std::fs;
 
-use common::cli::Size;
-use common::headless::HeadlessContext;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::cli::Size;
 use tests::display::{window_child, Display};
 use tests::{compare, render_srgb, scratch_dir, step};
 

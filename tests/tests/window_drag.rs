@@ -8,11 +8,12 @@ use std::path::{Path, PathBuf};
 use std::process::Stdio;
 use std::time::Duration;
 
-use common::cli::Size;
-use common::headless::HeadlessContext;
-use common::settings::{view_to_clip, CameraSettings};
-use common::tools::PANEL_WIDTH;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::cli::Size;
+use lab_scene::settings::{view_to_clip, CameraSettings};
+use lab_testkit::PANEL_WIDTH;
 use tests::display::{
     exits_within, focus, has_xdotool, lines_of, wait_for_line, window_child, xdotool, Display,
 };
@@ -108,7 +109,7 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
         .iter()
         .find(|p| p.extension() == Some("png".as_ref()))
         .unwrap();
-    let saved = common::settings_file::read(&png.with_extension("toml")).unwrap();
+    let saved = lab_scene::settings_file::read(&png.with_extension("toml")).unwrap();
     let camera = saved["camera"].as_table().unwrap();
     let yaw = camera["yaw_deg"].as_float().unwrap() as f32;
     let pitch = camera["pitch_deg"].as_float().unwrap() as f32;

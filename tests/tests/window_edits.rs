@@ -177,7 +177,7 @@ fn a_value_reads_back_as_typed_and_a_fraction_of_255_gets_a_hint() {
     hook.press(&s, "Button", "Save settings");
     let saved = dir.join("saved/step09_emissive.toml");
     s.output_line(|l| l.starts_with("saved "));
-    let saved = common::settings_file::read(&saved).expect("saved");
+    let saved = lab_scene::settings_file::read(&saved).expect("saved");
     let sphere = saved["materials"]["main_sphere"].as_table().unwrap();
     assert_eq!(sphere["specular_exponent"].as_float(), Some(0.0));
     let red = sphere["diffuse"][0].as_float().unwrap();

@@ -6,12 +6,13 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use common::cli::Size;
-use common::headless::HeadlessContext;
-use common::lab::{Polled, Preparing};
-use common::reload::Reload;
-use common::texture::CUBE_FACES;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::lab::{Polled, Preparing};
+use lab_render::reload::Reload;
+use lab_render::texture::CUBE_FACES;
+use lab_render::Lab;
+use lab_scene::cli::Size;
 use tests::display::{window_child, Display};
 use tests::{compare, render_srgb, scratch_dir, step};
 

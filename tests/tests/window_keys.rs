@@ -1,4 +1,4 @@
-//! The window's mouse wheel and keys (`common::cli::CONTROLS`), pressed by the X server's
+//! The window's mouse wheel and keys (`lab_scene::cli::CONTROLS`), pressed by the X server's
 //! own input (xdotool's XTest, under Xvfb) in a real window, a child process (this test
 //! binary again). Each step is read back from the settings F12 saves beside its screenshot.
 
@@ -7,10 +7,11 @@ use std::process::Stdio;
 use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
-use common::cli::Size;
-use common::headless::HeadlessContext;
-use common::tools::PANEL_WIDTH;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::cli::Size;
+use lab_testkit::PANEL_WIDTH;
 use tests::display::{
     exits_within, focus, has_xdotool, lines_of, wait_for_line, window_child, xdotool, Display,
 };
@@ -32,7 +33,7 @@ fn saved_settings(display: &str, output: &Receiver<String>, dir: &Path) -> toml:
         .filter(|p| p.extension() == Some("toml".as_ref()))
         .max_by_key(|p| p.metadata().unwrap().modified().unwrap())
         .expect("a .toml beside the screenshot");
-    common::settings_file::read(&newest).unwrap()
+    lab_scene::settings_file::read(&newest).unwrap()
 }
 
 fn float(table: &toml::Table, section: &str, key: &str) -> f32 {

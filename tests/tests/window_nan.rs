@@ -1,8 +1,8 @@
 //! A shader that writes NaN in the real window: the screen shows such pixels black, so
 //! the window counts them once for each new program and says so.
 
-use common::cli::Size;
 use common::Options;
+use lab_scene::cli::Size;
 use tests::display::{window_child, Display};
 use tests::{scratch_dir, step};
 

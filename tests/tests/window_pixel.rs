@@ -7,12 +7,13 @@
 
 use std::time::Duration;
 
-use common::cli::Size;
-use common::exercise::verdict::MAX_CODES;
-use common::headless::HeadlessContext;
-use common::probe::{gpu_at, reference_at, TextureCache};
-use common::tools::{GpuPixel, ReferenceWorker, Request, PANEL_WIDTH};
-use common::{Lab, Options};
+use common::Options;
+use lab_check::exercise::verdict::MAX_CODES;
+use lab_check::probe::{gpu_at, reference_at, TextureCache};
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::cli::Size;
+use lab_testkit::{GpuPixel, ReferenceWorker, Request, PANEL_WIDTH};
 use tests::display::{capture_screen, has_xdotool, window_child, Display, Session};
 use tests::{scratch_dir, step};
 

@@ -3,9 +3,9 @@
 //! pixels. The window runs under Xvfb with `WINIT_X11_SCALE_FACTOR`, in a child process
 //! (this test binary again: a process has one event loop).
 
-use common::cli::Size;
-use common::tools::PANEL_WIDTH;
 use common::Options;
+use lab_scene::cli::Size;
+use lab_testkit::PANEL_WIDTH;
 use tests::display::{window_child, Display};
 use tests::{scratch_dir, step};
 

@@ -10,8 +10,8 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use common::cli::Size;
 use common::Options;
+use lab_scene::cli::Size;
 use tests::display::{has_xdotool, window_child, Display, Session};
 use tests::widgets::{Hook, Widget};
 use tests::{scratch_dir, step};
@@ -84,7 +84,7 @@ fn f12(s: &Session) -> (PathBuf, toml::Table) {
     let line = s.output_line(|l| l.starts_with("wrote "));
     let png = line["wrote ".len()..].split(" (").next().unwrap();
     let png = PathBuf::from(png);
-    let settings = common::settings_file::read(&png.with_extension("toml")).unwrap();
+    let settings = lab_scene::settings_file::read(&png.with_extension("toml")).unwrap();
     (png, settings)
 }
 
@@ -181,7 +181,7 @@ fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
     hook.click(s, &hook.find(s, "Button", SAVE_AND_QUIT));
     assert!(s.exits_within(Duration::from_secs(30)), "it quits");
     let saved = s.dir.join("saved/step06_normalized.toml");
-    let saved = common::settings_file::read(&saved).expect("the settings were saved");
+    let saved = lab_scene::settings_file::read(&saved).expect("the settings were saved");
     assert_eq!(exponent(&saved), 10.0);
 }
 

@@ -9,9 +9,10 @@ use std::path::Path;
 use std::process::Stdio;
 use std::time::Duration;
 
-use common::cli::Size;
-use common::headless::HeadlessContext;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::HeadlessContext;
+use lab_render::Lab;
+use lab_scene::cli::Size;
 use tests::display::{exits_within, lines_of};
 use tests::weston::Weston;
 use tests::{compare, render_srgb, scratch_dir, step};

@@ -7,9 +7,9 @@
 use std::path::Path;
 use std::time::Duration;
 
-use common::cli::Size;
-use common::tools::PANEL_WIDTH;
 use common::Options;
+use lab_scene::cli::Size;
+use lab_testkit::PANEL_WIDTH;
 use tests::display::{has_xdotool, window_child, Display, Session};
 use tests::{scratch_dir, step};
 

@@ -23,7 +23,7 @@ enum Task {
     Bench(bench::Arguments),
     /// Measure the lab's speed-for-accuracy choices; writes docs/tradeoffs.md
     Tradeoffs(tradeoffs::Arguments),
-    /// Regenerate the bundled assets under common/assets/ (or OUTPUT_DIR)
+    /// Regenerate the bundled assets under common/scene/assets/ (or OUTPUT_DIR)
     GenAssets(gen_assets::Arguments),
 }
 

@@ -106,13 +106,13 @@ fn gamma_2_2_differs_from_srgb_most_in_the_darks() {
 
 #[test]
 fn the_library_shader_ball_is_the_committed_asset() {
-    let obj = std::fs::read_to_string(common::lab::default_model_path()).unwrap();
+    let obj = std::fs::read_to_string(lab_scene::assets::default_model_path()).unwrap();
     let mesh = ball::shader_ball(DEFAULT_TESSELLATION);
     let committed_geometry = obj.lines().filter(|l| !l.starts_with('#'));
     let generated = mesh.to_obj("", "shader_ball.mtl");
     assert!(
         committed_geometry.eq(generated.lines().filter(|l| !l.starts_with('#'))),
-        "xtask/src/ball no longer makes common/assets/models/shader_ball.obj"
+        "xtask/src/ball no longer makes common/scene/assets/models/shader_ball.obj"
     );
     // Coarser balls are still closed, correctly wound meshes.
     let coarse = ball::shader_ball(Tessellation {

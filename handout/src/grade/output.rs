@@ -87,7 +87,7 @@ impl Staging {
     /// Makes `out` if need be and the run's folder in it, first removing what runs that
     /// were killed left there.
     pub fn new(out: &Path) -> Result<Staging> {
-        common::files::make_folder(out, "the grade (--out)")?;
+        lab_scene::files::make_folder(out, "the grade (--out)")?;
         remove_stale(out);
         // Refused when `out` holds a `reports/` of someone else's: a grade replaces its
         // own folders only.

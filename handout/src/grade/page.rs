@@ -8,7 +8,7 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use common::exercise::{self, child::Failure};
+use lab_check::exercise::{self, child::Failure};
 
 use super::words::{hint, notes, NO_KNOWN_MISTAKE};
 use super::{Cell, Graded, Grades, GRADE_CSV};

@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::Result;
-use common::exercise::check::References;
-use common::exercise::{self, heatmap};
+use lab_check::exercise::check::References;
+use lab_check::exercise::{self, heatmap};
 
 use super::page::href;
 use crate::highlight::escape;
@@ -43,7 +43,7 @@ pub fn write_cell_report(
         );
     }
     html += "</body></html>\n";
-    common::files::write_atomic(&dir.join("report.html"), html.as_bytes())
+    lab_scene::files::write_atomic(&dir.join("report.html"), html.as_bytes())
 }
 
 /// Now, UTC, as `YYYY-MM-DD HH:MM`.

@@ -320,7 +320,7 @@ fn link(path: &Path, root: &Path, all_steps: &[Step]) -> Option<Link> {
 
 /// Whether two files hold the same text, in words.
 fn same_text(a: &Path, b: &Path) -> &'static str {
-    let read = |p: &Path| common::files::read(p, common::files::Kind::Shader).ok();
+    let read = |p: &Path| lab_scene::files::read(p, lab_scene::files::Kind::Shader).ok();
     match (read(a), read(b)) {
         (Some(x), Some(y)) if x == y => "the same text",
         (Some(_), Some(_)) => "a different text",

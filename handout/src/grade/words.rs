@@ -1,8 +1,8 @@
 //! A cell in words, the same on the page, in the CSV and in the terminal: the result,
 //! the mistake, a hint of what to do, and the compiler's message.
 
-use common::exercise::child::Failure;
-use common::exercise::verdict::Verdict;
+use lab_check::exercise::child::Failure;
+use lab_check::exercise::verdict::Verdict;
 
 use super::{Cell, Graded};
 

@@ -3,7 +3,7 @@
 //! pedestal. Y is up, units are about metres, faces wind counter-clockwise seen from
 //! outside.
 //!
-//! `gen_assets` writes it at [`DEFAULT_TESSELLATION`] to `common/assets/models`; the
+//! `gen_assets` writes it at [`DEFAULT_TESSELLATION`] to `common/scene/assets/models`; the
 //! `tradeoffs` tool builds it at other tessellations to measure what detail buys.
 
 pub mod mesh;

@@ -6,12 +6,12 @@
 use anyhow::{anyhow, Result};
 use common::glam::{Mat4, Vec3};
 use common::glow::{self, HasContext};
-use common::light_sphere::unit_sphere;
-use common::model::upload_mesh;
-use common::settings::{self, MaterialSettings, CLEAR_COLOUR};
-use common::shader::build_program;
-use common::tools::LIGHT_SPHERE_SHADERS;
-use common::Lab;
+use lab_render::light_sphere::unit_sphere;
+use lab_render::model::upload_mesh;
+use lab_render::shader::build_program;
+use lab_render::Lab;
+use lab_scene::settings::{self, MaterialSettings, CLEAR_COLOUR};
+use lab_testkit::LIGHT_SPHERE_SHADERS;
 
 /// A uniform's location and value, read back from the program after a real frame.
 enum Value {
@@ -157,7 +157,7 @@ impl BareFrame {
             program,
             frame_uniforms,
             environment_map,
-            vertex_array: common::tools::vertex_array(&lab.model),
+            vertex_array: lab_testkit::vertex_array(&lab.model),
             draws,
             light_program,
             light_vertex_array,

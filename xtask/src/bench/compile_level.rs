@@ -9,7 +9,7 @@
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
-use common::headless::HeadlessContext;
+use lab_render::headless::HeadlessContext;
 
 use super::stats::Summary;
 
@@ -33,7 +33,7 @@ pub const SETTINGS: [(&str, &[(&str, &str)]); 3] = [
     ),
     (
         "the quick compiles (`GALLIVM_PERF=nopt LP_NATIVE_VECTOR_WIDTH=128`: -O0, 128-bit vectors)",
-        &common::tools::QUICK_SHADER_COMPILES,
+        &lab_testkit::QUICK_SHADER_COMPILES,
     ),
     (
         "`GALLIVM_PERF=nopt` alone (-O0)",
@@ -65,7 +65,7 @@ pub fn measure(folder: &Path) -> Result<CompileLevel> {
         for ((_, variables), (reloads, frames)) in SETTINGS.iter().zip(&mut samples) {
             let mut command = super::child_process()?;
             command.arg("--compile-level-child").arg(folder);
-            for (name, _) in common::tools::QUICK_SHADER_COMPILES {
+            for (name, _) in lab_testkit::QUICK_SHADER_COMPILES {
                 command.env_remove(name);
             }
             command.envs(variables.iter().copied());

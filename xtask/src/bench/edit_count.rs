@@ -15,9 +15,10 @@
 
 use anyhow::{bail, Result};
 use common::glow::{self, HasContext};
-use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
-use common::reload::Reload;
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use lab_render::reload::Reload;
+use lab_render::Lab;
 
 #[inline(never)]
 #[no_mangle]

@@ -10,8 +10,9 @@ use std::time::Instant;
 
 use anyhow::Result;
 use common::glow::{self, HasContext};
-use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use lab_render::Lab;
 
 use super::bare::BareFrame;
 use super::stats::{thread_cpu_ns, Summary};

@@ -6,7 +6,7 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use common::texture::CUBE_FACES;
+use lab_render::texture::CUBE_FACES;
 
 /// Generated once and reused: the files depend only on these constants.
 pub struct Inputs {

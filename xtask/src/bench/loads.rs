@@ -6,8 +6,8 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use common::glow::HasContext;
-use common::headless::HeadlessContext;
-use common::texture;
+use lab_render::headless::HeadlessContext;
+use lab_render::texture;
 
 use super::stats::{status_kb, Summary};
 
@@ -22,8 +22,8 @@ pub enum ObjLoader {
 /// and prints one line of `key=value` numbers for the parent.
 pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
     let load = |path: &Path| match loader {
-        ObjLoader::Current => common::obj::load_obj(path),
-        ObjLoader::Previous => common::tools::load_obj_with_tobj(path),
+        ObjLoader::Current => lab_scene::obj::load_obj(path),
+        ObjLoader::Previous => lab_testkit::load_obj_with_tobj(path),
     };
     // A tiny model first, so the loader's code is paged in and only its data is counted.
     let warm_up = std::env::temp_dir().join(format!("bench-warm-up-{}", std::process::id()));
@@ -147,7 +147,7 @@ pub fn measure_cube_map(
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
         unsafe { gl.delete_texture(cube_map) };
         let start = Instant::now();
-        let faces = common::tools::read_cube_faces(folder)?;
+        let faces = lab_testkit::read_cube_faces(folder)?;
         decode.push(start.elapsed().as_secs_f64() * 1000.0);
         drop(faces);
         let start = Instant::now();

@@ -37,7 +37,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
-use common::headless::HeadlessContext;
+use lab_render::headless::HeadlessContext;
 use xtask::display::Display;
 
 pub use self::arguments::Arguments;
@@ -279,7 +279,7 @@ fn measure_obj_loads(
     inputs: &inputs::Inputs,
     runs: usize,
 ) -> Result<(Vec<loads::ObjResult>, Vec<loads::ObjResult>)> {
-    let ball = common::lab::default_model_path();
+    let ball = lab_scene::assets::default_model_path();
     let files = [
         ("shader ball", &ball),
         ("generated sphere", &inputs.sphere_obj),

@@ -8,12 +8,14 @@ use std::time::Instant;
 
 use anyhow::Result;
 use common::glow::{self, HasContext};
-use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
-use common::light_sphere::LightSphere;
-use common::model::Model;
-use common::texture::{self, ColourSpace};
-use common::tools::load_program;
-use common::{lab, Lab, Options};
+use common::Options;
+use lab_render::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use lab_render::lab;
+use lab_render::light_sphere::LightSphere;
+use lab_render::model::Model;
+use lab_render::texture::{self, ColourSpace};
+use lab_render::Lab;
+use lab_testkit::load_program;
 
 use super::frame::{HEIGHT, WIDTH};
 use super::stats::thread_cpu_ns;
@@ -44,7 +46,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     let context = HeadlessContext::new()?;
     let gl = &context.gl;
     watch.lap("EGL device context (loads the driver)", Some(gl));
-    let model = Model::load(gl, &lab::default_model_path())?;
+    let model = Model::load(gl, &lab_scene::assets::default_model_path())?;
     watch.lap("shader ball: OBJ + its texture", Some(gl));
     let step = all_steps::step(9);
     let program = load_program(gl, &lab::vertex_shader_path(), &step.fragment_shader)?;
@@ -53,7 +55,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.lap("cube map: `load_cube_map`, all of it", Some(gl));
 
     // The cube map's parts on their own (they overlap in `load_cube_map`).
-    let faces = common::tools::read_cube_faces(cube_map)?;
+    let faces = lab_testkit::read_cube_faces(cube_map)?;
     watch.lap(
         "  of which: decoding the six faces (a thread per core)",
         None,

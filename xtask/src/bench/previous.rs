@@ -8,7 +8,7 @@ use std::path::Path;
 
 use anyhow::{anyhow, Result};
 use common::glow::{self, HasContext};
-use common::texture::{cube_face_path, CUBE_FACES};
+use lab_render::texture::{cube_face_path, CUBE_FACES};
 
 pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
     let mut faces = Vec::new();

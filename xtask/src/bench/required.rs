@@ -194,11 +194,11 @@ fn atlas_models(folder: &Path, cube_map: &Path) -> Result<(PathBuf, PathBuf)> {
 /// driver's, which on llvmpipe renders them). Printed, `runs` times in turns; ms.
 pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
     use common::glow::{self, HasContext};
-    use common::texture::{self, ColourSpace};
+    use lab_render::texture::{self, ColourSpace};
 
-    let context = common::headless::HeadlessContext::new()?;
+    let context = lab_render::headless::HeadlessContext::new()?;
     let gl = &context.gl;
-    let faces = common::tools::read_cube_faces(cube_map)?;
+    let faces = lab_testkit::read_cube_faces(cube_map)?;
     let upload = |level: i32, image: &image::RgbaImage, face: u32| unsafe {
         gl.tex_image_2d(
             glow::TEXTURE_CUBE_MAP_POSITIVE_X + face,

@@ -7,8 +7,8 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use common::headless::HeadlessContext;
 use common::Options;
+use lab_render::headless::HeadlessContext;
 
 use super::inputs::Inputs;
 use super::startup::{self, Launch, StartupResult};

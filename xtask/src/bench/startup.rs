@@ -33,7 +33,7 @@ pub fn measure_all(
     display: Option<&Display>,
 ) -> Result<Vec<StartupResult>> {
     let screenshot = inputs.folder.join("first-frame.png").display().to_string();
-    let sky = common::lab::environment_folder("Sky");
+    let sky = lab_scene::assets::environment_folder("Sky");
     let big = inputs.cube_map.as_path();
     let envmap = |folder: &Path| vec!["--envmap".to_string(), folder.display().to_string()];
     let headless = |label, folder: &Path, env| Launch {

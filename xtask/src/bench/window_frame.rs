@@ -19,7 +19,7 @@ use std::process::{Command, Stdio};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use common::tools::PANEL_WIDTH;
+use lab_testkit::PANEL_WIDTH;
 
 use super::frame::{HEIGHT, WIDTH};
 use super::inputs::Inputs;
@@ -147,11 +147,11 @@ pub fn measure(
                     command
                 }
             };
-            for (name, _) in common::tools::QUICK_SHADER_COMPILES {
+            for (name, _) in lab_testkit::QUICK_SHADER_COMPILES {
                 command.env_remove(name);
             }
             let env: &[_] = match kind {
-                Kind::WindowOtherCompiles => &common::tools::QUICK_SHADER_COMPILES,
+                Kind::WindowOtherCompiles => &lab_testkit::QUICK_SHADER_COMPILES,
                 _ => &[],
             };
             command

@@ -6,16 +6,17 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use common::glow::HasContext;
-use common::headless::{HeadlessContext, RenderTarget, TargetFormat};
-use common::tools::glutin::prelude::*;
-use common::tools::glutin_winit::ApiPreference;
-use common::tools::winit::application::ApplicationHandler;
-use common::tools::winit::dpi::PhysicalSize;
-use common::tools::winit::event::WindowEvent;
-use common::tools::winit::event_loop::{ActiveEventLoop, EventLoop};
-use common::tools::winit::window::{Window, WindowId};
-use common::tools::{create_window, GlWindowParts, PANEL_WIDTH};
-use common::{Lab, Options};
+use common::Options;
+use lab_render::headless::{HeadlessContext, RenderTarget, TargetFormat};
+use lab_render::Lab;
+use lab_testkit::glutin::prelude::*;
+use lab_testkit::glutin_winit::ApiPreference;
+use lab_testkit::winit::application::ApplicationHandler;
+use lab_testkit::winit::dpi::PhysicalSize;
+use lab_testkit::winit::event::WindowEvent;
+use lab_testkit::winit::event_loop::{ActiveEventLoop, EventLoop};
+use lab_testkit::winit::window::{Window, WindowId};
+use lab_testkit::{create_window, GlWindowParts, PANEL_WIDTH};
 
 use super::bare::BareFrame;
 use super::frame::{HEIGHT, WIDTH};

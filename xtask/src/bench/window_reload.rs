@@ -73,7 +73,7 @@ fn measure_in(
     edits: usize,
 ) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>)> {
     let (mut default, mut quick, mut phases) = (Vec::new(), Vec::new(), Vec::new());
-    let quick_env = common::tools::QUICK_SHADER_COMPILES;
+    let quick_env = lab_testkit::QUICK_SHADER_COMPILES;
     // Two windows of each, in turns, `edits` in all for each; every edit is new code.
     let per_window = edits.div_ceil(2);
     let mut next = first_step();
@@ -117,7 +117,7 @@ fn measure_one(
     fs::write(&shader, &original)?;
     let mut command = Command::new(binary);
     // The driver's defaults, unless `env` sets these.
-    for (name, _) in common::tools::QUICK_SHADER_COMPILES {
+    for (name, _) in lab_testkit::QUICK_SHADER_COMPILES {
         command.env_remove(name);
     }
     let mut child = command

@@ -1,10 +1,10 @@
-//! Generates every committed asset under `common/assets/`: the shader ball model and
+//! Generates every committed asset under `common/scene/assets/`: the shader ball model and
 //! its texture, the coarse and the textured sphere of the exercise check, and the
 //! `None`, `Sky` and `Debug` cube maps.
 //!
 //! Run `cargo xtask gen-assets [OUTPUT_DIR]`. The output is
 //! deterministic (same bytes every run), so regenerating only shows up in `git diff`
-//! when this program changed. `common/assets/README.md` is written by hand.
+//! when this program changed. `common/scene/assets/README.md` is written by hand.
 
 mod ball;
 mod check_sphere;
@@ -23,7 +23,7 @@ pub const COMMAND: &str = "cargo xtask gen-assets";
 
 #[derive(clap::Args)]
 pub struct Arguments {
-    /// Where to write them [default: common/assets]
+    /// Where to write them [default: common/scene/assets]
     output_dir: Option<PathBuf>,
 }
 
@@ -35,7 +35,7 @@ pub fn main(arguments: Arguments) -> Result<()> {
         None => Path::new(env!("CARGO_MANIFEST_DIR"))
             .parent()
             .context("the xtask crate has no parent folder")?
-            .join("common/assets"),
+            .join("common/scene/assets"),
     };
 
     let models = output.join("models");

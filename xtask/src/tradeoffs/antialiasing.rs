@@ -5,7 +5,8 @@
 use std::cell::RefCell;
 
 use anyhow::Result;
-use common::{glow, Lab};
+use common::glow;
+use lab_render::Lab;
 
 use super::frames::{self, HEIGHT, WIDTH};
 use super::images::{box_downsample, CodeImage, ImageError};

@@ -4,7 +4,7 @@
 
 use anyhow::Result;
 use common::glow;
-use common::settings::CLEAR_COLOUR;
+use lab_scene::settings::CLEAR_COLOUR;
 use xtask::tradeoffs_math::{encode_error, gamma22_encode, linear_to_srgb, no_encode, EncodeError};
 
 use super::frames::{self, HEIGHT, WIDTH};
@@ -51,7 +51,7 @@ pub fn measure(
     let step = || all_steps::step(STEP);
     let mut exact = frames::lab(gl, step(), None)?;
     // The sRGB appendix's figure of step 9: the lab's shader with pow(c, 1/2.2) added.
-    let pow_shader = common::figures::folder(&step()).map(|f| f.join("srgb-twice.glsl"));
+    let pow_shader = lab_render::figures::folder(&step()).map(|f| f.join("srgb-twice.glsl"));
     let mut gamma = frames::lab(gl, step(), pow_shader)?;
     let mut none = frames::lab(gl, step(), None)?;
     let curves = VARIANTS.map(|(_, _, curve)| encode_error(curve)).to_vec();

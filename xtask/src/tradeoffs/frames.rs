@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use common::glow;
-use common::{Lab, Options, Step};
+use common::{Options, Step};
+use lab_render::Lab;
 
 use super::images::CodeImage;
 use super::targets::{ColourFormat, Target};

@@ -5,7 +5,8 @@
 
 use anyhow::Result;
 use common::glam::Vec3;
-use common::{glow, Frame, Lab, Step};
+use common::{glow, Frame, Step};
+use lab_render::Lab;
 use xtask::tradeoffs_math::{
     curve_error_over_angle, fresnel_exact, normal_incidence_reflectance, schlick, ComplexIor,
     CurveError, DIELECTRIC_IOR, GOLD_IOR, GOLD_WAVELENGTHS_NM,

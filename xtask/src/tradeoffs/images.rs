@@ -38,7 +38,7 @@ impl CodeImage {
     /// Pixels that show the model (or the light marker): not exactly the clear colour,
     /// which a shaded surface never is.
     pub fn showing_model(&self) -> Vec<bool> {
-        let clear = common::settings::CLEAR_COLOUR.to_array();
+        let clear = lab_scene::settings::CLEAR_COLOUR.to_array();
         let clear = clear.map(|c| 255.0 * linear_to_srgb(c as f64));
         self.codes.iter().map(|c| *c != clear).collect()
     }
@@ -73,7 +73,7 @@ pub fn box_downsample(width: u32, linear: &[[f32; 3]], factor: u32) -> Vec<[f64;
 }
 
 /// The error measure: the trade module's, so that the report's numbers are the window's.
-pub use common::trade::error::ImageError;
+pub use lab_check::trade::error::ImageError;
 
 /// An image's codes as the slice [`ImageError::between`] compares.
 impl std::ops::Deref for CodeImage {

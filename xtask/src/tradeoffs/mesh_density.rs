@@ -6,7 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result};
-use common::{glow, Lab, Options};
+use common::{glow, Options};
+use lab_render::Lab;
 use xtask::ball::mesh::Mesh;
 use xtask::ball::{self, Tessellation, DEFAULT_TESSELLATION};
 
@@ -55,7 +56,7 @@ fn write_ball(dir: &Path, tessellation: Tessellation) -> Result<(PathBuf, usize)
     let obj = folder.join("shader_ball.obj");
     std::fs::write(&obj, mesh.to_obj(&header, "shader_ball.mtl"))?;
     std::fs::write(folder.join("shader_ball.mtl"), ball::materials(command))?;
-    let texture = common::lab::assets_dir().join("models/IndentC.png");
+    let texture = lab_scene::assets::assets_dir().join("models/IndentC.png");
     std::fs::copy(&texture, folder.join("IndentC.png"))
         .with_context(|| format!("copying {}", texture.display()))?;
     let triangles = mesh.groups.iter().map(Mesh::triangle_count).sum();

@@ -25,14 +25,14 @@ mod references;
 mod report;
 mod shading_rate;
 mod steps;
-use common::trade::target as targets;
+use lab_check::trade::target as targets;
 mod timing;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context as _, Result};
-use common::headless::HeadlessContext;
+use lab_render::headless::HeadlessContext;
 
 use self::machine::Machine;
 use self::report::{Section, SummaryRow};

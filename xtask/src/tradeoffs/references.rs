@@ -34,13 +34,13 @@ impl References {
         // Steps 1 to 8 share the default scene; step 9 gives the inner sphere a glow.
         let default_lab = frames::lab(gl, all_steps::step(1), None)?;
         let glowing_lab = frames::lab(gl, all_steps::step(9), None)?;
-        let default_scene = common::probe::reference_frame_scene(
+        let default_scene = lab_check::probe::reference_frame_scene(
             &default_lab.model.data,
             &default_lab.settings,
             [WIDTH, HEIGHT],
             None,
         )?;
-        let glowing_scene = common::probe::reference_frame_scene(
+        let glowing_scene = lab_check::probe::reference_frame_scene(
             &glowing_lab.model.data,
             &glowing_lab.settings,
             [WIDTH, HEIGHT],

@@ -7,8 +7,8 @@
 
 use anyhow::Result;
 use common::glow;
-use common::shader::{build_program, read_source};
-use common::Lab;
+use lab_render::shader::{build_program, read_source};
+use lab_render::Lab;
 
 use super::frames::{self, variant_shader};
 use super::images::ImageError;

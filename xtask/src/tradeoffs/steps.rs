@@ -1,5 +1,5 @@
 //! The last section: each step's trade table as the lab's trade module measures it
-//! (`common::trade::table`), the rows the window's Trade section, `--stats --trade`
+//! (`lab_check::trade::table`), the rows the window's Trade section, `--stats --trade`
 //! and the handout's teacher edition give for the same view.
 
 use anyhow::Result;
@@ -23,11 +23,11 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<Section> {
     );
     for number in 1..=9 {
         let mut lab = frames::lab(gl, all_steps::step(number), None)?;
-        let rows = common::trade::table::rows(gl, &mut lab, frames_to_time, |_, _| {});
+        let rows = lab_check::trade::table::rows(gl, &mut lab, frames_to_time, |_, _| {});
         lab.delete(gl);
         section.body.push(format!(
             "**Step {number}**\n\n{}",
-            common::trade::table::markdown(&rows?)
+            lab_check::trade::table::markdown(&rows?)
         ));
     }
     section.takeaway = "the same numbers as the window's Trade section and `--stats --trade` for \
