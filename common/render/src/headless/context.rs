@@ -151,7 +151,6 @@ impl HeadlessContext {
 
     /// A second handle on this context's GL functions, shared, for code that takes one
     /// (egui's painter).
-    #[cfg(test)]
     pub fn shared_gl(&self) -> std::sync::Arc<glow::Context> {
         let gl = unsafe {
             glow::Context::from_loader_function_cstr(|name| self._backend.get_proc_address(name))
