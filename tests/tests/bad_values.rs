@@ -9,7 +9,6 @@ use clap::Parser as _;
 use common::glam::Vec3;
 use common::Options;
 use lab_render::headless::HeadlessContext;
-use lab_render::lab;
 use lab_render::reload::{Reload, ShaderReloader};
 use lab_render::Lab;
 use lab_scene::obj::load_obj;
@@ -297,7 +296,7 @@ fn hot_reload_reports_bad_saves_and_waits_for_new_files() {
     let fragment = dir.join("fragment.glsl");
     let good = fs::read_to_string(step(1).fragment_shader).unwrap();
     fs::write(&fragment, &good).unwrap();
-    let vertex = lab::vertex_shader_path();
+    let vertex = lab_render::shader::vertex_shader_path();
     let mut program = lab_testkit::load_program(&context.gl, &vertex, &fragment).unwrap();
     let mut reloader = ShaderReloader::new(&vertex, &fragment, None);
     assert!(matches!(

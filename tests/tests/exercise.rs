@@ -61,7 +61,7 @@ fn judge_source(
     source: &str,
 ) -> Verdict {
     let gl = &context.gl;
-    let vertex = lab_render::lab::vertex_shader_path();
+    let vertex = lab_render::shader::vertex_shader_path();
     let program = build_program(
         gl,
         (&vertex, &read_source(&vertex).unwrap()),

@@ -94,7 +94,7 @@ fn every_corpus_shader_gets_its_expected_outcome() {
     assert!(cases.len() >= 40, "{} cases", cases.len());
     let context = HeadlessContext::new().unwrap();
     let gl = &context.gl;
-    let vertex = lab_render::lab::vertex_shader_path();
+    let vertex = lab_render::shader::vertex_shader_path();
     let vertex_source = read_source(&vertex).unwrap();
     let mut problems = Vec::new();
     let mut largest_for_correct = (0u8, String::new());

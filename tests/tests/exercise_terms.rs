@@ -86,7 +86,7 @@ fn the_variant_is_the_shader_with_one_input_a_constant() {
 fn every_uniform_and_sampler_the_answer_reads_shows_in_some_view() {
     let context = HeadlessContext::new().unwrap();
     let gl = &context.gl;
-    let vertex = lab_render::lab::vertex_shader_path();
+    let vertex = lab_render::shader::vertex_shader_path();
     let vertex_source = read_source(&vertex).unwrap();
     let mut unseen = Vec::new();
     for n in 1..=9 {

@@ -6,7 +6,6 @@ use std::path::Path;
 
 use common::Options;
 use lab_render::headless::HeadlessContext;
-use lab_render::lab;
 use lab_render::model::Model;
 use lab_render::texture;
 use lab_render::Lab;
@@ -227,9 +226,13 @@ fn shader_syntax_error_names_the_file_and_line() {
         &path,
         "#version 330\nout vec4 fragmentColor;\nvoid main()\n{\n    fragmentColor = vec4(1.0)\n}\n",
     );
-    let error = load_program(&context.gl, &lab::vertex_shader_path(), &path)
-        .err()
-        .expect("must fail");
+    let error = load_program(
+        &context.gl,
+        &lab_render::shader::vertex_shader_path(),
+        &path,
+    )
+    .err()
+    .expect("must fail");
     let message = format!("{error:#}");
     // The missing semicolon is reported on line 5 or, by some compilers, line 6.
     let named = message.contains(&format!("{}:5:", path.display()))

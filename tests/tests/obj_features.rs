@@ -11,7 +11,6 @@ use clap::Parser as _;
 use common::glam::{Vec2, Vec3};
 use common::Options;
 use lab_render::headless::HeadlessContext;
-use lab_render::lab;
 use lab_render::shader;
 use lab_render::Lab;
 use lab_scene::obj::{load_obj, ObjData};
@@ -180,7 +179,12 @@ fn latin1_bytes_in_comments_and_names_are_read_with_a_warning() {
     let mut text = fs::read(tests::step(5).fragment_shader).unwrap();
     text.splice(0..0, b"// caf\xe9: \xab mon shader \xbb\n".iter().copied());
     let fragment = write(&dir, "fragment.glsl", text);
-    load_program(&context.gl, &lab::vertex_shader_path(), &fragment).unwrap();
+    load_program(
+        &context.gl,
+        &lab_render::shader::vertex_shader_path(),
+        &fragment,
+    )
+    .unwrap();
 }
 
 #[test]
@@ -288,9 +292,13 @@ fn a_macro_bomb_is_refused_and_line_directives_point_into_the_file() {
     let context = HeadlessContext::new().unwrap();
     let text = "#version 330\nout vec4 fragmentColor;\n#line 99999\nvoid main()\n{\n    oops;\n}\n";
     let path = write(&dir, "line.glsl", text);
-    let error = load_program(&context.gl, &lab::vertex_shader_path(), &path)
-        .err()
-        .unwrap();
+    let error = load_program(
+        &context.gl,
+        &lab_render::shader::vertex_shader_path(),
+        &path,
+    )
+    .err()
+    .unwrap();
     let error = format!("{error:#}");
     assert!(error.contains("line.glsl:6:"), "{error}");
     assert!(!error.contains(":100001:"), "{error}");

@@ -371,14 +371,14 @@ fn the_vertex_shader_turns_normals_by_the_inverse_transpose() {
             })
             .collect()
     };
-    for error in check(&lab_render::lab::vertex_shader_path()) {
+    for error in check(&lab_render::shader::vertex_shader_path()) {
         assert!(
             error < 1e-6,
             "the vertex shader's normal is {error} off the inverse transpose's"
         );
     }
     // A vertex shader turning normals by the model-to-view matrix itself fails.
-    let source = std::fs::read_to_string(lab_render::lab::vertex_shader_path()).unwrap();
+    let source = std::fs::read_to_string(lab_render::shader::vertex_shader_path()).unwrap();
     let from = "modelToViewNormalTransform * normalAttribute";
     assert!(source.contains(from));
     let path = scratch_dir("reference-vertex-normal").join("vertex.glsl");

@@ -161,7 +161,10 @@ fn the_vertex_shader_is_watched_too_and_switching_shaders_follows_the_same_rules
     fs::write(&red, GOOD_RED).unwrap();
     fs::write(&broken, BROKEN).unwrap();
     let mut lab = Lab::new(&context.gl, step(5), &Options::with_size(32, 32)).unwrap();
-    assert_eq!(lab.reloader.vertex, lab_render::lab::vertex_shader_path());
+    assert_eq!(
+        lab.reloader.vertex,
+        lab_render::shader::vertex_shader_path()
+    );
     let outcome = lab.set_fragment_shader(&context.gl, &broken);
     assert!(matches!(outcome, Some(Reload::Failed(_))), "{outcome:?}");
     let before = centre_colour(&context, &mut lab);

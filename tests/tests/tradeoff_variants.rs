@@ -41,7 +41,7 @@ fn variant_shaders_compile_and_link() {
     use lab_render::shader::{build_program, read_source};
     let context = lab_render::headless::HeadlessContext::new().unwrap();
     let gl = &context.gl;
-    let vertex = lab_render::lab::vertex_shader_path();
+    let vertex = lab_render::shader::vertex_shader_path();
     let vertex_source = read_source(&vertex).unwrap();
     for (file, _, _) in VARIANTS {
         let path = variant_path(file);

@@ -8,7 +8,7 @@
 use std::time::Duration;
 
 use common::Options;
-use lab_check::exercise::verdict::MAX_CODES;
+use lab_check::exercise::references::MAX_CODES;
 use lab_check::probe::{gpu_at, reference_at, TextureCache};
 use lab_render::headless::HeadlessContext;
 use lab_render::Lab;

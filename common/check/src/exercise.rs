@@ -13,6 +13,7 @@ pub mod heatmap;
 pub mod live;
 pub mod mistakes;
 mod pixel;
+pub mod references;
 pub mod verdict;
 pub mod views;
 

@@ -256,7 +256,7 @@ pub fn seen_name(seen: &Seen) -> String {
 /// off for a surface, or that the GPU drew what may show there instead; `None` where
 /// the reference sees the background or the light marker and so does the GPU.
 pub fn difference(r: &PixelProbe, screen: [u8; 3]) -> Option<Difference> {
-    let max = crate::exercise::verdict::MAX_CODES;
+    let max = crate::exercise::references::MAX_CODES;
     let off = codes_off_seen(&r.seen, screen);
     if off.is_some_and(|off| off > max) {
         let other =
@@ -285,7 +285,7 @@ impl fmt::Display for Probe {
         )?;
         let [sr, sg, sb] = self.screen;
         writeln!(out, "screen = ({sr}, {sg}, {sb})")?;
-        let max = crate::exercise::verdict::MAX_CODES;
+        let max = crate::exercise::references::MAX_CODES;
         match difference(r, self.screen) {
             None => {}
             Some(Difference::Blended) => writeln!(

@@ -1,7 +1,7 @@
 //! The running lab: model, program, cube map, light and settings, and the one frame
 //! renderer that both the window and `--screenshot` use.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 use anyhow::Result;
@@ -15,17 +15,12 @@ use crate::figures::Figure;
 use crate::light_sphere::LightSphere;
 use crate::model::Model;
 use crate::reload::{Reload, ShaderReloader};
-use crate::shader::{build_program, Program};
+use crate::shader::{build_program, vertex_shader_path, Program};
 use crate::step::{Frame, Step};
 pub use environment::{Environment, Polled};
 use lab_scene::cli::Options;
 use lab_scene::settings::{self, Settings, CLEAR_COLOUR};
 pub use prepare::{Prepared, Preparing};
-
-/// The lab's vertex shader, shared by every step.
-pub fn vertex_shader_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/vertex.glsl")
-}
 
 /// What a failed build or reload says: the error, and that drawing goes on.
 fn kept_last_good(error: &str) -> String {

@@ -328,3 +328,8 @@ impl Program {
         unsafe { gl.delete_program(self.program) };
     }
 }
+
+/// The lab's vertex shader, shared by every step.
+pub fn vertex_shader_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders/vertex.glsl")
+}

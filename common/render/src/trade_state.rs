@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use glow::HasContext;
 
-use crate::lab::vertex_shader_path;
+use crate::shader::vertex_shader_path;
 use crate::shader::{build_program, read_source, Program};
 use lab_scene::settings::CLEAR_COLOUR;
 use lab_scene::trade::{shader, Selection, Trade, COMMAND_LINE};

@@ -10,7 +10,6 @@ use anyhow::Result;
 use common::glow::{self, HasContext};
 use common::Options;
 use lab_render::headless::{HeadlessContext, RenderTarget, TargetFormat};
-use lab_render::lab;
 use lab_render::light_sphere::LightSphere;
 use lab_render::model::Model;
 use lab_render::texture::{self, ColourSpace};
@@ -49,7 +48,11 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     let model = Model::load(gl, &lab_scene::assets::default_model_path())?;
     watch.lap("shader ball: OBJ + its texture", Some(gl));
     let step = all_steps::step(9);
-    let program = load_program(gl, &lab::vertex_shader_path(), &step.fragment_shader)?;
+    let program = load_program(
+        gl,
+        &lab_render::shader::vertex_shader_path(),
+        &step.fragment_shader,
+    )?;
     watch.lap("step 9 program: compile + link", Some(gl));
     let cube = texture::load_cube_map(gl, cube_map)?;
     watch.lap("cube map: `load_cube_map`, all of it", Some(gl));

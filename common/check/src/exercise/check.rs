@@ -2,44 +2,23 @@
 //! [`super::verdict`] judges the frames.
 
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use anyhow::{Context as _, Result};
 
 use super::mistakes::{self, Mistake};
 use super::views::{self, View};
 use lab_render::headless::{render_frame, FrameStats, TargetFormat};
-use lab_render::lab::{vertex_shader_path, Lab};
+use lab_render::lab::Lab;
 use lab_render::model::Model;
+use lab_render::shader::vertex_shader_path;
 use lab_render::shader::{build_program, read_source, Program};
 use lab_render::step::Step;
 
-pub use super::verdict::{Difference, LooksLike, Verdict, ViewResult, MAX_CODES, P99_CODES};
-
-/// The size the views are rendered at: big enough that a highlight covers many pixels.
-pub const CHECK_SIZE: [u32; 2] = [384, 256];
-
-/// A student's render may take this many times the step's own shader's time on a view
-/// before it is stopped as a runaway, and never less than `RENDER_FLOOR`: far above the
-/// spread of timings on a loaded machine (two cores shared with the window or a build),
-/// far below an endless loop.
-pub const RENDER_MULTIPLE: u32 = 25;
-pub const RENDER_FLOOR: Duration = Duration::from_secs(5);
-
-/// A frame the student's may look like instead of the step's: a mistake, or the
-/// previous step's shader (the section's change not made).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Candidate {
-    /// What it looks like, e.g. `the half vector is not normalized`.
-    pub title: String,
-    /// The lab section that explains it.
-    pub section: String,
-    /// The file it comes from (a mistake file, or the previous step's shader).
-    pub path: PathBuf,
-    pub source: String,
-    /// The previous step's shader rather than a mistake.
-    pub previous_step: bool,
-}
+pub use super::references::{
+    Candidate, References, CHECK_SIZE, MAX_CODES, P99_CODES, RENDER_FLOOR, RENDER_MULTIPLE,
+};
+pub use super::verdict::{Difference, LooksLike, Verdict, ViewResult};
 
 /// The candidates for a step: every mistake made in its shader, then the previous step.
 pub fn candidates(step: &Step) -> Result<Vec<Candidate>> {
@@ -258,24 +237,6 @@ fn render_view(
     Ok(())
 }
 
-/// What a student's frames are compared with, rendered once per step.
-pub struct References {
-    pub step: Step,
-    pub views: Vec<View>,
-    /// The step's own shader's frames, one per view.
-    pub expected: Vec<image::RgbImage>,
-    /// Seconds the step's own shader took on each view.
-    pub seconds: Vec<f64>,
-    /// Each candidate with its frames.
-    pub candidates: Vec<(Candidate, Vec<image::RgbImage>)>,
-    /// Per 2D map the step's shader samples, what it is called and the frames of the
-    /// step's shader with that lookup white (a material without the map): where they
-    /// differ from `expected`, the map shows.
-    pub maps: Vec<(&'static str, Vec<image::RgbImage>)>,
-    /// Whether the step's shader reads the light (step 1's does not).
-    pub reads_light: bool,
-}
-
 /// The 2D maps a step's shader may sample, with how a verdict names their lookup.
 const MAPS: [(&str, &str); 2] = [
     (
@@ -356,51 +317,5 @@ impl References {
             maps: maps.into_iter().zip(frames).collect(),
             reads_light,
         })
-    }
-
-    /// Judges a student's frames, one per view (no NaN counts).
-    pub fn judge(&self, frames: &[image::RgbImage]) -> Verdict {
-        super::verdict::judge(self, frames, &[])
-    }
-
-    /// Judges a student's frames with their NaN and infinite pixel counts.
-    pub fn judge_counted(&self, frames: &[image::RgbImage], non_finite: &[usize]) -> Verdict {
-        super::verdict::judge(self, frames, non_finite)
-    }
-
-    /// [`Self::judge_counted`] knowing the student's source: a picture equal to the
-    /// previous step's from a shader that is not the previous step's is told so.
-    pub fn judge_source(
-        &self,
-        frames: &[image::RgbImage],
-        non_finite: &[usize],
-        source: &str,
-    ) -> Verdict {
-        let mut verdict = super::verdict::judge(self, frames, non_finite);
-        super::verdict::unchanged::note(&mut verdict, self, source);
-        verdict
-    }
-
-    /// How long a student's render of each view may take: `RENDER_MULTIPLE` times the
-    /// step's own, at least `RENDER_FLOOR` (twice that for the first view, whose draw
-    /// also compiles the shader for the driver), at most `ceiling`.
-    pub fn caps(&self, ceiling: Duration) -> Vec<Duration> {
-        (self.seconds.iter().enumerate())
-            .map(|(i, &s)| {
-                let floor = if i == 0 {
-                    RENDER_FLOOR * 2
-                } else {
-                    RENDER_FLOOR
-                };
-                Duration::from_secs_f64(s * RENDER_MULTIPLE as f64)
-                    .max(floor)
-                    .min(ceiling.max(Duration::from_millis(1)))
-            })
-            .collect()
-    }
-
-    /// The heat map of a student's frame against the step's, for view `index`.
-    pub fn heat_map(&self, index: usize, frame: &image::RgbImage) -> image::RgbImage {
-        super::heatmap::heat_map(frame, &self.expected[index])
     }
 }

@@ -10,7 +10,7 @@ use std::path::Path;
 use anyhow::Result;
 use reference::pixel::Seen;
 
-use super::check::{References, CHECK_SIZE};
+use super::references::{References, CHECK_SIZE};
 use super::verdict::{Verdict, WorstPixel};
 use super::views::View;
 use crate::probe::yours::{self, Copies, Yours};
@@ -22,42 +22,6 @@ use lab_scene::files;
 use lab_scene::obj::ObjData;
 use lab_scene::settings::Settings;
 use lab_scene::settings_file;
-
-/// The pixel of `frame` furthest from `expected` (largest channel difference, then the
-/// largest sum over the channels, then the first in reading order); none where they match.
-pub fn worst_in(
-    view: usize,
-    frame: &image::RgbImage,
-    expected: &image::RgbImage,
-) -> Option<WorstPixel> {
-    if frame.dimensions() != expected.dimensions() {
-        return None;
-    }
-    let mut best: Option<((u8, u32), u32, u32)> = None;
-    for (x, y, p) in frame.enumerate_pixels() {
-        let q = expected.get_pixel(x, y);
-        let d = [0, 1, 2].map(|c| p[c].abs_diff(q[c]));
-        let key = (
-            d.into_iter().max().unwrap_or(0),
-            d.iter().map(|&v| v as u32).sum(),
-        );
-        if key.0 > 0 && best.is_none_or(|(b, ..)| key > b) {
-            best = Some((key, x, y));
-        }
-    }
-    let (_, x, y) = best?;
-    Some(WorstPixel {
-        view,
-        x,
-        y,
-        student: frame.get_pixel(x, y).0,
-        answer: expected.get_pixel(x, y).0,
-        student_linear: None,
-        terms: Vec::new(),
-        terms_error: None,
-        yours: Vec::new(),
-    })
-}
 
 /// Adds the student's linear value at the worst pixel from their float frames, one per
 /// view (row 0 at the top), where they have them.

@@ -4,17 +4,10 @@
 
 use std::fmt::Write as _;
 
-use super::check::{Candidate, References};
+use super::references::{Candidate, References, MAX_CODES, P99_CODES};
 
 mod differs;
 pub mod unchanged;
-
-/// A view passes when no pixel's channel differs by more than `MAX_CODES` codes of 255
-/// from the step's own shader, and at most 1 % differ by more than `P99_CODES`: loose
-/// enough for rounding when a formula is computed in another order (docs/exercises.md
-/// has the measured numbers), tight enough for every mistake the lab names.
-pub const MAX_CODES: u8 = 3;
-pub const P99_CODES: u8 = 1;
 
 /// A candidate is named only when the student's frames are at most this fraction as far
 /// from its frames as from the step's (the mean code difference over the views): then it
@@ -124,7 +117,7 @@ pub struct WorstPixel {
     /// The student's linear value there, from the float frame the check counts NaNs in.
     pub student_linear: Option<[f32; 4]>,
     /// The answer's terms there from the reference, one `name = value` a line as
-    /// `--probe` prints them; empty until [`super::pixel::explain`] fills them in.
+    /// `--probe` prints them; empty until `explain` fills them in.
     pub terms: Vec<String>,
     /// Why the terms could not be computed, if they could not.
     pub terms_error: Option<String>,
@@ -209,7 +202,7 @@ pub fn judge(references: &References, frames: &[image::RgbImage], non_finite: &[
     if !pass {
         verdict.worst_pixel = (verdict.worst()).and_then(|view| {
             let expected = references.expected.get(view)?;
-            super::pixel::worst_in(view, frames.get(view)?, expected)
+            worst_in(view, frames.get(view)?, expected)
         });
     }
     if !pass && verdict.looks_like.is_none() {
@@ -245,4 +238,65 @@ pub fn summary(verdict: &Verdict) -> String {
         }
     }
     text + &warnings
+}
+
+impl References {
+    /// Judges a student's frames, one per view (no NaN counts).
+    pub fn judge(&self, frames: &[image::RgbImage]) -> Verdict {
+        judge(self, frames, &[])
+    }
+
+    /// Judges a student's frames with their NaN and infinite pixel counts.
+    pub fn judge_counted(&self, frames: &[image::RgbImage], non_finite: &[usize]) -> Verdict {
+        judge(self, frames, non_finite)
+    }
+
+    /// [`Self::judge_counted`] knowing the student's source: a picture equal to the
+    /// previous step's from a shader that is not the previous step's is told so.
+    pub fn judge_source(
+        &self,
+        frames: &[image::RgbImage],
+        non_finite: &[usize],
+        source: &str,
+    ) -> Verdict {
+        let mut verdict = judge(self, frames, non_finite);
+        unchanged::note(&mut verdict, self, source);
+        verdict
+    }
+}
+
+/// The pixel of `frame` furthest from `expected` (largest channel difference, then the
+/// largest sum over the channels, then the first in reading order); none where they match.
+pub fn worst_in(
+    view: usize,
+    frame: &image::RgbImage,
+    expected: &image::RgbImage,
+) -> Option<WorstPixel> {
+    if frame.dimensions() != expected.dimensions() {
+        return None;
+    }
+    let mut best: Option<((u8, u32), u32, u32)> = None;
+    for (x, y, p) in frame.enumerate_pixels() {
+        let q = expected.get_pixel(x, y);
+        let d = [0, 1, 2].map(|c| p[c].abs_diff(q[c]));
+        let key = (
+            d.into_iter().max().unwrap_or(0),
+            d.iter().map(|&v| v as u32).sum(),
+        );
+        if key.0 > 0 && best.is_none_or(|(b, ..)| key > b) {
+            best = Some((key, x, y));
+        }
+    }
+    let (_, x, y) = best?;
+    Some(WorstPixel {
+        view,
+        x,
+        y,
+        student: frame.get_pixel(x, y).0,
+        answer: expected.get_pixel(x, y).0,
+        student_linear: None,
+        terms: Vec::new(),
+        terms_error: None,
+        yours: Vec::new(),
+    })
 }

@@ -11,8 +11,9 @@ use glam::DVec3;
 use reference::shading::Value;
 
 use lab_render::headless::{read_rgba32f, RenderTarget, TargetFormat};
-use lab_render::lab::{vertex_shader_path, Lab};
+use lab_render::lab::Lab;
 use lab_render::shader::locals::{self, Local, NOT_CAPTURED};
+use lab_render::shader::vertex_shader_path;
 use lab_render::shader::{build_program, read_source, Program};
 
 /// A term agrees with the answer's within this, absolute or relative to its size: far

@@ -6,10 +6,11 @@ use std::sync::Arc;
 
 use anyhow::Result;
 
-use super::{step_defaults, vertex_shader_path, Lab};
+use super::{step_defaults, Lab};
 use crate::figures;
 use crate::model::Model;
 use crate::shader::read_source;
+use crate::shader::vertex_shader_path;
 use crate::step::Step;
 use crate::texture::{self, CubeMapDecode};
 use lab_scene::assets::{default_model_path, environment_folder};

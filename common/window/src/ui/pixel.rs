@@ -8,7 +8,7 @@ use reference::pixel::{Seen, Shaded};
 use reference::sampling::srgb_code;
 use reference::shading::Value;
 
-use lab_check::exercise::verdict::MAX_CODES;
+use lab_check::exercise::references::MAX_CODES;
 use lab_check::probe::yours::{self, Agreement, Yours};
 use lab_check::probe::{difference, format_with_raw, seen_name, vector, Difference, PixelProbe};
 

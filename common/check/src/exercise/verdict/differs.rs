@@ -3,7 +3,7 @@
 //! texture shows the difference).
 
 use super::{Difference, Verdict, P99_CODES};
-use crate::exercise::check::References;
+use crate::exercise::references::References;
 use crate::exercise::views::LIGHT_BEHIND_CAMERA;
 
 /// The share of the differing pixels, in %, that must lie where a map shows for the

@@ -6,7 +6,7 @@
 //! previous step's keeps "this section's change is missing": nothing was written.
 
 use super::{Difference, Verdict};
-use crate::exercise::check::References;
+use crate::exercise::references::References;
 
 /// A shader's code: its text without comments and whitespace.
 pub fn code(source: &str) -> String {
