@@ -5,7 +5,6 @@ use std::fmt::Write as _;
 
 use crate::diff::{FileDiff, LineKind};
 use crate::highlight::{escape, highlight_line, Language};
-use crate::html::language_of;
 use crate::layout::{self, Block, Font, CONTENT_WIDTH_MM};
 
 /// A `<pre>` of lines already in HTML, whose plain texts are `plain`; its HTML and height.
@@ -176,4 +175,13 @@ pub fn listing_blocks(
             )
         })
         .collect()
+}
+
+/// The language a step's file is highlighted as, by its name.
+pub fn language_of(file: &str) -> Language {
+    if file.ends_with(".rs") {
+        Language::Rust
+    } else {
+        Language::Glsl
+    }
 }

@@ -4,9 +4,9 @@
 use std::fmt::Write as _;
 
 use crate::highlight::escape;
-use crate::html::{file_name, fit, img};
 use crate::layout::{self, Edition, Font, CONTENT_WIDTH_MM};
-use crate::Handout;
+use crate::model::{Handout, StepPage};
+use crate::pieces::{file_name, fit, img};
 
 /// Three steps a row.
 const CARD_MM: f64 = (CONTENT_WIDTH_MM - 2.0 * 3.0) / 3.0;
@@ -91,7 +91,7 @@ pub fn cover(html: &mut String, handout: &Handout) {
     // The largest thumbnails that leave the contents on this page.
     let room = handout.paper.content_height() - height;
     let rows = handout.pages.len().div_ceil(3) as f64;
-    let card_text = |page: &crate::StepPage| {
+    let card_text = |page: &StepPage| {
         let bold = Font {
             size_pt: 8.0 * 1.1,
             line_pt: 10.0,

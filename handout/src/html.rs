@@ -4,9 +4,9 @@
 
 use std::fmt::Write as _;
 
-use crate::highlight::{escape, Language};
+use crate::highlight::escape;
 use crate::layout::{self, Block, Edition, Pages, Paper, CONTENT_WIDTH_MM};
-use crate::{Handout, Image, StepPage};
+use crate::model::{Handout, Overflow, StepPage};
 
 /// Light colours only: the page is meant to be printed. Every size that decides a
 /// page's height is fixed here, in points or millimetres, and mirrored in
@@ -71,13 +71,6 @@ table.terms tr.input td { color: #57606a; }
 /// The whole `index.html`.
 pub fn document(handout: &Handout) -> String {
     render(handout).0
-}
-
-/// What the browser cannot show of a step without a third page.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Overflow {
-    pub step: String,
-    pub left_out: Vec<String>,
 }
 
 /// The page and what had to be left out of it, step by step.
@@ -204,62 +197,4 @@ fn notice(page: &StepPage, paper: Paper, left_out: &[String]) -> Block {
     // The border and padding: 3 mm.
     let height = layout::TEXT.height(&text, CONTENT_WIDTH_MM - 4.0) + 3.0;
     Block::new(html, height, "the note")
-}
-
-/// An image scaled to fit `max_w` × `max_h` millimetres, keeping its shape.
-pub fn fit(image: &Image, max_w: f64, max_h: f64) -> (f64, f64) {
-    let aspect = image.height.max(1) as f64 / image.width.max(1) as f64;
-    let w = max_w.min(max_h / aspect);
-    (w, w * aspect)
-}
-
-/// An `<img>` of `w` × `h` millimetres.
-pub fn img(image: &Image, alt: &str, (w, h): (f64, f64)) -> String {
-    format!(
-        "<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\" style=\"width: {w:.2}mm; height: {h:.2}mm\">",
-        escape(&image.file),
-        image.width,
-        image.height,
-        escape(alt)
-    )
-}
-
-/// A figure `width` mm wide, its image at most `max_h` mm tall, with a caption whose
-/// plain text is `caption_text`; its HTML and height.
-pub fn figure(
-    image: &Image,
-    alt: &str,
-    caption_html: &str,
-    caption_text: &str,
-    width: f64,
-    max_h: f64,
-    overlay: &str,
-) -> (String, f64) {
-    let size = fit(image, width, max_h);
-    let html = format!(
-        "<figure style=\"width: {width:.2}mm\">{}{overlay}<figcaption>{caption_html}</figcaption></figure>\n",
-        img(image, alt, size)
-    );
-    let caption = if caption_text.is_empty() {
-        0.0
-    } else {
-        0.8 + layout::CAPTION.height(caption_text, width)
-    };
-    (html, size.1 + caption)
-}
-
-pub use crate::code::{diff_blocks, heading_lines, listing_blocks, pre};
-
-pub fn language_of(file: &str) -> Language {
-    if file.ends_with(".rs") {
-        Language::Rust
-    } else {
-        Language::Glsl
-    }
-}
-
-pub fn file_name(path: &std::path::Path) -> String {
-    path.file_name()
-        .map(|name| name.to_string_lossy().into_owned())
-        .unwrap_or_else(|| path.display().to_string())
 }

@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 
 use crate::diff::FileDiff;
 use crate::layout::Edition;
+use crate::model::{Handout, StepPage};
 use crate::student::Line;
-use crate::{Handout, StepPage};
 
 pub fn document(handout: &Handout) -> String {
     let mut md = String::new();
@@ -151,7 +151,7 @@ fn step(md: &mut String, page: &StepPage) {
             let _ = writeln!(md, "{}\n\n{}\n", cells.join(" "), captions.join("<br>"));
         }
     }
-    crate::pixel::markdown(md, page);
+    crate::pixel_table::markdown(md, page);
     match &page.diff {
         None => {
             let _ = writeln!(

@@ -3,18 +3,11 @@
 
 use std::fmt::Write as _;
 
+use crate::code::heading_lines;
 use crate::highlight::escape;
-use crate::html::{figure, heading_lines};
 use crate::layout::{self, Block, Edition, Font, CONTENT_WIDTH_MM, H3_MM};
-use crate::{FigureShot, StepPage};
-
-/// Three images a row across the page.
-pub const THIRD_MM: f64 = (CONTENT_WIDTH_MM - 2.0 * 3.0) / 3.0;
-
-/// The width of each of `n` figures side by side across the page, 3 mm apart.
-pub fn cell_width(n: usize) -> f64 {
-    (CONTENT_WIDTH_MM - 3.0 * (n as f64 - 1.0)) / n as f64
-}
+use crate::model::{FigureShot, StepPage};
+use crate::pieces::{cell_width, figure, row};
 
 /// The step's heading: the kicker, the title and the summary.
 pub fn header_block(page: &StepPage, step_count: usize, edition: Edition) -> Block {
@@ -70,16 +63,6 @@ pub fn change_cell(page: &StepPage, width: f64) -> Option<(String, f64)> {
     );
     // The legend's row: 3.2 mm and its margin.
     Some((html, height + 4.0))
-}
-
-/// A row of cells (HTML, height) side by side, as one block's content.
-pub fn row(cells: &[(String, f64)]) -> (String, f64) {
-    let mut html = String::from("<div class=\"row\">\n");
-    for (cell, _) in cells {
-        html.push_str(cell);
-    }
-    html.push_str("</div>\n");
-    (html, cells.iter().map(|c| c.1).fold(0.0, f64::max))
 }
 
 /// The figures, `per_row` a row, each comparison (a chain of `beside`) kept together on a
@@ -147,15 +130,6 @@ pub fn figure_grid(
             )
         })
         .collect()
-}
-
-/// A paragraph block of `html` whose plain text is `text`, in `font`.
-pub fn paragraph(html: &str, text: &str, font: Font, class: &str, what: &str) -> Block {
-    Block::new(
-        format!("<div class=\"blk\"><p class=\"{class}\">{html}</p></div>\n"),
-        font.height(text, CONTENT_WIDTH_MM),
-        what,
-    )
 }
 
 /// How to do the step as an exercise: (HTML, plain text).

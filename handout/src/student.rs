@@ -7,11 +7,12 @@ use std::fmt::Write as _;
 
 use similar::{ChangeTag, TextDiff};
 
+use crate::code::heading_lines;
 use crate::highlight::{escape, highlight_line, Language};
-use crate::html::{figure, heading_lines};
 use crate::layout::{self, Block, Edition, CODE, CONTENT_WIDTH_MM, H3_MM};
-use crate::sheet::{self, THIRD_MM};
-use crate::StepPage;
+use crate::model::StepPage;
+use crate::pieces::{self, figure, THIRD_MM};
+use crate::sheet;
 
 /// The height of a blank line to write in, in millimetres (the style sheet's).
 const BLANK_MM: f64 = 5.5;
@@ -132,7 +133,7 @@ pub fn blocks(page: &StepPage, step_count: usize, previous: Option<&str>) -> Vec
         ),
         H3_MM * 2.0 + layout::NOTE.height(&task, THIRD_MM),
     ));
-    let (html, height) = sheet::row(&cells);
+    let (html, height) = pieces::row(&cells);
     blocks.push(Block::new(
         format!("<div class=\"blk\">{html}</div>\n"),
         height,

@@ -5,17 +5,18 @@
 
 use std::fmt::Write as _;
 
+use crate::code::{diff_blocks, heading_lines, listing_blocks, pre};
 use crate::highlight::{escape, Language};
-use crate::html::{diff_blocks, figure, heading_lines, listing_blocks, pre};
 use crate::layout::{self, Block, Edition, CONTENT_WIDTH_MM, H3_MM};
-use crate::sheet::{self, THIRD_MM};
-use crate::{FigureShot, Image, StepPage};
+use crate::model::{FigureShot, Image, StepPage};
+use crate::pieces::{self, figure, fit, THIRD_MM};
+use crate::sheet;
 
 pub fn blocks(page: &StepPage, step_count: usize) -> Vec<Block> {
     let source = &page.source;
     let mut blocks = vec![sheet::header_block(page, step_count, Edition::Teacher)];
     blocks.push(top_row(page));
-    blocks.extend(crate::pixel::block(page));
+    blocks.extend(crate::pixel_table::block(page));
     let closeup = page.images.get(1).map(|image| FigureShot {
         name: "close-up".into(),
         title: "Close-up".into(),
@@ -45,7 +46,7 @@ pub fn blocks(page: &StepPage, step_count: usize) -> Vec<Block> {
         }));
     }
     let (html, text) = sheet::exercise(page);
-    blocks.push(sheet::paragraph(
+    blocks.push(pieces::paragraph(
         &html,
         &text,
         layout::NOTE,
@@ -95,7 +96,7 @@ pub fn blocks(page: &StepPage, step_count: usize) -> Vec<Block> {
                     &format!("<code>{}</code>", escape(&source.lib_rs_name())),
                     1,
                 );
-                blocks.push(sheet::paragraph(
+                blocks.push(pieces::paragraph(
                     &html,
                     &text,
                     layout::NOTE,
@@ -117,7 +118,7 @@ fn top_row(page: &StepPage) -> Block {
     }
     cells.extend(sheet::change_cell(page, THIRD_MM));
     cells.push(uniform_cell(page, THIRD_MM));
-    let (html, height) = sheet::row(&cells);
+    let (html, height) = pieces::row(&cells);
     Block::new(
         format!("<div class=\"blk\">{html}</div>\n"),
         height,
@@ -126,10 +127,10 @@ fn top_row(page: &StepPage) -> Block {
 }
 
 fn default_view(page: &StepPage, image: &Image) -> (String, f64) {
-    let size = crate::html::fit(image, THIRD_MM, THIRD_MM * 2.0 / 3.0);
+    let size = fit(image, THIRD_MM, THIRD_MM * 2.0 / 3.0);
     let (overlay, caption) = match &page.pixel {
         Some(pixel) => (
-            crate::pixel::ring(pixel, image, size),
+            crate::pixel_table::ring(pixel, image, size),
             format!(
                 "Default view; ringed: pixel ({}, {}), the one of the table",
                 pixel.x, pixel.y

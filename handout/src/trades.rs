@@ -9,18 +9,11 @@ use common::trade::Trade;
 
 use crate::highlight::escape;
 use crate::layout::{self, Block};
-use crate::sheet;
-use crate::StepPage;
+use crate::model::StepPage;
+use crate::pieces;
 
 /// Timed frames per variant: the handout shows the order of the costs, not a benchmark.
 pub const FRAMES: usize = 5;
-
-/// A step's rows and the view's size they were measured at.
-#[derive(Clone, Debug, Default)]
-pub struct TradeTable {
-    pub size: [u32; 2],
-    pub rows: Vec<Row>,
-}
 
 /// The paragraph, or nothing where the step has no rows.
 pub fn block(page: &StepPage) -> Option<Block> {
@@ -44,7 +37,7 @@ pub fn block(page: &StepPage) -> Option<Block> {
         text += &format!(" {}: {cells}.", trade.info().name);
         html += &format!(" <b>{}</b>: {}.", trade.info().name, escape(&cells));
     }
-    Some(sheet::paragraph(&html, &text, layout::NOTE, "note", WHAT))
+    Some(pieces::paragraph(&html, &text, layout::NOTE, "note", WHAT))
 }
 
 /// `blocks` with the trade table replaced by a line that says where it is, for a sheet
@@ -53,7 +46,7 @@ pub fn shorter(blocks: &[Block]) -> Option<Vec<Block>> {
     let at = blocks.iter().position(|b| b.what == WHAT)?;
     let text = "Trades: no room for the table on this sheet; cargo xtask tradeoffs has it.";
     let mut blocks = blocks.to_vec();
-    blocks[at] = sheet::paragraph(&escape(text), text, layout::NOTE, "note", WHAT);
+    blocks[at] = pieces::paragraph(&escape(text), text, layout::NOTE, "note", WHAT);
     Some(blocks)
 }
 

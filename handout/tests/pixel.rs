@@ -110,7 +110,7 @@ fn each_page_lists_exactly_its_shaders_terms_at_the_marked_pixel() {
             .filter(|r| r.name != "pixel" && r.name != "material")
         {
             if let Some(code) = row.swatch {
-                let label = handout::pixel::codes(code).replace(' ', "&nbsp;");
+                let label = handout::pixel_table::codes(code).replace(' ', "&nbsp;");
                 assert!(
                     section.contains(&label),
                     "{name}: {} has no `{label}`",

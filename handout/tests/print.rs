@@ -61,7 +61,7 @@ fn print(
     handout: &Handout,
     edition: Edition,
     paper: Paper,
-) -> (PathBuf, Vec<handout::html::Overflow>) {
+) -> (PathBuf, Vec<handout::model::Overflow>) {
     let handout = Handout {
         edition,
         paper,
