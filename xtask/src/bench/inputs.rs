@@ -1,8 +1,8 @@
 //! The large inputs, generated at run time under `target/bench-inputs/` (never committed):
 //! a cube map of six 2048² JPEG faces and a 500k-triangle v/vt/vn sphere OBJ.
 
-use std::fs::{self, File};
-use std::io::{BufWriter, Write};
+use std::fs;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
@@ -59,13 +59,12 @@ fn write_face(path: &Path, face: u32) -> Result<()> {
             channel(200.0, -120.0),
         ])
     });
-    let file =
-        BufWriter::new(File::create(path).with_context(|| format!("create {}", path.display()))?);
-    let mut encoder = image::codecs::jpeg::JpegEncoder::new_with_quality(file, 90);
-    encoder
+    let mut jpeg = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpeg, 90)
         .encode_image(&image)
         .with_context(|| format!("encode {}", path.display()))?;
-    Ok(())
+    // Whole or not at all: a face cut short by an interrupted run would be reused.
+    common::files::write_atomic(path, &jpeg)
 }
 
 fn hash(x: u32, y: u32, seed: u32) -> u32 {
@@ -79,8 +78,7 @@ fn hash(x: u32, y: u32, seed: u32) -> u32 {
 /// A latitude/longitude sphere with positions, texture coordinates and normals, each
 /// corner written `v/vt/vn` as an exporter does (about 53 MB).
 fn write_sphere(path: &Path) -> Result<()> {
-    let temporary = path.with_extension("partial");
-    let mut out = BufWriter::new(File::create(&temporary)?);
+    let mut out = Vec::new();
     writeln!(
         out,
         "# {} triangle sphere for the Shading Lab bench",
@@ -116,9 +114,6 @@ fn write_sphere(path: &Path) -> Result<()> {
             }
         }
     }
-    out.flush()?;
-    drop(out);
-    // Renamed into place only when complete, so an interrupted run is not reused.
-    fs::rename(&temporary, path)?;
-    Ok(())
+    // Whole or not at all, so an interrupted run is not reused.
+    common::files::write_atomic(path, &out)
 }

@@ -4,15 +4,16 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use super::compile_level::{CompileLevel, SETTINGS};
 use super::compile_times::BuildResult;
 use super::frame::FrameResult;
 use super::loads::{CubeMapResult, ObjResult};
 use super::reload::ReloadResult;
+use super::required::Row as RequiredRow;
 use super::startup::StartupResult;
-use super::stats::Summary;
+use super::stats::spread_ms;
 use super::window_reload::WindowReload;
 
 mod rows;
@@ -43,16 +44,9 @@ pub struct Results {
     pub compile_level: Option<CompileLevel>,
     pub build: Option<BuildResult>,
     /// Only what the scene requires: start-ups with their peak memory.
-    pub required: Vec<super::required::Row>,
+    pub required: Vec<RequiredRow>,
     /// A change → the pinned pixel's values shown, in the window.
     pub probe: Vec<super::probe::ProbeRow>,
-}
-
-fn spread_ms(s: &Summary) -> String {
-    format!(
-        "{:.0} ms ({:.0}–{:.0}, n={})",
-        s.median, s.min, s.max, s.count
-    )
 }
 
 fn obj_numbers(o: &ObjResult) -> String {
@@ -63,32 +57,6 @@ fn obj_numbers(o: &ObjResult) -> String {
         o.peak_bytes.saturating_sub(o.before_bytes) as f64 / 1e6,
         o.peak_ratio(),
         o.data_bytes as f64 / 1e6
-    )
-}
-
-/// A `required` row: first frame and peak memory, and the earlier build's in turns.
-pub fn required_row(row: &super::required::Row) -> String {
-    let numbers = |s: &super::required::Sample| {
-        format!(
-            "{}, peak {:.0} MB ({:.0}–{:.0})",
-            spread_ms(&s.first_frame),
-            s.peak_mb.median,
-            s.peak_mb.min,
-            s.peak_mb.max
-        )
-    };
-    let before = row.before.as_ref().map_or(String::new(), |before| {
-        format!(
-            "; the earlier build in turns: {}, so {:.2}× sooner and {:.2}× the memory",
-            numbers(before),
-            before.first_frame.median / row.current.first_frame.median,
-            row.current.peak_mb.median / before.peak_mb.median
-        )
-    });
-    format!(
-        "| first frame: {} | {}{before} | | | |",
-        row.label,
-        numbers(&row.current)
     )
 }
 
@@ -158,7 +126,7 @@ impl Results {
         let _ = writeln!(out, "|---|---|---|---|---|");
         let rows = [
             self.startup_rows(),
-            self.required.iter().map(required_row).collect(),
+            self.required.iter().map(RequiredRow::markdown).collect(),
             self.debug_build_row().into_iter().collect(),
             self.scene_rows(),
             self.cube_map_rows(),
@@ -195,5 +163,6 @@ pub fn write_into(path: &Path, results: &str) -> Result<()> {
     if let Some(folder) = path.parent() {
         std::fs::create_dir_all(folder)?;
     }
-    std::fs::write(path, new).with_context(|| format!("cannot write {}", path.display()))
+    // Whole or not at all: the file's hand-written text around the markers is kept.
+    common::files::write_atomic(path, new.as_bytes())
 }

@@ -12,7 +12,7 @@ use anyhow::Result;
 
 use super::inputs::Inputs;
 use super::startup::{start_once, Started as Run};
-use super::stats::Summary;
+use super::stats::{spread_ms, Summary};
 use xtask::display::Display;
 
 /// First frame (ms) and the process's peak resident memory (MB), over the runs.
@@ -26,6 +26,34 @@ pub struct Row {
     pub current: Sample,
     /// The same launch of the earlier build's binary, in turns.
     pub before: Option<Sample>,
+}
+
+impl Row {
+    /// The table's row: first frame and peak memory, and the earlier build's in turns.
+    pub fn markdown(&self) -> String {
+        let numbers = |s: &Sample| {
+            format!(
+                "{}, peak {:.0} MB ({:.0}–{:.0})",
+                spread_ms(&s.first_frame),
+                s.peak_mb.median,
+                s.peak_mb.min,
+                s.peak_mb.max
+            )
+        };
+        let before = self.before.as_ref().map_or(String::new(), |before| {
+            format!(
+                "; the earlier build in turns: {}, so {:.2}× sooner and {:.2}× the memory",
+                numbers(before),
+                before.first_frame.median / self.current.first_frame.median,
+                self.current.peak_mb.median / before.peak_mb.median
+            )
+        });
+        format!(
+            "| first frame: {} | {}{before} | | | |",
+            self.label,
+            numbers(&self.current)
+        )
+    }
 }
 
 struct Launch {
@@ -134,7 +162,7 @@ pub fn measure(
                 before: earlier.as_ref().map(|_| sample(&theirs, frame)),
             };
             // Each row as it is measured, so a later failure does not lose it.
-            eprintln!("{}", super::report::required_row(&row));
+            eprintln!("{}", row.markdown());
             rows.push(row);
         };
         row(launch.label.clone(), |run| run.first_frame_ms);

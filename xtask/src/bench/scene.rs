@@ -2,8 +2,8 @@
 //! materials (one transparent, the walls textured with a 2048² JPEG), about the lab
 //! house's size (≈1.1k triangles), and the same house tessellated finely (≈110k).
 
-use std::fs::{self, File};
-use std::io::{BufWriter, Write};
+use std::fs;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
@@ -84,15 +84,17 @@ fn write_wall_texture(path: &Path) -> Result<()> {
             image::Rgb([150 + noise, 70 + noise / 2, 50 + noise / 3])
         }
     });
-    let file = BufWriter::new(File::create(path)?);
-    image::codecs::jpeg::JpegEncoder::new_with_quality(file, 90)
+    let mut jpeg = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpeg, 90)
         .encode_image(&image)
-        .with_context(|| format!("encode {}", path.display()))
+        .with_context(|| format!("encode {}", path.display()))?;
+    // Whole or not at all: a texture cut short by an interrupted run would be reused.
+    common::files::write_atomic(path, &jpeg)
 }
 
 /// The OBJ being written: positions, texture coordinates and normals as it goes.
 struct Obj {
-    out: BufWriter<File>,
+    out: Vec<u8>,
     vertices: usize,
 }
 
@@ -200,9 +202,8 @@ fn normalize(a: [f32; 3]) -> [f32; 3] {
 
 /// The house: ground, walls, a roof, a door, a transparent window, a gold ornament.
 fn write_house(path: &Path, n: usize, sphere: (usize, usize)) -> Result<()> {
-    let temporary = path.with_extension("partial");
     let mut obj = Obj {
-        out: BufWriter::new(File::create(&temporary)?),
+        out: Vec::new(),
         vertices: 0,
     };
     writeln!(
@@ -222,10 +223,8 @@ fn write_house(path: &Path, n: usize, sphere: (usize, usize)) -> Result<()> {
     }
     writeln!(obj.out, "o ornament\nusemtl ornament")?;
     obj.sphere([0.0, 9.5, 0.0], 1.5, sphere)?;
-    obj.out.flush()?;
-    drop(obj);
-    fs::rename(&temporary, path)?;
-    Ok(())
+    // Whole or not at all, so an interrupted run is not reused.
+    common::files::write_atomic(path, &obj.out)
 }
 
 /// What the bench measures on one house.

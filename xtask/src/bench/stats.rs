@@ -32,6 +32,14 @@ impl Summary {
     }
 }
 
+/// `412 ms (398–431, n=5)`: the median, the range and the count, of milliseconds.
+pub fn spread_ms(s: &Summary) -> String {
+    format!(
+        "{:.0} ms ({:.0}–{:.0}, n={})",
+        s.median, s.min, s.max, s.count
+    )
+}
+
 /// CPU time this thread has run, from the scheduler's own account (nanoseconds, exact;
 /// `/proc/thread-self/stat` only counts in 10 ms ticks). Needs no extra crate.
 pub fn thread_cpu_ns() -> u64 {
