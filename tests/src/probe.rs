@@ -86,6 +86,8 @@ fn draw_points(
     mut set_case: impl FnMut(&mut Program, usize),
 ) -> Result<Vec<[f32; 4]>> {
     let target = RenderTarget::new(gl, count as u32, 1, TargetFormat::Float32)?;
+    // SAFETY: GL calls on the current context, on a target and vertex array made here
+    // and deleted after their last use; one point a draw, with no attribute arrays.
     let pixels = unsafe {
         target.bind(gl);
         gl.viewport(0, 0, count as i32, 1);
@@ -199,6 +201,7 @@ pub fn run_vertex_shader(
             p.set_uniform(gl, "modelToClipTransform", to_pixel);
             p.set_uniform(gl, "modelToViewTransform", c.model_to_view);
             p.set_uniform(gl, "modelToViewNormalTransform", c.model_to_view_normal);
+            // SAFETY: current values of attributes 0 to 2, which every GL 3.3 context has.
             unsafe {
                 // No attribute arrays: the attributes take these current values.
                 let (v, n) = (c.position, c.normal);

@@ -23,6 +23,7 @@ use common::{Lab, Options};
 #[no_mangle]
 pub fn bench_first_frame_after_edit(lab: &mut Lab, gl: &glow::Context, target: &RenderTarget) {
     lab.render(gl, target.viewport());
+    // SAFETY: glFinish takes no arguments; the context is current on this thread.
     unsafe { gl.finish() };
 }
 
@@ -31,6 +32,7 @@ pub fn bench_first_frame_after_edit(lab: &mut Lab, gl: &glow::Context, target: &
 pub fn bench_frames_after_edit(lab: &mut Lab, gl: &glow::Context, target: &RenderTarget) {
     for _ in 0..20 {
         lab.render(gl, target.viewport());
+        // SAFETY: glFinish takes no arguments; the context is current on this thread.
         unsafe { gl.finish() };
     }
 }
@@ -81,6 +83,7 @@ pub fn run(piece: &str) -> Result<()> {
     let target = RenderTarget::new(gl, 480, 320, TargetFormat::Srgb8)?;
     target.bind(gl);
     lab.render(gl, target.viewport());
+    // SAFETY: glFinish takes no arguments; the context is current on this thread.
     unsafe { gl.finish() };
     // New code every run, so Mesa's cache cannot serve it.
     let (edited, _) = super::reload::edited(&shader, super::reload::first_step());

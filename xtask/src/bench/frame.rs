@@ -121,6 +121,7 @@ fn timed(gl: &glow::Context, draw: impl FnOnce()) -> (f64, f64) {
     let cpu_before = thread_cpu_ns();
     let start = Instant::now();
     draw();
+    // SAFETY: glFinish takes no arguments; the context is current on this thread.
     unsafe { gl.finish() };
     let wall = start.elapsed().as_secs_f64() * 1000.0;
     let cpu = (thread_cpu_ns() - cpu_before) as f64 / 1000.0;

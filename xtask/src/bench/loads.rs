@@ -143,8 +143,10 @@ pub fn measure_cube_map(
     for _ in 0..runs {
         let start = Instant::now();
         let cube_map = super::previous::load_cube_map(gl, folder)?;
+        // SAFETY: glFinish takes no arguments; the context is current on this thread.
         unsafe { gl.finish() };
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
+        // SAFETY: made just above on this context, and not used again.
         unsafe { gl.delete_texture(cube_map) };
         let start = Instant::now();
         let faces = common::tools::read_cube_faces(folder)?;
@@ -152,8 +154,10 @@ pub fn measure_cube_map(
         drop(faces);
         let start = Instant::now();
         let cube_map = texture::load_cube_map(gl, folder)?;
+        // SAFETY: glFinish takes no arguments; the context is current on this thread.
         unsafe { gl.finish() };
         load.push(start.elapsed().as_secs_f64() * 1000.0);
+        // SAFETY: made just above on this context, and not used again.
         unsafe { gl.delete_texture(cube_map) };
     }
     Ok(CubeMapResult {

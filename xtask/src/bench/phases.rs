@@ -27,6 +27,7 @@ impl Stopwatch {
     /// Ends a piece: waits for the GL work it queued (if given), notes its time.
     fn lap(&mut self, what: &str, gl: Option<&glow::Context>) {
         if let Some(gl) = gl {
+            // SAFETY: glFinish takes no arguments; the context is current on this thread.
             unsafe { gl.finish() };
         }
         let ms = self.clock.elapsed().as_secs_f64() * 1000.0;
@@ -69,6 +70,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.phases.last_mut().unwrap().1 = (thread_cpu_ns() - cpu) as f64 / 1e6;
     let light = LightSphere::new(gl)?;
     watch.lap("light sphere", Some(gl));
+    // SAFETY: each object was made above on this context and none is used again.
     unsafe {
         gl.delete_texture(cube);
         program.delete(gl);

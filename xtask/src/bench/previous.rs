@@ -15,6 +15,8 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
     for face in CUBE_FACES {
         faces.push(image::open(cube_face_path(folder, face)?)?.to_rgba8());
     }
+    // SAFETY: a new texture on the current context; each face's pixels are RGBA8 of
+    // the width and height passed with them.
     unsafe {
         let texture = gl.create_texture().map_err(|e| anyhow!(e))?;
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));

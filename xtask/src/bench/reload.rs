@@ -137,6 +137,7 @@ fn near(a: [u8; 3], b: [u8; 3]) -> bool {
 /// The centre pixel's sRGB codes (reading it waits for the frame to finish).
 fn centre_pixel(gl: &glow::Context, target: &RenderTarget) -> [u8; 3] {
     let mut pixel = [0u8; 4];
+    // SAFETY: `pixel` has room for the one RGBA8 pixel read, inside the bound target.
     unsafe {
         gl.read_pixels(
             target.width as i32 / 2,

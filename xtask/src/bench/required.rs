@@ -227,6 +227,8 @@ pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
     let context = common::headless::HeadlessContext::new()?;
     let gl = &context.gl;
     let faces = common::tools::read_cube_faces(cube_map)?;
+    // SAFETY: the current context with a cube map bound; `image`'s pixels are RGBA8 of
+    // the width and height passed with them.
     let upload = |level: i32, image: &image::RgbaImage, face: u32| unsafe {
         gl.tex_image_2d(
             glow::TEXTURE_CUBE_MAP_POSITIVE_X + face,
@@ -243,6 +245,8 @@ pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
     let timed = |driver: bool| -> Result<f64> {
         let faces = faces.clone();
         let start = std::time::Instant::now();
+        // SAFETY: a new texture on the current context, bound before each upload and
+        // deleted after its last use.
         unsafe {
             let cube = gl.create_texture().map_err(anyhow::Error::msg)?;
             gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(cube));

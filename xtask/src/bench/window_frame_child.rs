@@ -73,6 +73,7 @@ fn headless(step: usize, frames: usize, options: &Options) -> Result<()> {
     target.bind(gl);
     for _ in 0..frames {
         lab.render(gl, target.viewport());
+        // SAFETY: glFinish takes no arguments; the context is current on this thread.
         unsafe { gl.finish() };
         eprintln!("frame done");
     }

@@ -104,6 +104,7 @@ impl TargetHandle {
 
     pub fn bind(&self, gl: &glow::Context) {
         use common::glow::HasContext;
+        // SAFETY: the target's framebuffer, made on this context and alive as long as it.
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };
     }
 }

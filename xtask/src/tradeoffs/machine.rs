@@ -32,6 +32,7 @@ impl Machine {
                     .map(|(_, name)| name.trim().to_string())
             })
             .unwrap_or_else(|| "unknown".into());
+        // SAFETY: string queries on the current context.
         let (renderer, gl_version) = unsafe {
             (
                 gl.get_parameter_string(glow::RENDERER),

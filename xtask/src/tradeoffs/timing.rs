@@ -84,9 +84,11 @@ pub fn time_in_turn(
         // Each round starts with the next contender, so none always follows the same one.
         for k in 0..n {
             let i = (round + k) % n;
+            // SAFETY: glFinish takes no arguments; the context is current on this thread.
             unsafe { gl.finish() };
             let start = Instant::now();
             contenders[i](gl);
+            // SAFETY: glFinish takes no arguments; the context is current on this thread.
             unsafe { gl.finish() };
             if round >= WARM_UP_FRAMES {
                 samples[i].push(start.elapsed().as_secs_f64() * 1000.0);
