@@ -12,46 +12,8 @@ use crate::pieces::{file_name, fit, img};
 const CARD_MM: f64 = (CONTENT_WIDTH_MM - 2.0 * 3.0) / 3.0;
 
 pub fn cover(html: &mut String, handout: &Handout) {
-    let size = format!("{}×{}", handout.size.width, handout.size.height);
-    let closeup = match &handout.closeup {
-        Some(path) => format!(", and a close-up with the settings in {}", file_name(path)),
-        None => String::new(),
-    };
-    let renderer = if handout.renderer.is_empty() {
-        String::new()
-    } else {
-        format!(" by {}", handout.renderer)
-    };
-    let (what, hand_out) = match handout.edition {
-        Edition::Teacher => (
-            "Teacher's edition, with the answers. Each step on one sheet: the shader ball \
-             it renders and what changed on screen, the uniforms its shader reads, the \
-             lab's figures, one pixel term by term, how to do it as an exercise and the \
-             mistakes the check recognises, and the change to the fragment shader (and to \
-             the Rust setup) since the previous step.",
-            "Hand the students the student's edition (cargo run -p handout -- --edition \
-             student); keep this one.",
-        ),
-        Edition::Student => (
-            "Student's edition. Each step on one sheet: what your render should look like \
-             and what changes on screen, the exercise, the lab's figures to reproduce, and \
-             the step's fragment shader with the section's new lines left blank for you to \
-             write.",
-            "The answers are in the teacher's edition (cargo run -p handout -- --edition \
-             teacher).",
-        ),
-    };
-    let made = format!(
-        "Made by cargo run -p handout -- --edition {} --paper {} from the step crates' \
-         files, for {} paper. Images: the default view at {size}{closeup}, rendered \
-         headless{renderer}.",
-        handout.edition.flag(),
-        match handout.paper {
-            layout::Paper::A4 => "a4",
-            layout::Paper::Letter => "letter",
-        },
-        handout.paper.name()
-    );
+    let (what, hand_out) = edition_texts(handout.edition);
+    let made = made_by(handout);
     let exercise = "Exercises: cargo run -p step05_specular -- --exercise starts step 5 from \
                     step 4's shader in exercises/ and checks each save against the step's own \
                     shader, naming the mistake it looks like.";
@@ -88,8 +50,61 @@ pub fn cover(html: &mut String, handout: &Handout) {
         };
         height += font.height(text, CONTENT_WIDTH_MM) + 2.0;
     }
-    // The largest thumbnails that leave the contents on this page.
-    let room = handout.paper.content_height() - height;
+    contents(html, handout, handout.paper.content_height() - height);
+    html.push_str("</section>\n");
+}
+
+/// What this edition is, and to whom to hand which.
+fn edition_texts(edition: Edition) -> (&'static str, &'static str) {
+    match edition {
+        Edition::Teacher => (
+            "Teacher's edition, with the answers. Each step on one sheet: the shader ball \
+             it renders and what changed on screen, the uniforms its shader reads, the \
+             lab's figures, one pixel term by term, how to do it as an exercise and the \
+             mistakes the check recognises, and the change to the fragment shader (and to \
+             the Rust setup) since the previous step.",
+            "Hand the students the student's edition (cargo run -p handout -- --edition \
+             student); keep this one.",
+        ),
+        Edition::Student => (
+            "Student's edition. Each step on one sheet: what your render should look like \
+             and what changes on screen, the exercise, the lab's figures to reproduce, and \
+             the step's fragment shader with the section's new lines left blank for you to \
+             write.",
+            "The answers are in the teacher's edition (cargo run -p handout -- --edition \
+             teacher).",
+        ),
+    }
+}
+
+/// The command that made this handout, and how its images were made.
+fn made_by(handout: &Handout) -> String {
+    let size = format!("{}×{}", handout.size.width, handout.size.height);
+    let closeup = match &handout.closeup {
+        Some(path) => format!(", and a close-up with the settings in {}", file_name(path)),
+        None => String::new(),
+    };
+    let renderer = if handout.renderer.is_empty() {
+        String::new()
+    } else {
+        format!(" by {}", handout.renderer)
+    };
+    format!(
+        "Made by cargo run -p handout -- --edition {} --paper {} from the step crates' \
+         files, for {} paper. Images: the default view at {size}{closeup}, rendered \
+         headless{renderer}.",
+        handout.edition.flag(),
+        match handout.paper {
+            layout::Paper::A4 => "a4",
+            layout::Paper::Letter => "letter",
+        },
+        handout.paper.name()
+    )
+}
+
+/// The steps as cards, three a row, with the largest thumbnails that leave the contents
+/// in the `room` (mm) left on the page.
+fn contents(html: &mut String, handout: &Handout, room: f64) {
     let rows = handout.pages.len().div_ceil(3) as f64;
     let card_text = |page: &StepPage| {
         let bold = Font {
@@ -123,7 +138,7 @@ pub fn cover(html: &mut String, handout: &Handout) {
             escape(&source.summary)
         );
     }
-    html.push_str("</div>\n</section>\n");
+    html.push_str("</div>\n");
 }
 
 /// The text with each `cargo run …` command in `<code>`: up to the first `;`, `)`,

@@ -13,38 +13,10 @@ use crate::pieces::{self, figure, fit, THIRD_MM};
 use crate::sheet;
 
 pub fn blocks(page: &StepPage, step_count: usize) -> Vec<Block> {
-    let source = &page.source;
     let mut blocks = vec![sheet::header_block(page, step_count, Edition::Teacher)];
     blocks.push(top_row(page));
     blocks.extend(crate::pixel_table::block(page));
-    let closeup = page.images.get(1).map(|image| FigureShot {
-        name: "close-up".into(),
-        title: "Close-up".into(),
-        caption: "The same step with the handout's --closeup settings.".into(),
-        image: image.clone(),
-    });
-    if !page.figure_rows.is_empty() || closeup.is_some() {
-        let text = format!(
-            "The lab's figures (see one with cargo run -p {} -- --figure NAME; their captions are in the student's edition)",
-            source.name
-        );
-        let html = format!(
-            "The lab's figures <span class=\"counts\">(see one with <code>cargo run -p {} \
-             -- --figure NAME</code>; their captions are in the student's edition)</span>",
-            escape(&source.name)
-        );
-        // Titles only: the captions are the student's edition's questions.
-        blocks.extend(sheet::figure_grid(page, closeup, &html, &text, 5, |shot| {
-            (
-                format!(
-                    "<b>{}</b> <code>{}</code>",
-                    escape(&shot.title),
-                    escape(&shot.name)
-                ),
-                format!("{} {}", shot.title, shot.name),
-            )
-        }));
-    }
+    blocks.extend(figure_blocks(page));
     let (html, text) = sheet::exercise(page);
     blocks.push(pieces::paragraph(
         &html,
@@ -55,56 +27,93 @@ pub fn blocks(page: &StepPage, step_count: usize) -> Vec<Block> {
     ));
     blocks.extend(mistake_blocks(page));
     blocks.extend(crate::trades::block(page));
-    match &page.diff {
-        None => {
-            let heading = format!("The fragment shader: {}", source.shader_name());
-            let note = "The Rust side of the first step only names the step and its shader.";
-            let html = format!(
-                "<h3>The fragment shader: <code>{}</code></h3>\n<p class=\"note\">{note}</p>\n",
-                escape(&source.shader_name())
-            );
-            blocks.extend(listing_blocks(
-                &html,
-                H3_MM * heading_lines(&heading) as f64
-                    + layout::NOTE.height(note, CONTENT_WIDTH_MM),
-                &source.shader,
-                Language::Glsl,
-                "the fragment shader",
-            ));
-        }
-        Some(diff) => {
-            let previous = source.number - 1;
-            blocks.extend(diff_blocks(
-                &format!("Fragment shader since step {previous}"),
-                &diff.shader,
-                "the fragment shader's diff",
-            ));
-            if diff.rust_setup_changes {
-                blocks.extend(diff_blocks(
-                    &format!("Rust setup since step {previous}"),
-                    &diff.rust,
-                    "the Rust setup's diff",
-                ));
-            } else {
-                let text = format!(
-                    "Rust setup: unchanged ({} differs from step {previous}'s only in the doc \
-                     line and the step's names).",
-                    source.lib_rs_name()
-                );
-                let html = escape(&text).replacen(
-                    &escape(&source.lib_rs_name()),
-                    &format!("<code>{}</code>", escape(&source.lib_rs_name())),
-                    1,
-                );
-                blocks.push(pieces::paragraph(
-                    &html,
-                    &text,
-                    layout::NOTE,
-                    "note",
-                    "the Rust note",
-                ));
-            }
-        }
+    blocks.extend(code_blocks(page));
+    blocks
+}
+
+/// The lab's figures and the close-up, titles only: the captions are the student's
+/// edition's questions.
+fn figure_blocks(page: &StepPage) -> Vec<Block> {
+    let source = &page.source;
+    let closeup = page.images.get(1).map(|image| FigureShot {
+        name: "close-up".into(),
+        title: "Close-up".into(),
+        caption: "The same step with the handout's --closeup settings.".into(),
+        image: image.clone(),
+    });
+    if page.figure_rows.is_empty() && closeup.is_none() {
+        return Vec::new();
+    }
+    let text = format!(
+        "The lab's figures (see one with cargo run -p {} -- --figure NAME; their captions are in the student's edition)",
+        source.name
+    );
+    let html = format!(
+        "The lab's figures <span class=\"counts\">(see one with <code>cargo run -p {} \
+         -- --figure NAME</code>; their captions are in the student's edition)</span>",
+        escape(&source.name)
+    );
+    sheet::figure_grid(page, closeup, &html, &text, 5, |shot| {
+        (
+            format!(
+                "<b>{}</b> <code>{}</code>",
+                escape(&shot.title),
+                escape(&shot.name)
+            ),
+            format!("{} {}", shot.title, shot.name),
+        )
+    })
+}
+
+/// The code: the first step's shader in full, each later step's diffs since the one
+/// before (the Rust setup's only where it changed).
+fn code_blocks(page: &StepPage) -> Vec<Block> {
+    let source = &page.source;
+    let Some(diff) = &page.diff else {
+        let heading = format!("The fragment shader: {}", source.shader_name());
+        let note = "The Rust side of the first step only names the step and its shader.";
+        let html = format!(
+            "<h3>The fragment shader: <code>{}</code></h3>\n<p class=\"note\">{note}</p>\n",
+            escape(&source.shader_name())
+        );
+        return listing_blocks(
+            &html,
+            H3_MM * heading_lines(&heading) as f64 + layout::NOTE.height(note, CONTENT_WIDTH_MM),
+            &source.shader,
+            Language::Glsl,
+            "the fragment shader",
+        );
+    };
+    let previous = source.number - 1;
+    let mut blocks = diff_blocks(
+        &format!("Fragment shader since step {previous}"),
+        &diff.shader,
+        "the fragment shader's diff",
+    );
+    if diff.rust_setup_changes {
+        blocks.extend(diff_blocks(
+            &format!("Rust setup since step {previous}"),
+            &diff.rust,
+            "the Rust setup's diff",
+        ));
+    } else {
+        let text = format!(
+            "Rust setup: unchanged ({} differs from step {previous}'s only in the doc \
+             line and the step's names).",
+            source.lib_rs_name()
+        );
+        let html = escape(&text).replacen(
+            &escape(&source.lib_rs_name()),
+            &format!("<code>{}</code>", escape(&source.lib_rs_name())),
+            1,
+        );
+        blocks.push(pieces::paragraph(
+            &html,
+            &text,
+            layout::NOTE,
+            "note",
+            "the Rust note",
+        ));
     }
     blocks
 }

@@ -77,9 +77,51 @@ pub fn walk(dir: &Path, all_steps: &[Step], skip: Option<&Path>) -> Result<Class
     let root = dir
         .canonicalize()
         .with_context(|| format!("cannot read the class folder {}", dir.display()))?;
+    let mut unused = Vec::new();
+    let folders = student_folders(dir, skip, &mut unused)?;
+    let listed: Vec<(PathBuf, Vec<Entry>)> = (folders.into_iter())
+        .map(|folder| {
+            let entries = entries(&folder, &name_of(&folder), skip, &mut unused);
+            (folder, entries)
+        })
+        .collect();
+    let steps: Vec<(usize, &Step)> = (all_steps.iter().enumerate())
+        .map(|(n, step)| (n + 1, step))
+        .filter(|&(number, step)| {
+            (listed.iter().flat_map(|(_, entries)| entries))
+                .any(|e| related(e, step, number).is_some())
+        })
+        .collect();
+    if steps.is_empty() {
+        bail!(
+            "no student folder in {} has a file named by a step (e.g. step05_specular.glsl)",
+            dir.display()
+        );
+    }
+    let mut grading = Grading {
+        root: &root,
+        all_steps,
+        unused,
+    };
+    let students = (listed.into_iter())
+        .map(|(folder, entries)| grading.student(folder, &entries, &steps))
+        .collect();
+    Ok(Class {
+        students,
+        steps: steps.into_iter().map(|(_, step)| step.clone()).collect(),
+        unused: grading.unused,
+    })
+}
+
+/// The folders at the top of the class folder, in the students' order; every other
+/// entry there goes to `unused` with its reason. None is an error.
+fn student_folders(
+    dir: &Path,
+    skip: Option<&Path>,
+    unused: &mut Vec<Unused>,
+) -> Result<Vec<PathBuf>> {
     let top = std::fs::read_dir(dir)
         .with_context(|| format!("cannot read the class folder {}", dir.display()))?;
-    let mut unused = Vec::new();
     let mut folders = Vec::new();
     let mut names: Vec<_> = top.filter_map(|e| e.ok()).collect();
     names.sort_by_key(|e| e.file_name());
@@ -108,102 +150,100 @@ pub fn walk(dir: &Path, all_steps: &[Step], skip: Option<&Path>) -> Result<Class
         );
     }
     folders.sort_by(|a, b| student_order(&name_of(a), &name_of(b)));
-    let listed: Vec<(PathBuf, Vec<Entry>)> = (folders.into_iter())
-        .map(|folder| {
-            let entries = entries(&folder, &name_of(&folder), skip, &mut unused);
-            (folder, entries)
-        })
-        .collect();
-    let related = |entry: &Entry, step: &Step, number: usize| {
-        relation(&name_of(&entry.relative), step.name, number)
-    };
-    let steps: Vec<(usize, &Step)> = (all_steps.iter().enumerate())
-        .map(|(n, step)| (n + 1, step))
-        .filter(|&(number, step)| {
-            (listed.iter().flat_map(|(_, entries)| entries))
-                .any(|e| related(e, step, number).is_some())
-        })
-        .collect();
-    if steps.is_empty() {
-        bail!(
-            "no student folder in {} has a file named by a step (e.g. step05_specular.glsl)",
-            dir.display()
-        );
-    }
-    let mut students = Vec::new();
-    for (folder, entries) in listed {
+    Ok(folders)
+}
+
+/// How an entry's name relates to step `number`'s file name, if at all.
+fn related(entry: &Entry, step: &Step, number: usize) -> Option<Relation> {
+    relation(&name_of(&entry.relative), step.name, number)
+}
+
+/// Sorting each student's entries out among the steps, and what is left unused.
+struct Grading<'a> {
+    root: &'a Path,
+    all_steps: &'a [Step],
+    unused: Vec<Unused>,
+}
+
+impl Grading<'_> {
+    /// A student's files for each of `steps`; an entry that no step names is unused.
+    fn student(&mut self, folder: PathBuf, entries: &[Entry], steps: &[(usize, &Step)]) -> Student {
         let name = name_of(&folder);
         let mut used = vec![false; entries.len()];
-        let mut per_step = Vec::new();
-        for &(number, step) in &steps {
-            let mut about: Vec<(Relation, usize)> = (entries.iter().enumerate())
-                .filter_map(|(i, e)| related(e, step, number).map(|r| (r, i)))
-                .collect();
-            // The exact name first, the shallowest first; then a `.glsl` before a
-            // backup or a text copy, for "did you mean".
-            about.sort_by_key(|&(r, i)| {
-                let e = &entries[i];
-                let glsl = e.relative.extension().is_some_and(|x| x == "glsl");
-                (r, !glsl, e.relative.components().count(), i)
-            });
-            let mut files = StepFiles::default();
-            let expected = format!("{}.glsl", step.name);
-            for (rank, &(relation, i)) in about.iter().enumerate() {
-                let entry = &entries[i];
-                used[i] = true;
-                let shown = format!("{name}/{}", entry.relative.display());
-                if rank == 0 && relation == Relation::Exact {
-                    files.graded = Some(Handed {
-                        path: entry.path.clone(),
-                        relative: entry.relative.clone(),
-                        link: link(&entry.path, &root, all_steps),
-                    });
-                    continue;
-                }
-                let reason = match &files.graded {
-                    Some(graded) => format!(
-                        "another file for {} ({}); the one graded is {}",
-                        step.name,
-                        same_text(&graded.path, &entry.path),
-                        graded.relative.display()
-                    ),
-                    None if rank == 0 => {
-                        files.near = Some(entry.relative.clone());
-                        format!(
-                            "its name is not {expected}: did you mean it? Rename it to \
-                             {expected}"
-                        )
-                    }
-                    None => format!("near {expected}, which this student does not have"),
-                };
-                if rank > 0 || files.graded.is_some() {
-                    files.others.push(entry.relative.clone());
-                }
-                unused.push(said(&shown, &reason));
-            }
-            per_step.push(files);
-        }
+        let per_step = (steps.iter())
+            .map(|&(number, step)| self.step_files(&name, entries, &mut used, number, step))
+            .collect();
         for (entry, used) in entries.iter().zip(used) {
             if !used {
                 let shown = format!("{name}/{}", entry.relative.display());
-                unused.push(said(
+                self.unused.push(said(
                     &shown,
                     "no step's name, even nearly (a step's file is named like \
                      step05_specular.glsl)",
                 ));
             }
         }
-        students.push(Student {
+        Student {
             name,
             folder,
             steps: per_step,
-        });
+        }
     }
-    Ok(Class {
-        students,
-        steps: steps.into_iter().map(|(_, step)| step.clone()).collect(),
-        unused,
-    })
+
+    /// The file graded for step `number` (the exact name, the shallowest first), or the
+    /// nearest name; every other file about the step is unused, with why.
+    fn step_files(
+        &mut self,
+        name: &str,
+        entries: &[Entry],
+        used: &mut [bool],
+        number: usize,
+        step: &Step,
+    ) -> StepFiles {
+        let mut about: Vec<(Relation, usize)> = (entries.iter().enumerate())
+            .filter_map(|(i, e)| related(e, step, number).map(|r| (r, i)))
+            .collect();
+        // The exact name first, the shallowest first; then a `.glsl` before a
+        // backup or a text copy, for "did you mean".
+        about.sort_by_key(|&(r, i)| {
+            let e = &entries[i];
+            let glsl = e.relative.extension().is_some_and(|x| x == "glsl");
+            (r, !glsl, e.relative.components().count(), i)
+        });
+        let mut files = StepFiles::default();
+        let expected = format!("{}.glsl", step.name);
+        for (rank, &(relation, i)) in about.iter().enumerate() {
+            let entry = &entries[i];
+            used[i] = true;
+            let shown = format!("{name}/{}", entry.relative.display());
+            if rank == 0 && relation == Relation::Exact {
+                files.graded = Some(Handed {
+                    path: entry.path.clone(),
+                    relative: entry.relative.clone(),
+                    link: link(&entry.path, self.root, self.all_steps),
+                });
+                continue;
+            }
+            let reason = match &files.graded {
+                Some(graded) => format!(
+                    "another file for {} ({}); the one graded is {}",
+                    step.name,
+                    same_text(&graded.path, &entry.path),
+                    graded.relative.display()
+                ),
+                None if rank == 0 => {
+                    files.near = Some(entry.relative.clone());
+                    format!("its name is not {expected}: did you mean it? Rename it to {expected}")
+                }
+                None => format!("near {expected}, which this student does not have"),
+            };
+            if rank > 0 || files.graded.is_some() {
+                files.others.push(entry.relative.clone());
+            }
+            self.unused.push(said(&shown, &reason));
+        }
+        files
+    }
 }
 
 fn said(file: &str, reason: &str) -> Unused {
