@@ -73,6 +73,54 @@ pub fn measure(
     runs: usize,
     display: Option<&Display>,
 ) -> Result<Vec<Row>> {
+    let launches = launches(inputs, display)?;
+    let mut rows = Vec::new();
+    for launch in &launches {
+        eprintln!("only what is required: {} …", launch.label);
+        let (current, earlier) = match launch.debug {
+            true => (
+                super::debug_binary(launch.step)?,
+                before.map(|dir| dir.join("debug").join(launch.step)),
+            ),
+            false => (
+                binary(launch.step)?,
+                before.map(|dir| dir.join(launch.step)),
+            ),
+        };
+        let earlier = earlier.filter(|path| path.is_file());
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for _ in 0..runs {
+            ours.push(run_once(&current, launch)?);
+            if let Some(earlier) = &earlier {
+                theirs.push(run_once(earlier, launch)?);
+            }
+        }
+        let mut row = |label: String, frame: fn(&Run) -> f64| {
+            let row = Row {
+                label,
+                current: sample(&ours, frame),
+                before: earlier.as_ref().map(|_| sample(&theirs, frame)),
+            };
+            // Each row as it is measured, so a later failure does not lose it.
+            eprintln!("{}", row.markdown());
+            rows.push(row);
+        };
+        row(launch.label.clone(), |run| run.first_frame_ms);
+        if launch.display.is_some() {
+            let label = format!("{}, drawn with the complete cube map", launch.label);
+            row(label, |run| run.complete_frame_ms);
+        }
+    }
+    // Last: the faces it decodes raise this process's peak memory, which a child's
+    // `ru_maxrss` would include (a spawned child starts in the parent's memory).
+    mip_levels(&inputs.cube_map, runs)?;
+    Ok(rows)
+}
+
+/// What is launched: headless screenshots of steps 1 and 9 with and without the cube
+/// map and of the atlas models, and, with a display, the house in the window of the
+/// release and the debug build.
+fn launches(inputs: &Inputs, display: Option<&Display>) -> Result<Vec<Launch>> {
     let atlas = atlas_models(&inputs.folder, &inputs.cube_map)?;
     let house = super::scene::prepare(&inputs.folder)?.small;
     let screenshot = inputs.folder.join("required.png").display().to_string();
@@ -134,47 +182,7 @@ pub fn measure(
             }
         }
     }
-    let mut rows = Vec::new();
-    for launch in &launches {
-        eprintln!("only what is required: {} …", launch.label);
-        let (current, earlier) = match launch.debug {
-            true => (
-                super::debug_binary(launch.step)?,
-                before.map(|dir| dir.join("debug").join(launch.step)),
-            ),
-            false => (
-                binary(launch.step)?,
-                before.map(|dir| dir.join(launch.step)),
-            ),
-        };
-        let earlier = earlier.filter(|path| path.is_file());
-        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
-        for _ in 0..runs {
-            ours.push(run_once(&current, launch)?);
-            if let Some(earlier) = &earlier {
-                theirs.push(run_once(earlier, launch)?);
-            }
-        }
-        let mut row = |label: String, frame: fn(&Run) -> f64| {
-            let row = Row {
-                label,
-                current: sample(&ours, frame),
-                before: earlier.as_ref().map(|_| sample(&theirs, frame)),
-            };
-            // Each row as it is measured, so a later failure does not lose it.
-            eprintln!("{}", row.markdown());
-            rows.push(row);
-        };
-        row(launch.label.clone(), |run| run.first_frame_ms);
-        if launch.display.is_some() {
-            let label = format!("{}, drawn with the complete cube map", launch.label);
-            row(label, |run| run.complete_frame_ms);
-        }
-    }
-    // Last: the faces it decodes raise this process's peak memory, which a child's
-    // `ru_maxrss` would include (a spawned child starts in the parent's memory).
-    mip_levels(&inputs.cube_map, runs)?;
-    Ok(rows)
+    Ok(launches)
 }
 
 fn sample(runs: &[Run], frame: fn(&Run) -> f64) -> Sample {
