@@ -51,9 +51,13 @@ pub struct Antialiasing {
     max_size: i32,
     edge_pixels: usize,
     interior_pixels: usize,
-    rows: Vec<(String, Option<i32>, Measured)>,
+    rows: Vec<ErrorRow>,
     timings: Vec<Timing>,
 }
+
+/// A row of the table: the variant, the samples GL gave, and its errors (all pixels,
+/// at edges, inside) or why it has none.
+type ErrorRow = (String, Option<i32>, Measured);
 
 pub fn measure(
     gl: &glow::Context,
@@ -65,19 +69,39 @@ pub fn measure(
         anyhow::bail!("the supersampled reference needs renderbuffers larger than {max_size}");
     }
     let mut lab = frames::lab(gl, all_steps::step(STEP), None)?;
-    let reference = render_supersampled(gl, &mut lab)?;
     let edges = references.edges();
     let interior = &references.interior;
+    let rows = error_rows(gl, &mut lab, max_samples, [&edges, interior])?;
+    let (timings, lab) = time_rows(gl, lab, &rows, frames_to_time)?;
+    lab.delete(gl);
+    Ok(Antialiasing {
+        max_samples,
+        max_size,
+        edge_pixels: edges.iter().filter(|&&e| e).count(),
+        interior_pixels: interior.iter().filter(|&&i| i).count(),
+        rows,
+        timings,
+    })
+}
 
-    let mut rows: Vec<(String, Option<i32>, Measured)> = Vec::new();
+/// One sample and each MSAA count against the supersampled reference, over all pixels
+/// and the `[edges, interior]` masks.
+fn error_rows(
+    gl: &glow::Context,
+    lab: &mut Lab,
+    max_samples: i32,
+    [edges, interior]: [&[bool]; 2],
+) -> Result<Vec<ErrorRow>> {
+    let reference = render_supersampled(gl, lab)?;
+    let mut rows: Vec<ErrorRow> = Vec::new();
     let measure_image = |image: &CodeImage| {
         [
             ImageError::between(image, &reference, None),
-            ImageError::between(image, &reference, Some(&edges)),
+            ImageError::between(image, &reference, Some(edges)),
             ImageError::between(image, &reference, Some(interior)),
         ]
     };
-    let single = frames::render_exact(gl, &mut lab)?;
+    let single = frames::render_exact(gl, lab)?;
     rows.push((
         "1 sample (the lab)".into(),
         Some(0),
@@ -93,13 +117,22 @@ pub fn measure(
             ));
             continue;
         }
-        match render_msaa(gl, &mut lab, samples) {
+        match render_msaa(gl, lab, samples) {
             Ok((image, allocated)) => rows.push((name, Some(allocated), Ok(measure_image(&image)))),
             Err(e) => rows.push((name, None, Err(format!("failed: {e:#}")))),
         }
     }
+    Ok(rows)
+}
 
-    // The cost, in the lab's SRGB8 format; MSAA frames include the resolve.
+/// The cost of one sample, of each MSAA count that rendered, and of the supersampled
+/// frame, timed in turns, in the lab's SRGB8 format; MSAA frames include the resolve.
+fn time_rows(
+    gl: &glow::Context,
+    lab: Lab,
+    rows: &[ErrorRow],
+    frames_to_time: usize,
+) -> Result<(Vec<Timing>, Lab)> {
     let lab = RefCell::new(lab);
     let single_target = Target::new(gl, WIDTH, HEIGHT, ColourFormat::Srgb8, 0)?;
     let mut msaa_targets = Vec::new();
@@ -140,15 +173,7 @@ pub fn measure(
     for target in msaa_targets.iter().chain([&single_target, &big]) {
         target.delete(gl);
     }
-    lab.into_inner().delete(gl);
-    Ok(Antialiasing {
-        max_samples,
-        max_size,
-        edge_pixels: edges.iter().filter(|&&e| e).count(),
-        interior_pixels: interior.iter().filter(|&&i| i).count(),
-        rows,
-        timings,
-    })
+    Ok((timings, lab.into_inner()))
 }
 
 impl Antialiasing {
