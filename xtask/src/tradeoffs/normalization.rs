@@ -135,24 +135,7 @@ impl Normalizations {
         );
         section.paragraph(DERIVATION);
 
-        let mut energy = Table::new(
-            &[
-                &["factor"][..],
-                &SHOWN_EXPONENTS
-                    .map(|s| format!("E at s = {s}"))
-                    .iter()
-                    .map(String::as_str)
-                    .collect::<Vec<_>>()[..],
-                &["max |E − 1|, s = 1…2000 (at s)"][..],
-            ]
-            .concat(),
-        );
-        for e in energies {
-            let mut cells = vec![format!("`{}`", e.normalization.formula())];
-            cells.extend(e.shown.map(|e| format!("{e:.4}")));
-            cells.push(format!("{} (s = {})", report::number(e.worst), e.worst_s));
-            energy.row(cells);
-        }
+        let energy = energy_table(energies);
         section
             .paragraph("The share E of the light the specular term reflects at normal incidence:");
         section.table(&energy);
@@ -205,4 +188,28 @@ impl Normalizations {
         );
         section
     }
+}
+
+/// The share of the light each factor's specular term reflects, at a few exponents and
+/// at its worst.
+fn energy_table(energies: &[Energy]) -> Table {
+    let mut energy = Table::new(
+        &[
+            &["factor"][..],
+            &SHOWN_EXPONENTS
+                .map(|s| format!("E at s = {s}"))
+                .iter()
+                .map(String::as_str)
+                .collect::<Vec<_>>()[..],
+            &["max |E − 1|, s = 1…2000 (at s)"][..],
+        ]
+        .concat(),
+    );
+    for e in energies {
+        let mut cells = vec![format!("`{}`", e.normalization.formula())];
+        cells.extend(e.shown.map(|e| format!("{e:.4}")));
+        cells.push(format!("{} (s = {})", report::number(e.worst), e.worst_s));
+        energy.row(cells);
+    }
+    energy
 }
