@@ -2,7 +2,7 @@
 //! gives for it: `v`, `vt`, `vn`, and `f` cut into triangles ([`triangulate`]: the fan
 //! tobj makes, for a convex polygon), each mesh's vertices the
 //! distinct corners in order of first use. The caller reads the file, handles the other
-//! lines (materials, groups) and says where a mesh ends; `common::obj` does that.
+//! lines (materials, groups) and says where a mesh ends; `lab_scene::obj` does that.
 
 use glam::{Vec2, Vec3};
 

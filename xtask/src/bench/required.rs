@@ -12,7 +12,7 @@ use anyhow::Result;
 
 use super::inputs::Inputs;
 use super::startup::{start_once, Started as Run};
-use super::stats::Summary;
+use super::stats::{spread_ms, Summary};
 use xtask::display::Display;
 
 /// First frame (ms) and the process's peak resident memory (MB), over the runs.
@@ -26,6 +26,34 @@ pub struct Row {
     pub current: Sample,
     /// The same launch of the earlier build's binary, in turns.
     pub before: Option<Sample>,
+}
+
+impl Row {
+    /// The table's row: first frame and peak memory, and the earlier build's in turns.
+    pub fn markdown(&self) -> String {
+        let numbers = |s: &Sample| {
+            format!(
+                "{}, peak {:.0} MB ({:.0}–{:.0})",
+                spread_ms(&s.first_frame),
+                s.peak_mb.median,
+                s.peak_mb.min,
+                s.peak_mb.max
+            )
+        };
+        let before = self.before.as_ref().map_or(String::new(), |before| {
+            format!(
+                "; the earlier build in turns: {}, so {:.2}× sooner and {:.2}× the memory",
+                numbers(before),
+                before.first_frame.median / self.current.first_frame.median,
+                self.current.peak_mb.median / before.peak_mb.median
+            )
+        });
+        format!(
+            "| first frame: {} | {}{before} | | | |",
+            self.label,
+            numbers(&self.current)
+        )
+    }
 }
 
 struct Launch {
@@ -45,6 +73,54 @@ pub fn measure(
     runs: usize,
     display: Option<&Display>,
 ) -> Result<Vec<Row>> {
+    let launches = launches(inputs, display)?;
+    let mut rows = Vec::new();
+    for launch in &launches {
+        eprintln!("only what is required: {} …", launch.label);
+        let (current, earlier) = match launch.debug {
+            true => (
+                super::debug_binary(launch.step)?,
+                before.map(|dir| dir.join("debug").join(launch.step)),
+            ),
+            false => (
+                binary(launch.step)?,
+                before.map(|dir| dir.join(launch.step)),
+            ),
+        };
+        let earlier = earlier.filter(|path| path.is_file());
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for _ in 0..runs {
+            ours.push(run_once(&current, launch)?);
+            if let Some(earlier) = &earlier {
+                theirs.push(run_once(earlier, launch)?);
+            }
+        }
+        let mut row = |label: String, frame: fn(&Run) -> f64| {
+            let row = Row {
+                label,
+                current: sample(&ours, frame),
+                before: earlier.as_ref().map(|_| sample(&theirs, frame)),
+            };
+            // Each row as it is measured, so a later failure does not lose it.
+            eprintln!("{}", row.markdown());
+            rows.push(row);
+        };
+        row(launch.label.clone(), |run| run.first_frame_ms);
+        if launch.display.is_some() {
+            let label = format!("{}, drawn with the complete cube map", launch.label);
+            row(label, |run| run.complete_frame_ms);
+        }
+    }
+    // Last: the faces it decodes raise this process's peak memory, which a child's
+    // `ru_maxrss` would include (a spawned child starts in the parent's memory).
+    mip_levels(&inputs.cube_map, runs)?;
+    Ok(rows)
+}
+
+/// What is launched: headless screenshots of steps 1 and 9 with and without the cube
+/// map and of the atlas models, and, with a display, the house in the window of the
+/// release and the debug build.
+fn launches(inputs: &Inputs, display: Option<&Display>) -> Result<Vec<Launch>> {
     let atlas = atlas_models(&inputs.folder, &inputs.cube_map)?;
     let house = super::scene::prepare(&inputs.folder)?.small;
     let screenshot = inputs.folder.join("required.png").display().to_string();
@@ -106,47 +182,7 @@ pub fn measure(
             }
         }
     }
-    let mut rows = Vec::new();
-    for launch in &launches {
-        eprintln!("only what is required: {} …", launch.label);
-        let (current, earlier) = match launch.debug {
-            true => (
-                super::debug_binary(launch.step)?,
-                before.map(|dir| dir.join("debug").join(launch.step)),
-            ),
-            false => (
-                binary(launch.step)?,
-                before.map(|dir| dir.join(launch.step)),
-            ),
-        };
-        let earlier = earlier.filter(|path| path.is_file());
-        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
-        for _ in 0..runs {
-            ours.push(run_once(&current, launch)?);
-            if let Some(earlier) = &earlier {
-                theirs.push(run_once(earlier, launch)?);
-            }
-        }
-        let mut row = |label: String, frame: fn(&Run) -> f64| {
-            let row = Row {
-                label,
-                current: sample(&ours, frame),
-                before: earlier.as_ref().map(|_| sample(&theirs, frame)),
-            };
-            // Each row as it is measured, so a later failure does not lose it.
-            eprintln!("{}", super::report::required_row(&row));
-            rows.push(row);
-        };
-        row(launch.label.clone(), |run| run.first_frame_ms);
-        if launch.display.is_some() {
-            let label = format!("{}, drawn with the complete cube map", launch.label);
-            row(label, |run| run.complete_frame_ms);
-        }
-    }
-    // Last: the faces it decodes raise this process's peak memory, which a child's
-    // `ru_maxrss` would include (a spawned child starts in the parent's memory).
-    mip_levels(&inputs.cube_map, runs)?;
-    Ok(rows)
+    Ok(launches)
 }
 
 fn sample(runs: &[Run], frame: fn(&Run) -> f64) -> Sample {
@@ -199,6 +235,8 @@ pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
     let context = lab_render::headless::HeadlessContext::new()?;
     let gl = &context.gl;
     let faces = lab_testkit::read_cube_faces(cube_map)?;
+    // SAFETY: the current context with a cube map bound; `image`'s pixels are RGBA8 of
+    // the width and height passed with them.
     let upload = |level: i32, image: &image::RgbaImage, face: u32| unsafe {
         gl.tex_image_2d(
             glow::TEXTURE_CUBE_MAP_POSITIVE_X + face,
@@ -215,6 +253,8 @@ pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
     let timed = |driver: bool| -> Result<f64> {
         let faces = faces.clone();
         let start = std::time::Instant::now();
+        // SAFETY: a new texture on the current context, bound before each upload and
+        // deleted after its last use.
         unsafe {
             let cube = gl.create_texture().map_err(anyhow::Error::msg)?;
             gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(cube));
