@@ -88,6 +88,10 @@ pub fn cover(html: &mut String, handout: &Handout) {
         };
         height += font.height(text, CONTENT_WIDTH_MM) + 2.0;
     }
+    // The window's keys, from the list `--help` and the panel show.
+    let keys = crate::keys::controls();
+    html.push_str(&crate::keys::html_table(&keys));
+    height += keys_height(&keys);
     // The largest thumbnails that leave the contents on this page.
     let room = handout.paper.content_height() - height;
     let rows = handout.pages.len().div_ceil(3) as f64;
@@ -124,6 +128,21 @@ pub fn cover(html: &mut String, handout: &Handout) {
         );
     }
     html.push_str("</div>\n</section>\n");
+}
+
+/// The keys column of the cover's table of keys (`table.keys` in the style).
+const KEYS_COLUMN_MM: f64 = 28.0;
+
+/// The table of keys' height: the heading row, each row as its text wraps, the notes.
+fn keys_height(keys: &crate::keys::Controls) -> f64 {
+    let what = CONTENT_WIDTH_MM - KEYS_COLUMN_MM;
+    let rows: f64 = (keys.rows.iter())
+        .map(|(_, text)| layout::NOTE.height(text, what))
+        .sum();
+    let notes: f64 = (keys.notes.iter())
+        .map(|note| layout::NOTE.height(note, CONTENT_WIDTH_MM))
+        .sum();
+    layout::NOTE.height(&keys.heading, what) + rows + notes + 2.0
 }
 
 /// The text with each `cargo run …` command in `<code>`: up to the first `;`, `)`,

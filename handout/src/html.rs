@@ -64,6 +64,12 @@ table.terms td { padding: 0 1.2mm; white-space: nowrap; }
 table.terms tr.input td { color: #57606a; }
 .swatch { display: inline-block; width: 2mm; height: 2mm; border: 0.25mm solid #57606a;
           vertical-align: middle; margin-right: 1mm; }
+table.keys { border-collapse: collapse; font-size: 8pt; line-height: 10pt; margin: 0 0 1mm; }
+table.keys th { text-align: left; font-weight: bold; }
+table.keys td, table.keys th { padding: 0; vertical-align: top; }
+table.keys td:first-child, table.keys th:first-child { width: 28mm; white-space: nowrap; }
+table.keys kbd { font: inherit; }
+table.keys + p.note { margin-bottom: 2mm; }
 .overflow { border: 0.5mm solid #000; padding: 1mm 1.5mm; }
 .mistake pre.code { border-width: 0 0 0 0.8mm; }
 "#;

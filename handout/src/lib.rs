@@ -13,6 +13,7 @@ pub mod grade;
 pub use common::exercise::heatmap;
 pub mod highlight;
 pub mod html;
+pub mod keys;
 pub mod layout;
 pub mod markdown;
 pub mod pdf;

@@ -78,6 +78,9 @@ enum Command {
               value_parser = clap::value_parser!(u64).range(1..=3600))]
         cap: u64,
     },
+    /// Print the window's mouse and keys as the README's Markdown table (from the list
+    /// `--help` and the panel show).
+    Keys,
     /// Internal, for `grade`: render FILE with step STEP's setup on its check views into DIR.
     #[command(hide = true)]
     CheckRender {
@@ -153,6 +156,10 @@ fn run(cli: Cli) -> Result<()> {
             count(grades.steps.len(), "step")
         ))?;
         return Ok(());
+    }
+    if let Some(Command::Keys) = &cli.command {
+        let table = handout::keys::markdown_table(&handout::keys::controls());
+        return common::files::print(format_args!("{table}"));
     }
     if let Some(Command::Diff { from, to, color }) = &cli.command {
         let from = handout::find_step(&steps, from)?;

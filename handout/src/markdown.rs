@@ -47,6 +47,12 @@ pub fn document(handout: &Handout) -> String {
             source.title, source.number, source.summary
         );
     }
+    // The window's keys, as the README and the panel list them.
+    let keys = crate::keys::controls();
+    let _ = write!(md, "\n{}", crate::keys::markdown_table(&keys));
+    for note in &keys.notes {
+        let _ = write!(md, "\n{note}\n");
+    }
     for (index, page) in handout.pages.iter().enumerate() {
         md.push_str("\n---\n\n");
         match handout.edition {
