@@ -261,30 +261,32 @@ fn messages_name_the_file_line_or_key() {
 }
 
 /// With no X server at the display named, the window says so, without winit's source
-/// path. Runs the window in a child process, so the variable is its own.
+/// path: the student's program (`lab_step`, as step 1), run with `DISPLAY=:999`.
 #[test]
 fn a_display_that_does_not_open_is_named_with_a_hint() {
-    if std::env::var_os("SHADING_LAB_DISPLAY_CHILD").is_some() {
-        let error = common::run_with(step(1), Options::default()).unwrap_err();
-        println!("error: {error:#}");
-        return;
-    }
-    let output = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "a_display_that_does_not_open_is_named_with_a_hint",
-            "--nocapture",
-        ])
-        .env("SHADING_LAB_DISPLAY_CHILD", "1")
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_lab_step"))
+        .env("SHADING_LAB_TEST_STEP", "1")
         .env("DISPLAY", ":999")
         .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
         .output()
         .unwrap();
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(stdout.contains("cannot open display :999"), "{stdout}");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    // The cause is the X library's words (not a source path), then the advice.
+    let [first, advice] = lines[..] else {
+        panic!("not two lines:\n{stderr}");
+    };
+    let cause = first.strip_prefix("error: cannot open display :999: ");
     assert!(
-        stdout.contains("xvfb-run") && !stdout.contains(".rs:"),
-        "{stdout}"
+        cause.is_some_and(|c| !c.is_empty() && !c.contains(".rs:")),
+        "{stderr}"
+    );
+    assert_eq!(
+        advice,
+        "Is an X server running there? Run under one with xvfb-run -a …, or render without \
+         a display: --screenshot out.png"
     );
 }
 

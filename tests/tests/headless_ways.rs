@@ -1,53 +1,27 @@
 //! `--screenshot` by each way to a headless context (an EGL device, surfaceless EGL, a
 //! hidden window under X11 and under Wayland), forced by the variables that skip the
 //! earlier ones: the same picture each time, and the way named. With none left, the error names each way it tried.
-//! Each run is a child process (this test binary again), which reads the variables.
+//! Each run is the student's program (`lab_step`, as step 5), which reads the variables.
 
 use std::ffi::OsStr;
 use std::path::Path;
 use std::process::{Command, Output};
 
-use common::cli::Size;
 use common::headless::HeadlessWay;
-use common::Options;
 use tests::display::Display;
 use tests::weston::Weston;
-use tests::{compare, scratch_dir, step};
+use tests::{compare, scratch_dir};
 
-const CHILD: &str = "SHADING_LAB_TEST_HEADLESS_WAY";
+const LAB: &str = env!("CARGO_BIN_EXE_lab_step");
 const NO_DEVICE: &str = "SHADING_LAB_NO_EGL_DEVICE";
 const NO_SURFACELESS: &str = "SHADING_LAB_NO_SURFACELESS";
 
-/// The child's branch: `--screenshot` of step 5 at 200×150 to the file in `CHILD`.
-#[test]
-fn screenshot_child() {
-    let Some(path) = std::env::var_os(CHILD) else {
-        return; // run by the tests below only
-    };
-    let options = Options {
-        screenshot: Some(path.into()),
-        size: Some(Size {
-            width: 200,
-            height: 150,
-        }),
-        ..Options::default()
-    };
-    if let Err(e) = common::run_with(step(5), options) {
-        println!("error: {e:#}");
-        std::process::exit(1);
-    }
-}
-
 fn screenshot(path: &Path, envs: &[(&str, &OsStr)], remove: &[&str]) -> Output {
-    screenshot_by(
-        Command::new(std::env::current_exe().unwrap()),
-        path,
-        envs,
-        remove,
-    )
+    screenshot_by(Command::new(LAB), path, envs, remove)
 }
 
-/// The screenshot child, run by `command` (this test binary, as some display's client).
+/// `--screenshot` of step 5 at 200×150 to `path`, run by `command` (the student's
+/// program, as some display's client).
 fn screenshot_by(
     mut command: Command,
     path: &Path,
@@ -55,8 +29,10 @@ fn screenshot_by(
     remove: &[&str],
 ) -> Output {
     command
-        .args(["--exact", "--nocapture", "screenshot_child"])
-        .env(CHILD, path)
+        .env("SHADING_LAB_TEST_STEP", "5")
+        .arg("--screenshot")
+        .arg(path)
+        .args(["--size", "200x150"])
         .env_remove(NO_DEVICE)
         .env_remove(NO_SURFACELESS)
         .envs(envs.iter().copied());
@@ -68,6 +44,15 @@ fn screenshot_by(
 
 fn stdout(output: &Output) -> String {
     String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// Both streams, to show when a run failed.
+fn said(output: &Output) -> String {
+    format!(
+        "{}{}",
+        stdout(output),
+        String::from_utf8_lossy(&output.stderr)
+    )
 }
 
 #[test]
@@ -93,7 +78,7 @@ fn every_way_gives_the_same_screenshot_and_says_which_it_took() {
     for (way, envs) in ways {
         let path = dir.join(format!("{way:?}.png"));
         let output = screenshot(&path, &envs, &[]);
-        let text = stdout(&output);
+        let text = said(&output);
         if !output.status.success() && std::env::var_os("CI").is_none() {
             // Not every machine has every way (NVIDIA's driver lists no EGL devices).
             eprintln!("skipped {way}, which this machine lacks:\n{text}");
@@ -102,7 +87,7 @@ fn every_way_gives_the_same_screenshot_and_says_which_it_took() {
         assert!(output.status.success(), "{way}:\n{text}");
         let wrote = text.lines().find(|l| l.starts_with("wrote ")).unwrap();
         // Only a fallback is named; the usual way says nothing more.
-        let named = wrote.contains(&format!("through {way}"));
+        let named = wrote.ends_with(&format!(", through {way})"));
         assert_eq!(named, way != HeadlessWay::EglDevice, "{way}: {wrote}");
         let image = image::open(&path).unwrap().to_rgb8();
         assert_eq!(image.dimensions(), (200, 150));
@@ -130,28 +115,26 @@ fn with_no_way_left_the_error_names_each_and_writes_nothing() {
         &[(NO_DEVICE, one), (NO_SURFACELESS, one)],
         &["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"],
     );
-    let text = stdout(&output);
-    assert!(!output.status.success(), "{text}");
-    let error = text.lines().skip_while(|l| !l.starts_with("error: "));
-    let error: Vec<&str> = error.collect();
-    let error = error.join("\n");
-    assert!(
-        error.contains("cannot create a headless OpenGL 3.3 context"),
-        "{error}"
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert_eq!(stdout(&output), "", "nothing but the error is said");
+    // Each way, why it was not taken (the variable that skips it, or no display), and
+    // what to install.
+    assert_eq!(
+        stderr,
+        format!(
+            "error: cannot create a headless OpenGL 3.3 context; tried\n  \
+             {}: skipped, {NO_DEVICE} is set\n  \
+             {}: skipped, {NO_SURFACELESS} is set\n  \
+             {}: cannot create an OpenGL window: no display to open it on: neither DISPLAY \
+             nor WAYLAND_DISPLAY is set\n\
+             Install Mesa's EGL and llvmpipe (on Debian: apt-get install libegl1 libegl-mesa0 \
+             libgl1-mesa-dri), or run it on a desktop, where a window can open\n",
+            HeadlessWay::EglDevice,
+            HeadlessWay::Surfaceless,
+            HeadlessWay::HiddenWindow
+        )
     );
-    for way in [
-        HeadlessWay::EglDevice,
-        HeadlessWay::Surfaceless,
-        HeadlessWay::HiddenWindow,
-    ] {
-        assert!(
-            error.contains(&way.to_string()),
-            "{way} not named:\n{error}"
-        );
-    }
-    for variable in [NO_DEVICE, NO_SURFACELESS, "DISPLAY"] {
-        assert!(error.contains(variable), "{variable} not named:\n{error}");
-    }
     assert!(!path.exists(), "a file was written");
 }
 
@@ -164,10 +147,11 @@ fn under_wayland_a_hidden_window_gives_the_same_screenshot() {
     };
     let dir = scratch_dir("headless_wayland");
     let device = dir.join("device.png");
-    assert!(screenshot(&device, &[], &[]).status.success());
+    let output = screenshot(&device, &[], &[]);
+    assert!(output.status.success(), "{}", said(&output));
     let window = dir.join("window.png");
     let one = OsStr::new("1");
-    let client = weston.client(std::env::current_exe().unwrap());
+    let client = weston.client(LAB);
     let output = screenshot_by(
         client,
         &window,
@@ -175,7 +159,7 @@ fn under_wayland_a_hidden_window_gives_the_same_screenshot() {
         &[],
     );
     drop(weston);
-    let text = stdout(&output);
+    let text = said(&output);
     assert!(output.status.success(), "{text}");
     assert!(
         text.contains(&format!("through {}", HeadlessWay::HiddenWindow)),

@@ -55,42 +55,51 @@ fn extremes_set_from_the_command_line_render_finite_frames() {
 }
 
 /// `--screenshot` of a shader that writes NaN says so: the PNG alone shows black.
-/// Runs the step in a child process (this test binary), so that its stderr is read.
+/// Runs the student's program (`lab_step`, as step 1), so that its stderr is read.
 #[test]
 fn a_screenshot_with_nan_pixels_warns() {
     let dir = tests::scratch_dir("nan_screenshot");
-    if std::env::var_os("SHADING_LAB_NAN_CHILD").is_some() {
-        let shader = dir.join("nan.glsl");
-        let source = std::fs::read_to_string(tests::step(1).fragment_shader).unwrap();
-        // A student's sqrt of a negative number, on the whole surface.
-        let nan = source.replace(
-            "fragmentColor = vec4(",
-            "fragmentColor = vec4(sqrt(-1.0 - v2f_texCoord.x)) + vec4(",
-        );
-        assert_ne!(
-            nan, source,
-            "step 1's shader has no `fragmentColor = vec4(`"
-        );
-        std::fs::write(&shader, nan).unwrap();
-        let options = Options {
-            screenshot: Some(dir.join("nan.png")),
-            fragment_shader: Some(shader),
-            ..Options::with_size(64, 48)
-        };
-        common::run_with(tests::step(1), options).unwrap();
-        return;
-    }
-    let output = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "a_screenshot_with_nan_pixels_warns",
-            "--nocapture",
-        ])
-        .env("SHADING_LAB_NAN_CHILD", "1")
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(output.status.success(), "{stderr}");
-    assert!(stderr.contains("pixels are NaN or infinite"), "{stderr}");
-    assert!(dir.join("nan.png").is_file());
+    let shader = dir.join("nan.glsl");
+    let source = std::fs::read_to_string(tests::step(1).fragment_shader).unwrap();
+    // A student's sqrt of a negative number, on the whole surface.
+    let nan = source.replace(
+        "fragmentColor = vec4(",
+        "fragmentColor = vec4(sqrt(-1.0 - v2f_texCoord.x)) + vec4(",
+    );
+    assert_ne!(
+        nan, source,
+        "step 1's shader has no `fragmentColor = vec4(`"
+    );
+    std::fs::write(&shader, nan).unwrap();
+    let png = dir.join("nan.png");
+    let (ok, _, stderr) = tests::run_lab(
+        env!("CARGO_BIN_EXE_lab_step"),
+        1,
+        &[
+            "--screenshot",
+            png.to_str().unwrap(),
+            "--size",
+            "64x48",
+            "--fragment-shader",
+            shader.to_str().unwrap(),
+        ],
+    );
+    assert!(ok, "{stderr}");
+    // The whole line: how many of the 64×48 pixels, the likely causes, what the image shows.
+    let warning = (stderr.lines())
+        .find(|l| l.starts_with("warning: "))
+        .unwrap_or_else(|| panic!("no warning on stderr:\n{stderr}"));
+    let count: usize = (warning.strip_prefix("warning: "))
+        .and_then(|rest| {
+            rest.strip_suffix(
+                " of 3072 pixels are NaN or infinite (a division by zero, or a pow, sqrt or log \
+             of a negative number, in the shader?); they are black in the image",
+            )
+        })
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("not the NaN warning for 64x48: {warning}"));
+    // The model's pixels, not the background's clear colour.
+    assert!(count > 0 && count < 3072, "{warning}");
+    let image = image::open(&png).expect("the PNG is written").to_rgb8();
+    assert_eq!(image.dimensions(), (64, 48));
 }
