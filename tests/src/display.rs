@@ -1,4 +1,4 @@
-//! What the window tests do with a window: start one as a child on a display, send it
+//! What the window tests do with a window: start the student's program on a display, send it
 //! keys and clicks, read the screen back. The display itself and a child's output line
 //! by line are the bench's too (`xtask::display`), re-exported here.
 
@@ -9,14 +9,19 @@ use std::time::{Duration, Instant};
 
 pub use xtask::display::{lines_of, wait_for_line, xdotool, Display};
 
-/// This test binary again, running only the test `test`, as the child that opens the
-/// window: it sees `var` set to `value` (the child's branch of the test) and `display`.
-pub fn window_child(test: &str, (var, value): (&str, &OsStr), display: &Display) -> Command {
-    let mut command = Command::new(std::env::current_exe().expect("the test binary"));
+/// The student's program, `lab` (an integration test's `env!("CARGO_BIN_EXE_lab_step")`),
+/// as step `n` with the command line `args`, a client of `display`: the window a test
+/// drives, which starts itself again as a step binary does (the check's render child).
+pub fn lab_window<I, S>(lab: &str, n: usize, args: I, display: &Display) -> Command
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    let mut command = Command::new(lab);
     command
-        .args(["--exact", "--nocapture", test])
-        .env(var, value)
-        .env("DISPLAY", &display.name);
+        .env("SHADING_LAB_TEST_STEP", n.to_string())
+        .env("DISPLAY", &display.name)
+        .args(args);
     command
 }
 
@@ -101,7 +106,7 @@ pub struct Session {
 }
 
 impl Session {
-    /// Starts `command` (a `window_child`, its frames marked on stderr) and waits for its
+    /// Starts `command` (a `lab_window`, its frames marked on stderr) and waits for its
     /// first frame; gives it the keyboard.
     pub fn start(mut command: Command, display: &Display, dir: &std::path::Path) -> Session {
         let mut child = command

@@ -6,7 +6,7 @@ use std::fs;
 use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
-use tests::display::{window_child, Display};
+use tests::display::{lab_window, Display};
 use tests::{compare, render_srgb, scratch_dir, step};
 
 #[test]
@@ -14,7 +14,7 @@ fn the_window_shows_what_the_screenshot_shows() {
     let Some(display) = Display::find() else {
         return Display::skip_without();
     };
-    // The other test of this binary only reads the environment in its own child.
+    // This process's own window (below) opens on it.
     unsafe { std::env::set_var("DISPLAY", &display.name) };
     let dir = scratch_dir("window_vs_screenshot");
     let settings_path = dir.join("view.toml");
@@ -45,17 +45,23 @@ fn the_window_shows_what_the_screenshot_shows() {
     };
     let result = common::run_with(step(8), options);
     // A window no wider than the panel has no 3D view to capture: an error, no file.
-    // (A process has one event loop, so this window opens in a child.)
+    // (A process has one event loop, so this window is the student's program, apart.)
     let narrow_capture = dir.join("narrow.png");
-    let child = ("SHADING_LAB_NARROW_CHILD", narrow_capture.as_os_str());
-    let narrow = window_child("a_window_too_narrow_to_capture", child, &display)
+    let args = ["--size", "300x150", "--frames", "2", "--window-capture"];
+    let narrow = lab_window(env!("CARGO_BIN_EXE_lab_step"), 1, args, &display)
+        .arg(&narrow_capture)
         .output()
         .unwrap();
     drop(display);
-    let narrow = String::from_utf8_lossy(&narrow.stdout);
-    assert!(
-        narrow.contains("narrow.png") && narrow.contains("panel"),
-        "{narrow}"
+    let stderr = String::from_utf8_lossy(&narrow.stderr);
+    assert_eq!(narrow.status.code(), Some(1), "{stderr}");
+    assert_eq!(
+        stderr,
+        format!(
+            "error: cannot write {}: the window is 300×150, which leaves no 3D view beside \
+             the 400 px panel; give --size wider than 400, e.g. --size 720x240\n",
+            narrow_capture.display()
+        )
     );
     assert!(!narrow_capture.exists());
     result.expect("the window runs and closes cleanly");
@@ -70,23 +76,4 @@ fn the_window_shows_what_the_screenshot_shows() {
         difference.mean < 0.5 && difference.outlier_share < 0.005,
         "{difference:?}"
     );
-}
-
-/// The child of the test above: a 300 px window (under the 400 px panel) with a capture.
-#[test]
-fn a_window_too_narrow_to_capture() {
-    let Some(capture) = std::env::var_os("SHADING_LAB_NARROW_CHILD") else {
-        return; // run by the test above only
-    };
-    let options = Options {
-        size: Some(Size {
-            width: 300,
-            height: 150,
-        }),
-        frames: Some(2),
-        window_capture: Some(capture.into()),
-        ..Options::default()
-    };
-    let error = common::run_with(step(1), options).unwrap_err();
-    println!("error: {error:#}");
 }

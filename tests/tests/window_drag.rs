@@ -1,24 +1,22 @@
 //! Dragging in a real window turns the scene the way the original program does: dragging
 //! right increases the camera's yaw (the model's near side moves right, as if grabbed),
 //! dragging down increases its pitch. The mouse is the X server's own (xdotool's XTest
-//! input, under Xvfb), the window a child process (this test binary again); F12 saves
+//! input, under Xvfb), the window the student's program (`lab_step`, as step 5); F12 saves
 //! what it shows with its settings, which a headless render must reproduce.
 
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
 use std::time::Duration;
 
-use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::settings::{view_to_clip, CameraSettings};
 use common::tools::PANEL_WIDTH;
 use common::{Lab, Options};
 use tests::display::{
-    exits_within, focus, has_xdotool, lines_of, wait_for_line, window_child, xdotool, Display,
+    exits_within, focus, has_xdotool, lab_window, lines_of, wait_for_line, xdotool, Display,
 };
 use tests::{compare, render_srgb, scratch_dir, step};
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_DRAG";
 /// The 3D view's size; the window adds the 400 px panel to its left.
 const VIEW: [u32; 2] = [320, 240];
 /// Camera degrees per dragged pixel (`CameraSettings::orbit`).
@@ -51,18 +49,6 @@ fn start_settings(dir: &Path) -> PathBuf {
 
 #[test]
 fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
-    if let Some(settings) = std::env::var_os(CHILD) {
-        let options = Options {
-            settings: Some(settings.into()),
-            size: Some(Size {
-                width: PANEL_WIDTH as u32 + VIEW[0],
-                height: VIEW[1],
-            }),
-            ..Options::default()
-        };
-        common::run_with(step(5), options).expect("the window runs");
-        return;
-    }
     if !has_xdotool() {
         return;
     }
@@ -71,14 +57,21 @@ fn dragging_right_and_down_turns_the_scene_as_the_original_does() {
     };
     let dir = scratch_dir("window_drag");
     let settings = start_settings(&dir);
-    let test = "dragging_right_and_down_turns_the_scene_as_the_original_does";
-    let mut child = window_child(test, (CHILD, settings.as_os_str()), &display)
-        .current_dir(&dir)
-        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let size = format!("{}x{}", PANEL_WIDTH as u32 + VIEW[0], VIEW[1]);
+    let mut child = lab_window(
+        env!("CARGO_BIN_EXE_lab_step"),
+        5,
+        ["--size", &size],
+        &display,
+    )
+    .arg("--settings")
+    .arg(&settings)
+    .current_dir(&dir)
+    .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+    .stdout(Stdio::piped())
+    .stderr(Stdio::piped())
+    .spawn()
+    .unwrap();
     let errors = lines_of(child.stderr.take().unwrap());
     let output = lines_of(child.stdout.take().unwrap());
     let first = wait_for_line(&errors, Duration::from_secs(60), |l| {

@@ -6,13 +6,12 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::lab::{Polled, Preparing};
 use common::reload::Reload;
 use common::texture::CUBE_FACES;
 use common::{Lab, Options};
-use tests::display::{window_child, Display};
+use tests::display::{lab_window, Display};
 use tests::{compare, render_srgb, scratch_dir, step};
 
 /// The 3D view's size; the window is this plus the 400 px panel.
@@ -103,9 +102,13 @@ fn the_window_draws_the_reflection_once_the_cube_map_is_in() {
     assert_differs(&complete, &black, "--screenshot shows the stand-in");
 
     let capture = dir.join("window.png");
-    let child = ("SHADING_LAB_BIG_SKY", sky.as_os_str());
-    let output = window_child("the_window_on_a_big_cube_map", child, &display)
-        .env("SHADING_LAB_CAPTURE", &capture)
+    let size = format!("{}x{VIEW}", 400 + VIEW);
+    let args = ["--size", &size, "--frames", "1"];
+    let output = lab_window(env!("CARGO_BIN_EXE_lab_step"), 9, args, &display)
+        .arg("--window-capture")
+        .arg(&capture)
+        .arg("--envmap")
+        .arg(&sky)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
         .env("SHADING_LAB_MARK_FRAMES", "1")
         .output()
@@ -139,29 +142,6 @@ fn the_window_draws_the_reflection_once_the_cube_map_is_in() {
     );
 }
 
-/// The child of the test above: step 9's window on the big cube map, `--frames 1` with
-/// a capture.
-#[test]
-fn the_window_on_a_big_cube_map() {
-    let (Some(sky), Some(capture)) = (
-        std::env::var_os("SHADING_LAB_BIG_SKY"),
-        std::env::var_os("SHADING_LAB_CAPTURE"),
-    ) else {
-        return; // run by the test above only
-    };
-    let options = Options {
-        size: Some(Size {
-            width: 400 + VIEW,
-            height: VIEW,
-        }),
-        frames: Some(1),
-        window_capture: Some(capture.into()),
-        envmap: Some(sky.to_string_lossy().into_owned()),
-        ..Options::default()
-    };
-    common::run_with(step(9), options).unwrap();
-}
-
 #[test]
 fn a_window_whose_cube_map_fails_at_the_end_says_which_face() {
     let Some(display) = Display::find() else {
@@ -169,36 +149,32 @@ fn a_window_whose_cube_map_fails_at_the_end_says_which_face() {
     };
     let dir = scratch_dir("window_envmap_broken");
     let sky = big_cube_map(&dir, "odd_face", Some("negz"));
-    let child = ("SHADING_LAB_BROKEN_SKY", sky.as_os_str());
-    let output = window_child("the_window_on_a_broken_cube_map", child, &display)
+    let size = format!("{}x{VIEW}", 400 + VIEW);
+    let args = ["--size", &size, "--frames", "3"];
+    let output = lab_window(env!("CARGO_BIN_EXE_lab_step"), 9, args, &display)
+        .arg("--envmap")
+        .arg(&sky)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
         .output()
         .unwrap();
-    let stdout = String::from_utf8_lossy(&output.stdout);
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(output.status.success(), "{stdout}\n{stderr}");
-    assert!(stdout.contains("error: "), "{stdout}\n{stderr}");
-    assert!(stdout.contains("negz.jpg"), "{stdout}");
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    let errors: Vec<&str> = (stderr.lines())
+        .filter(|l| l.starts_with("error: "))
+        .collect();
+    let [error] = errors[..] else {
+        panic!("not one error:\n{stderr}");
+    };
+    // The face by its path, what is wrong with it against which, and the rule.
+    assert_eq!(
+        error,
+        format!(
+            "error: the shader samples the environment cube map `{sky}`: cube map face \
+             {sky}/negz.jpg is 512×512 but posx is 1024×1024: all faces must be the same size",
+            sky = sky.display()
+        )
+    );
     assert!(!stderr.contains("complete frame done"), "{stderr}");
-}
-
-/// The child of the test above: its window ends with the error, which it prints.
-#[test]
-fn the_window_on_a_broken_cube_map() {
-    let Some(sky) = std::env::var_os("SHADING_LAB_BROKEN_SKY") else {
-        return; // run by the test above only
-    };
-    let options = Options {
-        size: Some(Size {
-            width: 400 + VIEW,
-            height: VIEW,
-        }),
-        frames: Some(3),
-        envmap: Some(sky.to_string_lossy().into_owned()),
-        ..Options::default()
-    };
-    let error = common::run_with(step(9), options).unwrap_err();
-    println!("error: {error:#}");
 }
 
 #[test]

@@ -7,16 +7,14 @@ use std::process::Stdio;
 use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
-use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::tools::PANEL_WIDTH;
 use common::{Lab, Options};
 use tests::display::{
-    exits_within, focus, has_xdotool, lines_of, wait_for_line, window_child, xdotool, Display,
+    exits_within, focus, has_xdotool, lab_window, lines_of, wait_for_line, xdotool, Display,
 };
 use tests::{scratch_dir, step};
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_KEYS";
 /// The 3D view's size; the window adds the 400 px panel to its left.
 const VIEW: [u32; 2] = [320, 240];
 
@@ -41,18 +39,6 @@ fn float(table: &toml::Table, section: &str, key: &str) -> f32 {
 
 #[test]
 fn wheel_zooms_r_resets_space_animates_f5_reloads() {
-    if let Some(settings) = std::env::var_os(CHILD) {
-        let options = Options {
-            settings: Some(settings.into()),
-            size: Some(Size {
-                width: PANEL_WIDTH as u32 + VIEW[0],
-                height: VIEW[1],
-            }),
-            ..Options::default()
-        };
-        common::run_with(step(5), options).expect("the window runs");
-        return;
-    }
     if !has_xdotool() {
         return;
     }
@@ -73,14 +59,21 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
         lab.settings.camera.distance
     };
 
-    let test = "wheel_zooms_r_resets_space_animates_f5_reloads";
-    let mut child = window_child(test, (CHILD, settings.as_os_str()), &display)
-        .current_dir(&dir)
-        .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let size = format!("{}x{}", PANEL_WIDTH as u32 + VIEW[0], VIEW[1]);
+    let mut child = lab_window(
+        env!("CARGO_BIN_EXE_lab_step"),
+        5,
+        ["--size", &size],
+        &display,
+    )
+    .arg("--settings")
+    .arg(&settings)
+    .current_dir(&dir)
+    .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
+    .stdout(Stdio::piped())
+    .stderr(Stdio::piped())
+    .spawn()
+    .unwrap();
     let errors = lines_of(child.stderr.take().unwrap());
     let output = lines_of(child.stdout.take().unwrap());
     wait_for_line(&errors, Duration::from_secs(60), |l| {

@@ -1,9 +1,8 @@
 //! A shader that writes NaN in the real window: the screen shows such pixels black, so
-//! the window counts them once for each new program and says so.
+//! the window counts them once for each new program and says so. The window is the
+//! student's program (`lab_step`, as step 1), on the display.
 
-use common::cli::Size;
-use common::Options;
-use tests::display::{window_child, Display};
+use tests::display::{lab_window, Display};
 use tests::{scratch_dir, step};
 
 #[test]
@@ -24,35 +23,30 @@ fn a_window_says_when_its_shader_writes_nan() {
     );
     let shader = dir.join("nan.glsl");
     std::fs::write(&shader, nan).unwrap();
-    let child = ("SHADING_LAB_NAN_WINDOW", shader.as_os_str());
-    let output = window_child("the_nan_window", child, &display)
+    // A 160×160 view beside the 400-point panel, for a few frames.
+    let args = ["--size", "560x160", "--frames", "5", "--fragment-shader"];
+    let output = lab_window(env!("CARGO_BIN_EXE_lab_step"), 1, args, &display)
+        .arg(&shader)
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{stderr}");
-    assert!(stderr.contains("pixels are NaN or infinite"), "{stderr}");
-    // Once, for the one program, not on every frame.
-    assert_eq!(
-        stderr.matches("pixels are NaN or infinite").count(),
-        1,
-        "{stderr}"
-    );
-}
-
-/// The child of the test above: the window on the NaN shader for a few frames.
-#[test]
-fn the_nan_window() {
-    let Some(shader) = std::env::var_os("SHADING_LAB_NAN_WINDOW") else {
-        return; // run by the test above only
+    // Once, for the one program, not on every frame: the whole line, the count of the
+    // view's 160×160 pixels.
+    let warnings: Vec<&str> = (stderr.lines())
+        .filter(|l| l.starts_with("warning: "))
+        .collect();
+    let [warning] = warnings[..] else {
+        panic!("not one warning:\n{stderr}");
     };
-    let options = Options {
-        size: Some(Size {
-            width: 560,
-            height: 160,
-        }),
-        frames: Some(5),
-        fragment_shader: Some(shader.into()),
-        ..Options::default()
-    };
-    common::run_with(step(1), options).unwrap();
+    let count: usize = (warning.strip_prefix("warning: "))
+        .and_then(|rest| {
+            rest.strip_suffix(
+                " of 25600 pixels are NaN or infinite (a division by zero, or a pow, sqrt or \
+                 log of a negative number, in the shader?); they are black in the image",
+            )
+        })
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("not the NaN warning for the 160x160 view: {warning}"));
+    assert!(count > 0 && count < 25600, "{warning}");
 }

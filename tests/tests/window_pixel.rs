@@ -7,16 +7,14 @@
 
 use std::time::Duration;
 
-use common::cli::Size;
 use common::exercise::verdict::MAX_CODES;
 use common::headless::HeadlessContext;
 use common::probe::{gpu_at, reference_at, TextureCache};
 use common::tools::{GpuPixel, ReferenceWorker, Request, PANEL_WIDTH};
 use common::{Lab, Options};
-use tests::display::{capture_screen, has_xdotool, window_child, Display, Session};
+use tests::display::{capture_screen, has_xdotool, lab_window, Display, Session};
 use tests::{scratch_dir, step};
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_PIXEL";
 /// The window in logical pixels: the 400-point panel and a 200×320 view.
 const WINDOW: [u32; 2] = [600, 320];
 
@@ -66,29 +64,21 @@ fn code(text: &str) -> [u8; 3] {
 
 #[test]
 fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
-    if std::env::var_os(CHILD).is_some() {
-        let size = Size {
-            width: WINDOW[0],
-            height: WINDOW[1],
-        };
-        let options = Options {
-            size: Some(size),
-            ..Options::default()
-        };
-        common::run_with(step(5), options).expect("the window runs");
-        return;
-    }
     if !has_xdotool() {
         return;
     }
-    let test = "a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing";
     for scale in [1, 2] {
         let Some(display) = Display::xvfb() else {
             return Display::skip_without();
         };
         let dir = scratch_dir(&format!("window_pixel-scale{scale}"));
-        let command = window_child(test, (CHILD, "1".as_ref()), &display);
-        let mut command = command;
+        let size = format!("{}x{}", WINDOW[0], WINDOW[1]);
+        let mut command = lab_window(
+            env!("CARGO_BIN_EXE_lab_step"),
+            5,
+            ["--size", &size],
+            &display,
+        );
         command.env("WINIT_X11_SCALE_FACTOR", scale.to_string());
         let s = Session::start(command, &display, &dir);
         let panel = PANEL_WIDTH as i32 * scale;

@@ -10,30 +10,15 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use common::cli::Size;
-use common::Options;
-use tests::display::{has_xdotool, window_child, Display, Session};
+use tests::display::{has_xdotool, lab_window, Display, Session};
+use tests::scratch_dir;
 use tests::widgets::{Hook, Widget};
-use tests::{scratch_dir, step};
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_STUDENT";
 /// The window: the 400 px panel and a 3D view beside it.
 const WINDOW: [u32; 2] = [760, 760];
 
 /// The quit question's first button.
 const SAVE_AND_QUIT: &str = "Save settings and quit";
-
-/// The child: step N (the variable's value) in a window.
-fn child_window(step_number: &str) {
-    let options = Options {
-        size: Some(Size {
-            width: WINDOW[0],
-            height: WINDOW[1],
-        }),
-        ..Options::default()
-    };
-    common::run_with(step(step_number.parse().unwrap()), options).expect("the window runs");
-}
 
 /// The window of a step, its widgets found by the test hook (`tests::widgets`).
 struct Window {
@@ -50,7 +35,14 @@ fn start(test: &str, step_number: &str) -> Option<(Display, Window)> {
         return None;
     };
     let dir = scratch_dir(&format!("{test}-step{step_number}"));
-    let mut command = window_child(test, (CHILD, step_number.as_ref()), &display);
+    let size = format!("{}x{}", WINDOW[0], WINDOW[1]);
+    let n = step_number.parse().expect("a step's number");
+    let mut command = lab_window(
+        env!("CARGO_BIN_EXE_lab_step"),
+        n,
+        ["--size", &size],
+        &display,
+    );
     let hook = Hook::on(&mut command, &dir, 1.0);
     let s = Session::start(command, &display, &dir);
     Some((display, Window { s, hook }))
@@ -100,9 +92,6 @@ fn exponent(settings: &toml::Table) -> f64 {
 
 #[test]
 fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
-    if let Some(n) = std::env::var_os(CHILD) {
-        return child_window(&n.to_string_lossy());
-    }
     let test = "an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it";
     let Some((_display, w)) = start(test, "6") else {
         return;
@@ -189,9 +178,6 @@ fn an_edit_survives_a_figure_and_undo_redo_and_esc_asks_before_losing_it() {
 /// the linear value, as the original's editor does, so 33 is 33/255.
 #[test]
 fn typing_the_labs_33_gives_the_labs_grey() {
-    if let Some(n) = std::env::var_os(CHILD) {
-        return child_window(&n.to_string_lossy());
-    }
     let Some((_display, w)) = start("typing_the_labs_33_gives_the_labs_grey", "6") else {
         return;
     };
@@ -231,9 +217,6 @@ fn typing_the_labs_33_gives_the_labs_grey() {
 /// Save settings and F12 write under saved/ with a readable time, and say the full path.
 #[test]
 fn saves_go_to_the_ignored_folder_and_say_where() {
-    if let Some(n) = std::env::var_os(CHILD) {
-        return child_window(&n.to_string_lossy());
-    }
     let test = "saves_go_to_the_ignored_folder_and_say_where";
     let Some((_display, mut w)) = start(test, "5") else {
         return;
@@ -270,9 +253,6 @@ fn saves_go_to_the_ignored_folder_and_say_where() {
 /// is drawn as usual).
 #[test]
 fn a_control_the_shader_does_not_read_is_dimmed() {
-    if let Some(n) = std::env::var_os(CHILD) {
-        return child_window(&n.to_string_lossy());
-    }
     let test = "a_control_the_shader_does_not_read_is_dimmed";
     let field = |step_number: &str| {
         let (_display, w) = start(test, step_number)?;
@@ -307,9 +287,6 @@ fn yellow_pixels(screen: &image::RgbImage, top: u32, bottom: u32) -> usize {
 /// it did with it under the field (0 itself is in the rule's range, `limits.rs`).
 #[test]
 fn a_clamped_value_is_said() {
-    if let Some(n) = std::env::var_os(CHILD) {
-        return child_window(&n.to_string_lossy());
-    }
     let Some((_display, w)) = start("a_clamped_value_is_said", "6") else {
         return;
     };

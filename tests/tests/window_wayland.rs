@@ -9,15 +9,11 @@ use std::path::Path;
 use std::process::Stdio;
 use std::time::Duration;
 
-use common::cli::Size;
 use common::headless::HeadlessContext;
 use common::{Lab, Options};
 use tests::display::{exits_within, lines_of};
 use tests::weston::Weston;
 use tests::{compare, render_srgb, scratch_dir, step};
-
-const CHILD: &str = "SHADING_LAB_TEST_WAYLAND_WINDOW";
-const TEST: &str = "under_wayland_the_window_shows_what_the_screenshot_shows";
 
 fn settings(dir: &Path) -> Options {
     Options {
@@ -28,21 +24,6 @@ fn settings(dir: &Path) -> Options {
 
 #[test]
 fn under_wayland_the_window_shows_what_the_screenshot_shows() {
-    if let Some(dir) = std::env::var_os(CHILD) {
-        // The child, a Wayland client: the window is the 3D view plus the 400 px panel.
-        let dir = Path::new(&dir);
-        let options = Options {
-            size: Some(Size {
-                width: 600,
-                height: 150,
-            }),
-            frames: Some(10),
-            window_capture: Some(dir.join("window.png")),
-            ..settings(dir)
-        };
-        common::run_with(step(8), options).expect("the window runs and closes cleanly");
-        return;
-    }
     let Some(weston) = Weston::start() else {
         return;
     };
@@ -55,10 +36,15 @@ fn under_wayland_the_window_shows_what_the_screenshot_shows() {
     lab.delete(&context.gl);
     drop(context);
 
+    // The student's program (`lab_step`, as step 8), a Wayland client: the window is the
+    // 3D view plus the 400 px panel.
     let mut child = weston
-        .client(std::env::current_exe().unwrap())
-        .args(["--exact", "--nocapture", TEST])
-        .env(CHILD, &dir)
+        .client(env!("CARGO_BIN_EXE_lab_step"))
+        .env("SHADING_LAB_TEST_STEP", "8")
+        .args(["--size", "600x150", "--frames", "10", "--settings"])
+        .arg(dir.join("view.toml"))
+        .arg("--window-capture")
+        .arg(dir.join("window.png"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

@@ -1,19 +1,15 @@
 //! A model a centimetre wide in a real window: it opens framed, and the wheel and
 //! right-drag over the 3D view bring it nearer, counted in the pixels it covers on a
 //! screenshot of the screen. The mouse is the X server's own (xdotool's XTest, on an
-//! Xvfb of the test's own), the window a child process (this test binary again); the
+//! Xvfb of the test's own), the window the student's program (`lab_step`, as step 5); the
 //! OBJ is written here as a user would write one, in metres.
 
-use std::path::Path;
 use std::time::Duration;
 
-use common::cli::Size;
 use common::tools::PANEL_WIDTH;
-use common::Options;
-use tests::display::{has_xdotool, window_child, Display, Session};
-use tests::{scratch_dir, step};
+use tests::display::{has_xdotool, lab_window, Display, Session};
+use tests::scratch_dir;
 
-const CHILD: &str = "SHADING_LAB_TEST_WINDOW_ZOOM";
 /// The 3D view's size; the window adds the panel to its left.
 const VIEW: [u32; 2] = [320, 240];
 
@@ -35,18 +31,6 @@ f 4 8 7 3
 f 2 3 7 6
 f 1 5 8 4
 ";
-
-fn child_window(model: &Path) {
-    let options = Options {
-        model: Some(model.to_path_buf()),
-        size: Some(Size {
-            width: PANEL_WIDTH as u32 + VIEW[0],
-            height: VIEW[1],
-        }),
-        ..Options::default()
-    };
-    common::run_with(step(5), options).expect("the window runs");
-}
 
 /// The 3D view's pixels in a screenshot of the screen (the window sits at its top left).
 fn view_of(screen: &image::RgbImage) -> image::RgbImage {
@@ -80,9 +64,6 @@ fn right_drag_up(s: &Session, dy: i32) {
 
 #[test]
 fn a_one_centimetre_cube_opens_framed_and_the_wheel_and_right_drag_bring_it_near() {
-    if let Some(model) = std::env::var_os(CHILD) {
-        return child_window(Path::new(&model));
-    }
     if !has_xdotool() {
         return;
     }
@@ -92,12 +73,15 @@ fn a_one_centimetre_cube_opens_framed_and_the_wheel_and_right_drag_bring_it_near
     let dir = scratch_dir("window_zoom");
     let model = dir.join("cube_1cm.obj");
     std::fs::write(&model, CUBE_1CM).unwrap();
-    let test = "a_one_centimetre_cube_opens_framed_and_the_wheel_and_right_drag_bring_it_near";
-    let s = Session::start(
-        window_child(test, (CHILD, model.as_os_str()), &display),
+    let size = format!("{}x{}", PANEL_WIDTH as u32 + VIEW[0], VIEW[1]);
+    let mut command = lab_window(
+        env!("CARGO_BIN_EXE_lab_step"),
+        5,
+        ["--size", &size],
         &display,
-        &dir,
     );
+    command.arg("--model").arg(&model);
+    let s = Session::start(command, &display, &dir);
     let area = (VIEW[0] * VIEW[1]) as usize;
 
     // The view's corner is background at the start: the cube is in the middle.
