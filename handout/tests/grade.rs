@@ -269,11 +269,10 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
         .into_iter()
         .find(|c| Command::new(c).arg("--version").output().is_ok())
     else {
-        if std::env::var_os("CI").is_some() {
-            panic!("no chromium on CI");
-        }
-        eprintln!("no chromium: the browser part is skipped");
-        return;
+        return tests::cannot_run(
+            "the grade page in a browser",
+            "no chromium or chromium-browser on PATH (apt-get install chromium)",
+        );
     };
     let shot = out.join("grade-1400.png");
     let status = Command::new(chromium)

@@ -354,11 +354,10 @@ fn in_chromium(out: &Path) {
         .into_iter()
         .find(|c| Command::new(c).arg("--version").output().is_ok())
     else {
-        if std::env::var_os("CI").is_some() {
-            panic!("no chromium on CI");
-        }
-        eprintln!("no chromium: the browser part is skipped");
-        return;
+        return tests::cannot_run(
+            "the grade page in a browser",
+            "no chromium or chromium-browser on PATH (apt-get install chromium)",
+        );
     };
     let probe = out.join("probe.html");
     std::fs::write(&probe, include_str!("grade_probe.html")).unwrap();

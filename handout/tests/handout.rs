@@ -2,7 +2,6 @@
 //! at run time, and an index.html that Chromium opens and draws without errors.
 
 use std::collections::HashSet;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
@@ -155,8 +154,32 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
         assert!(dir.join(link).is_file(), "{link} is missing");
     }
 
-    // The Markdown has the same steps, images and diffs.
+    // The cover has the window's mouse and keys, as --help and the panel list them:
+    // once, before the first step.
+    let keys = handout::keys::controls();
+    let table = handout::keys::html_table(&keys);
+    assert_eq!(html.matches(&table).count(), 1, "the cover's table of keys");
+    let first_step = html.find(&format!("id=\"{}\"", steps[0].name)).unwrap();
+    assert!(
+        html.find(&table).unwrap() < first_step,
+        "the keys after step 1"
+    );
+    assert!(
+        table
+            .contains("<tr><td><kbd>F12</kbd></td><td>screenshot, as the panel's button</td></tr>"),
+        "{table}"
+    );
+
+    // The Markdown has the same steps, images and diffs, and the README's table of keys.
     let markdown = read(&dir.join("handout.md"));
+    let table = handout::keys::markdown_table(&keys);
+    let at = markdown
+        .find(&table)
+        .expect("the table of keys in handout.md");
+    assert!(
+        at < markdown.find("\n## ").unwrap(),
+        "the keys after a step"
+    );
     assert_eq!(markdown.matches("\n## ").count(), 9);
     assert_eq!(markdown.matches("```diff\n").count(), 8 + 2);
     for step in &steps {
@@ -303,20 +326,12 @@ fn chromium(chromium: &Path, page: &Path, scratch: &Path, action: &str) -> Strin
 #[test]
 fn chromium_opens_the_handout_without_errors_and_draws_it() {
     let Some(chromium_path) = find_chromium() else {
-        // The project's CI (CI=true) must run it; elsewhere, e.g. a course's CI, a browser
-        // is optional. Written past the test harness's capture, so the skip is seen.
-        let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
-        if ci {
-            panic!(
-                "no Chromium found under CI=true: .ci/run installs it (apt-get install chromium)"
-            );
-        }
-        let _ = writeln!(
-            std::io::stderr(),
-            "skipped chromium_opens_the_handout_without_errors_and_draws_it: no Chromium or \
-             Chrome found (apt-get install chromium to run it)"
+        // The project's CI must run it; elsewhere, e.g. a course's machine, a browser is
+        // optional.
+        return tests::cannot_run(
+            "chromium_opens_the_handout_without_errors_and_draws_it",
+            "no Chromium or Chrome found (apt-get install chromium)",
         );
-        return;
     };
     let (dir, _) = full_handout();
     let page = dir.canonicalize().unwrap().join("index.html");
@@ -407,7 +422,12 @@ fn diff_output(env: &[(&str, &str)], flags: &[&str], on_terminal: bool) -> Optio
     }
     command.env("TERM", "xterm").envs(env.iter().copied());
     let output = command.stdin(Stdio::null()).output().ok()?;
-    assert!(output.status.success(), "handout diff {flags:?} failed");
+    assert!(
+        output.status.success(),
+        "handout diff 4 5 {flags:?}: {}\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stderr)
+    );
     Some(String::from_utf8_lossy(&output.stdout).into_owned())
 }
 
@@ -424,11 +444,11 @@ fn handout_diff_colours_follow_the_flag_no_color_and_the_terminal() {
     assert!(!never.contains('\x1b'), "--color never is plain");
 
     let Some(terminal) = diff_output(&[], &[], true) else {
-        let _ = writeln!(
-            std::io::stderr(),
-            "note: no `script`, terminal cases skipped"
+        return tests::cannot_run(
+            "handout_diff_colours_follow_the_flag_no_color_and_the_terminal (its terminal \
+             cases)",
+            "no `script` to give it a terminal (apt-get install bsdutils)",
         );
-        return;
     };
     assert!(
         has_colour(&terminal),

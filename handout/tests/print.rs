@@ -3,7 +3,6 @@
 //! pages back: a cover page, then each step on one sheet (one page, or two whose second
 //! starts at a page break), each step starting on a page of its own.
 
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
@@ -28,11 +27,7 @@ fn tools(test: &str) -> Option<PathBuf> {
         (None, _) => "no Chromium or Chrome (apt-get install chromium)",
         (_, false) => "no pdfinfo or pdftotext (apt-get install poppler-utils)",
     };
-    let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
-    if ci {
-        panic!("{test}: {missing} under CI=true: .ci/run installs it");
-    }
-    let _ = writeln!(std::io::stderr(), "skipped {test}: {missing}");
+    tests::cannot_run(test, missing);
     None
 }
 

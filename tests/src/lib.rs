@@ -94,6 +94,36 @@ pub fn compare(a: &image::RgbImage, b: &image::RgbImage) -> ImageDifference {
     }
 }
 
+/// Whether the tests run under CI: `CI` set (as CI services and `.ci/run` set it) to
+/// anything but `false` or `0`. There a test that cannot run fails.
+pub fn under_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
+}
+
+/// For the test `test`, which cannot run here for want of `missing` (what it lacks and
+/// how to install it): under CI a failure that names it; elsewhere a skip, said on
+/// stderr past the test harness's capture, so that it is seen.
+pub fn cannot_run(test: &str, missing: &str) {
+    assert!(
+        !under_ci(),
+        "{test} cannot run under CI: {missing} (.ci/run installs it)"
+    );
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr(), "skipped {test}: {missing}");
+}
+
+/// Whether `UPDATE_GOLDENS` is set, to write the goldens afresh rather than compare with
+/// them; under CI that is a failure, since nothing would be compared.
+pub fn updating_goldens() -> bool {
+    let update = std::env::var_os("UPDATE_GOLDENS").is_some();
+    assert!(
+        !(update && under_ci()),
+        "UPDATE_GOLDENS is set under CI: the goldens would be rewritten, not compared; \
+         unset it (it is for a machine where you look at the new images)"
+    );
+    update
+}
+
 pub fn goldens_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("goldens")
 }

@@ -99,7 +99,7 @@ fn every_figure_renders_finite_values_with_every_uniform_it_reads_set() {
 #[test]
 fn every_figure_differs_from_its_steps_default_view_and_matches_its_golden() {
     let context = HeadlessContext::new().unwrap();
-    let update = std::env::var_os("UPDATE_GOLDENS").is_some();
+    let update = tests::updating_goldens();
     let folder = goldens_dir().join("figures");
     std::fs::create_dir_all(&folder).unwrap();
     let mut failures = Vec::new();

@@ -79,7 +79,7 @@ fn every_way_gives_the_same_screenshot_and_says_which_it_took() {
         let path = dir.join(format!("{way:?}.png"));
         let output = screenshot(&path, &envs, &[]);
         let text = said(&output);
-        if !output.status.success() && std::env::var_os("CI").is_none() {
+        if !output.status.success() && !tests::under_ci() {
             // Not every machine has every way (NVIDIA's driver lists no EGL devices).
             eprintln!("skipped {way}, which this machine lacks:\n{text}");
             continue;

@@ -67,7 +67,7 @@ fn every_step_matches_its_golden_image() {
     let context = HeadlessContext::new().unwrap();
     println!("renderer: {}", context.renderer());
     println!("headless context: {:?}", context.way());
-    let update = std::env::var_os("UPDATE_GOLDENS").is_some();
+    let update = tests::updating_goldens();
     let mut failures = Vec::new();
     for step in all_steps() {
         let name = step.name;
@@ -129,7 +129,7 @@ fn tests_in_a_child(filter: &[&str], envs: &[(&str, &OsStr)]) -> String {
 /// so the golden test runs again in a child process that has them.
 #[test]
 fn the_windows_quick_shader_compiles_draw_the_goldens() {
-    if std::env::var_os("UPDATE_GOLDENS").is_some() {
+    if tests::updating_goldens() {
         return; // the goldens are being rewritten beside it: nothing to compare with yet
     }
     let envs = common::tools::QUICK_SHADER_COMPILES.map(|(k, v)| (k, OsStr::new(v)));
@@ -148,7 +148,7 @@ fn the_windows_quick_shader_compiles_draw_the_goldens() {
 /// values, every uniform set), with the device path skipped.
 #[test]
 fn without_an_egl_device_surfaceless_egl_draws_the_goldens() {
-    if std::env::var_os("UPDATE_GOLDENS").is_some() {
+    if tests::updating_goldens() {
         return;
     }
     let envs = [("SHADING_LAB_NO_EGL_DEVICE", OsStr::new("1"))];
@@ -160,7 +160,7 @@ fn without_an_egl_device_surfaceless_egl_draws_the_goldens() {
 /// tests at once, each with its own context on its own thread.
 #[test]
 fn without_any_egl_a_hidden_window_draws_the_goldens() {
-    if std::env::var_os("UPDATE_GOLDENS").is_some() {
+    if tests::updating_goldens() {
         return;
     }
     let Some(display) = Display::find() else {
@@ -183,11 +183,8 @@ fn expect_way(stdout: &str, way: &str) {
         .lines()
         .find_map(|l| l.strip_prefix("headless context: "));
     if used != Some(way) {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "the child did not use {way}:\n{stdout}"
-        );
-        eprintln!("skipped: this machine has no {way} context, the child used {used:?}");
+        let missing = format!("no {way} context on this machine, the child used {used:?}");
+        tests::cannot_run(&format!("the {way} check"), &missing);
     }
 }
 

@@ -58,7 +58,10 @@ fn a_saved_nan_shader_is_drawn_then_its_nan_pixels_are_said() {
         last = micros;
     }
     let loaded = s.error_line(|l| l.starts_with("Reloaded shader"));
-    assert!(loaded.contains("mine.glsl"), "{loaded}");
+    assert_eq!(
+        loaded,
+        format!("Reloaded shader, ok! ({})", shader.display())
+    );
     // The count comes once the saves pause, for the new program.
     let warning = s.error_line(|l| l.contains("pixels are NaN or infinite"));
     let count: u64 = (warning.strip_prefix("warning: "))
@@ -66,10 +69,19 @@ fn a_saved_nan_shader_is_drawn_then_its_nan_pixels_are_said() {
         .unwrap_or_else(|| panic!("no count of pixels: {warning}"));
     assert!(count > 0, "{warning}");
 
-    // A broken save keeps the new program drawing, and says so.
+    // A broken save keeps the new program drawing, and says so: the file, line and
+    // column of the compiler's error, then what the window does about it.
     std::fs::write(&shader, "void main() {").unwrap();
-    let kept = s.error_line(|l| l.contains("keeping the last good shader"));
-    assert!(kept.contains("keeping the last good shader"), "{kept}");
+    let error = s.error_line(|l| l.starts_with("error: "));
+    assert_eq!(
+        error,
+        format!(
+            "error: {}:1:14: error: syntax error, unexpected end of file",
+            shader.display()
+        )
+    );
+    let kept = s.error_line(|_| true);
+    assert_eq!(kept, "(keeping the last good shader)");
     s.key("Escape");
     let _ = s.exits_within(std::time::Duration::from_secs(10));
 }
