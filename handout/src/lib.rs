@@ -20,6 +20,7 @@ pub mod grade;
 pub use lab_check::exercise::heatmap;
 pub mod highlight;
 pub mod html;
+pub mod keys;
 pub mod layout;
 pub mod markdown;
 pub mod model;
