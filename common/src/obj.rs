@@ -2,14 +2,12 @@
 //! smooth normals where the file has none, the defaults of the lab's ObjModel.
 
 mod check;
-mod fast;
 mod map_options;
 mod mtl;
+mod read;
 mod viewable;
-mod with_tobj;
 
 use mtl::Materials;
-use with_tobj::parse_with_tobj;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -117,38 +115,11 @@ pub fn bounding_radius(aabb_min: Vec3, aabb_max: Vec3) -> f32 {
 }
 
 /// Loads an OBJ file and its materials. A missing model is an error naming the path;
-/// a missing `.mtl` is a warning and the default material.
-///
-/// Files in the common subset of OBJ (`v x y z`, `vt`, `vn`, `f` with one corner
-/// shape per mesh, `o`, `g`, `usemtl`, `mtllib`) are read by [`fast`], which gives what
-/// tobj gives for them, faster and in less memory (docs/performance.md); any other file is
-/// read by tobj ([`load_obj_with_tobj`]).
+/// a missing `.mtl` is a warning and the default material; a line that cannot be read
+/// is an error naming the file and line ([`read`]).
 pub fn load_obj(path: &Path) -> Result<ObjData> {
     check_exists(path)?;
-    let parsed = match fast::parse(path) {
-        Ok(Some(parsed)) => parsed,
-        // Outside the subset, or unreadable: tobj reads it, or says what is wrong.
-        _ => parse_with_tobj(path)?,
-    };
-    assemble(path, parsed)
-}
-
-/// [`load_obj`] with the fast reader alone: `Ok(None)` when the file is outside its
-/// subset. For tests, which check it against [`load_obj_with_tobj`].
-#[cfg(feature = "tools")]
-pub(crate) fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
-    check_exists(path)?;
-    match fast::parse(path)? {
-        Some(parsed) => assemble(path, parsed).map(Some),
-        None => Ok(None),
-    }
-}
-
-/// [`load_obj`] with tobj alone: the reference the fast reader is tested against.
-#[cfg(feature = "tools")]
-pub(crate) fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
-    check_exists(path)?;
-    assemble(path, parse_with_tobj(path)?)
+    assemble(path, read::parse(path)?)
 }
 
 fn check_exists(path: &Path) -> Result<()> {
@@ -161,14 +132,14 @@ fn check_exists(path: &Path) -> Result<()> {
     files::open(path, files::Kind::Model).map(|_| ())
 }
 
-/// A parsed file, as tobj splits it: meshes (a new one at each `o`, `g` or change of
-/// material) whose vertices are the distinct corners in order of first use.
+/// A parsed file: meshes (a new one at each `o`, `g` or change of material) whose
+/// vertices are the distinct corners in order of first use.
 struct Parsed {
     /// Every mesh's vertices, one mesh after the other.
     vertices: Vec<Vertex>,
     meshes: Vec<Mesh>,
     materials: Vec<tobj::Material>,
-    /// What the readers found wrong but could read past, for the user.
+    /// What the reader found wrong but could read past, for the user.
     warnings: Vec<String>,
 }
 
@@ -298,8 +269,8 @@ fn tex_coord_transform(material: &tobj::Material) -> Option<[f32; 4]> {
     numbers.try_into().ok()
 }
 
-/// Leaves out the triangles with a corner that is not a finite position (the readers
-/// warn, naming the line): one such corner would make the whole frame NaN.
+/// Leaves out the triangles with a corner that is not a finite position (the reader
+/// warns, naming the line): one such corner would make the whole frame NaN.
 fn drop_non_finite_triangles(vertices: &[Vertex], indices: &mut Vec<u32>) {
     let finite = |i: &u32| vertices[*i as usize].position.is_finite();
     if indices.iter().all(finite) {

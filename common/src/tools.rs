@@ -33,17 +33,6 @@ pub use crate::window::pixel::{Answer, GpuPixel, ReferenceWorker, Request};
 pub use crate::window::{create_window, GlWindowParts};
 pub use {glutin, glutin_winit, winit};
 
-/// [`crate::obj::load_obj`] with the fast reader alone: `Ok(None)` when the file is
-/// outside its subset. The tests check it against [`load_obj_with_tobj`].
-pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
-    crate::obj::load_obj_fast(path)
-}
-
-/// [`crate::obj::load_obj`] with tobj alone: what the fast reader is checked against.
-pub fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
-    crate::obj::load_obj_with_tobj(path)
-}
-
 /// The six faces of a cube-map folder, decoded and checked, without GL.
 pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
     crate::texture::read_cube_faces(folder)

@@ -1,12 +1,13 @@
-//! The geometry of the common subset of OBJ, line by line, giving exactly what tobj
-//! gives for it: `v`, `vt`, `vn`, and `f` cut into triangles ([`triangulate`]: the fan
-//! tobj makes, for a convex polygon), each mesh's vertices the
-//! distinct corners in order of first use. The caller reads the file, handles the other
-//! lines (materials, groups) and says where a mesh ends; `common::obj` does that.
+//! The lab's OBJ reader, line by line: `v` (with an optional `w` or colour), `vt`, `vn`,
+//! and `f` cut into triangles ([`triangulate`]), each mesh's vertices the distinct
+//! corners in order of first use. The caller reads the file, handles the other lines
+//! (materials, groups, warnings) and says where a mesh ends; `common::obj` does that.
 
 use glam::{Vec2, Vec3};
 
+mod numbers;
 mod triangulate;
+use numbers::{floats, parse_f32, resolve};
 pub use triangulate::{triangulate, MOST_CLIPPED_CORNERS};
 
 /// One vertex as uploaded: position, normal, texture coordinate.
@@ -30,26 +31,35 @@ pub struct Mesh {
     pub has_normals: bool,
 }
 
-/// A line that is not geometry, for the caller.
+/// A line read, with what the caller needs to know of it.
 #[derive(Debug, PartialEq)]
 pub enum Line<'a> {
-    /// Read here (geometry), or one tobj ignores (comments, `s`, …).
+    /// Read here (geometry), or one without meaning for the lab (comments, `s`, …).
     Done,
     /// `o` or `g`: a new mesh from the next face on.
     Group,
-    /// `mtllib`, with the rest of the line as tobj reads it.
+    /// `mtllib`, with the rest of the line.
     MaterialLibrary(&'a str),
     /// `usemtl`, with a non-empty name.
     UseMaterial(&'a str),
+    /// `v`, `vt` or `vn` (the key) read with a number that is not finite, kept for the
+    /// caller to leave out or replace.
+    NonFinite(&'static str),
+    /// `l`: a polyline, not drawn.
+    Polyline,
+    /// A face read, the first in its mesh whose corners and the mesh's earlier ones
+    /// differ in having a normal (those without get smooth ones).
+    MixedNormals,
 }
 
 /// Calls `each` with every line of `reader` and its number (from 1), without its "\n"
 /// or "\r\n" (as `BufRead::lines`) and, on the first line, without a UTF-8 byte-order
-/// mark. `Ok(None)` as soon as a line is not ASCII, holds a CR or a NUL, ends in a
-/// backslash, or `each` returns `None`.
+/// mark. `Ok(None)` as soon as `each` returns `None`, or a line is not UTF-8, holds a
+/// CR or a NUL, or ends in a backslash: the caller then reads the file as text, which
+/// warns, joins or refuses.
 pub fn read_lines(
     reader: &mut dyn std::io::BufRead,
-    each: &mut dyn FnMut(usize, &[u8]) -> Option<()>,
+    each: &mut dyn FnMut(usize, &str) -> Option<()>,
 ) -> std::io::Result<Option<()>> {
     let mut line = Vec::new();
     for number in 1.. {
@@ -62,11 +72,12 @@ pub fn read_lines(
         if number == 1 {
             text = text.strip_prefix("\u{feff}".as_bytes()).unwrap_or(text);
         }
-        // A CR inside (an old Mac file's line ends), a backslash continuation or a NUL
-        // (a binary file): for the caller's other reader, which joins or refuses.
         let continued = text.trim_ascii_end().ends_with(b"\\");
         let odd = text.iter().any(|&b| b == b'\r' || b == 0);
-        if !text.is_ascii() || odd || continued || each(number, text).is_none() {
+        let Ok(text) = std::str::from_utf8(text) else {
+            return Ok(None);
+        };
+        if odd || continued || each(number, text).is_none() {
             return Ok(None);
         }
     }
@@ -89,10 +100,11 @@ pub struct Geometry {
     material_id: Option<usize>,
     first_vertex: usize,
     indices: Vec<u32>,
-    /// `f` lines so far, points and lines included (tobj starts a mesh only after one).
+    /// `f` lines so far, points and lines included (a mesh starts only after one).
     faces: usize,
-    /// Whether the corners have a texture coordinate: all or none in a mesh.
-    shape: Option<bool>,
+    /// Whether the mesh's first corner had a normal, and whether a later one differed.
+    normal_shape: Option<bool>,
+    mixed: bool,
     /// Whether any corner of the mesh has a normal (the others get smooth ones).
     has_normals: bool,
     corners: Vec<Corner>,
@@ -109,40 +121,53 @@ pub struct Geometry {
 }
 
 impl Geometry {
-    /// One ASCII line without its end. `None`: outside the subset (tobj reads the file).
-    pub fn line<'a>(&mut self, text: &'a [u8]) -> Option<Line<'a>> {
-        // ASCII, checked: the same words as tobj's `split_whitespace`.
-        if text.contains(&0x0b) {
-            return None; // vertical tab: whitespace to tobj, not to split_ascii_whitespace
-        }
-        let text = std::str::from_utf8(text).ok()?;
-        let mut words = text.split_ascii_whitespace();
+    /// One line without its end. `None`: the line is broken (a number that does not
+    /// parse, a corner that names no data above it, …); the caller says what is wrong.
+    pub fn line<'a>(&mut self, text: &'a str) -> Option<Line<'a>> {
+        let mut words = text.split_whitespace();
         match words.next() {
             Some("v") => {
-                let position = floats::<3>(&mut words)?;
-                if words.next().is_some() || !position.iter().all(|p| p.is_finite()) {
-                    return None; // a w or colours, or a number to warn about: tobj's path
+                let mut position = floats::<3>(&mut words)?;
+                match (words.next(), words.next(), words.next(), words.next()) {
+                    (None, ..) => {}
+                    // A weight: the point is (x/w, y/w, z/w).
+                    (Some(w), None, ..) => {
+                        let w = parse_f32(w).filter(|w| *w != 0.0)?;
+                        position = position.map(|p| p / w);
+                    }
+                    (Some(_), Some(_), Some(_), None) => {} // a colour: not used
+                    _ => return None,
                 }
                 self.positions.push(Vec3::from(position));
+                if !position.iter().all(|p| p.is_finite()) {
+                    return Some(Line::NonFinite("v"));
+                }
             }
             Some("vt") => {
-                let tex_coord = floats::<2>(&mut words)?; // tobj ignores a third
-                if !tex_coord.iter().all(|t| t.is_finite()) {
-                    return None; // tobj reads it, and the warning names the line
-                }
+                let tex_coord = floats::<2>(&mut words)?; // a third (w) is not used
                 self.tex_coords.push(Vec2::from(tex_coord));
+                if !tex_coord.iter().all(|t| t.is_finite()) {
+                    return Some(Line::NonFinite("vt"));
+                }
             }
             Some("vn") => {
                 let normal = floats::<3>(&mut words)?;
-                if !normal.iter().all(|n| n.is_finite()) {
-                    return None;
-                }
                 self.normals.push(Vec3::from(normal));
+                if !normal.iter().all(|n| n.is_finite()) {
+                    return Some(Line::NonFinite("vn"));
+                }
             }
-            Some("f") => self.face(words)?,
-            Some("l") => return None,
+            Some("f") => {
+                let mixed = self.face(words)?;
+                return Some(if mixed {
+                    Line::MixedNormals
+                } else {
+                    Line::Done
+                });
+            }
+            Some("l") => return Some(Line::Polyline),
             Some("o") | Some("g") => return Some(Line::Group),
-            // tobj's own reading of the name.
+            // The rest of the line: a file name may hold spaces.
             Some("mtllib") => {
                 let name = text.split_once(' ').unwrap_or_default().1.trim();
                 return Some(Line::MaterialLibrary(name));
@@ -150,11 +175,11 @@ impl Geometry {
             Some("usemtl") => {
                 let name = text.split_once(' ').unwrap_or_default().1.trim();
                 if name.is_empty() {
-                    return None; // tobj's error
+                    return None;
                 }
                 return Some(Line::UseMaterial(name));
             }
-            // Comments, `s` and anything else tobj ignores.
+            // Comments, `s` and anything else the lab does not draw.
             _ => {}
         }
         Some(Line::Done)
@@ -181,18 +206,21 @@ impl Geometry {
         (self.vertices, self.meshes)
     }
 
-    fn face<'a>(&mut self, words: impl Iterator<Item = &'a str>) -> Option<()> {
+    /// `None`: broken. `Some(true)`: the first face of the mesh to mix normals and none.
+    fn face<'a>(&mut self, words: impl Iterator<Item = &'a str>) -> Option<bool> {
         self.corners.clear();
+        let mixed_before = self.mixed;
         for word in words {
             let corner = self.corner(word)?;
             self.corners.push(corner);
         }
         if self.corners.is_empty() {
-            return None; // tobj's error
+            return None;
         }
         self.faces += 1;
+        let newly_mixed = self.mixed && !mixed_before;
         if self.corners.len() < 3 {
-            return Some(()); // a point or a line: ignored, as the loader asks tobj to
+            return Some(newly_mixed); // a point or a line: not drawn
         }
         // The corners' vertices in order of first use, then the triangles over them.
         let corners = std::mem::take(&mut self.corners);
@@ -215,10 +243,11 @@ impl Geometry {
         }
         self.corners = corners;
         self.polygon_vertices = vertices;
-        Some(())
+        Some(newly_mixed)
     }
 
-    /// `v`, `v/vt`, `v//vn` or `v/vt/vn`, each index from 1 or negative from the end.
+    /// `v`, `v/vt`, `v//vn` or `v/vt/vn`, each index from 1 or negative from the end,
+    /// naming data on the lines above.
     fn corner(&mut self, word: &str) -> Option<Corner> {
         let mut parts = word.as_bytes().split(|&b| b == b'/');
         let v = resolve(parts.next()?, self.positions.len())?;
@@ -233,15 +262,14 @@ impl Geometry {
         if parts.next().is_some() {
             return None;
         }
-        let shape = vt != MISSING;
-        self.has_normals |= vn != MISSING;
-        // tobj lines up a mesh's texture coordinates only when every corner has one or
-        // none does.
-        (*self.shape.get_or_insert(shape) == shape).then_some((v, vt, vn))
+        let has_normal = vn != MISSING;
+        self.has_normals |= has_normal;
+        self.mixed |= *self.normal_shape.get_or_insert(has_normal) != has_normal;
+        Some((v, vt, vn))
     }
 
     /// The mesh's vertex for a corner: a new one the first time it is used (so vertices
-    /// come in order of first use, as tobj makes them).
+    /// come in order of first use).
     fn vertex(&mut self, (v, vt, vn): Corner) -> u32 {
         let first = self.first_vertex as u32;
         if self.last_vertex_at.len() <= v as usize {
@@ -281,138 +309,8 @@ impl Geometry {
         });
         self.first_vertex = self.vertices.len();
         self.faces = 0;
-        self.shape = None;
+        self.normal_shape = None;
+        self.mixed = false;
         self.has_normals = false;
-    }
-}
-
-/// The first `N` words as numbers, parsed as tobj parses them.
-fn floats<'a, const N: usize>(words: &mut impl Iterator<Item = &'a str>) -> Option<[f32; N]> {
-    let mut values = [0.0; N];
-    for value in &mut values {
-        *value = parse_f32(words.next()?)?;
-    }
-    Some(values)
-}
-
-/// `text` as an `f32`, exactly as `str::parse` gives it (tobj's parse), in a fifth of the
-/// time for what exporters write. A plain decimal of at most 9 digits whose digits make
-/// an integer up to 2^24 takes Clinger's fast path: that integer and the power of ten
-/// are both exact in `f32`, so the one division rounds correctly. Anything else is
-/// handed to `str::parse`.
-fn parse_f32(text: &str) -> Option<f32> {
-    const POWERS_OF_TEN: [f32; 10] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9];
-    let bytes = text.as_bytes();
-    let (negative, digits) = match bytes.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        _ => (false, bytes),
-    };
-    let (mut integer, mut count, mut decimals, mut point) = (0u32, 0, 0, false);
-    for &byte in digits {
-        match byte {
-            b'0'..=b'9' if count < 9 => {
-                integer = integer * 10 + (byte - b'0') as u32;
-                count += 1;
-                decimals += point as usize;
-            }
-            b'.' if !point => point = true,
-            _ => return text.parse().ok(),
-        }
-    }
-    if count == 0 || integer > 1 << 24 {
-        return text.parse().ok();
-    }
-    let value = integer as f32 / POWERS_OF_TEN[decimals];
-    Some(if negative { -value } else { value })
-}
-
-/// An OBJ index (from 1, or negative counting back from the end) as an index into the
-/// `count` items read so far; `None` for 0 or an item not (yet) defined. Digits with an
-/// optional sign, as `isize::from_str` (tobj's parse) takes them.
-fn resolve(text: &[u8], count: usize) -> Option<u32> {
-    let (negative, digits) = match text.split_first()? {
-        (b'-', rest) => (true, rest),
-        (b'+', rest) => (false, rest),
-        _ => (false, text),
-    };
-    if digits.is_empty() || digits.len() > 18 {
-        return None;
-    }
-    let mut number = 0i64;
-    for &digit in digits {
-        if !digit.is_ascii_digit() {
-            return None;
-        }
-        number = number * 10 + (digit - b'0') as i64;
-    }
-    let index = if negative {
-        count as i64 - number
-    } else {
-        number - 1
-    };
-    (0..count as i64).contains(&index).then_some(index as u32)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::parse_f32;
-
-    #[test]
-    fn numbers_parse_exactly_as_str_parse_does() {
-        let mut cases: Vec<String> = [
-            "0",
-            "-0",
-            "1",
-            "-1.5",
-            "0.616580",
-            "-0.754090",
-            "1.",
-            ".5",
-            "-.5",
-            ".",
-            "-",
-            "",
-            "+1.5",
-            "1e5",
-            "1.5e-3",
-            "inf",
-            "NaN",
-            "16777216",
-            "16777217",
-            "0.16777217",
-            "123456789",
-            "1234567890",
-            "0.000000001",
-            "1.2.3",
-            "--1",
-            "1-",
-            "99999999.9",
-        ]
-        .map(String::from)
-        .to_vec();
-        // Pseudo-random decimals of 1 to 9 digits with the point anywhere.
-        let mut seed = 12345u64;
-        for _ in 0..200_000 {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let digits = 1 + (seed >> 60) as usize % 9;
-            let mut text = format!("{:09}", (seed >> 20) % 1_000_000_000)[9 - digits..].to_string();
-            let point = (seed >> 8) as usize % (digits + 1);
-            text.insert(point, '.');
-            if seed & 1 == 1 {
-                text.insert(0, '-');
-            }
-            cases.push(text);
-        }
-        for text in &cases {
-            let expected = text.parse::<f32>().ok();
-            let got = parse_f32(text);
-            assert_eq!(
-                got.map(f32::to_bits),
-                expected.map(f32::to_bits),
-                "`{text}`"
-            );
-        }
     }
 }

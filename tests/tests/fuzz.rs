@@ -11,7 +11,6 @@ use common::glam::Vec3;
 use common::obj::{load_obj, ObjData};
 use common::settings::Settings;
 use common::settings_file;
-use common::tools::load_obj_with_tobj;
 use proptest::prelude::*;
 use tests::scratch_dir;
 
@@ -152,13 +151,11 @@ fn check_model(data: &ObjData, path: &Path) {
 
 fn read_model(path: &Path, obj: &str) {
     fs::write(path, obj).unwrap();
-    for result in [load_obj(path), load_obj_with_tobj(path)] {
-        match result {
-            Ok(data) => check_model(&data, path),
-            Err(e) => {
-                let message = format!("{e:#}");
-                assert!(message.contains(&*path.to_string_lossy()), "{message}");
-            }
+    match load_obj(path) {
+        Ok(data) => check_model(&data, path),
+        Err(e) => {
+            let message = format!("{e:#}");
+            assert!(message.contains(&*path.to_string_lossy()), "{message}");
         }
     }
 }
@@ -218,11 +215,9 @@ proptest! {
         fs::write(dir.join("lib2.mtl"), "newmtl blue\nKd 0 0 1\n").unwrap();
         let path = dir.join("odd.obj");
         fs::write(&path, &obj).unwrap();
-        for result in [load_obj(&path), load_obj_with_tobj(&path)] {
-            match result {
-                Ok(data) => check_model(&data, &path),
-                Err(e) => assert!(format!("{e:#}").contains("odd.obj"), "{e:#}"),
-            }
+        match load_obj(&path) {
+            Ok(data) => check_model(&data, &path),
+            Err(e) => assert!(format!("{e:#}").contains("odd.obj"), "{e:#}"),
         }
     }
 
@@ -231,11 +226,9 @@ proptest! {
         let dir = scratch_dir("fuzz_bytes");
         let path = dir.join("bytes.obj");
         fs::write(&path, &bytes).unwrap();
-        for result in [load_obj(&path), load_obj_with_tobj(&path)] {
-            match result {
-                Ok(data) => check_model(&data, &path),
-                Err(e) => assert!(format!("{e:#}").contains("bytes.obj")),
-            }
+        match load_obj(&path) {
+            Ok(data) => check_model(&data, &path),
+            Err(e) => assert!(format!("{e:#}").contains("bytes.obj")),
         }
     }
 

@@ -2,7 +2,6 @@
 //! `mtllib`, polylines, duplicate materials, non-convex polygons, Latin-1 names,
 //! CR-only line ends and backslash continuations; models that would draw nothing; and
 //! shaders that would crash the compiler or whose `#line` points past the file.
-//! Both OBJ readers (the fast one and tobj's) must agree on each.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -12,7 +11,7 @@ use common::glam::{Vec2, Vec3};
 use common::headless::HeadlessContext;
 use common::obj::{load_obj, ObjData};
 use common::settings::CLEAR_COLOUR;
-use common::tools::{load_obj_with_tobj, load_program};
+use common::tools::load_program;
 use common::{lab, shader, Lab, Options};
 use tests::{render_float, scratch_dir};
 
@@ -24,14 +23,8 @@ fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
     path
 }
 
-/// The model by both readers, which must agree.
 fn load(path: &Path) -> ObjData {
-    let data = load_obj(path).unwrap();
-    let tobj = load_obj_with_tobj(path).unwrap();
-    assert_eq!(data.vertices, tobj.vertices, "{}", path.display());
-    assert_eq!(data.indices, tobj.indices, "{}", path.display());
-    assert_eq!(data.materials, tobj.materials, "{}", path.display());
-    data
+    load_obj(path).unwrap_or_else(|e| panic!("{e:#}"))
 }
 
 fn warnings(data: &ObjData) -> String {

@@ -1,51 +1,52 @@
-//! What tobj does not say: the line of an error, numbers that are not finite, a
-//! `usemtl` naming no material, corners that mix normals and none. Only files the fast
-//! reader hands to tobj are scanned, so the common files pay nothing.
+//! What the reader says of a file: what is wrong with a line it cannot read, a
+//! `usemtl` naming no material, and the logical lines of a file with odd line ends.
 
 use std::borrow::Cow;
 use std::collections::HashSet;
 use std::path::Path;
 
-/// The first line tobj could have failed on, as `file:line: what (the line)`, or the
-/// file and tobj's own words when no line is to blame.
-pub(super) fn locate_error(path: &Path, text: &str, error: &tobj::LoadError) -> String {
-    let mut counts = [0usize; 3]; // v, vt, vn so far
+/// What is wrong with line `number` (from 1), which the reader could not read, as
+/// `file:line: what (the line)`.
+pub(super) fn describe(path: &Path, text: &str, number: usize) -> String {
+    let mut counts = [0usize; 3]; // v, vt, vn above the line
     let totals = count_data(text);
-    for (index, line) in text.lines().enumerate() {
-        let mut words = line.split_whitespace();
-        let key = words.next();
-        let values: Vec<&str> = words.collect();
-        let problem = match key {
-            Some("v") | Some("vn") => {
-                let k = if key == Some("v") { 0 } else { 2 };
-                counts[k] += 1;
-                (values.len() < 3 || values.iter().any(|v| v.parse::<f32>().is_err()))
-                    .then(|| format!("`{}` takes 3 numbers", key.unwrap()))
-            }
-            Some("vt") => {
-                counts[1] += 1;
-                (values.is_empty() || values.iter().any(|v| v.parse::<f32>().is_err()))
-                    .then(|| "`vt` takes 2 numbers".to_string())
-            }
-            Some("f") if values.is_empty() => Some("a face needs 3 or more corners".to_string()),
-            Some("f") => values
-                .iter()
-                .find_map(|corner| corner_problem(corner, &counts, &totals)),
-            Some("usemtl") if line.trim() == "usemtl" => {
-                Some("`usemtl` needs a material name".to_string())
-            }
-            _ => None,
-        };
-        if let Some(problem) = problem {
-            return format!(
-                "{}:{}: {problem} (`{}`)",
-                path.display(),
-                index + 1,
-                line.trim()
-            );
+    let line = text.lines().nth(number - 1).unwrap_or("");
+    for line in text.lines().take(number - 1) {
+        match line.split_whitespace().next() {
+            Some("v") => counts[0] += 1,
+            Some("vt") => counts[1] += 1,
+            Some("vn") => counts[2] += 1,
+            _ => {}
         }
     }
-    format!("{}: {error}", path.display())
+    let mut words = line.split_whitespace();
+    let key = words.next();
+    let values: Vec<&str> = words.collect();
+    let not_numbers = |values: &[&str]| values.iter().any(|v| v.parse::<f32>().is_err());
+    let problem = match key {
+        Some("v") if values.len() < 3 || not_numbers(&values[..3]) => {
+            "`v` takes 3 numbers".to_string()
+        }
+        Some("v") if values.len() == 4 => format!(
+            "`v`'s 4th number (w) divides the position, so it must be a number other than \
+             0, not `{}`; give 1, or only x y z",
+            values[3]
+        ),
+        Some("v") => format!(
+            "`v` takes 3 numbers (x y z), 4 (and w) or 6 (and a colour), not {}",
+            values.len()
+        ),
+        Some("vn") => "`vn` takes 3 numbers".to_string(),
+        Some("vt") => "`vt` takes 2 numbers".to_string(),
+        Some("f") if values.is_empty() => "a face needs 3 or more corners".to_string(),
+        Some("f") => values
+            .iter()
+            .find_map(|corner| corner_problem(corner, &counts, &totals))
+            .unwrap_or_else(|| "this face cannot be read".to_string()),
+        Some("usemtl") => "`usemtl` needs a material name".to_string(),
+        _ => "this line cannot be read".to_string(),
+    };
+    format!("{}:{number}: {problem} (`{}`)", path.display(), line.trim())
 }
 
 fn count_data(text: &str) -> [usize; 3] {
@@ -78,13 +79,20 @@ fn corner_problem(corner: &str, so_far: &[usize; 3], totals: &[usize; 3]) -> Opt
         let Ok(number) = part.parse::<i64>() else {
             return Some(format!("corner `{corner}`: `{part}` is not a whole number"));
         };
+        let name = NAMES[k];
+        if number > 0 && number as usize <= totals[k] && number as usize > so_far[k] {
+            return Some(format!(
+                "corner `{corner}` refers to `{name}` number {number}, which comes further \
+                 down; a face can use only the `{name}` lines above it ({} here)",
+                so_far[k]
+            ));
+        }
         let in_range = match number {
             0 => false,
             n if n > 0 => n as usize <= totals[k],
             n => n.unsigned_abs() as usize <= so_far[k],
         };
         if !in_range {
-            let name = NAMES[k];
             return Some(format!(
                 "corner `{corner}` refers to `{name}` number {number}, but the file has {} `{name}` line{} (indices count from 1, or back from -1)",
                 totals[k],
@@ -93,82 +101,6 @@ fn corner_problem(corner: &str, so_far: &[usize; 3], totals: &[usize; 3]) -> Opt
         }
     }
     None
-}
-
-/// Warnings for what tobj took silently: data lines with numbers that are not finite,
-/// `usemtl` lines naming no loaded material, and meshes whose corners mix normals and
-/// none (tobj gives those corners another corner's normal). `libraries` holds the
-/// names each `mtllib` line gave, in order; `None` when one could not be read (its own
-/// warning covers the `usemtl` lines).
-pub(super) fn warnings(
-    path: &Path,
-    text: &str,
-    libraries: Option<&Vec<Vec<String>>>,
-) -> Vec<String> {
-    let mut warnings = Vec::new();
-    let mut libraries = libraries.map(|l| l.iter());
-    let mut known: HashSet<&str> = HashSet::new();
-    let mut warned: HashSet<&str> = HashSet::new();
-    let mut non_finite = Vec::new();
-    let mut mixed_reported = false;
-    let mut shape: Option<bool> = None;
-    for (index, line) in text.lines().enumerate() {
-        let number = index + 1;
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some(key @ ("v" | "vt" | "vn")) => {
-                let bad = words.any(|w| w.parse::<f32>().is_ok_and(|v| !v.is_finite()));
-                if bad {
-                    non_finite.push((number, key));
-                }
-            }
-            Some("mtllib") => {
-                if let Some(names) = libraries.as_mut().and_then(Iterator::next) {
-                    known.extend(names.iter().map(String::as_str));
-                }
-            }
-            Some("usemtl") => {
-                let name = line.trim_start()["usemtl".len()..].trim();
-                let unknown = !name.is_empty() && !known.contains(name);
-                // Once per name: a file may switch to it thousands of times.
-                if libraries.is_some() && unknown && warned.insert(name) {
-                    warnings.push(unknown_material(path, number, name, &known));
-                }
-                shape = None;
-            }
-            Some("o" | "g") => shape = None,
-            Some("f") => {
-                for corner in words {
-                    let has_normal = corner.split('/').nth(2).is_some_and(|n| !n.is_empty());
-                    if *shape.get_or_insert(has_normal) != has_normal && !mixed_reported {
-                        warnings.push(format!(
-                            "warning: {}:{number}: some corners of this mesh have normals and some not; \
-                             give every corner of a mesh a normal (v//vn), or none",
-                            path.display()
-                        ));
-                        mixed_reported = true;
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    if let Some(&(first, key)) = non_finite.first() {
-        let more = match non_finite.len() {
-            1 => String::new(),
-            n => format!(" (and {} more lines)", n - 1),
-        };
-        let what = match key {
-            "v" => "faces using these positions are left out",
-            "vn" => "smooth normals are used instead",
-            _ => "0 is used instead",
-        };
-        warnings.push(format!(
-            "warning: {}:{first}: `{key}` has a number that is not finite{more}; {what}",
-            path.display()
-        ));
-    }
-    warnings
 }
 
 /// `usemtl` naming a material no library has, with the closest name there is.

@@ -1,10 +1,10 @@
 //! Material libraries: read as a capped regular file, checked line by line, then parsed
-//! by tobj. The checks give the MTL format's own meaning to lines tobj would panic on or
-//! reject whole (`Kd 0.5` is 0.5 0.5 0.5), and turn a bad number into a warning naming
-//! the line, the material's other values kept.
+//! by tobj (the one MTL reader; the lab's checks are on top of it, not beside it). The
+//! checks give the MTL format's own meaning to lines tobj would panic on or reject whole
+//! (`Kd 0.5` is 0.5 0.5 0.5), and turn a bad number into a warning naming the line, the
+//! material's other values kept.
 
 use std::collections::HashMap;
-use std::panic::AssertUnwindSafe;
 use std::path::Path;
 
 use anyhow::{anyhow, Result};
@@ -25,20 +25,16 @@ pub(super) fn load(path: &Path) -> Result<Library> {
     let text = super::logical_lines(&text);
     let (checked, mut warnings) = check(path, &text);
     warnings.splice(0..0, not_utf8);
-    let parsed = std::panic::catch_unwind(AssertUnwindSafe(|| {
-        tobj::load_mtl_buf(&mut checked.as_bytes())
-    }));
-    match parsed {
-        Ok(Ok((materials, ids))) => Ok(Library {
+    // tobj panics on `Ka`, `Kd`, `Ks` or `Ke` with fewer than 3 numbers (its
+    // `parse_float3` unwraps a 3-element conversion); `check` rewrites every such line
+    // as 3 numbers or leaves it out, so no text it gives tobj can do that.
+    match tobj::load_mtl_buf(&mut checked.as_bytes()) {
+        Ok((materials, ids)) => Ok(Library {
             materials,
             ids: ids.into_iter().collect(),
             warnings,
         }),
-        Ok(Err(e)) => Err(anyhow!("{}: {e}", path.display())),
-        Err(_) => Err(anyhow!(
-            "{}: the material reader failed on this file",
-            path.display()
-        )),
+        Err(e) => Err(anyhow!("{}: {e}", path.display())),
     }
 }
 

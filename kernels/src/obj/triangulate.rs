@@ -1,4 +1,4 @@
-//! Polygons into triangles: a fan, as tobj makes, for the convex polygons that nearly
+//! Polygons into triangles: a fan for the convex polygons that nearly
 //! every file holds, and ear clipping for the others, which a fan fills wrongly (an L
 //! or a star drawn over its own notches).
 

@@ -11,7 +11,8 @@ use common::texture;
 
 use super::stats::{status_kb, Summary};
 
-/// Which loader a child runs: `load_obj`, or the previous one (tobj alone).
+/// Which loader a child runs: `load_obj`, or the previous one (tobj alone, in
+/// `previous`).
 #[derive(Clone, Copy, PartialEq)]
 pub enum ObjLoader {
     Current,
@@ -21,9 +22,17 @@ pub enum ObjLoader {
 /// The child's side: `bench --load-obj PATH` (or `--load-obj-tobj PATH`) loads the file
 /// and prints one line of `key=value` numbers for the parent.
 pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
-    let load = |path: &Path| match loader {
-        ObjLoader::Current => common::obj::load_obj(path),
-        ObjLoader::Previous => common::tools::load_obj_with_tobj(path),
+    // Triangles, vertices and the bytes of vertex and index data.
+    let load = |path: &Path| -> Result<(usize, usize, usize)> {
+        match loader {
+            ObjLoader::Current => {
+                let data = common::obj::load_obj(path)?;
+                let bytes = std::mem::size_of_val(data.vertices.as_slice())
+                    + std::mem::size_of_val(data.indices.as_slice());
+                Ok((data.triangle_count(), data.vertices.len(), bytes))
+            }
+            ObjLoader::Previous => super::previous::load_obj(path),
+        }
     };
     // A tiny model first, so the loader's code is paged in and only its data is counted.
     let warm_up = std::env::temp_dir().join(format!("bench-warm-up-{}", std::process::id()));
@@ -36,16 +45,11 @@ pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
 
     let resident_before = status_kb("VmRSS").unwrap_or(0);
     let start = Instant::now();
-    let data = load(path)?;
+    let (triangles, vertices, data_bytes) = load(path)?;
     let seconds = start.elapsed().as_secs_f64();
     let peak = status_kb("VmHWM").unwrap_or(0);
-    let vertex_bytes = std::mem::size_of_val(data.vertices.as_slice());
-    let index_bytes = std::mem::size_of_val(data.indices.as_slice());
     println!(
-        "seconds={seconds} triangles={} vertices={} data_bytes={} rss_before_kb={resident_before} peak_kb={peak}",
-        data.triangle_count(),
-        data.vertices.len(),
-        vertex_bytes + index_bytes,
+        "seconds={seconds} triangles={triangles} vertices={vertices} data_bytes={data_bytes} rss_before_kb={resident_before} peak_kb={peak}",
     );
     Ok(())
 }
