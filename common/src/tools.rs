@@ -6,7 +6,6 @@ use std::path::Path;
 use anyhow::Result;
 
 use crate::model::Model;
-use crate::obj::ObjData;
 use crate::reload::ShaderReloader;
 use crate::shader::{build_program, read_source, Program};
 

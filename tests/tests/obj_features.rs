@@ -294,3 +294,64 @@ fn a_size_too_large_says_so() {
         "{error}"
     );
 }
+
+#[test]
+fn weights_colours_and_mixed_corners_are_read_and_broken_lines_named() {
+    let dir = scratch_dir("features_vertex_forms");
+    // A weight divides the position; MeshLab-style colours are read past; one face
+    // with texture coordinates and one without, in one mesh; a corner without a normal.
+    let obj = "v 0 0 0 1\nv 2 0 0 2\nv 0 1 0 0.2 0.4 0.6\nv 0 0 1\nvt 0.5 0.25\nvn 0 0 1\n\
+               f 1/1/1 2/1/1 3/1/1\nf 1 3 4\n";
+    let data = load(&write(&dir, "forms.obj", obj));
+    assert_eq!(data.triangle_count(), 2);
+    assert_eq!(
+        data.aabb_max,
+        Vec3::new(1.0, 1.0, 1.0),
+        "`v 2 0 0 2` is (1, 0, 0)"
+    );
+    let corner = |triangle: usize, k: usize| data.vertices[data.indices[3 * triangle + k] as usize];
+    assert_eq!(corner(0, 1).tex_coord, Vec2::new(0.5, 0.25));
+    assert_eq!(corner(1, 2).tex_coord, Vec2::ZERO, "no `vt`: 0, 0");
+    assert_eq!(corner(0, 0).normal, Vec3::Z);
+    let n = corner(1, 2).normal;
+    assert!(
+        (n - Vec3::X).length() < 1e-5,
+        "a smooth normal, the face's own: {n}"
+    );
+    let said = warnings(&data);
+    assert!(
+        said.contains("forms.obj:8:") && said.contains("normals and some not"),
+        "{said}"
+    );
+
+    let error =
+        |name: &str, text: &str| format!("{:#}", load_obj(&write(&dir, name, text)).unwrap_err());
+    let e = error("w0.obj", "v 0 0 0\nv 1 0 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert!(
+        e.contains("w0.obj:2:") && e.contains("(w)") && e.contains("`0`"),
+        "{e}"
+    );
+    let e = error("five.obj", "v 0 0 0 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert!(e.contains("five.obj:1:") && e.contains("not 5"), "{e}");
+    let e = error("later.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n");
+    assert!(
+        e.contains("later.obj:3:") && e.contains("`v` number 3") && e.contains("further down"),
+        "{e}"
+    );
+    let e = error(
+        "vt.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5\nf 1/1 2/1 3/1\n",
+    );
+    assert!(
+        e.contains("vt.obj:4:") && e.contains("`vt` takes 2 numbers"),
+        "{e}"
+    );
+    let e = error(
+        "back.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/-2 2/1 3/1\n",
+    );
+    assert!(
+        e.contains("back.obj:5:") && e.contains("`vt` number -2"),
+        "{e}"
+    );
+}
