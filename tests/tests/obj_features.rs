@@ -2,7 +2,6 @@
 //! `mtllib`, polylines, duplicate materials, non-convex polygons, Latin-1 names,
 //! CR-only line ends and backslash continuations; models that would draw nothing; and
 //! shaders that would crash the compiler or whose `#line` points past the file.
-//! Both OBJ readers (the fast one and tobj's) must agree on each.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -15,7 +14,7 @@ use lab_render::shader;
 use lab_render::Lab;
 use lab_scene::obj::{load_obj, ObjData};
 use lab_scene::settings::CLEAR_COLOUR;
-use lab_testkit::{load_obj_with_tobj, load_program};
+use lab_testkit::load_program;
 use tests::{render_float, scratch_dir};
 
 const TRIANGLE: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 0.5 0\nvt 0 0.25\n";
@@ -26,14 +25,8 @@ fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
     path
 }
 
-/// The model by both readers, which must agree.
 fn load(path: &Path) -> ObjData {
-    let data = load_obj(path).unwrap();
-    let tobj = load_obj_with_tobj(path).unwrap();
-    assert_eq!(data.vertices, tobj.vertices, "{}", path.display());
-    assert_eq!(data.indices, tobj.indices, "{}", path.display());
-    assert_eq!(data.materials, tobj.materials, "{}", path.display());
-    data
+    load_obj(path).unwrap_or_else(|e| panic!("{e:#}"))
 }
 
 fn warnings(data: &ObjData) -> String {
@@ -310,5 +303,66 @@ fn a_size_too_large_says_so() {
     assert!(
         error.contains("too large") && error.contains("99999999999"),
         "{error}"
+    );
+}
+
+#[test]
+fn weights_colours_and_mixed_corners_are_read_and_broken_lines_named() {
+    let dir = scratch_dir("features_vertex_forms");
+    // A weight divides the position; MeshLab-style colours are read past; one face
+    // with texture coordinates and one without, in one mesh; a corner without a normal.
+    let obj = "v 0 0 0 1\nv 2 0 0 2\nv 0 1 0 0.2 0.4 0.6\nv 0 0 1\nvt 0.5 0.25\nvn 0 0 1\n\
+               f 1/1/1 2/1/1 3/1/1\nf 1 3 4\n";
+    let data = load(&write(&dir, "forms.obj", obj));
+    assert_eq!(data.triangle_count(), 2);
+    assert_eq!(
+        data.aabb_max,
+        Vec3::new(1.0, 1.0, 1.0),
+        "`v 2 0 0 2` is (1, 0, 0)"
+    );
+    let corner = |triangle: usize, k: usize| data.vertices[data.indices[3 * triangle + k] as usize];
+    assert_eq!(corner(0, 1).tex_coord, Vec2::new(0.5, 0.25));
+    assert_eq!(corner(1, 2).tex_coord, Vec2::ZERO, "no `vt`: 0, 0");
+    assert_eq!(corner(0, 0).normal, Vec3::Z);
+    let n = corner(1, 2).normal;
+    assert!(
+        (n - Vec3::X).length() < 1e-5,
+        "a smooth normal, the face's own: {n}"
+    );
+    let said = warnings(&data);
+    assert!(
+        said.contains("forms.obj:8:") && said.contains("normals and some not"),
+        "{said}"
+    );
+
+    let error =
+        |name: &str, text: &str| format!("{:#}", load_obj(&write(&dir, name, text)).unwrap_err());
+    let e = error("w0.obj", "v 0 0 0\nv 1 0 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert!(
+        e.contains("w0.obj:2:") && e.contains("(w)") && e.contains("`0`"),
+        "{e}"
+    );
+    let e = error("five.obj", "v 0 0 0 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert!(e.contains("five.obj:1:") && e.contains("not 5"), "{e}");
+    let e = error("later.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n");
+    assert!(
+        e.contains("later.obj:3:") && e.contains("`v` number 3") && e.contains("further down"),
+        "{e}"
+    );
+    let e = error(
+        "vt.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5\nf 1/1 2/1 3/1\n",
+    );
+    assert!(
+        e.contains("vt.obj:4:") && e.contains("`vt` takes 2 numbers"),
+        "{e}"
+    );
+    let e = error(
+        "back.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/-2 2/1 3/1\n",
+    );
+    assert!(
+        e.contains("back.obj:5:") && e.contains("`vt` number -2"),
+        "{e}"
     );
 }

@@ -8,7 +8,6 @@ use anyhow::Result;
 use lab_render::model::Model;
 use lab_render::reload::ShaderReloader;
 use lab_render::shader::{build_program, read_source, Program};
-use lab_scene::obj::ObjData;
 
 /// llvmpipe's quicker, less optimised shader compiles (LLVM -O0, 128-bit vectors): a
 /// saved shader shows sooner and every frame costs more. The window keeps the driver's
@@ -32,17 +31,6 @@ pub use lab_window::window::pixel::{Answer, GpuPixel, ReferenceWorker, Request};
 /// bare window loop; `glutin_winit::ApiPreference::PreferEgl` asks for EGL even on X11.
 pub use lab_window::window::{create_window, GlWindowParts};
 pub use {glutin, glutin_winit, winit};
-
-/// [`lab_scene::obj::load_obj`] with the fast reader alone: `Ok(None)` when the file is
-/// outside its subset. The tests check it against [`load_obj_with_tobj`].
-pub fn load_obj_fast(path: &Path) -> Result<Option<ObjData>> {
-    lab_scene::obj::load_obj_fast(path)
-}
-
-/// [`lab_scene::obj::load_obj`] with tobj alone: what the fast reader is checked against.
-pub fn load_obj_with_tobj(path: &Path) -> Result<ObjData> {
-    lab_scene::obj::load_obj_with_tobj(path)
-}
 
 /// The six faces of a cube-map folder, decoded and checked, without GL.
 pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {

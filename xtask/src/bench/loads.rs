@@ -11,7 +11,8 @@ use lab_render::texture;
 
 use super::stats::{status_kb, Summary};
 
-/// Which loader a child runs: `load_obj`, or the previous one (tobj alone).
+/// Which loader a child runs: `load_obj`, or the previous one (tobj alone, in
+/// `previous`).
 #[derive(Clone, Copy, PartialEq)]
 pub enum ObjLoader {
     Current,
@@ -21,9 +22,17 @@ pub enum ObjLoader {
 /// The child's side: `bench --load-obj PATH` (or `--load-obj-tobj PATH`) loads the file
 /// and prints one line of `key=value` numbers for the parent.
 pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
-    let load = |path: &Path| match loader {
-        ObjLoader::Current => lab_scene::obj::load_obj(path),
-        ObjLoader::Previous => lab_testkit::load_obj_with_tobj(path),
+    // Triangles, vertices and the bytes of vertex and index data.
+    let load = |path: &Path| -> Result<(usize, usize, usize)> {
+        match loader {
+            ObjLoader::Current => {
+                let data = lab_scene::obj::load_obj(path)?;
+                let bytes = std::mem::size_of_val(data.vertices.as_slice())
+                    + std::mem::size_of_val(data.indices.as_slice());
+                Ok((data.triangle_count(), data.vertices.len(), bytes))
+            }
+            ObjLoader::Previous => super::previous::load_obj(path),
+        }
     };
     // A tiny model first, so the loader's code is paged in and only its data is counted.
     let warm_up = std::env::temp_dir().join(format!("bench-warm-up-{}", std::process::id()));
@@ -36,16 +45,11 @@ pub fn child_load_obj(path: &Path, loader: ObjLoader) -> Result<()> {
 
     let resident_before = status_kb("VmRSS").unwrap_or(0);
     let start = Instant::now();
-    let data = load(path)?;
+    let (triangles, vertices, data_bytes) = load(path)?;
     let seconds = start.elapsed().as_secs_f64();
     let peak = status_kb("VmHWM").unwrap_or(0);
-    let vertex_bytes = std::mem::size_of_val(data.vertices.as_slice());
-    let index_bytes = std::mem::size_of_val(data.indices.as_slice());
     println!(
-        "seconds={seconds} triangles={} vertices={} data_bytes={} rss_before_kb={resident_before} peak_kb={peak}",
-        data.triangle_count(),
-        data.vertices.len(),
-        vertex_bytes + index_bytes,
+        "seconds={seconds} triangles={triangles} vertices={vertices} data_bytes={data_bytes} rss_before_kb={resident_before} peak_kb={peak}",
     );
     Ok(())
 }
@@ -143,10 +147,8 @@ pub fn measure_cube_map(
     for _ in 0..runs {
         let start = Instant::now();
         let cube_map = super::previous::load_cube_map(gl, folder)?;
-        // SAFETY: glFinish takes no arguments; the context is current on this thread.
         unsafe { gl.finish() };
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
-        // SAFETY: made just above on this context, and not used again.
         unsafe { gl.delete_texture(cube_map) };
         let start = Instant::now();
         let faces = lab_testkit::read_cube_faces(folder)?;
@@ -154,10 +156,8 @@ pub fn measure_cube_map(
         drop(faces);
         let start = Instant::now();
         let cube_map = texture::load_cube_map(gl, folder)?;
-        // SAFETY: glFinish takes no arguments; the context is current on this thread.
         unsafe { gl.finish() };
         load.push(start.elapsed().as_secs_f64() * 1000.0);
-        // SAFETY: made just above on this context, and not used again.
         unsafe { gl.delete_texture(cube_map) };
     }
     Ok(CubeMapResult {
