@@ -8,4 +8,5 @@ pub fn step() -> Step {
         "2. Incoming direct light",
         shader_path!("shaders/fragment.glsl"),
     )
+    .after(step01_basic::step)
 }

@@ -8,4 +8,5 @@ pub fn step() -> Step {
         "3. Diffuse Lambertian reflection",
         shader_path!("shaders/fragment.glsl"),
     )
+    .after(step02_incoming::step)
 }

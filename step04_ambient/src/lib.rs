@@ -8,4 +8,5 @@ pub fn step() -> Step {
         "4. Ambient light",
         shader_path!("shaders/fragment.glsl"),
     )
+    .after(step03_lambert::step)
 }

@@ -8,4 +8,5 @@ pub fn step() -> Step {
         "5. Specular lighting, part 1",
         shader_path!("shaders/fragment.glsl"),
     )
+    .after(step04_ambient::step)
 }

@@ -8,4 +8,5 @@ pub fn step() -> Step {
         "6. Normalizing the Blinn-Phong BRDF",
         shader_path!("shaders/fragment.glsl"),
     )
+    .after(step05_specular::step)
 }

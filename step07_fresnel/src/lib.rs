@@ -8,4 +8,5 @@ pub fn step() -> Step {
         "7. Fresnel reflection",
         shader_path!("shaders/fragment.glsl"),
     )
+    .after(step06_normalized::step)
 }

@@ -12,6 +12,7 @@ pub fn step() -> Step {
             "8. Mirror reflection",
             shader_path!("shaders/fragment.glsl"),
         )
+        .after(step07_fresnel::step)
     }
 }
 

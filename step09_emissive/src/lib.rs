@@ -13,6 +13,7 @@ pub fn step() -> Step {
             "9. Emissive materials",
             shader_path!("shaders/fragment.glsl"),
         )
+        .after(step08_envmap::step)
     }
 }
 

@@ -355,9 +355,7 @@ fn the_views_are_fixed_and_each_isolates_what_its_step_adds() {
 fn the_report_has_the_table_and_a_heat_map_per_view() {
     let context = HeadlessContext::new().unwrap();
     let (_lab, references) = references(&context, 5);
-    let mistake = mistakes::workspace_of(&tests::step(5))
-        .unwrap()
-        .join("step05_specular/mistakes/half-vector-not-normalized.glsl");
+    let mistake = (tests::step(5).folder()).join("mistakes/half-vector-not-normalized.glsl");
     let Outcome::Checked(verdict, frames) =
         exercise::check_file(&references, &starter(5), &mistake, Duration::from_secs(60))
     else {

@@ -7,12 +7,10 @@ use lab_testkit::exercise;
 
 #[test]
 fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {
-    let workspace = mistakes::workspace_of(&tests::step(1))
-        .unwrap()
-        .to_path_buf();
     let mut count = 0;
     let titles: Vec<&str> = tests::all_steps().iter().map(|s| s.title).collect();
-    for folder in mistakes::step_folders(&workspace) {
+    for step in tests::all_steps() {
+        let folder = step.folder().to_path_buf();
         let shader = std::fs::read_to_string(folder.join("shaders/fragment.glsl")).unwrap();
         for mistake in mistakes::own(&folder).unwrap() {
             let file = std::fs::read_to_string(&mistake.path).unwrap();
@@ -38,7 +36,7 @@ fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {
         }
     }
     // The ones the lab text warns about, and others students make.
-    assert_eq!(count, 25, "mistake files in {}", workspace.display());
+    assert_eq!(count, 25, "mistake files in the nine steps");
     assert_eq!(mistakes::up_to(&tests::step(9)).unwrap().len(), 25);
 }
 
@@ -69,13 +67,13 @@ fn a_checks_report_never_lands_in_the_source_tree() {
     let dir = tests::scratch_dir("report-place");
     let exercise = dir.join("exercises/step05_specular.glsl");
     assert_eq!(
-        exercise::default_report_dir(&exercise),
+        exercise::default_report_dir(&tests::step(5), &exercise),
         dir.join("exercises/step05_specular-check")
     );
     // A step's own shader, checked from inside the workspace (the tests' working
     // directory): the system's temporary folder, not beside the shader.
     let own = tests::step(5).fragment_shader;
-    let report = exercise::default_report_dir(&own);
+    let report = exercise::default_report_dir(&tests::step(5), &own);
     assert!(
         report.starts_with(std::env::temp_dir()),
         "{}",

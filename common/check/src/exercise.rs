@@ -41,7 +41,7 @@ pub const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
 pub fn exercise_path(step: &Step) -> PathBuf {
     let folder = match std::env::var_os(EXERCISES_VARIABLE).filter(|v| !v.is_empty()) {
         Some(folder) => PathBuf::from(folder),
-        None => mistakes::workspace_of(step)
+        None => (step.folder().parent())
             .unwrap_or(Path::new("."))
             .join("exercises"),
     };
@@ -228,15 +228,16 @@ pub fn slug(name: &str) -> String {
 
 /// The default report folder for a checked file, `NAME-check/`, never in the source
 /// tree: beside the file when it is in an `exercises/` folder, else in the working
-/// directory when that is outside the workspace, else in the system's temporary folder.
-pub fn default_report_dir(shader: &Path) -> PathBuf {
+/// directory when that is outside the workspace (the folder that holds `step`'s), else
+/// in the system's temporary folder.
+pub fn default_report_dir(step: &Step, shader: &Path) -> PathBuf {
     let stem = shader.file_stem().unwrap_or_default().to_string_lossy();
     let name = format!("{stem}-check");
     let folder = shader.parent().unwrap_or(Path::new("."));
     if folder.file_name().is_some_and(|n| n == "exercises") {
         return folder.join(name);
     }
-    let workspace = lab_scene::assets::assets_dir().join("../..");
+    let workspace = step.folder().parent().unwrap_or(Path::new("/"));
     let inside = |dir: &Path| match (dir.canonicalize(), workspace.canonicalize()) {
         (Ok(dir), Ok(workspace)) => dir.starts_with(workspace),
         _ => true,
@@ -329,9 +330,9 @@ pub struct Judged {
 
 /// `--check FILE`: prints the table, writes the report; true when every view passes.
 pub fn run_check(step: Step, shader: &Path, report_dir: Option<&Path>) -> Result<bool> {
-    let mut scene = Scene::new(step)?;
+    let mut scene = Scene::new(step.clone())?;
     let judged = scene.judge(shader);
-    let dir = report_dir.map_or_else(|| default_report_dir(shader), Path::to_path_buf);
+    let dir = report_dir.map_or_else(|| default_report_dir(&step, shader), Path::to_path_buf);
     let (frames, pass): (&[image::RgbImage], bool) = match &judged.outcome {
         // The check's own failure, not the shader's: an error, with no verdict.
         Outcome::Failed(failure @ child::Failure::Unwritable(_)) => {

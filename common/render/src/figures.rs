@@ -49,7 +49,7 @@ impl Figure {
 
 /// The step's `figures/` folder, beside its `shaders/`.
 pub fn folder(step: &Step) -> Option<PathBuf> {
-    Some(step.fragment_shader.parent()?.parent()?.join("figures"))
+    Some(step.folder().join("figures"))
 }
 
 /// The step's figures in the lab's order; none when it has no `figures/` folder.

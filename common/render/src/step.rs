@@ -1,7 +1,7 @@
 //! What a step crate hands to `common`: its name, its fragment shader, and the few lines
 //! of setup its lab section adds.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use glam::Mat4;
 
@@ -17,6 +17,9 @@ pub struct Step {
     pub title: &'static str,
     /// The step's `shaders/fragment.glsl`, read from disk so edits show without a rebuild.
     pub fragment_shader: PathBuf,
+    /// The step this one builds on (`None` at step 1): its shader is where the exercise
+    /// starts, its mistakes can still be made, its shader is in the panel's list.
+    pub previous: Option<fn() -> Step>,
     /// Uniforms and textures the section adds, set after the light and before the draw.
     pub set_uniforms: fn(&mut Frame),
     /// Changes to the default scene that show the section's effect.
@@ -33,9 +36,39 @@ impl Step {
             name,
             title,
             fragment_shader: fragment_shader.into(),
+            previous: None,
             set_uniforms: |_| {},
             adjust_defaults: |_| {},
         }
+    }
+
+    /// The step with `previous` as the one it builds on.
+    pub fn after(self, previous: fn() -> Step) -> Step {
+        Step {
+            previous: Some(previous),
+            ..self
+        }
+    }
+
+    /// The step before this one, if any.
+    pub fn previous(&self) -> Option<Step> {
+        self.previous.map(|previous| previous())
+    }
+
+    /// The steps up to this one, step 1 first.
+    pub fn lineage(&self) -> Vec<Step> {
+        let mut steps = vec![self.clone()];
+        while let Some(previous) = steps.last().and_then(Step::previous) {
+            steps.push(previous);
+        }
+        steps.reverse();
+        steps
+    }
+
+    /// The step crate's folder, which holds its `shaders/`, `figures/` and `mistakes/`.
+    pub fn folder(&self) -> &Path {
+        let shaders = self.fragment_shader.parent().unwrap_or(Path::new("."));
+        shaders.parent().unwrap_or(Path::new("."))
     }
 
     /// The lab section the step is, from its crate name (`step05_specular` → 5).

@@ -82,7 +82,7 @@ pub mod exercise {
     }
 
     /// The report folder `--check` writes into when none is given.
-    pub fn default_report_dir(shader: &Path) -> PathBuf {
-        lab_check::exercise::default_report_dir(shader)
+    pub fn default_report_dir(step: &Step, shader: &Path) -> PathBuf {
+        lab_check::exercise::default_report_dir(step, shader)
     }
 }

@@ -92,7 +92,7 @@ impl UiState {
     pub fn new(lab: &Lab) -> UiState {
         let mut models = files_in(&lab_scene::assets::assets_dir().join("models"), "obj");
         add_unique(&mut models, lab.model.data.path.clone());
-        let mut fragment_shaders = step_shaders();
+        let mut fragment_shaders = step_shaders(&lab.step);
         add_unique(&mut fragment_shaders, lab.step.fragment_shader.clone());
         add_unique(&mut fragment_shaders, lab.fragment_shader().to_path_buf());
         let mut environments = lab_scene::assets::bundled_environments();
@@ -125,25 +125,16 @@ impl UiState {
 }
 
 impl UiState {
-    /// In an exercise the Fragment Shader combo offers no answer: the shaders of this
-    /// step and of later ones go; the earlier steps' (where exercises start) and the
-    /// file drawn now (the exercise) stay.
+    /// In an exercise the Fragment Shader combo offers no answer: the step's own shader
+    /// goes; the earlier steps' (where exercises start) and the file drawn now (the
+    /// exercise) stay.
     pub fn hide_answers(&mut self, lab: &Lab) {
         let drawn = lab.fragment_shader();
         let drawn = drawn.canonicalize().unwrap_or(drawn.to_path_buf());
-        let number = lab.step.number();
-        self.fragment_shaders
-            .retain(|p| *p == drawn || step_of_shader(p).is_some_and(|n| n < number));
+        let own =
+            (lab.step.fragment_shader.canonicalize()).unwrap_or(lab.step.fragment_shader.clone());
+        self.fragment_shaders.retain(|p| *p == drawn || *p != own);
     }
-}
-
-/// The step number of a step's own shader, `…/stepNN_name/shaders/fragment.glsl`.
-fn step_of_shader(path: &Path) -> Option<u32> {
-    let folder = path.parent()?.parent()?.file_name()?.to_str()?;
-    let digits: String = (folder.strip_prefix("step")?.chars())
-        .take_while(char::is_ascii_digit)
-        .collect();
-    digits.parse().ok()
 }
 
 /// The lab's favourite, "main_sphere", when the model has it.
@@ -338,11 +329,10 @@ fn files_in(folder: &Path, extension: &str) -> Vec<PathBuf> {
     lab_scene::files::with_extension(folder, extension).unwrap_or_default()
 }
 
-/// Every step's fragment shader, found beside `common` in the workspace.
-fn step_shaders() -> Vec<PathBuf> {
-    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    (lab_check::exercise::mistakes::step_folders(&workspace).into_iter())
-        .map(|folder| folder.join("shaders/fragment.glsl"))
+/// The fragment shaders of the steps up to this one, step 1 first.
+fn step_shaders(step: &lab_render::Step) -> Vec<PathBuf> {
+    (step.lineage().into_iter())
+        .map(|step| step.fragment_shader)
         .map(|p| p.canonicalize().unwrap_or(p))
         .collect()
 }

@@ -61,10 +61,7 @@ fn candidate_of(mistake: &Mistake, source: String) -> Candidate {
 
 /// The fragment shader of the step before this one, if there is one.
 pub fn previous_step_shader(step: &Step) -> Option<PathBuf> {
-    let folders = mistakes::step_folders(mistakes::workspace_of(step)?);
-    let index = folders.iter().position(|f| f.ends_with(step.name))?;
-    let previous = folders.get(index.checked_sub(1)?)?;
-    Some(previous.join("shaders/fragment.glsl"))
+    Some(step.previous()?.fragment_shader)
 }
 
 /// What [`render_all`] gives, each as `[program][view]`.

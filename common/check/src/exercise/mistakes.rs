@@ -44,24 +44,6 @@ impl Mistake {
     }
 }
 
-/// The workspace folder that holds the step folders.
-pub fn workspace_of(step: &Step) -> Option<&Path> {
-    step.fragment_shader.parent()?.parent()?.parent()
-}
-
-/// The step folders, `step01_basic` … in lab order.
-pub fn step_folders(workspace: &Path) -> Vec<PathBuf> {
-    let mut folders: Vec<PathBuf> = std::fs::read_dir(workspace)
-        .map(|entries| entries.filter_map(|e| e.ok()).map(|e| e.path()).collect())
-        .unwrap_or_default();
-    folders.retain(|p| {
-        let name = p.file_name().unwrap_or_default().to_string_lossy();
-        name.starts_with("step") && p.join("shaders/fragment.glsl").is_file()
-    });
-    folders.sort();
-    folders
-}
-
 /// The step's own mistakes (its `mistakes/` folder), sorted by name.
 pub fn own(step_folder: &Path) -> Result<Vec<Mistake>> {
     let folder = step_folder.join("mistakes");
@@ -76,16 +58,9 @@ pub fn own(step_folder: &Path) -> Result<Vec<Mistake>> {
 /// Every mistake that can be made by the time of `step`: its own and the earlier
 /// steps', in lab order.
 pub fn up_to(step: &Step) -> Result<Vec<Mistake>> {
-    let Some(workspace) = workspace_of(step) else {
-        return Ok(Vec::new());
-    };
     let mut mistakes = Vec::new();
-    for folder in step_folders(workspace) {
-        let name = folder.file_name().unwrap_or_default().to_string_lossy();
-        if *name > *step.name {
-            break;
-        }
-        mistakes.extend(own(&folder)?);
+    for step in step.lineage() {
+        mistakes.extend(own(step.folder())?);
     }
     Ok(mistakes)
 }
