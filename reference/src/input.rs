@@ -10,7 +10,8 @@ pub use kernels::obj::Vertex;
 
 /// The lab's vertical field of view, in degrees.
 pub const FIELD_OF_VIEW_DEG: f64 = 45.0;
-/// The near and far planes.
+/// The original program's near and far planes, which the lab uses for models of its
+/// size; [`View::planes`] holds the ones a view is drawn with.
 pub const NEAR: f64 = 0.1;
 pub const FAR: f64 = 1500.0;
 /// The colour of a pixel no surface covers.
@@ -79,4 +80,7 @@ pub struct View {
     pub environment: PathBuf,
     /// The unit sphere drawn, scaled, at the light: positions and triangles.
     pub marker: (Vec<Vec3>, Vec<u32>),
+    /// The near and far planes the lab draws this view with: the original's, or planes
+    /// scaled to a model far smaller or larger than the lab's.
+    pub planes: (f32, f32),
 }

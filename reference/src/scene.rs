@@ -15,7 +15,7 @@ use std::time::SystemTime;
 use anyhow::{bail, Result};
 use glam::{DMat3, DMat4, DVec2, DVec3, Vec3};
 
-use super::input::{Model, View, FAR, FIELD_OF_VIEW_DEG, NEAR};
+use super::input::{Model, View, FIELD_OF_VIEW_DEG};
 use super::raster::{self, Candidates, Coverage, Hit, ScreenVertex};
 use super::sampling::{CubeMap, MipTexture};
 use super::shading::{Light, Material, Uniforms};
@@ -163,7 +163,8 @@ impl Scene {
         );
         let world_to_view = raster::look_at(eye, centre, DVec3::Y);
         let aspect = width as f64 / height as f64;
-        let view_to_clip = raster::perspective(FIELD_OF_VIEW_DEG, aspect, NEAR, FAR);
+        let (near, far) = (view.planes.0 as f64, view.planes.1 as f64);
+        let view_to_clip = raster::perspective(FIELD_OF_VIEW_DEG, aspect, near, far);
         let normal_transform =
             normal_transform.unwrap_or_else(|| raster::normal_matrix(world_to_view));
         let l = &view.light;

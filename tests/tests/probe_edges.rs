@@ -334,3 +334,31 @@ fn the_probe_cannot_say_where_the_gpu_drew_the_other_side_of_an_edge() {
     );
     assert_eq!(probe::difference(&background_at_edge, background), None);
 }
+
+/// A 1 cm square seen from 4 cm: far nearer than the original's near plane (0.1), so the
+/// lab draws it between planes scaled to it, and the reference must use the same planes
+/// or it clips the square away and calls its middle background.
+#[test]
+fn a_centimetre_model_up_close_is_seen_by_the_reference_too() {
+    let model = write_model(
+        "probe_edges_centimetre",
+        "v -0.005 -0.005 0\nv 0.005 -0.005 0\nv 0.005 0.005 0\nv -0.005 0.005 0\nvn 0 0 1\n\
+         usemtl red\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n",
+    );
+    let context = HeadlessContext::new().unwrap();
+    let gl = &context.gl;
+    let options = Options {
+        model: Some(model),
+        camera_yaw: Some(0.0),
+        camera_pitch: Some(0.0),
+        camera_distance: Some(0.04),
+        light_yaw: Some(180.0),
+        light_pitch: Some(-80.0),
+        light_distance: Some(0.03),
+        ..Options::with_size(SIDE, SIDE)
+    };
+    let mut lab = Lab::new(gl, step(1), &options).unwrap();
+    let p = probe_agrees(gl, &mut lab, [MIDDLE, MIDDLE]);
+    assert_eq!(name(&p.reference.seen), "red", "{p}");
+    lab.delete(gl);
+}

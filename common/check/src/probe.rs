@@ -67,6 +67,7 @@ pub fn reference_view(data: &ObjData, settings: &Settings) -> reference::View {
         materials,
         environment: lab_scene::assets::environment_folder(&settings.environment),
         marker: (sphere.iter().map(|v| v.position).collect(), indices),
+        planes: camera.planes(data.centre(), data.radius()),
     }
 }
 

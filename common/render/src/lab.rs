@@ -133,8 +133,7 @@ impl Lab {
         (self.trade).swap_in(gl, &mut self.program, &self.reloader.fragment);
         let centre = self.model.centre();
         let world_to_view = self.settings.camera.world_to_view(centre);
-        let to_centre = (self.settings.camera.position() - centre).length();
-        let planes = settings::near_far(self.model.radius(), to_centre);
+        let planes = self.settings.camera.planes(centre, self.model.radius());
         let view_to_clip = settings::view_to_clip_between(width as f32 / height as f32, planes);
         let light_position = self.settings.light.position(centre);
         unsafe {

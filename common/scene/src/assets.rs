@@ -32,16 +32,21 @@ pub fn bundled_environments() -> Vec<String> {
 /// `settings_file::read` has joined). Only a bare name (`Sky`, no `/` or `.`) for which
 /// no such file or folder exists is a bundled cube map's name.
 pub fn environment_folder(name_or_dir: &str) -> PathBuf {
-    let path = PathBuf::from(name_or_dir);
+    match names_bundled_environment(name_or_dir, Path::new("")) {
+        true => assets_dir().join("envmaps").join(name_or_dir),
+        false => PathBuf::from(name_or_dir),
+    }
+}
+
+/// The one rule for a cube map's value written in `base` (the working directory, or a
+/// settings file's folder): it names a bundled cube map when it is a bare name (`Sky`,
+/// no `/` or `.`), no such file or folder is in `base`, and a bundled one has that name.
+pub fn names_bundled_environment(name_or_dir: &str, base: &Path) -> bool {
+    let path = Path::new(name_or_dir);
     let mut parts = path.components();
     let bare = matches!(
         (parts.next(), parts.next()),
         (Some(std::path::Component::Normal(_)), None)
     );
-    let bundled = assets_dir().join("envmaps").join(name_or_dir);
-    if bare && !path.exists() && bundled.is_dir() {
-        bundled
-    } else {
-        path
-    }
+    bare && !base.join(path).exists() && assets_dir().join("envmaps").join(path).is_dir()
 }

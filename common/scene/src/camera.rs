@@ -37,6 +37,12 @@ impl CameraSettings {
         orbit_offset(self.yaw_deg, self.pitch_deg, self.distance)
     }
 
+    /// The near and far planes the lab draws a model of this centre and radius with
+    /// ([`near_far`]); the reference is handed the same.
+    pub fn planes(&self, centre: Vec3, radius: f32) -> (f32, f32) {
+        near_far(radius, (self.position() - centre).length())
+    }
+
     pub fn world_to_view(&self, target: Vec3) -> Mat4 {
         glam::camera::rh::view::look_at_mat4(self.position(), target, Vec3::Y)
     }

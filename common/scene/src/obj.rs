@@ -114,6 +114,12 @@ pub fn bounding_radius(aabb_min: Vec3, aabb_max: Vec3) -> f32 {
     (aabb_max - aabb_min).length() * 0.5
 }
 
+/// How far the camera starts from the centre of a model of this radius: the original
+/// program's 3.1 radii.
+pub fn start_distance(radius: f32) -> f32 {
+    3.1 * radius
+}
+
 /// Loads an OBJ file and its materials. A missing model is an error naming the path;
 /// a missing `.mtl` is a warning and the default material; a line that cannot be read
 /// is an error naming the file and line ([`read`]).

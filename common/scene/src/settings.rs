@@ -112,7 +112,6 @@ pub struct Settings {
 impl Settings {
     /// The original program's defaults for a model with this bounding box and materials.
     pub fn for_model(aabb_min: Vec3, aabb_max: Vec3, materials: &[Material]) -> Settings {
-        let centre = (aabb_min + aabb_max) * 0.5;
         let half_diagonal = crate::obj::bounding_radius(aabb_min, aabb_max);
         Settings {
             model: None,
@@ -121,7 +120,7 @@ impl Settings {
             camera: CameraSettings {
                 yaw_deg: -25.0,
                 pitch_deg: -35.0,
-                distance: 3.1 * (centre - aabb_min).length(),
+                distance: crate::obj::start_distance(half_diagonal),
             },
             light: LightSettings {
                 yaw_deg: 25.0,

@@ -44,12 +44,11 @@ pub fn read(path: &Path) -> Result<Table> {
             *file = folder.join(&*file).display().to_string();
         }
     }
-    // A cube map is a path from the file's folder too; a bundled name (`Sky`) only
-    // when the folder has no such path (see `lab::environment_folder`).
+    // A cube map is a path from the file's folder too, unless it names a bundled one.
     if let Some(Value::String(environment)) = table.get_mut("environment") {
-        let beside = folder.join(&*environment);
-        if !environment.is_empty() && beside.exists() {
-            *environment = beside.display().to_string();
+        let bundled = crate::assets::names_bundled_environment(environment, folder);
+        if !environment.is_empty() && !bundled {
+            *environment = folder.join(&*environment).display().to_string();
         }
     }
     Ok(table)

@@ -98,7 +98,7 @@ pub(super) fn placement_warnings(
              --camera-yaw {yaw:.1} --camera-pitch {pitch:.1} --camera-distance {:.3}",
             path.display(),
             far / radius.max(f32::MIN_POSITIVE),
-            far + 3.1 * radius
+            far + super::start_distance(radius)
         ));
     }
     warnings
