@@ -1,5 +1,6 @@
-//! The panel's widgets as the window's test hook writes them (`SHADING_LAB_DUMP_WIDGETS`,
-//! common/window/src/window/widget_dump.rs): each interactive widget's role, rectangle in points,
+//! The panel's widgets as the test hook writes them (`SHADING_LAB_DUMP_WIDGETS=FILE`, set
+//! on `lab_step`, which installs the testkit's watcher: common/testkit/src/watch.rs; a
+//! step binary writes no such file): each interactive widget's role, rectangle in points,
 //! name and value. Window tests find controls by name with it, rather than by fixed
 //! coordinates, and check that no two overlap.
 
@@ -123,7 +124,8 @@ pub struct Hook {
 }
 
 impl Hook {
-    /// The hook's file in `dir`; `command` gets the variable that turns it on.
+    /// The hook's file in `dir`; `command` (`lab_step`'s) gets the variable that turns
+    /// it on.
     pub fn on(command: &mut Command, dir: &Path, scale: f32) -> Hook {
         let path = dir.join("widgets.tsv");
         let _ = std::fs::remove_file(&path);

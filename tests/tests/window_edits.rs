@@ -1,6 +1,7 @@
 //! Every pick an edit, controls that stay put, numbers that read back as typed: the
-//! panel as a student uses it, found by the window's test hook (`SHADING_LAB_DUMP_WIDGETS`)
-//! rather than at fixed coordinates. Screenshots go to target/test-scratch/<test>/.
+//! panel as a student uses it, found by the test hook (`SHADING_LAB_DUMP_WIDGETS`, on
+//! `lab_step`) rather than at fixed coordinates. Screenshots go to
+//! target/test-scratch/<test>/.
 
 use std::path::Path;
 use std::process::Command;

@@ -1,6 +1,6 @@
 //! The panel at any size, as a student meets it: under Xvfb at 640×360 and larger, at
-//! scale factors 1, 1.5 and 2, the window's test hook (`SHADING_LAB_DUMP_WIDGETS`) says
-//! where egui drew each widget. No two overlap, and each can be scrolled into view (Page
+//! scale factors 1, 1.5 and 2, the test hook (`SHADING_LAB_DUMP_WIDGETS`, on `lab_step`)
+//! says where egui drew each widget. No two overlap, and each can be scrolled into view (Page
 //! Down, the wheel, the scroll bar) and used there. Screenshots of the whole screen go to
 //! target/test-scratch/<test>/, to look at.
 

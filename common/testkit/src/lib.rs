@@ -1,6 +1,10 @@
 //! For the workspace's tests and tools (`xtask`), not for a step: the benchmark's frame
 //! marks and the pieces the tests and the bench take apart. A step needs none of this.
 
+mod watch;
+
+pub use watch::{watch_from_environment, widget_lines};
+
 use std::path::Path;
 
 use anyhow::Result;

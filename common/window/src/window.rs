@@ -34,7 +34,6 @@ mod panel;
 mod panel_cache;
 pub mod pixel;
 mod redraw;
-mod widget_dump;
 pub use gl_setup::{create_window, GlWindowParts};
 use open::open;
 use panel::Egui;

@@ -170,10 +170,7 @@ impl Live {
             }
         }
         if let (Some(took), Ok(_)) = (answer.reference_took, &answer.result) {
-            if std::env::var_os("SHADING_LAB_MARK_TRADE").is_some() {
-                let ms = took.as_secs_f64() * 1000.0;
-                eprintln!("trade reference ready; {ms:.0} ms");
-            }
+            lab_scene::observe::tell_trade_reference_ready(took);
         }
         self.answer = Some((answer.key, answer.result));
         if let Some(ctx) = &self.ctx {

@@ -14,7 +14,7 @@ use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
 use super::panel_cache::{bounds, PanelCache};
-use super::widget_dump;
+use crate::observe;
 
 /// What `egui_glow::EguiGlow` does, with the panel kept (see the module's comment).
 pub struct Egui {
@@ -25,8 +25,8 @@ pub struct Egui {
     shapes: Vec<ClippedShape>,
     pixels_per_point: f32,
     textures_delta: TexturesDelta,
-    /// The test hook's file ([`widget_dump`]).
-    dump: Option<std::path::PathBuf>,
+    /// Whether a tool watches the widgets ([`observe`]).
+    watched: bool,
 }
 
 impl Egui {
@@ -45,12 +45,12 @@ impl Egui {
             event_loop.system_theme(),
             Some(painter.egui.max_texture_side()),
         );
-        let dump = widget_dump::path();
-        if dump.is_some() {
+        let watched = observe::installed();
+        if watched {
             egui_ctx.enable_accesskit();
         }
         Ok(Egui {
-            dump,
+            watched,
             egui_ctx,
             painter,
             state,
@@ -73,9 +73,9 @@ impl Egui {
     pub fn run(&mut self, window: &Window, run_ui: impl FnMut(&mut egui::Ui)) {
         let input = self.state.take_egui_input(window);
         let mut output = self.egui_ctx.run_ui(input, run_ui);
-        if let Some(path) = &self.dump {
+        if self.watched {
             if let Some(update) = output.platform_output.accesskit_update.take() {
-                widget_dump::write(path, &update, self.egui_ctx.content_rect().size());
+                observe::tell_widgets(&update, self.egui_ctx.content_rect().size());
             }
         }
         for (_, viewport) in output.viewport_output {

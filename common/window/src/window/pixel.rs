@@ -244,8 +244,8 @@ impl Pixel {
     }
 
     /// Once the panel has shown a generation's values complete: prints the pixel's text
-    /// for a new pin, and with `SHADING_LAB_MARK_PROBE` set marks `pixel values shown;
-    /// reference R ms; gpu G ms` on stderr (the bench times a change to this line).
+    /// for a new pin, and tells the lab's watcher, if any (the bench times a change to
+    /// it: [`lab_scene::observe::Observer::pixel_shown`]).
     fn tell_complete(&mut self) {
         let (Some((rg, Ok(reference))), Some((gg, gpu)), Some((sg, screen))) =
             (&self.reference, self.gpu, self.screen)
@@ -273,11 +273,7 @@ impl Pixel {
                 eprintln!("warning: {error:#}");
             }
         }
-        if std::env::var_os("SHADING_LAB_MARK_PROBE").is_some() {
-            let ms = |d: Duration| d.as_secs_f64() * 1000.0;
-            let (reference, gpu) = (ms(self.reference_took), ms(self.gpu_took));
-            eprintln!("pixel values shown; reference {reference:.2} ms; gpu {gpu:.2} ms");
-        }
+        lab_scene::observe::tell_pixel_shown(self.reference_took, self.gpu_took);
     }
 
     pub(super) fn delete(&self, gl: &glow::Context) {
