@@ -79,16 +79,29 @@ fn cargo() -> PathBuf {
 
 /// The step binary beside this one, brought up to date by cargo (a no-op when it is).
 fn release_binary(name: &str) -> Result<PathBuf> {
-    step_binary(name, true)
+    built_binary(name, name, true)
 }
 
 /// The step binary as `cargo run -p NAME` builds it (the dev profile), in the same
 /// target folder.
 fn debug_binary(name: &str) -> Result<PathBuf> {
-    step_binary(name, false)
+    built_binary(name, name, false)
 }
 
-fn step_binary(name: &str, release: bool) -> Result<PathBuf> {
+/// The step that the rows timing a reload's phases or the pixel's values run, set on
+/// [`watched_binary`], which runs it as the step's own binary does.
+const WATCHED_STEP: (&str, &str) = ("SHADING_LAB_BENCH_STEP", "9");
+
+/// This package's `bench_step` (src/bin/bench_step.rs), in the release build beside
+/// this one or the dev build: a step binary that also prints the marks
+/// `SHADING_LAB_MARK_RELOAD` and `SHADING_LAB_MARK_PROBE` ask for, which a student's
+/// step binary does not carry.
+fn watched_binary(release: bool) -> Result<PathBuf> {
+    built_binary("xtask", "bench_step", release)
+}
+
+/// The binary `bin` of `package`, brought up to date by cargo.
+fn built_binary(package: &str, bin: &str, release: bool) -> Result<PathBuf> {
     let exe = std::env::current_exe()?;
     let (Some(bin_dir), Some(target_dir)) = (exe.parent(), exe.parent().and_then(Path::parent))
     else {
@@ -100,7 +113,8 @@ fn step_binary(name: &str, release: bool) -> Result<PathBuf> {
         "--profile=dev"
     };
     let status = Command::new(cargo())
-        .args(["build", "--quiet", profile, "-p", name, "--target-dir"])
+        .args(["build", "--quiet", profile, "-p", package, "--bin", bin])
+        .arg("--target-dir")
         .arg(target_dir)
         .current_dir(workspace_dir())
         .status();
@@ -109,7 +123,7 @@ fn step_binary(name: &str, release: bool) -> Result<PathBuf> {
     } else {
         target_dir.join("debug")
     };
-    let binary = folder.join(name);
+    let binary = folder.join(bin);
     if !status.is_ok_and(|s| s.success()) || !binary.is_file() {
         bail!(
             "cannot build {}: run `cargo build --release --workspace` first",
@@ -321,11 +335,8 @@ fn measure_reloads(
     };
     eprintln!("shader reload in a window on display {} …", display.name);
     let builds = [
-        (release_binary("step09_emissive")?, "release build"),
-        (
-            debug_binary("step09_emissive")?,
-            "debug build (`cargo run`)",
-        ),
+        (watched_binary(true)?, "release build"),
+        (watched_binary(false)?, "debug build (`cargo run`)"),
     ];
     let scenes = scene::prepare(&inputs.folder)?;
     let heavy = [

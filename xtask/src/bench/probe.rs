@@ -1,10 +1,11 @@
-//! The pinned pixel's values as a student waits for them: the step 9 binary in a window
-//! (the release build, and the debug build `cargo run` makes), a pixel pinned by a
-//! click on the model, then the camera moved a wheel notch nearer and back again and
-//! again. Each change is timed from just before the wheel's click to the window's
-//! `pixel values shown` line (printed with `SHADING_LAB_MARK_PROBE`, after the swap of
-//! the first frame whose panel shows that change's reference and GPU values); the line
-//! also says how long the reference took on its thread.
+//! The pinned pixel's values as a student waits for them: step 9 in a window (the
+//! release build, and the debug build `cargo run` makes), a pixel pinned by a click on
+//! the model, then the camera moved a wheel notch nearer and back again and again. Each
+//! change is timed from just before the wheel's click to the window's `pixel values
+//! shown` line (printed with `SHADING_LAB_MARK_PROBE`, after the swap of the first frame
+//! whose panel shows that change's reference and GPU values); the line also says how
+//! long the reference took on its thread. A step binary does not print it, so the
+//! window is the bench's `bench_step` (`super::watched_binary`) running step 9.
 
 use std::path::Path;
 use std::process::{Command, Stdio};
@@ -41,8 +42,8 @@ pub struct ProbeRow {
 /// The ball and the heavy house, in the release and the debug build, `4 × runs`
 /// changes each.
 pub fn measure_all(display: &Display, inputs: &Inputs, runs: usize) -> Result<Vec<ProbeRow>> {
-    let release = super::release_binary("step09_emissive")?;
-    let debug = super::debug_binary("step09_emissive")?;
+    let release = super::watched_binary(true)?;
+    let debug = super::watched_binary(false)?;
     let large = super::scene::prepare(&inputs.folder)?.large;
     let heavy = ["--model".into(), large.display().to_string()]
         .into_iter()
@@ -122,6 +123,7 @@ fn in_window<T>(
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
         .env("SHADING_LAB_MARK_FRAMES", "1")
         .env("SHADING_LAB_MARK_PROBE", "1")
+        .env(super::WATCHED_STEP.0, super::WATCHED_STEP.1)
         .env_remove("WINIT_X11_SCALE_FACTOR")
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -1,13 +1,14 @@
-//! Shader reload as a student sees it: the real step 9 binary (release, or the debug
-//! build that `cargo run` makes) in a window, on a copy of its fragment shader in a
-//! folder outside the workspace, saved in place (open, truncate, write, close) again and
-//! again, new code each time. Each edit is timed from just before the file is written to
-//! the window's `reloaded frame done` line (printed with `SHADING_LAB_MARK_FIRST_FRAME`,
-//! after the buffer swap of the first frame drawn with the new shader), and in phases
-//! from the window's `reload phase NAME MICROS` lines (`SHADING_LAB_MARK_RELOAD`). The
-//! window runs as a student runs it (the driver's default compiles, the file watching,
-//! the panel); and, in turns with that, with llvmpipe's quick compiles
-//! (`tools::QUICK_SHADER_COMPILES`).
+//! Shader reload as a student sees it: step 9 (release, or the debug build that `cargo
+//! run` makes) in a window, on a copy of its fragment shader in a folder outside the
+//! workspace, saved in place (open, truncate, write, close) again and again, new code
+//! each time. Each edit is timed from just before the file is written to the window's
+//! `reloaded frame done` line (printed with `SHADING_LAB_MARK_FIRST_FRAME`, after the
+//! buffer swap of the first frame drawn with the new shader), and in phases from the
+//! window's `reload phase NAME MICROS` lines (`SHADING_LAB_MARK_RELOAD`). A step binary
+//! does not print those, so the window is the bench's `bench_step` running step 9
+//! (`super::watched_binary`). The window runs as a student runs it (the driver's
+//! default compiles, the file watching, the panel); and, in turns with that, with
+//! llvmpipe's quick compiles (`tools::QUICK_SHADER_COMPILES`).
 
 use std::cell::Cell;
 use std::fs;
@@ -127,6 +128,7 @@ fn measure_one(
         .env("DISPLAY", &display.name)
         .env("SHADING_LAB_MARK_FIRST_FRAME", "1")
         .env("SHADING_LAB_MARK_RELOAD", "1")
+        .env(super::WATCHED_STEP.0, super::WATCHED_STEP.1)
         .envs(env.iter().copied())
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
