@@ -149,7 +149,7 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
         mut vertices,
         mut meshes,
         materials,
-        warnings,
+        mut warnings,
     } = parsed;
     let folder = path.parent().unwrap_or(Path::new("."));
     let transforms: Vec<Option<[f32; 4]>> = materials.iter().map(tex_coord_transform).collect();
@@ -166,9 +166,54 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
             vertex.tex_coord = Vec2::ZERO; // the reader warned, naming the line
         }
     }
-    let mut warnings = warnings;
+    let rescaled = prepare_meshes(&mut vertices, &mut meshes, &transforms, default_material);
+    if meshes.iter().all(|m| m.indices.is_empty()) {
+        bail!("model {} has no triangles", path.display());
+    }
+    if rescaled > 0 {
+        warnings.push(format!(
+            "warning: {}: {rescaled} normal{} (`vn`) too short or too long to light \
+             were scaled to length 1",
+            path.display(),
+            if rescaled == 1 { "" } else { "s" }
+        ));
+    }
+    let (chunks, indices) = chunks_by_material(&mut meshes, materials.len());
+    if !chunks.iter().any(|c| c.material == default_material) {
+        materials.pop(); // every triangle has a material of its own: no "default" to edit
+    }
+    // The box of what is drawn: a vertex no triangle uses (or a non-finite one) is not.
+    let (aabb_min, aabb_max) = vertices.iter().filter(|v| v.position.is_finite()).fold(
+        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+    );
+    check_size(path, aabb_min, aabb_max)?;
+    warnings.extend(placement_warnings(
+        path, &vertices, &indices, aabb_min, aabb_max,
+    ));
+    Ok(ObjData {
+        path: path.to_path_buf(),
+        vertices,
+        indices,
+        chunks,
+        materials,
+        aabb_min,
+        aabb_max,
+        warnings,
+    })
+}
+
+/// Makes each mesh drawable: drops triangles that cannot be drawn, gives it normals
+/// of length 1, applies its map's `-s` and `-o`, and points a mesh with no (or an
+/// unknown) material at the defaults. Returns how many normals were rescaled.
+fn prepare_meshes(
+    vertices: &mut [Vertex],
+    meshes: &mut [Mesh],
+    transforms: &[Option<[f32; 4]>],
+    default_material: usize,
+) -> usize {
     let mut rescaled = 0;
-    for mesh in &mut meshes {
+    for mesh in meshes {
         let range = mesh.first_vertex..mesh.first_vertex + mesh.vertex_count;
         drop_non_finite_triangles(&vertices[range.clone()], &mut mesh.indices);
         if !mesh.has_normals {
@@ -192,22 +237,15 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
             _ => Some(default_material),
         };
     }
-    if meshes.iter().all(|m| m.indices.is_empty()) {
-        bail!("model {} has no triangles", path.display());
-    }
-    if rescaled > 0 {
-        warnings.push(format!(
-            "warning: {}: {rescaled} normal{} (`vn`) too short or too long to light \
-             were scaled to length 1",
-            path.display(),
-            if rescaled == 1 { "" } else { "s" }
-        ));
-    }
+    rescaled
+}
 
-    // A chunk per material in material order, each the material's meshes in file order.
+/// A chunk per material in material order, each the material's meshes in file order,
+/// and the index list they share.
+fn chunks_by_material(meshes: &mut [Mesh], material_count: usize) -> (Vec<Chunk>, Vec<u32>) {
     let mut chunks = Vec::new();
     let mut offset = 0;
-    for material in 0..materials.len() {
+    for material in 0..material_count {
         let of_material = meshes.iter().filter(|m| m.material_id == Some(material));
         let index_count: usize = of_material.map(|m| m.indices.len()).sum();
         if index_count > 0 {
@@ -219,7 +257,7 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
             offset += index_count;
         }
     }
-    let indices = match meshes.as_mut_slice() {
+    let indices = match meshes {
         [only] => std::mem::take(&mut only.indices), // the usual single mesh: no copy
         _ => {
             let mut indices = Vec::with_capacity(offset);
@@ -235,28 +273,7 @@ fn assemble(path: &Path, parsed: Parsed) -> Result<ObjData> {
             indices
         }
     };
-    if !chunks.iter().any(|c| c.material == default_material) {
-        materials.pop(); // every triangle has a material of its own: no "default" to edit
-    }
-    // The box of what is drawn: a vertex no triangle uses (or a non-finite one) is not.
-    let (aabb_min, aabb_max) = vertices.iter().filter(|v| v.position.is_finite()).fold(
-        (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
-        |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
-    );
-    check_size(path, aabb_min, aabb_max)?;
-    warnings.extend(placement_warnings(
-        path, &vertices, &indices, aabb_min, aabb_max,
-    ));
-    Ok(ObjData {
-        path: path.to_path_buf(),
-        vertices,
-        indices,
-        chunks,
-        materials,
-        aabb_min,
-        aabb_max,
-        warnings,
-    })
+    (chunks, indices)
 }
 
 /// A material's `map_Kd -s` and `-o` (see `mtl::check`), as [su, sv, ou, ov].
