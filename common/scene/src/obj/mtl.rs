@@ -65,149 +65,209 @@ pub(super) const TRANSFORM_KEY: &str = "shading_lab_tex_coord_transform";
 pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
     let mut out = String::with_capacity(text.len());
     let mut warnings = Vec::new();
-    // Material names with their line, and whether the material being read has `d`.
-    let mut defined: HashMap<String, usize> = HashMap::new();
-    let mut has_d = false;
-    let mut material = String::new();
+    let mut state = State::default();
     for (index, line) in text.lines().enumerate() {
-        let line = line.trim_start(); // tobj finds a map's file name by its offset
         let mut warn = |what: String| {
             warnings.push(format!("warning: {}:{}: {what}", path.display(), index + 1))
         };
-        let mut words = line.split_whitespace();
-        let key = words.next().unwrap_or("");
-        let values: Vec<&str> = words.collect();
-        let numbers: Option<Vec<f32>> = values.iter().map(|v| v.parse().ok()).collect();
-        // A value outside its setting's range, clamped as a value from anywhere else.
-        let clamp = |value: f32, warn: &mut dyn FnMut(String)| match setting_of(key) {
-            Some(setting) => {
-                let range = limits::range_of(&format!("materials.{material}.{setting}"));
-                let clamped = limits::clamp_to(setting, value, range.clone());
-                if clamped.warning.is_some() {
-                    warn(format!(
-                        "`{}`: the {} must be {} to {}; clamped to {}",
-                        line.trim(),
-                        setting.replace('_', " "),
-                        range.start(),
-                        range.end(),
-                        clamped.value
-                    ));
-                }
-                clamped.value
-            }
-            None => value,
-        };
-        if COLOURS.contains(&key) {
-            let rgb = match numbers.as_deref() {
-                _ if matches!(values.first(), Some(&"spectral" | &"xyz")) => {
-                    warn(format!(
-                        "`{}` colours are not supported; the default is used",
-                        values[0]
-                    ));
-                    None
-                }
-                Some([r]) if r.is_finite() => Some([*r; 3]),
-                Some([r, g]) if r.is_finite() && g.is_finite() => {
-                    warn(format!(
-                        "`{key}` takes 1 or 3 numbers, not 2; reading it as {r} {g} {g}"
-                    ));
-                    Some([*r, *g, *g])
-                }
-                Some([r, g, b, ..]) if [r, g, b].iter().all(|c| c.is_finite()) => {
-                    Some([*r, *g, *b])
-                }
-                _ => {
-                    warn(format!(
-                        "`{line}`: `{key}` takes 1 or 3 finite numbers; the default is used",
-                        line = line.trim()
-                    ));
-                    None
-                }
-            };
-            if let Some(rgb) = rgb {
-                // One warning for the line, however many of its numbers are out of range.
-                let mut first = None;
-                let rgb = rgb.map(|c| {
-                    clamp(c, &mut |w| {
-                        first.get_or_insert(w);
-                    })
-                });
-                warn_all(&mut warn, first);
-                out.push_str(&format!("{key} {} {} {}", rgb[0], rgb[1], rgb[2]));
-            }
-        } else if NUMBERS.contains(&key) || key == "illum" {
-            match numbers.as_deref() {
-                Some([n, ..])
-                    if n.is_finite() && (key != "illum" || values[0].parse::<u8>().is_ok()) =>
-                {
-                    match key {
-                        // `Tr` is the other spelling of `d`, as 1 − d; `d` wins if both.
-                        "Tr" if has_d => warn(format!(
-                            "`{}`: the material has `d` already, which is used",
-                            line.trim()
-                        )),
-                        "Tr" => {
-                            let alpha = clamp(1.0 - n, &mut warn);
-                            out.push_str(&format!("d {alpha}"));
-                        }
-                        "d" | "Ns" => {
-                            has_d |= key == "d";
-                            let value = clamp(*n, &mut warn);
-                            out.push_str(&format!("{key} {value}"));
-                        }
-                        _ => out.push_str(line),
-                    }
-                }
-                _ => warn(format!(
-                    "`{}`: `{key}` takes a finite number; the default is used",
-                    line.trim()
-                )),
-            }
-        } else if key.starts_with("map_") || key == "bump" || key == "disp" || key == "decal" {
-            match super::map_options::parse(line) {
-                Ok(map) => {
-                    warn_all(&mut warn, map.warning.clone());
-                    if map.transform.is_some() && key != "map_Kd" {
-                        warn(format!(
-                            "`{key}`: -s and -o are applied from `map_Kd` alone (one set of \
-                             texture coordinates for all the maps); these are ignored"
-                        ));
-                    }
-                    out.push_str(&format!("{key} {}", map.file));
-                    if let Some(transform) = map.transform.filter(|_| key == "map_Kd") {
-                        out.push_str(&format!("\n{TRANSFORM_KEY} {transform}"));
-                    }
-                }
-                Err(e) => warn(format!("`{}`: {e}; it is left out", line.trim())),
-            }
-        } else if key == "newmtl" {
-            let name = line["newmtl".len()..].trim();
-            let name = if name.is_empty() {
-                warn("`newmtl` needs a name; the material is named `unnamed`".to_string());
-                "unnamed"
-            } else {
-                name
-            };
-            if let Some(first) = defined.insert(name.to_string(), index + 1) {
-                warn(format!(
-                    "material `{name}` is defined again (first at line {first}); \
-                     this later one is used"
-                ));
-            }
-            material = crate::limits::quoted_key(name);
-            has_d = false;
-            out.push_str(&format!("newmtl {name}"));
-        } else if key == TRANSFORM_KEY {
-            // Ours only: never taken from a file.
-        } else {
-            out.push_str(line);
-        }
+        check_line(&Line::new(line, index + 1), &mut state, &mut out, &mut warn);
         out.push('\n');
     }
     (out, warnings)
 }
 
-fn warn_all(warn: &mut impl FnMut(String), warning: Option<String>) {
+/// What the check carries from line to line.
+#[derive(Default)]
+struct State {
+    /// Material names with the line that defined them.
+    defined: HashMap<String, usize>,
+    /// Whether the material being read has `d`.
+    has_d: bool,
+    /// The material being read, quoted as a settings key.
+    material: String,
+}
+
+/// One line of a library, split into its key and values.
+struct Line<'a> {
+    /// The line without its leading blanks (tobj finds a map's file name by its offset).
+    text: &'a str,
+    number: usize,
+    key: &'a str,
+    values: Vec<&'a str>,
+    /// The values as numbers, when they all are.
+    numbers: Option<Vec<f32>>,
+}
+
+impl<'a> Line<'a> {
+    fn new(line: &'a str, number: usize) -> Self {
+        let text = line.trim_start();
+        let mut words = text.split_whitespace();
+        let key = words.next().unwrap_or("");
+        let values: Vec<&str> = words.collect();
+        let numbers = values.iter().map(|v| v.parse().ok()).collect();
+        Line {
+            text,
+            number,
+            key,
+            values,
+            numbers,
+        }
+    }
+}
+
+/// Adds to `out` what tobj is given for one line.
+fn check_line(line: &Line, state: &mut State, out: &mut String, warn: &mut dyn FnMut(String)) {
+    let key = line.key;
+    if COLOURS.contains(&key) {
+        colour(line, &state.material, out, warn);
+    } else if NUMBERS.contains(&key) || key == "illum" {
+        number(line, state, out, warn);
+    } else if key.starts_with("map_") || key == "bump" || key == "disp" || key == "decal" {
+        map(line, out, warn);
+    } else if key == "newmtl" {
+        new_material(line, state, out, warn);
+    } else if key == TRANSFORM_KEY {
+        // Ours only: never taken from a file.
+    } else {
+        out.push_str(line.text);
+    }
+}
+
+/// A value outside its setting's range, clamped as a value from anywhere else.
+fn clamp(line: &Line, material: &str, value: f32, warn: &mut dyn FnMut(String)) -> f32 {
+    let Some(setting) = setting_of(line.key) else {
+        return value;
+    };
+    let range = limits::range_of(&format!("materials.{material}.{setting}"));
+    let clamped = limits::clamp_to(setting, value, range.clone());
+    if clamped.warning.is_some() {
+        warn(format!(
+            "`{}`: the {} must be {} to {}; clamped to {}",
+            line.text.trim(),
+            setting.replace('_', " "),
+            range.start(),
+            range.end(),
+            clamped.value
+        ));
+    }
+    clamped.value
+}
+
+/// `Kd r g b` and the other colours: 1 number is grey, 2 are read as the format's
+/// reader would, spectral and xyz colours are left out.
+fn colour(line: &Line, material: &str, out: &mut String, warn: &mut dyn FnMut(String)) {
+    let (key, values) = (line.key, &line.values);
+    let rgb = match line.numbers.as_deref() {
+        _ if matches!(values.first(), Some(&"spectral" | &"xyz")) => {
+            warn(format!(
+                "`{}` colours are not supported; the default is used",
+                values[0]
+            ));
+            None
+        }
+        Some([r]) if r.is_finite() => Some([*r; 3]),
+        Some([r, g]) if r.is_finite() && g.is_finite() => {
+            warn(format!(
+                "`{key}` takes 1 or 3 numbers, not 2; reading it as {r} {g} {g}"
+            ));
+            Some([*r, *g, *g])
+        }
+        Some([r, g, b, ..]) if [r, g, b].iter().all(|c| c.is_finite()) => Some([*r, *g, *b]),
+        _ => {
+            warn(format!(
+                "`{}`: `{key}` takes 1 or 3 finite numbers; the default is used",
+                line.text.trim()
+            ));
+            None
+        }
+    };
+    if let Some(rgb) = rgb {
+        // One warning for the line, however many of its numbers are out of range.
+        let mut first = None;
+        let rgb = rgb.map(|c| {
+            clamp(line, material, c, &mut |w| {
+                first.get_or_insert(w);
+            })
+        });
+        warn_all(warn, first);
+        out.push_str(&format!("{key} {} {} {}", rgb[0], rgb[1], rgb[2]));
+    }
+}
+
+/// `Ns`, `Ni`, `d`, `Tr` and `illum`: one finite number (`illum` a whole one).
+fn number(line: &Line, state: &mut State, out: &mut String, warn: &mut dyn FnMut(String)) {
+    let key = line.key;
+    match line.numbers.as_deref() {
+        Some([n, ..])
+            if n.is_finite() && (key != "illum" || line.values[0].parse::<u8>().is_ok()) =>
+        {
+            match key {
+                // `Tr` is the other spelling of `d`, as 1 − d; `d` wins if both.
+                "Tr" if state.has_d => warn(format!(
+                    "`{}`: the material has `d` already, which is used",
+                    line.text.trim()
+                )),
+                "Tr" => {
+                    let alpha = clamp(line, &state.material, 1.0 - n, warn);
+                    out.push_str(&format!("d {alpha}"));
+                }
+                "d" | "Ns" => {
+                    state.has_d |= key == "d";
+                    let value = clamp(line, &state.material, *n, warn);
+                    out.push_str(&format!("{key} {value}"));
+                }
+                _ => out.push_str(line.text),
+            }
+        }
+        _ => warn(format!(
+            "`{}`: `{key}` takes a finite number; the default is used",
+            line.text.trim()
+        )),
+    }
+}
+
+/// A texture map: its options checked, `-s` and `-o` of `map_Kd` handed on.
+fn map(line: &Line, out: &mut String, warn: &mut dyn FnMut(String)) {
+    let key = line.key;
+    match super::map_options::parse(line.text) {
+        Ok(map) => {
+            warn_all(warn, map.warning.clone());
+            if map.transform.is_some() && key != "map_Kd" {
+                warn(format!(
+                    "`{key}`: -s and -o are applied from `map_Kd` alone (one set of \
+                     texture coordinates for all the maps); these are ignored"
+                ));
+            }
+            out.push_str(&format!("{key} {}", map.file));
+            if let Some(transform) = map.transform.filter(|_| key == "map_Kd") {
+                out.push_str(&format!("\n{TRANSFORM_KEY} {transform}"));
+            }
+        }
+        Err(e) => warn(format!("`{}`: {e}; it is left out", line.text.trim())),
+    }
+}
+
+/// `newmtl NAME`: a material with no name is `unnamed`; one defined again is noted.
+fn new_material(line: &Line, state: &mut State, out: &mut String, warn: &mut dyn FnMut(String)) {
+    let name = line.text["newmtl".len()..].trim();
+    let name = if name.is_empty() {
+        warn("`newmtl` needs a name; the material is named `unnamed`".to_string());
+        "unnamed"
+    } else {
+        name
+    };
+    if let Some(first) = state.defined.insert(name.to_string(), line.number) {
+        warn(format!(
+            "material `{name}` is defined again (first at line {first}); \
+             this later one is used"
+        ));
+    }
+    state.material = crate::limits::quoted_key(name);
+    state.has_d = false;
+    out.push_str(&format!("newmtl {name}"));
+}
+
+fn warn_all(warn: &mut dyn FnMut(String), warning: Option<String>) {
     if let Some(warning) = warning {
         warn(warning);
     }
