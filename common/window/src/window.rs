@@ -1,7 +1,6 @@
 //! The lab in a window: winit + glutin, OpenGL 3.3 core, an sRGB-capable framebuffer.
 
 use std::num::NonZeroU32;
-use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -10,14 +9,13 @@ use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
 use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
-use winit::dpi::{PhysicalPosition, PhysicalSize};
+use winit::dpi::PhysicalPosition;
 use winit::event::{ElementState, MouseButton, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Window, WindowId};
 
-use crate::ui::{self, UiState, PANEL_WIDTH};
+use crate::ui::UiState;
 use lab_check::exercise::live::LiveCheck;
-use lab_render::headless::{non_finite_warning, read_rgb8};
 use lab_render::lab::{Lab, Polled, Preparing};
 use lab_render::marks::FrameMarks;
 use lab_render::reload::POLL_INTERVAL;
@@ -28,6 +26,7 @@ use lab_scene::settings::CameraSettings;
 
 mod actions;
 use lab_render::gl_setup;
+mod frame;
 mod keys;
 mod open;
 mod panel;
@@ -35,6 +34,7 @@ mod panel_cache;
 pub mod pixel;
 mod redraw;
 mod widget_dump;
+use frame::register_thumbnails;
 pub use gl_setup::{create_window, GlWindowParts};
 use open::open;
 use panel::Egui;
@@ -293,134 +293,6 @@ impl ApplicationHandler for App {
             running.lab.delete(&running.gl);
             // Leave the thread with no current context, for whatever runs on it next.
             let _ = running.context.make_not_current_in_place();
-        }
-    }
-}
-
-impl Running {
-    fn panel_pixels(&self) -> f32 {
-        (PANEL_WIDTH * self.egui.egui_ctx.pixels_per_point()).round()
-    }
-
-    /// One frame: reload shaders, the UI, the 3D view to the right of the panel.
-    fn draw(&mut self, capture: Option<&Path>) -> Result<()> {
-        let now = Instant::now();
-        // After a pause without frames the light goes on from where it was.
-        let elapsed = (now - self.last_frame).min(Duration::from_millis(250));
-        self.lab.advance(elapsed.as_secs_f32());
-        self.last_frame = now;
-
-        if self.lab.take_textures_changed() {
-            register_thumbnails(&mut self.egui, &mut self.ui, &self.lab);
-        }
-        self.ui.pixel = self.pixel.shown(self.lab.settings.size);
-        let marker = self
-            .pixel
-            .pinned()
-            .map(|[x, y]| [x + self.panel_pixels() as u32, y]);
-        if let Some(live) = self.exercise.as_mut() {
-            live.poll(&mut self.lab.messages);
-        }
-        let (lab, ui, exercise) = (&mut self.lab, &mut self.ui, &mut self.exercise);
-        let mut actions = Vec::new();
-        self.egui.run(&self.window, |root| {
-            egui::Panel::left("lab")
-                .exact_size(PANEL_WIDTH)
-                .resizable(false)
-                .show(root, |panel_ui| {
-                    actions = ui::panel(panel_ui, ui, lab, exercise.as_mut());
-                });
-            if let Some(live) = exercise.as_mut() {
-                live.overlay(root);
-            }
-            actions.extend(ui::quit_dialog(root.ctx(), ui));
-            if let Some(at) = marker {
-                pixel::draw_marker(root.ctx(), at);
-            }
-        });
-        for action in actions {
-            self.act(action);
-        }
-        // A value typed into the panel (`inf`, say) that cannot be drawn: keep the last
-        // good settings and say why.
-        if let Err(e) = self.lab.settings.check() {
-            self.lab.settings = self.good_settings.clone();
-            self.ui.status = format!("error: {e}; the last good value is kept");
-        } else if self.lab.settings != self.good_settings {
-            self.good_settings = self.lab.settings.clone();
-        }
-
-        let gl = &*self.gl;
-        let PhysicalSize { width, height } = self.window.inner_size();
-        let panel = self.panel_pixels() as u32;
-        if width > panel && height > 0 {
-            self.lab.settings.size = [width - panel, height];
-            self.pixel.before_frame(&self.lab, &self.redraw);
-            self.ui
-                .trade_live
-                .begin_frame(gl, &self.lab.trade.selection);
-            self.lab
-                .render(gl, [panel as i32, 0, (width - panel) as i32, height as i32]);
-            (self.ui.trade_live).end_frame(gl, [width - panel, height], &self.lab.trade.selection);
-            self.pixel.after_view(gl, [panel, 0, width - panel, height]);
-            if let Some(path) = capture {
-                let image = read_rgb8(gl, [panel, 0, width - panel, height]);
-                files::save_image(&image, path)?;
-            }
-        } else if let Some(path) = capture {
-            bail!(
-                "cannot write {}: the window is {width}×{height}, which leaves no 3D view beside \
-                 the {panel} px panel; give --size wider than {panel}, e.g. --size {}x{}",
-                path.display(),
-                panel + 320,
-                height.max(240)
-            );
-        }
-        self.egui.paint([width, height], panel.min(width));
-        self.lab.print_messages();
-        if let Err(e) = self.surface.swap_buffers(&self.context) {
-            eprintln!("warning: swap buffers failed: {e}");
-        }
-        let loading = self.lab.environment.is_loading();
-        self.marks.frame_done(!loading);
-        if self.pixel.after_swap(gl, &mut self.lab) {
-            self.window.request_redraw();
-        }
-        lab_check::trade::live::after_frame(gl, &mut self.lab, &mut self.ui.trade_live);
-        // Once per new program, after its first frame with the complete cube map is
-        // shown (so as not to delay it): its NaN and infinite pixels, which the screen
-        // shows black, counted in a float frame and said.
-        let counted = self.counted_program == Some(self.lab.program.program);
-        let wait = (self.count_not_before).map_or(Duration::ZERO, |at| {
-            at.saturating_duration_since(Instant::now())
-        });
-        if !counted && !wait.is_zero() {
-            self.redraw.request(wait); // a frame then, which counts
-        } else if width > panel && height > 0 && !loading && !counted {
-            self.counted_program = Some(self.lab.program.program);
-            match non_finite_warning(gl, &mut self.lab, width - panel, height) {
-                Ok(Some(warning)) => {
-                    eprintln!("{warning}");
-                    self.ui.status = warning;
-                    self.window.request_redraw();
-                }
-                Ok(None) => {}
-                Err(e) => eprintln!("warning: cannot count NaN pixels: {e:#}"),
-            }
-        }
-        Ok(())
-    }
-}
-
-/// Makes the current model's textures drawable as thumbnails.
-fn register_thumbnails(egui: &mut Egui, ui: &mut UiState, lab: &Lab) {
-    // GL may give a new texture a deleted one's name: paint the whole panel again.
-    egui.painter.forget_panel();
-    for index in 0..lab.model.materials().len() {
-        for (_, texture) in lab.model.textures_of(index) {
-            ui.thumbnails
-                .entry(texture)
-                .or_insert_with(|| egui.painter.register_native_texture(texture));
         }
     }
 }
