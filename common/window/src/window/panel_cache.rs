@@ -115,14 +115,14 @@ impl PanelCache {
         let gl = painter.gl().clone();
         let height = self.pixels[1] as f32;
         let to_pixels = |v: f32| (v * self.ppp).round() as i32;
+        let (x, top) = (to_pixels(damage.min.x), to_pixels(damage.min.y));
+        let (right, bottom) = (to_pixels(damage.max.x), to_pixels(damage.max.y));
         // SAFETY: binds this cache's own framebuffer and clears inside the damage; `target`
         // is bound again after egui has painted.
         unsafe {
             gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer));
             gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.enable(glow::SCISSOR_TEST);
-            let (x, top) = (to_pixels(damage.min.x), to_pixels(damage.min.y));
-            let (right, bottom) = (to_pixels(damage.max.x), to_pixels(damage.max.y));
             gl.scissor(x, height as i32 - bottom, right - x, bottom - top);
             gl.clear_color(0.0, 0.0, 0.0, 0.0);
             gl.clear(glow::COLOR_BUFFER_BIT);
@@ -131,6 +131,7 @@ impl PanelCache {
         // The viewport is the window's, so egui's coordinates are the window's too; the
         // texture is the panel's width, and what lies beyond it is clipped.
         painter.paint_primitives(size, self.ppp, &primitives);
+        // SAFETY: `target` is the caller's live framebuffer (or `None`, the window's).
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, target) };
         self.shown = Some(shapes);
     }

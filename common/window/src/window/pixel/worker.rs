@@ -140,6 +140,7 @@ impl GpuPixel {
         target.bind(gl);
         lab.render_pixel(gl, target.viewport(), [x as i32, y as i32]);
         let value = read_rgba32f(gl, [x, y, 1, 1])[0];
+        // SAFETY: binds the window's own framebuffer again, which always exists.
         unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
         Ok(value)
     }
