@@ -11,19 +11,17 @@
 
 use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, ExitStatus, Stdio};
 use std::sync::mpsc;
+use std::thread::JoinHandle;
 use std::time::Duration;
 
 use anyhow::Result;
 
-use super::check::{self, CHECK_SIZE};
-use super::{pixel, views};
-use lab_render::headless::{render_frame, HeadlessContext, TargetFormat};
-use lab_render::lab::Lab;
-use lab_render::step::Step;
-use lab_scene::cli::Options;
-use lab_scene::files;
+use super::pixel;
+
+mod serve;
+pub use serve::serve;
 
 /// The longest the child may take to start (the process, the model, the shader's build),
 /// and the most any one view may take, before it is killed.
@@ -81,7 +79,7 @@ impl std::fmt::Display for Failure {
 
 /// Exit status of a child whose shader does not build.
 const EXIT_COMPILE: i32 = 3;
-/// Exit status of a child that could not write a frame (a [`files::WriteError`]).
+/// Exit status of a child that could not write a frame (a [`lab_scene::files::WriteError`]).
 const EXIT_UNWRITABLE: i32 = 4;
 
 /// How to start a child that serves `(shader, dir)`.
@@ -126,18 +124,42 @@ fn run_child(
     views: &[Wait],
     startup: Duration,
 ) -> Result<Frames, Failure> {
-    let crashed = |e: std::io::Error| Failure::Crashed(e.to_string());
+    let mut child = spawn(command)?;
+    let (lines, errors) = read_output(&mut child);
+    let starting = Wait {
+        name: STARTING.to_string(),
+        cap: startup,
+        answer: Duration::ZERO,
+    };
+    let said = wait_for_views(&mut child, &lines, std::iter::once(&starting).chain(views))?;
+    let status = child.wait().map_err(crashed)?;
+    let errors = errors.join().unwrap_or_default().trim().to_string();
+    check_exit(status, errors)?;
+    read_frames(dir, views.len(), said)
+}
+
+fn crashed(e: std::io::Error) -> Failure {
+    Failure::Crashed(e.to_string())
+}
+
+/// Starts the child with its memory capped and its output piped.
+fn spawn(command: &mut Command) -> Result<Child, Failure> {
     cap_memory(command);
     // Mesa's disk cache would skip the compiler, and with it the warnings, for a source
     // it has built before.
-    let mut child = command
+    command
         .env("MESA_SHADER_CACHE_DISABLE", "true")
         .env("MESA_GLSL_CACHE_DISABLE", "true")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .map_err(crashed)?;
+        .map_err(crashed)
+}
+
+/// Threads that read the child's output: its progress lines, one by one, and the start
+/// of what it says on stderr, whole once it ends.
+fn read_output(child: &mut Child) -> (mpsc::Receiver<String>, JoinHandle<String>) {
     let (stdout, stderr) = (child.stdout.take(), child.stderr.take());
     let (lines, done) = mpsc::channel();
     std::thread::spawn(move || {
@@ -159,23 +181,35 @@ fn run_child(
         let _ = std::io::copy(&mut pipe, &mut std::io::sink());
         String::from_utf8_lossy(&text).into_owned()
     });
-    let starting = Wait {
-        name: STARTING.to_string(),
-        cap: startup,
-        answer: Duration::ZERO,
-    };
-    let mut non_finite = Vec::new();
-    let mut warnings = Vec::new();
-    'views: for wait in std::iter::once(&starting).chain(views) {
+    (done, errors)
+}
+
+/// What the child's progress lines said: each view's NaN and infinite pixels, and the
+/// compiler's warnings.
+#[derive(Default)]
+struct Said {
+    non_finite: Vec<usize>,
+    warnings: Vec<String>,
+}
+
+/// Waits for each of `waits` in turn, each up to its cap; kills the child and names the
+/// view when one takes longer. Stops early when the child ends.
+fn wait_for_views<'a>(
+    child: &mut Child,
+    lines: &mpsc::Receiver<String>,
+    waits: impl Iterator<Item = &'a Wait>,
+) -> Result<Said, Failure> {
+    let mut said = Said::default();
+    'views: for wait in waits {
         loop {
-            match done.recv_timeout(wait.cap) {
+            match lines.recv_timeout(wait.cap) {
                 Ok(line) => {
                     if let Some(warning) = line.strip_prefix("warning ") {
-                        warnings.push(warning.to_string());
+                        said.warnings.push(warning.to_string());
                         continue;
                     }
                     let count = line.split(' ').nth(2).and_then(|n| n.parse::<usize>().ok());
-                    non_finite.extend(count);
+                    said.non_finite.extend(count);
                     break;
                 }
                 Err(mpsc::RecvTimeoutError::Timeout) => {
@@ -191,8 +225,11 @@ fn run_child(
             }
         }
     }
-    let status = child.wait().map_err(crashed)?;
-    let said = errors.join().unwrap_or_default().trim().to_string();
+    Ok(said)
+}
+
+/// The failure the child's exit status means, with what it said on stderr.
+fn check_exit(status: ExitStatus, said: String) -> Result<(), Failure> {
     if status.code() == Some(EXIT_COMPILE) {
         return Err(Failure::Compile(said));
     }
@@ -214,7 +251,12 @@ fn run_child(
     if !status.success() {
         return Err(Failure::Crashed(format!("{status}: {said}")));
     }
-    let frames = (0..views.len())
+    Ok(())
+}
+
+/// The frames the child wrote into `dir`, one per view.
+fn read_frames(dir: &Path, count: usize, said: Said) -> Result<Frames, Failure> {
+    let frames = (0..count)
         .map(|i| {
             let path = dir.join(frame_name(i));
             image::open(&path)
@@ -222,8 +264,12 @@ fn run_child(
                 .map_err(|e| Failure::Crashed(format!("{}: {e}", path.display())))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    non_finite.resize(views.len(), 0);
-    let linear = (0..views.len())
+    let Said {
+        mut non_finite,
+        warnings,
+    } = said;
+    non_finite.resize(count, 0);
+    let linear = (0..count)
         .map(|i| pixel::read_linear(&dir.join(pixel::linear_name(i))))
         .collect();
     Ok(Frames {
@@ -232,29 +278,6 @@ fn run_child(
         linear,
         warnings,
     })
-}
-
-/// The driver's warnings on compiling the fragment shader at `path` (the lab's build
-/// keeps only errors), each `file:line: …`.
-fn compiler_warnings(gl: &glow::Context, path: &Path) -> Vec<String> {
-    use glow::HasContext;
-    let Ok(source) = lab_render::shader::read_source(path) else {
-        return Vec::new();
-    };
-    let log = unsafe {
-        let Ok(shader) = gl.create_shader(glow::FRAGMENT_SHADER) else {
-            return Vec::new();
-        };
-        gl.shader_source(shader, &source);
-        gl.compile_shader(shader);
-        let log = gl.get_shader_info_log(shader);
-        gl.delete_shader(shader);
-        log
-    };
-    (lab_render::shader::with_file_names(path, &log).lines())
-        .filter(|line| line.contains("warning"))
-        .map(str::to_string)
-        .collect()
 }
 
 /// Whether `path` is a file to read, and if not, why not in words.
@@ -301,70 +324,6 @@ fn scratch_folder() -> Result<PathBuf> {
         "cannot make a scratch folder for the frames (is TMPDIR a folder you can write?): {}",
         tried.join("; ")
     )
-}
-
-/// The child's side: renders `shader` with the step's setup on every view into `dir`.
-/// Returns the process's exit status.
-pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
-    let context = match HeadlessContext::new() {
-        Ok(context) => context,
-        Err(e) => {
-            eprintln!("{e:#}");
-            return 1;
-        }
-    };
-    let gl = &context.gl;
-    let options = Options {
-        fragment_shader: Some(shader.to_path_buf()),
-        ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
-    };
-    // Before the lab builds it: a second build of the same source may come from the
-    // driver's cache, with no log.
-    for warning in compiler_warnings(gl, shader) {
-        println!("warning {warning}");
-    }
-    let mut lab = match Lab::new(gl, step.clone(), &options) {
-        Ok(lab) => lab,
-        Err(e) => {
-            eprintln!("{e:#}");
-            return EXIT_COMPILE;
-        }
-    };
-    // The driver compiles the shader's machine code at its first draw into each kind of
-    // target: one pixel of each here, under the start-up's cap, so that a view's cap
-    // measures its render and not the compiler on a busy machine.
-    for format in [TargetFormat::Srgb8, TargetFormat::Float32] {
-        if let Ok(target) = render_frame(gl, &mut lab, 1, 1, format) {
-            target.delete(gl);
-        }
-    }
-    println!("ready");
-    let result = (|| -> Result<()> {
-        let views = views::list(&step, &lab.defaults())?;
-        for (i, view) in views.iter().enumerate() {
-            let mut rendered = check::render_keeping_linear(
-                gl,
-                &mut lab,
-                std::slice::from_ref(view),
-                &mut [None],
-            )?;
-            let frame = rendered.frames.remove(0).remove(0);
-            files::save_image(&frame, &dir.join(frame_name(i)))?;
-            pixel::write_linear(&rendered.linear[0][0], &dir.join(pixel::linear_name(i)))?;
-            println!("view {i} {}", rendered.non_finite[0][0]);
-        }
-        Ok(())
-    })();
-    match result {
-        Ok(()) => 0,
-        Err(e) => {
-            eprintln!("{e:#}");
-            match e.downcast_ref::<files::WriteError>() {
-                Some(_) => EXIT_UNWRITABLE,
-                None => 1,
-            }
-        }
-    }
 }
 
 /// Caps what the child may allocate (`RLIMIT_DATA`), so that a compiler that grows
