@@ -120,76 +120,106 @@ fn table(entries: Vec<(&str, Value)>) -> Table {
 /// The views that see one mistake each the lab warns about, from the step that
 /// introduces what they test.
 fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
-    let mut views = Vec::new();
-    // §1: the fragment's alpha is the material's opacity; the shader ball is opaque.
-    views.push(View::new(
-        "alpha 0.5",
-        table(vec![(
-            "materials",
-            all_materials(defaults, &[("alpha", Value::Float(0.5))]),
-        )]),
-    ));
-    // §1: a texel's alpha is not the fragment's; it shows only where the surface is
-    // blended, so the sphere is drawn half transparent.
-    views.push(View {
-        model: Some(check_sphere_model()),
-        ..View::new(
-            "textured sphere, alpha 0.6",
-            table(vec![
-                ("camera", near_sphere()),
-                (
-                    "materials",
-                    check_sphere(vec![("alpha", Value::Float(0.6))]),
-                ),
-            ]),
-        )
-    });
+    let mut views = alpha_views(defaults);
     if step >= 2 {
+        views.extend(normal_and_light_views(defaults));
+    }
+    if step >= 5 {
+        views.extend(specular_views(defaults));
+    }
+    if step >= 8 {
+        views.extend(mirror_views(defaults));
+    }
+    if step >= 9 {
+        views.extend(emissive_views(defaults));
+    }
+    views
+}
+
+fn black() -> Value {
+    colour([0.0; 3])
+}
+
+/// No diffuse colour and no glow (step 9's default), so that one term shows.
+fn only_reflection(defaults: &Settings) -> Value {
+    all_materials(defaults, &[("diffuse", black()), ("emissive", black())])
+}
+
+/// §1: the fragment's alpha, from the material and not from a texel.
+fn alpha_views(defaults: &Settings) -> Vec<View> {
+    vec![
+        // The fragment's alpha is the material's opacity; the shader ball is opaque.
+        View::new(
+            "alpha 0.5",
+            table(vec![(
+                "materials",
+                all_materials(defaults, &[("alpha", Value::Float(0.5))]),
+            )]),
+        ),
+        // A texel's alpha is not the fragment's; it shows only where the surface is
+        // blended, so the sphere is drawn half transparent.
+        View {
+            model: Some(check_sphere_model()),
+            ..View::new(
+                "textured sphere, alpha 0.6",
+                table(vec![
+                    ("camera", near_sphere()),
+                    (
+                        "materials",
+                        check_sphere(vec![("alpha", Value::Float(0.6))]),
+                    ),
+                ]),
+            )
+        },
+    ]
+}
+
+/// Step 2 on: normals that are not renormalised, and the light where the eye is.
+fn normal_and_light_views(defaults: &Settings) -> Vec<View> {
+    // The light where the eye is: the light and eye directions are one.
+    let camera = &defaults.camera;
+    let light = table(vec![
+        ("yaw_deg", Value::Float(camera.yaw_deg as f64)),
+        ("pitch_deg", Value::Float(camera.pitch_deg as f64)),
+        ("distance", Value::Float(camera.distance as f64 * 1.5)),
+    ]);
+    vec![
         // Large faces: an interpolated normal is up to a few % short between vertices.
-        views.push(View {
+        View {
             model: Some(coarse_model()),
             ..View::new("coarse mesh", Table::new())
-        });
-        // The light where the eye is: the light and eye directions are one.
-        let camera = &defaults.camera;
-        let light = table(vec![
-            ("yaw_deg", Value::Float(camera.yaw_deg as f64)),
-            ("pitch_deg", Value::Float(camera.pitch_deg as f64)),
-            ("distance", Value::Float(camera.distance as f64 * 1.5)),
-        ]);
-        views.push(View::new(
+        },
+        View::new(
             LIGHT_BEHIND_CAMERA,
             table(vec![("light", Value::Table(light))]),
-        ));
-    }
-    let black = || colour([0.0; 3]);
-    // No diffuse colour and no glow (step 9's default), so that one term shows.
-    let only_reflection =
-        || all_materials(defaults, &[("diffuse", black()), ("emissive", black())]);
-    if step >= 5 {
-        views.push(View {
+        ),
+    ]
+}
+
+/// Step 5 on: the specular term alone, on the shader ball and on the specular map.
+fn specular_views(defaults: &Settings) -> Vec<View> {
+    // The highlight alone on the coloured specular map, wide (the sphere's exponent
+    // is low) and near the middle: the light a little beside the camera and behind
+    // it, so that its own small sphere is out of the picture.
+    let camera = &defaults.camera;
+    let light = table(vec![
+        ("yaw_deg", Value::Float(camera.yaw_deg as f64 + 30.0)),
+        ("pitch_deg", Value::Float(camera.pitch_deg as f64 + 10.0)),
+        ("distance", Value::Float(8.0)),
+    ]);
+    vec![
+        View {
             isolates: Some("the specular term"),
             ..View::new(
                 "specular alone",
                 table(vec![
                     ("environment", Value::String("None".into())),
                     ("ambient_colour_and_intensity", black()),
-                    ("materials", only_reflection()),
+                    ("materials", only_reflection(defaults)),
                 ]),
             )
-        });
-    }
-    if step >= 5 {
-        // The highlight alone on the coloured specular map, wide (the sphere's exponent
-        // is low) and near the middle: the light a little beside the camera and behind
-        // it, so that its own small sphere is out of the picture.
-        let camera = &defaults.camera;
-        let light = table(vec![
-            ("yaw_deg", Value::Float(camera.yaw_deg as f64 + 30.0)),
-            ("pitch_deg", Value::Float(camera.pitch_deg as f64 + 10.0)),
-            ("distance", Value::Float(8.0)),
-        ]);
-        views.push(View {
+        },
+        View {
             model: Some(check_sphere_model()),
             isolates: Some("the specular term"),
             ..View::new(
@@ -205,38 +235,47 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
                     ),
                 ]),
             )
-        });
-    }
-    if step >= 8 {
-        for (name, environment) in [
-            ("mirror alone", "Sky"),
-            ("mirror alone on the Debug cube map", "Debug"),
-        ] {
-            let light = table(vec![("colour_and_intensity", black())]);
-            views.push(View {
-                isolates: Some("the mirror (environment) term"),
-                ..View::new(
-                    name,
-                    table(vec![
-                        ("environment", Value::String(environment.into())),
-                        ("light", Value::Table(light)),
-                        ("ambient_colour_and_intensity", black()),
-                        ("materials", only_reflection()),
-                    ]),
-                )
-            });
+        },
+    ]
+}
+
+/// Step 8 on: the mirror term alone, on the sky and on the Debug cube map.
+fn mirror_views(defaults: &Settings) -> Vec<View> {
+    [
+        ("mirror alone", "Sky"),
+        ("mirror alone on the Debug cube map", "Debug"),
+    ]
+    .into_iter()
+    .map(|(name, environment)| {
+        let light = table(vec![("colour_and_intensity", black())]);
+        View {
+            isolates: Some("the mirror (environment) term"),
+            ..View::new(
+                name,
+                table(vec![
+                    ("environment", Value::String(environment.into())),
+                    ("light", Value::Table(light)),
+                    ("ambient_colour_and_intensity", black()),
+                    ("materials", only_reflection(defaults)),
+                ]),
+            )
         }
-    }
-    if step >= 9 {
+    })
+    .collect()
+}
+
+/// Step 9 on: every material glowing, and the emissive term alone.
+fn emissive_views(defaults: &Settings) -> Vec<View> {
+    vec![
         // Every material glows, in a colour unlike its diffuse one.
-        views.push(View::new(
+        View::new(
             "emissive varied",
             table(vec![(
                 "materials",
                 all_materials(defaults, &[("emissive", colour([0.05, 0.3, 0.45]))]),
             )]),
-        ));
-        views.push(View {
+        ),
+        View {
             isolates: Some("the emissive term"),
             ..View::new(
                 "emissive alone",
@@ -253,9 +292,8 @@ fn isolating(step: u32, defaults: &Settings) -> Vec<View> {
                     ),
                 ]),
             )
-        });
-    }
-    views
+        },
+    ]
 }
 
 /// A small, well-mixed generator (SplitMix64): the same numbers everywhere.
