@@ -46,58 +46,60 @@ impl Target {
         format: ColourFormat,
         samples: i32,
     ) -> Result<Target> {
-        unsafe {
+        // SAFETY: reading GL's error flags and making a framebuffer need only the
+        // current context.
+        let framebuffer = unsafe {
             while gl.get_error() != glow::NO_ERROR {}
-            let framebuffer = gl.create_framebuffer().map_err(|e| anyhow!(e))?;
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
-            let renderbuffer = |internal_format: u32, attachment: u32| {
-                let buffer = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
-                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(buffer));
-                let (w, h) = (width as i32, height as i32);
-                if samples > 0 {
-                    gl.renderbuffer_storage_multisample(
-                        glow::RENDERBUFFER,
-                        samples,
-                        internal_format,
-                        w,
-                        h,
-                    );
-                } else {
-                    gl.renderbuffer_storage(glow::RENDERBUFFER, internal_format, w, h);
-                }
-                gl.framebuffer_renderbuffer(
-                    glow::FRAMEBUFFER,
-                    attachment,
-                    glow::RENDERBUFFER,
-                    Some(buffer),
-                );
-                Ok::<_, anyhow::Error>(buffer)
-            };
-            let colour = renderbuffer(format.internal_format(), glow::COLOR_ATTACHMENT0)?;
-            let allocated =
-                gl.get_renderbuffer_parameter_i32(glow::RENDERBUFFER, glow::RENDERBUFFER_SAMPLES);
-            let depth = renderbuffer(glow::DEPTH_COMPONENT24, glow::DEPTH_ATTACHMENT)?;
-            let target = Target {
-                framebuffer,
-                renderbuffers: [colour, depth],
-                width,
-                height,
-                samples: allocated,
-            };
-            let error = gl.get_error();
-            let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
-            if error != glow::NO_ERROR || status != glow::FRAMEBUFFER_COMPLETE {
-                target.delete(gl);
-                bail!(
-                    "{format:?} {width}x{height} with {samples} samples: GL error {error:#x}, \
-                     framebuffer status {status:#x}"
-                );
-            }
-            Ok(target)
+            gl.create_framebuffer()
         }
+        .map_err(|e| anyhow!(e))?;
+        // SAFETY: `framebuffer` was made just above.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer)) };
+        let size = [width, height];
+        let colour = attach(
+            gl,
+            size,
+            samples,
+            format.internal_format(),
+            glow::COLOR_ATTACHMENT0,
+        )?;
+        // SAFETY: reads a parameter of the renderbuffer `attach` left bound.
+        let allocated = unsafe {
+            gl.get_renderbuffer_parameter_i32(glow::RENDERBUFFER, glow::RENDERBUFFER_SAMPLES)
+        };
+        let depth = attach(
+            gl,
+            size,
+            samples,
+            glow::DEPTH_COMPONENT24,
+            glow::DEPTH_ATTACHMENT,
+        )?;
+        let target = Target {
+            framebuffer,
+            renderbuffers: [colour, depth],
+            width,
+            height,
+            samples: allocated,
+        };
+        // SAFETY: queries of GL's state and of the framebuffer bound above.
+        let (error, status) = unsafe {
+            (
+                gl.get_error(),
+                gl.check_framebuffer_status(glow::FRAMEBUFFER),
+            )
+        };
+        if error != glow::NO_ERROR || status != glow::FRAMEBUFFER_COMPLETE {
+            target.delete(gl);
+            bail!(
+                "{format:?} {width}x{height} with {samples} samples: GL error {error:#x}, \
+                 framebuffer status {status:#x}"
+            );
+        }
+        Ok(target)
     }
 
     pub fn bind(&self, gl: &glow::Context) {
+        // SAFETY: the framebuffer is this target's, alive until `delete`.
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };
     }
 
@@ -113,6 +115,7 @@ impl Target {
     /// one of the same size, or copies a single-sampled one.
     pub fn resolve_into(&self, gl: &glow::Context, destination: &Target) {
         let (w, h) = (self.width as i32, self.height as i32);
+        // SAFETY: both framebuffers are live targets'; the blit is checked by GL.
         unsafe {
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.framebuffer));
             gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(destination.framebuffer));
@@ -147,6 +150,7 @@ impl Target {
     }
 
     pub fn delete(&self, gl: &glow::Context) {
+        // SAFETY: the objects are this target's, and no longer used once deleted.
         unsafe {
             gl.delete_framebuffer(self.framebuffer);
             for buffer in self.renderbuffers {
@@ -156,8 +160,40 @@ impl Target {
     }
 }
 
+/// A renderbuffer of `internal_format` (`samples` 0: single-sampled), attached to the
+/// bound framebuffer at `attachment`.
+fn attach(
+    gl: &glow::Context,
+    [width, height]: [u32; 2],
+    samples: i32,
+    internal_format: u32,
+    attachment: u32,
+) -> Result<glow::Renderbuffer> {
+    let (w, h) = (width as i32, height as i32);
+    // SAFETY: making a renderbuffer needs only the current context.
+    let buffer = unsafe { gl.create_renderbuffer() }.map_err(|e| anyhow!(e))?;
+    // SAFETY: `buffer` was made just above and `Target::new` bound a framebuffer; a size
+    // or sample count GL cannot take sets a GL error, which `Target::new` checks.
+    unsafe {
+        gl.bind_renderbuffer(glow::RENDERBUFFER, Some(buffer));
+        if samples > 0 {
+            gl.renderbuffer_storage_multisample(glow::RENDERBUFFER, samples, internal_format, w, h);
+        } else {
+            gl.renderbuffer_storage(glow::RENDERBUFFER, internal_format, w, h);
+        }
+        gl.framebuffer_renderbuffer(
+            glow::FRAMEBUFFER,
+            attachment,
+            glow::RENDERBUFFER,
+            Some(buffer),
+        );
+    }
+    Ok(buffer)
+}
+
 /// The largest sample count and renderbuffer side this GL allows.
 pub fn limits(gl: &glow::Context) -> (i32, i32) {
+    // SAFETY: reading two limits needs only the current context.
     unsafe {
         (
             gl.get_parameter_i32(glow::MAX_SAMPLES),
