@@ -185,6 +185,7 @@ pub fn gpu_at(
     let srgb = read(TargetFormat::Srgb8)?;
     let codes = lab_render::headless::read_rgb8(gl, one);
     srgb.delete(gl);
+    // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     let p = codes.get_pixel(0, 0);
     Ok((gpu, [p[0], p[1], p[2]]))

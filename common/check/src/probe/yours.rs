@@ -188,6 +188,7 @@ impl Copies {
             });
         }
         lab.messages.truncate(messages);
+        // SAFETY: binds the default framebuffer again, which always exists.
         unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
         let none_here = (!ran).then(|| {
             "your shader wrote no colour at this pixel (it discarded it, or another \

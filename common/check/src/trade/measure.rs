@@ -61,6 +61,7 @@ pub fn render(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]) -> R
             lab.trade.selection
         );
     }
+    // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(Frame {
         codes: Codes::from_bytes(width, height, &bytes),
@@ -142,6 +143,7 @@ pub fn supersampled(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]
     lab.render(gl, target.viewport());
     let linear = target.read_linear(gl);
     target.delete(gl);
+    // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     let mut sums = vec![[0.0f64; 3]; (width * height) as usize];
     for (i, p) in linear.iter().enumerate() {
@@ -204,35 +206,35 @@ pub fn cost(gl: &glow::Context, lab: &mut Lab, size: [u32; 2], frames: usize) ->
             n.min(target::limits(gl).0.max(1)),
         )?,
     };
+    // SAFETY: making a query needs only the current context; it is deleted below.
     let query = unsafe { gl.create_query() }.ok();
     let (mut gpu, mut cpu) = (Vec::new(), Vec::new());
     for _ in 0..frames {
         target.bind(gl);
         let start = Instant::now();
-        unsafe {
-            if let Some(q) = query {
-                gl.begin_query(glow::TIME_ELAPSED, q);
-            }
+        if let Some(q) = query {
+            // SAFETY: `q` is ours and not running (each frame's query ends below).
+            unsafe { gl.begin_query(glow::TIME_ELAPSED, q) };
         }
         lab.render(gl, target.viewport());
-        unsafe {
-            if query.is_some() {
-                gl.end_query(glow::TIME_ELAPSED);
-            }
+        if query.is_some() {
+            // SAFETY: ends the query begun above.
+            unsafe { gl.end_query(glow::TIME_ELAPSED) };
         }
         cpu.push(start.elapsed().as_secs_f64() * 1000.0);
         if let Some(q) = query {
             // Headless, waiting is what is measured: the frame's whole GPU time.
+            // SAFETY: `q` is ours and has ended; reading its result waits for the GPU.
             let ns = unsafe { gl.get_query_parameter_u32(q, glow::QUERY_RESULT) };
             gpu.push(ns as f64 / 1e6);
         }
     }
-    unsafe {
-        if let Some(q) = query {
-            gl.delete_query(q);
-        }
-        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+    if let Some(q) = query {
+        // SAFETY: `q` is ours and no longer used.
+        unsafe { gl.delete_query(q) };
     }
+    // SAFETY: binds the default framebuffer again, which always exists.
+    unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     target.delete(gl);
     Ok(Cost {
         gpu_ms: (!gpu.is_empty()).then(|| median(&mut gpu)),

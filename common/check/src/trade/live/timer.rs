@@ -61,8 +61,11 @@ impl Timer {
     }
 
     pub(super) fn begin(&mut self, gl: &glow::Context) {
-        let queries = *self.queries.get_or_insert_with(|| unsafe {
-            match (gl.create_query(), gl.create_query()) {
+        let queries = *self.queries.get_or_insert_with(|| {
+            // SAFETY: making query objects on the current context has no other
+            // precondition; they are deleted in `delete`.
+            let made = unsafe { (gl.create_query(), gl.create_query()) };
+            match made {
                 (Ok(a), Ok(b)) => Some([a, b]),
                 _ => None,
             }
@@ -72,6 +75,7 @@ impl Timer {
             self.collect(gl, queries);
             free = (0..2).find(|&i| self.pending[i].is_none());
             if let Some(i) = free {
+                // SAFETY: query `i` is this timer's and not pending, so not in use.
                 unsafe { gl.begin_query(glow::TIME_ELAPSED, queries[i]) };
             }
         }
@@ -83,6 +87,7 @@ impl Timer {
             return;
         };
         if let Some(i) = slot {
+            // SAFETY: ends the query `begin` started; no other is running.
             unsafe { gl.end_query(glow::TIME_ELAPSED) };
             self.pending[i] = Some(self.epoch);
         }
@@ -96,10 +101,12 @@ impl Timer {
             let Some(epoch) = self.pending[i] else {
                 continue;
             };
+            // SAFETY: `query` is this timer's, and a query started and ended.
             let ready = unsafe { gl.get_query_parameter_u32(query, glow::QUERY_RESULT_AVAILABLE) };
             if ready == 0 {
                 continue;
             }
+            // SAFETY: as above; its result is available, so reading it does not wait.
             let ns = unsafe { gl.get_query_parameter_u64(query, glow::QUERY_RESULT) };
             self.pending[i] = None;
             if epoch == self.epoch {
@@ -132,6 +139,7 @@ impl Timer {
     pub(super) fn delete(&self, gl: &glow::Context) {
         if let Some(Some(queries)) = self.queries {
             for query in queries {
+                // SAFETY: the query is this timer's, which is being released.
                 unsafe { gl.delete_query(query) };
             }
         }
