@@ -127,6 +127,8 @@ fn light_behind() -> FragmentCase {
     })
 }
 
+/// Every extreme case, named: a table that reads best whole.
+#[allow(clippy::too_many_lines)] // a list of cases, one after the other
 pub fn cases() -> Vec<Case> {
     let with = |f: &dyn Fn(&mut FragmentCase)| gold_with(f);
     let facing_away = FragmentCase {

@@ -115,6 +115,40 @@ fn wide(v: Vec3) -> DVec3 {
     v.as_dvec3()
 }
 
+/// A shaded surface per material of the view, in the model's material order.
+fn shaded_surfaces(view: &View) -> Vec<Surface> {
+    view.materials
+        .iter()
+        .map(|m| Surface::Shaded {
+            name: m.name.clone(),
+            material: Material {
+                diffuse: wide(m.diffuse),
+                specular: wide(m.specular),
+                emissive: wide(m.emissive),
+                specular_exponent: m.specular_exponent as f64,
+                alpha: m.alpha as f64,
+            },
+            diffuse_texture: m.diffuse_texture.clone(),
+            specular_texture: m.specular_texture.clone(),
+            transparent: m.is_transparent(),
+        })
+        .collect()
+}
+
+/// The model's triangles and each one's surface (its chunk's material).
+fn model_triangles(model: &Model) -> (Vec<[usize; 3]>, Vec<usize>) {
+    let (mut triangles, mut triangle_surfaces) = (Vec::new(), Vec::new());
+    // The GPU draws chunk after chunk; equal depths resolve in that order.
+    for chunk in model.chunks {
+        let indices = &model.indices[chunk.first_index..chunk.first_index + chunk.index_count];
+        for t in indices.chunks_exact(3) {
+            triangles.push([t[0] as usize, t[1] as usize, t[2] as usize]);
+            triangle_surfaces.push(chunk.material);
+        }
+    }
+    (triangles, triangle_surfaces)
+}
+
 impl Scene {
     /// The scene `view` describes for `model`, seen in a `width`×`height` view, with
     /// every texture and the cube map loaded. Only opaque materials are supported.
@@ -175,23 +209,7 @@ impl Scene {
             ambient_colour_and_intensity: wide(view.ambient_colour_and_intensity),
         };
 
-        let mut surfaces: Vec<Surface> = view
-            .materials
-            .iter()
-            .map(|m| Surface::Shaded {
-                name: m.name.clone(),
-                material: Material {
-                    diffuse: wide(m.diffuse),
-                    specular: wide(m.specular),
-                    emissive: wide(m.emissive),
-                    specular_exponent: m.specular_exponent as f64,
-                    alpha: m.alpha as f64,
-                },
-                diffuse_texture: m.diffuse_texture.clone(),
-                specular_texture: m.specular_texture.clone(),
-                transparent: m.is_transparent(),
-            })
-            .collect();
+        let mut surfaces = shaded_surfaces(view);
 
         let model_to_clip = view_to_clip * world_to_view;
         let transform = |position: DVec3, normal: DVec3, tex_coord: DVec2| SceneVertex {
@@ -205,15 +223,7 @@ impl Scene {
             .iter()
             .map(|v| transform(wide(v.position), wide(v.normal), v.tex_coord.as_dvec2()))
             .collect();
-        let (mut triangles, mut triangle_surfaces) = (Vec::new(), Vec::new());
-        // The GPU draws chunk after chunk; equal depths resolve in that order.
-        for chunk in model.chunks {
-            let indices = &model.indices[chunk.first_index..chunk.first_index + chunk.index_count];
-            for t in indices.chunks_exact(3) {
-                triangles.push([t[0] as usize, t[1] as usize, t[2] as usize]);
-                triangle_surfaces.push(chunk.material);
-            }
-        }
+        let (mut triangles, mut triangle_surfaces) = model_triangles(model);
         // Then the light's yellow marker: the unit sphere at 3% of the model's radius.
         let radius = 0.03 * (aabb_max - aabb_min).length() * 0.5;
         let (sphere_positions, sphere_indices) = &view.marker;
