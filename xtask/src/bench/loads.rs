@@ -147,8 +147,10 @@ pub fn measure_cube_map(
     for _ in 0..runs {
         let start = Instant::now();
         let cube_map = super::previous::load_cube_map(gl, folder)?;
+        // SAFETY: waits for GL to finish; no object is named.
         unsafe { gl.finish() };
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
+        // SAFETY: `cube_map` was made by this run's load and is no longer used.
         unsafe { gl.delete_texture(cube_map) };
         let start = Instant::now();
         let faces = lab_testkit::read_cube_faces(folder)?;
@@ -156,8 +158,10 @@ pub fn measure_cube_map(
         drop(faces);
         let start = Instant::now();
         let cube_map = texture::load_cube_map(gl, folder)?;
+        // SAFETY: waits for GL to finish; no object is named.
         unsafe { gl.finish() };
         load.push(start.elapsed().as_secs_f64() * 1000.0);
+        // SAFETY: `cube_map` was made by this run's load and is no longer used.
         unsafe { gl.delete_texture(cube_map) };
     }
     Ok(CubeMapResult {

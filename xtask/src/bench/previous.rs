@@ -16,8 +16,11 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
     for face in CUBE_FACES {
         faces.push(image::open(cube_face_path(folder, face)?)?.to_rgba8());
     }
+    // SAFETY: making a texture needs only the current context.
+    let texture = unsafe { gl.create_texture() }.map_err(|e| anyhow!(e))?;
+    // SAFETY: `texture` was made just above; each face's slice holds width × height
+    // RGBA pixels, as the upload says.
     unsafe {
-        let texture = gl.create_texture().map_err(|e| anyhow!(e))?;
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
         for (index, face) in faces.iter().enumerate() {
             gl.tex_image_2d(
@@ -36,8 +39,8 @@ pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture>
         let filter = glow::LINEAR_MIPMAP_LINEAR as i32;
         gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, glow::TEXTURE_MIN_FILTER, filter);
         gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-        Ok(texture)
     }
+    Ok(texture)
 }
 
 /// The previous OBJ loader, as far as the bench counts it: tobj's meshes made into the
