@@ -180,13 +180,27 @@ fn time_rows(
 impl Antialiasing {
     /// The section, and the summary's rows.
     pub fn report(&self, summary: &mut Vec<SummaryRow>) -> Section {
+        let (big_width, big_height) = (WIDTH * SUPERSAMPLING, HEIGHT * SUPERSAMPLING);
+        let mut section = self.introduction();
+        let (mut table, measured) = self.measured_rows(summary);
+        let supersampled = self.supersampled_row(&mut table, summary, measured.len());
+        section.table(&table);
+        section.paragraph(format!(
+            "The supersampled time is the {big_width}×{big_height} render alone; the box filter \
+         ran on the CPU and is not counted."
+        ));
+        section.takeaway = takeaway(&measured, &supersampled);
+        section
+    }
+
+    /// The section's title and what it measures, with GL's limits.
+    fn introduction(&self) -> Section {
         let Antialiasing {
             max_samples,
             max_size,
             edge_pixels,
             interior_pixels,
-            rows,
-            timings,
+            ..
         } = self;
         let (big_width, big_height) = (WIDTH * SUPERSAMPLING, HEIGHT * SUPERSAMPLING);
         let samples_per_pixel = SUPERSAMPLING * SUPERSAMPLING;
@@ -210,6 +224,13 @@ impl Antialiasing {
             "This GL allows up to {max_samples} samples (`GL_MAX_SAMPLES`) and renderbuffers up \
          to {max_size} pixels a side. {edge_pixels} edge pixels, {interior_pixels} interior.",
         ));
+        section
+    }
+
+    /// The table with a row per way of sampling, and what each measured one gave: its
+    /// name, its errors at edges and its time.
+    fn measured_rows(&self, summary: &mut Vec<SummaryRow>) -> (Table, Vec<Measurement>) {
+        let Antialiasing { rows, timings, .. } = self;
         let mut table = Table::new(
             &[
                 &["samples", "GL gave"][..],
@@ -252,7 +273,19 @@ impl Antialiasing {
             }
             table.row(cells);
         }
-        let supersampled = timings[timing_index];
+        (table, measured)
+    }
+
+    /// The supersampled reference's row (a time, no errors); returns its time.
+    /// `measured` rows had a time before it.
+    fn supersampled_row(
+        &self,
+        table: &mut Table,
+        summary: &mut Vec<SummaryRow>,
+        measured: usize,
+    ) -> Timing {
+        let samples_per_pixel = SUPERSAMPLING * SUPERSAMPLING;
+        let supersampled = self.timings[measured];
         table.row(
             [
                 vec![
@@ -271,23 +304,26 @@ impl Antialiasing {
             quantity: String::new(),
             cost: Some(supersampled),
         });
-        section.table(&table);
-        section.paragraph(format!(
-            "The supersampled time is the {big_width}×{big_height} render alone; the box filter \
-         ran on the CPU and is not counted."
-        ));
-        let (none_name, none_edges, none_time) = measured[0].clone();
-        let (best_name, best_edges, best_time) =
-            measured.last().cloned().unwrap_or(measured[0].clone());
-        section.takeaway = format!(
-            "At edges the error falls from a mean of {} codes ({none_name}) to {} ({best_name}), \
+        supersampled
+    }
+}
+
+/// A measured way of sampling: its name, its errors at edges and its time.
+type Measurement = (String, ImageError, Timing);
+
+/// What the errors at edges and the times say, against one sample.
+fn takeaway(measured: &[Measurement], supersampled: &Timing) -> String {
+    let samples_per_pixel = SUPERSAMPLING * SUPERSAMPLING;
+    let (none_name, none_edges, none_time) = measured[0].clone();
+    let (best_name, best_edges, best_time) =
+        measured.last().cloned().unwrap_or(measured[0].clone());
+    format!(
+        "At edges the error falls from a mean of {} codes ({none_name}) to {} ({best_name}), \
          which changes the frame time by {}; {samples_per_pixel}× supersampling changes it \
          by {} against one sample.",
-            report::codes(none_edges.mean),
-            report::codes(best_edges.mean),
-            report::cost_change(&best_time, &none_time),
-            report::cost_change(&supersampled, &none_time),
-        );
-        section
-    }
+        report::codes(none_edges.mean),
+        report::codes(best_edges.mean),
+        report::cost_change(&best_time, &none_time),
+        report::cost_change(supersampled, &none_time),
+    )
 }
