@@ -154,18 +154,7 @@ impl Encoding {
         section.table(&curve);
         section.paragraph("The frames against the reference (codes):");
         section.table(&image);
-        let clear_codes = |f: fn(f64) -> f64| {
-            CLEAR_COLOUR
-                .to_array()
-                .map(|c| (255.0 * f(c as f64)).round() as u8)
-        };
-        section.paragraph(format!(
-            "The clear colour {} is stored as {:?} by the exact encode and as {:?} unencoded; a \
-             program that encodes in its shader must encode its clear colour too.",
-            CLEAR_COLOUR,
-            clear_codes(linear_to_srgb),
-            clear_codes(no_encode)
-        ));
+        section.paragraph(clear_colour_note());
         let (gamma_error, none_error) = (&errors[1].0, &errors[2].0);
         section.takeaway = format!(
             "`pow(c, 1/2.2)` is off by up to {} codes (mean {}) on the model, most in the \
@@ -180,4 +169,20 @@ impl Encoding {
         );
         section
     }
+}
+
+/// How the clear colour is stored with the exact encode and with none.
+fn clear_colour_note() -> String {
+    let clear_codes = |f: fn(f64) -> f64| {
+        CLEAR_COLOUR
+            .to_array()
+            .map(|c| (255.0 * f(c as f64)).round() as u8)
+    };
+    format!(
+        "The clear colour {} is stored as {:?} by the exact encode and as {:?} unencoded; a \
+         program that encodes in its shader must encode its clear colour too.",
+        CLEAR_COLOUR,
+        clear_codes(linear_to_srgb),
+        clear_codes(no_encode)
+    )
 }
