@@ -232,20 +232,43 @@ impl Fresnel {
              (the exact variant gives every material the same index, so only the gold's \
              pixels are compared), against the frame with the Fresnel equations.",
         );
-        let mut indices = Table::new(&["channel", "λ (nm)", "n", "k", "r0 from (n, k)"]);
-        for (c, name) in ["red", "green", "blue"].iter().enumerate() {
-            let ior = GOLD_IOR[c];
-            indices.row(vec![
-                name.to_string(),
-                format!("{:.1}", GOLD_WAVELENGTHS_NM[c]),
-                format!("{}", ior.n),
-                format!("{}", ior.k),
-                report::number(normal_incidence_reflectance(ior)),
-            ]);
-        }
         section.paragraph("Gold's index of refraction:");
-        section.table(&indices);
+        section.table(&gold_table());
 
+        section.paragraph(
+            "Reflectance error of Schlick against the Fresnel equations over the angle of \
+             incidence (the largest of the three channels, and the mean over angle and channels):",
+        );
+        section.table(&self.curves_table());
+
+        let images = self.images_table(summary);
+        let step9_cost = self.costs.iter().find(|(step, _)| *step == 9);
+        if let Some((_, t)) = step9_cost {
+            summary.push(SummaryRow {
+                trade: "2. Fresnel, step 9".into(),
+                variant: "Fresnel equations (reference)".into(),
+                error: None,
+                quantity: String::new(),
+                cost: Some(t[1]),
+            });
+            let step9_gold = self.images.iter().find(|c| c.step == 9 && c.curve == 0);
+            section.takeaway = takeaway(
+                step9_gold.map(|c| c.error),
+                self.curves[0].worst.max,
+                self.curves[1].worst.max,
+                self.curves[2].worst.max,
+                t,
+            );
+        }
+        section.paragraph("The frames against the frame with the Fresnel equations (codes):");
+        section.table(&images);
+        section.paragraph("The cost:");
+        section.table(&self.timings_table());
+        section
+    }
+
+    /// Schlick's curves against the Fresnel equations, a row per surface.
+    fn curves_table(&self) -> Table {
         let mut curves = Table::new(&["surface", "Schlick's r0", "max |ΔR| (at θ)", "mean |ΔR|"]);
         for c in &self.curves {
             curves.row(vec![
@@ -259,12 +282,11 @@ impl Fresnel {
                 report::number(c.mean),
             ]);
         }
-        section.paragraph(
-            "Reflectance error of Schlick against the Fresnel equations over the angle of \
-             incidence (the largest of the three channels, and the mean over angle and channels):",
-        );
-        section.table(&curves);
+        curves
+    }
 
+    /// The frames' errors, a row per step and variant; step 9's rows go in the summary.
+    fn images_table(&self, summary: &mut Vec<SummaryRow>) -> Table {
         let step9_cost = self.costs.iter().find(|(step, _)| *step == 9);
         let mut images =
             Table::new(&[&["step", "surface", "Fresnel"][..], &ERROR_COLUMNS[..]].concat());
@@ -287,6 +309,11 @@ impl Fresnel {
                 });
             }
         }
+        images
+    }
+
+    /// Each step's frame time with Schlick and with the Fresnel equations.
+    fn timings_table(&self) -> Table {
         let mut timings_table = Table::new(&["step", "Fresnel", "ms / frame", "against Schlick"]);
         for (step, t) in &self.costs {
             timings_table.row(vec![
@@ -302,29 +329,24 @@ impl Fresnel {
                 report::cost_change(&t[1], &t[0]),
             ]);
         }
-        if let Some((_, t)) = step9_cost {
-            summary.push(SummaryRow {
-                trade: "2. Fresnel, step 9".into(),
-                variant: "Fresnel equations (reference)".into(),
-                error: None,
-                quantity: String::new(),
-                cost: Some(t[1]),
-            });
-            let step9_gold = self.images.iter().find(|c| c.step == 9 && c.curve == 0);
-            section.takeaway = takeaway(
-                step9_gold.map(|c| c.error),
-                self.curves[0].worst.max,
-                self.curves[1].worst.max,
-                self.curves[2].worst.max,
-                t,
-            );
-        }
-        section.paragraph("The frames against the frame with the Fresnel equations (codes):");
-        section.table(&images);
-        section.paragraph("The cost:");
-        section.table(&timings_table);
-        section
+        timings_table
     }
+}
+
+/// Gold's index of refraction per channel, and the r0 it gives.
+fn gold_table() -> Table {
+    let mut indices = Table::new(&["channel", "λ (nm)", "n", "k", "r0 from (n, k)"]);
+    for (c, name) in ["red", "green", "blue"].iter().enumerate() {
+        let ior = GOLD_IOR[c];
+        indices.row(vec![
+            name.to_string(),
+            format!("{:.1}", GOLD_WAVELENGTHS_NM[c]),
+            format!("{}", ior.n),
+            format!("{}", ior.k),
+            report::number(normal_incidence_reflectance(ior)),
+        ]);
+    }
+    indices
 }
 
 fn takeaway(
