@@ -197,6 +197,16 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity>
 impl MeshDensity {
     /// The section, and the summary's rows.
     pub fn report(&self, summary: &mut Vec<SummaryRow>) -> Section {
+        let (table, passing, candidates) = self.table(summary);
+        let mut section = introduction();
+        section.table(&table);
+        section.takeaway = self.takeaway(&passing, &candidates);
+        section
+    }
+
+    /// A row per tessellation (each also in the summary), with each coarser level's
+    /// pass or fail by the three criteria and its errors for them.
+    fn table(&self, summary: &mut Vec<SummaryRow>) -> (Table, Vec<[bool; 3]>, Vec<Candidate>) {
         let mut table = Table::new(&[
             "segments × rings",
             "triangles",
@@ -265,9 +275,14 @@ impl MeshDensity {
                 cost: Some(time),
             });
         }
+        (table, passing, candidates)
+    }
+
+    /// The coarsest tessellation within one code by each criterion, and the times.
+    fn takeaway(&self, passing: &[[bool; 3]], candidates: &[Candidate]) -> String {
         // For each criterion, the coarsest level from which every finer one also passes.
         let coarsest_within = [0, 1, 2].map(|c| {
-            let last_failing = passing.iter().rposition(|p: &[bool; 3]| !p[c]);
+            let last_failing = passing.iter().rposition(|p| !p[c]);
             let first = last_failing.map_or(0, |i| i + 1);
             candidates.get(first).cloned()
         });
@@ -278,26 +293,6 @@ impl MeshDensity {
         let reference_triangles = self.levels.last().map_or(0, |l| l.triangles);
         let reference_time = self.levels.last().map(|l| l.time).unwrap_or_default();
 
-        let mut section = Section::new(
-            "7. Mesh density",
-            "The shader ball is a mesh: its spheres are polygons with smooth normals. Fewer \
-         triangles draw faster; too few show a polygonal silhouette and a distorted \
-         highlight. The ball is rebuilt by its generator (`xtask/src/ball`) at each \
-         tessellation, loaded as an OBJ, and step 9 is drawn with the default ball's camera \
-         and light. The reference is the finest tessellation. *silhouette px*: pixels that \
-         are model in one frame and background in the other; *model in both*: the pixels \
-         that show the model in both frames (this includes the outlines inside the model, \
-         such as the window's edge in front of the inner sphere, which move too); *model in \
-         either*: also the silhouette pixels.",
-        );
-        section.paragraph(format!(
-            "Two criteria for \"within one code\": (a) {}; (b) {}. Each names the coarsest \
-         tessellation from which every finer one also passes; (c) is (b) for step \
-         {NO_MIRROR_STEP}, the same scene without the mirror reflection, which follows the \
-         interpolated normal and so shows the facets most.",
-            CRITERIA[0], CRITERIA[1]
-        ));
-        section.table(&table);
         let label = ["a", "b", "c"];
         let verdict = |c: usize| match &coarsest_within[c] {
             Some((name, triangles, errors, time)) => format!(
@@ -313,7 +308,7 @@ impl MeshDensity {
             ),
             None => format!("by ({}) none coarser than the reference passes", label[c]),
         };
-        section.takeaway = format!(
+        format!(
             "The coarsest ball within one code of the {reference_triangles}-triangle reference: \
          {}; {}; {}. The asset's {} × {} draws in {} and the reference in {}: model only what \
          the scene requires.",
@@ -324,7 +319,34 @@ impl MeshDensity {
             DEFAULT_TESSELLATION.rings,
             timing::ms(default_time.median),
             timing::ms(reference_time.median),
-        );
-        section
+        )
     }
+}
+
+/// A tessellation coarser than the reference: its name, its triangles, its errors by
+/// criteria (a), (b) and (c), and its time.
+type Candidate = (String, usize, [ImageError; 3], Timing);
+
+/// The section's title, what it measures, and the criteria.
+fn introduction() -> Section {
+    let mut section = Section::new(
+        "7. Mesh density",
+        "The shader ball is a mesh: its spheres are polygons with smooth normals. Fewer \
+     triangles draw faster; too few show a polygonal silhouette and a distorted \
+     highlight. The ball is rebuilt by its generator (`xtask/src/ball`) at each \
+     tessellation, loaded as an OBJ, and step 9 is drawn with the default ball's camera \
+     and light. The reference is the finest tessellation. *silhouette px*: pixels that \
+     are model in one frame and background in the other; *model in both*: the pixels \
+     that show the model in both frames (this includes the outlines inside the model, \
+     such as the window's edge in front of the inner sphere, which move too); *model in \
+     either*: also the silhouette pixels.",
+    );
+    section.paragraph(format!(
+        "Two criteria for \"within one code\": (a) {}; (b) {}. Each names the coarsest \
+     tessellation from which every finer one also passes; (c) is (b) for step \
+     {NO_MIRROR_STEP}, the same scene without the mirror reflection, which follows the \
+     interpolated normal and so shows the facets most.",
+        CRITERIA[0], CRITERIA[1]
+    ));
+    section
 }
