@@ -3,7 +3,7 @@
 //! runaway one "too slow" rather than a hang), totals, reports and `grade.csv`; odd
 //! folder names get their own files; the page renders in headless Chromium.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -18,6 +18,24 @@ fn copy(from: &Path, to: &Path) {
 #[test]
 fn grading_a_class_names_each_files_outcome_in_its_cell() {
     let dir = scratch_dir("grade");
+    let class = class_of_four(&dir);
+    let out = dir.join("out");
+    let stdout = grade(&class, &out);
+    let html = std::fs::read_to_string(out.join(handout::grade::GRADE_HTML)).unwrap();
+    let compile_line = format!("{}:35:", class.join("bob/step04_ambient.glsl").display());
+    let rows = student_rows(&html);
+    assert_cells(&rows, &compile_line);
+    assert_totals(&html, &rows[0]);
+    assert_not_graded(&html, &stdout);
+    assert_reports(&out, &rows[1]);
+    assert_gradebook(&out, &compile_line);
+    assert_thumbnails(&out, &html);
+}
+
+/// Alice passes step 5 and makes a mistake at step 4; Bob's step 4 does not compile and
+/// his step 5 has a mistake; Carol's step 5 runs away and her step 4 is missing; Dave
+/// hands in a near name and a file that is no shader.
+fn class_of_four(dir: &Path) -> PathBuf {
     let workspace = handout::workspace_dir();
     let fixtures = workspace.join("tests/shaders/exercise");
     let class = dir.join("class");
@@ -47,13 +65,17 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         &class.join("dave/step5.glsl"),
     );
     std::fs::write(class.join("dave/README.txt"), "my notes").unwrap();
-    let out = dir.join("out");
+    class
+}
+
+/// Runs `handout grade` on `class` into `out`; returns what it printed.
+fn grade(class: &Path, out: &Path) -> String {
     let started = Instant::now();
     let output = Command::new(env!("CARGO_BIN_EXE_handout"))
         .arg("grade")
-        .arg(&class)
+        .arg(class)
         .args(["--cap", "3", "--out"])
-        .arg(&out)
+        .arg(out)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
@@ -67,19 +89,25 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         "took {:?}",
         started.elapsed()
     );
-    let html = std::fs::read_to_string(out.join(handout::grade::GRADE_HTML)).unwrap();
+    stdout.into_owned()
+}
+
+/// The grid's rows, a student each, as their cells' HTML.
+fn student_rows(html: &str) -> Vec<Vec<String>> {
     let grid = &html[..html.find("</tbody>").unwrap()];
-    let rows: Vec<&str> = grid.split("<tr>").skip(2).collect();
+    let rows: Vec<Vec<String>> = (grid.split("<tr>").skip(2))
+        .map(|row| row.split("<td").skip(1).map(str::to_string).collect())
+        .collect();
     assert_eq!(rows.len(), 4, "{html}");
-    let cells =
-        |row: &str| -> Vec<String> { row.split("<td").skip(1).map(str::to_string).collect() };
-    let (alice, bob, carol, dave) = (
-        cells(rows[0]),
-        cells(rows[1]),
-        cells(rows[2]),
-        cells(rows[3]),
-    );
-    // Columns: step 4, step 5 (the steps some student has a file for).
+    rows
+}
+
+/// Each student's cells, columns step 4 and step 5 (the steps some student has a file
+/// for).
+fn assert_cells(rows: &[Vec<String>], compile_line: &str) {
+    let [alice, bob, carol, dave] = rows else {
+        panic!("four students, not {}", rows.len());
+    };
     assert!(
         alice[0].contains("looks like the ambient light is added after the diffuse reflectance"),
         "{}",
@@ -91,9 +119,8 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         "{}",
         alice[1]
     );
-    let compile_line = format!("{}:35:", class.join("bob/step04_ambient.glsl").display());
     assert!(
-        bob[0].contains("does not compile") && bob[0].contains(&compile_line),
+        bob[0].contains("does not compile") && bob[0].contains(compile_line),
         "{}",
         bob[0]
     );
@@ -117,7 +144,10 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         "{}",
         dave[1]
     );
-    // Totals per student and per step, and the mistakes by how many made them.
+}
+
+/// Totals per student and per step, and the mistakes by how many made them.
+fn assert_totals(html: &str, alice: &[String]) {
     assert!(alice[2].contains("1 of 2"), "{}", alice[2]);
     // Pass rates over the students who handed the step in.
     assert!(
@@ -130,6 +160,13 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         html.contains("<td data-step=\"step05_specular\">1 of 3 (33 %)<div class=\"note\">1 missing</div></td>"),
         "{html}"
     );
+    assert!(
+        html.contains("Mistakes by how many students made them"),
+        "{html}"
+    );
+}
+
+fn assert_not_graded(html: &str, stdout: &str) {
     // A file no step names is said, on the page and in the terminal, not skipped; so is
     // a near name, beside its cell's "did you mean".
     let not_graded = &html[html.find("Files not graded").expect("the list")..];
@@ -145,10 +182,9 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         stdout.contains("not graded: dave/README.txt: no step's name"),
         "{stdout}"
     );
-    assert!(
-        html.contains("Mistakes by how many students made them"),
-        "{html}"
-    );
+}
+
+fn assert_reports(out: &Path, bob: &[String]) {
     // Each cell that was checked links to its report, which shows its heat maps.
     let report = out.join("reports/bob-step05_specular/report.html");
     let report_html = std::fs::read_to_string(&report).unwrap();
@@ -161,6 +197,9 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         "{}",
         bob[1]
     );
+}
+
+fn assert_gradebook(out: &Path, compile_line: &str) {
     // The gradebook: a header and a line per student and step.
     let csv = std::fs::read_to_string(out.join(handout::grade::GRADE_CSV)).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
@@ -188,12 +227,21 @@ fn grading_a_class_names_each_files_outcome_in_its_cell() {
         )),
         "{csv}"
     );
-    // A thumbnail for each file that rendered, and no temporary files.
+}
+
+/// The files in `out/thumbnails`, sorted.
+fn thumbnail_names(out: &Path) -> Vec<String> {
     let mut thumbnails: Vec<String> = std::fs::read_dir(out.join("thumbnails"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     thumbnails.sort();
+    thumbnails
+}
+
+fn assert_thumbnails(out: &Path, html: &str) {
+    // A thumbnail for each file that rendered, and no temporary files.
+    let thumbnails = thumbnail_names(out);
     assert_eq!(
         thumbnails,
         [
@@ -243,11 +291,7 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
         String::from_utf8_lossy(&output.stderr)
     );
     assert_eq!(stdout.matches(": pass (").count(), 3, "{stdout}");
-    let mut thumbnails: Vec<String> = std::fs::read_dir(out.join("thumbnails"))
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    thumbnails.sort();
+    let thumbnails = thumbnail_names(&out);
     assert_eq!(
         thumbnails,
         [
@@ -265,6 +309,15 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
         );
     }
     // In headless Chromium at 1400 px: the page renders, with the passing cells' green.
+    assert_shows_in_chromium(
+        &out.join(handout::grade::GRADE_HTML),
+        &out.join("grade-1400.png"),
+    );
+}
+
+/// `page` in headless Chromium at 1400 px, screenshot to `shot`, shows the passing
+/// cells' green.
+fn assert_shows_in_chromium(page: &Path, shot: &Path) {
     let Some(chromium) = ["chromium", "chromium-browser"]
         .into_iter()
         .find(|c| Command::new(c).arg("--version").output().is_ok())
@@ -274,7 +327,6 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
             "no chromium or chromium-browser on PATH (apt-get install chromium)",
         );
     };
-    let shot = out.join("grade-1400.png");
     let status = Command::new(chromium)
         .args([
             "--headless",
@@ -284,10 +336,7 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
         ])
         .arg("--window-size=1400,900")
         .arg(format!("--screenshot={}", shot.display()))
-        .arg(format!(
-            "file://{}",
-            out.join(handout::grade::GRADE_HTML).display()
-        ))
+        .arg(format!("file://{}", page.display()))
         .output()
         .unwrap();
     assert!(
@@ -295,7 +344,7 @@ fn odd_student_names_get_their_own_files_and_the_page_shows_in_chromium() {
         "{}",
         String::from_utf8_lossy(&status.stderr)
     );
-    let image = image::open(&shot).unwrap().to_rgb8();
+    let image = image::open(shot).unwrap().to_rgb8();
     assert_eq!(image.width(), 1400);
     let green = image.pixels().filter(|p| p.0 == [0xcc, 0xff, 0xcc]).count();
     assert!(green > 1000, "{green} pixels of the pass colour");
