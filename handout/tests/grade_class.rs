@@ -116,25 +116,57 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
     let dir = scratch_dir("grade-class");
     let class = messy_class(&dir);
     let out = dir.join("out");
+    let stdout = grade(&class, &out);
+    let html = std::fs::read_to_string(out.join(handout::grade::GRADE_HTML)).unwrap();
+    assert_student_order(&html);
+    let records = assert_csv(&out, &class);
+    assert_every_file_accounted_for(&html, &class, &records);
+    assert_cells(&html);
+    assert_pass_rates(&html);
+    assert_terminal(&stdout);
+    assert_report_wraps(&out);
+    in_chromium(&out);
+}
+
+/// Runs `handout grade` on `class` into `out`; returns what it printed.
+fn grade(class: &Path, out: &Path) -> String {
     let output = Command::new(env!("CARGO_BIN_EXE_handout"))
         .arg("grade")
-        .arg(&class)
+        .arg(class)
         .args(["--cap", "10", "--out"])
-        .arg(&out)
+        .arg(out)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{stdout}{stderr}");
-    let html = std::fs::read_to_string(out.join(handout::grade::GRADE_HTML)).unwrap();
+    stdout.into_owned()
+}
 
-    // Students by letter, whatever the case or accent; numbers by value.
+/// The grid's rows: each student's name and cells' HTML.
+fn student_rows(html: &str) -> Vec<(&str, Vec<&str>)> {
     let grid = &html[html.find("<tbody>").unwrap()..html.find("</tbody>").unwrap()];
-    let rows: Vec<&str> = grid.split("<tr>").skip(1).collect();
-    let names: Vec<&str> = rows
-        .iter()
-        .map(|r| &r[4..r.find("</th>").unwrap()])
-        .collect();
+    (grid.split("<tr>").skip(1))
+        .map(|r| {
+            (
+                &r[4..r.find("</th>").unwrap()],
+                r.split("<td").skip(1).collect(),
+            )
+        })
+        .collect()
+}
+
+/// The cells of `name`'s row.
+fn row<'a>(html: &'a str, name: &str) -> Vec<&'a str> {
+    let rows = student_rows(html);
+    let found = rows.into_iter().find(|(n, _)| *n == name);
+    found.unwrap_or_else(|| panic!("no row for {name}")).1
+}
+
+fn assert_student_order(html: &str) {
+    // Students by letter, whatever the case or accent; numbers by value.
+    let rows = student_rows(html);
+    let names: Vec<&str> = rows.iter().map(|r| r.0).collect();
     assert_eq!(
         names,
         [
@@ -151,11 +183,10 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
             "Zoë Martin"
         ]
     );
-    let row = |name: &str| -> Vec<&str> {
-        let row = rows[names.iter().position(|n| *n == name).unwrap()];
-        row.split("<td").skip(1).collect()
-    };
+}
 
+/// The CSV: checked, and returned as records.
+fn assert_csv(out: &Path, class: &Path) -> Vec<Vec<String>> {
     // The CSV: its columns, and a line per student and step.
     let csv = std::fs::read_to_string(out.join(handout::grade::GRADE_CSV)).unwrap();
     let records = parse_csv(&csv);
@@ -234,6 +265,10 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
     assert_eq!(line("student10", "step04_ambient")[3], "pass");
     assert_eq!(line("aiko", "step05_specular")[8], "", "no mean for a pass");
 
+    records
+}
+
+fn assert_every_file_accounted_for(html: &str, class: &Path, records: &[Vec<String>]) {
     // Every file under the class folder is graded (its path in the CSV) or listed under
     // "Files not graded" with its reason.
     let graded: BTreeSet<String> = records[1..]
@@ -250,8 +285,8 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
         let rest = &rest[rest.find("<td>").unwrap() + 4..];
         rest[..rest.find("</td>").unwrap()].to_string()
     };
-    for entry in walk(&class) {
-        let file = entry.strip_prefix(&class).unwrap().display().to_string();
+    for entry in walk(class) {
+        let file = entry.strip_prefix(class).unwrap().display().to_string();
         if !graded.contains(&file) {
             assert!(!reason(&file).is_empty(), "{file}");
         }
@@ -265,16 +300,18 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
     assert!(reason("emma/step5_specular.glsl").contains("did you mean it?"));
     assert!(reason("carla/work/lab4/step5.glsl").contains("did you mean it?"));
     assert!(reason("dan/notes.txt").starts_with("no step's name"));
+}
 
+fn assert_cells(html: &str) {
     // The cells: where a file came from, a link out said, missing cells compact.
-    let carla = row("carla");
+    let carla = row(html, "carla");
     assert!(
         carla[1].contains("missing: did you mean <b>work/lab4/step5.glsl</b>?"),
         "{}",
         carla[1]
     );
-    assert!(row("ben")[1].contains("from the folder lab4/"));
-    assert!(row("dan")[1].contains("class=\"note warn\""));
+    assert!(row(html, "ben")[1].contains("from the folder lab4/"));
+    assert!(row(html, "dan")[1].contains("class=\"note warn\""));
     let links = &html[html
         .find("Links out of the class folder")
         .expect("the list")..];
@@ -283,18 +320,20 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
             && links.contains("the lab's own answer for step05_specular"),
         "{links}"
     );
-    for missing in [&row("emma")[0], &row("student2")[1], &carla[0]] {
+    for missing in [&row(html, "emma")[0], &row(html, "student2")[1], &carla[0]] {
         assert!(missing.contains("class=\"missing\""), "{missing}");
         assert!(!missing.contains(" s</span>"), "no time: {missing}");
     }
     assert!(
-        row("Zoë Martin")[1].contains("<b>empty file</b>")
-            && !row("Zoë Martin")[1].contains("syntax error"),
+        row(html, "Zoë Martin")[1].contains("<b>empty file</b>")
+            && !row(html, "Zoë Martin")[1].contains("syntax error"),
         "{}",
-        row("Zoë Martin")[1]
+        row(html, "Zoë Martin")[1]
     );
-    assert!(row("Øyvind")[0].contains("no known mistake"));
+    assert!(row(html, "Øyvind")[0].contains("no known mistake"));
+}
 
+fn assert_pass_rates(html: &str) {
     // Pass rates over the students who handed the step in.
     assert!(
         html.contains(
@@ -308,7 +347,9 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
         ),
         "{html}"
     );
+}
 
+fn assert_terminal(stdout: &str) {
     // The terminal says what was skipped, and where a file came from.
     assert!(
         stdout.contains("not graded: Émile/step05_specular.glsl.bak: another file"),
@@ -322,14 +363,14 @@ fn a_messy_class_folder_is_graded_and_every_file_accounted_for() {
         stdout.contains("dan step05_specular: pass [a link out of the class folder"),
         "{stdout}"
     );
+}
 
+fn assert_report_wraps(out: &Path) {
     // A report wraps its long lines (a compiler's message, a path).
     let report =
         std::fs::read_to_string(out.join("reports/bob-step04_ambient/report.html")).unwrap();
     assert!(report.contains("pre{white-space:pre-wrap;overflow-wrap:anywhere}"));
     assert!(report.contains(":35:"), "{report}");
-
-    in_chromium(&out);
 }
 
 /// Every file and link under `dir`, links not followed.
