@@ -96,7 +96,12 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     // The first step shows its whole shader; later ones only what changed.
     assert!(html.contains("The fragment shader: <code>step01_basic/shaders/fragment.glsl"));
     assert!(handout.pages[0].diff.is_none());
+}
 
+#[test]
+fn the_rust_setup_diff_shows_only_where_a_step_adds_setup() {
+    let (dir, handout) = full_handout();
+    let html = read(&dir.join("index.html"));
     // The Rust setup diff only where a step adds setup code: the cube map (8) and the
     // emissive default (9).
     for (index, page) in handout.pages.iter().enumerate().skip(1) {
@@ -110,7 +115,11 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     }
     let rust_8 = &handout.pages[7].diff.as_ref().unwrap().rust.unified;
     assert!(rust_8.contains("\n+    frame.set_uniform(\"viewToWorldRotationTransform\""));
+}
 
+#[test]
+fn each_step_lists_the_uniforms_its_shader_reads() {
+    let (_, handout) = full_handout();
     // The uniforms each shader reads, with the ones a step adds marked.
     let names = |n: usize| -> Vec<&str> {
         let page = &handout.pages[n - 1];
@@ -133,8 +142,12 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
         new_in_8,
         ["environmentCubeTexture", "viewToWorldRotationTransform"]
     );
+}
 
-    // Every image the page links is a file beside it.
+#[test]
+fn every_image_the_page_links_is_a_file_beside_it() {
+    let (dir, handout) = full_handout();
+    let html = read(&dir.join("index.html"));
     let links = image_links(&html);
     let figures: usize = (handout.pages.iter())
         .map(|p| p.figure_rows.iter().map(Vec::len).sum::<usize>())
@@ -153,7 +166,13 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
     for link in &links {
         assert!(dir.join(link).is_file(), "{link} is missing");
     }
+}
 
+#[test]
+fn the_cover_lists_the_keys_once_before_the_first_step() {
+    let (dir, _) = full_handout();
+    let html = read(&dir.join("index.html"));
+    let steps = all_steps::all_steps();
     // The cover has the window's mouse and keys, as --help and the panel list them:
     // once, before the first step.
     let keys = handout::keys::controls();
@@ -169,7 +188,13 @@ fn the_handout_has_all_nine_steps_with_images_and_diffs() {
             .contains("<tr><td><kbd>F12</kbd></td><td>screenshot, as the panel's button</td></tr>"),
         "{table}"
     );
+}
 
+#[test]
+fn the_markdown_has_the_same_steps_images_diffs_and_keys() {
+    let (dir, _) = full_handout();
+    let steps = all_steps::all_steps();
+    let keys = handout::keys::controls();
     // The Markdown has the same steps, images and diffs, and the README's table of keys.
     let markdown = read(&dir.join("handout.md"));
     let table = handout::keys::markdown_table(&keys);
