@@ -115,9 +115,9 @@ fn numbers_that_are_not_finite_are_refused_or_left_out() {
     // What the panel's check (and every other source's) names: the key.
     let material = lab_scene::obj::Material::with_defaults("gold");
     let mut settings = settings::Settings::for_model(Vec3::ZERO, Vec3::ONE, &[material]);
-    assert_eq!(settings.check(), Ok(()));
+    assert_eq!(settings.validate(), Ok(()));
     settings.materials.get_mut("gold").unwrap().diffuse.y = f32::INFINITY;
-    let error = settings.check().unwrap_err();
+    let error = settings.validate().unwrap_err();
     assert!(error.contains("materials.gold.diffuse"), "{error}");
 
     // In a model: the line is named, and the frame has no NaN.

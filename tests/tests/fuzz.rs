@@ -245,7 +245,7 @@ proptest! {
         // Accepted settings are drawable and within every range (clamped, with a
         // warning naming the source for each value that was not).
         let accepted = |mut settings: Settings, warnings: &[String], source: &str| {
-            assert!(settings.check().is_ok());
+            assert!(settings.validate().is_ok());
             assert!(settings.clamp_all().is_empty(), "left out of range");
             assert!(warnings.iter().all(|w| w.contains(source)), "{warnings:?}");
         };

@@ -336,7 +336,7 @@ impl Options {
         }
         // Every value came in through a rule above; what is left is the model's.
         settings
-            .check()
+            .validate()
             .map_err(|e| anyhow::anyhow!("the settings: {e}"))?;
         Ok(settings)
     }

@@ -55,7 +55,7 @@ pub struct Clamped {
 }
 
 /// `value` within `range`, with a warning naming `key` when it was not. A value that
-/// is not a number (NaN) is left as it is: `Settings::check` refuses it.
+/// is not a number (NaN) is left as it is: `Settings::validate` refuses it.
 pub fn clamp_to(key: &str, value: f32, range: RangeInclusive<f32>) -> Clamped {
     if value.is_nan() || range.contains(&value) {
         return Clamped {

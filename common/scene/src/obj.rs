@@ -282,7 +282,7 @@ fn chunks_by_material(meshes: &mut [Mesh], material_count: usize) -> (Vec<Chunk>
     (chunks, indices)
 }
 
-/// A material's `map_Kd -s` and `-o` (see `mtl::check`), as [su, sv, ou, ov].
+/// A material's `map_Kd -s` and `-o` (see `mtl::sanitise`), as [su, sv, ou, ov].
 fn tex_coord_transform(material: &tobj::Material) -> Option<[f32; 4]> {
     let text = material.unknown_param.get(mtl::TRANSFORM_KEY)?;
     let numbers: Vec<f32> = text

@@ -150,7 +150,7 @@ impl Settings {
 impl Settings {
     /// The first setting that cannot be drawn, by its key: a number that is not finite
     /// or is beyond [`LARGEST_VALUE`], or a camera distance that is not above 0.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), String> {
         self.check_finite()?;
         for (key, value) in self.numbers() {
             if value.abs() > LARGEST_VALUE {

@@ -104,7 +104,7 @@ pub fn merge_noting(
         .map_err(|e| anyhow!("{source}: {e}"))?;
     let clamped = merged.clamp_all();
     warnings.extend(clamped.iter().map(|w| format!("warning: {source}: {w}")));
-    merged.check().map_err(|e| anyhow!("{source}: {e}"))?;
+    merged.validate().map_err(|e| anyhow!("{source}: {e}"))?;
     Ok(merged)
 }
 

@@ -119,7 +119,7 @@ struct Running {
     marks: FrameMarks,
     /// `--exercise`: the check of each good save.
     exercise: Option<LiveCheck>,
-    /// The last settings that passed `Settings::check`.
+    /// The last settings that passed `Settings::validate`.
     good_settings: lab_scene::settings::Settings,
     /// While a figure is shown: the student's own settings and edits, for "none".
     own: Option<actions::Own>,

@@ -23,7 +23,7 @@ pub(super) struct Library {
 pub(super) fn load(path: &Path) -> Result<Library> {
     let (text, not_utf8) = files::read_text_lossy(path, Kind::Materials)?;
     let text = super::logical_lines(&text);
-    let (checked, mut warnings) = check(path, &text);
+    let (checked, mut warnings) = sanitise(path, &text);
     warnings.splice(0..0, not_utf8);
     // tobj panics on `Ka`, `Kd`, `Ks` or `Ke` with fewer than 3 numbers (its
     // `parse_float3` unwraps a 3-element conversion); `check` rewrites every such line
@@ -62,7 +62,7 @@ pub(super) const TRANSFORM_KEY: &str = "shading_lab_tex_coord_transform";
 
 /// The text with each line tobj could not take rewritten or left out, and a warning
 /// for each line changed.
-pub(super) fn check(path: &Path, text: &str) -> (String, Vec<String>) {
+pub(super) fn sanitise(path: &Path, text: &str) -> (String, Vec<String>) {
     let mut out = String::with_capacity(text.len());
     let mut warnings = Vec::new();
     let mut state = State::default();

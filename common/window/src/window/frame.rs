@@ -102,7 +102,7 @@ impl Running {
     /// A value typed into the panel (`inf`, say) that cannot be drawn: keep the last
     /// good settings and say why.
     fn keep_good_settings(&mut self) {
-        if let Err(e) = self.lab.settings.check() {
+        if let Err(e) = self.lab.settings.validate() {
             self.lab.settings = self.good_settings.clone();
             self.ui.status = format!("error: {e}; the last good value is kept");
         } else if self.lab.settings != self.good_settings {
