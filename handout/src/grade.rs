@@ -165,7 +165,6 @@ pub fn grade(
         let options = Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1]);
         let mut lab = Lab::new(gl, step.clone(), &options)?;
         let references = References::new(gl, &mut lab)?;
-        lab.delete(gl);
         let starter = |shader: &Path, folder: &Path| start(number, shader, folder);
         let check = Check {
             references: &references,

@@ -51,7 +51,6 @@ impl Renderer {
             .with_context(|| format!("cannot load {}", step.name))?;
         let rows = lab_check::trade::table::rows(gl, &mut lab, frames, |_, _| {})
             .with_context(|| format!("{}: the trade table", step.name));
-        lab.delete(gl);
         rows
     }
 
@@ -77,7 +76,6 @@ impl Renderer {
             };
             Ok((render, then))
         });
-        lab.delete(gl);
         result
     }
 }

@@ -138,7 +138,6 @@ fn the_marked_pixel_is_what_probe_prints_there_and_shows_the_section() {
         let options = Options::with_size(image.width, image.height);
         let mut lab = lab_render::Lab::new(&context.gl, step, &options).unwrap();
         let probe = lab_check::probe::probe(&context.gl, &mut lab, [pixel.x, pixel.y]).unwrap();
-        lab.delete(&context.gl);
         let printed = probe.to_string();
         for row in &pixel.rows {
             let line = format!("{} = {}", row.name, row.value);

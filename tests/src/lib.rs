@@ -36,7 +36,6 @@ pub fn render_float(
 ) -> Result<FloatImage> {
     let target = render_frame(&context.gl, lab, width, height, TargetFormat::Float32)?;
     let pixels = target.read_rgba32f(&context.gl);
-    target.delete(&context.gl);
     Ok(FloatImage {
         width,
         height,

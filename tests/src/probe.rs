@@ -9,10 +9,12 @@
 //! bilinear on level 0).
 
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::{anyhow, bail, Result};
 use common::glam::{Mat3, Mat4, Vec3, Vec4};
 use common::glow::{self, HasContext};
+use lab_render::gl_name::GlName;
 use lab_render::headless::{RenderTarget, TargetFormat};
 use lab_render::model::{TU_DIFFUSE, TU_ENV_MAP, TU_SPECULAR};
 use lab_render::shader::{build_program, read_source, Program};
@@ -62,11 +64,12 @@ void main()
 ";
 
 /// The textures a fragment probe binds where the Lab would bind a material's.
-#[derive(Clone, Copy, Debug)]
+/// They are deleted with it.
+#[derive(Debug)]
 pub struct ProbeTextures {
-    pub diffuse: glow::Texture,
-    pub specular: glow::Texture,
-    pub environment: glow::Texture,
+    pub diffuse: GlName<glow::Texture>,
+    pub specular: GlName<glow::Texture>,
+    pub environment: GlName<glow::Texture>,
     /// `viewToWorldRotationTransform`
     pub view_to_world: Mat3,
 }
@@ -80,7 +83,7 @@ fn pixel_centre_x(index: usize, count: usize) -> f32 {
 /// `set_case` has set the case's uniforms; returns the pixels, NaN where no fragment
 /// was written.
 fn draw_points(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     program: &mut Program,
     count: usize,
     mut set_case: impl FnMut(&mut Program, usize),
@@ -99,7 +102,7 @@ fn draw_points(
         gl.clear(glow::COLOR_BUFFER_BIT);
         let vertex_array = gl.create_vertex_array().map_err(|e| anyhow!(e))?;
         gl.bind_vertex_array(Some(vertex_array));
-        gl.use_program(Some(program.program));
+        gl.use_program(Some(*program.program));
         for index in 0..count {
             set_case(program, index);
             gl.draw_arrays(glow::POINTS, 0, 1);
@@ -110,13 +113,12 @@ fn draw_points(
         gl.delete_vertex_array(vertex_array);
         target.read_rgba32f(gl)
     };
-    target.delete(gl);
     Ok(pixels)
 }
 
 /// Runs `fragment_shader` (a step's file) once per case; returns each case's RGBA.
 pub fn run_fragment_shader(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     fragment_shader: &Path,
     cases: &[FragmentCase],
     textures: &ProbeTextures,
@@ -125,9 +127,9 @@ pub fn run_fragment_shader(
     let vertex = (Path::new("probe_vertex.glsl"), CASE_VERTEX_SHADER);
     let mut program = build_program(gl, vertex, (fragment_shader, &source))?;
     let units = [
-        (TU_DIFFUSE, glow::TEXTURE_2D, textures.diffuse),
-        (TU_SPECULAR, glow::TEXTURE_2D, textures.specular),
-        (TU_ENV_MAP, glow::TEXTURE_CUBE_MAP, textures.environment),
+        (TU_DIFFUSE, glow::TEXTURE_2D, *textures.diffuse),
+        (TU_SPECULAR, glow::TEXTURE_2D, *textures.specular),
+        (TU_ENV_MAP, glow::TEXTURE_CUBE_MAP, *textures.environment),
     ];
     for (unit, target, texture) in units {
         lab_render::model::bind_texture(gl, unit, target, texture);
@@ -159,7 +161,6 @@ pub fn run_fragment_shader(
         p.set_uniform(gl, "environmentCubeTexture", TU_ENV_MAP as i32);
         p.set_uniform(gl, "viewToWorldRotationTransform", textures.view_to_world);
     });
-    program.delete(gl);
     let pixels = result?;
     if let Some(index) = pixels.iter().position(|p| p[3].is_nan()) {
         bail!("probe case {index} wrote no fragment");
@@ -178,7 +179,7 @@ pub struct VertexCase {
 
 /// What the vertex shader handed on for each case: (view-space normal, position).
 pub fn run_vertex_shader(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     vertex_shader: &Path,
     cases: &[VertexCase],
 ) -> Result<Vec<(Vec3, Vec3)>> {
@@ -212,7 +213,6 @@ pub fn run_vertex_shader(
         });
         outputs.push(pixels);
     }
-    program.delete(gl);
     let (normals, positions) = (outputs.remove(0)?, outputs.remove(0)?);
     Ok(normals
         .iter()

@@ -70,7 +70,7 @@ fn judge_source(
     .unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
     let mut programs = [Some(program)];
     let frames = exercise::check::render(gl, lab, &references.views, &mut programs).unwrap();
-    programs[0].take().unwrap().delete(gl);
+    drop(programs);
     references.judge(&frames[0])
 }
 

@@ -115,9 +115,6 @@ fn every_corpus_shader_gets_its_expected_outcome() {
             })
             .collect();
         let rendered = check::render_all(gl, &mut lab, &references.views, &mut programs, true);
-        for program in programs.iter().flatten() {
-            program.delete(gl);
-        }
         let rendered = rendered.unwrap();
         for (i, case) in batch.iter().enumerate() {
             let source = read_source(&case.path).unwrap();
@@ -192,7 +189,6 @@ fn every_corpus_shader_gets_its_expected_outcome() {
                 ));
             }
         }
-        lab.delete(gl);
     }
     println!(
         "largest difference over the views for a correct shader: {} codes ({})",

@@ -46,7 +46,6 @@ fn checked(
     let text = exercise::table(&references, shader, &verdict);
     let dir = tests::scratch_dir(report);
     exercise::write_report(&dir, &references, &frames, &text).unwrap();
-    lab.delete(&context.gl);
     let report = std::fs::read_to_string(dir.join("report.txt")).unwrap();
     (report, frames, references)
 }
@@ -181,7 +180,6 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
     };
     let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
     let probe = lab_check::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
-    lab.delete(&context.gl);
     assert_eq!(
         probe.screen, answer,
         "the answer's code is not the probe's screen"

@@ -98,7 +98,6 @@ fn every_uniform_and_sampler_the_answer_reads_shows_in_some_view() {
             .into_iter()
             .filter(|(_, name)| answer.is_active(name))
             .collect();
-        answer.delete(gl);
         assert!(!read.is_empty(), "step {n} reads no uniform");
         let options = Options::with_size(check::CHECK_SIZE[0], check::CHECK_SIZE[1]);
         let mut lab = Lab::new(gl, step.clone(), &options).unwrap();
@@ -115,9 +114,6 @@ fn every_uniform_and_sampler_the_answer_reads_shows_in_some_view() {
             programs.push(Some(program.unwrap_or_else(|e| panic!("{name}: {e:#}"))));
         }
         let frames = check::render(gl, &mut lab, &list, &mut programs).unwrap();
-        for program in programs.iter().flatten() {
-            program.delete(gl);
-        }
         for ((_, name), variant) in read.iter().zip(&frames[1..]) {
             let failing: Vec<String> = (list.iter().zip(&frames[0]).zip(variant))
                 .filter_map(|((view, answer), frame)| {
@@ -130,7 +126,6 @@ fn every_uniform_and_sampler_the_answer_reads_shows_in_some_view() {
                 unseen.push(format!("step {n}: {name}"));
             }
         }
-        lab.delete(gl);
     }
     assert!(
         unseen.is_empty(),

@@ -54,7 +54,7 @@ fn every_step_survives_the_extreme_cases() {
     let t = case_textures();
     let gpu_textures = ProbeTextures {
         diffuse: texture::load_texture(gl, &texture_path(), ColourSpace::Srgb).unwrap(),
-        specular: texture::solid_texture(gl, [255; 4], ColourSpace::Linear),
+        specular: texture::solid_texture(gl, [255; 4], ColourSpace::Linear).unwrap(),
         environment: texture::load_cube_map(gl, &lab_scene::assets::environment_folder("Sky"))
             .unwrap(),
         view_to_world: t.view_to_world,

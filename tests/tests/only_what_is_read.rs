@@ -51,7 +51,6 @@ fn steps_that_do_not_sample_the_cube_map_never_decode_it() {
             .unwrap_or_else(|e| panic!("step {number} decoded the cube map: {e:#}"));
         assert!(!lab.program.samples_cube_map(), "step {number}");
         assert!(!lab.environment.is_loaded(), "step {number}");
-        lab.delete(gl);
     }
     for number in 8..=9 {
         let error = Lab::new(gl, step(number), &options).err();
@@ -76,7 +75,6 @@ fn switching_to_a_shader_that_samples_it_loads_it_then() {
     let options = options_with_envmap(&small_cube_map(&dir));
     let lab = Lab::new(gl, step(8), &options).unwrap();
     assert!(lab.environment.is_loaded());
-    lab.delete(gl);
 
     // Step 8's setup with step 7's shader: no cube map until step 8's shader is back.
     let options = Options {
@@ -91,7 +89,6 @@ fn switching_to_a_shader_that_samples_it_loads_it_then() {
         Some(Reload::Loaded(_))
     ));
     assert!(lab.environment.is_loaded());
-    lab.delete(gl);
 }
 
 #[test]
@@ -101,19 +98,18 @@ fn a_cube_map_that_fails_to_load_keeps_the_last_good_shader() {
     let dir = scratch_dir("lazy_envmap_last_good");
     let options = options_with_envmap(&undecodable_cube_map(&dir));
     let mut lab = Lab::new(gl, step(7), &options).unwrap();
-    let before = lab.program.program;
+    let before = *lab.program.program;
     let outcome = lab.set_fragment_shader(gl, &step(8).fragment_shader);
     let Some(Reload::Failed(message)) = outcome else {
         panic!("switching to a shader that samples a broken cube map did not fail");
     };
     assert!(message.contains("posx.jpg"), "{message}");
     assert_eq!(
-        lab.program.program, before,
+        *lab.program.program, before,
         "the last good program is not kept"
     );
     assert!(!lab.program.samples_cube_map());
     assert!(lab.messages.iter().any(|m| m.contains("last good")));
-    lab.delete(gl);
 }
 
 #[test]
@@ -131,7 +127,6 @@ fn choosing_a_cube_map_while_the_shader_does_not_sample_it_loads_nothing() {
     let error = lab.set_environment(gl, "/no/such/sky").unwrap_err();
     assert!(format!("{error:#}").contains("/no/such/sky"));
     assert_eq!(lab.settings.environment, broken.display().to_string());
-    lab.delete(gl);
 }
 
 /// An MTL of `materials` materials that all name one texture, and a triangle using
@@ -181,7 +176,6 @@ fn a_texture_shared_by_many_materials_is_loaded_once() {
     // The 297 materials no face uses keep the default, and stay listed.
     assert_ne!(model.textures_of(3)[0].1, first);
     assert_eq!(model.materials().len(), 301);
-    model.delete(gl);
 }
 
 #[test]
@@ -220,7 +214,6 @@ fn material_maps_load_when_a_shader_samples_them() {
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     assert!(warnings[0].contains("1 more"), "{}", warnings[0]);
     assert!(lab.model.loaded_files() >= loaded);
-    lab.delete(gl);
 }
 
 #[test]
@@ -244,6 +237,4 @@ fn a_new_model_reuses_the_textures_it_shares_with_the_last() {
     lab.set_model(gl, &ball).unwrap();
     let alone = Lab::new(gl, step(1), &Options::with_size(32, 32)).unwrap();
     assert_eq!(lab.model.loaded_files(), alone.model.loaded_files());
-    alone.delete(gl);
-    lab.delete(gl);
 }

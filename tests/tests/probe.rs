@@ -100,7 +100,6 @@ fn the_probe_is_the_reference_frame_the_screenshot_and_the_float_frame_at_its_pi
                 "{here}: the output term is the fragment's colour"
             );
         }
-        lab.delete(gl);
     }
 }
 
@@ -136,7 +135,6 @@ fn every_step_lists_exactly_the_locals_its_shader_declares() {
             .map(|t| t.0.to_string())
             .collect();
         assert_eq!(listed, declared, "step {n}");
-        lab.delete(gl);
     }
 }
 

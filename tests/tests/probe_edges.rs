@@ -57,7 +57,7 @@ fn pinwheel() -> PathBuf {
 
 /// Step 1 (the material's colour, unlit) with the camera straight in front, the light
 /// (and its marker) above the view.
-fn lab(gl: &common::glow::Context, model: &Path) -> Lab {
+fn lab(gl: &std::sync::Arc<common::glow::Context>, model: &Path) -> Lab {
     let options = Options {
         model: Some(model.to_path_buf()),
         camera_yaw: Some(0.0),
@@ -96,7 +96,11 @@ fn name(seen: &Seen) -> &str {
 }
 
 /// The probe at `pixel`: the reference names what the GPU drew, and the colour agrees.
-fn probe_agrees(gl: &common::glow::Context, lab: &mut Lab, pixel: [u32; 2]) -> Probe {
+fn probe_agrees(
+    gl: &std::sync::Arc<common::glow::Context>,
+    lab: &mut Lab,
+    pixel: [u32; 2],
+) -> Probe {
     let p = probe::probe(gl, lab, pixel).unwrap();
     let here = format!("pixel {pixel:?}:\n{p}");
     assert_eq!(name(&p.reference.seen), drawn(p.screen), "{here}");
@@ -131,7 +135,6 @@ fn pixels_on_a_shared_diagonal_name_the_triangle_the_gpu_drew() {
         let above = probe_agrees(gl, &mut lab, [x, 63 - x]);
         assert_eq!(name(&above.reference.seen), "blue");
     }
-    lab.delete(gl);
 }
 
 #[test]
@@ -164,7 +167,6 @@ fn centres_on_horizontal_vertical_and_boundary_edges_are_drawn_as_the_gpu_draws_
     let boundary = probe_agrees(gl, &mut lab, [MIDDLE + 5, MIDDLE]);
     assert_eq!(name(&boundary.reference.seen), "red");
     assert_eq!(other_names(&boundary), ["none"]);
-    lab.delete(gl);
 }
 
 /// Runs a step's command line in the student's program.

@@ -292,7 +292,7 @@ fn the_lab_uniforms_are_the_reference_matrices() {
     let mut lab = Lab::new(gl, step(8), &options()).unwrap();
     render_float(&context, &mut lab, WIDTH, HEIGHT).unwrap();
     let (scene, _) = default_scene(&lab);
-    let program = lab.program.program;
+    let program = *lab.program.program;
     let model_to_clip = scene.view_to_clip * scene.world_to_view;
     assert_close(
         "modelToClipTransform",

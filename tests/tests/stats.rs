@@ -46,7 +46,6 @@ fn extremes_set_from_the_command_line_render_finite_frames() {
             let target =
                 render_frame(&context.gl, &mut lab, 64, 48, TargetFormat::Float32).unwrap();
             let stats = FrameStats::of(&target.read_rgba32f(&context.gl));
-            target.delete(&context.gl);
             assert_eq!(
                 stats.non_finite_pixels, 0,
                 "{name} with --set {extreme}:\n{stats}"

@@ -63,7 +63,6 @@ fn report_of(step: usize, shader: &Path, report: &str) -> String {
     let text = exercise::table(&references, shader, &verdict);
     let dir = tests::scratch_dir(report);
     exercise::write_report(&dir, &references, &frames, &text).unwrap();
-    lab.delete(gl);
     std::fs::read_to_string(dir.join("report.txt")).unwrap()
 }
 
@@ -215,7 +214,6 @@ fn a_clamped_term_shows_its_raw_value() {
             }
         }
     }
-    lab.delete(gl);
     let printed = found
         .expect("a pixel facing away from the light")
         .to_string();
@@ -275,7 +273,5 @@ fn the_steps_own_shaders_agree_with_the_answer_everywhere() {
             }
         }
         assert!(compared_pixels >= 10, "step {n}: {compared_pixels} pixels");
-        copies.delete(gl);
-        lab.delete(gl);
     }
 }

@@ -163,7 +163,7 @@ fn gl_gets_every_level_and_they_are_close_to_llvmpipes_own() {
     image::imageops::flip_vertical_in_place(&mut flipped);
     let levels = with_mip_levels(flipped.clone(), ColourSpace::Srgb);
     let ours = texture::load_texture(gl, &path, ColourSpace::Srgb).unwrap();
-    let uploaded = read_levels(gl, glow::TEXTURE_2D, glow::TEXTURE_2D, ours, &levels);
+    let uploaded = read_levels(gl, glow::TEXTURE_2D, glow::TEXTURE_2D, *ours, &levels);
     for (level, (read, want)) in uploaded.iter().zip(&levels).enumerate() {
         assert_eq!(read, want.as_raw(), "level {level} as uploaded");
     }
@@ -220,7 +220,7 @@ fn a_cube_map_gets_every_level_of_every_face() {
     for (k, face) in faces.into_iter().enumerate() {
         let levels = with_mip_levels(face, ColourSpace::Srgb);
         let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + k as u32;
-        let read = read_levels(gl, target, glow::TEXTURE_CUBE_MAP, cube, &levels);
+        let read = read_levels(gl, target, glow::TEXTURE_CUBE_MAP, *cube, &levels);
         for (level, (read, want)) in read.iter().zip(&levels).enumerate() {
             assert_eq!(read, want.as_raw(), "face {} level {level}", CUBE_FACES[k]);
         }

@@ -144,7 +144,6 @@ fn the_trade_table_gives_what_stats_says_for_each_variant() {
     let rows =
         lab_check::trade::table::rows(gl, &mut lab, 3, |done, all| progress.push((done, all)))
             .expect("the table");
-    lab.delete(gl);
     let names: Vec<String> = (rows.iter())
         .map(|r| format!("{}={}", r.trade.info().name, r.variant))
         .collect();

@@ -47,7 +47,9 @@ fn variant_shaders_compile_and_link() {
         let path = variant_path(file);
         let source = read_source(&path).unwrap();
         let program = build_program(gl, (&vertex, &vertex_source), (&path, &source));
-        program.unwrap_or_else(|e| panic!("{e:#}")).delete(gl);
+        if let Err(e) = program {
+            panic!("{e:#}");
+        }
     }
     // Gouraud: the tool adds `#define STEP n` after the #version line.
     let with_step = |path: &std::path::Path, step: usize| {
@@ -65,8 +67,8 @@ fn variant_shaders_compile_and_link() {
             (&gv, &with_step(&gv, step)),
             (&gf, &with_step(&gf, step)),
         );
-        program
-            .unwrap_or_else(|e| panic!("step {step}: {e:#}"))
-            .delete(gl);
+        if let Err(e) = program {
+            panic!("step {step}: {e:#}");
+        }
     }
 }

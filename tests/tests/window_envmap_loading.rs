@@ -186,10 +186,8 @@ fn the_stand_in_is_drawn_until_the_faces_are_in_then_the_reflection() {
     let gl = &context.gl;
     let mut waiting = Lab::new(gl, step(9), &options(&sky)).unwrap();
     let complete = render_srgb(&context, &mut waiting, VIEW, VIEW).unwrap();
-    waiting.delete(gl);
     let mut none = Lab::new(gl, step(9), &options(Path::new("None"))).unwrap();
     let black = render_srgb(&context, &mut none, VIEW, VIEW).unwrap();
-    none.delete(gl);
 
     let mut lab = Preparing::start(step(9), &options(&sky))
         .finish_while_loading(gl, no_wake())
@@ -205,7 +203,6 @@ fn the_stand_in_is_drawn_until_the_faces_are_in_then_the_reflection() {
     assert!(lab.environment.is_loaded() && !lab.environment.is_loading());
     let later = render_srgb(&context, &mut lab, VIEW, VIEW).unwrap();
     assert_same(&later, &complete, "the frame after the last face");
-    lab.delete(gl);
 
     // The window's Screenshot button (F12) while it loads waits for the rest.
     let mut lab = Preparing::start(step(9), &options(&sky))
@@ -215,7 +212,6 @@ fn the_stand_in_is_drawn_until_the_faces_are_in_then_the_reflection() {
     assert!(lab.environment.is_loaded() && !lab.environment.is_loading());
     let saved = render_srgb(&context, &mut lab, VIEW, VIEW).unwrap();
     assert_same(&saved, &complete, "a picture saved while it loaded");
-    lab.delete(gl);
 }
 
 #[test]
@@ -236,7 +232,6 @@ fn a_shader_switch_while_the_cube_map_loads() {
     assert!(lab.environment.is_loading());
     poll_until_done(&mut lab, &context).unwrap();
     assert!(lab.environment.is_loaded());
-    lab.delete(gl);
 
     // To another that samples it: it is built with the complete cube map, so that its
     // first frame shows the reflection.
@@ -245,13 +240,11 @@ fn a_shader_switch_while_the_cube_map_loads() {
     assert!(matches!(outcome, Some(Reload::Loaded(_))), "{outcome:?}");
     assert!(lab.environment.is_loaded() && !lab.environment.is_loading());
     assert_eq!(lab.poll_environment(gl).unwrap(), Polled::Idle);
-    lab.delete(gl);
 
     // Another cube map chosen while it loads: the loading stops, the new one is in.
     let mut lab = open();
     lab.set_environment(gl, "Debug").unwrap();
     assert!(lab.environment.is_loaded() && !lab.environment.is_loading());
-    lab.delete(gl);
 }
 
 #[test]
@@ -270,7 +263,6 @@ fn a_face_that_fails_at_the_end_keeps_the_last_good_shader() {
     let error = poll_until_done(&mut lab, &context).unwrap_err();
     assert!(format!("{error:#}").contains("negz.jpg"), "{error:#}");
     assert!(!lab.environment.is_loaded() && !lab.environment.is_loading());
-    lab.delete(gl);
 
     // A shader that samples none took over meanwhile: a warning, and it keeps drawing.
     let mut lab = open();
@@ -279,14 +271,13 @@ fn a_face_that_fails_at_the_end_keeps_the_last_good_shader() {
     assert!(lab.messages.iter().any(|m| m.contains("negz.jpg")));
     assert!(!lab.environment.is_loaded());
     // Back to one that samples it: refused as at any time, the last good one kept.
-    let kept = lab.program.program;
+    let kept = *lab.program.program;
     let outcome = lab.set_fragment_shader(gl, &step(9).fragment_shader);
     let Some(Reload::Failed(message)) = outcome else {
         panic!("a shader sampling a broken cube map was accepted: {outcome:?}");
     };
     assert!(message.contains("negz.jpg"), "{message}");
-    assert_eq!(lab.program.program, kept);
-    lab.delete(gl);
+    assert_eq!(*lab.program.program, kept);
 
     // A reload of a shader that samples it, while the one it started with (which does
     // too) is drawn: refused, and then the start's program cannot draw either, which
@@ -299,5 +290,4 @@ fn a_face_that_fails_at_the_end_keeps_the_last_good_shader() {
     assert!(message.contains("negz.jpg"), "{message}");
     let error = lab.poll_environment(gl).unwrap_err();
     assert!(format!("{error:#}").contains("negz.jpg"), "{error:#}");
-    lab.delete(gl);
 }

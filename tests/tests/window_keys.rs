@@ -56,7 +56,6 @@ fn wheel_zooms_r_resets_space_animates_f5_reloads() {
             ..Options::default()
         };
         let lab = Lab::new(&context.gl, step(5), &options).unwrap();
-        lab.delete(&context.gl);
         lab.settings.camera.distance
     };
 

@@ -225,7 +225,5 @@ fn the_windows_pixel_values_are_the_probes() {
                 "step {n} at {pixel:?}: the window's read is the probe's"
             );
         }
-        gpu_pixel.delete(gl);
-        lab.delete(gl);
     }
 }

@@ -34,7 +34,6 @@ fn under_wayland_the_window_shows_what_the_screenshot_shows() {
     let context = HeadlessContext::new().unwrap();
     let mut lab = Lab::new(&context.gl, step(8), &settings(&dir)).unwrap();
     let screenshot = render_srgb(&context, &mut lab, 200, 150).unwrap();
-    lab.delete(&context.gl);
     drop(context);
 
     // The student's program (`lab_step`, as step 8), a Wayland client: the window is the

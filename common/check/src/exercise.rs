@@ -20,6 +20,7 @@ pub mod views;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::{Context as _, Result};
@@ -89,7 +90,7 @@ pub fn start_at(step: &Step, path: &Path) -> Result<()> {
 /// The window's lab in exercise mode. An exercise file that does not compile still
 /// opens: the shader it was made from draws, the error shows in the panel, and the
 /// first good save replaces it, as with any reload.
-pub fn open_lab(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+pub fn open_lab(gl: &Arc<glow::Context>, step: Step, options: &Options) -> Result<Lab> {
     let error = match Lab::new(gl, step.clone(), options) {
         Ok(lab) => return Ok(lab),
         Err(error) => error,

@@ -59,7 +59,6 @@ pub fn run(step: Step, options: &Options) -> Result<()> {
         let target = render_frame(gl, &mut lab, width, height, TargetFormat::Float32)?;
         lab_render::marks::mark_first_frame();
         let stats = FrameStats::of(&target.read_rgba32f(gl));
-        target.delete(gl);
         watchdog.pause();
         files::print(format_args!("{stats}\n"))?;
         if !options.trade.is_empty() {

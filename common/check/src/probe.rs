@@ -3,6 +3,7 @@
 //! window's Pixel section shows them.
 
 use std::fmt::{self, Write as _};
+use std::sync::Arc;
 
 use anyhow::{bail, Result};
 use glam::DVec3;
@@ -164,7 +165,7 @@ pub fn reference_at(
 /// float output and the sRGB code, each shading that pixel only. The default
 /// framebuffer is bound after.
 pub fn gpu_at(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     size: [u32; 2],
     [x, y]: [u32; 2],
@@ -179,19 +180,17 @@ pub fn gpu_at(
         Ok(target)
     };
     let one = [gl_pixel[0] as u32, gl_pixel[1] as u32, 1, 1];
-    let float = read(TargetFormat::Float32)?;
+    let _float = read(TargetFormat::Float32)?;
     let gpu = lab_render::headless::read_rgba32f(gl, one)[0];
-    float.delete(gl);
-    let srgb = read(TargetFormat::Srgb8)?;
+    let _srgb = read(TargetFormat::Srgb8)?;
     let codes = lab_render::headless::read_rgb8(gl, one);
-    srgb.delete(gl);
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     let p = codes.get_pixel(0, 0);
     Ok((gpu, [p[0], p[1], p[2]]))
 }
 
 /// `--probe X,Y`: the pixel's terms and the GPU's values, one a line.
-pub fn probe(gl: &glow::Context, lab: &mut Lab, pixel: [u32; 2]) -> Result<Probe> {
+pub fn probe(gl: &Arc<glow::Context>, lab: &mut Lab, pixel: [u32; 2]) -> Result<Probe> {
     let size = lab.settings.size;
     let reference = reference_at(lab, size, pixel, &mut TextureCache::default())?;
     let (gpu, screen) = gpu_at(gl, lab, size, pixel)?;

@@ -17,13 +17,38 @@ use raw_window_handle::HasWindowHandle;
 use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::window::{Window, WindowAttributes};
 
-/// The window with a GL 3.3 core context current on its sRGB surface.
+/// The window with a GL 3.3 core context current on its sRGB surface. Whatever holds
+/// these holds its GL objects before them, so that they drop first, while the context is
+/// current (see [`crate::gl_name`]).
 pub struct GlWindowParts {
     pub gl: Arc<glow::Context>,
     // The context and surface go before the window they draw into.
     pub surface: Surface<WindowSurface>,
-    pub context: PossiblyCurrentContext,
+    pub context: CurrentContext,
     pub window: Window,
+}
+
+/// A context current on this thread, released from it when dropped, so that another
+/// context (or a window) can be made current here afterwards, and names dropped later
+/// delete nothing.
+pub struct CurrentContext {
+    context: PossiblyCurrentContext,
+    gl: Arc<glow::Context>,
+}
+
+impl std::ops::Deref for CurrentContext {
+    type Target = PossiblyCurrentContext;
+
+    fn deref(&self) -> &PossiblyCurrentContext {
+        &self.context
+    }
+}
+
+impl Drop for CurrentContext {
+    fn drop(&mut self) {
+        crate::gl_name::released(&self.gl);
+        let _ = self.context.make_not_current_in_place();
+    }
 }
 
 /// Opens the window through `api` (EGL, or the platform's own GL first) and makes its
@@ -105,12 +130,17 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
     let context = context.make_current(&surface)?;
     let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
     // SAFETY: the context is current on this thread, and the loader is its display's.
-    let gl =
-        unsafe { glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name)) };
+    let gl = Arc::new(unsafe {
+        glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name))
+    });
+    crate::gl_name::made_current(&gl);
     Ok(GlWindowParts {
-        gl: Arc::new(gl),
+        context: CurrentContext {
+            context,
+            gl: Arc::clone(&gl),
+        },
+        gl,
         surface,
-        context,
         window,
     })
 }

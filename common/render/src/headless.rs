@@ -1,9 +1,12 @@
 //! Rendering without a window: a GL context drawing into a framebuffer object, read
 //! back to an image. The context comes from the first of three ways that works here.
 
-use anyhow::{anyhow, bail, Result};
+use std::sync::Arc;
+
+use anyhow::{bail, Result};
 use glow::HasContext;
 
+use crate::gl_name::GlName;
 use crate::lab::Lab;
 
 mod context;
@@ -22,10 +25,10 @@ pub enum TargetFormat {
     Float32,
 }
 
-/// An offscreen framebuffer with a colour and a depth buffer.
+/// An offscreen framebuffer with a colour and a depth buffer, deleted with this.
 pub struct RenderTarget {
-    pub framebuffer: glow::Framebuffer,
-    renderbuffers: [glow::Renderbuffer; 2],
+    pub framebuffer: GlName<glow::Framebuffer>,
+    _renderbuffers: [GlName<glow::Renderbuffer>; 2],
     pub width: u32,
     pub height: u32,
     pub format: TargetFormat,
@@ -33,7 +36,7 @@ pub struct RenderTarget {
 
 impl RenderTarget {
     pub fn new(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         width: u32,
         height: u32,
         format: TargetFormat,
@@ -42,6 +45,7 @@ impl RenderTarget {
             TargetFormat::Srgb8 => glow::SRGB8_ALPHA8,
             TargetFormat::Float32 => glow::RGBA32F,
         };
+        // SAFETY: a query of the context, which is current on this thread.
         let largest = unsafe { gl.get_parameter_i32(glow::MAX_RENDERBUFFER_SIZE) }.max(1) as u32;
         if width > largest || height > largest {
             bail!(
@@ -49,37 +53,29 @@ impl RenderTarget {
                  render target is {largest}x{largest}; give a smaller --size"
             );
         }
-        let framebuffer = unsafe { gl.create_framebuffer() }.map_err(|e| anyhow!(e))?;
-        let colour = unsafe { gl.create_renderbuffer() }.map_err(|e| anyhow!(e))?;
-        let depth = unsafe { gl.create_renderbuffer() }.map_err(|e| anyhow!(e))?;
+        let framebuffer = GlName::create(gl)?;
+        let colour = GlName::create(gl)?;
+        let depth = GlName::create(gl)?;
         let attachments = [
-            (colour, colour_format, glow::COLOR_ATTACHMENT0),
-            (depth, glow::DEPTH_COMPONENT24, glow::DEPTH_ATTACHMENT),
+            (&colour, colour_format, glow::COLOR_ATTACHMENT0),
+            (&depth, glow::DEPTH_COMPONENT24, glow::DEPTH_ATTACHMENT),
         ];
-        let status = unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
-            for (renderbuffer, storage, attachment) in attachments {
-                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(renderbuffer));
-                let (w, h) = (width as i32, height as i32);
-                gl.renderbuffer_storage(glow::RENDERBUFFER, storage, w, h);
-                gl.framebuffer_renderbuffer(
-                    glow::FRAMEBUFFER,
-                    attachment,
-                    glow::RENDERBUFFER,
-                    Some(renderbuffer),
-                );
-            }
-            gl.check_framebuffer_status(glow::FRAMEBUFFER)
-        };
-        let target = RenderTarget {
-            framebuffer,
-            renderbuffers: [colour, depth],
-            width,
-            height,
-            format,
-        };
+        // SAFETY: the names are this context's, which is current on this thread.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*framebuffer)) };
+        for (renderbuffer, storage, attachment) in attachments {
+            let (w, h) = (width as i32, height as i32);
+            // SAFETY: as above.
+            unsafe { gl.bind_renderbuffer(glow::RENDERBUFFER, Some(**renderbuffer)) };
+            // SAFETY: storage for the bound renderbuffer, of a size checked above.
+            unsafe { gl.renderbuffer_storage(glow::RENDERBUFFER, storage, w, h) };
+            let (target, kind) = (glow::FRAMEBUFFER, glow::RENDERBUFFER);
+            // SAFETY: as above, to the bound framebuffer.
+            unsafe { gl.framebuffer_renderbuffer(target, attachment, kind, Some(**renderbuffer)) };
+        }
+        // SAFETY: a query of the bound framebuffer.
+        let status = unsafe { gl.check_framebuffer_status(glow::FRAMEBUFFER) };
         if status != glow::FRAMEBUFFER_COMPLETE {
-            target.delete(gl);
+            // (The names made are deleted as they drop here.)
             // Incomplete attachments, when the size is allowed, mean the driver
             // could not allocate them: the size is too large for its memory.
             bail!(
@@ -87,11 +83,18 @@ impl RenderTarget {
                  memory (framebuffer status {status:#x}); give a smaller --size"
             );
         }
-        Ok(target)
+        Ok(RenderTarget {
+            framebuffer,
+            _renderbuffers: [colour, depth],
+            width,
+            height,
+            format,
+        })
     }
 
     pub fn bind(&self, gl: &glow::Context) {
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };
+        // SAFETY: the framebuffer is this context's, which is current on this thread.
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*self.framebuffer)) };
     }
 
     pub fn viewport(&self) -> [i32; 4] {
@@ -108,15 +111,6 @@ impl RenderTarget {
     pub fn read_rgba32f(&self, gl: &glow::Context) -> Vec<[f32; 4]> {
         self.bind(gl);
         read_rgba32f(gl, [0, 0, self.width, self.height])
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        unsafe {
-            gl.delete_framebuffer(self.framebuffer);
-            for renderbuffer in self.renderbuffers {
-                gl.delete_renderbuffer(renderbuffer);
-            }
-        }
     }
 }
 
@@ -164,7 +158,7 @@ pub fn read_rgba32f(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> Vec<
 
 /// Renders one frame of a loaded lab into a new target of the given format.
 pub fn render_frame(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     width: u32,
     height: u32,
@@ -179,14 +173,14 @@ pub fn render_frame(
 
 /// One frame as sRGB bytes, what a PNG holds; the default framebuffer is bound after.
 pub fn render_srgb(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     width: u32,
     height: u32,
 ) -> Result<image::RgbImage> {
     let target = render_frame(gl, lab, width, height, TargetFormat::Srgb8)?;
     let image = target.read_rgb8(gl);
-    target.delete(gl);
+    drop(target);
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(image)
 }
@@ -195,14 +189,14 @@ pub fn render_srgb(
 /// 8-bit image or the screen shows black), from a float frame; the default framebuffer
 /// is bound after.
 pub fn non_finite_warning(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     width: u32,
     height: u32,
 ) -> Result<Option<String>> {
     let target = render_frame(gl, lab, width, height, TargetFormat::Float32)?;
     let pixels = target.read_rgba32f(gl);
-    target.delete(gl);
+    drop(target);
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(FrameStats::of(&pixels).non_finite_warning(pixels.len()))
 }

@@ -56,7 +56,7 @@ pub struct Lab {
 
 impl Lab {
     /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
-    pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+    pub fn new(gl: &Arc<glow::Context>, step: Step, options: &Options) -> Result<Lab> {
         Lab::from_prepared(gl, Lab::prepare(step, options)?, None)
     }
 
@@ -64,7 +64,7 @@ impl Lab {
     /// the textures the program samples (the cube map later, with `wake`: see
     /// [`Preparing::finish_while_loading`]).
     fn from_prepared(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         prepared: Prepared,
         wake: Option<Arc<dyn Fn() + Send + Sync>>,
     ) -> Result<Lab> {
@@ -115,17 +115,17 @@ impl Lab {
     }
 
     /// Draws one frame into the bound framebuffer's `viewport` (x, y, width, height).
-    pub fn render(&mut self, gl: &glow::Context, viewport: [i32; 4]) {
+    pub fn render(&mut self, gl: &Arc<glow::Context>, viewport: [i32; 4]) {
         self.render_inside(gl, viewport, viewport);
     }
 
     /// As [`Lab::render`], but only the pixel at `pixel` (GL's window coordinates) is
     /// cleared and shaded: what the frame has there, at the cost of one pixel's shading.
-    pub fn render_pixel(&mut self, gl: &glow::Context, viewport: [i32; 4], pixel: [i32; 2]) {
+    pub fn render_pixel(&mut self, gl: &Arc<glow::Context>, viewport: [i32; 4], pixel: [i32; 2]) {
         self.render_inside(gl, viewport, [pixel[0], pixel[1], 1, 1]);
     }
 
-    fn render_inside(&mut self, gl: &glow::Context, viewport: [i32; 4], scissor: [i32; 4]) {
+    fn render_inside(&mut self, gl: &Arc<glow::Context>, viewport: [i32; 4], scissor: [i32; 4]) {
         let [x, y, width, height] = viewport;
         if width <= 0 || height <= 0 {
             return; // a minimised window: nothing to draw
@@ -153,7 +153,7 @@ impl Lab {
             gl.enable(glow::CULL_FACE);
             gl.cull_face(glow::BACK);
 
-            gl.use_program(Some(self.program.program));
+            gl.use_program(Some(*self.program.program));
         }
         self.program.begin_frame();
         let view_space_light = (world_to_view * light_position.extend(1.0)).xyz();
@@ -205,7 +205,7 @@ impl Lab {
 
     /// Rebuilds the program if a shader file changed; a failure keeps the old program.
     /// The outcome is also added to `messages`.
-    pub fn check_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
+    pub fn check_shaders(&mut self, gl: &Arc<glow::Context>) -> Option<Reload> {
         let environment = &mut self.environment;
         let accept = |program: &Program| environment.load_for(gl, program);
         let outcome = self.reloader.check_with(gl, &mut self.program, accept)?;
@@ -216,7 +216,7 @@ impl Lab {
 
     /// Rebuilds the program from the files even if they are unchanged (the window's F5),
     /// with the same rules and messages; `None` if a file cannot be read just now.
-    pub fn reload_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
+    pub fn reload_shaders(&mut self, gl: &Arc<glow::Context>) -> Option<Reload> {
         self.reloader.forget_sources();
         let environment = &mut self.environment;
         let accept = |program: &Program| environment.load_for(gl, program);
@@ -227,7 +227,7 @@ impl Lab {
     }
 
     /// Switches to another fragment shader file, with the same rules as a reload.
-    pub fn set_fragment_shader(&mut self, gl: &glow::Context, path: &Path) -> Option<Reload> {
+    pub fn set_fragment_shader(&mut self, gl: &Arc<glow::Context>, path: &Path) -> Option<Reload> {
         let (watching, wake) = (self.reloader.is_watching(), self.reloader.wake());
         self.reloader = ShaderReloader::new(&vertex_shader_path(), path, None);
         if watching {
@@ -248,7 +248,7 @@ impl Lab {
     }
 
     /// After a new program: the material textures it samples that are not loaded yet.
-    fn after_build(&mut self, gl: &glow::Context, outcome: &Reload) {
+    fn after_build(&mut self, gl: &Arc<glow::Context>, outcome: &Reload) {
         if let Reload::Loaded(_) = outcome {
             let program = &self.program;
             let (changed, warnings) = self.model.load_maps(gl, |s| program.is_active(s));
@@ -274,7 +274,7 @@ impl Lab {
     /// Shows a lab figure, or with `None` the step's default view: the step's defaults
     /// with the figure's settings and shader. The model and the view's size stay; on
     /// failure everything stays as it was.
-    pub fn set_figure(&mut self, gl: &glow::Context, figure: Option<&Figure>) -> Result<()> {
+    pub fn set_figure(&mut self, gl: &Arc<glow::Context>, figure: Option<&Figure>) -> Result<()> {
         let mut settings = self.defaults();
         settings.size = self.settings.size;
         if let Some(figure) = figure {
@@ -294,12 +294,12 @@ impl Lab {
     /// Loads another model; the camera and light distances and the materials are reset
     /// to its defaults. On failure the current model stays. Texture files the two
     /// models share are not loaded again.
-    pub fn set_model(&mut self, gl: &glow::Context, path: &Path) -> Result<()> {
+    pub fn set_model(&mut self, gl: &Arc<glow::Context>, path: &Path) -> Result<()> {
         let mut model = Model::upload_without_maps(gl, lab_scene::obj::load_obj(path)?)?;
         model.take_textures_from(&mut self.model);
         let program = &self.program;
         let (_, warnings) = model.load_maps(gl, |sampler| program.is_active(sampler));
-        model.forget_unused_textures(gl);
+        model.forget_unused_textures();
         model.data.warnings.extend(warnings);
         let data = &model.data;
         let defaults = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
@@ -310,7 +310,6 @@ impl Lab {
         self.settings.model =
             (path != lab_scene::assets::default_model_path()).then(|| path.to_path_buf());
         self.messages.extend(model.data.warnings.iter().cloned());
-        self.model.delete(gl);
         self.model = model;
         self.textures_changed = true;
         Ok(())
@@ -318,7 +317,7 @@ impl Lab {
 
     /// Switches the environment cube map, loading it now if the shader samples it; on
     /// failure the current one stays.
-    pub fn set_environment(&mut self, gl: &glow::Context, name_or_dir: &str) -> Result<()> {
+    pub fn set_environment(&mut self, gl: &Arc<glow::Context>, name_or_dir: &str) -> Result<()> {
         let warnings = self.environment.set(gl, name_or_dir, &self.program)?;
         self.messages.extend(warnings);
         self.settings.environment = name_or_dir.to_string();
@@ -329,7 +328,7 @@ impl Lab {
     /// is decoded. If it cannot be loaded and the program samples it, that program
     /// cannot draw, and the error is returned; otherwise it is a warning, and the cube
     /// map is loaded again when a shader samples it.
-    pub fn poll_environment(&mut self, gl: &glow::Context) -> Result<Polled> {
+    pub fn poll_environment(&mut self, gl: &Arc<glow::Context>) -> Result<Polled> {
         // A shader or a picture that waited for it found it broken: the program in use,
         // the one the window opened with, samples it too.
         if let Some(error) = self.environment.take_failure() {
@@ -348,7 +347,7 @@ impl Lab {
 
     /// Waits for the rest of a cube map that the window is loading, if the program
     /// samples it: a picture that is saved never shows the stand-in.
-    pub fn finish_loading(&mut self, gl: &glow::Context) -> Result<()> {
+    pub fn finish_loading(&mut self, gl: &Arc<glow::Context>) -> Result<()> {
         self.environment.load_for(gl, &self.program)
     }
 
@@ -362,14 +361,6 @@ impl Lab {
         for message in self.messages.drain(..) {
             eprintln!("{message}");
         }
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        self.trade.delete(gl);
-        self.model.delete(gl);
-        self.program.delete(gl);
-        self.light_sphere.delete(gl);
-        self.environment.delete(gl);
     }
 }
 

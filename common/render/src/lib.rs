@@ -4,6 +4,7 @@
 //! the step's description ([`Step`], [`Frame`]) and the headless GL contexts.
 
 pub mod figures;
+pub mod gl_name;
 pub mod gl_setup;
 pub mod headless;
 pub mod lab;

@@ -1,10 +1,12 @@
 //! The light, drawn as a small unlit yellow sphere, as in the original program.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use glow::HasContext;
 
-use crate::model::upload_mesh;
+use crate::model::{upload_mesh, Mesh};
 use crate::shader::{build_program, Program};
 use lab_scene::obj::Vertex;
 
@@ -22,24 +24,22 @@ void main() { fragmentColor = colour; }
 
 pub struct LightSphere {
     program: Program,
-    vertex_array: glow::VertexArray,
-    buffers: [glow::Buffer; 2],
+    mesh: Mesh,
     index_count: i32,
 }
 
 impl LightSphere {
-    pub fn new(gl: &glow::Context) -> Result<LightSphere> {
+    pub fn new(gl: &Arc<glow::Context>) -> Result<LightSphere> {
         let program = build_program(
             gl,
             ("light_sphere.vert".as_ref(), VERTEX_SHADER),
             ("light_sphere.frag".as_ref(), FRAGMENT_SHADER),
         )?;
         let (vertices, indices) = unit_sphere(16, 8);
-        let (vertex_array, buffers) = upload_mesh(gl, &vertices, &indices)?;
+        let mesh = upload_mesh(gl, &vertices, &indices)?;
         Ok(LightSphere {
             program,
-            vertex_array,
-            buffers,
+            mesh,
             index_count: indices.len() as i32,
         })
     }
@@ -47,26 +47,18 @@ impl LightSphere {
     pub fn draw(&mut self, gl: &glow::Context, world_to_clip: Mat4, position: Vec3, radius: f32) {
         let model_to_world =
             Mat4::from_translation(position) * Mat4::from_scale(Vec3::splat(radius));
-        unsafe {
-            gl.use_program(Some(self.program.program));
-            self.program
-                .set_uniform(gl, "modelToClipTransform", world_to_clip * model_to_world);
-            self.program
-                .set_uniform(gl, "colour", Vec4::new(1.0, 1.0, 0.0, 1.0));
-            gl.bind_vertex_array(Some(self.vertex_array));
-            gl.draw_elements(glow::TRIANGLES, self.index_count, glow::UNSIGNED_INT, 0);
-            gl.bind_vertex_array(None);
-        }
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        self.program.delete(gl);
-        unsafe {
-            gl.delete_vertex_array(self.vertex_array);
-            for buffer in self.buffers {
-                gl.delete_buffer(buffer);
-            }
-        }
+        // SAFETY: the program is this context's, which is current on this thread.
+        unsafe { gl.use_program(Some(*self.program.program)) };
+        self.program
+            .set_uniform(gl, "modelToClipTransform", world_to_clip * model_to_world);
+        self.program
+            .set_uniform(gl, "colour", Vec4::new(1.0, 1.0, 0.0, 1.0));
+        // SAFETY: the vertex array is this context's too.
+        unsafe { gl.bind_vertex_array(Some(*self.mesh.vertex_array)) };
+        // SAFETY: the bound vertex array's index buffer holds `index_count` indices.
+        unsafe { gl.draw_elements(glow::TRIANGLES, self.index_count, glow::UNSIGNED_INT, 0) };
+        // SAFETY: unbinding needs no name.
+        unsafe { gl.bind_vertex_array(None) };
     }
 }
 

@@ -3,11 +3,13 @@
 //! texture is loaded only when a shader samples it and a face uses its material.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use glam::{Mat3, Mat4, Vec3};
 use glow::HasContext;
 
+use crate::gl_name::GlName;
 use crate::shader::Program;
 use crate::texture::{self, ColourSpace, TextureCache};
 use lab_scene::obj::{self, Material, ObjData, Vertex};
@@ -39,6 +41,7 @@ const MAPS: [(&str, &str, u32, ColourSpace); 4] = [
 ];
 
 /// One of a material's maps: the default texture until the file is needed and loaded.
+/// The texture is owned by the model's defaults or its cache.
 struct Map {
     file: Option<PathBuf>,
     texture: glow::Texture,
@@ -48,26 +51,25 @@ struct Map {
 
 pub struct Model {
     pub data: ObjData,
-    pub vertex_array: glow::VertexArray,
-    buffers: [glow::Buffer; 2],
+    pub mesh: Mesh,
     /// Per material, its maps in the order of [`MAPS`].
     maps: Vec<[Map; 4]>,
     /// Whether a face uses the material: the maps of one no face uses are never loaded.
     used: Vec<bool>,
-    /// The 1×1 stand-ins for maps a material does not have.
-    defaults: [glow::Texture; 2],
+    /// The stand-ins for maps a material does not have: owned here, named by `maps`.
+    _defaults: [GlName<glow::Texture>; 2],
     cache: TextureCache,
 }
 
 impl Model {
     /// Loads an OBJ and uploads it with every map its faces' materials name. Texture
     /// failures become warnings in `data.warnings`.
-    pub fn load(gl: &glow::Context, path: &Path) -> Result<Model> {
+    pub fn load(gl: &Arc<glow::Context>, path: &Path) -> Result<Model> {
         let data = obj::load_obj(path)?;
         Model::upload(gl, data)
     }
 
-    pub fn upload(gl: &glow::Context, data: ObjData) -> Result<Model> {
+    pub fn upload(gl: &Arc<glow::Context>, data: ObjData) -> Result<Model> {
         let mut model = Model::upload_without_maps(gl, data)?;
         let warnings = model.load_maps(gl, |_| true).1;
         model.data.warnings.extend(warnings);
@@ -75,9 +77,9 @@ impl Model {
     }
 
     /// Uploads the mesh only; [`Self::load_maps`] loads the maps a shader samples.
-    pub fn upload_without_maps(gl: &glow::Context, data: ObjData) -> Result<Model> {
-        let white = texture::white_colour_map(gl);
-        let flat_normal = texture::solid_texture(gl, [128, 128, 128, 255], ColourSpace::Linear);
+    pub fn upload_without_maps(gl: &Arc<glow::Context>, data: ObjData) -> Result<Model> {
+        let white = texture::white_colour_map(gl)?;
+        let flat_normal = texture::solid_texture(gl, [128, 128, 128, 255], ColourSpace::Linear)?;
         let maps = (data.materials.iter())
             .map(|material| {
                 let files = [
@@ -88,7 +90,7 @@ impl Model {
                 ];
                 [0, 1, 2, 3].map(|i| Map {
                     file: files[i].clone(),
-                    texture: if i == 3 { flat_normal } else { white },
+                    texture: if i == 3 { *flat_normal } else { *white },
                     tried: false,
                 })
             })
@@ -97,14 +99,13 @@ impl Model {
         for chunk in &data.chunks {
             used[chunk.material] = true;
         }
-        let (vertex_array, buffers) = upload_mesh(gl, &data.vertices, &data.indices)?;
+        let mesh = upload_mesh(gl, &data.vertices, &data.indices)?;
         Ok(Model {
             data,
-            vertex_array,
-            buffers,
+            mesh,
             maps,
             used,
-            defaults: [white, flat_normal],
+            _defaults: [white, flat_normal],
             cache: TextureCache::default(),
         })
     }
@@ -114,7 +115,7 @@ impl Model {
     /// warning for each file that could not be loaded (its materials keep the default).
     pub fn load_maps(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         samples: impl Fn(&str) -> bool,
     ) -> (bool, Vec<String>) {
         let mut changed = false;
@@ -198,8 +199,8 @@ impl Model {
     }
 
     /// Deletes the taken-over textures that this model did not ask for.
-    pub fn forget_unused_textures(&mut self, gl: &glow::Context) {
-        self.cache.drop_unused(gl);
+    pub fn forget_unused_textures(&mut self) {
+        self.cache.drop_unused();
     }
 
     /// How many texture files were loaded (or tried) for this model.
@@ -244,7 +245,7 @@ impl Model {
                 .unwrap_or_else(|| MaterialSettings::from(material))
         };
         unsafe {
-            gl.bind_vertex_array(Some(self.vertex_array));
+            gl.bind_vertex_array(Some(*self.mesh.vertex_array));
             for transparent in [false, true] {
                 if transparent {
                     gl.enable(glow::BLEND);
@@ -287,19 +288,6 @@ impl Model {
         }
     }
 
-    pub fn delete(&self, gl: &glow::Context) {
-        self.cache.delete(gl);
-        unsafe {
-            gl.delete_vertex_array(self.vertex_array);
-            for buffer in self.buffers {
-                gl.delete_buffer(buffer);
-            }
-            for texture in self.defaults {
-                gl.delete_texture(texture);
-            }
-        }
-    }
-
     /// Half the bounding-box diagonal (see `obj::bounding_radius`).
     pub fn radius(&self) -> f32 {
         self.data.radius()
@@ -318,27 +306,37 @@ pub fn bind_texture(gl: &glow::Context, unit: u32, target: u32, texture: glow::T
     }
 }
 
+/// Triangles on the GPU: a vertex array with one vertex and one index buffer, deleted
+/// with this.
+pub struct Mesh {
+    pub vertex_array: GlName<glow::VertexArray>,
+    _buffers: [GlName<glow::Buffer>; 2],
+}
+
 /// Uploads triangles to a vertex array with one vertex and one index buffer.
-pub fn upload_mesh(
-    gl: &glow::Context,
-    vertices: &[Vertex],
-    indices: &[u32],
-) -> Result<(glow::VertexArray, [glow::Buffer; 2])> {
-    let vertex_array = unsafe { gl.create_vertex_array() }.map_err(|e| anyhow!(e))?;
-    let vertex_buffer = unsafe { gl.create_buffer() }.map_err(|e| anyhow!(e))?;
-    let index_buffer = unsafe { gl.create_buffer() }.map_err(|e| anyhow!(e))?;
-    unsafe {
-        gl.bind_vertex_array(Some(vertex_array));
-        gl.bind_buffer(glow::ARRAY_BUFFER, Some(vertex_buffer));
-        let vertex_bytes = bytemuck::cast_slice(vertices);
-        gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, vertex_bytes, glow::STATIC_DRAW);
-        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(index_buffer));
-        let index_bytes = bytemuck::cast_slice(indices);
-        gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, index_bytes, glow::STATIC_DRAW);
-    }
+pub fn upload_mesh(gl: &Arc<glow::Context>, vertices: &[Vertex], indices: &[u32]) -> Result<Mesh> {
+    let vertex_array = GlName::create(gl)?;
+    let vertex_buffer = GlName::create(gl)?;
+    let index_buffer = GlName::create(gl)?;
+    // SAFETY: the names are this context's, which is current on this thread.
+    unsafe { gl.bind_vertex_array(Some(*vertex_array)) };
+    // SAFETY: as above.
+    unsafe { gl.bind_buffer(glow::ARRAY_BUFFER, Some(*vertex_buffer)) };
+    let vertex_bytes = bytemuck::cast_slice(vertices);
+    // SAFETY: as above; glow passes the slice's own length.
+    unsafe { gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, vertex_bytes, glow::STATIC_DRAW) };
+    // SAFETY: as above.
+    unsafe { gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(*index_buffer)) };
+    let index_bytes = bytemuck::cast_slice(indices);
+    // SAFETY: as above.
+    unsafe { gl.buffer_data_u8_slice(glow::ELEMENT_ARRAY_BUFFER, index_bytes, glow::STATIC_DRAW) };
     set_vertex_layout(gl);
+    // SAFETY: unbinding needs no name.
     unsafe { gl.bind_vertex_array(None) };
-    Ok((vertex_array, [vertex_buffer, index_buffer]))
+    Ok(Mesh {
+        vertex_array,
+        _buffers: [vertex_buffer, index_buffer],
+    })
 }
 
 /// Attribute 0 position, 1 normal, 2 texture coordinate, interleaved as `Vertex`.

@@ -137,7 +137,7 @@ impl ShaderReloader {
 
     /// Builds a new program if the files' text changed since the last attempt.
     /// On success `program` is replaced (and the old one deleted); on failure it stays.
-    pub fn check(&mut self, gl: &glow::Context, program: &mut Program) -> Option<Reload> {
+    pub fn check(&mut self, gl: &Arc<glow::Context>, program: &mut Program) -> Option<Reload> {
         self.check_with(gl, program, |_| Ok(()))
     }
 
@@ -145,7 +145,7 @@ impl ShaderReloader {
     /// it reads) before it replaces the old one; a refusal is a failed reload.
     pub fn check_with(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         program: &mut Program,
         accept: impl FnOnce(&Program) -> anyhow::Result<()>,
     ) -> Option<Reload> {
@@ -163,7 +163,7 @@ impl ShaderReloader {
     /// Reads both files and builds them if their text differs from the last attempt.
     pub fn reload_if_changed(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         program: &mut Program,
     ) -> Option<Reload> {
         self.reload_if_changed_with(gl, program, |_| Ok(()))
@@ -172,7 +172,7 @@ impl ShaderReloader {
     /// [`Self::reload_if_changed`], with [`Self::check_with`]'s `accept`.
     pub fn reload_if_changed_with(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         program: &mut Program,
         accept: impl FnOnce(&Program) -> anyhow::Result<()>,
     ) -> Option<Reload> {
@@ -192,20 +192,15 @@ impl ShaderReloader {
         }
         self.attempts += 1;
         let result = build_program(gl, (&self.vertex, &sources.0), (&self.fragment, &sources.1))
-            .and_then(|new_program| match accept(&new_program) {
-                Ok(()) => {
-                    phases::mark("accepted");
-                    Ok(new_program)
-                }
-                Err(e) => {
-                    new_program.delete(gl);
-                    Err(e)
-                }
+            .and_then(|new_program| {
+                // A program not accepted is deleted as it drops here.
+                accept(&new_program)?;
+                phases::mark("accepted");
+                Ok(new_program)
             });
         self.last_sources = Some(sources);
         match result {
             Ok(new_program) => {
-                program.delete(gl);
                 *program = new_program;
                 self.error = None;
                 Some(Reload::Loaded(format!(

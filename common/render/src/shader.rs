@@ -3,11 +3,13 @@
 
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use anyhow::{anyhow, Result};
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use glow::HasContext;
 
+use crate::gl_name::GlName;
 use crate::reload::phases;
 use lab_scene::files;
 
@@ -23,7 +25,8 @@ pub const ATTRIBUTES: [(u32, &str); 3] = [
 
 /// A linked program, its active uniforms, and what was set since the frame began.
 pub struct Program {
-    pub program: glow::Program,
+    /// The GL program, deleted with this.
+    pub program: GlName<glow::Program>,
     /// The files it was built from, for messages.
     pub sources: Vec<PathBuf>,
     /// Every uniform the linker kept (the shader reads it), with its location.
@@ -54,35 +57,32 @@ pub fn read_source(path: &Path) -> Result<String> {
 
 /// Builds a program from sources; the paths are used in messages only.
 pub fn build_program(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     vertex: (&Path, &str),
     fragment: (&Path, &str),
 ) -> Result<Program> {
     let vertex_shader = compile(gl, glow::VERTEX_SHADER, vertex.0, vertex.1)?;
-    let fragment_shader = match compile(gl, glow::FRAGMENT_SHADER, fragment.0, fragment.1) {
-        Ok(shader) => shader,
-        Err(e) => {
-            unsafe { gl.delete_shader(vertex_shader) };
-            return Err(e);
-        }
-    };
+    let fragment_shader = compile(gl, glow::FRAGMENT_SHADER, fragment.0, fragment.1)?;
     phases::mark("compiled");
-    let program = unsafe { gl.create_program() }.map_err(|e| anyhow!(e))?;
-    let linked = unsafe {
-        gl.attach_shader(program, vertex_shader);
-        gl.attach_shader(program, fragment_shader);
-        for (location, name) in ATTRIBUTES {
-            gl.bind_attrib_location(program, location, name);
-        }
-        gl.bind_frag_data_location(program, 0, "fragmentColor");
-        gl.link_program(program);
-        gl.delete_shader(vertex_shader);
-        gl.delete_shader(fragment_shader);
-        gl.get_program_link_status(program)
-    };
-    if !linked {
-        let log = unsafe { gl.get_program_info_log(program) };
-        unsafe { gl.delete_program(program) };
+    let program = GlName::<glow::Program>::create(gl)?;
+    for shader in [&vertex_shader, &fragment_shader] {
+        // SAFETY: the program and shader are this context's, which is current here.
+        unsafe { gl.attach_shader(*program, **shader) };
+    }
+    for (location, name) in ATTRIBUTES {
+        // SAFETY: as above.
+        unsafe { gl.bind_attrib_location(*program, location, name) };
+    }
+    // SAFETY: as above.
+    unsafe { gl.bind_frag_data_location(*program, 0, "fragmentColor") };
+    // SAFETY: as above.
+    unsafe { gl.link_program(*program) };
+    // The linked program keeps what it needs: the shaders go now.
+    drop((vertex_shader, fragment_shader));
+    // SAFETY: as above.
+    if !unsafe { gl.get_program_link_status(*program) } {
+        // SAFETY: as above.
+        let log = unsafe { gl.get_program_info_log(*program) };
         return Err(anyhow!(
             "cannot link {} with {}:\n{}",
             vertex.0.display(),
@@ -95,18 +95,25 @@ pub fn build_program(
     Ok(program)
 }
 
-fn compile(gl: &glow::Context, kind: u32, path: &Path, source: &str) -> Result<glow::Shader> {
+fn compile(
+    gl: &Arc<glow::Context>,
+    kind: u32,
+    path: &Path,
+    source: &str,
+) -> Result<GlName<glow::Shader>> {
+    // SAFETY: the context is current on this thread (the caller's, as every GL call).
     let shader = unsafe { gl.create_shader(kind) }.map_err(|e| anyhow!(e))?;
-    let compiled = unsafe {
-        gl.shader_source(shader, source);
-        gl.compile_shader(shader);
-        gl.get_shader_compile_status(shader)
-    };
-    if compiled {
+    let shader = GlName::new(gl, shader);
+    // SAFETY: the shader is this context's, which is current here.
+    unsafe { gl.shader_source(*shader, source) };
+    // SAFETY: as above.
+    unsafe { gl.compile_shader(*shader) };
+    // SAFETY: as above.
+    if unsafe { gl.get_shader_compile_status(*shader) } {
         return Ok(shader);
     }
-    let log = unsafe { gl.get_shader_info_log(shader) };
-    unsafe { gl.delete_shader(shader) };
+    // SAFETY: as above.
+    let log = unsafe { gl.get_shader_info_log(*shader) };
     Err(anyhow!("{}", with_file_lines(path, &log, source)))
 }
 
@@ -233,20 +240,21 @@ uniform_value!(Mat4, |gl, loc, v| gl.uniform_matrix_4_f32_slice(
 ));
 
 impl Program {
-    fn new(gl: &glow::Context, program: glow::Program, sources: Vec<PathBuf>) -> Program {
+    fn new(gl: &glow::Context, program: GlName<glow::Program>, sources: Vec<PathBuf>) -> Program {
         let mut active = HashMap::new();
         let mut samples_cube_map = false;
-        unsafe {
-            for index in 0..gl.get_active_uniforms(program) {
-                let Some(uniform) = gl.get_active_uniform(program, index) else {
-                    continue;
-                };
-                // Arrays are reported as "name[0]"; the lab uses none, keep the base name.
-                let name = uniform.name.trim_end_matches("[0]").to_string();
-                samples_cube_map |= uniform.utype == glow::SAMPLER_CUBE;
-                if let Some(location) = gl.get_uniform_location(program, &name) {
-                    active.insert(name, location);
-                }
+        // SAFETY: the program is this context's, which is current on this thread.
+        for index in 0..unsafe { gl.get_active_uniforms(*program) } {
+            // SAFETY: as above, and `index` is below the count it gave.
+            let Some(uniform) = (unsafe { gl.get_active_uniform(*program, index) }) else {
+                continue;
+            };
+            // Arrays are reported as "name[0]"; the lab uses none, keep the base name.
+            let name = uniform.name.trim_end_matches("[0]").to_string();
+            samples_cube_map |= uniform.utype == glow::SAMPLER_CUBE;
+            // SAFETY: as above.
+            if let Some(location) = unsafe { gl.get_uniform_location(*program, &name) } {
+                active.insert(name, location);
             }
         }
         Program {
@@ -322,10 +330,6 @@ impl Program {
             self.reported.insert(name.clone());
         }
         messages
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        unsafe { gl.delete_program(self.program) };
     }
 }
 

@@ -11,9 +11,12 @@ mod decode;
 mod limits;
 
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::{bail, Result};
 use glow::HasContext;
+
+use crate::gl_name::GlName;
 
 pub use cache::TextureCache;
 pub use cube::read_cube_faces;
@@ -40,17 +43,21 @@ pub enum ColourSpace {
 }
 
 /// Uploads a 2D texture, mipmapped, LINEAR_MIPMAP_LINEAR and REPEAT, as the lab's ObjModel.
-pub fn load_texture(gl: &glow::Context, path: &Path, space: ColourSpace) -> Result<glow::Texture> {
+pub fn load_texture(
+    gl: &Arc<glow::Context>,
+    path: &Path,
+    space: ColourSpace,
+) -> Result<GlName<glow::Texture>> {
     load_texture_from(gl, path, space, None)
 }
 
 /// [`load_texture`], with its levels if [`decode_early`] made them.
 pub fn load_texture_from(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     path: &Path,
     space: ColourSpace,
     early: Option<Vec<image::RgbaImage>>,
-) -> Result<glow::Texture> {
+) -> Result<GlName<glow::Texture>> {
     let max_side = gl_limit(gl, glow::MAX_TEXTURE_SIZE);
     check_texture_fits(gl, path, max_side)?;
     let fits =
@@ -61,9 +68,8 @@ pub fn load_texture_from(
     };
     let (width, height) = levels[0].dimensions();
     clear_gl_errors(gl);
-    let texture = upload_2d(gl, &levels, space);
+    let texture = upload_2d(gl, &levels, space)?;
     if let Err(e) = check_upload(gl) {
-        unsafe { gl.delete_texture(texture) };
         bail!(
             "texture {} ({width}×{height}) could not be uploaded: {e}",
             path.display()
@@ -93,7 +99,11 @@ pub fn decode_early(path: &Path, space: ColourSpace) -> Option<Vec<image::RgbaIm
 }
 
 /// A 1×1 texture of one colour, for maps a material does not have.
-pub fn solid_texture(gl: &glow::Context, rgba: [u8; 4], space: ColourSpace) -> glow::Texture {
+pub fn solid_texture(
+    gl: &Arc<glow::Context>,
+    rgba: [u8; 4],
+    space: ColourSpace,
+) -> Result<GlName<glow::Texture>> {
     let image = image::RgbaImage::from_raw(1, 1, rgba.to_vec()).expect("one texel");
     upload_2d(gl, &[image], space)
 }
@@ -103,7 +113,7 @@ pub fn solid_texture(gl: &glow::Context, rgba: [u8; 4], space: ColourSpace) -> g
 /// program once per combination of texture kinds it is drawn with, so a model whose
 /// materials mix a real map and this default then costs one compile, not two: half the
 /// wait after a shader edit, and at start-up.
-pub fn white_colour_map(gl: &glow::Context) -> glow::Texture {
+pub fn white_colour_map(gl: &Arc<glow::Context>) -> Result<GlName<glow::Texture>> {
     let image = image::RgbaImage::from_pixel(2, 2, image::Rgba([255; 4]));
     upload_2d(
         gl,
@@ -113,9 +123,14 @@ pub fn white_colour_map(gl: &glow::Context) -> glow::Texture {
 }
 
 /// Uploads every level given, level 0 first.
-fn upload_2d(gl: &glow::Context, levels: &[image::RgbaImage], space: ColourSpace) -> glow::Texture {
-    let texture = unsafe { gl.create_texture() }.expect("create texture");
-    unsafe { gl.bind_texture(glow::TEXTURE_2D, Some(texture)) };
+fn upload_2d(
+    gl: &Arc<glow::Context>,
+    levels: &[image::RgbaImage],
+    space: ColourSpace,
+) -> Result<GlName<glow::Texture>> {
+    let texture = GlName::create(gl)?;
+    // SAFETY: the texture is this context's, which is current on this thread.
+    unsafe { gl.bind_texture(glow::TEXTURE_2D, Some(*texture)) };
     let storage = allocate(gl, glow::TEXTURE_2D, levels, space);
     for (level, image) in levels.iter().enumerate() {
         upload_level(gl, glow::TEXTURE_2D, level, image, space, storage);
@@ -126,13 +141,13 @@ fn upload_2d(gl: &glow::Context, levels: &[image::RgbaImage], space: ColourSpace
         (glow::TEXTURE_WRAP_S, glow::REPEAT),
         (glow::TEXTURE_WRAP_T, glow::REPEAT),
     ];
-    unsafe {
-        for (name, value) in parameters {
-            gl.tex_parameter_i32(glow::TEXTURE_2D, name, value as i32);
-        }
-        gl.bind_texture(glow::TEXTURE_2D, None);
+    for (name, value) in parameters {
+        // SAFETY: the context is current, with the texture bound.
+        unsafe { gl.tex_parameter_i32(glow::TEXTURE_2D, name, value as i32) };
     }
-    texture
+    // SAFETY: unbinding needs no name.
+    unsafe { gl.bind_texture(glow::TEXTURE_2D, None) };
+    Ok(texture)
 }
 
 /// Allocates all levels at once where the context can (GL 4.2 or ARB_texture_storage):

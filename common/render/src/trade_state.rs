@@ -3,6 +3,7 @@
 //! the GL state of the frame (the sRGB encode).
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use glow::HasContext;
 
@@ -44,17 +45,17 @@ impl Active {
     /// Before a frame: puts the variant's program in `program`'s place (rebuilding it
     /// when the lab's program, its file or the picks changed). A variant that cannot
     /// be built leaves the lab's program drawing, with [`Active::error`] saying why.
-    pub fn swap_in(&mut self, gl: &glow::Context, program: &mut Program, fragment: &Path) {
+    pub fn swap_in(&mut self, gl: &Arc<glow::Context>, program: &mut Program, fragment: &Path) {
         if self.suspended {
             return;
         }
         let key = (
-            program.program,
+            *program.program,
             fragment.to_path_buf(),
             self.selection.clone(),
         );
         if self.tried.as_ref() != Some(&key) {
-            self.rebuild(gl, program.program, fragment);
+            self.rebuild(gl, *program.program, fragment);
             self.tried = Some(key);
         }
         if let Some((variant, _, _)) = &mut self.variant {
@@ -72,10 +73,8 @@ impl Active {
         }
     }
 
-    fn rebuild(&mut self, gl: &glow::Context, base: glow::Program, fragment: &Path) {
-        if let Some((old, _, _)) = self.variant.take() {
-            old.delete(gl);
-        }
+    fn rebuild(&mut self, gl: &Arc<glow::Context>, base: glow::Program, fragment: &Path) {
+        self.variant = None;
         self.error = None;
         let built = (|| -> Result<Option<Program>, String> {
             let source = read_source(fragment).map_err(|e| format!("{e:#}"))?;
@@ -121,12 +120,6 @@ impl Active {
             gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.clear_color(r, g, b, 1.0);
             gl.clear(glow::COLOR_BUFFER_BIT);
-        }
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        if let Some((program, _, _)) = &self.variant {
-            program.delete(gl);
         }
     }
 

@@ -2,6 +2,7 @@
 //! marks and the pieces the tests and the bench take apart. A step needs none of this.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::Result;
 
@@ -38,7 +39,7 @@ pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
 }
 
 /// Builds a program from a vertex and a fragment shader file.
-pub fn load_program(gl: &glow::Context, vertex: &Path, fragment: &Path) -> Result<Program> {
+pub fn load_program(gl: &Arc<glow::Context>, vertex: &Path, fragment: &Path) -> Result<Program> {
     let vertex_source = read_source(vertex)?;
     let fragment_source = read_source(fragment)?;
     build_program(gl, (vertex, &vertex_source), (fragment, &fragment_source))
@@ -51,7 +52,7 @@ pub fn reload_attempts(reloader: &ShaderReloader) -> usize {
 
 /// The vertex array a model's chunks draw from, for replaying its draws.
 pub fn vertex_array(model: &Model) -> glow::VertexArray {
-    model.vertex_array
+    *model.mesh.vertex_array
 }
 
 /// Where exercise mode keeps its files: what the lab itself calls in `common::exercise`,

@@ -6,7 +6,6 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
-use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
 use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
@@ -95,15 +94,12 @@ struct App {
     redraw: Redraw,
 }
 
+/// Fields drop in order: everything that holds GL objects comes before `gl`, the
+/// context and the window (at the end), so that it drops while the context is current.
 struct Running {
     egui: Egui,
     ui: UiState,
     lab: Lab,
-    gl: Arc<glow::Context>,
-    // The context and surface go before the window they draw into.
-    surface: Surface<WindowSurface>,
-    context: PossiblyCurrentContext,
-    window: Window,
     last_frame: Instant,
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
@@ -132,6 +128,12 @@ struct Running {
     counted_program: Option<glow::Program>,
     /// After a save, no count before this: see [`NAN_COUNT_AFTER_SAVE`].
     count_not_before: Option<Instant>,
+    gl: Arc<glow::Context>,
+    // The context and surface go before the window they draw into; the context leaves
+    // this thread with no current context as it drops.
+    surface: Surface<WindowSurface>,
+    context: lab_render::gl_setup::CurrentContext,
+    window: Window,
 }
 
 /// How long after a save the window waits before counting the new program's NaN pixels.
@@ -286,13 +288,10 @@ impl ApplicationHandler for App {
     }
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
-        if let Some(running) = &mut self.running {
+        if let Some(mut running) = self.running.take() {
             running.egui.destroy();
-            running.pixel.delete(&running.gl);
-            running.ui.trade_live.delete(&running.gl);
-            running.lab.delete(&running.gl);
-            // Leave the thread with no current context, for whatever runs on it next.
-            let _ = running.context.make_not_current_in_place();
+            // Its GL objects are deleted as it drops, then the context is released.
+            drop(running);
         }
     }
 }
@@ -350,7 +349,7 @@ impl Running {
             self.good_settings = self.lab.settings.clone();
         }
 
-        let gl = &*self.gl;
+        let gl = &self.gl;
         let PhysicalSize { width, height } = self.window.inner_size();
         let panel = self.panel_pixels() as u32;
         if width > panel && height > 0 {
@@ -390,14 +389,14 @@ impl Running {
         // Once per new program, after its first frame with the complete cube map is
         // shown (so as not to delay it): its NaN and infinite pixels, which the screen
         // shows black, counted in a float frame and said.
-        let counted = self.counted_program == Some(self.lab.program.program);
+        let counted = self.counted_program == Some(*self.lab.program.program);
         let wait = (self.count_not_before).map_or(Duration::ZERO, |at| {
             at.saturating_duration_since(Instant::now())
         });
         if !counted && !wait.is_zero() {
             self.redraw.request(wait); // a frame then, which counts
         } else if width > panel && height > 0 && !loading && !counted {
-            self.counted_program = Some(self.lab.program.program);
+            self.counted_program = Some(*self.lab.program.program);
             match non_finite_warning(gl, &mut self.lab, width - panel, height) {
                 Ok(Some(warning)) => {
                     eprintln!("{warning}");

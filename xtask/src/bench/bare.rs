@@ -3,11 +3,14 @@
 //! It uses the lab's own program, vertex array and textures; only the light sphere's
 //! tiny program is rebuilt here (the lab keeps it private) from the same source.
 
+use std::sync::Arc;
+
 use anyhow::{anyhow, Result};
 use common::glam::{Mat4, Vec3};
 use common::glow::{self, HasContext};
+use lab_render::gl_name::GlName;
 use lab_render::light_sphere::unit_sphere;
-use lab_render::model::upload_mesh;
+use lab_render::model::{upload_mesh, Mesh};
 use lab_render::shader::build_program;
 use lab_render::Lab;
 use lab_scene::settings::{self, MaterialSettings, CLEAR_COLOUR};
@@ -43,10 +46,10 @@ pub struct BareFrame {
 }
 
 /// The light sphere: its own program, mesh and two uniforms.
+/// Its program and mesh are deleted with it.
 struct Light {
-    program: glow::Program,
-    vertex_array: glow::VertexArray,
-    buffers: [glow::Buffer; 2],
+    program: GlName<glow::Program>,
+    mesh: Mesh,
     index_count: i32,
     matrix: Uniform,
     colour: Uniform,
@@ -64,8 +67,8 @@ impl BareFrame {
     /// Call after `lab.render` has drawn a frame at `viewport`, so the program holds the
     /// frame's uniform values. `gl` is the lab's context, current on this thread, as for
     /// every call here.
-    pub fn new(gl: &glow::Context, lab: &Lab, viewport: [i32; 4]) -> Result<BareFrame> {
-        let program = lab.program.program;
+    pub fn new(gl: &Arc<glow::Context>, lab: &Lab, viewport: [i32; 4]) -> Result<BareFrame> {
+        let program = *lab.program.program;
         let environment_map = lab
             .program
             .is_active("environmentCubeTexture")
@@ -82,7 +85,7 @@ impl BareFrame {
     }
 
     /// The frame: the same state, uniforms, binds and draws as `Lab::render`, in order.
-    pub fn draw(&self, gl: &glow::Context) {
+    pub fn draw(&self, gl: &Arc<glow::Context>) {
         let [x, y, width, height] = self.viewport;
         // SAFETY: state calls on the current context; `program` is its linked program.
         unsafe {
@@ -136,14 +139,10 @@ impl BareFrame {
         }
         self.light.draw(gl);
     }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        self.light.delete(gl);
-    }
 }
 
 /// The program's uniforms as the frame left them, but the material's (set per draw).
-fn frame_uniforms(gl: &glow::Context, program: glow::Program) -> Vec<Uniform> {
+fn frame_uniforms(gl: &Arc<glow::Context>, program: glow::Program) -> Vec<Uniform> {
     // SAFETY: a query of the linked program on the current context.
     let count = unsafe { gl.get_active_uniforms(program) };
     let mut uniforms = Vec::new();
@@ -164,8 +163,8 @@ fn frame_uniforms(gl: &glow::Context, program: glow::Program) -> Vec<Uniform> {
 
 /// A draw per chunk of the model, the opaque ones first, each with its material's
 /// uniforms and textures.
-fn draws(gl: &glow::Context, lab: &Lab) -> Vec<Draw> {
-    let program = lab.program.program;
+fn draws(gl: &Arc<glow::Context>, lab: &Lab) -> Vec<Draw> {
+    let program = *lab.program.program;
     let data = &lab.model.data;
     let mut draws = Vec::new();
     for transparent in [false, true] {
@@ -216,7 +215,7 @@ fn draws(gl: &glow::Context, lab: &Lab) -> Vec<Draw> {
 
 impl Light {
     /// The light sphere, as LightSphere::draw places it.
-    fn new(gl: &glow::Context, lab: &Lab, viewport: [i32; 4]) -> Result<Light> {
+    fn new(gl: &Arc<glow::Context>, lab: &Lab, viewport: [i32; 4]) -> Result<Light> {
         let light = build_program(
             gl,
             ("light_sphere.vert".as_ref(), LIGHT_SPHERE_SHADERS[0]),
@@ -235,7 +234,7 @@ impl Light {
         let matrix = view_to_clip * world_to_view * model_to_world;
         let location = |name| {
             // SAFETY: a query of the program just linked, on the current context.
-            unsafe { gl.get_uniform_location(program, name) }.ok_or_else(|| anyhow!("no {name}"))
+            unsafe { gl.get_uniform_location(*program, name) }.ok_or_else(|| anyhow!("no {name}"))
         };
         let matrix = Uniform {
             location: location("modelToClipTransform")?,
@@ -245,11 +244,10 @@ impl Light {
             location: location("colour")?,
             value: Value::Floats(glow::FLOAT_VEC4, vec![1.0, 1.0, 0.0, 1.0]),
         };
-        let (vertex_array, buffers) = upload_mesh(gl, &vertices, &indices)?;
+        let mesh = upload_mesh(gl, &vertices, &indices)?;
         Ok(Light {
             program,
-            vertex_array,
-            buffers,
+            mesh,
             index_count: indices.len() as i32,
             matrix,
             colour,
@@ -257,37 +255,26 @@ impl Light {
     }
 
     /// The sphere, after the model, with blending off.
-    fn draw(&self, gl: &glow::Context) {
+    fn draw(&self, gl: &Arc<glow::Context>) {
         // SAFETY: the light's program, made on the current context.
         unsafe {
             gl.disable(glow::BLEND);
             gl.bind_vertex_array(None);
-            gl.use_program(Some(self.program));
+            gl.use_program(Some(*self.program));
         }
         apply(gl, &self.matrix);
         apply(gl, &self.colour);
         // SAFETY: the light's vertex array; `index_count` indices are in its buffer.
         unsafe {
-            gl.bind_vertex_array(Some(self.vertex_array));
+            gl.bind_vertex_array(Some(*self.mesh.vertex_array));
             gl.draw_elements(glow::TRIANGLES, self.index_count, glow::UNSIGNED_INT, 0);
             gl.bind_vertex_array(None);
             gl.use_program(None);
         }
     }
-
-    fn delete(&self, gl: &glow::Context) {
-        // SAFETY: the light's own objects, made here and used by no one after.
-        unsafe {
-            gl.delete_program(self.program);
-            gl.delete_vertex_array(self.vertex_array);
-            for buffer in self.buffers {
-                gl.delete_buffer(buffer);
-            }
-        }
-    }
 }
 
-fn enable_blending(gl: &glow::Context) {
+fn enable_blending(gl: &Arc<glow::Context>) {
     // SAFETY: state calls on the current context.
     unsafe {
         gl.enable(glow::BLEND);
@@ -295,7 +282,7 @@ fn enable_blending(gl: &glow::Context) {
     }
 }
 fn read_uniform(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     program: glow::Program,
     name: &str,
     kind: u32,
@@ -325,7 +312,7 @@ fn read_uniform(
     Some(Uniform { location, value })
 }
 
-fn apply(gl: &glow::Context, uniform: &Uniform) {
+fn apply(gl: &Arc<glow::Context>, uniform: &Uniform) {
     let location = Some(&uniform.location);
     // SAFETY: a location of the program in use; each value has its type's length.
     unsafe {

@@ -13,6 +13,8 @@
 //! `LP_NUM_THREADS=0` rasterises on the calling thread, so that callgrind, which runs one
 //! thread at a time, counts the same work every run.
 
+use std::sync::Arc;
+
 use anyhow::{bail, Result};
 use common::glow::{self, HasContext};
 use common::Options;
@@ -22,7 +24,7 @@ use lab_render::Lab;
 
 #[inline(never)]
 #[no_mangle]
-pub fn bench_first_frame_after_edit(lab: &mut Lab, gl: &glow::Context, target: &RenderTarget) {
+pub fn bench_first_frame_after_edit(lab: &mut Lab, gl: &Arc<glow::Context>, target: &RenderTarget) {
     lab.render(gl, target.viewport());
     // SAFETY: glFinish takes no arguments; the context is current on this thread.
     unsafe { gl.finish() };
@@ -30,7 +32,7 @@ pub fn bench_first_frame_after_edit(lab: &mut Lab, gl: &glow::Context, target: &
 
 #[inline(never)]
 #[no_mangle]
-pub fn bench_frames_after_edit(lab: &mut Lab, gl: &glow::Context, target: &RenderTarget) {
+pub fn bench_frames_after_edit(lab: &mut Lab, gl: &Arc<glow::Context>, target: &RenderTarget) {
     for _ in 0..20 {
         lab.render(gl, target.viewport());
         // SAFETY: glFinish takes no arguments; the context is current on this thread.
@@ -97,7 +99,5 @@ pub fn run(piece: &str) -> Result<()> {
     }
     bench_first_frame_after_edit(&mut lab, gl, &target);
     bench_frames_after_edit(&mut lab, gl, &target);
-    target.delete(gl);
-    lab.delete(gl);
     Ok(())
 }

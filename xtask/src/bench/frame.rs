@@ -6,6 +6,7 @@
 //! rasterises on its own threads and GL timer queries there time the CPU, not a GPU, so
 //! `glFinish` after each frame is the honest way to charge a frame its full cost.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::Result;
@@ -77,9 +78,6 @@ pub fn measure_step(context: &HeadlessContext, n: usize, frames: usize) -> Resul
             bare_cpu.push(bare_c);
         }
     }
-    bare.delete(gl);
-    target.delete(gl);
-    lab.delete(gl);
     Ok(FrameResult {
         step: name,
         lab: Summary::of(&lab_wall),
@@ -112,13 +110,11 @@ pub fn measure_lab(
             wall.push(ms);
         }
     }
-    target.delete(gl);
-    lab.delete(gl);
     Ok((Summary::of(&wall), triangles))
 }
 
 /// Wall ms of `draw` + `glFinish`, and this thread's CPU µs over the same span.
-fn timed(gl: &glow::Context, draw: impl FnOnce()) -> (f64, f64) {
+fn timed(gl: &Arc<glow::Context>, draw: impl FnOnce()) -> (f64, f64) {
     let cpu_before = thread_cpu_ns();
     let start = Instant::now();
     draw();

@@ -149,7 +149,7 @@ pub fn measure_cube_map(
         let cube_map = super::previous::load_cube_map(gl, folder)?;
         unsafe { gl.finish() };
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
-        unsafe { gl.delete_texture(cube_map) };
+        drop(cube_map);
         let start = Instant::now();
         let faces = lab_testkit::read_cube_faces(folder)?;
         decode.push(start.elapsed().as_secs_f64() * 1000.0);
@@ -158,7 +158,7 @@ pub fn measure_cube_map(
         let cube_map = texture::load_cube_map(gl, folder)?;
         unsafe { gl.finish() };
         load.push(start.elapsed().as_secs_f64() * 1000.0);
-        unsafe { gl.delete_texture(cube_map) };
+        drop(cube_map);
     }
     Ok(CubeMapResult {
         decode: Summary::of(&decode),

@@ -75,13 +75,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.phases.last_mut().unwrap().1 = (thread_cpu_ns() - cpu) as f64 / 1e6;
     let light = LightSphere::new(gl)?;
     watch.lap("light sphere", Some(gl));
-    // SAFETY: each object was made above on this context and none is used again.
-    unsafe {
-        gl.delete_texture(cube);
-        program.delete(gl);
-        model.delete(gl);
-        light.delete(gl);
-    }
+    drop((cube, program, model, light));
 
     // The real thing, and the first frame.
     let options = Options {
@@ -104,7 +98,5 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.lap("read back (`--screenshot`)", None);
     image.save(cube_map.with_file_name("phases.png"))?;
     watch.lap("PNG write (`--screenshot`)", None);
-    lab.delete(gl);
-    target.delete(gl);
     Ok(watch.phases)
 }

@@ -5,20 +5,22 @@
 //! lab had its own reader: tobj alone, triangulating, one index per vertex.
 
 use std::path::Path;
+use std::sync::Arc;
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use common::glow::{self, HasContext};
 use glam::{Vec2, Vec3};
+use lab_render::gl_name::GlName;
 use lab_render::texture::{cube_face_path, CUBE_FACES};
 
-pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
+pub fn load_cube_map(gl: &Arc<glow::Context>, folder: &Path) -> Result<GlName<glow::Texture>> {
     let mut faces = Vec::new();
     for face in CUBE_FACES {
         faces.push(image::open(cube_face_path(folder, face)?)?.to_rgba8());
     }
     unsafe {
-        let texture = gl.create_texture().map_err(|e| anyhow!(e))?;
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
+        let texture = GlName::create(gl)?;
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(*texture));
         for (index, face) in faces.iter().enumerate() {
             gl.tex_image_2d(
                 glow::TEXTURE_CUBE_MAP_POSITIVE_X + index as u32,

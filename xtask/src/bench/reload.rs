@@ -11,6 +11,7 @@
 
 use std::fs;
 use std::path::Path;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
@@ -91,8 +92,6 @@ pub fn measure(context: &HeadlessContext, folder: &Path, edits: usize) -> Result
         waited.push(frames as f64);
         lab.messages.clear();
     }
-    target.delete(gl);
-    lab.delete(gl);
     Ok(ReloadResult {
         latency: Summary::of(&latency),
         build: Summary::of(&build),
@@ -136,7 +135,7 @@ fn near(a: [u8; 3], b: [u8; 3]) -> bool {
 }
 
 /// The centre pixel's sRGB codes (reading it waits for the frame to finish).
-fn centre_pixel(gl: &glow::Context, target: &RenderTarget) -> [u8; 3] {
+fn centre_pixel(gl: &Arc<glow::Context>, target: &RenderTarget) -> [u8; 3] {
     let mut pixel = [0u8; 4];
     // SAFETY: `pixel` has room for the one RGBA8 pixel read, inside the bound target.
     unsafe {

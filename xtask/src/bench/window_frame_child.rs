@@ -86,12 +86,14 @@ struct BareApp {
     frames: usize,
     options: Options,
     api: ApiPreference,
-    running: Option<(GlWindowParts, Lab, BareFrame)>,
+    /// The window's parts last: a tuple drops in order, and the lab's and the bare
+    /// frame's GL objects go while the context is current.
+    running: Option<(Lab, BareFrame, GlWindowParts)>,
     error: Option<anyhow::Error>,
 }
 
 impl BareApp {
-    fn open(&self, event_loop: &ActiveEventLoop) -> Result<(GlWindowParts, Lab, BareFrame)> {
+    fn open(&self, event_loop: &ActiveEventLoop) -> Result<(Lab, BareFrame, GlWindowParts)> {
         let panel = PANEL_WIDTH as u32;
         let size = PhysicalSize::new(panel + WIDTH, HEIGHT);
         let attributes = Window::default_attributes().with_inner_size(size);
@@ -100,7 +102,7 @@ impl BareApp {
         let viewport = [panel as i32, 0, WIDTH as i32, HEIGHT as i32];
         lab.render(&parts.gl, viewport); // sets the uniforms the bare frame reads back
         let bare = BareFrame::new(&parts.gl, &lab, viewport)?;
-        Ok((parts, lab, bare))
+        Ok((lab, bare, parts))
     }
 }
 
@@ -109,7 +111,7 @@ impl ApplicationHandler for BareApp {
         if self.running.is_none() {
             match self.open(event_loop) {
                 Ok(running) => {
-                    running.0.window.request_redraw();
+                    running.2.window.request_redraw();
                     self.running = Some(running);
                 }
                 Err(error) => {
@@ -121,7 +123,7 @@ impl ApplicationHandler for BareApp {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
-        let Some((parts, _, bare)) = &self.running else {
+        let Some((_, bare, parts)) = &self.running else {
             return;
         };
         if let WindowEvent::RedrawRequested = event {
@@ -140,9 +142,7 @@ impl ApplicationHandler for BareApp {
     }
 
     fn exiting(&mut self, _: &ActiveEventLoop) {
-        if let Some((parts, lab, bare)) = self.running.take() {
-            bare.delete(&parts.gl);
-            lab.delete(&parts.gl);
-        }
+        // The GL objects are deleted, then the context released, as this drops.
+        self.running = None;
     }
 }

@@ -3,6 +3,7 @@
 //! width and height and box-filtered in linear light.
 
 use std::cell::RefCell;
+use std::sync::Arc;
 
 use anyhow::Result;
 use common::glow;
@@ -24,24 +25,21 @@ const MSAA_SAMPLES: [i32; 3] = [2, 4, 8];
 type Measured = Result<[ImageError; 3], String>;
 
 /// One multisampled frame, resolved by GL, as exact codes.
-fn render_msaa(gl: &glow::Context, lab: &mut Lab, samples: i32) -> Result<(CodeImage, i32)> {
+fn render_msaa(gl: &Arc<glow::Context>, lab: &mut Lab, samples: i32) -> Result<(CodeImage, i32)> {
     let msaa = Target::new(gl, WIDTH, HEIGHT, ColourFormat::Float32, samples)?;
     let resolved = Target::new(gl, WIDTH, HEIGHT, ColourFormat::Float32, 0)?;
     frames::draw(gl, lab, &msaa);
     msaa.resolve_into(gl, &resolved);
     let image = CodeImage::from_linear_f32(WIDTH, HEIGHT, &resolved.read_linear(gl));
     let allocated = msaa.samples;
-    msaa.delete(gl);
-    resolved.delete(gl);
     Ok((image, allocated))
 }
 
-fn render_supersampled(gl: &glow::Context, lab: &mut Lab) -> Result<CodeImage> {
+fn render_supersampled(gl: &Arc<glow::Context>, lab: &mut Lab) -> Result<CodeImage> {
     let (w, h) = (WIDTH * SUPERSAMPLING, HEIGHT * SUPERSAMPLING);
     let target = Target::new(gl, w, h, ColourFormat::Float32, 0)?;
     frames::draw(gl, lab, &target);
     let linear = box_downsample(w, &target.read_linear(gl), SUPERSAMPLING);
-    target.delete(gl);
     Ok(CodeImage::from_linear(WIDTH, HEIGHT, &linear))
 }
 
@@ -61,7 +59,7 @@ pub struct Antialiasing {
 type ErrorRow = (String, Option<i32>, Measured);
 
 pub fn measure(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     references: &References,
     frames_to_time: usize,
 ) -> Result<Antialiasing> {
@@ -73,8 +71,7 @@ pub fn measure(
     let edges = references.edges();
     let interior = &references.interior;
     let rows = error_rows(gl, &mut lab, max_samples, [&edges, interior])?;
-    let (timings, lab) = time_rows(gl, lab, &rows, frames_to_time)?;
-    lab.delete(gl);
+    let timings = time_rows(gl, lab, &rows, frames_to_time)?;
     Ok(Antialiasing {
         max_samples,
         max_size,
@@ -88,7 +85,7 @@ pub fn measure(
 /// One sample and each MSAA count against the supersampled reference, over all pixels
 /// and the `[edges, interior]` masks.
 fn error_rows(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     max_samples: i32,
     [edges, interior]: [&[bool]; 2],
@@ -129,11 +126,11 @@ fn error_rows(
 /// The cost of one sample, of each MSAA count that rendered, and of the supersampled
 /// frame, timed in turns, in the lab's SRGB8 format; MSAA frames include the resolve.
 fn time_rows(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: Lab,
     rows: &[ErrorRow],
     frames_to_time: usize,
-) -> Result<(Vec<Timing>, Lab)> {
+) -> Result<Vec<Timing>> {
     let lab = RefCell::new(lab);
     let single_target = Target::new(gl, WIDTH, HEIGHT, ColourFormat::Srgb8, 0)?;
     let mut msaa_targets = Vec::new();
@@ -171,10 +168,7 @@ fn time_rows(
         contenders.push(Box::new(|gl| frames::draw(gl, &mut lab.borrow_mut(), &big)));
         timing::time_in_turn(gl, &mut contenders, frames_to_time)
     };
-    for target in msaa_targets.iter().chain([&single_target, &big]) {
-        target.delete(gl);
-    }
-    Ok((timings, lab.into_inner()))
+    Ok(timings)
 }
 
 impl Antialiasing {

@@ -2,6 +2,8 @@
 //! target, what the lab does) against the shader's own `pow(c, 1/2.2)` into a linear
 //! RGBA8 target (the mega-racer code) and against no encoding at all.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use common::glow;
 use lab_scene::settings::CLEAR_COLOUR;
@@ -44,7 +46,7 @@ pub struct Encoding {
 }
 
 pub fn measure(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     references: &References,
     frames_to_time: usize,
 ) -> Result<Encoding> {
@@ -75,18 +77,11 @@ pub fn measure(
     }
 
     let timings = {
-        let (a, ta) = frames::contender(gl, &mut exact, ColourFormat::Srgb8)?;
-        let (b, tb) = frames::contender(gl, &mut gamma, ColourFormat::Unorm8)?;
-        let (c, tc) = frames::contender(gl, &mut none, ColourFormat::Unorm8)?;
-        let timings = timing::time_in_turn(gl, &mut [a, b, c], frames_to_time);
-        for t in [ta, tb, tc] {
-            t.delete(gl);
-        }
-        timings
+        let (a, _ta) = frames::contender(gl, &mut exact, ColourFormat::Srgb8)?;
+        let (b, _tb) = frames::contender(gl, &mut gamma, ColourFormat::Unorm8)?;
+        let (c, _tc) = frames::contender(gl, &mut none, ColourFormat::Unorm8)?;
+        timing::time_in_turn(gl, &mut [a, b, c], frames_to_time)
     };
-    for lab in [exact, gamma, none] {
-        lab.delete(gl);
-    }
     Ok(Encoding {
         curves,
         errors,

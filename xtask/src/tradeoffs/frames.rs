@@ -2,6 +2,7 @@
 //! shader file, a material value, a program of our own), drawn into our targets.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use anyhow::Result;
 use common::glow;
@@ -24,7 +25,7 @@ pub fn variant_shader(file: &str) -> PathBuf {
 }
 
 /// The lab for `step` at the lab's size, with another fragment shader if given.
-pub fn lab(gl: &glow::Context, step: Step, fragment_shader: Option<PathBuf>) -> Result<Lab> {
+pub fn lab(gl: &Arc<glow::Context>, step: Step, fragment_shader: Option<PathBuf>) -> Result<Lab> {
     let options = Options {
         fragment_shader,
         ..Options::with_size(WIDTH, HEIGHT)
@@ -35,14 +36,14 @@ pub fn lab(gl: &glow::Context, step: Step, fragment_shader: Option<PathBuf>) -> 
 }
 
 /// Draws one frame of `lab` into `target`.
-pub fn draw(gl: &glow::Context, lab: &mut Lab, target: &Target) {
+pub fn draw(gl: &Arc<glow::Context>, lab: &mut Lab, target: &Target) {
     target.bind(gl);
     lab.render(gl, target.viewport());
 }
 
 /// One frame into a new target of `format`, `width`×`height`, read back as codes.
 pub fn render(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     format: ColourFormat,
     width: u32,
@@ -54,13 +55,12 @@ pub fn render(
         ColourFormat::Float32 => CodeImage::from_linear_f32(width, height, &target.read_linear(gl)),
         _ => CodeImage::from_bytes(width, height, &target.read_codes(gl)),
     };
-    target.delete(gl);
     report_messages(lab);
     Ok(image)
 }
 
 /// One exact (RGBA32F) frame at the lab's size, as unrounded codes.
-pub fn render_exact(gl: &glow::Context, lab: &mut Lab) -> Result<CodeImage> {
+pub fn render_exact(gl: &Arc<glow::Context>, lab: &mut Lab) -> Result<CodeImage> {
     render(gl, lab, ColourFormat::Float32, WIDTH, HEIGHT)
 }
 
@@ -74,7 +74,7 @@ pub fn report_messages(lab: &mut Lab) {
 /// A contender that draws `lab` into its own target of `format` at the lab's size, as
 /// the window would (an SRGB8 framebuffer unless the variant needs another).
 pub fn contender<'a>(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &'a mut Lab,
     format: ColourFormat,
 ) -> Result<(Contender<'a>, Target)> {
@@ -103,7 +103,7 @@ impl TargetHandle {
         }
     }
 
-    pub fn bind(&self, gl: &glow::Context) {
+    pub fn bind(&self, gl: &Arc<glow::Context>) {
         use common::glow::HasContext;
         // SAFETY: the target's framebuffer, made on this context and alive as long as it.
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };

@@ -3,6 +3,8 @@
 //! for a dielectric of index 1.5: the reflectance over the angle, in f64, and the
 //! image error of steps 7 and 9 on the gold sphere.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use common::glam::Vec3;
 use common::{glow, Frame, Step};
@@ -54,7 +56,7 @@ struct Variant {
     lab: Lab,
 }
 
-fn variants(gl: &glow::Context, step: usize) -> Result<(Vec<Variant>, Vec<Variant>)> {
+fn variants(gl: &Arc<glow::Context>, step: usize) -> Result<(Vec<Variant>, Vec<Variant>)> {
     let shader = || Some(variant_shader(&format!("fresnel_exact_step{step:02}.glsl")));
     let gold_r0 = GOLD_IOR.map(normal_incidence_reflectance);
     let glass_r0 = normal_incidence_reflectance(DIELECTRIC_IOR);
@@ -149,21 +151,18 @@ fn curve(
 }
 
 pub fn measure(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     references: &References,
     frames_to_time: usize,
 ) -> Result<Fresnel> {
     // The reflectance over the angle of incidence, 0° to 90° in 0.01° steps. The lab's
     // r0 is the gold's specular colour (with a white specular map).
-    let lab_r0 = {
-        let lab = frames::lab(gl, all_steps::step(7), None)?;
-        let ks = lab.settings.materials["main_sphere"]
-            .specular
-            .as_dvec3()
-            .to_array();
-        lab.delete(gl);
-        ks
-    };
+    let lab = frames::lab(gl, all_steps::step(7), None)?;
+    let lab_r0 = lab.settings.materials["main_sphere"]
+        .specular
+        .as_dvec3()
+        .to_array();
+    drop(lab);
     let gold_r0 = GOLD_IOR.map(normal_incidence_reflectance);
     let glass_r0 = normal_incidence_reflectance(DIELECTRIC_IOR);
     let curves = [
@@ -199,15 +198,10 @@ pub fn measure(
         // The cost: Schlick against the equations (the index does not change the cost).
         let (schlick_lab, rest) = gold.split_at_mut(1);
         let exact_lab = &mut rest[1].lab;
-        let (a, ta) = frames::contender(gl, &mut schlick_lab[0].lab, ColourFormat::Srgb8)?;
-        let (b, tb) = frames::contender(gl, exact_lab, ColourFormat::Srgb8)?;
+        let (a, _ta) = frames::contender(gl, &mut schlick_lab[0].lab, ColourFormat::Srgb8)?;
+        let (b, _tb) = frames::contender(gl, exact_lab, ColourFormat::Srgb8)?;
         let t = timing::time_in_turn(gl, &mut [a, b], frames_to_time);
-        ta.delete(gl);
-        tb.delete(gl);
         costs.push((step, t));
-        for variant in gold.into_iter().chain(glass) {
-            variant.lab.delete(gl);
-        }
     }
     Ok(Fresnel {
         curves,

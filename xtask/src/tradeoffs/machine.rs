@@ -1,6 +1,7 @@
 //! What the numbers were measured on: the machine, its load, the GL renderer, the date.
 
 use std::process::Command;
+use std::sync::Arc;
 
 use common::glow::{self, HasContext};
 
@@ -14,7 +15,7 @@ pub struct Machine {
 }
 
 impl Machine {
-    pub fn describe(gl: &glow::Context) -> Machine {
+    pub fn describe(gl: &Arc<glow::Context>) -> Machine {
         let command = |program: &str, args: &[&str]| {
             Command::new(program)
                 .args(args)

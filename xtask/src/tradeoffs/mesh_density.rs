@@ -4,6 +4,7 @@
 //! tessellation that stays within one code.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use anyhow::{Context as _, Result};
 use common::{glow, Options};
@@ -66,7 +67,7 @@ fn write_ball(dir: &Path, tessellation: Tessellation) -> Result<(PathBuf, usize)
 /// The lab of `step` on the ball at `obj`, seen exactly as the default ball is in
 /// `default` (the step's lab): a coarser ball has a slightly smaller bounding box,
 /// which would move the camera and the light.
-fn lab_on(gl: &glow::Context, step: usize, obj: &Path, default: &Lab) -> Result<Lab> {
+fn lab_on(gl: &Arc<glow::Context>, step: usize, obj: &Path, default: &Lab) -> Result<Lab> {
     let options = Options {
         model: Some(obj.to_path_buf()),
         ..Options::with_size(WIDTH, HEIGHT)
@@ -109,7 +110,7 @@ pub struct MeshDensity {
     levels: Vec<Compared>,
 }
 
-pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity> {
+pub fn measure(gl: &Arc<glow::Context>, frames_to_time: usize) -> Result<MeshDensity> {
     let dir = std::env::temp_dir().join(format!("shading-lab-tradeoffs-{}", std::process::id()));
     let default = frames::lab(gl, all_steps::step(STEP), None)?;
     let no_mirror_default = frames::lab(gl, all_steps::step(NO_MIRROR_STEP), None)?;
@@ -121,7 +122,6 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity>
         let image = frames::render_exact(gl, &mut lab)?;
         let mut no_mirror = lab_on(gl, NO_MIRROR_STEP, &obj, &no_mirror_default)?;
         let no_mirror_image = frames::render_exact(gl, &mut no_mirror)?;
-        no_mirror.delete(gl);
         levels.push(Level {
             tessellation,
             triangles,
@@ -130,8 +130,6 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity>
             no_mirror_image,
         });
     }
-    default.delete(gl);
-    no_mirror_default.delete(gl);
     let _ = std::fs::remove_dir_all(&dir);
 
     let timings = {
@@ -144,9 +142,6 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity>
         }
         let t = timing::time_in_turn(gl, &mut contenders, frames_to_time);
         drop(contenders);
-        for target in targets {
-            target.delete(gl);
-        }
         t
     };
 
@@ -187,9 +182,6 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<MeshDensity>
             ),
             time: *time,
         });
-    }
-    for level in levels {
-        level.lab.delete(gl);
     }
     Ok(MeshDensity { levels: compared })
 }

@@ -2,6 +2,8 @@
 //! the exact normalization of the Blinn-Phong BRDF: the energy the specular term
 //! reflects over exponents 1 to 2000, in f64, and the image error of step 6.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use common::glow;
 use xtask::tradeoffs_math::{specular_energy_at_normal_incidence, Normalization};
@@ -71,7 +73,7 @@ fn energy(normalization: Normalization) -> Energy {
     }
 }
 
-pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<Normalizations> {
+pub fn measure(gl: &Arc<glow::Context>, frames_to_time: usize) -> Result<Normalizations> {
     let energies = Normalization::ALL.map(energy).into();
 
     // The image of step 6 with each factor, against the exact one.
@@ -99,18 +101,11 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<Normalizatio
         ),
     ];
     let timings = {
-        let (a, ta) = frames::contender(gl, &mut none, ColourFormat::Srgb8)?;
-        let (b, tb) = frames::contender(gl, &mut lab, ColourFormat::Srgb8)?;
-        let (c, tc) = frames::contender(gl, &mut exact, ColourFormat::Srgb8)?;
-        let t = timing::time_in_turn(gl, &mut [a, b, c], frames_to_time);
-        for target in [ta, tb, tc] {
-            target.delete(gl);
-        }
-        t
+        let (a, _ta) = frames::contender(gl, &mut none, ColourFormat::Srgb8)?;
+        let (b, _tb) = frames::contender(gl, &mut lab, ColourFormat::Srgb8)?;
+        let (c, _tc) = frames::contender(gl, &mut exact, ColourFormat::Srgb8)?;
+        timing::time_in_turn(gl, &mut [a, b, c], frames_to_time)
     };
-    for l in [none, lab, exact] {
-        l.delete(gl);
-    }
     Ok(Normalizations {
         energies,
         errors,

@@ -1,6 +1,8 @@
 //! Row 4, precision: the GPU's f32 shading against the f64 reference, step by step, on
 //! the interior pixels (the reference comparison's mask), and what each costs.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use common::glow;
 
@@ -20,7 +22,7 @@ pub struct Precision {
 }
 
 pub fn measure(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     references: &References,
     frames_to_time: usize,
 ) -> Result<Precision> {
@@ -45,12 +47,6 @@ pub fn measure(
     }
     let timings = timing::time_in_turn(gl, &mut contenders, frames_to_time);
     drop(contenders);
-    for target in targets {
-        target.delete(gl);
-    }
-    for lab in labs {
-        lab.delete(gl);
-    }
     Ok(Precision {
         errors,
         timings,

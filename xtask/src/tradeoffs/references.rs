@@ -1,6 +1,7 @@
 //! The f64 reference frames (the renderer in reference/) of
 //! every step at the lab's size, rendered once and shared by the rows that need them.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::Result;
@@ -30,7 +31,7 @@ pub struct References {
 }
 
 impl References {
-    pub fn render(gl: &glow::Context) -> Result<References> {
+    pub fn render(gl: &Arc<glow::Context>) -> Result<References> {
         // Steps 1 to 8 share the default scene; step 9 gives the inner sphere a glow.
         let default_lab = frames::lab(gl, all_steps::step(1), None)?;
         let glowing_lab = frames::lab(gl, all_steps::step(9), None)?;
@@ -46,8 +47,6 @@ impl References {
             [WIDTH, HEIGHT],
             None,
         )?;
-        default_lab.delete(gl);
-        glowing_lab.delete(gl);
 
         let interior = reference::interior_mask(&default_scene);
         let count = (WIDTH * HEIGHT) as usize;

@@ -5,6 +5,8 @@
 //! `build_program` from `xtask/shaders/tradeoffs/gouraud_*.glsl` and put in the Lab in
 //! place of the step's; the Lab still sets every uniform and draws.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use common::glow;
 use lab_render::shader::{build_program, read_source};
@@ -24,7 +26,7 @@ fn with_step(source: &str, step: usize) -> String {
 }
 
 /// The lab of `step` drawing with the Gouraud program.
-pub fn gouraud_lab(gl: &glow::Context, step: usize) -> Result<Lab> {
+pub fn gouraud_lab(gl: &Arc<glow::Context>, step: usize) -> Result<Lab> {
     let mut lab = frames::lab(gl, all_steps::step(step), None)?;
     let (vertex, fragment) = (
         variant_shader("gouraud_vertex.glsl"),
@@ -33,7 +35,6 @@ pub fn gouraud_lab(gl: &glow::Context, step: usize) -> Result<Lab> {
     let vertex_source = with_step(&read_source(&vertex)?, step);
     let fragment_source = with_step(&read_source(&fragment)?, step);
     let program = build_program(gl, (&vertex, &vertex_source), (&fragment, &fragment_source))?;
-    lab.program.delete(gl);
     lab.program = program;
     Ok(lab)
 }
@@ -54,7 +55,7 @@ pub struct ShadingRate {
 }
 
 pub fn measure(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     references: &References,
     frames_to_time: usize,
 ) -> Result<ShadingRate> {
@@ -75,15 +76,10 @@ pub fn measure(
             interior,
         );
         let timings = {
-            let (a, ta) = frames::contender(gl, &mut per_pixel, ColourFormat::Srgb8)?;
-            let (b, tb) = frames::contender(gl, &mut gouraud, ColourFormat::Srgb8)?;
-            let t = timing::time_in_turn(gl, &mut [a, b], frames_to_time);
-            ta.delete(gl);
-            tb.delete(gl);
-            t
+            let (a, _ta) = frames::contender(gl, &mut per_pixel, ColourFormat::Srgb8)?;
+            let (b, _tb) = frames::contender(gl, &mut gouraud, ColourFormat::Srgb8)?;
+            timing::time_in_turn(gl, &mut [a, b], frames_to_time)
         };
-        per_pixel.delete(gl);
-        gouraud.delete(gl);
         steps.push(StepRates {
             step: n,
             per_pixel: pixel_error,

@@ -2,13 +2,15 @@
 //! (`lab_check::trade::table`), the rows the window's Trade section, `--stats --trade`
 //! and the handout's teacher edition give for the same view.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 use common::glow;
 
 use super::frames;
 use super::report::Section;
 
-pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<Section> {
+pub fn measure(gl: &Arc<glow::Context>, frames_to_time: usize) -> Result<Section> {
     let mut section = Section::new(
         "8. Each step's trades, from the lab's trade module",
         &format!(
@@ -24,7 +26,6 @@ pub fn measure(gl: &glow::Context, frames_to_time: usize) -> Result<Section> {
     for number in 1..=9 {
         let mut lab = frames::lab(gl, all_steps::step(number), None)?;
         let rows = lab_check::trade::table::rows(gl, &mut lab, frames_to_time, |_, _| {});
-        lab.delete(gl);
         section.body.push(format!(
             "**Step {number}**\n\n{}",
             lab_check::trade::table::markdown(&rows?)

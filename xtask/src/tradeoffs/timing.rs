@@ -3,6 +3,7 @@
 //! cost. The contenders of one comparison are run in turn, frame by frame, so that load
 //! from other processes falls on all of them alike, in an order that rotates.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use common::glow::{self, HasContext};
@@ -70,11 +71,11 @@ pub fn ms(value: f64) -> String {
 
 /// One way of drawing a frame, as a closure that draws it completely (into its own
 /// target, resolving if it must).
-pub type Contender<'a> = Box<dyn FnMut(&glow::Context) + 'a>;
+pub type Contender<'a> = Box<dyn FnMut(&Arc<glow::Context>) + 'a>;
 
 /// Times `frames` frames of each contender, in turn, after the warm-up.
 pub fn time_in_turn(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     contenders: &mut [Contender],
     frames: usize,
 ) -> Vec<Timing> {

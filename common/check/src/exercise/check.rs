@@ -2,6 +2,7 @@
 //! [`super::verdict`] judges the frames.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context as _, Result};
@@ -82,7 +83,7 @@ pub struct Rendered {
 /// Renders every view with each program (`None`: the lab's own), as `[program][view]`.
 /// The lab's settings, model and cube map are put back afterwards.
 pub fn render(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     views: &[View],
     programs: &mut [Option<Program>],
@@ -93,7 +94,7 @@ pub fn render(
 /// [`render`], with the NaN and infinite pixels counted in a float render of each frame
 /// when `count_non_finite` (the 8-bit frames show them as black), and the times.
 pub fn render_all(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     views: &[View],
     programs: &mut [Option<Program>],
@@ -110,7 +111,7 @@ pub fn render_all(
 /// [`render_all`] counting NaNs, keeping the float frames too (for the student's linear
 /// value at the worst pixel; a batch of many programs would hold them all).
 pub fn render_keeping_linear(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     views: &[View],
     programs: &mut [Option<Program>],
@@ -129,7 +130,7 @@ enum Float {
 }
 
 fn render_frames(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     views: &[View],
     programs: &mut [Option<Program>],
@@ -149,9 +150,7 @@ fn render_frames(
     for view in views {
         if let Some(path) = &view.model {
             if other.as_ref().is_none_or(|(p, _)| p != path) {
-                if let Some((_, model)) = other.take() {
-                    model.delete(gl);
-                }
+                other = None; // the last view's model is deleted first
                 match Model::load(gl, path) {
                     Ok(model) => other = Some((path.clone(), model)),
                     Err(e) => {
@@ -173,9 +172,7 @@ fn render_frames(
             break;
         }
     }
-    if let Some((_, model)) = other {
-        model.delete(gl);
-    }
+    drop(other);
     if lab.settings.environment != saved.environment {
         lab.set_environment(gl, &saved.environment)?;
     }
@@ -184,7 +181,7 @@ fn render_frames(
 }
 
 fn render_view(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     view: &View,
     saved: &lab_scene::settings::Settings,
@@ -204,19 +201,13 @@ fn render_view(
             std::mem::swap(&mut lab.program, program);
         }
         let started = Instant::now();
-        let frame = render_frame(gl, lab, width, height, TargetFormat::Srgb8).map(|target| {
-            let image = target.read_rgb8(gl);
-            target.delete(gl);
-            image
-        });
+        let frame =
+            render_frame(gl, lab, width, height, TargetFormat::Srgb8).map(|t| t.read_rgb8(gl));
         let seconds = started.elapsed().as_secs_f64();
         let linear = match (&frame, float) {
             (Ok(_), Float::Count | Float::Keep) => {
-                render_frame(gl, lab, width, height, TargetFormat::Float32).map(|target| {
-                    let pixels = target.read_rgba32f(gl);
-                    target.delete(gl);
-                    pixels
-                })
+                render_frame(gl, lab, width, height, TargetFormat::Float32)
+                    .map(|target| target.read_rgba32f(gl))
             }
             _ => Ok(Vec::new()),
         };
@@ -271,7 +262,7 @@ pub fn lookup_as_white(source: &str, sampler: &str) -> Option<String> {
 
 impl References {
     /// Renders the step's shader and its candidates with `lab` (whose step it is).
-    pub fn new(gl: &glow::Context, lab: &mut Lab) -> Result<References> {
+    pub fn new(gl: &Arc<glow::Context>, lab: &mut Lab) -> Result<References> {
         let step = lab.step.clone();
         let views = views::list(&step, &lab.defaults())?;
         let vertex = (vertex_shader_path(), read_source(&vertex_shader_path())?);
@@ -300,9 +291,7 @@ impl References {
             }
         }
         let rendered = render_all(gl, lab, &views, &mut programs, false);
-        for program in programs.iter().flatten() {
-            program.delete(gl);
-        }
+        drop(programs);
         let rendered = rendered?;
         let seconds = rendered.seconds.into_iter().next().unwrap_or_default();
         let mut frames = rendered.frames.into_iter();

@@ -13,6 +13,7 @@ use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::mpsc;
+use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::Result;
@@ -236,7 +237,7 @@ fn run_child(
 
 /// The driver's warnings on compiling the fragment shader at `path` (the lab's build
 /// keeps only errors), each `file:line: …`.
-fn compiler_warnings(gl: &glow::Context, path: &Path) -> Vec<String> {
+fn compiler_warnings(gl: &Arc<glow::Context>, path: &Path) -> Vec<String> {
     use glow::HasContext;
     let Ok(source) = lab_render::shader::read_source(path) else {
         return Vec::new();
@@ -334,9 +335,7 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
     // target: one pixel of each here, under the start-up's cap, so that a view's cap
     // measures its render and not the compiler on a busy machine.
     for format in [TargetFormat::Srgb8, TargetFormat::Float32] {
-        if let Ok(target) = render_frame(gl, &mut lab, 1, 1, format) {
-            target.delete(gl);
-        }
+        drop(render_frame(gl, &mut lab, 1, 1, format));
     }
     println!("ready");
     let result = (|| -> Result<()> {

@@ -6,6 +6,7 @@
 use std::fmt::Write as _;
 use std::io::Read as _;
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::Result;
 use reference::pixel::Seen;
@@ -69,7 +70,7 @@ pub fn explain(verdict: &mut Verdict, references: &References, lab: &Lab) {
 pub fn explain_with_yours(
     verdict: &mut Verdict,
     references: &References,
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     shader: &Path,
 ) {
@@ -87,7 +88,6 @@ pub fn explain_with_yours(
         let read = with_view(gl, lab, view, |gl, lab| {
             Ok(copies.read(gl, lab, CHECK_SIZE, pixel))
         });
-        copies.delete(gl);
         read.map_err(|e| format!("{e:#}"))?
     })();
     let terms = match &probe {
@@ -127,10 +127,10 @@ fn answer_terms(verdict: &mut Verdict, references: &References, lab: &Lab) -> Op
 /// Runs `f` with `lab` showing `view` (its settings, cube map and model) as the check
 /// renders it; everything is put back after.
 fn with_view<T>(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     view: &View,
-    f: impl FnOnce(&glow::Context, &mut Lab) -> Result<T>,
+    f: impl FnOnce(&Arc<glow::Context>, &mut Lab) -> Result<T>,
 ) -> Result<T> {
     let saved = lab.settings.clone();
     let mut other = match &view.model {
@@ -151,7 +151,6 @@ fn with_view<T>(
     })();
     if let Some(mut model) = other {
         std::mem::swap(&mut lab.model, &mut model);
-        model.delete(gl);
     }
     if lab.settings.environment != saved.environment {
         lab.set_environment(gl, &saved.environment)?;

@@ -5,6 +5,7 @@
 
 use std::fmt::Write as _;
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::Result;
 use glam::DVec3;
@@ -65,7 +66,7 @@ pub struct Copies {
 
 impl Copies {
     /// Builds the copies of the fragment shader `source` (read from `path`, for messages).
-    pub fn build(gl: &glow::Context, path: &Path, source: &str) -> Copies {
+    pub fn build(gl: &Arc<glow::Context>, path: &Path, source: &str) -> Copies {
         let mut copies = Copies {
             locals: Vec::new(),
             reached: None,
@@ -121,7 +122,7 @@ impl Copies {
     /// with its settings; the default framebuffer is bound after.
     pub fn read(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         lab: &mut Lab,
         size: [u32; 2],
         pixel: [u32; 2],
@@ -130,9 +131,8 @@ impl Copies {
             return Err(error.clone());
         }
         let [width, height] = size;
-        if let Some(old) = self.target.take_if(|t| [t.width, t.height] != size) {
-            old.delete(gl);
-        }
+        // A target of another size is deleted as it drops here.
+        drop(self.target.take_if(|t| [t.width, t.height] != size));
         let target = match self.target.take() {
             Some(target) => target,
             None => RenderTarget::new(gl, width, height, TargetFormat::Float32)
@@ -188,23 +188,13 @@ impl Copies {
             });
         }
         lab.messages.truncate(messages);
-        unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
+        unsafe { glow::HasContext::bind_framebuffer(&**gl, glow::FRAMEBUFFER, None) };
         let none_here = (!ran).then(|| {
             "your shader wrote no colour at this pixel (it discarded it, or another \
              surface is in front)"
                 .to_string()
         });
         Ok(Yours { terms, none_here })
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        let built = self.locals.iter().filter_map(|(_, p)| p.as_ref().ok());
-        for program in built.flatten().chain(&self.reached) {
-            program.delete(gl);
-        }
-        if let Some(target) = &self.target {
-            target.delete(gl);
-        }
     }
 }
 

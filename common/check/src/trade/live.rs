@@ -48,7 +48,7 @@ impl Key {
             step: lab.step.number() as usize,
             model: (data.path.clone(), data.vertices.len(), data.indices.len()),
             selection: lab.trade.selection.clone(),
-            program: lab.program.program,
+            program: *lab.program.program,
             fragment: lab.reloader.fragment.clone(),
             loading: lab.environment.is_loading(),
         }
@@ -127,17 +127,12 @@ impl Live {
         }
     }
 
-    /// GL objects go, at the window's end.
-    pub fn delete(&self, gl: &glow::Context) {
-        self.timer.delete(gl);
-    }
-
     /// The section closed: nothing more is timed or computed, and nothing is kept.
-    fn release(&mut self, gl: &glow::Context) {
+    fn release(&mut self) {
         if self.timer.is_idle() && self.worker.is_none() && self.answer.is_none() {
             return;
         }
-        self.timer.release(gl);
+        self.timer.release();
         self.timed = None;
         self.worker = None;
         self.data = None;
@@ -185,7 +180,7 @@ impl Live {
 impl Live {
     /// Before the window's 3D view is drawn with `picks`: its timing starts, if the
     /// section is open.
-    pub fn begin_frame(&mut self, gl: &glow::Context, picks: &Selection) {
+    pub fn begin_frame(&mut self, gl: &Arc<glow::Context>, picks: &Selection) {
         if !self.open {
             return;
         }
@@ -197,7 +192,7 @@ impl Live {
     }
 
     /// After the 3D view's draw calls.
-    pub fn end_frame(&mut self, gl: &glow::Context, size: [u32; 2], picks: &Selection) {
+    pub fn end_frame(&mut self, gl: &Arc<glow::Context>, size: [u32; 2], picks: &Selection) {
         if !self.open {
             return;
         }
@@ -211,9 +206,9 @@ impl Live {
 /// After the window's frame is shown: with the section open, once the view has settled,
 /// the frame is drawn again offscreen with the picks (and with the lab's variants) and
 /// sent to the worker; a closed section lets go of everything.
-pub fn after_frame(gl: &glow::Context, lab: &mut Lab, live: &mut Live) {
+pub fn after_frame(gl: &Arc<glow::Context>, lab: &mut Lab, live: &mut Live) {
     if !std::mem::take(&mut live.open) {
-        live.release(gl);
+        live.release();
         return;
     }
     let key = Key::of(lab);

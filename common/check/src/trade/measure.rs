@@ -1,6 +1,7 @@
 //! A frame drawn with the picks, its error against the f64 reference and its cost:
 //! what `--stats --trade …` prints, the panel shows and `cargo xtask tradeoffs` reports.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context as _, Result};
@@ -8,6 +9,7 @@ use glow::HasContext;
 
 use super::error::{Codes, ImageError};
 use super::target::{self, ColourFormat, Target};
+use lab_render::gl_name::GlName;
 use lab_render::lab::Lab;
 use lab_scene::obj::ObjData;
 use lab_scene::settings::Settings;
@@ -33,7 +35,7 @@ pub struct Frame {
 }
 
 /// Draws one frame of `lab` with its picks at `size`, multisampled where picked.
-pub fn render(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]) -> Result<Frame> {
+pub fn render(gl: &Arc<glow::Context>, lab: &mut Lab, [width, height]: [u32; 2]) -> Result<Frame> {
     let format = colour_format(&lab.trade.selection);
     let wanted = lab.trade.selection.samples();
     let single = Target::new(gl, width, height, format, 0)?;
@@ -47,13 +49,11 @@ pub fn render(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]) -> R
         lab.render(gl, msaa.viewport());
         msaa.resolve_into(gl, &single);
         samples = msaa.samples;
-        msaa.delete(gl);
     } else {
         single.bind(gl);
         lab.render(gl, single.viewport());
     }
     let bytes: Vec<u8> = single.read_codes(gl).into_iter().flatten().collect();
-    single.delete(gl);
     if lab.trade.error.is_some() && !lab.trade.suspended {
         // The lab's variants were drawn instead: not the frame that was asked for.
         anyhow::bail!(
@@ -80,7 +80,11 @@ pub fn with_lab_variants<T>(lab: &mut Lab, f: impl FnOnce(&mut Lab) -> T) -> T {
 }
 
 /// `--screenshot`: the frame as the screen shows it, with the picks.
-pub fn screenshot(gl: &glow::Context, lab: &mut Lab, size: [u32; 2]) -> Result<image::RgbImage> {
+pub fn screenshot(
+    gl: &Arc<glow::Context>,
+    lab: &mut Lab,
+    size: [u32; 2],
+) -> Result<image::RgbImage> {
     let [width, height] = size;
     if lab.trade.selection.is_lab() {
         return lab_render::headless::render_srgb(gl, lab, width, height);
@@ -134,14 +138,17 @@ impl Reference {
 /// The edges' reference: the lab's own frame (with the lab's variants) at
 /// [`SUPERSAMPLING`]² samples a pixel, box-filtered in linear light; the f64 reference
 /// samples each pixel once, as a frame without anti-aliasing does.
-pub fn supersampled(gl: &glow::Context, lab: &mut Lab, [width, height]: [u32; 2]) -> Result<Codes> {
+pub fn supersampled(
+    gl: &Arc<glow::Context>,
+    lab: &mut Lab,
+    [width, height]: [u32; 2],
+) -> Result<Codes> {
     let (w, h) = (width * SUPERSAMPLING, height * SUPERSAMPLING);
     let target = Target::new(gl, w, h, ColourFormat::Float32, 0)
         .context("the supersampled frame for the edges' reference")?;
     target.bind(gl);
     lab.render(gl, target.viewport());
     let linear = target.read_linear(gl);
-    target.delete(gl);
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     let mut sums = vec![[0.0f64; 3]; (width * height) as usize];
     for (i, p) in linear.iter().enumerate() {
@@ -189,7 +196,7 @@ pub fn median(values: &mut [f64]) -> f64 {
 }
 
 /// Times `frames` frames of `lab` with its picks at `size`, each waited for.
-pub fn cost(gl: &glow::Context, lab: &mut Lab, size: [u32; 2], frames: usize) -> Result<Cost> {
+pub fn cost(gl: &Arc<glow::Context>, lab: &mut Lab, size: [u32; 2], frames: usize) -> Result<Cost> {
     let [width, height] = size;
     let format = colour_format(&lab.trade.selection);
     let samples = lab.trade.selection.samples();
@@ -204,14 +211,14 @@ pub fn cost(gl: &glow::Context, lab: &mut Lab, size: [u32; 2], frames: usize) ->
             n.min(target::limits(gl).0.max(1)),
         )?,
     };
-    let query = unsafe { gl.create_query() }.ok();
+    let query = GlName::<glow::Query>::create(gl).ok();
     let (mut gpu, mut cpu) = (Vec::new(), Vec::new());
     for _ in 0..frames {
         target.bind(gl);
         let start = Instant::now();
         unsafe {
-            if let Some(q) = query {
-                gl.begin_query(glow::TIME_ELAPSED, q);
+            if let Some(q) = &query {
+                gl.begin_query(glow::TIME_ELAPSED, **q);
             }
         }
         lab.render(gl, target.viewport());
@@ -221,19 +228,13 @@ pub fn cost(gl: &glow::Context, lab: &mut Lab, size: [u32; 2], frames: usize) ->
             }
         }
         cpu.push(start.elapsed().as_secs_f64() * 1000.0);
-        if let Some(q) = query {
+        if let Some(q) = &query {
             // Headless, waiting is what is measured: the frame's whole GPU time.
-            let ns = unsafe { gl.get_query_parameter_u32(q, glow::QUERY_RESULT) };
+            let ns = unsafe { gl.get_query_parameter_u32(**q, glow::QUERY_RESULT) };
             gpu.push(ns as f64 / 1e6);
         }
     }
-    unsafe {
-        if let Some(q) = query {
-            gl.delete_query(q);
-        }
-        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-    }
-    target.delete(gl);
+    unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(Cost {
         gpu_ms: (!gpu.is_empty()).then(|| median(&mut gpu)),
         cpu_ms: median(&mut cpu),
@@ -258,7 +259,11 @@ pub fn errors(frame: &Frame, reference: &Reference, supersampled: &Codes) -> Err
 }
 
 /// The error of the lab's view with its picks: the frame, the reference, the edges'.
-pub fn measure_view(gl: &glow::Context, lab: &mut Lab, size: [u32; 2]) -> Result<(Frame, Errors)> {
+pub fn measure_view(
+    gl: &Arc<glow::Context>,
+    lab: &mut Lab,
+    size: [u32; 2],
+) -> Result<(Frame, Errors)> {
     let step = lab.step.number() as usize;
     let reference = Reference::render(&lab.model.data, &lab.settings, step, size)?;
     let frame = render(gl, lab, size)?;
@@ -269,7 +274,7 @@ pub fn measure_view(gl: &glow::Context, lab: &mut Lab, size: [u32; 2]) -> Result
 }
 
 /// `--stats` with `--trade`: the picks, the error against the reference and the cost.
-pub fn stats_text(gl: &glow::Context, lab: &mut Lab, size: [u32; 2]) -> Result<String> {
+pub fn stats_text(gl: &Arc<glow::Context>, lab: &mut Lab, size: [u32; 2]) -> Result<String> {
     let (frame, errors) = measure_view(gl, lab, size)?;
     let cost = cost(gl, lab, size, 15)?;
     let mut text = format!("trade: {}\n", lab.trade.selection);

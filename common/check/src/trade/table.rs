@@ -3,6 +3,8 @@
 //! cost, for the lab's view. `cargo xtask tradeoffs` and the handout's teacher edition
 //! print it; the numbers are `--stats --trade NAME=VARIANT`'s for the same view.
 
+use std::sync::Arc;
+
 use anyhow::Result;
 
 use super::error::ImageError;
@@ -36,7 +38,7 @@ pub fn trades(step: usize) -> impl Iterator<Item = Trade> {
 /// Measures the rows of `lab`'s step at its settings' size, `frames` timed frames each;
 /// `progress(done, all)` after each. The lab's picks are as they were after.
 pub fn rows(
-    gl: &glow::Context,
+    gl: &Arc<glow::Context>,
     lab: &mut Lab,
     frames: usize,
     mut progress: impl FnMut(usize, usize),

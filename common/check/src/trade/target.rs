@@ -2,8 +2,11 @@
 //! `RenderTarget` does not make: an 8-bit UNORM colour buffer (what a shader that
 //! encodes by itself writes to) and multisampled buffers for MSAA.
 
-use anyhow::{anyhow, bail, Result};
+use std::sync::Arc;
+
+use anyhow::{bail, Result};
 use glow::HasContext;
+use lab_render::gl_name::GlName;
 
 /// What the colour buffer stores.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,9 +30,10 @@ impl ColourFormat {
     }
 }
 
+/// Deleted with this.
 pub struct Target {
-    framebuffer: glow::Framebuffer,
-    renderbuffers: [glow::Renderbuffer; 2],
+    framebuffer: GlName<glow::Framebuffer>,
+    _renderbuffers: [GlName<glow::Renderbuffer>; 2],
     pub width: u32,
     pub height: u32,
     /// The sample count GL allocated (0 for a plain single-sample buffer).
@@ -40,7 +44,7 @@ impl Target {
     /// A framebuffer with a colour and a depth buffer; `samples` 0 is single-sampled.
     /// Fails when GL cannot make it (e.g. more samples than `GL_MAX_SAMPLES`).
     pub fn new(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         width: u32,
         height: u32,
         format: ColourFormat,
@@ -48,11 +52,11 @@ impl Target {
     ) -> Result<Target> {
         unsafe {
             while gl.get_error() != glow::NO_ERROR {}
-            let framebuffer = gl.create_framebuffer().map_err(|e| anyhow!(e))?;
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
+            let framebuffer = GlName::create(gl)?;
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*framebuffer));
             let renderbuffer = |internal_format: u32, attachment: u32| {
-                let buffer = gl.create_renderbuffer().map_err(|e| anyhow!(e))?;
-                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(buffer));
+                let buffer = GlName::create(gl)?;
+                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(*buffer));
                 let (w, h) = (width as i32, height as i32);
                 if samples > 0 {
                     gl.renderbuffer_storage_multisample(
@@ -69,7 +73,7 @@ impl Target {
                     glow::FRAMEBUFFER,
                     attachment,
                     glow::RENDERBUFFER,
-                    Some(buffer),
+                    Some(*buffer),
                 );
                 Ok::<_, anyhow::Error>(buffer)
             };
@@ -79,7 +83,7 @@ impl Target {
             let depth = renderbuffer(glow::DEPTH_COMPONENT24, glow::DEPTH_ATTACHMENT)?;
             let target = Target {
                 framebuffer,
-                renderbuffers: [colour, depth],
+                _renderbuffers: [colour, depth],
                 width,
                 height,
                 samples: allocated,
@@ -87,7 +91,7 @@ impl Target {
             let error = gl.get_error();
             let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
             if error != glow::NO_ERROR || status != glow::FRAMEBUFFER_COMPLETE {
-                target.delete(gl);
+                // The names are deleted as `target` drops here.
                 bail!(
                     "{format:?} {width}x{height} with {samples} samples: GL error {error:#x}, \
                      framebuffer status {status:#x}"
@@ -98,11 +102,11 @@ impl Target {
     }
 
     pub fn bind(&self, gl: &glow::Context) {
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*self.framebuffer)) };
     }
 
     pub fn framebuffer(&self) -> glow::Framebuffer {
-        self.framebuffer
+        *self.framebuffer
     }
 
     pub fn viewport(&self) -> [i32; 4] {
@@ -114,8 +118,8 @@ impl Target {
     pub fn resolve_into(&self, gl: &glow::Context, destination: &Target) {
         let (w, h) = (self.width as i32, self.height as i32);
         unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.framebuffer));
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(destination.framebuffer));
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(*self.framebuffer));
+            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(*destination.framebuffer));
             gl.blit_framebuffer(
                 0,
                 0,
@@ -144,15 +148,6 @@ impl Target {
         self.bind(gl);
         let pixels = lab_render::headless::read_rgba32f(gl, [0, 0, self.width, self.height]);
         pixels.into_iter().map(|[r, g, b, _]| [r, g, b]).collect()
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        unsafe {
-            gl.delete_framebuffer(self.framebuffer);
-            for buffer in self.renderbuffers {
-                gl.delete_renderbuffer(buffer);
-            }
-        }
     }
 }
 

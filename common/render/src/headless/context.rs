@@ -2,6 +2,7 @@
 
 use std::ffi::{c_void, CStr};
 use std::fmt;
+use std::sync::Arc;
 
 use anyhow::{anyhow, bail, Result};
 use glow::HasContext;
@@ -15,8 +16,10 @@ use super::hidden_window;
 use super::surfaceless;
 
 /// A GL 3.3 core context current on this thread, drawing only into framebuffer objects.
+/// The GL objects made on it hold `gl` and delete themselves when dropped, which they
+/// do only while this context lives (see [`crate::gl_name`]): drop them first.
 pub struct HeadlessContext {
-    pub gl: glow::Context,
+    pub gl: Arc<glow::Context>,
     way: HeadlessWay,
     _backend: Backend,
 }
@@ -118,11 +121,12 @@ impl HeadlessContext {
                 Ok(backend) => {
                     // SAFETY: the functions are the current context's, and the backend
                     // that keeps it alive is kept beside them.
-                    let gl = unsafe {
+                    let gl = Arc::new(unsafe {
                         glow::Context::from_loader_function_cstr(|name| {
                             backend.get_proc_address(name)
                         })
-                    };
+                    });
+                    crate::gl_name::made_current(&gl);
                     return Ok(HeadlessContext {
                         gl,
                         way,
@@ -149,17 +153,22 @@ impl HeadlessContext {
         self.way
     }
 
-    /// A second handle on this context's GL functions, shared, for code that takes one
-    /// (egui's painter).
-    pub fn shared_gl(&self) -> std::sync::Arc<glow::Context> {
-        let gl = unsafe {
-            glow::Context::from_loader_function_cstr(|name| self._backend.get_proc_address(name))
-        };
-        std::sync::Arc::new(gl)
+    /// Another handle on this context's GL functions, for code that keeps one (egui's
+    /// painter).
+    pub fn shared_gl(&self) -> Arc<glow::Context> {
+        Arc::clone(&self.gl)
     }
 
     /// E.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     pub fn renderer(&self) -> String {
+        // SAFETY: the context is current on this thread while `self` lives.
         unsafe { self.gl.get_parameter_string(glow::RENDERER) }
+    }
+}
+
+impl Drop for HeadlessContext {
+    fn drop(&mut self) {
+        // The backend releases the context next: names dropped after it delete nothing.
+        crate::gl_name::released(&self.gl);
     }
 }

@@ -51,12 +51,6 @@ impl WindowContext {
     }
 }
 
-impl Drop for WindowContext {
-    fn drop(&mut self) {
-        let _ = self.parts.context.make_not_current_in_place();
-    }
-}
-
 fn make_window(event_loop: &EventLoop<()>) -> Built {
     let attributes = WindowAttributes::default()
         .with_title("Shading Lab (headless)")

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use anyhow::{Context as _, Result};
 use glow::HasContext;
 
+use crate::gl_name::GlName;
 use crate::shader::Program;
 use crate::texture::{self, CubeMapDecode, CubeMapUpload, Uploading};
 
@@ -16,7 +17,7 @@ pub struct Environment {
     /// As chosen: a bundled cube map's name or a folder.
     pub name: String,
     folder: PathBuf,
-    loaded: Option<glow::Texture>,
+    loaded: Option<GlName<glow::Texture>>,
     /// Its faces being decoded since before the GL context was made, if it was guessed
     /// that the shader samples it.
     early: Option<CubeMapDecode>,
@@ -24,7 +25,7 @@ pub struct Environment {
     loading: Option<CubeMapUpload>,
     /// Why that loading failed, when a shader or a picture waited for it.
     failed: Option<String>,
-    stand_in: glow::Texture,
+    stand_in: GlName<glow::Texture>,
 }
 
 /// What [`Environment::poll`] did.
@@ -43,7 +44,7 @@ impl Environment {
     /// The chosen cube map, not loaded yet; [`super::Lab::prepare`] checked its folder.
     /// `early` is a decode already started.
     pub(super) fn new(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         name: &str,
         early: Option<CubeMapDecode>,
     ) -> Result<Environment> {
@@ -61,7 +62,7 @@ impl Environment {
 
     /// What a step binds: the cube map if it is loaded, else the stand-in.
     pub fn texture(&self) -> glow::Texture {
-        self.loaded.unwrap_or(self.stand_in)
+        **self.loaded.as_ref().unwrap_or(&self.stand_in)
     }
 
     pub fn is_loaded(&self) -> bool {
@@ -75,7 +76,7 @@ impl Environment {
 
     /// Loads the cube map if `program` samples it and it is not loaded yet, waiting for
     /// the rest of a load in progress.
-    pub fn load_for(&mut self, gl: &glow::Context, program: &Program) -> Result<()> {
+    pub fn load_for(&mut self, gl: &Arc<glow::Context>, program: &Program) -> Result<()> {
         if !program.samples_cube_map() || self.loaded.is_some() {
             return Ok(());
         }
@@ -98,7 +99,7 @@ impl Environment {
     /// thread each time a face is ready.
     pub fn start_loading(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         program: &Program,
         wake: Arc<dyn Fn() + Send + Sync>,
     ) -> Result<()> {
@@ -157,7 +158,7 @@ impl Environment {
     /// the current one stays. The warnings name the faces that exist twice.
     pub fn set(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         name: &str,
         program: &Program,
     ) -> Result<Vec<String>> {
@@ -167,66 +168,50 @@ impl Environment {
             true => Some(texture::load_cube_map(gl, &folder)?),
             false => None,
         };
-        self.free(gl);
+        // The old cube map (loaded, or half uploaded) is deleted as it is replaced.
+        (self.loading, self.early, self.failed) = (None, None, None);
         (self.name, self.folder, self.loaded) = (name.to_string(), folder, loaded);
         Ok(warnings)
-    }
-
-    fn free(&mut self, gl: &glow::Context) {
-        if let Some(texture) = self.loaded.take() {
-            unsafe { gl.delete_texture(texture) };
-        }
-        if let Some(upload) = self.loading.take() {
-            upload.delete(gl);
-        }
-        self.early = None;
-        self.failed = None;
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        if let Some(upload) = &self.loading {
-            upload.delete(gl);
-        }
-        unsafe {
-            if let Some(texture) = self.loaded {
-                gl.delete_texture(texture);
-            }
-            gl.delete_texture(self.stand_in);
-        }
     }
 }
 
 /// A 1×1 black cube map: what a step binds while no shader samples the environment,
 /// or while it loads.
-fn black_cube_map(gl: &glow::Context) -> Result<glow::Texture> {
-    unsafe {
-        let texture = gl.create_texture().map_err(|e| anyhow::anyhow!(e))?;
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
-        for face in 0..6 {
+fn black_cube_map(gl: &Arc<glow::Context>) -> Result<GlName<glow::Texture>> {
+    let texture = GlName::create(gl)?;
+    // SAFETY: the texture is this context's, which is current on this thread.
+    unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(*texture)) };
+    for face in 0..6 {
+        let texel = glow::PixelUnpackData::Slice(Some(&[0, 0, 0, 255]));
+        let (target, format) = (glow::TEXTURE_CUBE_MAP_POSITIVE_X + face, glow::SRGB8_ALPHA8);
+        // SAFETY: the bound texture's face, 1×1, from one RGBA texel.
+        unsafe {
             gl.tex_image_2d(
-                glow::TEXTURE_CUBE_MAP_POSITIVE_X + face,
+                target,
                 0,
-                glow::SRGB8_ALPHA8 as i32,
+                format as i32,
                 1,
                 1,
                 0,
                 glow::RGBA,
                 glow::UNSIGNED_BYTE,
-                glow::PixelUnpackData::Slice(Some(&[0, 0, 0, 255])),
-            );
-        }
-        // The loaded cube map's sampling, so that drawing with it after the stand-in
-        // needs no new shader variant (llvmpipe compiles one per sampler state).
-        for (name, value) in [
-            (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
-            (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
-            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
-            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
-        ] {
-            gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
-        }
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-        Ok(texture)
+                texel,
+            )
+        };
     }
+    // The loaded cube map's sampling, so that drawing with it after the stand-in
+    // needs no new shader variant (llvmpipe compiles one per sampler state).
+    for (name, value) in [
+        (glow::TEXTURE_MIN_FILTER, glow::LINEAR_MIPMAP_LINEAR),
+        (glow::TEXTURE_MAG_FILTER, glow::LINEAR),
+        (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+        (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+        (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
+    ] {
+        // SAFETY: a parameter of the bound texture.
+        unsafe { gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32) };
+    }
+    // SAFETY: unbinding needs no name.
+    unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, None) };
+    Ok(texture)
 }

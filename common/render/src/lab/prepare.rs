@@ -56,7 +56,7 @@ impl Preparing {
         }))
     }
 
-    pub fn finish(self, gl: &glow::Context) -> Result<Lab> {
+    pub fn finish(self, gl: &Arc<glow::Context>) -> Result<Lab> {
         Lab::from_prepared(gl, self.join()?, None)
     }
 
@@ -66,7 +66,7 @@ impl Preparing {
     /// called from a decoding thread each time a face is ready.
     pub fn finish_while_loading(
         self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         wake: Arc<dyn Fn() + Send + Sync>,
     ) -> Result<Lab> {
         Lab::from_prepared(gl, self.join()?, Some(wake))

@@ -4,12 +4,13 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::SystemTime;
 
 use anyhow::{anyhow, Result};
-use glow::HasContext;
 
 use super::{load_texture_from, ColourSpace};
+use crate::gl_name::GlName;
 
 /// A file as it is now: its canonical path and, so that an edited file is read again,
 /// its modification time and length.
@@ -32,11 +33,12 @@ impl Key {
 
 struct Entry {
     /// The texture, or why it could not be loaded (kept, so a bad file is read once).
-    loaded: Result<glow::Texture, String>,
+    loaded: Result<GlName<glow::Texture>, String>,
     /// Asked for since the last [`TextureCache::start_use`].
     in_use: bool,
 }
 
+/// Its textures are deleted when an entry is dropped, or the cache.
 #[derive(Default)]
 pub struct TextureCache {
     entries: HashMap<Key, Entry>,
@@ -48,7 +50,7 @@ impl TextureCache {
     /// The texture of a file, loaded the first time it is asked for.
     pub fn get(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         path: &Path,
         space: ColourSpace,
     ) -> Result<glow::Texture> {
@@ -59,7 +61,10 @@ impl TextureCache {
             in_use: false,
         });
         entry.in_use = true;
-        entry.loaded.clone().map_err(|e| anyhow!(e))
+        match &entry.loaded {
+            Ok(texture) => Ok(**texture),
+            Err(e) => Err(anyhow!("{e}")),
+        }
     }
 
     /// A file's levels decoded early ([`super::decode_early`]), for its first load. A
@@ -90,23 +95,7 @@ impl TextureCache {
     }
 
     /// Deletes the textures nobody asked for since [`Self::start_use`].
-    pub fn drop_unused(&mut self, gl: &glow::Context) {
-        self.entries.retain(|_, entry| {
-            if !entry.in_use {
-                if let Ok(texture) = entry.loaded {
-                    unsafe { gl.delete_texture(texture) };
-                }
-            }
-            entry.in_use
-        });
-    }
-
-    /// Deletes every texture; the cache is not to be used after.
-    pub fn delete(&self, gl: &glow::Context) {
-        for entry in self.entries.values() {
-            if let Ok(texture) = entry.loaded {
-                unsafe { gl.delete_texture(texture) };
-            }
-        }
+    pub fn drop_unused(&mut self) {
+        self.entries.retain(|_, entry| entry.in_use);
     }
 }

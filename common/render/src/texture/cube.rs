@@ -7,9 +7,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{mpsc, Arc, Mutex};
 
 use anyhow::{anyhow, bail, Result};
-use glow::HasContext;
 
 use super::limits::{check_cube_map_fits, clear_gl_errors, declared_size};
+use crate::gl_name::GlName;
 
 mod upload;
 use super::{gl_limit, read_rgba_within, with_mip_levels, ColourSpace};
@@ -104,7 +104,7 @@ pub fn read_cube_faces(folder: &Path) -> Result<Vec<image::RgbaImage>> {
 
 /// Uploads a cube map from a folder of six sRGB faces, mipmapped. Faces are used as
 /// stored (top row first): that is the orientation GL's cube-map convention expects.
-pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
+pub fn load_cube_map(gl: &Arc<glow::Context>, folder: &Path) -> Result<GlName<glow::Texture>> {
     let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
     check_cube_map_fits(gl, folder, max_side)?;
     CubeMapDecode::start(folder, max_side).upload(gl)
@@ -186,16 +186,16 @@ impl CubeMapDecode {
     }
 
     /// Uploads the faces as they are decoded, in face order, and makes the texture.
-    pub fn upload(self, gl: &glow::Context) -> Result<glow::Texture> {
+    pub fn upload(self, gl: &Arc<glow::Context>) -> Result<GlName<glow::Texture>> {
         self.begin_upload(gl)?.finish(gl)
     }
 
     /// Makes the texture, to take the faces one by one with [`CubeMapUpload::next_face`].
-    pub fn begin_upload(self, gl: &glow::Context) -> Result<CubeMapUpload> {
+    pub fn begin_upload(self, gl: &Arc<glow::Context>) -> Result<CubeMapUpload> {
         let max_side = gl_limit(gl, glow::MAX_CUBE_MAP_TEXTURE_SIZE);
         check_cube_map_fits(gl, &self.folder, max_side)?;
         clear_gl_errors(gl);
-        let texture = unsafe { gl.create_texture() }.map_err(|e| anyhow!(e))?;
+        let texture = GlName::create(gl)?;
         Ok(CubeMapUpload {
             decode: self,
             texture,

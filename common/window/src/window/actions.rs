@@ -104,7 +104,7 @@ impl Running {
     /// Loads a pick from the panel, an edit in its history; or, with `replay`, an undone
     /// or redone one, filed back once loaded. A pick that fails is no edit.
     fn load_pick(&mut self, pick: Pick, replay: Option<Replay>) -> Result<String> {
-        let gl = &*self.gl;
+        let gl = &self.gl;
         let before = self.picked_now(&pick);
         let done = match &pick {
             Pick::Model(path) => self.load_model(path),
@@ -234,7 +234,7 @@ impl Running {
     /// A figure over the step's defaults; `None` puts back the student's own settings, as
     /// they were when the first figure was picked.
     fn show_figure(&mut self, figure: Option<lab_render::figures::Figure>) -> Result<String> {
-        let gl = &*self.gl;
+        let gl = &self.gl;
         let name = figure.as_ref().map(|f| f.name.clone());
         let own = self.own.is_none().then(|| Own {
             settings: self.lab.settings.clone(),
@@ -284,7 +284,7 @@ impl Running {
     /// Renders the 3D view offscreen, as `--screenshot` does, and writes the PNG with the
     /// settings beside it, so `--screenshot --settings` remakes it exactly.
     fn screenshot(&mut self) -> Result<String> {
-        let gl = &*self.gl;
+        let gl = &self.gl;
         let folder = PathBuf::from(SAVED_FOLDER);
         std::fs::create_dir_all(&folder)
             .with_context(|| format!("cannot create {}", full_path(&folder).display()))?;

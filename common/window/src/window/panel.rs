@@ -234,9 +234,7 @@ impl PanelPainter {
     }
 
     fn drop_cache(&mut self) {
-        if let Some(cache) = self.cache.take() {
-            cache.delete(self.egui.gl());
-        }
+        self.cache = None; // its GL objects are deleted as it drops
     }
 
     pub fn destroy(&mut self) {

@@ -1,9 +1,12 @@
 //! The panel's texture: the panel's pixels, kept between frames, painted again only
 //! where its shapes changed.
 
+use std::sync::Arc;
+
 use egui::epaint::ClippedShape;
 use egui::Rect;
 use egui_glow::glow::{self, HasContext};
+use lab_render::gl_name::GlName;
 
 /// Where a shape may paint, in points: its bounds within its clip, with a margin for
 /// egui's feathering, out to whole pixels.
@@ -16,10 +19,12 @@ pub fn bounds(shape: &ClippedShape, ppp: f32) -> Rect {
     )
 }
 
-/// The panel's pixels, the shapes they show, and the framebuffer object they live in.
+/// The panel's pixels, the shapes they show, and the framebuffer object they live in
+/// (deleted with this).
 pub struct PanelCache {
-    texture: glow::Texture,
-    framebuffer: glow::Framebuffer,
+    /// The framebuffer's colour, the panel's pixels.
+    _texture: GlName<glow::Texture>,
+    framebuffer: GlName<glow::Framebuffer>,
     pub pixels: [u32; 2],
     pub ppp: f32,
     /// The shapes painted so far; `None` until the first paint.
@@ -27,15 +32,17 @@ pub struct PanelCache {
 }
 
 impl PanelCache {
-    pub fn new(gl: &glow::Context, [width, height]: [u32; 2], ppp: f32) -> Option<PanelCache> {
+    pub fn new(gl: &Arc<glow::Context>, [width, height]: [u32; 2], ppp: f32) -> Option<PanelCache> {
         if width == 0 || height == 0 {
             return None;
         }
-        // SAFETY: plain GL object creation on the current context; both are deleted in
-        // `delete`, and the default framebuffer is bound again before returning.
+        let texture = GlName::create(gl).ok()?;
+        let framebuffer = GlName::create(gl).ok()?;
+        // SAFETY: both objects are this context's, current on this thread; they are
+        // deleted as they drop, and the default framebuffer is bound again before
+        // returning.
         unsafe {
-            let texture = gl.create_texture().ok()?;
-            gl.bind_texture(glow::TEXTURE_2D, Some(texture));
+            gl.bind_texture(glow::TEXTURE_2D, Some(*texture));
             gl.tex_storage_2d(
                 glow::TEXTURE_2D,
                 1,
@@ -44,31 +51,24 @@ impl PanelCache {
                 height as i32,
             );
             gl.bind_texture(glow::TEXTURE_2D, None);
-            let framebuffer = gl.create_framebuffer().ok()?;
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*framebuffer));
             gl.framebuffer_texture_2d(
                 glow::FRAMEBUFFER,
                 glow::COLOR_ATTACHMENT0,
                 glow::TEXTURE_2D,
-                Some(texture),
+                Some(*texture),
                 0,
             );
             let complete =
                 gl.check_framebuffer_status(glow::FRAMEBUFFER) == glow::FRAMEBUFFER_COMPLETE;
             gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-            let cache = PanelCache {
-                texture,
+            complete.then_some(PanelCache {
+                _texture: texture,
                 framebuffer,
                 pixels: [width, height],
                 ppp,
                 shown: None,
-            };
-            if complete {
-                Some(cache)
-            } else {
-                cache.delete(gl);
-                None
-            }
+            })
         }
     }
 
@@ -118,7 +118,7 @@ impl PanelCache {
         // SAFETY: binds this cache's own framebuffer and clears inside the damage; `target`
         // is bound again after egui has painted.
         unsafe {
-            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer));
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*self.framebuffer));
             gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.enable(glow::SCISSOR_TEST);
             let (x, top) = (to_pixels(damage.min.x), to_pixels(damage.min.y));
@@ -143,7 +143,7 @@ impl PanelCache {
         unsafe {
             gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.disable(glow::SCISSOR_TEST);
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.framebuffer));
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(*self.framebuffer));
             gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, target);
             gl.blit_framebuffer(
                 0,
@@ -158,14 +158,6 @@ impl PanelCache {
                 glow::NEAREST,
             );
             gl.bind_framebuffer(glow::FRAMEBUFFER, target);
-        }
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        // SAFETY: both objects are this cache's and no longer used.
-        unsafe {
-            gl.delete_framebuffer(self.framebuffer);
-            gl.delete_texture(self.texture);
         }
     }
 }
@@ -219,9 +211,9 @@ mod tests {
         let ctx = Context::default();
         let mut painter = PanelPainter::new(gl.clone()).unwrap();
         target.bind(&gl);
-        let first = painter.paint(&ctx, frame(&ctx, 10.0), Some(target.framebuffer));
+        let first = painter.paint(&ctx, frame(&ctx, 10.0), Some(*target.framebuffer));
         assert_eq!(first, None, "the first frame is painted directly");
-        let second = painter.paint(&ctx, frame(&ctx, 10.0), Some(target.framebuffer));
+        let second = painter.paint(&ctx, frame(&ctx, 10.0), Some(*target.framebuffer));
         let panel = Rect::from_min_size(Pos2::ZERO, [PANEL as f32, 300.0].into());
         assert_eq!(
             second,
@@ -229,14 +221,14 @@ mod tests {
             "the second paints the whole panel into its texture"
         );
         // Warm up the atlas with the second value's glyphs, then change the value.
-        painter.paint(&ctx, frame(&ctx, 55.0), Some(target.framebuffer));
+        painter.paint(&ctx, frame(&ctx, 55.0), Some(*target.framebuffer));
         assert_eq!(
-            painter.paint(&ctx, frame(&ctx, 55.0), Some(target.framebuffer)),
+            painter.paint(&ctx, frame(&ctx, 55.0), Some(*target.framebuffer)),
             None,
             "an unchanged panel is not painted again"
         );
-        painter.paint(&ctx, frame(&ctx, 10.0), Some(target.framebuffer));
-        let damage = painter.paint(&ctx, frame(&ctx, 55.0), Some(target.framebuffer));
+        painter.paint(&ctx, frame(&ctx, 10.0), Some(*target.framebuffer));
+        let damage = painter.paint(&ctx, frame(&ctx, 55.0), Some(*target.framebuffer));
         let damage = damage.expect("a changed value is painted again");
         assert!(
             damage.area() < panel.area() / 4.0,
@@ -247,9 +239,9 @@ mod tests {
         // The same frame painted whole, by a new egui and painter.
         let (ctx, mut fresh) = (Context::default(), PanelPainter::new(gl.clone()).unwrap());
         let whole_target = RenderTarget::new(&gl, SIZE[0], SIZE[1], TargetFormat::Srgb8).unwrap();
-        fresh.paint(&ctx, frame(&ctx, 55.0), Some(whole_target.framebuffer)); // directly
+        fresh.paint(&ctx, frame(&ctx, 55.0), Some(*whole_target.framebuffer)); // directly
         let whole = whole_target.read_rgb8(&gl);
-        fresh.paint(&ctx, frame(&ctx, 55.0), Some(whole_target.framebuffer)); // its texture
+        fresh.paint(&ctx, frame(&ctx, 55.0), Some(*whole_target.framebuffer)); // its texture
         let whole_again = whole_target.read_rgb8(&gl);
         let crop = |image: &image::RgbImage| {
             image::imageops::crop_imm(image, 0, 0, PANEL, SIZE[1]).to_image()

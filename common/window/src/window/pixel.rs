@@ -178,7 +178,7 @@ impl Pixel {
 
     /// Right after the 3D view is drawn into the default framebuffer, at `view` (x, y,
     /// width, height), before anything is drawn over it: the 8-bit code on screen.
-    pub(super) fn after_view(&mut self, gl: &glow::Context, view: [u32; 4]) {
+    pub(super) fn after_view(&mut self, gl: &Arc<glow::Context>, view: [u32; 4]) {
         let (Some([x, y]), true) = (self.pinned, self.gpu_due) else {
             return;
         };
@@ -190,7 +190,7 @@ impl Pixel {
 
     /// After the swap: the GPU's float value, if due. True when the panel needs another
     /// frame to show what changed.
-    pub(super) fn after_swap(&mut self, gl: &glow::Context, lab: &mut Lab) -> bool {
+    pub(super) fn after_swap(&mut self, gl: &Arc<glow::Context>, lab: &mut Lab) -> bool {
         let Some(pixel) = self.pinned else {
             return false;
         };
@@ -215,7 +215,7 @@ impl Pixel {
     /// the last good text (the one running) are kept.
     fn read_yours(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         lab: &mut Lab,
         size: [u32; 2],
         pixel: [u32; 2],
@@ -227,9 +227,7 @@ impl Pixel {
             let current =
                 (self.copies.as_ref()).is_some_and(|(p, s, _)| *p == path && *s == source);
             if !current {
-                if let Some((.., old)) = self.copies.take() {
-                    old.delete(gl);
-                }
+                self.copies = None; // the old copies' programs are deleted as they drop
                 if lab.reloader.error.is_some() {
                     return Err("the file's last save does not build: its variables show \
                                 after a save that builds"
@@ -277,13 +275,6 @@ impl Pixel {
             let ms = |d: Duration| d.as_secs_f64() * 1000.0;
             let (reference, gpu) = (ms(self.reference_took), ms(self.gpu_took));
             eprintln!("pixel values shown; reference {reference:.2} ms; gpu {gpu:.2} ms");
-        }
-    }
-
-    pub(super) fn delete(&self, gl: &glow::Context) {
-        self.gpu_pixel.delete(gl);
-        if let Some((.., copies)) = &self.copies {
-            copies.delete(gl);
         }
     }
 }

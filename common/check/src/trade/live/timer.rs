@@ -4,9 +4,11 @@
 //! the CPU time of the same calls. Each is a median over the last second of frames.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use glow::HasContext;
+use lab_render::gl_name::GlName;
 
 /// How far back the medians look.
 const WINDOW: Duration = Duration::from_secs(1);
@@ -41,7 +43,7 @@ pub struct Medians {
 #[derive(Default)]
 pub(super) struct Timer {
     /// The two queries, made on the first timed frame; `None` inside when GL has none.
-    queries: Option<Option<[glow::Query; 2]>>,
+    queries: Option<Option<[GlName<glow::Query>; 2]>>,
     /// Per query: the epoch of the frame it is timing, until its result is read.
     pending: [Option<u64>; 2],
     /// The frame being timed: its query, if one was free, and its start.
@@ -60,13 +62,14 @@ impl Timer {
         self.cpu = Samples::default();
     }
 
-    pub(super) fn begin(&mut self, gl: &glow::Context) {
-        let queries = *self.queries.get_or_insert_with(|| unsafe {
-            match (gl.create_query(), gl.create_query()) {
-                (Ok(a), Ok(b)) => Some([a, b]),
-                _ => None,
-            }
-        });
+    pub(super) fn begin(&mut self, gl: &Arc<glow::Context>) {
+        let made =
+            self.queries
+                .get_or_insert_with(|| match (GlName::create(gl), GlName::create(gl)) {
+                    (Ok(a), Ok(b)) => Some([a, b]),
+                    _ => None,
+                });
+        let queries = made.as_ref().map(|[a, b]| [**a, **b]);
         let mut free = None;
         if let Some(queries) = queries {
             self.collect(gl, queries);
@@ -121,20 +124,11 @@ impl Timer {
     }
 
     /// The queries go; the next open section makes them again.
-    pub(super) fn release(&mut self, gl: &glow::Context) {
-        self.delete(gl);
+    pub(super) fn release(&mut self) {
         *self = Timer {
             epoch: self.epoch + 1,
             ..Timer::default()
         };
-    }
-
-    pub(super) fn delete(&self, gl: &glow::Context) {
-        if let Some(Some(queries)) = self.queries {
-            for query in queries {
-                unsafe { gl.delete_query(query) };
-            }
-        }
     }
 
     /// Whether it holds GL objects or times (a closed section holds none).

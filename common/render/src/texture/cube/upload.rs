@@ -9,11 +9,12 @@ use glow::HasContext;
 use super::super::limits::check_upload;
 use super::super::{allocate, upload_level, ColourSpace};
 use super::{CubeMapDecode, Decoded, CUBE_FACES};
+use crate::gl_name::GlName;
 
 /// A cube map whose faces are uploaded as they are decoded, while frames go on.
 pub struct CubeMapUpload {
     pub(super) decode: CubeMapDecode,
-    pub(super) texture: glow::Texture,
+    pub(super) texture: GlName<glow::Texture>,
     pub(super) max_side: u32,
     pub(super) storage: bool,
     /// How many faces are uploaded.
@@ -25,7 +26,7 @@ pub enum Uploading {
     /// Not all six faces are in yet.
     Pending(CubeMapUpload),
     /// The complete, mipmapped cube map.
-    Done(glow::Texture),
+    Done(GlName<glow::Texture>),
 }
 
 impl CubeMapUpload {
@@ -43,7 +44,7 @@ impl CubeMapUpload {
     }
 
     /// Uploads the next face if it is decoded (with `wait`, once it is), or finishes the
-    /// texture once the six are in. On an error the texture is deleted.
+    /// texture once the six are in. On an error the texture is deleted (dropped).
     pub fn next_face(self, gl: &glow::Context, wait: bool) -> Result<Uploading> {
         let decoded = match wait {
             true => self.decode.decoded.recv().ok(),
@@ -53,12 +54,11 @@ impl CubeMapUpload {
                 Err(mpsc::TryRecvError::Disconnected) => None,
             },
         };
-        let texture = self.texture;
         let outcome = match decoded {
             Some(Decoded::Face(face, levels)) => self.upload_face(gl, face, levels),
             Some(Decoded::Done(Ok(()))) if self.faces == CUBE_FACES.len() => {
-                finish(gl, texture);
-                return Ok(Uploading::Done(texture));
+                finish(gl, *self.texture);
+                return Ok(Uploading::Done(self.texture));
             }
             Some(Decoded::Done(Err(e))) => Err(e),
             Some(Decoded::Done(Ok(()))) | None => Err(anyhow!(
@@ -67,27 +67,20 @@ impl CubeMapUpload {
             )),
         };
         if outcome.is_err() {
-            unsafe {
-                gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
-                gl.delete_texture(texture);
-            }
+            // SAFETY: unbinding needs no name; the texture itself went with `self`.
+            unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, None) };
         }
         outcome.map(Uploading::Pending)
     }
 
     /// Uploads the rest of the faces, waiting for each, and makes the texture.
-    pub fn finish(mut self, gl: &glow::Context) -> Result<glow::Texture> {
+    pub fn finish(mut self, gl: &glow::Context) -> Result<GlName<glow::Texture>> {
         loop {
             match self.next_face(gl, true)? {
                 Uploading::Done(texture) => return Ok(texture),
                 Uploading::Pending(rest) => self = rest,
             }
         }
-    }
-
-    /// Deletes the texture made so far (the decoding stops once this is dropped).
-    pub fn delete(&self, gl: &glow::Context) {
-        unsafe { gl.delete_texture(self.texture) };
     }
 
     fn upload_face(
@@ -104,7 +97,8 @@ impl CubeMapUpload {
                 self.decode.folder.display()
             );
         }
-        unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(self.texture)) };
+        // SAFETY: the texture is this context's, which is current on this thread.
+        unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(*self.texture)) };
         if face == 0 {
             self.storage = allocate(gl, glow::TEXTURE_CUBE_MAP, &levels, ColourSpace::Srgb);
         }

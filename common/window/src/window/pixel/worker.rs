@@ -122,15 +122,14 @@ impl GpuPixel {
     /// framebuffer is bound after.
     pub fn read(
         &mut self,
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         lab: &mut Lab,
         size: [u32; 2],
         pixel: [u32; 2],
     ) -> Result<[f32; 4]> {
         let [width, height] = size;
-        if let Some(old) = self.target.take_if(|t| [t.width, t.height] != size) {
-            old.delete(gl);
-        }
+        // A target of another size is deleted as it drops here.
+        drop(self.target.take_if(|t| [t.width, t.height] != size));
         let target = match self.target.take() {
             Some(target) => target,
             None => RenderTarget::new(gl, width, height, TargetFormat::Float32)?,
@@ -140,13 +139,7 @@ impl GpuPixel {
         target.bind(gl);
         lab.render_pixel(gl, target.viewport(), [x as i32, y as i32]);
         let value = read_rgba32f(gl, [x, y, 1, 1])[0];
-        unsafe { glow::HasContext::bind_framebuffer(gl, glow::FRAMEBUFFER, None) };
+        unsafe { glow::HasContext::bind_framebuffer(&**gl, glow::FRAMEBUFFER, None) };
         Ok(value)
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        if let Some(target) = &self.target {
-            target.delete(gl);
-        }
     }
 }
