@@ -102,6 +102,7 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
     // SAFETY: the raw window handle in both attribute sets is `window`'s, and `window`
     // outlives the context and surface (they are dropped first, see `GlWindowParts`).
     let surface = unsafe { display.create_window_surface(&config, &surface_attributes)? };
+    // SAFETY: as above; the attributes name `window`'s handle.
     let context = match unsafe { display.create_context(&config, &context_attributes) } {
         Ok(context) => context,
         Err(error) => {
@@ -111,6 +112,7 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
             let any = ContextAttributesBuilder::new()
                 .with_context_api(ContextApi::OpenGl(Some(Version::new(2, 1))))
                 .build(handle);
+            // SAFETY: as above.
             let version = unsafe { display.create_context(&config, &any) }
                 .ok()
                 .and_then(|context| context.make_current(&surface).ok())
@@ -119,6 +121,7 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
                     let gl = unsafe {
                         glow::Context::from_loader_function_cstr(|n| display.get_proc_address(n))
                     };
+                    // SAFETY: as above.
                     unsafe { glow::HasContext::get_parameter_string(&gl, glow::VERSION) }
                 });
             return Err(match version.and_then(|v| OldGl::of(&v)) {

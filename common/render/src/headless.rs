@@ -120,6 +120,8 @@ pub fn read_rgb8(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> image::
     let row = width as usize * 3;
     let mut pixels = vec![0u8; row * height as usize];
     let data = glow::PixelPackData::Slice(Some(&mut pixels));
+    // SAFETY: with rows packed byte by byte, GL writes width × height RGB bytes: the
+    // slice's length. The context is current on this thread (as for every `gl` here).
     unsafe {
         gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
         gl.read_pixels(
@@ -142,6 +144,8 @@ pub fn read_rgba32f(gl: &glow::Context, [x, y, width, height]: [u32; 4]) -> Vec<
     let (w, h) = (width as usize, height as usize);
     let mut pixels = vec![[0f32; 4]; w * h];
     let data = glow::PixelPackData::Slice(Some(bytemuck::cast_slice_mut(&mut pixels)));
+    // SAFETY: GL writes width × height RGBA floats (16-byte rows need no padding under
+    // any pack alignment): the slice's length.
     unsafe {
         gl.read_pixels(
             x as i32,
@@ -167,6 +171,7 @@ pub fn render_frame(
     let target = RenderTarget::new(gl, width, height, format)?;
     target.bind(gl);
     lab.render(gl, target.viewport());
+    // SAFETY: glFinish takes no arguments.
     unsafe { gl.finish() };
     Ok(target)
 }
@@ -181,6 +186,7 @@ pub fn render_srgb(
     let target = render_frame(gl, lab, width, height, TargetFormat::Srgb8)?;
     let image = target.read_rgb8(gl);
     drop(target);
+    // SAFETY: binding the default framebuffer needs no name.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(image)
 }
@@ -197,6 +203,7 @@ pub fn non_finite_warning(
     let target = render_frame(gl, lab, width, height, TargetFormat::Float32)?;
     let pixels = target.read_rgba32f(gl);
     drop(target);
+    // SAFETY: as above.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(FrameStats::of(&pixels).non_finite_warning(pixels.len()))
 }

@@ -96,9 +96,9 @@ impl Lab {
         messages.extend(model.load_maps(gl, |sampler| program.is_active(sampler)).1);
 
         let light_sphere = LightSphere::new(gl)?;
-        unsafe {
-            gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
-        }
+        // SAFETY: a state call on the context, current on this thread (the contract of
+        // every `gl` here).
+        unsafe { gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS) };
         Ok(Lab {
             step,
             settings,
@@ -137,22 +137,25 @@ impl Lab {
         let planes = settings::near_far(self.model.radius(), to_centre);
         let view_to_clip = settings::view_to_clip_between(width as f32 / height as f32, planes);
         let light_position = self.settings.light.position(centre);
+        let [sx, sy, sw, sh] = scissor;
+        // SAFETY: state calls on the context, current on this thread; they take no names.
         unsafe {
             // egui switches sRGB encoding off while it paints: the 3D pass wants it on.
             gl.enable(glow::FRAMEBUFFER_SRGB);
             gl.viewport(x, y, width, height);
             // Only the view's rectangle (or the one pixel) is cleared and drawn.
             gl.enable(glow::SCISSOR_TEST);
-            let [sx, sy, sw, sh] = scissor;
             gl.scissor(sx, sy, sw, sh);
             gl.clear_color(CLEAR_COLOUR.x, CLEAR_COLOUR.y, CLEAR_COLOUR.z, 1.0);
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
-            self.trade.after_clear(gl);
+        }
+        self.trade.after_clear(gl);
+        // SAFETY: as above; the program is this context's, made by `build_program`.
+        unsafe {
             gl.enable(glow::DEPTH_TEST);
             gl.depth_func(glow::LEQUAL);
             gl.enable(glow::CULL_FACE);
             gl.cull_face(glow::BACK);
-
             gl.use_program(Some(*self.program.program));
         }
         self.program.begin_frame();
@@ -191,6 +194,7 @@ impl Lab {
             light_position,
             light_radius,
         );
+        // SAFETY: state calls that take no names.
         unsafe {
             gl.use_program(None);
             gl.disable(glow::SCISSOR_TEST);

@@ -244,28 +244,31 @@ impl Model {
                 .cloned()
                 .unwrap_or_else(|| MaterialSettings::from(material))
         };
-        unsafe {
-            gl.bind_vertex_array(Some(*self.mesh.vertex_array));
-            for transparent in [false, true] {
-                if transparent {
+        // SAFETY: the vertex array is this context's, which is current on this thread.
+        unsafe { gl.bind_vertex_array(Some(*self.mesh.vertex_array)) };
+        for transparent in [false, true] {
+            if transparent {
+                // SAFETY: state calls that take no names.
+                unsafe {
                     gl.enable(glow::BLEND);
                     gl.blend_func(glow::SRC_ALPHA, glow::ONE_MINUS_SRC_ALPHA);
                 }
-                for chunk in &self.data.chunks {
-                    let settings = current(chunk.material);
-                    let material = &self.data.materials[chunk.material];
-                    if material.is_transparent_at(settings.alpha) != transparent {
-                        continue;
-                    }
-                    self.bind_material(gl, program, chunk.material, &settings);
-                    gl.draw_elements(
-                        glow::TRIANGLES,
-                        chunk.index_count as i32,
-                        glow::UNSIGNED_INT,
-                        (chunk.first_index * 4) as i32,
-                    );
-                }
             }
+            for chunk in &self.data.chunks {
+                let settings = current(chunk.material);
+                let material = &self.data.materials[chunk.material];
+                if material.is_transparent_at(settings.alpha) != transparent {
+                    continue;
+                }
+                self.bind_material(gl, program, chunk.material, &settings);
+                let (count, offset) = (chunk.index_count as i32, (chunk.first_index * 4) as i32);
+                // SAFETY: the chunk's range lies in the bound vertex array's index buffer
+                // (the OBJ reader made both).
+                unsafe { gl.draw_elements(glow::TRIANGLES, count, glow::UNSIGNED_INT, offset) };
+            }
+        }
+        // SAFETY: state calls that take no names.
+        unsafe {
             gl.disable(glow::BLEND);
             gl.bind_vertex_array(None);
         }
@@ -300,6 +303,8 @@ impl Model {
 
 /// Binds a texture to a unit, as the lab's `bindTexture`.
 pub fn bind_texture(gl: &glow::Context, unit: u32, target: u32, texture: glow::Texture) {
+    // SAFETY: the caller's texture, of the context current on this thread, and one of
+    // the few units every GL 3.3 context has.
     unsafe {
         gl.active_texture(glow::TEXTURE0 + unit);
         gl.bind_texture(target, Some(texture));
@@ -342,13 +347,15 @@ pub fn upload_mesh(gl: &Arc<glow::Context>, vertices: &[Vertex], indices: &[u32]
 /// Attribute 0 position, 1 normal, 2 texture coordinate, interleaved as `Vertex`.
 fn set_vertex_layout(gl: &glow::Context) {
     let stride = std::mem::size_of::<Vertex>() as i32;
-    unsafe {
-        let attributes = [
-            (0, 3, std::mem::offset_of!(Vertex, position)),
-            (1, 3, std::mem::offset_of!(Vertex, normal)),
-            (2, 2, std::mem::offset_of!(Vertex, tex_coord)),
-        ];
-        for (location, size, offset) in attributes {
+    let attributes = [
+        (0, 3, std::mem::offset_of!(Vertex, position)),
+        (1, 3, std::mem::offset_of!(Vertex, normal)),
+        (2, 2, std::mem::offset_of!(Vertex, tex_coord)),
+    ];
+    for (location, size, offset) in attributes {
+        // SAFETY: attributes of the bound vertex array, read from the bound buffer of
+        // `Vertex`es at the field's offset.
+        unsafe {
             gl.enable_vertex_attrib_array(location);
             gl.vertex_attrib_pointer_f32(location, size, glow::FLOAT, false, stride, offset as i32);
         }

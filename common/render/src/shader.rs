@@ -285,6 +285,8 @@ impl Program {
     /// (the basic step reads no light), but it is remembered as a name the program knows.
     pub fn set_uniform(&mut self, gl: &glow::Context, name: &str, value: impl UniformValue) {
         if let Some(location) = self.active.get(name) {
+            // SAFETY: the caller has this program in use on the current context, whose
+            // linker gave `location`.
             unsafe { value.apply(gl, location) };
         }
         if !self.set_this_frame.contains(name) {

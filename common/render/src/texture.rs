@@ -167,6 +167,7 @@ fn allocate(
         let (width, height) = levels[0].dimensions();
         let count = levels.len() as i32;
         let format = internal_format(space);
+        // SAFETY: storage for the texture bound at `target` on the current context.
         unsafe { gl.tex_storage_2d(target, count, format, width as i32, height as i32) };
     }
     has_storage
@@ -185,6 +186,8 @@ fn upload_level(
     let (format, kind) = (glow::RGBA, glow::UNSIGNED_BYTE);
     if allocated {
         let (x, y) = (0, 0);
+        // SAFETY: the bound texture's level, allocated above at this size; the slice
+        // holds width × height RGBA texels.
         unsafe {
             gl.tex_sub_image_2d(
                 target,
@@ -200,6 +203,7 @@ fn upload_level(
         };
     } else {
         let internal = internal_format(space) as i32;
+        // SAFETY: the bound texture's level; the slice holds width × height RGBA texels.
         unsafe {
             gl.tex_image_2d(
                 target,

@@ -116,6 +116,7 @@ impl Active {
             _ => return,
         };
         let [r, g, b] = CLEAR_COLOUR.to_array().map(encode);
+        // SAFETY: state calls on the context current on this thread; they take no names.
         unsafe {
             gl.disable(glow::FRAMEBUFFER_SRGB);
             gl.clear_color(r, g, b, 1.0);

@@ -49,6 +49,7 @@ impl DeviceContext {
             .with_context_api(ContextApi::OpenGl(Some(Version::new(3, 3))))
             .with_profile(GlProfile::Core)
             .build(None);
+        // SAFETY: as above, nothing names a window.
         let context = match unsafe { display.create_context(&config, &attributes) } {
             Ok(context) => context.make_current_surfaceless()?,
             Err(error) => {
@@ -78,7 +79,9 @@ fn driver_version(display: &Display, config: &glutin::api::egl::config::Config) 
         .ok()?
         .make_current_surfaceless()
         .ok()?;
+    // SAFETY: the loader is the current context's display's.
     let gl = unsafe { glow::Context::from_loader_function_cstr(|n| display.get_proc_address(n)) };
+    // SAFETY: that context is current on this thread.
     let version = unsafe { gl.get_parameter_string(glow::VERSION) };
     let _ = context.make_not_current_in_place();
     Some(version)

@@ -39,6 +39,7 @@ impl SurfacelessContext {
     }
 
     pub(super) fn get_proc_address(&self, name: &CStr) -> *const c_void {
+        // SAFETY: `name` is NUL-terminated, and the library stays loaded while `self` is.
         unsafe { self.egl.GetProcAddress(name.as_ptr()) as *const c_void }
     }
 }
@@ -47,13 +48,17 @@ impl Drop for SurfacelessContext {
     /// Releases and destroys the context. The display stays initialised: every context
     /// of this process shares it (EGL gives one display per platform).
     fn drop(&mut self) {
+        // SAFETY: a query of this thread's EGL state; the library is still loaded.
         if unsafe { self.egl.GetCurrentContext() } == self.context {
             let none = egl::NO_SURFACE;
+            // SAFETY: the display is this context's, initialised; no context is made
+            // current, so no surface is needed.
             unsafe {
                 self.egl
                     .MakeCurrent(self.display, none, none, egl::NO_CONTEXT)
             };
         }
+        // SAFETY: the context is this display's and is not used after.
         unsafe { self.egl.DestroyContext(self.display, self.context) };
     }
 }
@@ -70,12 +75,15 @@ fn load(library: &libloading::Library) -> Result<egl::Egl> {
         // SAFETY: read as an untyped address; the bindings give it its type.
         match unsafe { library.get::<*const c_void>(name.as_bytes_with_nul()) } {
             Ok(symbol) => *symbol,
+            // SAFETY: `name` is NUL-terminated and the library is loaded.
             Err(_) => unsafe { get_proc_address(name.as_ptr()) },
         }
     }))
 }
 
 fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
+    // SAFETY: a query without a display, which EGL 1.5 and EGL_EXT_client_extensions
+    // allow; a null result is handled below.
     let extensions = unsafe { egl.QueryString(egl::NO_DISPLAY, egl::EXTENSIONS as EGLint) };
     let extensions = if extensions.is_null() {
         ""
@@ -93,6 +101,8 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         bail!("this EGL has no eglGetPlatformDisplayEXT");
     }
     let no_attributes = [egl::NONE as EGLint];
+    // SAFETY: the extension's platform with its default display and an attribute list
+    // ended by NONE; the function is loaded (checked above).
     let display = unsafe {
         egl.GetPlatformDisplayEXT(
             PLATFORM_SURFACELESS_MESA,
@@ -104,12 +114,14 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         bail!("no surfaceless EGL display ({})", error(egl));
     }
     let (mut major, mut minor) = (0, 0);
+    // SAFETY: a display EGL gave, and two integers to write.
     if unsafe { egl.Initialize(display, &mut major, &mut minor) } == egl::FALSE {
         bail!(
             "cannot initialise the surfaceless EGL display ({})",
             error(egl)
         );
     }
+    // SAFETY: a plain enum argument.
     if unsafe { egl.BindAPI(egl::OPENGL_API) } == egl::FALSE {
         bail!("this EGL has no desktop OpenGL ({})", error(egl));
     }
@@ -124,6 +136,7 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
     .map(|v| v as EGLint);
     let mut config: EGLConfig = std::ptr::null();
     let mut count = 0;
+    // SAFETY: the initialised display, a NONE-ended attribute list, room for one config.
     let chosen = unsafe {
         egl.ChooseConfig(
             display,
@@ -146,6 +159,7 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         egl::NONE,
     ]
     .map(|v| v as EGLint);
+    // SAFETY: a config of this display and a NONE-ended attribute list.
     let context = unsafe {
         egl.CreateContext(
             display,
@@ -162,8 +176,11 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         bail!("no OpenGL 3.3 core context ({message})");
     }
     let none = egl::NO_SURFACE;
+    // SAFETY: the context just made, without surfaces (EGL_KHR_surfaceless_context,
+    // which Mesa's surfaceless platform has).
     if unsafe { egl.MakeCurrent(display, none, none, context) } == egl::FALSE {
         let message = error(egl);
+        // SAFETY: the context is this display's and is not used after.
         unsafe { egl.DestroyContext(display, context) };
         bail!("cannot make the context current without a surface ({message})");
     }
@@ -176,32 +193,39 @@ fn driver_version(egl: &egl::Egl, display: EGLDisplay, config: EGLConfig) -> Opt
     const VERSION: u32 = 0x1F02; // GL_VERSION
     type GetString = unsafe extern "C" fn(u32) -> *const c_char;
     let none = [egl::NONE as EGLint];
-    // SAFETY: the display and config are initialised ones; the context made is current
-    // only while its version string is copied, then released and destroyed.
-    unsafe {
-        let context = egl.CreateContext(display, config, egl::NO_CONTEXT, none.as_ptr());
-        if context == egl::NO_CONTEXT {
-            return None;
-        }
-        let mut version = None;
-        let surface = egl::NO_SURFACE;
-        if egl.MakeCurrent(display, surface, surface, context) != egl::FALSE {
-            let address = egl.GetProcAddress(c"glGetString".as_ptr());
-            if !address.is_null() {
-                let get_string: GetString = std::mem::transmute(address);
-                let text = get_string(VERSION);
-                if !text.is_null() {
-                    version = Some(CStr::from_ptr(text).to_string_lossy().into_owned());
-                }
-            }
-            egl.MakeCurrent(display, surface, surface, egl::NO_CONTEXT);
-        }
-        egl.DestroyContext(display, context);
-        version
+    // SAFETY: the display and config are initialised ones; the attribute list ends with
+    // NONE.
+    let context = unsafe { egl.CreateContext(display, config, egl::NO_CONTEXT, none.as_ptr()) };
+    if context == egl::NO_CONTEXT {
+        return None;
     }
+    let mut version = None;
+    let surface = egl::NO_SURFACE;
+    // SAFETY: the context just made, without surfaces, as in `create`.
+    if unsafe { egl.MakeCurrent(display, surface, surface, context) } != egl::FALSE {
+        // SAFETY: a NUL-terminated name.
+        let address = unsafe { egl.GetProcAddress(c"glGetString".as_ptr()) };
+        if !address.is_null() {
+            // SAFETY: the address is glGetString's, whose signature `GetString` is.
+            let get_string: GetString = unsafe { std::mem::transmute(address) };
+            // SAFETY: a context is current on this thread while it is called.
+            let text = unsafe { get_string(VERSION) };
+            if !text.is_null() {
+                // SAFETY: GL returns a NUL-terminated string, valid while it is copied.
+                let text = unsafe { CStr::from_ptr(text) };
+                version = Some(text.to_string_lossy().into_owned());
+            }
+        }
+        // SAFETY: releases the context from this thread.
+        unsafe { egl.MakeCurrent(display, surface, surface, egl::NO_CONTEXT) };
+    }
+    // SAFETY: the context is this display's and is not used after.
+    unsafe { egl.DestroyContext(display, context) };
+    version
 }
 
 /// EGL's last error, as its code.
 fn error(egl: &egl::Egl) -> String {
+    // SAFETY: a query of this thread's EGL state.
     format!("EGL error {:#x}", unsafe { egl.GetError() })
 }

@@ -11,12 +11,14 @@ use lab_scene::files::{self, Kind};
 
 /// A GL size limit such as `MAX_TEXTURE_SIZE`, at most [`MAX_IMAGE_SIDE`].
 pub fn gl_limit(gl: &glow::Context, name: u32) -> u32 {
+    // SAFETY: a query of the context current on this thread.
     let value = unsafe { gl.get_parameter_i32(name) };
     (value.max(1) as u32).min(MAX_IMAGE_SIDE)
 }
 
 pub(super) fn clear_gl_errors(gl: &glow::Context) {
     for _ in 0..16 {
+        // SAFETY: as above.
         if unsafe { gl.get_error() } == glow::NO_ERROR {
             break;
         }
@@ -26,6 +28,7 @@ pub(super) fn clear_gl_errors(gl: &glow::Context) {
 /// The GL error an upload left, in words: a texture the driver cannot hold is otherwise
 /// black with no message.
 pub(super) fn check_upload(gl: &glow::Context) -> Result<()> {
+    // SAFETY: as above.
     match unsafe { gl.get_error() } {
         glow::NO_ERROR => Ok(()),
         glow::OUT_OF_MEMORY => bail!("the driver is out of memory for it (GL_OUT_OF_MEMORY)"),
@@ -92,10 +95,11 @@ fn fits(gl: &glow::Context, proxy: u32, width: u32, height: u32) -> bool {
         let w = (width >> level).max(1) as i32;
         let h = (height >> level).max(1) as i32;
         let (pixels, kind) = (glow::PixelUnpackData::Slice(None), glow::UNSIGNED_BYTE);
-        let width_held = unsafe {
-            gl.tex_image_2d(proxy, level, format, w, h, 0, glow::RGBA, kind, pixels);
-            gl.get_tex_level_parameter_i32(proxy, level, glow::TEXTURE_WIDTH)
-        };
+        // SAFETY: a proxy texture takes no texels (`pixels` is none) and holds nothing.
+        unsafe { gl.tex_image_2d(proxy, level, format, w, h, 0, glow::RGBA, kind, pixels) };
+        // SAFETY: a query of that proxy level.
+        let width_held =
+            unsafe { gl.get_tex_level_parameter_i32(proxy, level, glow::TEXTURE_WIDTH) };
         fits &= width_held != 0;
     }
     clear_gl_errors(gl);

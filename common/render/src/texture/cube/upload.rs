@@ -107,6 +107,7 @@ impl CubeMapUpload {
             upload_level(gl, target, level, image, ColourSpace::Srgb, self.storage);
         }
         // Frames are drawn between faces: leave no half-made texture bound.
+        // SAFETY: unbinding needs no name.
         unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, None) };
         drop(levels); // the driver holds the face now
         check_upload(gl).map_err(|e| {
@@ -130,11 +131,12 @@ fn finish(gl: &glow::Context, texture: glow::Texture) {
         (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
         (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
     ];
-    unsafe {
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
-        for (name, value) in parameters {
-            gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32);
-        }
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, None);
+    // SAFETY: the upload's texture, of the context current on this thread.
+    unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture)) };
+    for (name, value) in parameters {
+        // SAFETY: a parameter of the bound texture.
+        unsafe { gl.tex_parameter_i32(glow::TEXTURE_CUBE_MAP, name, value as i32) };
     }
+    // SAFETY: unbinding needs no name.
+    unsafe { gl.bind_texture(glow::TEXTURE_CUBE_MAP, None) };
 }
