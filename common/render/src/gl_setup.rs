@@ -17,13 +17,38 @@ use raw_window_handle::HasWindowHandle;
 use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::window::{Window, WindowAttributes};
 
-/// The window with a GL 3.3 core context current on its sRGB surface.
+/// The window with a GL 3.3 core context current on its sRGB surface. Whatever holds
+/// these holds its GL objects before them, so that they drop first, while the context is
+/// current (see [`crate::gl_name`]).
 pub struct GlWindowParts {
     pub gl: Arc<glow::Context>,
     // The context and surface go before the window they draw into.
     pub surface: Surface<WindowSurface>,
-    pub context: PossiblyCurrentContext,
+    pub context: CurrentContext,
     pub window: Window,
+}
+
+/// A context current on this thread, released from it when dropped, so that another
+/// context (or a window) can be made current here afterwards, and names dropped later
+/// delete nothing.
+pub struct CurrentContext {
+    context: PossiblyCurrentContext,
+    gl: Arc<glow::Context>,
+}
+
+impl std::ops::Deref for CurrentContext {
+    type Target = PossiblyCurrentContext;
+
+    fn deref(&self) -> &PossiblyCurrentContext {
+        &self.context
+    }
+}
+
+impl Drop for CurrentContext {
+    fn drop(&mut self) {
+        crate::gl_name::released(&self.gl);
+        let _ = self.context.make_not_current_in_place();
+    }
 }
 
 /// Opens the window through `api` (EGL, or the platform's own GL first) and makes its
@@ -77,6 +102,7 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
     // SAFETY: the raw window handle in both attribute sets is `window`'s, and `window`
     // outlives the context and surface (they are dropped first, see `GlWindowParts`).
     let surface = unsafe { display.create_window_surface(&config, &surface_attributes)? };
+    // SAFETY: as above; the attributes name `window`'s handle.
     let context = match unsafe { display.create_context(&config, &context_attributes) } {
         Ok(context) => context,
         Err(error) => {
@@ -86,6 +112,7 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
             let any = ContextAttributesBuilder::new()
                 .with_context_api(ContextApi::OpenGl(Some(Version::new(2, 1))))
                 .build(handle);
+            // SAFETY: as above.
             let version = unsafe { display.create_context(&config, &any) }
                 .ok()
                 .and_then(|context| context.make_current(&surface).ok())
@@ -94,6 +121,7 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
                     let gl = unsafe {
                         glow::Context::from_loader_function_cstr(|n| display.get_proc_address(n))
                     };
+                    // SAFETY: as above.
                     unsafe { glow::HasContext::get_parameter_string(&gl, glow::VERSION) }
                 });
             return Err(match version.and_then(|v| OldGl::of(&v)) {
@@ -105,12 +133,17 @@ pub fn with_context(built: Built) -> Result<GlWindowParts> {
     let context = context.make_current(&surface)?;
     let _ = surface.set_swap_interval(&context, SwapInterval::Wait(NonZeroU32::MIN));
     // SAFETY: the context is current on this thread, and the loader is its display's.
-    let gl =
-        unsafe { glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name)) };
+    let gl = Arc::new(unsafe {
+        glow::Context::from_loader_function_cstr(|name| display.get_proc_address(name))
+    });
+    crate::gl_name::made_current(&gl);
     Ok(GlWindowParts {
-        gl: Arc::new(gl),
+        context: CurrentContext {
+            context,
+            gl: Arc::clone(&gl),
+        },
+        gl,
         surface,
-        context,
         window,
     })
 }

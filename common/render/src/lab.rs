@@ -56,7 +56,7 @@ pub struct Lab {
 
 impl Lab {
     /// Loads the step's scene: its defaults, then `--settings`, then the other flags.
-    pub fn new(gl: &glow::Context, step: Step, options: &Options) -> Result<Lab> {
+    pub fn new(gl: &Arc<glow::Context>, step: Step, options: &Options) -> Result<Lab> {
         Lab::from_prepared(gl, Lab::prepare(step, options)?, None)
     }
 
@@ -64,7 +64,7 @@ impl Lab {
     /// the textures the program samples (the cube map later, with `wake`: see
     /// [`Preparing::finish_while_loading`]).
     fn from_prepared(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         prepared: Prepared,
         wake: Option<Arc<dyn Fn() + Send + Sync>>,
     ) -> Result<Lab> {
@@ -96,9 +96,9 @@ impl Lab {
         messages.extend(model.load_maps(gl, |sampler| program.is_active(sampler)).1);
 
         let light_sphere = LightSphere::new(gl)?;
-        unsafe {
-            gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
-        }
+        // SAFETY: a state call on the context, current on this thread (the contract of
+        // every `gl` here).
+        unsafe { gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS) };
         Ok(Lab {
             step,
             settings,
@@ -115,17 +115,17 @@ impl Lab {
     }
 
     /// Draws one frame into the bound framebuffer's `viewport` (x, y, width, height).
-    pub fn render(&mut self, gl: &glow::Context, viewport: [i32; 4]) {
+    pub fn render(&mut self, gl: &Arc<glow::Context>, viewport: [i32; 4]) {
         self.render_inside(gl, viewport, viewport);
     }
 
     /// As [`Lab::render`], but only the pixel at `pixel` (GL's window coordinates) is
     /// cleared and shaded: what the frame has there, at the cost of one pixel's shading.
-    pub fn render_pixel(&mut self, gl: &glow::Context, viewport: [i32; 4], pixel: [i32; 2]) {
+    pub fn render_pixel(&mut self, gl: &Arc<glow::Context>, viewport: [i32; 4], pixel: [i32; 2]) {
         self.render_inside(gl, viewport, [pixel[0], pixel[1], 1, 1]);
     }
 
-    fn render_inside(&mut self, gl: &glow::Context, viewport: [i32; 4], scissor: [i32; 4]) {
+    fn render_inside(&mut self, gl: &Arc<glow::Context>, viewport: [i32; 4], scissor: [i32; 4]) {
         let [x, y, width, height] = viewport;
         if width <= 0 || height <= 0 {
             return; // a minimised window: nothing to draw
@@ -136,23 +136,26 @@ impl Lab {
         let planes = self.settings.camera.planes(centre, self.model.radius());
         let view_to_clip = settings::view_to_clip_between(width as f32 / height as f32, planes);
         let light_position = self.settings.light.position(centre);
+        let [sx, sy, sw, sh] = scissor;
+        // SAFETY: state calls on the context, current on this thread; they take no names.
         unsafe {
             // egui switches sRGB encoding off while it paints: the 3D pass wants it on.
             gl.enable(glow::FRAMEBUFFER_SRGB);
             gl.viewport(x, y, width, height);
             // Only the view's rectangle (or the one pixel) is cleared and drawn.
             gl.enable(glow::SCISSOR_TEST);
-            let [sx, sy, sw, sh] = scissor;
             gl.scissor(sx, sy, sw, sh);
             gl.clear_color(CLEAR_COLOUR.x, CLEAR_COLOUR.y, CLEAR_COLOUR.z, 1.0);
             gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
-            self.trade.after_clear(gl);
+        }
+        self.trade.after_clear(gl);
+        // SAFETY: as above; the program is this context's, made by `build_program`.
+        unsafe {
             gl.enable(glow::DEPTH_TEST);
             gl.depth_func(glow::LEQUAL);
             gl.enable(glow::CULL_FACE);
             gl.cull_face(glow::BACK);
-
-            gl.use_program(Some(self.program.program));
+            gl.use_program(Some(*self.program.program));
         }
         self.program.begin_frame();
         let view_space_light = (world_to_view * light_position.extend(1.0)).xyz();
@@ -190,6 +193,7 @@ impl Lab {
             light_position,
             light_radius,
         );
+        // SAFETY: state calls that take no names.
         unsafe {
             gl.use_program(None);
             gl.disable(glow::SCISSOR_TEST);
@@ -204,7 +208,7 @@ impl Lab {
 
     /// Rebuilds the program if a shader file changed; a failure keeps the old program.
     /// The outcome is also added to `messages`.
-    pub fn check_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
+    pub fn check_shaders(&mut self, gl: &Arc<glow::Context>) -> Option<Reload> {
         let environment = &mut self.environment;
         let accept = |program: &Program| environment.load_for(gl, program);
         let outcome = self.reloader.check_with(gl, &mut self.program, accept)?;
@@ -215,7 +219,7 @@ impl Lab {
 
     /// Rebuilds the program from the files even if they are unchanged (the window's F5),
     /// with the same rules and messages; `None` if a file cannot be read just now.
-    pub fn reload_shaders(&mut self, gl: &glow::Context) -> Option<Reload> {
+    pub fn reload_shaders(&mut self, gl: &Arc<glow::Context>) -> Option<Reload> {
         self.reloader.forget_sources();
         let environment = &mut self.environment;
         let accept = |program: &Program| environment.load_for(gl, program);
@@ -226,7 +230,7 @@ impl Lab {
     }
 
     /// Switches to another fragment shader file, with the same rules as a reload.
-    pub fn set_fragment_shader(&mut self, gl: &glow::Context, path: &Path) -> Option<Reload> {
+    pub fn set_fragment_shader(&mut self, gl: &Arc<glow::Context>, path: &Path) -> Option<Reload> {
         let (watching, wake) = (self.reloader.is_watching(), self.reloader.wake());
         self.reloader = ShaderReloader::new(&vertex_shader_path(), path, None);
         if watching {
@@ -247,7 +251,7 @@ impl Lab {
     }
 
     /// After a new program: the material textures it samples that are not loaded yet.
-    fn after_build(&mut self, gl: &glow::Context, outcome: &Reload) {
+    fn after_build(&mut self, gl: &Arc<glow::Context>, outcome: &Reload) {
         if let Reload::Loaded(_) = outcome {
             let program = &self.program;
             let (changed, warnings) = self.model.load_maps(gl, |s| program.is_active(s));
@@ -273,7 +277,7 @@ impl Lab {
     /// Shows a lab figure, or with `None` the step's default view: the step's defaults
     /// with the figure's settings and shader. The model and the view's size stay; on
     /// failure everything stays as it was.
-    pub fn set_figure(&mut self, gl: &glow::Context, figure: Option<&Figure>) -> Result<()> {
+    pub fn set_figure(&mut self, gl: &Arc<glow::Context>, figure: Option<&Figure>) -> Result<()> {
         let mut settings = self.defaults();
         settings.size = self.settings.size;
         if let Some(figure) = figure {
@@ -293,12 +297,12 @@ impl Lab {
     /// Loads another model; the camera and light distances and the materials are reset
     /// to its defaults. On failure the current model stays. Texture files the two
     /// models share are not loaded again.
-    pub fn set_model(&mut self, gl: &glow::Context, path: &Path) -> Result<()> {
+    pub fn set_model(&mut self, gl: &Arc<glow::Context>, path: &Path) -> Result<()> {
         let mut model = Model::upload_without_maps(gl, lab_scene::obj::load_obj(path)?)?;
         model.take_textures_from(&mut self.model);
         let program = &self.program;
         let (_, warnings) = model.load_maps(gl, |sampler| program.is_active(sampler));
-        model.forget_unused_textures(gl);
+        model.forget_unused_textures();
         model.data.warnings.extend(warnings);
         let data = &model.data;
         let defaults = Settings::for_model(data.aabb_min, data.aabb_max, &data.materials);
@@ -309,7 +313,6 @@ impl Lab {
         self.settings.model =
             (path != lab_scene::assets::default_model_path()).then(|| path.to_path_buf());
         self.messages.extend(model.data.warnings.iter().cloned());
-        self.model.delete(gl);
         self.model = model;
         self.textures_changed = true;
         Ok(())
@@ -317,7 +320,7 @@ impl Lab {
 
     /// Switches the environment cube map, loading it now if the shader samples it; on
     /// failure the current one stays.
-    pub fn set_environment(&mut self, gl: &glow::Context, name_or_dir: &str) -> Result<()> {
+    pub fn set_environment(&mut self, gl: &Arc<glow::Context>, name_or_dir: &str) -> Result<()> {
         let warnings = self.environment.set(gl, name_or_dir, &self.program)?;
         self.messages.extend(warnings);
         self.settings.environment = name_or_dir.to_string();
@@ -328,7 +331,7 @@ impl Lab {
     /// is decoded. If it cannot be loaded and the program samples it, that program
     /// cannot draw, and the error is returned; otherwise it is a warning, and the cube
     /// map is loaded again when a shader samples it.
-    pub fn poll_environment(&mut self, gl: &glow::Context) -> Result<Polled> {
+    pub fn poll_environment(&mut self, gl: &Arc<glow::Context>) -> Result<Polled> {
         // A shader or a picture that waited for it found it broken: the program in use,
         // the one the window opened with, samples it too.
         if let Some(error) = self.environment.take_failure() {
@@ -347,7 +350,7 @@ impl Lab {
 
     /// Waits for the rest of a cube map that the window is loading, if the program
     /// samples it: a picture that is saved never shows the stand-in.
-    pub fn finish_loading(&mut self, gl: &glow::Context) -> Result<()> {
+    pub fn finish_loading(&mut self, gl: &Arc<glow::Context>) -> Result<()> {
         self.environment.load_for(gl, &self.program)
     }
 
@@ -361,14 +364,6 @@ impl Lab {
         for message in self.messages.drain(..) {
             eprintln!("{message}");
         }
-    }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        self.trade.delete(gl);
-        self.model.delete(gl);
-        self.program.delete(gl);
-        self.light_sphere.delete(gl);
-        self.environment.delete(gl);
     }
 }
 

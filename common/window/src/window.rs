@@ -5,7 +5,6 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Result};
-use glutin::context::PossiblyCurrentContext;
 use glutin::prelude::*;
 use glutin::surface::{Surface, WindowSurface};
 use winit::application::ApplicationHandler;
@@ -94,15 +93,12 @@ struct App {
     redraw: Redraw,
 }
 
+/// Fields drop in order: everything that holds GL objects comes before `gl`, the
+/// context and the window (at the end), so that it drops while the context is current.
 struct Running {
     egui: Egui,
     ui: UiState,
     lab: Lab,
-    gl: Arc<glow::Context>,
-    // The context and surface go before the window they draw into.
-    surface: Surface<WindowSurface>,
-    context: PossiblyCurrentContext,
-    window: Window,
     last_frame: Instant,
     cursor: PhysicalPosition<f64>,
     /// The button dragging the camera, if a drag started over the 3D view.
@@ -131,6 +127,12 @@ struct Running {
     counted_program: Option<glow::Program>,
     /// After a save, no count before this: see [`NAN_COUNT_AFTER_SAVE`].
     count_not_before: Option<Instant>,
+    gl: Arc<glow::Context>,
+    // The context and surface go before the window they draw into; the context leaves
+    // this thread with no current context as it drops.
+    surface: Surface<WindowSurface>,
+    context: lab_render::gl_setup::CurrentContext,
+    window: Window,
 }
 
 /// How long after a save the window waits before counting the new program's NaN pixels.
@@ -285,13 +287,10 @@ impl ApplicationHandler for App {
     }
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
-        if let Some(running) = &mut self.running {
+        if let Some(mut running) = self.running.take() {
             running.egui.destroy();
-            running.pixel.delete(&running.gl);
-            running.ui.trade_live.delete(&running.gl);
-            running.lab.delete(&running.gl);
-            // Leave the thread with no current context, for whatever runs on it next.
-            let _ = running.context.make_not_current_in_place();
+            // Its GL objects are deleted as it drops, then the context is released.
+            drop(running);
         }
     }
 }

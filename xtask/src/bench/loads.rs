@@ -150,8 +150,7 @@ pub fn measure_cube_map(
         // SAFETY: waits for GL to finish; no object is named.
         unsafe { gl.finish() };
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
-        // SAFETY: `cube_map` was made by this run's load and is no longer used.
-        unsafe { gl.delete_texture(cube_map) };
+        drop(cube_map);
         let start = Instant::now();
         let faces = lab_testkit::read_cube_faces(folder)?;
         decode.push(start.elapsed().as_secs_f64() * 1000.0);
@@ -161,8 +160,7 @@ pub fn measure_cube_map(
         // SAFETY: waits for GL to finish; no object is named.
         unsafe { gl.finish() };
         load.push(start.elapsed().as_secs_f64() * 1000.0);
-        // SAFETY: `cube_map` was made by this run's load and is no longer used.
-        unsafe { gl.delete_texture(cube_map) };
+        drop(cube_map);
     }
     Ok(CubeMapResult {
         decode: Summary::of(&decode),

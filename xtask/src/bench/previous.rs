@@ -5,23 +5,24 @@
 //! lab had its own reader: tobj alone, triangulating, one index per vertex.
 
 use std::path::Path;
+use std::sync::Arc;
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use common::glow::{self, HasContext};
 use glam::{Vec2, Vec3};
+use lab_render::gl_name::GlName;
 use lab_render::texture::{cube_face_path, CUBE_FACES};
 
-pub fn load_cube_map(gl: &glow::Context, folder: &Path) -> Result<glow::Texture> {
+pub fn load_cube_map(gl: &Arc<glow::Context>, folder: &Path) -> Result<GlName<glow::Texture>> {
     let mut faces = Vec::new();
     for face in CUBE_FACES {
         faces.push(image::open(cube_face_path(folder, face)?)?.to_rgba8());
     }
-    // SAFETY: making a texture needs only the current context.
-    let texture = unsafe { gl.create_texture() }.map_err(|e| anyhow!(e))?;
+    let texture = GlName::create(gl)?;
     // SAFETY: `texture` was made just above; each face's slice holds width × height
     // RGBA pixels, as the upload says.
     unsafe {
-        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(texture));
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(*texture));
         for (index, face) in faces.iter().enumerate() {
             gl.tex_image_2d(
                 glow::TEXTURE_CUBE_MAP_POSITIVE_X + index as u32,

@@ -2,8 +2,11 @@
 //! `RenderTarget` does not make: an 8-bit UNORM colour buffer (what a shader that
 //! encodes by itself writes to) and multisampled buffers for MSAA.
 
-use anyhow::{anyhow, bail, Result};
+use std::sync::Arc;
+
+use anyhow::{bail, Result};
 use glow::HasContext;
+use lab_render::gl_name::GlName;
 
 /// What the colour buffer stores.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,9 +30,10 @@ impl ColourFormat {
     }
 }
 
+/// Deleted with this.
 pub struct Target {
-    framebuffer: glow::Framebuffer,
-    renderbuffers: [glow::Renderbuffer; 2],
+    framebuffer: GlName<glow::Framebuffer>,
+    _renderbuffers: [GlName<glow::Renderbuffer>; 2],
     pub width: u32,
     pub height: u32,
     /// The sample count GL allocated (0 for a plain single-sample buffer).
@@ -40,71 +44,69 @@ impl Target {
     /// A framebuffer with a colour and a depth buffer; `samples` 0 is single-sampled.
     /// Fails when GL cannot make it (e.g. more samples than `GL_MAX_SAMPLES`).
     pub fn new(
-        gl: &glow::Context,
+        gl: &Arc<glow::Context>,
         width: u32,
         height: u32,
         format: ColourFormat,
         samples: i32,
     ) -> Result<Target> {
-        // SAFETY: reading GL's error flags and making a framebuffer need only the
-        // current context.
-        let framebuffer = unsafe {
+        unsafe {
             while gl.get_error() != glow::NO_ERROR {}
-            gl.create_framebuffer()
+            let framebuffer = GlName::create(gl)?;
+            gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*framebuffer));
+            let renderbuffer = |internal_format: u32, attachment: u32| {
+                let buffer = GlName::create(gl)?;
+                gl.bind_renderbuffer(glow::RENDERBUFFER, Some(*buffer));
+                let (w, h) = (width as i32, height as i32);
+                if samples > 0 {
+                    gl.renderbuffer_storage_multisample(
+                        glow::RENDERBUFFER,
+                        samples,
+                        internal_format,
+                        w,
+                        h,
+                    );
+                } else {
+                    gl.renderbuffer_storage(glow::RENDERBUFFER, internal_format, w, h);
+                }
+                gl.framebuffer_renderbuffer(
+                    glow::FRAMEBUFFER,
+                    attachment,
+                    glow::RENDERBUFFER,
+                    Some(*buffer),
+                );
+                Ok::<_, anyhow::Error>(buffer)
+            };
+            let colour = renderbuffer(format.internal_format(), glow::COLOR_ATTACHMENT0)?;
+            let allocated =
+                gl.get_renderbuffer_parameter_i32(glow::RENDERBUFFER, glow::RENDERBUFFER_SAMPLES);
+            let depth = renderbuffer(glow::DEPTH_COMPONENT24, glow::DEPTH_ATTACHMENT)?;
+            let target = Target {
+                framebuffer,
+                _renderbuffers: [colour, depth],
+                width,
+                height,
+                samples: allocated,
+            };
+            let error = gl.get_error();
+            let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
+            if error != glow::NO_ERROR || status != glow::FRAMEBUFFER_COMPLETE {
+                // The names are deleted as `target` drops here.
+                bail!(
+                    "{format:?} {width}x{height} with {samples} samples: GL error {error:#x}, \
+                     framebuffer status {status:#x}"
+                );
+            }
+            Ok(target)
         }
-        .map_err(|e| anyhow!(e))?;
-        // SAFETY: `framebuffer` was made just above.
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer)) };
-        let size = [width, height];
-        let colour = attach(
-            gl,
-            size,
-            samples,
-            format.internal_format(),
-            glow::COLOR_ATTACHMENT0,
-        )?;
-        // SAFETY: reads a parameter of the renderbuffer `attach` left bound.
-        let allocated = unsafe {
-            gl.get_renderbuffer_parameter_i32(glow::RENDERBUFFER, glow::RENDERBUFFER_SAMPLES)
-        };
-        let depth = attach(
-            gl,
-            size,
-            samples,
-            glow::DEPTH_COMPONENT24,
-            glow::DEPTH_ATTACHMENT,
-        )?;
-        let target = Target {
-            framebuffer,
-            renderbuffers: [colour, depth],
-            width,
-            height,
-            samples: allocated,
-        };
-        // SAFETY: queries of GL's state and of the framebuffer bound above.
-        let (error, status) = unsafe {
-            (
-                gl.get_error(),
-                gl.check_framebuffer_status(glow::FRAMEBUFFER),
-            )
-        };
-        if error != glow::NO_ERROR || status != glow::FRAMEBUFFER_COMPLETE {
-            target.delete(gl);
-            bail!(
-                "{format:?} {width}x{height} with {samples} samples: GL error {error:#x}, \
-                 framebuffer status {status:#x}"
-            );
-        }
-        Ok(target)
     }
 
     pub fn bind(&self, gl: &glow::Context) {
-        // SAFETY: the framebuffer is this target's, alive until `delete`.
-        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(self.framebuffer)) };
+        unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*self.framebuffer)) };
     }
 
     pub fn framebuffer(&self) -> glow::Framebuffer {
-        self.framebuffer
+        *self.framebuffer
     }
 
     pub fn viewport(&self) -> [i32; 4] {
@@ -115,10 +117,9 @@ impl Target {
     /// one of the same size, or copies a single-sampled one.
     pub fn resolve_into(&self, gl: &glow::Context, destination: &Target) {
         let (w, h) = (self.width as i32, self.height as i32);
-        // SAFETY: both framebuffers are live targets'; the blit is checked by GL.
         unsafe {
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.framebuffer));
-            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(destination.framebuffer));
+            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(*self.framebuffer));
+            gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(*destination.framebuffer));
             gl.blit_framebuffer(
                 0,
                 0,
@@ -148,52 +149,10 @@ impl Target {
         let pixels = lab_render::headless::read_rgba32f(gl, [0, 0, self.width, self.height]);
         pixels.into_iter().map(|[r, g, b, _]| [r, g, b]).collect()
     }
-
-    pub fn delete(&self, gl: &glow::Context) {
-        // SAFETY: the objects are this target's, and no longer used once deleted.
-        unsafe {
-            gl.delete_framebuffer(self.framebuffer);
-            for buffer in self.renderbuffers {
-                gl.delete_renderbuffer(buffer);
-            }
-        }
-    }
-}
-
-/// A renderbuffer of `internal_format` (`samples` 0: single-sampled), attached to the
-/// bound framebuffer at `attachment`.
-fn attach(
-    gl: &glow::Context,
-    [width, height]: [u32; 2],
-    samples: i32,
-    internal_format: u32,
-    attachment: u32,
-) -> Result<glow::Renderbuffer> {
-    let (w, h) = (width as i32, height as i32);
-    // SAFETY: making a renderbuffer needs only the current context.
-    let buffer = unsafe { gl.create_renderbuffer() }.map_err(|e| anyhow!(e))?;
-    // SAFETY: `buffer` was made just above and `Target::new` bound a framebuffer; a size
-    // or sample count GL cannot take sets a GL error, which `Target::new` checks.
-    unsafe {
-        gl.bind_renderbuffer(glow::RENDERBUFFER, Some(buffer));
-        if samples > 0 {
-            gl.renderbuffer_storage_multisample(glow::RENDERBUFFER, samples, internal_format, w, h);
-        } else {
-            gl.renderbuffer_storage(glow::RENDERBUFFER, internal_format, w, h);
-        }
-        gl.framebuffer_renderbuffer(
-            glow::FRAMEBUFFER,
-            attachment,
-            glow::RENDERBUFFER,
-            Some(buffer),
-        );
-    }
-    Ok(buffer)
 }
 
 /// The largest sample count and renderbuffer side this GL allows.
 pub fn limits(gl: &glow::Context) -> (i32, i32) {
-    // SAFETY: reading two limits needs only the current context.
     unsafe {
         (
             gl.get_parameter_i32(glow::MAX_SAMPLES),

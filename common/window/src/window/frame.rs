@@ -113,7 +113,7 @@ impl Running {
     /// Draws the 3D view into `view` (x, y, width, height in the window) and writes it
     /// to `capture` if asked.
     fn render_view(&mut self, view: [u32; 4], capture: Option<&Path>) -> Result<()> {
-        let gl = &*self.gl;
+        let gl = &self.gl;
         let [x, y, width, height] = view;
         self.lab.settings.size = [width, height];
         self.pixel.before_frame(&self.lab, &self.redraw);
@@ -134,7 +134,7 @@ impl Running {
     /// Whether the current program's NaN pixels are counted already, or must wait
     /// (after a save); asks for the frame that will count them when waiting.
     fn wait_to_count(&mut self) -> bool {
-        let counted = self.counted_program == Some(self.lab.program.program);
+        let counted = self.counted_program == Some(*self.lab.program.program);
         let wait = (self.count_not_before).map_or(Duration::ZERO, |at| {
             at.saturating_duration_since(Instant::now())
         });
@@ -151,7 +151,7 @@ impl Running {
         if self.wait_to_count() {
             return;
         }
-        self.counted_program = Some(self.lab.program.program);
+        self.counted_program = Some(*self.lab.program.program);
         match non_finite_warning(&self.gl, &mut self.lab, width, height) {
             Ok(Some(warning)) => {
                 eprintln!("{warning}");

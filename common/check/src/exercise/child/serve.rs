@@ -2,6 +2,7 @@
 //! says `ready`, then renders each view into the folder the parent reads.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use anyhow::Result;
 
@@ -45,9 +46,7 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
     // target: one pixel of each here, under the start-up's cap, so that a view's cap
     // measures its render and not the compiler on a busy machine.
     for format in [TargetFormat::Srgb8, TargetFormat::Float32] {
-        if let Ok(target) = render_frame(gl, &mut lab, 1, 1, format) {
-            target.delete(gl);
-        }
+        drop(render_frame(gl, &mut lab, 1, 1, format));
     }
     println!("ready");
     let result = (|| -> Result<()> {
@@ -80,7 +79,7 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
 
 /// The driver's warnings on compiling the fragment shader at `path` (the lab's build
 /// keeps only errors), each `file:line: …`.
-fn compiler_warnings(gl: &glow::Context, path: &Path) -> Vec<String> {
+fn compiler_warnings(gl: &Arc<glow::Context>, path: &Path) -> Vec<String> {
     use glow::HasContext;
     let Ok(source) = lab_render::shader::read_source(path) else {
         return Vec::new();

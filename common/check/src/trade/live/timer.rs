@@ -4,9 +4,11 @@
 //! the CPU time of the same calls. Each is a median over the last second of frames.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use glow::HasContext;
+use lab_render::gl_name::GlName;
 
 /// How far back the medians look.
 const WINDOW: Duration = Duration::from_secs(1);
@@ -41,7 +43,7 @@ pub struct Medians {
 #[derive(Default)]
 pub(super) struct Timer {
     /// The two queries, made on the first timed frame; `None` inside when GL has none.
-    queries: Option<Option<[glow::Query; 2]>>,
+    queries: Option<Option<[GlName<glow::Query>; 2]>>,
     /// Per query: the epoch of the frame it is timing, until its result is read.
     pending: [Option<u64>; 2],
     /// The frame being timed: its query, if one was free, and its start.
@@ -60,22 +62,19 @@ impl Timer {
         self.cpu = Samples::default();
     }
 
-    pub(super) fn begin(&mut self, gl: &glow::Context) {
-        let queries = *self.queries.get_or_insert_with(|| {
-            // SAFETY: making query objects on the current context has no other
-            // precondition; they are deleted in `delete`.
-            let made = unsafe { (gl.create_query(), gl.create_query()) };
-            match made {
-                (Ok(a), Ok(b)) => Some([a, b]),
-                _ => None,
-            }
-        });
+    pub(super) fn begin(&mut self, gl: &Arc<glow::Context>) {
+        let made =
+            self.queries
+                .get_or_insert_with(|| match (GlName::create(gl), GlName::create(gl)) {
+                    (Ok(a), Ok(b)) => Some([a, b]),
+                    _ => None,
+                });
+        let queries = made.as_ref().map(|[a, b]| [**a, **b]);
         let mut free = None;
         if let Some(queries) = queries {
             self.collect(gl, queries);
             free = (0..2).find(|&i| self.pending[i].is_none());
             if let Some(i) = free {
-                // SAFETY: query `i` is this timer's and not pending, so not in use.
                 unsafe { gl.begin_query(glow::TIME_ELAPSED, queries[i]) };
             }
         }
@@ -87,7 +86,6 @@ impl Timer {
             return;
         };
         if let Some(i) = slot {
-            // SAFETY: ends the query `begin` started; no other is running.
             unsafe { gl.end_query(glow::TIME_ELAPSED) };
             self.pending[i] = Some(self.epoch);
         }
@@ -101,12 +99,10 @@ impl Timer {
             let Some(epoch) = self.pending[i] else {
                 continue;
             };
-            // SAFETY: `query` is this timer's, and a query started and ended.
             let ready = unsafe { gl.get_query_parameter_u32(query, glow::QUERY_RESULT_AVAILABLE) };
             if ready == 0 {
                 continue;
             }
-            // SAFETY: as above; its result is available, so reading it does not wait.
             let ns = unsafe { gl.get_query_parameter_u64(query, glow::QUERY_RESULT) };
             self.pending[i] = None;
             if epoch == self.epoch {
@@ -128,21 +124,11 @@ impl Timer {
     }
 
     /// The queries go; the next open section makes them again.
-    pub(super) fn release(&mut self, gl: &glow::Context) {
-        self.delete(gl);
+    pub(super) fn release(&mut self) {
         *self = Timer {
             epoch: self.epoch + 1,
             ..Timer::default()
         };
-    }
-
-    pub(super) fn delete(&self, gl: &glow::Context) {
-        if let Some(Some(queries)) = self.queries {
-            for query in queries {
-                // SAFETY: the query is this timer's, which is being released.
-                unsafe { gl.delete_query(query) };
-            }
-        }
     }
 
     /// Whether it holds GL objects or times (a closed section holds none).
