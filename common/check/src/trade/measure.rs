@@ -61,6 +61,7 @@ pub fn render(gl: &Arc<glow::Context>, lab: &mut Lab, [width, height]: [u32; 2])
             lab.trade.selection
         );
     }
+    // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(Frame {
         codes: Codes::from_bytes(width, height, &bytes),
@@ -149,6 +150,7 @@ pub fn supersampled(
     target.bind(gl);
     lab.render(gl, target.viewport());
     let linear = target.read_linear(gl);
+    // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     let mut sums = vec![[0.0f64; 3]; (width * height) as usize];
     for (i, p) in linear.iter().enumerate() {
@@ -216,24 +218,24 @@ pub fn cost(gl: &Arc<glow::Context>, lab: &mut Lab, size: [u32; 2], frames: usiz
     for _ in 0..frames {
         target.bind(gl);
         let start = Instant::now();
-        unsafe {
-            if let Some(q) = &query {
-                gl.begin_query(glow::TIME_ELAPSED, **q);
-            }
+        if let Some(q) = &query {
+            // SAFETY: the query is ours and not running (each frame's ends below).
+            unsafe { gl.begin_query(glow::TIME_ELAPSED, **q) };
         }
         lab.render(gl, target.viewport());
-        unsafe {
-            if query.is_some() {
-                gl.end_query(glow::TIME_ELAPSED);
-            }
+        if query.is_some() {
+            // SAFETY: ends the query begun above, on this context.
+            unsafe { gl.end_query(glow::TIME_ELAPSED) };
         }
         cpu.push(start.elapsed().as_secs_f64() * 1000.0);
         if let Some(q) = &query {
             // Headless, waiting is what is measured: the frame's whole GPU time.
+            // SAFETY: the query is ours and has ended; reading its result waits for it.
             let ns = unsafe { gl.get_query_parameter_u32(**q, glow::QUERY_RESULT) };
             gpu.push(ns as f64 / 1e6);
         }
     }
+    // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
     Ok(Cost {
         gpu_ms: (!gpu.is_empty()).then(|| median(&mut gpu)),

@@ -50,6 +50,8 @@ impl Target {
         format: ColourFormat,
         samples: i32,
     ) -> Result<Target> {
+        // SAFETY: GL calls on the current context, on names made here and owned by the
+        // target; each renderbuffer gets its storage before it is attached.
         unsafe {
             while gl.get_error() != glow::NO_ERROR {}
             let framebuffer = GlName::create(gl)?;
@@ -102,6 +104,7 @@ impl Target {
     }
 
     pub fn bind(&self, gl: &glow::Context) {
+        // SAFETY: the framebuffer is this target's, alive as long as it is.
         unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, Some(*self.framebuffer)) };
     }
 
@@ -117,6 +120,8 @@ impl Target {
     /// one of the same size, or copies a single-sampled one.
     pub fn resolve_into(&self, gl: &glow::Context, destination: &Target) {
         let (w, h) = (self.width as i32, self.height as i32);
+        // SAFETY: both framebuffers are targets' own, alive while borrowed; the blit
+        // stays within their sizes.
         unsafe {
             gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(*self.framebuffer));
             gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(*destination.framebuffer));
@@ -153,6 +158,7 @@ impl Target {
 
 /// The largest sample count and renderbuffer side this GL allows.
 pub fn limits(gl: &glow::Context) -> (i32, i32) {
+    // SAFETY: reads two integer limits of the current context.
     unsafe {
         (
             gl.get_parameter_i32(glow::MAX_SAMPLES),

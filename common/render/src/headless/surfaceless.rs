@@ -82,6 +82,13 @@ fn load(library: &libloading::Library) -> Result<egl::Egl> {
 }
 
 fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
+    let display = surfaceless_display(egl)?;
+    let context = core_context(egl, display)?;
+    Ok((display, context))
+}
+
+/// Mesa's surfaceless display, initialised, with desktop OpenGL bound.
+fn surfaceless_display(egl: &egl::Egl) -> Result<EGLDisplay> {
     // SAFETY: a query without a display, which EGL 1.5 and EGL_EXT_client_extensions
     // allow; a null result is handled below.
     let extensions = unsafe { egl.QueryString(egl::NO_DISPLAY, egl::EXTENSIONS as EGLint) };
@@ -125,6 +132,11 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
     if unsafe { egl.BindAPI(egl::OPENGL_API) } == egl::FALSE {
         bail!("this EGL has no desktop OpenGL ({})", error(egl));
     }
+    Ok(display)
+}
+
+/// A 3.3 core context on `display`, current without a surface.
+fn core_context(egl: &egl::Egl, display: EGLDisplay) -> Result<EGLContext> {
     // Any surface type: the context draws only into framebuffer objects.
     let config_attributes = [
         egl::RENDERABLE_TYPE,
@@ -184,7 +196,7 @@ fn create(egl: &egl::Egl) -> Result<(EGLDisplay, EGLContext)> {
         unsafe { egl.DestroyContext(display, context) };
         bail!("cannot make the context current without a surface ({message})");
     }
-    Ok((display, context))
+    Ok(context)
 }
 
 /// The `GL_VERSION` of any context the display gives, for the error when it gives no

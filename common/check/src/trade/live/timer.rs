@@ -75,6 +75,7 @@ impl Timer {
             self.collect(gl, queries);
             free = (0..2).find(|&i| self.pending[i].is_none());
             if let Some(i) = free {
+                // SAFETY: the query is this timer's and not running (its slot is free).
                 unsafe { gl.begin_query(glow::TIME_ELAPSED, queries[i]) };
             }
         }
@@ -86,6 +87,7 @@ impl Timer {
             return;
         };
         if let Some(i) = slot {
+            // SAFETY: ends the query `begin` started on this context.
             unsafe { gl.end_query(glow::TIME_ELAPSED) };
             self.pending[i] = Some(self.epoch);
         }
@@ -99,10 +101,13 @@ impl Timer {
             let Some(epoch) = self.pending[i] else {
                 continue;
             };
+            // SAFETY: the query is this timer's and has ended; asking whether its result
+            // is ready does not wait.
             let ready = unsafe { gl.get_query_parameter_u32(query, glow::QUERY_RESULT_AVAILABLE) };
             if ready == 0 {
                 continue;
             }
+            // SAFETY: the result is ready (just asked), so reading it does not wait.
             let ns = unsafe { gl.get_query_parameter_u64(query, glow::QUERY_RESULT) };
             self.pending[i] = None;
             if epoch == self.epoch {
