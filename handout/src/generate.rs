@@ -15,7 +15,7 @@ use crate::model::{
     read_pages, shader_uniforms, FigureShot, Handout, Image, StepPage, TradeTable, DEFAULT_SIZE,
 };
 use crate::render::Renderer;
-use crate::{colour_map, html, markdown, pdf, pixel, trades};
+use crate::{colour_map, html, markdown, pdf, pixel_terms, trades};
 
 pub const INDEX_HTML: &str = "index.html";
 pub const HANDOUT_MD: &str = "handout.md";
@@ -152,7 +152,7 @@ fn render_default_view(
 ) -> Result<()> {
     let default_view = Options::with_size(config.size.width, config.size.height);
     let (render, pixel) = renderer.render_then(step, &default_view, |lab, image| {
-        pixel::one_pixel(lab, image, previous.image.as_ref())
+        pixel_terms::one_pixel(lab, image, previous.image.as_ref())
             .with_context(|| format!("{}: the pixel term by term", step.name))
     })?;
     page.pixel = pixel;

@@ -12,7 +12,7 @@ use lab_scene::cli::Size;
 
 use crate::diff::{diff_steps, StepDiff};
 use crate::layout::{Edition, Paper};
-use crate::pixel::OnePixel;
+use crate::pixel_terms::OnePixel;
 use crate::source::{declared_uniforms, StepSource};
 
 /// The image size when none is given: the window's 3:2.

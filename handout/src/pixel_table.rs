@@ -1,5 +1,5 @@
 //! "One pixel, term by term" on the page: the table of the step's quantities at the
-//! chosen pixel ([`crate::pixel`] chooses it and computes them), the ring over the
+//! chosen pixel ([`crate::pixel_terms`] chooses it and computes them), the ring over the
 //! default view, and the same section in `handout.md`.
 
 use std::fmt::Write as _;
@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use crate::highlight::escape;
 use crate::layout::{Block, CODE, CONTENT_WIDTH_MM, H3_MM, MM_PER_PT, NOTE};
 use crate::model::{Image, StepPage};
-use crate::pixel::{OnePixel, Row};
+use crate::pixel_terms::{OnePixel, Row};
 
 /// The pixel's command line: the same numbers from the step itself.
 fn probe_command(page: &StepPage, pixel: &OnePixel) -> String {

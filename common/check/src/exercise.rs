@@ -12,10 +12,10 @@ pub mod child;
 pub mod heatmap;
 pub mod live;
 pub mod mistakes;
-mod pixel;
 pub mod references;
 pub mod verdict;
 pub mod views;
+mod worst_pixel;
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -31,8 +31,8 @@ use lab_render::lab::Lab;
 use lab_render::step::Step;
 use lab_scene::cli::Options;
 use lab_scene::files;
-pub use pixel::{explain, explain_with_yours};
 pub use verdict::summary;
+pub use worst_pixel::{explain, explain_with_yours};
 
 /// The environment variable that moves the exercises folder (`--exercise` files).
 pub const EXERCISES_VARIABLE: &str = "SHADING_LAB_EXERCISES";
@@ -151,7 +151,7 @@ pub fn check_file(
                 }
                 Err(_) => references.judge_counted(&rendered.frames, &rendered.non_finite),
             };
-            pixel::add_linear(&mut verdict, &rendered.linear);
+            worst_pixel::add_linear(&mut verdict, &rendered.linear);
             verdict.warnings = rendered.warnings;
             Outcome::Checked(Box::new(verdict), rendered.frames)
         }
@@ -211,7 +211,7 @@ pub fn table(references: &References, shader: &Path, verdict: &Verdict) -> Strin
             );
         }
     }
-    text + &pixel::report_block(verdict, references)
+    text + &worst_pixel::report_block(verdict, references)
 }
 
 /// A file name for a view: `figure half-vector` → `figure-half-vector`.

@@ -211,7 +211,9 @@ impl Lab {
     pub fn check_shaders(&mut self, gl: &Arc<glow::Context>) -> Option<Reload> {
         let environment = &mut self.environment;
         let accept = |program: &Program| environment.load_for(gl, program);
-        let outcome = self.reloader.check_with(gl, &mut self.program, accept)?;
+        let outcome = self
+            .reloader
+            .rebuild_if_changed(gl, &mut self.program, accept)?;
         self.after_build(gl, &outcome);
         self.messages.push(reload_message(&outcome));
         Some(outcome)

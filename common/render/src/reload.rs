@@ -135,15 +135,10 @@ impl ShaderReloader {
         changed
     }
 
-    /// Builds a new program if the files' text changed since the last attempt.
-    /// On success `program` is replaced (and the old one deleted); on failure it stays.
-    pub fn check(&mut self, gl: &Arc<glow::Context>, program: &mut Program) -> Option<Reload> {
-        self.check_with(gl, program, |_| Ok(()))
-    }
-
-    /// [`Self::check`], where a new program must also pass `accept` (which loads what
-    /// it reads) before it replaces the old one; a refusal is a failed reload.
-    pub fn check_with(
+    /// Builds a new program if the files' text changed since the last attempt, and
+    /// it replaces `program` once it also passes `accept` (which loads what it reads);
+    /// a failure or a refusal is a failed reload, and `program` stays.
+    pub fn rebuild_if_changed(
         &mut self,
         gl: &Arc<glow::Context>,
         program: &mut Program,
@@ -169,7 +164,7 @@ impl ShaderReloader {
         self.reload_if_changed_with(gl, program, |_| Ok(()))
     }
 
-    /// [`Self::reload_if_changed`], with [`Self::check_with`]'s `accept`.
+    /// [`Self::reload_if_changed`], with [`Self::rebuild_if_changed`]'s `accept`.
     pub fn reload_if_changed_with(
         &mut self,
         gl: &Arc<glow::Context>,

@@ -50,7 +50,7 @@ pub fn read_source(path: &Path) -> Result<String> {
     if let Some(warning) = not_utf8 {
         eprintln!("{warning}");
     }
-    macros::check(path, &text)?;
+    macros::refuse_over_expanded(path, &text)?;
     phases::mark("preprocessed");
     Ok(text)
 }

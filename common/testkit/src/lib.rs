@@ -31,7 +31,7 @@ pub const LIGHT_SPHERE_SHADERS: [&str; 2] = [
 pub use lab_window::ui::PANEL_WIDTH;
 /// The window's pinned pixel: its reference thread and its GPU read, for the tests
 /// and the bench's `probe` rows.
-pub use lab_window::window::pixel::{Answer, GpuPixel, ReferenceWorker, Request};
+pub use lab_window::window::pinned::{Answer, GpuPixel, ReferenceWorker, Request};
 /// The window's GL setup (the same config, context and swap interval), for the bench's
 /// bare window loop; `glutin_winit::ApiPreference::PreferEgl` asks for EGL even on X11.
 pub use lab_window::window::{create_window, GlWindowParts};

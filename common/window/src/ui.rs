@@ -24,7 +24,7 @@ mod figure_combo;
 mod files;
 mod format;
 mod picker;
-pub mod pixel;
+pub mod pixel_section;
 mod trade;
 use editors::{camera, light, materials};
 pub use edits::quit_dialog;
@@ -82,7 +82,7 @@ pub struct UiState {
     /// The path typed after Model's "Open…", while its field is open.
     pub model_to_open: Option<String>,
     /// The pinned pixel's values, which the window keeps up to date.
-    pub pixel: Option<pixel::Shown>,
+    pub pixel: Option<pixel_section::Shown>,
     /// The Trade section's live cost and error (nothing while it is closed).
     pub trade_live: lab_check::trade::live::Live,
 }
@@ -256,7 +256,7 @@ fn sections(ui: &mut Ui, state: &mut UiState, lab: &mut Lab, actions: &mut Vec<A
     trade::section(ui, lab, &mut state.trade_live);
     // Last, so that pinning a pixel moves nothing above it.
     section(ui, "Pixel", |ui| {
-        if pixel::pixel(ui, state.pixel.as_ref()) {
+        if pixel_section::pixel(ui, state.pixel.as_ref()) {
             actions.push(Action::Unpin);
         }
     });

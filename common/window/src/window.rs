@@ -30,7 +30,7 @@ mod keys;
 mod open;
 mod panel;
 mod panel_cache;
-pub mod pixel;
+pub mod pinned;
 mod redraw;
 use frame::register_thumbnails;
 pub use gl_setup::{create_window, GlWindowParts};
@@ -106,7 +106,7 @@ struct Running {
     /// Where the left button went down over the 3D view: a release near it is a click.
     pressed_at: Option<PhysicalPosition<f64>>,
     /// The pinned pixel and its values.
-    pixel: pixel::Pixel,
+    pixel: pinned::Pixel,
     redraw: Redraw,
     /// The camera the window opened with, for the reset key.
     start_camera: CameraSettings,

@@ -94,7 +94,7 @@ pub fn shader_ball(tessellation: Tessellation) -> Mesh {
     let mut mesh = Mesh::default();
 
     mesh.begin_group("main_sphere");
-    let opening = Frame::around(OPENING_AXIS.normalize());
+    let opening = Basis::around(OPENING_AXIS.normalize());
     // Rings from the window's edge to the far pole, about as dense as `rings` per half turn.
     let shell_rings = ((PI - OPENING_HALF_ANGLE) / PI * rings as f32).ceil() as u32;
     let shell = |radius, inward| SpherePart {
@@ -122,7 +122,7 @@ pub fn shader_ball(tessellation: Tessellation) -> Mesh {
 
     mesh.begin_group("inner_sphere");
     SpherePart {
-        frame: &Frame::WORLD,
+        frame: &Basis::WORLD,
         radius: INNER_SPHERE_RADIUS,
         polar_start: 0.0,
         rings,
@@ -141,23 +141,23 @@ pub fn shader_ball(tessellation: Tessellation) -> Mesh {
 
 /// An orthonormal frame for spherical coordinates: polar angle from `axis`, azimuth
 /// from `x` towards `y`, with x × y = axis so the usual right-handed formulas hold.
-struct Frame {
+struct Basis {
     axis: Vec3,
     x: Vec3,
     y: Vec3,
 }
 
-impl Frame {
+impl Basis {
     /// Y up; azimuth turns from +X towards −Z, counter-clockwise seen from above.
-    const WORLD: Frame = Frame {
+    const WORLD: Basis = Basis {
         axis: Vec3::Y,
         x: Vec3::X,
         y: Vec3::NEG_Z,
     };
 
-    fn around(axis: Vec3) -> Frame {
+    fn around(axis: Vec3) -> Basis {
         let x = Vec3::Y.cross(axis).normalize();
-        Frame {
+        Basis {
             axis,
             x,
             y: axis.cross(x),
@@ -181,7 +181,7 @@ impl Frame {
 
 /// A sphere around CENTRE from `polar_start` down to the far pole of `frame.axis`.
 struct SpherePart<'a> {
-    frame: &'a Frame,
+    frame: &'a Basis,
     radius: f32,
     polar_start: f32,
     rings: u32,
@@ -212,7 +212,7 @@ impl SpherePart<'_> {
 impl Turned {
     fn add_to(&self, mesh: &mut Mesh, segments: u32) {
         let ring_point = |radius: f32, height: f32, azimuth: f32| {
-            Frame::WORLD.equator(azimuth) * radius + Vec3::Y * height
+            Basis::WORLD.equator(azimuth) * radius + Vec3::Y * height
         };
 
         // The side: smooth normals, tilted up when the part narrows towards the top.
@@ -225,7 +225,7 @@ impl Turned {
             } else {
                 (self.top_radius, self.top)
             };
-            let outwards = Frame::WORLD.equator(azimuth);
+            let outwards = Basis::WORLD.equator(azimuth);
             Vertex {
                 position: ring_point(radius, height, azimuth),
                 uv: Vec2::new(column as f32 / segments as f32, row as f32),

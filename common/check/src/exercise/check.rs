@@ -186,7 +186,7 @@ fn render_view(
     float: Float,
     rendered: &mut Rendered,
 ) -> Result<()> {
-    let mut settings = super::pixel::view_settings(&lab.defaults(), view)?;
+    let mut settings = super::worst_pixel::view_settings(&lab.defaults(), view)?;
     settings.fragment_shader = saved.fragment_shader.clone();
     if settings.environment != lab.settings.environment {
         lab.set_environment(gl, &settings.environment)?;

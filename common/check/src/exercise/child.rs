@@ -18,7 +18,7 @@ use std::time::Duration;
 
 use anyhow::Result;
 
-use super::pixel;
+use super::worst_pixel;
 
 mod serve;
 pub use serve::serve;
@@ -270,7 +270,7 @@ fn read_frames(dir: &Path, count: usize, said: Said) -> Result<Frames, Failure> 
     } = said;
     non_finite.resize(count, 0);
     let linear = (0..count)
-        .map(|i| pixel::read_linear(&dir.join(pixel::linear_name(i))))
+        .map(|i| worst_pixel::read_linear(&dir.join(worst_pixel::linear_name(i))))
         .collect();
     Ok(Frames {
         frames,

@@ -12,7 +12,7 @@ use std::sync::Arc;
 use egui::{Color32, RichText, Ui};
 
 use super::check::{self, Verdict};
-use super::{heatmap, pixel, summary, Outcome, Scene};
+use super::{heatmap, summary, worst_pixel, Outcome, Scene};
 use lab_render::step::Step;
 
 /// What the window calls when a check is done, so that it draws the panel again.
@@ -282,7 +282,7 @@ fn headline(checked: &Checked) -> String {
     let mut words = summary(verdict).trim_end().replace('\n', " ");
     if let Some(worst) = &verdict.worst_pixel {
         let view = verdict.views.get(worst.view).map_or("", |v| &v.name);
-        words = format!("{words} {}", pixel::headline(worst, view));
+        words = format!("{words} {}", worst_pixel::headline(worst, view));
     }
     words
 }
@@ -321,9 +321,10 @@ fn views_grid(ui: &mut Ui, verdict: &Verdict) {
 /// The worst pixel in a line, and a few of the answer's terms there; all of them on hover.
 fn worst_pixel(ui: &mut Ui, worst: &super::verdict::WorstPixel, verdict: &Verdict) {
     let view = verdict.views.get(worst.view).map_or("", |v| &v.name);
-    let all = pixel::hover_text(worst);
-    ui.label(pixel::headline(worst, view)).on_hover_text(&all);
-    let key = pixel::key_lines(worst);
+    let all = worst_pixel::hover_text(worst);
+    ui.label(worst_pixel::headline(worst, view))
+        .on_hover_text(&all);
+    let key = worst_pixel::key_lines(worst);
     if !key.is_empty() {
         ui.small(format!("the answer there: {}", key.join("; ")))
             .on_hover_text(all);

@@ -29,13 +29,17 @@ pub fn colour_format(selection: &Selection) -> ColourFormat {
 
 /// A frame drawn with the lab's picks, as the screen's codes, and the MSAA samples GL
 /// gave (0 for a single-sampled frame).
-pub struct Frame {
+pub struct MeasuredFrame {
     pub codes: Codes,
     pub samples: i32,
 }
 
 /// Draws one frame of `lab` with its picks at `size`, multisampled where picked.
-pub fn render(gl: &Arc<glow::Context>, lab: &mut Lab, [width, height]: [u32; 2]) -> Result<Frame> {
+pub fn render(
+    gl: &Arc<glow::Context>,
+    lab: &mut Lab,
+    [width, height]: [u32; 2],
+) -> Result<MeasuredFrame> {
     let format = colour_format(&lab.trade.selection);
     let wanted = lab.trade.selection.samples();
     let single = Target::new(gl, width, height, format, 0)?;
@@ -63,7 +67,7 @@ pub fn render(gl: &Arc<glow::Context>, lab: &mut Lab, [width, height]: [u32; 2])
     }
     // SAFETY: binds the default framebuffer again, which always exists.
     unsafe { gl.bind_framebuffer(glow::FRAMEBUFFER, None) };
-    Ok(Frame {
+    Ok(MeasuredFrame {
         codes: Codes::from_bytes(width, height, &bytes),
         samples,
     })
@@ -253,7 +257,7 @@ pub struct Errors {
     pub edges: ImageError,
 }
 
-pub fn errors(frame: &Frame, reference: &Reference, supersampled: &Codes) -> Errors {
+pub fn errors(frame: &MeasuredFrame, reference: &Reference, supersampled: &Codes) -> Errors {
     Errors {
         all: ImageError::between(&frame.codes, &reference.codes, None),
         edges: ImageError::between(&frame.codes, supersampled, Some(&reference.edges())),
@@ -265,7 +269,7 @@ pub fn measure_view(
     gl: &Arc<glow::Context>,
     lab: &mut Lab,
     size: [u32; 2],
-) -> Result<(Frame, Errors)> {
+) -> Result<(MeasuredFrame, Errors)> {
     let step = lab.step.number() as usize;
     let reference = Reference::render(&lab.model.data, &lab.settings, step, size)?;
     let frame = render(gl, lab, size)?;

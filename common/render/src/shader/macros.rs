@@ -31,7 +31,7 @@ struct Size {
 
 /// Refuses a shader whose macros expand past [`MOST_EXPANDED`], naming the line of the
 /// first use that does.
-pub fn check(path: &Path, source: &str) -> Result<()> {
+pub fn refuse_over_expanded(path: &Path, source: &str) -> Result<()> {
     let mut macros: HashMap<&str, Macro> = HashMap::new();
     for (index, line) in source.lines().enumerate() {
         let Some(rest) = directive(line, "define") else {
@@ -236,14 +236,14 @@ mod tests {
             bomb += &format!("#define A{} A{n} A{n}\n", n + 1);
         }
         bomb += "void main() { float y = A40; }\n";
-        let error = check(Path::new("bomb.glsl"), &bomb)
+        let error = refuse_over_expanded(Path::new("bomb.glsl"), &bomb)
             .unwrap_err()
             .to_string();
         assert!(error.starts_with("bomb.glsl:43: `A40`"), "{error}");
         assert!(error.contains("out of memory"), "{error}");
         let fine = "#define PI 3.14159\n#define TWO_PI (2.0 * PI)\n#define SQ(x) ((x) * (x))\n\
                     #define SELF SELF + 1\nfloat a = TWO_PI + SQ(PI) + SELF;\n";
-        check(Path::new("fine.glsl"), fine).unwrap();
+        refuse_over_expanded(Path::new("fine.glsl"), fine).unwrap();
     }
 
     #[test]
@@ -253,7 +253,9 @@ mod tests {
             "F(".repeat(40),
             ")".repeat(40)
         );
-        let error = check(Path::new("n.glsl"), &nested).unwrap_err().to_string();
+        let error = refuse_over_expanded(Path::new("n.glsl"), &nested)
+            .unwrap_err()
+            .to_string();
         assert!(
             error.starts_with("n.glsl:2: `F` (defined at line 1)"),
             "{error}"
@@ -263,7 +265,7 @@ mod tests {
             chained += &format!("#define F{}(x) F{n}(F{n}(x))\n", n + 1);
         }
         chained += "float a = F30(1.0);\n";
-        let error = check(Path::new("c.glsl"), &chained)
+        let error = refuse_over_expanded(Path::new("c.glsl"), &chained)
             .unwrap_err()
             .to_string();
         assert!(error.starts_with("c.glsl:32: `F30`"), "{error}");
@@ -273,7 +275,7 @@ mod tests {
             "SQ(".repeat(8),
             ")".repeat(8)
         );
-        check(Path::new("fine.glsl"), &fine).unwrap();
+        refuse_over_expanded(Path::new("fine.glsl"), &fine).unwrap();
     }
 
     #[test]

@@ -164,7 +164,7 @@ impl Running {
     /// where it went down, a click, not a drag.
     pub(super) fn released(&mut self, button: MouseButton) {
         let (at, now) = (self.pressed_at.take(), self.cursor);
-        let slop = super::pixel::CLICK_SLOP * self.window.scale_factor();
+        let slop = super::pinned::CLICK_SLOP * self.window.scale_factor();
         let near = |at: PhysicalPosition<f64>| {
             (at.x - now.x).abs() <= slop && (at.y - now.y).abs() <= slop
         };
@@ -183,7 +183,7 @@ impl Running {
             return;
         }
         let [x, y] = [x as u32, y as u32];
-        let slop = super::pixel::CLICK_SLOP * self.window.scale_factor();
+        let slop = super::pinned::CLICK_SLOP * self.window.scale_factor();
         let on_marker = (self.pixel.pinned())
             .is_some_and(|[px, py]| x.abs_diff(px) as f64 <= slop && y.abs_diff(py) as f64 <= slop);
         self.ui.status = if on_marker {

@@ -9,7 +9,7 @@ use glutin::prelude::*;
 use winit::dpi::PhysicalSize;
 
 use super::panel::Egui;
-use super::{pixel, Running};
+use super::{pinned, Running};
 use crate::ui::{self, UiState, PANEL_WIDTH};
 use lab_render::headless::{non_finite_warning, read_rgb8};
 use lab_render::lab::Lab;
@@ -91,7 +91,7 @@ impl Running {
             }
             actions.extend(ui::quit_dialog(root.ctx(), ui));
             if let Some(at) = marker {
-                pixel::draw_marker(root.ctx(), at);
+                pinned::draw_marker(root.ctx(), at);
             }
         });
         for action in actions {

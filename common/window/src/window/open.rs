@@ -11,7 +11,7 @@ use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
 use super::redraw::Redraw;
-use super::{create_window, pixel, register_thumbnails, Egui, GlWindowParts, Running};
+use super::{create_window, pinned, register_thumbnails, Egui, GlWindowParts, Running};
 use crate::ui::{UiState, PANEL_WIDTH};
 use lab_check::exercise::live::LiveCheck;
 use lab_render::lab::{Lab, Preparing};
@@ -132,7 +132,7 @@ pub(super) fn open(
         cursor: PhysicalPosition::new(0.0, 0.0),
         dragging: None,
         pressed_at: None,
-        pixel: pixel::Pixel::default(),
+        pixel: pinned::Pixel::default(),
         redraw: redraw.clone(),
         marks: FrameMarks::default(),
         exercise,

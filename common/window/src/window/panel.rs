@@ -98,7 +98,7 @@ impl Egui {
     /// Paints the last [`Egui::run`] into the window, `size` pixels, its panel
     /// `panel_pixels` wide at the left.
     pub fn paint(&mut self, size: [u32; 2], panel_pixels: u32) {
-        let frame = Frame {
+        let frame = PanelFrame {
             shapes: std::mem::take(&mut self.shapes),
             textures_delta: std::mem::take(&mut self.textures_delta),
             pixels_per_point: self.pixels_per_point,
@@ -114,7 +114,7 @@ impl Egui {
 }
 
 /// One frame of egui's output, and where it goes.
-pub struct Frame {
+pub struct PanelFrame {
     pub shapes: Vec<ClippedShape>,
     pub textures_delta: TexturesDelta,
     pub pixels_per_point: f32,
@@ -147,7 +147,7 @@ impl PanelPainter {
     pub fn paint(
         &mut self,
         ctx: &egui::Context,
-        mut frame: Frame,
+        mut frame: PanelFrame,
         target: Option<glow::Framebuffer>,
     ) -> Option<Rect> {
         let atlas_changed = !frame.textures_delta.set.is_empty();

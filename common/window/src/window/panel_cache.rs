@@ -167,14 +167,14 @@ impl PanelCache {
 mod tests {
     use egui::{Context, Pos2, RawInput, Rect, Slider};
 
-    use crate::window::panel::{Frame, PanelPainter};
+    use crate::window::panel::{PanelFrame, PanelPainter};
     use lab_render::headless::{HeadlessContext, RenderTarget, TargetFormat};
 
     const SIZE: [u32; 2] = [500, 300];
     const PANEL: u32 = 260;
 
     /// A panel with a value and a slider, laid out by egui at 1 point per pixel.
-    fn frame(ctx: &Context, value: f32) -> Frame {
+    fn frame(ctx: &Context, value: f32) -> PanelFrame {
         let input = RawInput {
             screen_rect: Some(Rect::from_min_size(Pos2::ZERO, [500.0, 300.0].into())),
             ..Default::default()
@@ -192,7 +192,7 @@ mod tests {
                     }
                 });
         });
-        Frame {
+        PanelFrame {
             shapes: output.shapes,
             textures_delta: output.textures_delta,
             pixels_per_point: 1.0,

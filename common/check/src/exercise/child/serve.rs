@@ -7,7 +7,7 @@ use std::sync::Arc;
 use anyhow::Result;
 
 use super::super::check::{self, CHECK_SIZE};
-use super::super::{pixel, views};
+use super::super::{views, worst_pixel};
 use super::{frame_name, EXIT_COMPILE, EXIT_UNWRITABLE};
 use lab_render::headless::{render_frame, HeadlessContext, TargetFormat};
 use lab_render::lab::Lab;
@@ -60,7 +60,10 @@ pub fn serve(step: Step, shader: &Path, dir: &Path) -> i32 {
             )?;
             let frame = rendered.frames.remove(0).remove(0);
             files::save_image(&frame, &dir.join(frame_name(i)))?;
-            pixel::write_linear(&rendered.linear[0][0], &dir.join(pixel::linear_name(i)))?;
+            worst_pixel::write_linear(
+                &rendered.linear[0][0],
+                &dir.join(worst_pixel::linear_name(i)),
+            )?;
             println!("view {i} {}", rendered.non_finite[0][0]);
         }
         Ok(())

@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 use reference::pixel::Seen;
 
-use crate::ui::pixel::Shown;
+use crate::ui::pixel_section::Shown;
 use lab_check::probe::yours::{self, Copies, Yours};
 use lab_check::probe::{PixelProbe, Probe};
 use lab_render::headless::read_rgb8;
