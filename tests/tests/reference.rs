@@ -263,14 +263,33 @@ fn read_uniform<const N: usize>(
     program: glow::Program,
     name: &str,
 ) -> [f32; N] {
+    // SAFETY: `program` is the Lab's linked program, on the current context.
+    let location = unsafe { gl.get_uniform_location(program, name) }
+        .unwrap_or_else(|| panic!("no uniform {name}"));
+    // GL writes the whole uniform, unchecked: `values` must hold it.
+    assert_eq!(float_count(gl, program, name), N, "{name}");
     let mut values = [0f32; N];
-    unsafe {
-        let location = gl
-            .get_uniform_location(program, name)
-            .unwrap_or_else(|| panic!("no uniform {name}"));
-        gl.get_uniform_f32(program, &location, &mut values);
-    }
+    // SAFETY: `location` is `program`'s, and `values` holds the uniform's N floats.
+    unsafe { gl.get_uniform_f32(program, &location, &mut values) };
     values
+}
+
+/// How many floats the uniform `name` of `program` holds.
+fn float_count(gl: &glow::Context, program: glow::Program, name: &str) -> usize {
+    // SAFETY: `program` is a linked program on the current context.
+    let count = unsafe { gl.get_active_uniforms(program) };
+    let uniform = (0..count)
+        // SAFETY: `index` is below the program's count of active uniforms.
+        .filter_map(|index| unsafe { gl.get_active_uniform(program, index) })
+        .find(|u| u.name == name)
+        .unwrap_or_else(|| panic!("no active uniform {name}"));
+    let per_element = match uniform.utype {
+        glow::FLOAT_MAT4 => 16,
+        glow::FLOAT_MAT3 => 9,
+        glow::FLOAT_VEC3 => 3,
+        other => panic!("{name}: a uniform of GL type {other:#x}, not read here"),
+    };
+    per_element * uniform.size as usize
 }
 
 fn assert_close(name: &str, gpu: &[f32], reference: &[f64]) {

@@ -134,22 +134,33 @@ fn read_levels(
     texture: glow::Texture,
     levels: &[image::RgbaImage],
 ) -> Vec<Vec<u8>> {
+    // SAFETY: `texture` is a live texture of this context, made for `bind`.
     unsafe {
         gl.bind_texture(bind, Some(texture));
         gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-        let read = levels
-            .iter()
-            .enumerate()
-            .map(|(level, image)| {
-                let mut texels = vec![0u8; image.as_raw().len()];
-                let pack = glow::PixelPackData::Slice(Some(&mut texels));
-                gl.get_tex_image(target, level as i32, glow::RGBA, glow::UNSIGNED_BYTE, pack);
-                texels
-            })
-            .collect();
-        gl.bind_texture(bind, None);
-        read
     }
+    let read = levels
+        .iter()
+        .enumerate()
+        .map(|(level, image)| {
+            let level = level as i32;
+            let size = [glow::TEXTURE_WIDTH, glow::TEXTURE_HEIGHT].map(|p| {
+                // SAFETY: reads a size of the texture bound above.
+                unsafe { gl.get_tex_level_parameter_i32(target, level, p) as u32 }
+            });
+            // GL writes the whole level, unchecked: `texels` must hold it.
+            assert_eq!(size, [image.width(), image.height()], "level {level}");
+            let mut texels = vec![0u8; image.as_raw().len()];
+            let pack = glow::PixelPackData::Slice(Some(&mut texels));
+            // SAFETY: `texels` holds this level's RGBA bytes (its size is checked above),
+            // packed with no row padding (PACK_ALIGNMENT 1).
+            unsafe { gl.get_tex_image(target, level, glow::RGBA, glow::UNSIGNED_BYTE, pack) };
+            texels
+        })
+        .collect();
+    // SAFETY: unbinding needs only the current context.
+    unsafe { gl.bind_texture(bind, None) };
+    read
 }
 
 #[test]
@@ -172,10 +183,14 @@ fn gl_gets_every_level_and_they_are_close_to_llvmpipes_own() {
     // way (GL leaves it open), so a few codes either way, never more. (Sizes that are
     // not powers of two differ more: GL leaves their filter open too, and llvmpipe
     // samples between texels where this leaves the odd row or column out.)
-    let theirs = unsafe {
-        let t = gl.create_texture().unwrap();
-        gl.bind_texture(glow::TEXTURE_2D, Some(t));
-        let texels = glow::PixelUnpackData::Slice(Some(flipped.as_raw()));
+    // SAFETY: making a texture needs only the current context.
+    let theirs = unsafe { gl.create_texture() }.unwrap();
+    let texels = glow::PixelUnpackData::Slice(Some(flipped.as_raw()));
+    assert_eq!(flipped.dimensions(), (64, 32));
+    // SAFETY: `theirs` was made just above, and `texels` holds the 64×32 RGBA bytes
+    // the upload reads (checked above), in rows that meet the default unpack alignment.
+    unsafe {
+        gl.bind_texture(glow::TEXTURE_2D, Some(theirs));
         gl.tex_image_2d(
             glow::TEXTURE_2D,
             0,
@@ -188,8 +203,7 @@ fn gl_gets_every_level_and_they_are_close_to_llvmpipes_own() {
             texels,
         );
         gl.generate_mipmap(glow::TEXTURE_2D);
-        t
-    };
+    }
     let generated = read_levels(gl, glow::TEXTURE_2D, glow::TEXTURE_2D, theirs, &levels);
     for (level, (theirs, ours)) in generated.iter().zip(&uploaded).enumerate().skip(1) {
         let worst = theirs

@@ -16,6 +16,8 @@ fn the_window_shows_what_the_screenshot_shows() {
         return Display::skip_without();
     };
     // This process's own window (below) opens on it.
+    // SAFETY: this file's only test, and no thread of its own has started yet to read
+    // the environment.
     unsafe { std::env::set_var("DISPLAY", &display.name) };
     let dir = scratch_dir("window_vs_screenshot");
     let settings_path = dir.join("view.toml");
