@@ -35,45 +35,11 @@ fn joined(lab: &Lab) -> String {
     lab.messages.join("\n")
 }
 
-#[test]
-fn values_the_panel_never_allows_are_clamped_with_a_warning_naming_the_source() {
+/// Each `--set` value on steps 5 and 6: read back as the panel's range makes it, with
+/// a warning naming the flag and the key, and a frame with no NaN.
+fn assert_clamped_with_a_warning(cases: &[(&str, Value, f32)]) {
     let context = HeadlessContext::new().unwrap();
-    // What a student types, and what the panel's range makes of it.
-    let cases: [(&str, Value, f32); 8] = [
-        (
-            "material.main_sphere.specular_exponent=-1e15",
-            |s| s.materials["main_sphere"].specular_exponent,
-            0.0,
-        ),
-        (
-            "material.main_sphere.specular_exponent=1e9",
-            |s| s.materials["main_sphere"].specular_exponent,
-            settings::MAX_SPECULAR_EXPONENT,
-        ),
-        (
-            "material.main_sphere.alpha=-1",
-            |s| s.materials["main_sphere"].alpha,
-            0.0,
-        ),
-        (
-            "material.main_sphere.diffuse=[-1, 0.5, 0.5]",
-            |s| s.materials["main_sphere"].diffuse.x,
-            0.0,
-        ),
-        (
-            "light.colour_and_intensity=[-5, -5, -5]",
-            |s| s.light.colour_and_intensity.x,
-            0.0,
-        ),
-        (
-            "ambient_colour_and_intensity=[-1, -1, -1]",
-            |s| s.ambient_colour_and_intensity.y,
-            0.0,
-        ),
-        ("camera.pitch_deg=1e15", |s| s.camera.pitch_deg, 89.0),
-        ("camera.distance=0.01", |s| s.camera.distance, 1.0),
-    ];
-    for (set, value, expected) in cases {
+    for &(set, value, expected) in cases {
         for step_number in [5, 6] {
             let mut lab = Lab::new(&context.gl, step(step_number), &options(&[set])).unwrap();
             assert_eq!(value(&lab.settings), expected, "--set {set}");
@@ -96,6 +62,56 @@ fn values_the_panel_never_allows_are_clamped_with_a_warning_naming_the_source() 
             );
         }
     }
+}
+
+#[test]
+fn material_values_the_panel_never_allows_are_clamped_with_a_warning_naming_the_source() {
+    // What a student types, and what the panel's range makes of it.
+    assert_clamped_with_a_warning(&[
+        (
+            "material.main_sphere.specular_exponent=-1e15",
+            |s| s.materials["main_sphere"].specular_exponent,
+            0.0,
+        ),
+        (
+            "material.main_sphere.specular_exponent=1e9",
+            |s| s.materials["main_sphere"].specular_exponent,
+            settings::MAX_SPECULAR_EXPONENT,
+        ),
+        (
+            "material.main_sphere.alpha=-1",
+            |s| s.materials["main_sphere"].alpha,
+            0.0,
+        ),
+        (
+            "material.main_sphere.diffuse=[-1, 0.5, 0.5]",
+            |s| s.materials["main_sphere"].diffuse.x,
+            0.0,
+        ),
+    ]);
+}
+
+#[test]
+fn light_and_camera_values_the_panel_never_allows_are_clamped_with_a_warning() {
+    assert_clamped_with_a_warning(&[
+        (
+            "light.colour_and_intensity=[-5, -5, -5]",
+            |s| s.light.colour_and_intensity.x,
+            0.0,
+        ),
+        (
+            "ambient_colour_and_intensity=[-1, -1, -1]",
+            |s| s.ambient_colour_and_intensity.y,
+            0.0,
+        ),
+        ("camera.pitch_deg=1e15", |s| s.camera.pitch_deg, 89.0),
+        ("camera.distance=0.01", |s| s.camera.distance, 1.0),
+    ]);
+}
+
+#[test]
+fn a_negative_specular_exponent_clamped_to_zero_leaves_the_sphere_lit() {
+    let context = HeadlessContext::new().unwrap();
     // A negative exponent turned step 6's sphere black: clamped to 0, it is lit.
     let mut lab = Lab::new(
         &context.gl,
@@ -105,8 +121,11 @@ fn values_the_panel_never_allows_are_clamped_with_a_warning_naming_the_source() 
     .unwrap();
     let image = render_float(&context, &mut lab, 64, 48).unwrap();
     assert!(lit(&image) > 100, "{} lit pixels", lit(&image));
+}
 
-    // The flags follow the same rule, and say so.
+#[test]
+fn the_camera_flags_are_clamped_by_the_same_rule_and_say_so() {
+    let context = HeadlessContext::new().unwrap();
     let flags = Options {
         camera_pitch: Some(100.0),
         camera_distance: Some(0.01),
