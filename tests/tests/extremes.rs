@@ -18,7 +18,7 @@ use common::glam::{DVec3, Mat3};
 use lab_render::headless::HeadlessContext;
 use lab_render::texture::{self, ColourSpace};
 use tests::probe::{self, FragmentCase, ProbeTextures};
-use tests::reference::extremes::cases;
+use tests::reference::extremes::{cases, Case};
 use tests::reference::fragment::CaseTextures;
 use tests::reference::guards;
 use tests::reference::sampling::{CubeMap, MipTexture};
@@ -47,6 +47,112 @@ fn near(a: DVec3, b: DVec3) -> bool {
     ((a - b).abs().cmple(DVec3::splat(1e-9) + 1e-9 * b.abs())).all()
 }
 
+/// Per case, what the lab's formulas as written make of it: the steps where the
+/// formula is undefined; where the lab's shader gives NaN on this GPU; where it gives
+/// another value; where it is defined.
+#[derive(Clone, Default)]
+struct Record {
+    undefined: Vec<usize>,
+    nan: Vec<usize>,
+    differs: Vec<usize>,
+    defined: Vec<usize>,
+}
+
+/// One case at step `n`: `gpu` is what the step's shader wrote, `lab_out` what the
+/// lab's formulas as written wrote. Failures go to `fail`; what the lab's formulas do
+/// goes to `record`.
+fn check_case(
+    case: &Case,
+    n: usize,
+    [gpu, lab_out]: [[f32; 4]; 2],
+    t: &CaseTextures,
+    record: &mut Record,
+    mut fail: impl FnMut(String),
+) {
+    let c = &case.input;
+    if gpu.iter().any(|v| !v.is_finite()) || gpu[3] != c.material_alpha {
+        return fail(format!("GPU wrote {gpu:?}"));
+    }
+    let lab = c.reference(n, Formulas::Lab, t);
+    let [exact, low, high] = c.reference(n, Formulas::Guarded, t);
+    let defined = lab[0].is_finite();
+    match (defined, case.limit) {
+        (true, _) if !near(exact, lab[0]) => fail(format!(
+            "the guards change a defined value: {exact} vs the lab's {}",
+            lab[0]
+        )),
+        (false, None) => {
+            fail("the lab's formula is undefined here and the case states no limit".into())
+        }
+        (false, Some(limit)) => {
+            let want = limit.value(c, n, t);
+            if !near(exact, want) {
+                fail(format!(
+                    "the guarded value {exact} is not the stated limit {want}"
+                ));
+            }
+        }
+        _ => {}
+    }
+    let share = c.share_of_tolerance(gpu, [low, high], n);
+    if share > 1.0 {
+        fail(format!(
+            "GPU {gpu:?}, reference {exact} in [{low}, {high}] ({share:.1}× the tolerance)"
+        ));
+    }
+    // What the lab's formulas as written do on this GPU, for the record.
+    let lab_finite = lab_out[..3].iter().all(|v| v.is_finite());
+    let lab_share = c.share_of_tolerance(lab_out, [low, high], n);
+    if defined && lab_finite && lab_share > 1.0 {
+        fail(format!(
+            "the lab's shader gives {lab_out:?} where its formula is defined: {exact}"
+        ));
+    }
+    let steps = if !defined {
+        &mut record.undefined
+    } else {
+        &mut record.defined
+    };
+    steps.push(n);
+    if !lab_finite {
+        record.nan.push(n);
+    } else if lab_share > 1.0 {
+        record.differs.push(n);
+    }
+}
+
+/// The table docs/accuracy.md summarises: the cases where the lab's formulas as
+/// written are undefined or go wrong on this GPU.
+fn print_record(cases: &[Case], record: &[Record]) {
+    println!("The lab's formulas as written: undefined (f64), NaN or another value (this GPU)");
+    println!(
+        "{:<52} {:<14} {:<10} {:<10} guarded shaders' limit",
+        "case", "undefined", "NaN", "differs"
+    );
+    let list = |steps: &Vec<usize>| {
+        steps
+            .iter()
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    for (case, r) in cases.iter().zip(record) {
+        if r.undefined.is_empty() && r.nan.is_empty() && r.differs.is_empty() {
+            continue;
+        }
+        let says = case
+            .limit
+            .map_or("(defined: the guard only removes rounding)", |l| l.says());
+        println!(
+            "{:<52} {:<14} {:<10} {:<10} {says}",
+            case.name,
+            list(&r.undefined),
+            list(&r.nan),
+            list(&r.differs)
+        );
+    }
+}
+
 #[test]
 fn every_step_survives_the_extreme_cases() {
     let context = HeadlessContext::new().unwrap();
@@ -64,9 +170,7 @@ fn every_step_survives_the_extreme_cases() {
     let inputs: Vec<FragmentCase> = cases.iter().map(|c| c.input).collect();
     let scratch = scratch_dir("extremes");
     let mut failures = Vec::new();
-    // Per case: steps where the lab's formula is undefined; where the lab's shader
-    // gives NaN on this GPU; where it gives another value; where it is defined.
-    let mut record = vec![(Vec::new(), Vec::new(), Vec::new(), Vec::new()); cases.len()];
+    let mut record = vec![Record::default(); cases.len()];
     for n in 1..=9 {
         let shader = step(n).fragment_shader;
         let guarded = probe::run_fragment_shader(gl, &shader, &inputs, &gpu_textures).unwrap();
@@ -75,86 +179,11 @@ fn every_step_survives_the_extreme_cases() {
         std::fs::write(&lab_path, guards::lab_formulas(n, &source).unwrap()).unwrap();
         let lab_gpu = probe::run_fragment_shader(gl, &lab_path, &inputs, &gpu_textures).unwrap();
         for (i, case) in cases.iter().enumerate() {
-            let c = &case.input;
-            let mut fail = |what: String| failures.push(format!("step {n}, {}: {what}", case.name));
-            let gpu = guarded[i];
-            if gpu.iter().any(|v| !v.is_finite()) || gpu[3] != c.material_alpha {
-                fail(format!("GPU wrote {gpu:?}"));
-                continue;
-            }
-            let lab = c.reference(n, Formulas::Lab, &t);
-            let [exact, low, high] = c.reference(n, Formulas::Guarded, &t);
-            let defined = lab[0].is_finite();
-            match (defined, case.limit) {
-                (true, _) if !near(exact, lab[0]) => fail(format!(
-                    "the guards change a defined value: {exact} vs the lab's {}",
-                    lab[0]
-                )),
-                (false, None) => {
-                    fail("the lab's formula is undefined here and the case states no limit".into())
-                }
-                (false, Some(limit)) => {
-                    let want = limit.value(c, n, &t);
-                    if !near(exact, want) {
-                        fail(format!(
-                            "the guarded value {exact} is not the stated limit {want}"
-                        ));
-                    }
-                }
-                _ => {}
-            }
-            let share = c.share_of_tolerance(gpu, [low, high], n);
-            if share > 1.0 {
-                fail(format!(
-                    "GPU {gpu:?}, reference {exact} in [{low}, {high}] ({share:.1}× the tolerance)"
-                ));
-            }
-            // What the lab's formulas as written do on this GPU, for the record.
-            let lab_out = lab_gpu[i];
-            let lab_finite = lab_out[..3].iter().all(|v| v.is_finite());
-            let lab_share = c.share_of_tolerance(lab_out, [low, high], n);
-            if defined && lab_finite && lab_share > 1.0 {
-                fail(format!(
-                    "the lab's shader gives {lab_out:?} where its formula is defined: {exact}"
-                ));
-            }
-            let r = &mut record[i];
-            let steps = if !defined { &mut r.0 } else { &mut r.3 };
-            steps.push(n);
-            if !lab_finite {
-                r.1.push(n);
-            } else if lab_share > 1.0 {
-                r.2.push(n);
-            }
+            let fail = |what: String| failures.push(format!("step {n}, {}: {what}", case.name));
+            check_case(case, n, [guarded[i], lab_gpu[i]], &t, &mut record[i], fail);
         }
     }
-    println!("The lab's formulas as written: undefined (f64), NaN or another value (this GPU)");
-    println!(
-        "{:<52} {:<14} {:<10} {:<10} guarded shaders' limit",
-        "case", "undefined", "NaN", "differs"
-    );
-    let list = |steps: &Vec<usize>| {
-        steps
-            .iter()
-            .map(|s| s.to_string())
-            .collect::<Vec<_>>()
-            .join(",")
-    };
-    for (case, (undefined, nan, differs, _)) in cases.iter().zip(&record) {
-        if undefined.is_empty() && nan.is_empty() && differs.is_empty() {
-            continue;
-        }
-        let says = case
-            .limit
-            .map_or("(defined: the guard only removes rounding)", |l| l.says());
-        println!(
-            "{:<52} {:<14} {:<10} {:<10} {says}",
-            case.name,
-            list(undefined),
-            list(nan),
-            list(differs)
-        );
-    }
+    print_record(&cases, &record);
     assert!(
         failures.is_empty(),
         "{} failures:\n{}",
