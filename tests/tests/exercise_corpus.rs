@@ -123,74 +123,11 @@ fn every_corpus_shader_gets_its_expected_outcome() {
             let source = read_source(&case.path).unwrap();
             let verdict =
                 references.judge_source(&rendered.frames[i], &rendered.non_finite[i], &source);
-            let name = named(&verdict);
-            let file = case.path.file_name().unwrap().to_string_lossy();
-            let max = verdict
-                .views
-                .iter()
-                .map(|v| v.difference.max)
-                .max()
-                .unwrap_or(0);
-            let nearest = verdict.nearest.as_ref().map(|n| {
-                format!(
-                    "nearest {} at ratio {:.3} ({:.3}/{:.3}, {} views match)",
-                    n.candidate.path.file_stem().unwrap().to_string_lossy(),
-                    n.ratio(),
-                    n.distance,
-                    n.distance_to_step,
-                    n.matching_views
-                )
-            });
-            println!(
-                "{file}: pass {}, named {name:?}, max {max}, NaN/inf {}, {}",
-                verdict.pass,
-                verdict.non_finite(),
-                nearest.unwrap_or_default()
-            );
-            let said = lab_check::exercise::summary(&verdict);
-            if !verdict.pass {
-                for line in said.lines().skip(1) {
-                    println!("    {line}");
-                }
+            let max = print_verdict(case, &verdict);
+            if case.pass && max > largest_for_correct.0 {
+                largest_for_correct = (max, file_name(case));
             }
-            if case.pass {
-                if max > largest_for_correct.0 {
-                    largest_for_correct = (max, file.to_string());
-                }
-                if !verdict.pass || name.is_some() {
-                    problems.push(format!(
-                        "{file}: a correct shader: pass {}, named {name:?}",
-                        verdict.pass
-                    ));
-                }
-                continue;
-            }
-            let name_ok = match &name {
-                None => case.or_none,
-                Some(n) => case.names.contains(n),
-            };
-            if verdict.pass || !name_ok {
-                problems.push(format!(
-                    "{file}: want fail named {:?}{}, got pass {}, named {name:?}",
-                    case.names,
-                    if case.or_none { " or none" } else { "" },
-                    verdict.pass
-                ));
-            }
-            // Step 1 has no light: what differs is never put down to it.
-            if step == 1 && said.contains("light falls") {
-                problems.push(format!("{file}: step 1 has no light: {said:?}"));
-            }
-            for phrase in &case.differs {
-                if !said.contains(phrase.as_str()) {
-                    problems.push(format!("{file}: `{phrase}` not in {said:?}"));
-                }
-            }
-            if name.is_none() && verdict.differs.is_empty() {
-                problems.push(format!(
-                    "{file}: no name, and nothing said about what differs"
-                ));
-            }
+            problems.extend(problems_with(case, &verdict));
         }
         lab.delete(gl);
     }
@@ -199,4 +136,106 @@ fn every_corpus_shader_gets_its_expected_outcome() {
         largest_for_correct.0, largest_for_correct.1
     );
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+fn file_name(case: &Case) -> String {
+    case.path
+        .file_name()
+        .unwrap()
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// Prints what the check made of a case (read with `--nocapture` when a case changes);
+/// returns the largest difference over the views, in codes.
+fn print_verdict(case: &Case, verdict: &Verdict) -> u8 {
+    let max = verdict
+        .views
+        .iter()
+        .map(|v| v.difference.max)
+        .max()
+        .unwrap_or(0);
+    let nearest = verdict.nearest.as_ref().map(|n| {
+        format!(
+            "nearest {} at ratio {:.3} ({:.3}/{:.3}, {} views match)",
+            n.candidate.path.file_stem().unwrap().to_string_lossy(),
+            n.ratio(),
+            n.distance,
+            n.distance_to_step,
+            n.matching_views
+        )
+    });
+    println!(
+        "{}: pass {}, named {:?}, max {max}, NaN/inf {}, {}",
+        file_name(case),
+        verdict.pass,
+        named(verdict),
+        verdict.non_finite(),
+        nearest.unwrap_or_default()
+    );
+    if !verdict.pass {
+        let said = lab_check::exercise::summary(verdict);
+        for line in said.lines().skip(1) {
+            println!("    {line}");
+        }
+    }
+    max
+}
+
+/// How a case's verdict differs from its expected outcome, one line each.
+fn problems_with(case: &Case, verdict: &Verdict) -> Vec<String> {
+    if case.pass {
+        problems_with_a_correct_shader(case, verdict)
+    } else {
+        problems_with_a_mistake(case, verdict)
+    }
+}
+
+/// A correct shader passes and names nothing.
+fn problems_with_a_correct_shader(case: &Case, verdict: &Verdict) -> Vec<String> {
+    let name = named(verdict);
+    if verdict.pass && name.is_none() {
+        return Vec::new();
+    }
+    vec![format!(
+        "{}: a correct shader: pass {}, named {name:?}",
+        file_name(case),
+        verdict.pass
+    )]
+}
+
+/// A mistake fails, names what it expects (or nothing where allowed), and says what
+/// its `// differs:` lines ask, or at least something about what differs.
+fn problems_with_a_mistake(case: &Case, verdict: &Verdict) -> Vec<String> {
+    let file = file_name(case);
+    let name = named(verdict);
+    let said = lab_check::exercise::summary(verdict);
+    let mut problems = Vec::new();
+    let name_ok = match &name {
+        None => case.or_none,
+        Some(n) => case.names.contains(n),
+    };
+    if verdict.pass || !name_ok {
+        problems.push(format!(
+            "{file}: want fail named {:?}{}, got pass {}, named {name:?}",
+            case.names,
+            if case.or_none { " or none" } else { "" },
+            verdict.pass
+        ));
+    }
+    // Step 1 has no light: what differs is never put down to it.
+    if case.step == 1 && said.contains("light falls") {
+        problems.push(format!("{file}: step 1 has no light: {said:?}"));
+    }
+    for phrase in &case.differs {
+        if !said.contains(phrase.as_str()) {
+            problems.push(format!("{file}: `{phrase}` not in {said:?}"));
+        }
+    }
+    if name.is_none() && verdict.differs.is_empty() {
+        problems.push(format!(
+            "{file}: no name, and nothing said about what differs"
+        ));
+    }
+    problems
 }
