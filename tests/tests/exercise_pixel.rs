@@ -10,6 +10,7 @@ use std::time::Duration;
 
 use common::Options;
 use lab_check::exercise::check::{References, CHECK_SIZE};
+use lab_check::exercise::views::View;
 use lab_check::exercise::{self, Outcome};
 use lab_render::headless::HeadlessContext;
 use lab_render::Lab;
@@ -75,27 +76,48 @@ fn on_the_coarse_mesh_the_terms_are_the_coarse_meshs() {
     assert_eq!(view, "coarse mesh");
 }
 
-/// Checks a corpus shader that fails at `step`, reads its report's worst pixel and
-/// checks it against the frames and a probe of the step with the view's settings;
-/// returns the view's name.
-fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
-    let context = HeadlessContext::new().unwrap();
-    let shader = corpus(file);
-    let (report, frames, references) = checked(&context, step, &shader, report_dir);
-    assert!(report.contains("FAIL"), "{report}");
+/// The report's worst pixel: `X,Y in `VIEW`: yours (…), the answer's (…) (8-bit codes,
+/// N apart)`.
+struct Worst<'a> {
+    x: u32,
+    y: u32,
+    view_name: &'a str,
+    yours: [u8; 3],
+    answer: [u8; 3],
+}
+
+fn worst_pixel(report: &str) -> Worst<'_> {
     let headline = (report.lines())
         .find_map(|l| l.strip_prefix("worst pixel: "))
         .unwrap_or_else(|| panic!("no worst pixel in the report:\n{report}"));
-    // `X,Y in `VIEW`: yours (…), the answer's (…) (8-bit codes, N apart)`
     let (at, rest) = headline.split_once(" in `").unwrap();
     let (view_name, rest) = rest.split_once("`: yours ").unwrap();
     let (yours, rest) = rest.split_once(", the answer's ").unwrap();
     let answer = &rest[..rest.find(')').unwrap() + 1];
     let (x, y) = at.split_once(',').unwrap();
-    let [x, y]: [u32; 2] = [x.parse().unwrap(), y.parse().unwrap()];
-    let (yours, answer) = (codes(yours), codes(answer));
+    Worst {
+        x: x.parse().unwrap(),
+        y: y.parse().unwrap(),
+        view_name,
+        yours: codes(yours),
+        answer: codes(answer),
+    }
+}
 
-    // The view is the worst one, and the pixel the worst in it.
+/// The view is the worst one, and the pixel the worst in it; returns the view's index.
+fn assert_the_worst_of_the_worst_view(
+    report: &str,
+    worst: &Worst,
+    frames: &[image::RgbImage],
+    references: &References,
+) -> usize {
+    let Worst {
+        x,
+        y,
+        view_name,
+        yours,
+        answer,
+    } = *worst;
     let index = (references.views.iter())
         .position(|v| v.name == view_name)
         .unwrap_or_else(|| panic!("no view `{view_name}`"));
@@ -118,9 +140,12 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
     for (other, expected) in frames.iter().zip(&references.expected) {
         assert!(most(other, expected) <= here, "not the worst view");
     }
+    index
+}
 
-    // The student's linear value there, from the child's float render: its sRGB code is
-    // the student's 8-bit code.
+/// The student's linear value there, from the child's float render: its sRGB code is
+/// the student's 8-bit code.
+fn assert_the_linear_value_is_yours(report: &str, yours: [u8; 3]) {
     let linear = (report.lines())
         .find_map(|l| l.strip_prefix("yours in linear (a float render): ("))
         .unwrap_or_else(|| panic!("no linear value:\n{report}"));
@@ -134,8 +159,11 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
             "channel {c}: {code} against {yours:?}"
         );
     }
+}
 
-    // The answer's quantities in the report, as `name = value` lines.
+/// The answer's quantities in the report, as `name = value` lines, with step 5's (and
+/// step 3's) main terms among them.
+fn answers_terms(report: &str) -> Vec<&str> {
     let block = report
         .split_once("prints them with the view's settings):\n")
         .unwrap_or_else(|| panic!("no terms in the report:\n{report}"))
@@ -156,44 +184,29 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
     ] {
         assert!(names.contains(&name), "{name} missing: {terms:?}");
     }
+    terms
+}
 
-    // The step probed on its own, from a settings file with the view's settings, at the
-    // check's size: the same terms, and its screen is the answer's frame there.
-    let view = &references.views[index];
+/// The view's settings as a settings file holds them; the report gives the same, for
+/// the student to probe the view with.
+fn view_settings(report: &str, view: &View) -> toml::Table {
     let mut table = view.overrides.clone();
     table.insert("version".into(), toml::Value::Integer(2));
     if let Some(model) = &view.model {
         table.insert("model".into(), model.display().to_string().into());
     }
-    // The report gives the same settings, for the student to probe the view with.
     let given = report
         .split_once("\n----\n")
         .and_then(|(_, rest)| rest.split_once("----\n"))
         .unwrap_or_else(|| panic!("no settings in the report:\n{report}"))
         .0;
     assert_eq!(toml::from_str::<toml::Table>(given).unwrap(), table);
-    let dir = tests::scratch_dir("exercise-pixel-probe");
-    let settings = dir.join("view.toml");
-    std::fs::write(&settings, toml::to_string(&table).unwrap()).unwrap();
-    let options = Options {
-        settings: Some(settings),
-        ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
-    };
-    let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
-    let probe = lab_check::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
-    lab.delete(&context.gl);
-    assert_eq!(
-        probe.screen, answer,
-        "the answer's code is not the probe's screen"
-    );
-    let printed = probe.to_string();
-    let probed: Vec<&str> = printed.lines().collect();
-    assert_eq!(
-        probed[..terms.len()],
-        terms[..],
-        "the report's terms are not what --probe {x},{y} prints:\n{printed}"
-    );
-    // And the reference's colour there, encoded, is the answer's code within the tolerance.
+    table
+}
+
+/// The reference's colour among the terms, encoded, is the answer's code within the
+/// tolerance.
+fn assert_the_references_colour_is_the_answer(terms: &[&str], answer: [u8; 3]) {
     let colour = (terms.iter())
         .find_map(|l| l.strip_prefix("fragmentColor = "))
         .unwrap();
@@ -208,6 +221,49 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
             answer[c]
         );
     }
+}
+
+/// Checks a corpus shader that fails at `step`, reads its report's worst pixel and
+/// checks it against the frames and a probe of the step with the view's settings;
+/// returns the view's name.
+fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
+    let context = HeadlessContext::new().unwrap();
+    let shader = corpus(file);
+    let (report, frames, references) = checked(&context, step, &shader, report_dir);
+    assert!(report.contains("FAIL"), "{report}");
+    let worst = worst_pixel(&report);
+    let index = assert_the_worst_of_the_worst_view(&report, &worst, &frames, &references);
+    let Worst {
+        x, y, view_name, ..
+    } = worst;
+    assert_the_linear_value_is_yours(&report, worst.yours);
+    let terms = answers_terms(&report);
+
+    // The step probed on its own, from a settings file with the view's settings, at the
+    // check's size: the same terms, and its screen is the answer's frame there.
+    let table = view_settings(&report, &references.views[index]);
+    let dir = tests::scratch_dir("exercise-pixel-probe");
+    let settings = dir.join("view.toml");
+    std::fs::write(&settings, toml::to_string(&table).unwrap()).unwrap();
+    let options = Options {
+        settings: Some(settings),
+        ..Options::with_size(CHECK_SIZE[0], CHECK_SIZE[1])
+    };
+    let mut lab = Lab::new(&context.gl, tests::step(step), &options).unwrap();
+    let probe = lab_check::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
+    lab.delete(&context.gl);
+    assert_eq!(
+        probe.screen, worst.answer,
+        "the answer's code is not the probe's screen"
+    );
+    let printed = probe.to_string();
+    let probed: Vec<&str> = printed.lines().collect();
+    assert_eq!(
+        probed[..terms.len()],
+        terms[..],
+        "the report's terms are not what --probe {x},{y} prints:\n{printed}"
+    );
+    assert_the_references_colour_is_the_answer(&terms, worst.answer);
     view_name.to_string()
 }
 
