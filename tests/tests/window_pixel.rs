@@ -63,6 +63,137 @@ fn code(text: &str) -> [u8; 3] {
     [parts[0], parts[1], parts[2]]
 }
 
+/// Where things are in the window at a scale factor, in physical pixels.
+#[derive(Clone, Copy)]
+struct Layout {
+    scale: i32,
+    /// The panel's width: where the 3D view starts.
+    panel: i32,
+    view: [i32; 2],
+    /// The middle of the 3D view, in the window.
+    centre: (i32, i32),
+}
+
+impl Layout {
+    fn at_scale(scale: i32) -> Layout {
+        let panel = PANEL_WIDTH as i32 * scale;
+        let view = [
+            (WINDOW[0] as i32 - PANEL_WIDTH as i32) * scale,
+            WINDOW[1] as i32 * scale,
+        ];
+        let centre = (panel + view[0] / 2, view[1] / 2);
+        Layout {
+            scale,
+            panel,
+            view,
+            centre,
+        }
+    }
+}
+
+/// A drag over the ball orbits and pins nothing: the next pin printed is the
+/// background's click after it.
+fn assert_a_drag_pins_nothing(s: &Session, layout: Layout) {
+    let Layout {
+        scale,
+        panel,
+        centre,
+        ..
+    } = layout;
+    s.xdotool(&[
+        "mousemove",
+        "--sync",
+        &centre.0.to_string(),
+        &centre.1.to_string(),
+    ]);
+    s.xdotool(&["mousedown", "1"]);
+    for i in 1..=6 {
+        let (x, y) = (centre.0 + 5 * i, centre.1 + 2 * i);
+        s.xdotool(&["mousemove", "--sync", &x.to_string(), &y.to_string()]);
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    s.xdotool(&["mouseup", "1"]);
+    s.settle();
+    s.click(panel + 3 * scale, 3 * scale);
+    let background = pinned_lines(s);
+    assert_eq!(
+        value(&background, "material"),
+        "none",
+        "at scale {scale}, a drag pins nothing and the corner is background: {background:?}"
+    );
+    assert_eq!(
+        value(&background, "pixel"),
+        format!("({}, {})", 3 * scale, 3 * scale)
+    );
+}
+
+/// The ball's middle: its material, the GPU's values next to the reference's, and the
+/// screen's colour as the X server shows it; returns the material.
+fn assert_the_balls_terms(s: &Session, layout: Layout) -> String {
+    let Layout {
+        scale,
+        view,
+        centre,
+        ..
+    } = layout;
+    s.click(centre.0, centre.1);
+    let ball = pinned_lines(s);
+    let material = value(&ball, "material");
+    assert!(
+        ["main_sphere", "inner_sphere"].contains(&material),
+        "at scale {scale} the view's middle is the ball: {ball:?}"
+    );
+    let want = format!("({}, {})", view[0] / 2, view[1] / 2);
+    assert_eq!(value(&ball, "pixel"), want, "the pixel under the pointer");
+    for name in [
+        "viewSpaceDirToEye",
+        "halfVector",
+        "specularIntensity",
+        "fragmentColor",
+    ] {
+        value(&ball, name); // step 5's terms, by their GLSL names
+    }
+    // The step's own shader's variables, read from the GPU, agree with the answer's.
+    let first = ball.last().unwrap();
+    assert!(
+        first.starts_with("first differing: none: your 11 variables"),
+        "{ball:?}"
+    );
+    let yours = ball.iter().filter(|l| l.starts_with("line ")).count();
+    assert_eq!(yours, 11, "step 5 declares 11 locals: {ball:?}");
+    let difference = value(&ball, "difference");
+    let off: u8 = difference.split(' ').next().unwrap().parse().unwrap();
+    assert!(
+        off <= MAX_CODES,
+        "the screen is the reference's colour: {ball:?}"
+    );
+    // What it says is on screen is what the X server shows there: the marker leaves
+    // the pixel itself alone.
+    let screen = capture_screen(&s.display).expect("the screen can be read");
+    let shown = screen.get_pixel(centre.0 as u32, centre.1 as u32).0;
+    assert_eq!(
+        code(value(&ball, "screen")),
+        shown,
+        "at scale {scale}: {ball:?}"
+    );
+    material.to_string()
+}
+
+/// A click on the marker unpins (nothing printed); another click pins again.
+fn assert_a_click_on_the_marker_unpins(s: &Session, layout: Layout, material: &str) {
+    let centre = layout.centre;
+    s.click(centre.0, centre.1);
+    std::thread::sleep(Duration::from_millis(500));
+    s.settle();
+    let printed: Vec<String> = s.output.try_iter().collect();
+    assert!(
+        printed.is_empty(),
+        "a click on the marker unpins: {printed:?}"
+    );
+    s.click(centre.0, centre.1);
+    assert_eq!(value(&pinned_lines(s), "material"), material);
+}
+
 #[test]
 fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
     if !has_xdotool() {
@@ -82,82 +213,9 @@ fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
         );
         command.env("WINIT_X11_SCALE_FACTOR", scale.to_string());
         let s = Session::start(command, &display, &dir);
-        let panel = PANEL_WIDTH as i32 * scale;
-        let view = [
-            (WINDOW[0] as i32 - PANEL_WIDTH as i32) * scale,
-            WINDOW[1] as i32 * scale,
-        ];
-        let centre = (panel + view[0] / 2, view[1] / 2);
-
-        // A drag over the ball orbits and pins nothing: the next pin printed is the
-        // background's click after it.
-        s.xdotool(&[
-            "mousemove",
-            "--sync",
-            &centre.0.to_string(),
-            &centre.1.to_string(),
-        ]);
-        s.xdotool(&["mousedown", "1"]);
-        for i in 1..=6 {
-            let (x, y) = (centre.0 + 5 * i, centre.1 + 2 * i);
-            s.xdotool(&["mousemove", "--sync", &x.to_string(), &y.to_string()]);
-            std::thread::sleep(Duration::from_millis(20));
-        }
-        s.xdotool(&["mouseup", "1"]);
-        s.settle();
-        s.click(panel + 3 * scale, 3 * scale);
-        let background = pinned_lines(&s);
-        assert_eq!(
-            value(&background, "material"),
-            "none",
-            "at scale {scale}, a drag pins nothing and the corner is background: {background:?}"
-        );
-        assert_eq!(
-            value(&background, "pixel"),
-            format!("({}, {})", 3 * scale, 3 * scale)
-        );
-
-        // The ball's middle: its material, the GPU's values next to the reference's.
-        s.click(centre.0, centre.1);
-        let ball = pinned_lines(&s);
-        let material = value(&ball, "material");
-        assert!(
-            ["main_sphere", "inner_sphere"].contains(&material),
-            "at scale {scale} the view's middle is the ball: {ball:?}"
-        );
-        let want = format!("({}, {})", view[0] / 2, view[1] / 2);
-        assert_eq!(value(&ball, "pixel"), want, "the pixel under the pointer");
-        for name in [
-            "viewSpaceDirToEye",
-            "halfVector",
-            "specularIntensity",
-            "fragmentColor",
-        ] {
-            value(&ball, name); // step 5's terms, by their GLSL names
-        }
-        // The step's own shader's variables, read from the GPU, agree with the answer's.
-        let first = ball.last().unwrap();
-        assert!(
-            first.starts_with("first differing: none: your 11 variables"),
-            "{ball:?}"
-        );
-        let yours = ball.iter().filter(|l| l.starts_with("line ")).count();
-        assert_eq!(yours, 11, "step 5 declares 11 locals: {ball:?}");
-        let difference = value(&ball, "difference");
-        let off: u8 = difference.split(' ').next().unwrap().parse().unwrap();
-        assert!(
-            off <= MAX_CODES,
-            "the screen is the reference's colour: {ball:?}"
-        );
-        // What it says is on screen is what the X server shows there: the marker leaves
-        // the pixel itself alone.
-        let screen = capture_screen(&s.display).expect("the screen can be read");
-        let shown = screen.get_pixel(centre.0 as u32, centre.1 as u32).0;
-        assert_eq!(
-            code(value(&ball, "screen")),
-            shown,
-            "at scale {scale}: {ball:?}"
-        );
+        let layout = Layout::at_scale(scale);
+        assert_a_drag_pins_nothing(&s, layout);
+        let material = assert_the_balls_terms(&s, layout);
         // The panel scrolled to its foot, the Pixel section, to look at.
         s.xdotool(&[
             "mousemove",
@@ -167,18 +225,7 @@ fn a_click_pins_a_pixel_and_shows_its_terms_and_a_drag_pins_nothing() {
         ]);
         s.xdotool(&["click", "--repeat", "20", "--delay", "30", "5"]);
         s.shot(&format!("pinned-at-scale-{scale}"));
-
-        // A click on the marker unpins (nothing printed); another click pins again.
-        s.click(centre.0, centre.1);
-        std::thread::sleep(Duration::from_millis(500));
-        s.settle();
-        let printed: Vec<String> = s.output.try_iter().collect();
-        assert!(
-            printed.is_empty(),
-            "a click on the marker unpins: {printed:?}"
-        );
-        s.click(centre.0, centre.1);
-        assert_eq!(value(&pinned_lines(&s), "material"), material);
+        assert_a_click_on_the_marker_unpins(&s, layout, &material);
         drop(s);
     }
 }
