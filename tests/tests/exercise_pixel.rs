@@ -234,9 +234,13 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
     let worst = worst_pixel(&report);
     let index = assert_the_worst_of_the_worst_view(&report, &worst, &frames, &references);
     let Worst {
-        x, y, view_name, ..
+        x,
+        y,
+        view_name,
+        yours,
+        answer,
     } = worst;
-    assert_the_linear_value_is_yours(&report, worst.yours);
+    assert_the_linear_value_is_yours(&report, yours);
     let terms = answers_terms(&report);
 
     // The step probed on its own, from a settings file with the view's settings, at the
@@ -253,7 +257,7 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
     let probe = lab_check::probe::probe(&context.gl, &mut lab, [x, y]).unwrap();
     lab.delete(&context.gl);
     assert_eq!(
-        probe.screen, worst.answer,
+        probe.screen, answer,
         "the answer's code is not the probe's screen"
     );
     let printed = probe.to_string();
@@ -263,7 +267,7 @@ fn worst_pixel_of(step: usize, file: &str, report_dir: &str) -> String {
         terms[..],
         "the report's terms are not what --probe {x},{y} prints:\n{printed}"
     );
-    assert_the_references_colour_is_the_answer(&terms, worst.answer);
+    assert_the_references_colour_is_the_answer(&terms, answer);
     view_name.to_string()
 }
 
