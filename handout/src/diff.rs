@@ -98,11 +98,25 @@ pub fn diff_steps(old: &StepSource, new: &StepSource) -> StepDiff {
         ),
         rust: FileDiff::new(
             &old.lib_rs_name(),
-            &old.lib_rs,
+            &same_previous(&old.lib_rs, &new.lib_rs),
             &new.lib_rs_name(),
             &new.lib_rs,
         ),
         rust_setup_changes: old.setup_code() != new.setup_code(),
+    }
+}
+
+/// `old` with its `.after(…)` line (the step it builds on) as `new` has it: that each
+/// step builds on the one before is no part of the lesson, so the diff does not show it.
+fn same_previous(old: &str, new: &str) -> String {
+    let after = |text: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with(".after("))
+            .map(str::to_string)
+    };
+    match (after(old), after(new)) {
+        (Some(from), Some(to)) => old.replacen(&from, &to, 1),
+        _ => old.to_string(),
     }
 }
 

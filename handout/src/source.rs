@@ -73,11 +73,13 @@ impl StepSource {
     }
 
     /// `src/lib.rs` without what every step changes anyway: the `//!` doc line, the
-    /// crate name and the title. What is left is the step's own setup code.
+    /// crate name, the title and the step it builds on (`.after(…)`). What is left is
+    /// the step's own setup code.
     pub fn setup_code(&self) -> String {
         self.lib_rs
             .lines()
             .filter(|line| !line.trim_start().starts_with("//!"))
+            .filter(|line| !line.trim_start().starts_with(".after("))
             .map(|line| line.replace(&self.name, "STEP_NAME"))
             .map(|line| line.replace(&self.title, "STEP_TITLE"))
             .collect::<Vec<_>>()
