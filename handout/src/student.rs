@@ -87,7 +87,7 @@ fn collapse(lines: Vec<Line>) -> Vec<Line> {
 pub fn start_shader(previous: Option<&str>) -> String {
     match previous {
         Some(text) => text.to_string(),
-        None => std::fs::read_to_string(lab_testkit::exercise::template_path()).unwrap_or_default(),
+        None => std::fs::read_to_string(lab_check::exercise::template_path()).unwrap_or_default(),
     }
 }
 
