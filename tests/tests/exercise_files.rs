@@ -2,8 +2,8 @@
 //! one replacement, starting an exercise copies the previous step and never overwrites,
 //! the exercises folder can be chosen, and a check's report never lands in the source tree.
 
+use lab_check::exercise;
 use lab_check::exercise::mistakes;
-use lab_testkit::exercise;
 
 #[test]
 fn each_mistake_file_is_its_steps_shader_with_its_one_replacement() {

@@ -97,14 +97,13 @@ fn an_unchanged_failing_text_is_not_tried_again() {
     let mut lab = watched_lab(&context, &shader);
     fs::write(&shader, BROKEN).unwrap();
     wait_for_reload(&context, &mut lab, Duration::from_secs(3)).expect("the broken save is seen");
-    assert_eq!(lab_testkit::reload_attempts(&lab.reloader), 1);
+    assert_eq!(lab.reloader.attempts, 1);
     // Saving the same text again (an editor touching the file) is not a new attempt,
     // nor is the once-a-second fallback look.
     fs::write(&shader, BROKEN).unwrap();
     assert!(wait_for_reload(&context, &mut lab, Duration::from_millis(1300)).is_none());
     assert_eq!(
-        lab_testkit::reload_attempts(&lab.reloader),
-        1,
+        lab.reloader.attempts, 1,
         "the same failing text was compiled again"
     );
 }

@@ -230,7 +230,7 @@ fn a_cube_map_gets_every_level_of_every_face() {
             .unwrap();
     }
     let cube = texture::load_cube_map(gl, &dir).unwrap();
-    let faces = lab_testkit::read_cube_faces(&dir).unwrap();
+    let faces = lab_render::texture::read_cube_faces(&dir).unwrap();
     for (k, face) in faces.into_iter().enumerate() {
         let levels = with_mip_levels(face, ColourSpace::Srgb);
         let target = glow::TEXTURE_CUBE_MAP_POSITIVE_X + k as u32;

@@ -12,7 +12,7 @@ use common::Options;
 use lab_render::headless::HeadlessContext;
 use lab_render::Lab;
 use lab_scene::settings::{view_to_clip, CameraSettings};
-use lab_testkit::PANEL_WIDTH;
+use lab_window::ui::PANEL_WIDTH;
 use tests::display::{
     exits_within, focus, has_xdotool, lab_window, lines_of, wait_for_line, xdotool, Display,
 };

@@ -12,7 +12,8 @@ use lab_check::exercise::references::MAX_CODES;
 use lab_check::probe::{gpu_at, reference_at, TextureCache};
 use lab_render::headless::HeadlessContext;
 use lab_render::Lab;
-use lab_testkit::{GpuPixel, ReferenceWorker, Request, PANEL_WIDTH};
+use lab_window::ui::PANEL_WIDTH;
+use lab_window::window::pinned::{GpuPixel, ReferenceWorker, Request};
 use tests::display::{capture_screen, has_xdotool, lab_window, Display, Session};
 use tests::{scratch_dir, step};
 

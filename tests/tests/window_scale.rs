@@ -3,7 +3,7 @@
 //! pixels. The window is the student's program (`lab_step`, as step 4) under Xvfb with
 //! `WINIT_X11_SCALE_FACTOR`.
 
-use lab_testkit::PANEL_WIDTH;
+use lab_window::ui::PANEL_WIDTH;
 use tests::display::{lab_window, Display};
 use tests::scratch_dir;
 

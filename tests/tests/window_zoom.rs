@@ -6,7 +6,7 @@
 
 use std::time::Duration;
 
-use lab_testkit::PANEL_WIDTH;
+use lab_window::ui::PANEL_WIDTH;
 use tests::display::{has_xdotool, lab_window, Display, Session};
 use tests::scratch_dir;
 

@@ -10,11 +10,11 @@ use common::glam::{Mat4, Vec3};
 use common::glow::{self, HasContext};
 use lab_render::gl_name::GlName;
 use lab_render::light_sphere::unit_sphere;
+use lab_render::light_sphere::{FRAGMENT_SHADER, VERTEX_SHADER};
 use lab_render::model::{upload_mesh, Mesh};
 use lab_render::shader::build_program;
 use lab_render::Lab;
 use lab_scene::settings::{self, MaterialSettings, CLEAR_COLOUR};
-use lab_testkit::LIGHT_SPHERE_SHADERS;
 
 /// A uniform's location and value, read back from the program after a real frame.
 enum Value {
@@ -78,7 +78,7 @@ impl BareFrame {
             program,
             frame_uniforms: frame_uniforms(gl, program),
             environment_map,
-            vertex_array: lab_testkit::vertex_array(&lab.model),
+            vertex_array: *lab.model.mesh.vertex_array,
             draws: draws(gl, lab),
             light: Light::new(gl, lab, viewport)?,
         })
@@ -218,8 +218,8 @@ impl Light {
     fn new(gl: &Arc<glow::Context>, lab: &Lab, viewport: [i32; 4]) -> Result<Light> {
         let light = build_program(
             gl,
-            ("light_sphere.vert".as_ref(), LIGHT_SPHERE_SHADERS[0]),
-            ("light_sphere.frag".as_ref(), LIGHT_SPHERE_SHADERS[1]),
+            ("light_sphere.vert".as_ref(), VERTEX_SHADER),
+            ("light_sphere.frag".as_ref(), FRAGMENT_SHADER),
         )?;
         let program = light.program;
         let (vertices, indices) = unit_sphere(16, 8);

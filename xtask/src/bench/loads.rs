@@ -152,7 +152,7 @@ pub fn measure_cube_map(
         previous.push(start.elapsed().as_secs_f64() * 1000.0);
         drop(cube_map);
         let start = Instant::now();
-        let faces = lab_testkit::read_cube_faces(folder)?;
+        let faces = lab_render::texture::read_cube_faces(folder)?;
         decode.push(start.elapsed().as_secs_f64() * 1000.0);
         drop(faces);
         let start = Instant::now();

@@ -59,7 +59,7 @@ pub fn measure(cube_map: &Path) -> Result<Vec<(String, f64)>> {
     watch.lap("cube map: `load_cube_map`, all of it", Some(gl));
 
     // The cube map's parts on their own (they overlap in `load_cube_map`).
-    let faces = lab_testkit::read_cube_faces(cube_map)?;
+    let faces = lab_render::texture::read_cube_faces(cube_map)?;
     watch.lap(
         "  of which: decoding the six faces (a thread per core)",
         None,

@@ -154,7 +154,7 @@ fn pin_and_time(
     changes: usize,
 ) -> Result<Times> {
     // The 3D view's middle, right of the 400 px panel (scale factor 1).
-    let panel = lab_testkit::PANEL_WIDTH as i32;
+    let panel = lab_window::ui::PANEL_WIDTH as i32;
     let (x, y) = (panel + (WINDOW[0] - panel) / 2, WINDOW[1] / 2);
     let at = [x.to_string(), y.to_string()];
     xdotool(&display.name, &["mousemove", "--sync", &at[0], &at[1]]);
@@ -182,7 +182,7 @@ fn pin_and_time(
 /// The frame interval with the light turning: pinned and unpinned in turns, by clicks
 /// on the view's middle (the marker, once pinned), three times each.
 fn turning(display: &Display, errors: &Receiver<String>) -> Result<[Summary; 2]> {
-    let panel = lab_testkit::PANEL_WIDTH as i32;
+    let panel = lab_window::ui::PANEL_WIDTH as i32;
     let (x, y) = (panel + (WINDOW[0] - panel) / 2, WINDOW[1] / 2);
     let at = [x.to_string(), y.to_string()];
     xdotool(&display.name, &["mousemove", "--sync", &at[0], &at[1]]);

@@ -234,7 +234,7 @@ pub fn mip_levels(cube_map: &Path, runs: usize) -> Result<[Summary; 2]> {
 
     let context = lab_render::headless::HeadlessContext::new()?;
     let gl = &context.gl;
-    let faces = lab_testkit::read_cube_faces(cube_map)?;
+    let faces = lab_render::texture::read_cube_faces(cube_map)?;
     // SAFETY: the current context with a cube map bound; `image`'s pixels are RGBA8 of
     // the width and height passed with them.
     let upload = |level: i32, image: &image::RgbaImage, face: u32| unsafe {

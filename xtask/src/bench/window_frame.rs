@@ -19,7 +19,7 @@ use std::process::{Command, Stdio};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use lab_testkit::PANEL_WIDTH;
+use lab_window::ui::PANEL_WIDTH;
 
 use super::frame::{HEIGHT, WIDTH};
 use super::inputs::Inputs;
