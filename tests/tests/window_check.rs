@@ -158,8 +158,7 @@ fn step_in_window(display: &Display, number: usize) {
     let dir = scratch_dir(&format!("window_check-{}", step.name));
     let exercises = dir.join("exercises");
     let file = exercises.join(format!("{}.glsl", step.name));
-    let model = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../common/scene/assets/models/coarse_sphere.obj");
+    let model = lab_scene::assets::assets_dir().join("models/coarse_sphere.obj");
     let mut window = Command::new(LAB)
         .env("SHADING_LAB_TEST_STEP", number.to_string())
         .env("SHADING_LAB_EXERCISES", &exercises)
